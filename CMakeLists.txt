@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(a3syn VERSION 0.1.0 LANGUAGES CXX)
+
+option(A3SYN_WERROR "Treat compiler warnings as errors" OFF)
+option(A3SYN_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(A3SYN_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(PNG REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings are a target property so every a3syn target opts in explicitly.
+add_library(a3syn_warnings INTERFACE)
+# -Wrestrict and -Wmaybe-uninitialized are off: GCC 12 reports false positives for them in
+# libstdc++ string code and Eigen at -O3 (GCC bugs 105329, 105651).
+target_compile_options(a3syn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-restrict
+  -Wno-maybe-uninitialized $<$<BOOL:${A3SYN_WERROR}>:-Werror>)
+target_compile_features(a3syn_warnings INTERFACE cxx_std_20)
+
+add_subdirectory(src/a3syn)
+add_subdirectory(apps/a3syn)
+
+if(A3SYN_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(A3SYN_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

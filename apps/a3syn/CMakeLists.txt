@@ -1,0 +1,18 @@
+add_executable(a3syn
+  main.cpp
+  cmd_inspect.cpp
+  cmd_check.cpp
+  cmd_skin.cpp
+  cmd_convert.cpp
+  cmd_demo.cpp
+  cmd_sdf.cpp
+  cmd_render.cpp
+  cmd_fit.cpp
+  cmd_bench.cpp
+  cmd_bench_sdf.cpp
+  cmd_bench_raster.cpp
+  cmd_bench_fit.cpp
+)
+target_link_libraries(a3syn PRIVATE
+  a3syn_asset a3syn_rig a3syn_scene a3syn_render a3syn_optim
+  CLI11::CLI11 a3syn_warnings)

@@ -1,0 +1,1 @@
+# Google Benchmark micro-benchmarks, added per module

@@ -1,0 +1,3 @@
+# Placeholder until the module is written; replaced by its real library.
+add_library(a3syn_optim INTERFACE)
+target_link_libraries(a3syn_optim INTERFACE a3syn_asset)

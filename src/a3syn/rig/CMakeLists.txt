@@ -1,0 +1,8 @@
+add_library(a3syn_rig
+  pose.cpp
+  forward_kinematics.cpp
+  lbs.cpp
+  clip_sampling.cpp
+  posed_asset.cpp
+)
+target_link_libraries(a3syn_rig PUBLIC a3syn_asset_model PRIVATE a3syn_warnings)

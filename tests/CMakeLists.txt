@@ -1,0 +1,29 @@
+include(GoogleTest)
+
+# Where the shared test data lives (../shared beside the checkout); A3SYN_SHARED overrides
+# at run time. Tests that need it skip with the reason when it is absent.
+set(A3SYN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "shared test data")
+
+add_library(a3syn_test_support INTERFACE)
+target_include_directories(a3syn_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(a3syn_test_support INTERFACE
+  A3SYN_SHARED_DIR="${A3SYN_SHARED_DIR}"
+  A3SYN_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  A3SYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(a3syn_test_support INTERFACE GTest::gtest GTest::gtest_main a3syn_warnings)
+
+# a3syn_add_test(name SOURCES ... LIBS ...): one GoogleTest executable per module.
+function(a3syn_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} a3syn_test_support)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(asset)
+add_subdirectory(rig)
+add_subdirectory(scene)
+add_subdirectory(render)
+add_subdirectory(optim)
+add_subdirectory(cli)

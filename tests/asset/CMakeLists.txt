@@ -1,0 +1,1 @@
+# filled as the module's tests are written

@@ -1,0 +1,3 @@
+a3syn_add_test(a3syn_core_tests
+  SOURCES math_test.cpp file_io_test.cpp
+  LIBS a3syn_core)

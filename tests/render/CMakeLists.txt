@@ -1,0 +1,1 @@
+# tests of this module are added by the issue that builds it
