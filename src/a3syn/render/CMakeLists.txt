@@ -1,3 +1,4 @@
-# Placeholder until the module is written; replaced by its real library.
-add_library(a3syn_render INTERFACE)
-target_link_libraries(a3syn_render INTERFACE a3syn_asset)
+add_library(a3syn_render
+  camera.cpp
+)
+target_link_libraries(a3syn_render PUBLIC a3syn_asset_model PRIVATE a3syn_warnings)

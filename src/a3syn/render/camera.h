@@ -1,0 +1,34 @@
+#pragma once
+// Pinhole camera, glTF/OpenGL convention: camera looks down its -Z axis, +Y up, +X right.
+// Pixel coordinates: u to the right, v down, origin at the top-left corner of the image,
+// pixel centres at half-integers (pixel (0,0) covers [0,1)x[0,1)).
+#include "a3syn/core/math.h"
+
+namespace a3syn {
+
+struct Camera {
+  int width = 512;
+  int height = 512;
+  double fx = 0, fy = 0;  //!< focal lengths in pixels
+  double cx = 0, cy = 0;  //!< principal point in pixels
+  Mat3 R = Mat3::Identity();  //!< world -> camera rotation
+  Vec3 t = Vec3::Zero();      //!< world -> camera translation: x_cam = R x + t
+  double near = 0.01;
+
+  Vec3 to_camera(const Vec3& x) const { return R * x + t; }
+  Vec3 position() const { return -R.transpose() * t; }
+};
+
+//! Intrinsics from a vertical field of view in degrees (square pixels, centred principal point).
+Camera camera_from_fov(int width, int height, double fov_y_deg);
+
+//! Sets the extrinsics so the camera at eye looks at target with the given up direction.
+void look_at(Camera& camera, const Vec3& eye, const Vec3& target, const Vec3& up = Vec3::UnitY());
+
+//! Pixel (u, v) of world point x; also its depth (distance along -Z, positive in front).
+Vec2 project(const Camera& camera, const Vec3& x, double* depth = nullptr);
+
+//! 2x3 Jacobian d(u,v)/dx of project at world point x.
+Eigen::Matrix<double, 2, 3> project_jacobian(const Camera& camera, const Vec3& x);
+
+}  // namespace a3syn
