@@ -1,1 +1,3 @@
-# filled as the module's tests are written
+a3syn_add_test(a3syn_rig_tests
+  SOURCES lbs_test.cpp clip_sampling_test.cpp reference_test.cpp
+  LIBS a3syn_asset a3syn_rig)
