@@ -1,1 +1,3 @@
-# tests of this module are added by the issue that builds it
+a3syn_add_test(a3syn_render_tests
+  SOURCES camera_test.cpp rasterizer_test.cpp
+  LIBS a3syn_render)

@@ -1,4 +1,14 @@
 add_library(a3syn_render
   camera.cpp
+  image.cpp
+  png_io.cpp
+  color.cpp
+  rasterizer.cpp
+  shading.cpp
+  layers.cpp
+  camera_ring.cpp
+  view_selection.cpp
+  mask.cpp
+  grid.cpp
 )
-target_link_libraries(a3syn_render PUBLIC a3syn_asset_model PRIVATE a3syn_warnings)
+target_link_libraries(a3syn_render PUBLIC a3syn_asset_model PRIVATE PNG::PNG a3syn_warnings)

@@ -21,7 +21,36 @@ Camera camera_from_fov(int width, int height, double fov_y_deg) {
   return c;
 }
 
+Camera camera_from_focal(int width, int height, double fx, double fy) {
+  if (width <= 0 || height <= 0)
+    throw InvalidInput("camera image size must be positive, got " + std::to_string(width) + "x" + std::to_string(height));
+  if (!(fx > 0 && fy > 0 && std::isfinite(fx) && std::isfinite(fy)))
+    throw InvalidInput("focal lengths must be positive and finite");
+  Camera c;
+  c.width = width;
+  c.height = height;
+  c.fx = fx;
+  c.fy = fy;
+  c.cx = 0.5 * width;
+  c.cy = 0.5 * height;
+  return c;
+}
+
+Camera scaled_camera(const Camera& camera, int factor) {
+  if (factor < 1) throw InvalidInput("camera scale factor must be at least 1, got " + std::to_string(factor));
+  Camera c = camera;
+  c.width *= factor;
+  c.height *= factor;
+  c.fx *= factor;
+  c.fy *= factor;
+  c.cx *= factor;
+  c.cy *= factor;
+  return c;
+}
+
 void look_at(Camera& camera, const Vec3& eye, const Vec3& target, const Vec3& up) {
+  if (!((target - eye).norm() > 0) || !eye.allFinite() || !target.allFinite())
+    throw InvalidInput("look_at needs distinct finite eye and target points");
   const Vec3 forward = (target - eye).normalized();  // camera -Z
   Vec3 right = forward.cross(up);
   if (right.norm() < 1e-9) right = forward.cross(std::abs(forward.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitZ());
@@ -40,6 +69,11 @@ Vec2 project(const Camera& c, const Vec3& x, double* depth) {
   if (depth) *depth = z;
   // v grows downwards while camera +Y is up.
   return Vec2(c.cx + c.fx * p.x() / z, c.cy - c.fy * p.y() / z);
+}
+
+Vec3 pixel_ray(const Camera& c, double u, double v) {
+  const Vec3 d_cam((u - c.cx) / c.fx, -(v - c.cy) / c.fy, -1.0);
+  return c.R.transpose() * d_cam;
 }
 
 Eigen::Matrix<double, 2, 3> project_jacobian(const Camera& c, const Vec3& x) {

@@ -22,11 +22,22 @@ struct Camera {
 //! Intrinsics from a vertical field of view in degrees (square pixels, centred principal point).
 Camera camera_from_fov(int width, int height, double fov_y_deg);
 
+//! Intrinsics from focal lengths in pixels (principal point at the image centre).
+Camera camera_from_focal(int width, int height, double fx, double fy);
+
+//! The same view at factor times the resolution (supersampling): sizes, focal lengths and
+//! principal point scaled, extrinsics kept.
+Camera scaled_camera(const Camera& camera, int factor);
+
 //! Sets the extrinsics so the camera at eye looks at target with the given up direction.
 void look_at(Camera& camera, const Vec3& eye, const Vec3& target, const Vec3& up = Vec3::UnitY());
 
 //! Pixel (u, v) of world point x; also its depth (distance along -Z, positive in front).
 Vec2 project(const Camera& camera, const Vec3& x, double* depth = nullptr);
+
+//! World-space direction of the ray through pixel point (u, v) (pixel centres at half
+//! integers), scaled so that the ray parameter equals depth: eye + depth * d.
+Vec3 pixel_ray(const Camera& camera, double u, double v);
 
 //! 2x3 Jacobian d(u,v)/dx of project at world point x.
 Eigen::Matrix<double, 2, 3> project_jacobian(const Camera& camera, const Vec3& x);
