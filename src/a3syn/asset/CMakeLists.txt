@@ -7,6 +7,10 @@ target_link_libraries(a3syn_asset_model PUBLIC a3syn_core PRIVATE a3syn_warnings
 
 # Readers, writer, rig checks and the built-in examples (these use the rig module).
 add_library(a3syn_asset
+  base64.cpp
+  image_decode.cpp
+  gltf_json.cpp
+  gltf_accessor.cpp
   gltf_reader.cpp
   assimp_reader.cpp
   load.cpp
