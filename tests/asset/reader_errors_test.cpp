@@ -1,1 +1,1 @@
-#include <gtest/gtest.h>
+// (filled next)
