@@ -130,13 +130,11 @@ AccessorValues AccessorReader::decode(int index, const std::string& usage, bool 
   auto check_range = [&](const std::string& what, std::size_t offset, std::size_t n, std::size_t stride,
                          std::size_t size, std::size_t length) {
     if (n == 0) return;
-    // Compare in long double-free integer arithmetic without overflow: n is bounded first.
-    const bool too_many = n > length;  // every element takes at least one byte
-    const std::size_t end = too_many ? 0 : offset + (n - 1) * stride + size;
-    if (too_many || offset > length || end > length)
-      fail(what + " needs bytes " + std::to_string(offset) + ".." +
-           (too_many ? std::string("(huge)") : std::to_string(end)) + " (" + std::to_string(n) + " elements of " +
-           std::to_string(size) + " bytes, stride " + std::to_string(stride) + ") but its bufferView has " +
+    // No overflow: count is capped at 2^32 below and stride at 252.
+    const std::uint64_t end = std::uint64_t{offset} + (std::uint64_t{n} - 1) * stride + size;
+    if (end > length)
+      fail(what + " needs bytes " + std::to_string(offset) + ".." + std::to_string(end) + " (" + std::to_string(n) +
+           " elements of " + std::to_string(size) + " bytes, stride " + std::to_string(stride) + ") but its bufferView has " +
            std::to_string(length) + " bytes");
   };
 

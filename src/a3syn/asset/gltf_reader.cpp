@@ -332,7 +332,7 @@ class GltfBuilder {
 std::shared_ptr<const AccessorValues> GltfBuilder::attribute(const json& attrs, const std::string& key,
                                                              const std::string& where, int width, std::size_t count,
                                                              bool normalized) {
-  const int a = gltf::index_member(ctx_, attrs, key.c_str(), reader_.accessor_count(), "accessors", where);
+  const int a = gltf::index_member(ctx_, attrs, key.c_str(), reader_.accessor_count(), "accessors", where + " attributes");
   if (a < 0) return nullptr;
   auto v = reader_.read(a, key + " of " + where, normalized);
   if (width > 0 && v->width != width)
