@@ -1,7 +1,203 @@
+// a3syn render: one view (RGB, masks, depth, vertex visibility) or the camera ring (contact
+// sheet + visibility per camera) of an object, alone or placed in a scene.
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "a3syn/core/errors.h"
+#include "a3syn/core/file_io.h"
+#include "a3syn/core/parallel.h"
+#include "a3syn/render/camera_ring.h"
+#include "a3syn/render/grid.h"
+#include "a3syn/render/layers.h"
+#include "a3syn/render/mask.h"
+#include "a3syn/render/png_io.h"
+#include "a3syn/render/view_selection.h"
 #include "commands.h"
+#include "render_inputs.h"
 
 namespace a3syn::cli {
+namespace {
 
-void register_render(CLI::App& /*app*/) {}
+struct RenderArgs {
+  std::string object, scene, clip, cases, root, id;
+  double time = 0;
+  bool initial = false, target = false, ring = false;
+  std::string view = "30,25";
+  int size = 512;
+  std::string out;
+  double fov = 40, margin = 1.15;
+  int supersample = 2;
+  std::string mask, object_mask, dilated_mask, depth, vertex_json, json_out;
+  double dilate = 0.15;
+  int thumb = 128;
+  std::uint64_t seed = 0;
+  std::string background = "255,255,255";
+};
+
+std::vector<double> parse_numbers(const std::string& text, std::size_t n, const std::string& flag) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t used = 0;
+      v.push_back(std::stod(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw InvalidInput(flag + " '" + text + "': expected " + std::to_string(n) + " comma-separated numbers");
+    }
+  }
+  if (v.size() != n) throw InvalidInput(flag + " '" + text + "': expected " + std::to_string(n) + " comma-separated numbers");
+  return v;
+}
+
+void run_render(const RenderArgs& a) {
+  if (a.size <= 0) throw InvalidInput("--size must be positive, got " + std::to_string(a.size));
+  if (a.thumb <= 0) throw InvalidInput("--thumb must be positive, got " + std::to_string(a.thumb));
+  std::filesystem::path object_path = a.object, scene_path = a.scene;
+  ObjectPlacement placement;
+  if (!a.cases.empty()) {
+    if (a.id.empty()) throw InvalidInput("--case needs --id");
+    if (a.root.empty()) throw InvalidInput("--case needs --root (the folder its paths are relative to)");
+    if (a.initial == a.target) throw InvalidInput("--case needs exactly one of --initial and --target");
+    const CaseInputs c = read_case(a.cases, a.root, a.id, a.target);
+    if (object_path.empty()) object_path = c.object;
+    if (scene_path.empty()) scene_path = c.scene;
+    placement = c.placement;
+  } else if (object_path.empty()) {
+    throw InvalidInput("render needs --object ASSET or --case CASES.json --id ID");
+  }
+  if (!a.clip.empty()) {
+    placement.clip = a.clip;
+    placement.time = a.time;
+  }
+  const TriangleMesh object = posed_object_mesh(object_path, placement);
+  std::unique_ptr<TriangleMesh> scene;
+  if (!scene_path.empty()) scene = std::make_unique<TriangleMesh>(load_scene_mesh(scene_path));
+
+  const std::vector<double> bg = parse_numbers(a.background, 3, "--background");
+  LayerOptions layer;
+  for (int k = 0; k < 3; ++k) {
+    if (bg[k] < 0 || bg[k] > 255) throw InvalidInput("--background values must be 0..255");
+    layer.shade.background[k] = static_cast<std::uint8_t>(bg[k]);
+  }
+  layer.supersample = a.supersample;
+  RingOptions ring;
+  ring.width = ring.height = a.size;
+  ring.fov_y_deg = a.fov;
+  ring.margin = a.margin;
+  const BoundingSphere sphere = bounding_sphere(object.vertices);
+  const bool quiet = common_flags().quiet;
+
+  if (a.ring) {
+    const std::vector<RingView> views = camera_ring(sphere, ring);
+    std::vector<Camera> cams;
+    for (const RingView& v : views) cams.push_back(v.camera);
+    const std::vector<ViewStats> stats = view_stats(object, scene.get(), cams);
+    // Thumbnails rendered at their own size (supersampled), not shrunk from full renders.
+    std::vector<Image> thumbs(views.size());
+    std::vector<const TriangleMesh*> meshes{&object};
+    if (scene) meshes.push_back(scene.get());
+    RingOptions small = ring;
+    small.width = small.height = a.thumb;
+    const std::vector<RingView> small_views = camera_ring(sphere, small);
+    parallel_for(views.size(), [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) thumbs[i] = render_rgb(meshes, small_views[i].camera, layer.shade, a.supersample);
+    });
+    write_png(a.out, contact_sheet(thumbs, ring.azimuths));
+    const int k0 = choose_stage1_view(stats);
+    const std::vector<int> k2 = choose_stage2_views(stats, 4, a.seed);
+    nlohmann::json jv = nlohmann::json::array();
+    for (std::size_t i = 0; i < views.size(); ++i)
+      jv.push_back({{"index", i},
+                    {"azimuth_deg", views[i].azimuth_deg},
+                    {"elevation_deg", views[i].elevation_deg},
+                    {"object_pixels", stats[i].object_pixels},
+                    {"visible_pixels", stats[i].visible_pixels},
+                    {"visibility", stats[i].visibility},
+                    {"occlusion", stats[i].occlusion}});
+    const nlohmann::json j = {{"size", a.size},
+                              {"fov_y_deg", a.fov},
+                              {"distance", fitting_distance(sphere, ring)},
+                              {"center", {sphere.center.x(), sphere.center.y(), sphere.center.z()}},
+                              {"radius", sphere.radius},
+                              {"sheet", {{"file", std::filesystem::path(a.out).filename().string()},
+                                         {"columns", ring.azimuths},
+                                         {"thumb", a.thumb},
+                                         {"order", "row = elevation, column = azimuth"}}},
+                              {"stage1_view", k0},
+                              {"stage2_views", k2},
+                              {"seed", a.seed},
+                              {"views", jv}};
+    const std::filesystem::path json_path =
+        a.json_out.empty() ? std::filesystem::path(a.out).replace_extension(".json") : std::filesystem::path(a.json_out);
+    write_json_file(json_path, j);
+    if (!quiet)
+      std::printf("ring: %zu views, stage-1 view %d (azimuth %.0f, elevation %.0f, occlusion %.3f), sheet %s, json %s\n",
+                  views.size(), k0, views[k0].azimuth_deg, views[k0].elevation_deg, stats[k0].occlusion, a.out.c_str(),
+                  json_path.string().c_str());
+    return;
+  }
+
+  const std::vector<double> view = parse_numbers(a.view, 2, "--view");
+  const Camera cam = orbit_camera(sphere, view[0], view[1], fitting_distance(sphere, ring), ring);
+  layer.vertex_visibility = !a.vertex_json.empty();
+  const ObjectLayers l = render_layers(object, scene.get(), cam, layer);
+  write_png(a.out, l.rgb);
+  if (!a.mask.empty()) write_png(a.mask, l.visible_mask);
+  if (!a.object_mask.empty()) write_png(a.object_mask, l.object_mask);
+  if (!a.dilated_mask.empty())
+    write_png(a.dilated_mask, dilate_mask(l.object_mask, default_dilation_radius(a.size, a.size, a.dilate)));
+  if (!a.depth.empty()) write_png(a.depth, depth_preview(l.buffers));
+  if (!a.vertex_json.empty()) {
+    int seen = 0;
+    for (std::uint8_t v : l.vertex_visible) seen += v;
+    write_json_file(a.vertex_json, {{"visible", l.vertex_visible}, {"visible_count", seen}, {"count", l.vertex_visible.size()}});
+  }
+  if (!quiet) {
+    const double vis = l.object_pixels ? double(l.visible_pixels) / l.object_pixels : 0.0;
+    std::printf("view azimuth %g elevation %g: object pixels %d, visible %d, visibility %.4f, occlusion %.4f -> %s\n",
+                view[0], view[1], l.object_pixels, l.visible_pixels, vis, 1 - vis, a.out.c_str());
+  }
+}
+
+}  // namespace
+
+void register_render(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* cmd = app.add_subcommand("render", "render an object (optionally in a scene): one view or the camera ring");
+  cmd->add_option("--object", args->object, "rigged object (glTF/GLB, FBX, ...)");
+  cmd->add_option("--clip", args->clip, "animation clip to pose the object with (default: rest pose)");
+  cmd->add_option("--time", args->time, "clip time in seconds");
+  cmd->add_option("--scene", args->scene, "scene mesh file");
+  cmd->add_option("--case", args->cases, "benchmark cases file (a3syn-cases/1)");
+  cmd->add_option("--root", args->root, "folder the case paths are relative to (the shared/ folder for shared/benchmark/cases.json)");
+  cmd->add_option("--id", args->id, "case id");
+  auto* ini = cmd->add_flag("--initial", args->initial, "place the object as the case's initial (rest-pose) drop");
+  auto* tgt = cmd->add_flag("--target", args->target, "place and pose the object as the case's target");
+  ini->excludes(tgt);
+  auto* view = cmd->add_option("--view", args->view, "azimuth,elevation in degrees (azimuth 0 = object's +Z side)")
+                   ->capture_default_str();
+  auto* ring = cmd->add_flag("--ring", args->ring, "render the 5 x 20 camera ring: contact sheet + visibility JSON");
+  view->excludes(ring);
+  cmd->add_option("--size", args->size, "image side in pixels")->capture_default_str();
+  cmd->add_option("-o,--output", args->out, "output PNG (RGB; the contact sheet with --ring)")->required();
+  cmd->add_option("--fov", args->fov, "vertical field of view, degrees")->capture_default_str();
+  cmd->add_option("--margin", args->margin, "bounding sphere margin of the framing distance")->capture_default_str();
+  cmd->add_option("--supersample", args->supersample, "RGB supersampling factor (1-8)")->capture_default_str();
+  cmd->add_option("--background", args->background, "background colour R,G,B (sRGB 0-255)")->capture_default_str();
+  cmd->add_option("--mask", args->mask, "write the visible object mask (with the scene) PNG");
+  cmd->add_option("--object-mask", args->object_mask, "write the object mask (without the scene) PNG");
+  cmd->add_option("--dilated-mask", args->dilated_mask, "write the dilated object mask PNG (white = repaint)");
+  cmd->add_option("--dilate", args->dilate, "dilation radius as a fraction of the image side")->capture_default_str();
+  cmd->add_option("--depth", args->depth, "write a depth preview PNG (near bright)");
+  cmd->add_option("--vertex-visibility", args->vertex_json, "write per-vertex visibility JSON");
+  cmd->add_option("--json", args->json_out, "ring JSON path (default: OUT with .json)");
+  cmd->add_option("--thumb", args->thumb, "contact sheet cell size in pixels")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed of the stage-2 view draw")->capture_default_str();
+  cmd->callback([args] { run_render(*args); });
+}
 
 }  // namespace a3syn::cli

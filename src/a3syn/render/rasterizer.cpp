@@ -283,21 +283,27 @@ RasterBuffers rasterize(const std::vector<const TriangleMesh*>& meshes, const Ca
             else if (r[i] < 0 || (r[i] == 0 && !s.tie[i])) empty = true;
           }
           if (empty || !(lo <= hi)) continue;
-          const int xa = static_cast<int>(lo), xb = static_cast<int>(hi);
+          int xa = static_cast<int>(lo), xb = static_cast<int>(hi);
+          // Each edge function is monotone in x (rounding is monotone), so the pixels that
+          // pass the exact test form one run: find its ends exactly, then fill it untested.
+          auto inside = [&](int x) {
+            const double px = x + 0.5;
+            const double e0 = s.ea[0] * px + r[0], e1 = s.ea[1] * px + r[1], e2 = s.ea[2] * px + r[2];
+            return (e0 > 0 || (e0 == 0 && s.tie[0])) && (e1 > 0 || (e1 == 0 && s.tie[1])) &&
+                   (e2 > 0 || (e2 == 0 && s.tie[2]));
+          };
+          while (xa <= xb && !inside(xa)) ++xa;
+          while (xb >= xa && !inside(xb)) --xb;
+          if (xa > xb) continue;
           const double rw = s.wb * py + s.wc;
           double* wrow = &wbuf[static_cast<std::size_t>(y - r0) * W];
           std::uint32_t* irow = &ibuf[static_cast<std::size_t>(y - r0) * W];
+          const std::uint32_t id = s.id;
           for (int x = xa; x <= xb; ++x) {
-            const double px = x + 0.5;
-            const double e0 = s.ea[0] * px + r[0], e1 = s.ea[1] * px + r[1], e2 = s.ea[2] * px + r[2];
-            const bool in = (e0 > 0 || (e0 == 0 && s.tie[0])) && (e1 > 0 || (e1 == 0 && s.tie[1])) &&
-                            (e2 > 0 || (e2 == 0 && s.tie[2]));
-            if (!in) continue;
-            const double w = s.wa * px + rw;
-            if (w > wrow[x]) {
-              wrow[x] = w;
-              irow[x] = s.id;
-            }
+            const double w = s.wa * (x + 0.5) + rw;
+            const bool nearer = w > wrow[x];
+            wrow[x] = nearer ? w : wrow[x];
+            irow[x] = nearer ? id : irow[x];
           }
         }
       }
