@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "a3syn/core/errors.h"
 #include "a3syn/render/color.h"
 #include "a3syn/render/shading.h"
@@ -36,6 +38,11 @@ TEST(Color, SrgbRoundTripAndKnownValues) {
   EXPECT_NEAR(linear_to_srgb(0.214041), 0.5, 1e-6);
   for (int i = 0; i < 256; ++i) EXPECT_EQ(linear_to_srgb8(srgb8_to_linear(static_cast<std::uint8_t>(i))), i);
   EXPECT_EQ(linear_to_srgb8(2.0), 255);
+  // The table lookup equals rounding the exact curve.
+  for (int i = 0; i <= 100000; ++i) {
+    const double x = i / 100000.0;
+    ASSERT_EQ(linear_to_srgb8(x), std::lround(linear_to_srgb(x) * 255)) << x;
+  }
   EXPECT_EQ(linear_to_srgb8(-1.0), 0);
 }
 

@@ -39,6 +39,31 @@ std::vector<Vec3f> shade_linear(const RasterBuffers& buffers, const std::vector<
   if (!(light.norm() > 0)) throw InvalidInput("shading: light direction must not be zero");
   light.normalize();
   std::vector<Vec3f> out(buffers.pixel_count(), background);
+  // Camera-space vertices, and the light factor of each triangle (flat shading makes it
+  // one number per triangle), once per view.
+  std::vector<std::vector<Vec3>> cam_vertices(meshes.size());
+  std::vector<std::vector<float>> light_factor(meshes.size());
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    const TriangleMesh& mesh = *meshes[m];
+    cam_vertices[m].resize(mesh.vertices.size());
+    parallel_for(mesh.vertices.size(), [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) cam_vertices[m][i] = camera.to_camera(mesh.vertices[i]);
+    }, 4096);
+    light_factor[m].resize(mesh.triangles.size());
+    parallel_for(mesh.triangles.size(), [&](std::size_t b, std::size_t e) {
+      for (std::size_t t = b; t < e; ++t) {
+        const Vec3i& f = mesh.triangles[t];
+        const Vec3& a = cam_vertices[m][f[0]];
+        Vec3 n = (cam_vertices[m][f[1]] - a).cross(cam_vertices[m][f[2]] - a);
+        const double nn = n.norm();
+        n = nn > 0 ? Vec3(n / nn) : Vec3::UnitZ();
+        // Turned towards the camera (at the origin): every point of the plane is on the same
+        // side, so the corner a decides.
+        if (n.dot(a) > 0) n = -n;
+        light_factor[m][t] = static_cast<float>(options.ambient + options.diffuse * std::max(0.0, n.dot(light)));
+      }
+    }, 1024);
+  }
   const int W = buffers.width;
   parallel_for(static_cast<std::size_t>(buffers.height), [&](std::size_t yb, std::size_t ye) {
     for (std::size_t y = yb; y < ye; ++y)
@@ -46,22 +71,21 @@ std::vector<Vec3f> shade_linear(const RasterBuffers& buffers, const std::vector<
         const std::size_t i = buffers.index(x, static_cast<int>(y));
         const int m = buffers.mesh_id[i];
         if (m < 0) continue;
-        const TriangleMesh& mesh = *meshes[m];
         const int t = buffers.triangle_id[i];
-        Vec3 b;
-        if (!ray_barycentrics(mesh, t, camera, x + 0.5, y + 0.5, b)) b = Vec3::Constant(1.0 / 3);
-        const Vec3i& f = mesh.triangles[t];
-        // Face normal in camera space, turned to face the camera (the camera sits at the
-        // origin, the surface point is at p, so the viewer direction is -p).
-        const Vec3 a = camera.to_camera(mesh.vertices[f[0]]);
-        Vec3 n = (camera.to_camera(mesh.vertices[f[1]]) - a).cross(camera.to_camera(mesh.vertices[f[2]]) - a);
-        const double nn = n.norm();
-        n = nn > 0 ? Vec3(n / nn) : Vec3::UnitZ();
-        const Vec3 p = b[0] * a + b[1] * camera.to_camera(mesh.vertices[f[1]]) + b[2] * camera.to_camera(mesh.vertices[f[2]]);
-        if (n.dot(-p) < 0) n = -n;
-        const double lambert = std::max(0.0, n.dot(light));
-        const float k = static_cast<float>(options.ambient + options.diffuse * lambert);
-        out[i] = k * surface_albedo(mesh, t, b, options);
+        const Vec3i& f = meshes[m]->triangles[t];
+        const Vec3& a = cam_vertices[m][f[0]];
+        const Vec3 e1 = cam_vertices[m][f[1]] - a, e2 = cam_vertices[m][f[2]] - a;
+        // Camera ray through the pixel centre (depth = ray parameter) against the triangle.
+        const Vec3 d((x + 0.5 - camera.cx) / camera.fx, -(y + 0.5 - camera.cy) / camera.fy, -1.0);
+        Vec3 b = Vec3::Constant(1.0 / 3);
+        const Vec3 pv = d.cross(e2);
+        const double det = e1.dot(pv);
+        if (det != 0 && std::isfinite(det)) {
+          const double inv = 1.0 / det;
+          const double b1 = -a.dot(pv) * inv, b2 = d.dot((-a).cross(e1)) * inv;
+          b = Vec3(1 - b1 - b2, b1, b2);
+        }
+        out[i] = light_factor[m][t] * surface_albedo(*meshes[m], t, b, options);
       }
   }, 8);
   return out;
