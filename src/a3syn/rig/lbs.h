@@ -24,7 +24,7 @@ struct SkinningData {
   std::vector<int> slot_node;          //!< #S node whose world matrix drives the slot
   std::vector<Mat4> slot_inverse_bind; //!< #S
   int influences = 0;                  //!< K per vertex (padded with zero weights)
-  std::vector<int> slot;               //!< #V by K
+  std::vector<int> slot;               //!< #V by K; valid slots first, -1 pads the row
   std::vector<double> weight;          //!< #V by K, rows normalised to sum 1
   std::vector<Vec3> bind_positions;    //!< #V mesh-space positions without morphs
   std::vector<int> triangle_offset;    //!< per instance, first triangle in `triangles`
