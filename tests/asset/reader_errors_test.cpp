@@ -4,11 +4,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <random>
+#include <typeinfo>
 
 #include "a3syn/asset/gltf_reader.h"
 #include "a3syn/asset/load.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/rig/clip_sampling.h"
+#include "a3syn/rig/forward_kinematics.h"
+#include "a3syn/rig/lbs.h"
 #include "gltf_fixture.h"
 
 namespace a3syn {
@@ -194,6 +198,72 @@ TEST(ReaderErrors, UnknownRequiredExtensionAndOtherMalformations) {
     const auto path = dir.write("short.gltf", d.dump());
     expect_error<InvalidInput>([&] { read_gltf(path); }, {path.string(), "buffer 0", "byteLength says"});
   }
+}
+
+}  // namespace
+}  // namespace a3syn
+
+namespace a3syn {
+namespace {
+
+//! A GLB with most features: skin, two influence sets, sparse morph, clip, texture.
+std::vector<std::uint8_t> kitchen_sink_glb() {
+  GltfFixture f = test::two_joint_strip();
+  const int t = f.floats({0, 1, 2}, "SCALAR");
+  const int v = f.floats({0, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0}, "VEC4");
+  const int iv = f.add_view(std::vector<std::uint16_t>{1, 0});
+  const int vv = f.add_view(std::vector<float>{0, 0, 1});
+  const int delta = f.add_accessor({{"componentType", test::kFloat}, {"count", 4}, {"type", "VEC3"},
+                                    {"sparse", {{"count", 1}, {"indices", {{"bufferView", iv}, {"componentType", test::kUShort}}},
+                                                {"values", {{"bufferView", vv}}}}}});
+  f.doc["meshes"][0]["primitives"][0]["targets"] = {{{"POSITION", delta}}};
+  f.doc["meshes"][0]["weights"] = {0.5};
+  f.doc["animations"] = {{{"name", "Spin"}, {"samplers", {{{"input", t}, {"output", v}, {"interpolation", "LINEAR"}}}},
+                          {"channels", {{{"sampler", 0}, {"target", {{"node", 2}, {"path", "rotation"}}}}}}}};
+  f.doc["images"] = {{{"uri", std::string("data:image/png;base64,") + test::kTinyPngBase64}}};
+  f.doc["textures"] = {{{"source", 0}}};
+  f.doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+  f.doc["meshes"][0]["primitives"][0]["material"] = 0;
+  return f.glb();
+}
+
+// Whatever the bytes, the reader either loads or throws one of its two types, and never
+// reads out of bounds (run under AddressSanitizer to see the latter).
+TEST(ReaderErrors, DamagedFilesOnlyThrowInvalidInputOrIoError) {
+  const std::vector<std::uint8_t> good = kitchen_sink_glb();
+  const RiggedAsset ok = read_gltf_bytes(good, ".", "sink.glb");
+  ASSERT_EQ(ok.clips.size(), 1u);
+  ASSERT_EQ(ok.textures.at(0).width, 2);
+  int loaded = 0, rejected = 0;
+  auto attempt = [&](const std::vector<std::uint8_t>& bytes, const std::string& what) {
+    try {
+      const RiggedAsset a = read_gltf_bytes(bytes, std::filesystem::temp_directory_path(), "damaged.glb");
+      const SkinningData d = prepare_skinning(a);
+      (void)skin_asset(a, d, topological_order(a), rest_state(a), Pose{});
+      ++loaded;
+    } catch (const InvalidInput&) {
+      ++rejected;
+    } catch (const IoError&) {
+      ++rejected;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << what << ": unexpected " << typeid(e).name() << ": " << e.what();
+    }
+  };
+  for (std::size_t n = 0; n < good.size(); ++n)
+    attempt(std::vector<std::uint8_t>(good.begin(), good.begin() + static_cast<std::ptrdiff_t>(n)), "cut at " + std::to_string(n));
+  std::mt19937 rng(1234);
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::vector<std::uint8_t> bad = good;
+    const int flips = 1 + trial % 3;
+    for (int k = 0; k < flips; ++k) {
+      const std::size_t at = std::uniform_int_distribution<std::size_t>(0, bad.size() - 1)(rng);
+      // Digits keep JSON valid more often, so numbers (counts, offsets, indices) get damaged.
+      bad[at] = trial % 2 ? static_cast<std::uint8_t>('0' + rng() % 10) : static_cast<std::uint8_t>(rng());
+    }
+    attempt(bad, "trial " + std::to_string(trial));
+  }
+  EXPECT_GT(rejected, 0);
+  EXPECT_GT(loaded, 0);
 }
 
 }  // namespace

@@ -160,7 +160,10 @@ AccessorValues AccessorReader::decode(int index, const std::string& usage, bool 
   if (acc_offset < 0) fail("byteOffset is negative");
   if (bv < 0 && acc_offset != 0) fail("byteOffset without a bufferView");
   if (out.count > (std::size_t{1} << 32)) fail("count " + std::to_string(out.count) + " is implausibly large");
-  out.values.assign(out.count * out.width, 0.0);  // no bufferView: zeros (sparse may fill in)
+  // Without a bufferView nothing bounds the count by the file's size; a sparse morph target
+  // of 16 M vertices is already far beyond any rig.
+  if (bv < 0 && out.count > (std::size_t{1} << 24))
+    fail("count " + std::to_string(out.count) + " without a bufferView is implausibly large");
   if (bv >= 0) {
     std::size_t length = 0, stride = 0;
     const std::uint8_t* base = view_bytes(bv, "its", length, stride);
@@ -168,8 +171,12 @@ AccessorValues AccessorReader::decode(int index, const std::string& usage, bool 
     if (stride < elem_size)
       fail("bufferView " + std::to_string(bv) + " byteStride " + std::to_string(stride) + " is smaller than one element (" +
            std::to_string(elem_size) + " bytes)");
+    // Checked before allocating: the count is now bounded by real bytes.
     check_range("reading it", static_cast<std::size_t>(acc_offset), out.count, stride, elem_size, length);
+    out.values.resize(out.count * out.width);
     if (out.count > 0) decode_elements(base + acc_offset, out.count, stride, out.values.data());
+  } else {
+    out.values.assign(out.count * out.width, 0.0);  // zeros (sparse may fill in)
   }
 
   if (const json* sparse = find(acc, "sparse")) {

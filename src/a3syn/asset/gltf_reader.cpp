@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -405,7 +406,8 @@ Primitive GltfBuilder::primitive(const json& p, const std::string& where) {
       for (int s = 0; s < sets; ++s)
         for (int k = 0; k < 4; ++k) {
           const double jv = jsets[s]->values[4 * v + k];
-          if (jv < 0) ctx_.fail(where + " vertex " + std::to_string(v) + ": negative joint index");
+          if (!(jv >= 0 && jv <= static_cast<double>(std::numeric_limits<int>::max())))
+            ctx_.fail(where + " vertex " + std::to_string(v) + ": joint index " + std::to_string(jv) + " is out of range");
           prim.joints[v * prim.influences_per_vertex + 4 * s + k] = static_cast<int>(jv);
           prim.weights[v * prim.influences_per_vertex + 4 * s + k] = static_cast<float>(wsets[s]->values[4 * v + k]);
         }
@@ -551,7 +553,8 @@ bool GltfBuilder::image_bytes(int image, std::vector<std::uint8_t>& bytes, std::
     const int b = gltf::index_member(ctx_, views[bv], "buffer", buffers_.size(), "buffers", vwhere);
     const std::int64_t off = gltf::int_member(ctx_, views[bv], "byteOffset", 0, vwhere);
     const std::int64_t len = gltf::int_member(ctx_, views[bv], "byteLength", -1, vwhere);
-    if (b < 0 || off < 0 || len < 0 || static_cast<std::uint64_t>(off + len) > buffers_[b].size())
+    if (b < 0 || off < 0 || len < 0 || static_cast<std::uint64_t>(off) > buffers_[b].size() ||
+        static_cast<std::uint64_t>(len) > buffers_[b].size() - static_cast<std::uint64_t>(off))
       ctx_.fail(vwhere + ": bytes " + std::to_string(off) + ".." + std::to_string(off + len) + " lie outside its buffer");
     bytes.assign(buffers_[b].begin() + off, buffers_[b].begin() + off + len);
     return true;
@@ -695,6 +698,9 @@ void GltfBuilder::animations() {
       auto ov = reader_.read(out, "output of " + swhere);
       if (iv->width != 1) ctx_.fail("accessor " + std::to_string(in) + " (input of " + swhere + ") is not SCALAR");
       smp.input = iv->values;
+      for (std::size_t k = 0; k < smp.input.size(); ++k)
+        if (!std::isfinite(smp.input[k]))
+          ctx_.fail("accessor " + std::to_string(in) + " (input of " + swhere + "): key time " + std::to_string(k) + " is not finite");
       for (std::size_t k = 1; k < smp.input.size(); ++k)
         if (smp.input[k] < smp.input[k - 1])
           ctx_.fail("accessor " + std::to_string(in) + " (input of " + swhere + "): key times decrease at key " + std::to_string(k));
