@@ -1,1 +1,3 @@
-# tests of this module are added by the issue that builds it
+a3syn_add_test(a3syn_scene_tests
+  SOURCES sdf_procedural_test.cpp
+  LIBS a3syn_scene)

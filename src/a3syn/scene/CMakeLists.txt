@@ -1,3 +1,12 @@
-# Placeholder until the module is written; replaced by its real library.
-add_library(a3syn_scene INTERFACE)
-target_link_libraries(a3syn_scene INTERFACE a3syn_asset)
+add_library(a3syn_scene
+  triangle_geometry.cpp
+  bvh.cpp
+  scene_mesh.cpp
+  scene_sdf.cpp
+  sdf_io.cpp
+  metrics.cpp
+  slice_png.cpp
+)
+target_link_libraries(a3syn_scene
+  PUBLIC a3syn_asset
+  PRIVATE a3syn_warnings PNG::PNG)

@@ -1,0 +1,238 @@
+#include "a3syn/scene/scene_sdf.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "a3syn/core/errors.h"
+#include "a3syn/core/parallel.h"
+#include "a3syn/scene/bvh.h"
+#include "a3syn/scene/triangle_geometry.h"
+
+namespace a3syn {
+
+namespace {
+
+std::string human_bytes(double bytes) {
+  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB"};
+  int u = 0;
+  while (bytes >= 1024.0 && u < 5) {
+    bytes /= 1024.0;
+    ++u;
+  }
+  std::ostringstream s;
+  s.precision(bytes < 10 ? 2 : 1);
+  s << std::fixed << bytes << " " << units[u];
+  return s.str();
+}
+
+std::uint64_t default_max_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES);
+  const long page = sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page <= 0) return std::uint64_t{8} << 30;
+  return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page) / 2;
+}
+
+void check_mesh(const TriangleMesh& mesh) {
+  if (mesh.triangles.empty()) throw InvalidInput("scene has no triangles: nothing to build a distance field of");
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+    if (!mesh.vertices[v].allFinite())
+      throw InvalidInput("scene vertex " + std::to_string(v) + " is not finite (NaN or inf)");
+  const int n = static_cast<int>(mesh.vertices.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      if (mesh.triangles[t][k] < 0 || mesh.triangles[t][k] >= n)
+        throw InvalidInput("scene triangle " + std::to_string(t) + " has vertex index " +
+                           std::to_string(mesh.triangles[t][k]) + " outside [0, " +
+                           std::to_string(n) + ")");
+}
+
+// Cube of samples processed together: warm starts and the progress counter work per brick.
+constexpr int kBrick = 8;
+
+}  // namespace
+
+std::uint64_t sdf_bytes_per_point() { return sizeof(float) + sizeof(int); }
+
+SdfGrid sdf_grid_for(const TriangleMesh& mesh, const SdfOptions& options) {
+  check_mesh(mesh);
+  Vec3 lo, hi;
+  int pad = 0;
+  if (options.around) {
+    if (!options.around->allFinite()) throw InvalidInput("sdf: --around point is not finite");
+    if (!(options.radius > 0) || !std::isfinite(options.radius))
+      throw InvalidInput("sdf: radius must be positive, got " + std::to_string(options.radius));
+    lo = *options.around - Vec3::Constant(options.radius);
+    hi = *options.around + Vec3::Constant(options.radius);
+  } else {
+    lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+    hi = -lo;
+    for (const Vec3i& t : mesh.triangles)
+      for (int k = 0; k < 3; ++k) {
+        lo = lo.cwiseMin(mesh.vertices[static_cast<std::size_t>(t[k])]);
+        hi = hi.cwiseMax(mesh.vertices[static_cast<std::size_t>(t[k])]);
+      }
+    pad = std::max(0, options.padding_voxels);
+  }
+  const Vec3 size = hi - lo;
+  const double longest = size.maxCoeff();
+  SdfGrid grid;
+  if (options.voxel > 0) {
+    if (!std::isfinite(options.voxel)) throw InvalidInput("sdf: voxel size is not finite");
+    grid.voxel = options.voxel;
+  } else {
+    if (options.resolution < 2)
+      throw InvalidInput("sdf: resolution must be at least 2 samples, got " +
+                         std::to_string(options.resolution));
+    pad = std::min(pad, (options.resolution - 2) / 2);
+    if (!(longest > 0))
+      throw InvalidInput("sdf: the scene is a single point; give --voxel or --around");
+    grid.voxel = longest / static_cast<double>(options.resolution - 1 - 2 * pad);
+  }
+  double count[3];
+  for (int a = 0; a < 3; ++a) {
+    count[a] = std::ceil(size[a] / grid.voxel - 1e-9) + 1.0 + 2.0 * pad;
+    if (options.voxel <= 0 && size[a] == longest)
+      count[a] = static_cast<double>(options.resolution);
+  }
+  const double points = count[0] * count[1] * count[2];
+  const double bytes = points * static_cast<double>(sdf_bytes_per_point());
+  const std::uint64_t limit = options.max_bytes > 0 ? options.max_bytes : default_max_bytes();
+  if (count[0] > 2e9 || count[1] > 2e9 || count[2] > 2e9 || bytes > static_cast<double>(limit)) {
+    std::ostringstream s;
+    s.precision(0);
+    s << std::fixed << "sdf: grid " << count[0] << " x " << count[1] << " x " << count[2]
+      << " would need " << human_bytes(bytes) << " (" << bytes << " bytes), more than the "
+      << human_bytes(static_cast<double>(limit)) << " allowed";
+    throw InvalidInput(s.str());
+  }
+  for (int a = 0; a < 3; ++a) grid.dims[a] = static_cast<int>(count[a]);
+  // Centre the grid on the box along every axis (the rounding slack split on both sides).
+  const Vec3 centre = 0.5 * (lo + hi);
+  grid.origin = centre - 0.5 * grid.voxel * (grid.dims - Eigen::Vector3i::Ones()).cast<double>();
+  return grid;
+}
+
+SceneSdf::SceneSdf(const SdfGrid& grid, std::vector<float> values)
+    : grid_(grid), values_(std::move(values)) {
+  if (values_.size() != grid_.point_count())
+    throw InvalidInput("sdf: " + std::to_string(values_.size()) + " values for a grid of " +
+                       std::to_string(grid_.point_count()) + " points");
+}
+
+double SceneSdf::sample(const Vec3& p) const {
+  Vec3 g;
+  return sample(p, g);
+}
+
+double SceneSdf::sample(const Vec3& p, Vec3& gradient) const {
+  gradient.setZero();
+  if (values_.empty()) return std::numeric_limits<double>::infinity();
+  // Clamp into the box; outside, the distance to the box is added (gradient along it).
+  const Vec3 hi = grid_.max_corner();
+  const Vec3 q = p.cwiseMax(grid_.origin).cwiseMin(hi);
+  const Vec3 out = p - q;
+  const double out_len = out.norm();
+  Vec3 u = (q - grid_.origin) / grid_.voxel;
+  int base[3];
+  double f[3];
+  for (int a = 0; a < 3; ++a) {
+    const int n = grid_.dims[a];
+    if (n == 1) {
+      base[a] = 0;
+      f[a] = 0;
+      continue;
+    }
+    int i = static_cast<int>(std::floor(u[a]));
+    i = std::clamp(i, 0, n - 2);
+    base[a] = i;
+    f[a] = u[a] - i;
+  }
+  const int nx = grid_.dims[0], ny = grid_.dims[1], nz = grid_.dims[2];
+  auto v = [&](int di, int dj, int dk) {
+    const int i = std::min(base[0] + di, nx - 1), j = std::min(base[1] + dj, ny - 1),
+              k = std::min(base[2] + dk, nz - 1);
+    return static_cast<double>(values_[grid_.index(i, j, k)]);
+  };
+  const double c000 = v(0, 0, 0), c100 = v(1, 0, 0), c010 = v(0, 1, 0), c110 = v(1, 1, 0);
+  const double c001 = v(0, 0, 1), c101 = v(1, 0, 1), c011 = v(0, 1, 1), c111 = v(1, 1, 1);
+  const double fx = f[0], fy = f[1], fz = f[2];
+  const double c00 = c000 + fx * (c100 - c000), c10 = c010 + fx * (c110 - c010);
+  const double c01 = c001 + fx * (c101 - c001), c11 = c011 + fx * (c111 - c011);
+  const double c0 = c00 + fy * (c10 - c00), c1 = c01 + fy * (c11 - c01);
+  const double value = c0 + fz * (c1 - c0);
+  // d/dfx etc. of the trilinear form, then chain rule through u = (q - origin) / voxel.
+  const double dx = (1 - fz) * ((1 - fy) * (c100 - c000) + fy * (c110 - c010)) +
+                    fz * ((1 - fy) * (c101 - c001) + fy * (c111 - c011));
+  const double dy = (1 - fz) * (c10 - c00) + fz * (c11 - c01);
+  const double dz = c1 - c0;
+  Vec3 g(dx, dy, dz);
+  g /= grid_.voxel;
+  // Clamped axes (and the flat axes of a one-sample dimension) do not vary with p.
+  for (int a = 0; a < 3; ++a)
+    if (out[a] != 0 || grid_.dims[a] == 1) g[a] = 0;
+  if (out_len > 0) g += out / out_len;
+  gradient = g;
+  return value + out_len;
+}
+
+SceneSdf build_scene_sdf(const TriangleMesh& mesh, const SdfOptions& options,
+                         const ProgressFn& progress) {
+  const SdfGrid grid = sdf_grid_for(mesh, options);
+  const TriangleBvh bvh(mesh.vertices, mesh.triangles);
+  const int F = static_cast<int>(bvh.triangle_count());
+  const double beta = options.winding_beta;
+
+  // Threshold per tree-order triangle: min(1/2, winding number at its centroid).
+  std::vector<double> threshold(static_cast<std::size_t>(F));
+  parallel_for(static_cast<std::size_t>(F), [&](std::size_t b, std::size_t e) {
+    for (std::size_t t = b; t < e; ++t) {
+      const int ti = static_cast<int>(t);
+      const Vec3 centroid = (bvh.a(ti) + bvh.b(ti) + bvh.c(ti)) / 3.0;
+      threshold[t] = std::min(0.5, bvh.winding_number(centroid, beta));
+    }
+  }, 256);
+
+  std::vector<float> values(grid.point_count());
+  const int bx = (grid.dims[0] + kBrick - 1) / kBrick, by = (grid.dims[1] + kBrick - 1) / kBrick,
+            bz = (grid.dims[2] + kBrick - 1) / kBrick;
+  const std::size_t bricks = static_cast<std::size_t>(bx) * by * bz;
+  std::atomic<std::size_t> done{0};
+  const std::thread::id caller = std::this_thread::get_id();
+  if (progress) progress(0.0, "sdf");
+  parallel_for(bricks, [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t brick = b0; brick < b1; ++brick) {
+      const int ib = static_cast<int>(brick % bx);
+      const int jb = static_cast<int>((brick / bx) % by);
+      const int kb = static_cast<int>(brick / (static_cast<std::size_t>(bx) * by));
+      int warm = -1;  // previous point's nearest triangle: its distance bounds the next query
+      for (int k = kb * kBrick; k < std::min(grid.dims[2], (kb + 1) * kBrick); ++k)
+        for (int j = jb * kBrick; j < std::min(grid.dims[1], (jb + 1) * kBrick); ++j)
+          for (int i = ib * kBrick; i < std::min(grid.dims[0], (ib + 1) * kBrick); ++i) {
+            const Vec3 p = grid.point(i, j, k);
+            double bound = std::numeric_limits<double>::infinity();
+            if (warm >= 0)
+              bound = std::sqrt(closest_point_on_triangle(p, bvh.a(warm), bvh.b(warm), bvh.c(warm))) *
+                      (1 + 1e-12) + 1e-300;
+            TriangleBvh::ClosestHit hit = bvh.closest_point(p, bound);
+            if (hit.tree_triangle < 0) hit = bvh.closest_point(p);
+            warm = hit.tree_triangle;
+            const double w = bvh.winding_number(p, beta);
+            const bool inside = w > threshold[static_cast<std::size_t>(hit.tree_triangle)];
+            values[grid.index(i, j, k)] = static_cast<float>(inside ? -hit.distance : hit.distance);
+          }
+      const std::size_t n = ++done;
+      if (progress && std::this_thread::get_id() == caller)
+        progress(static_cast<double>(n) / static_cast<double>(bricks), "sdf");
+    }
+  });
+  if (progress) progress(1.0, "sdf");
+  return SceneSdf(grid, std::move(values));
+}
+
+}  // namespace a3syn

@@ -1,0 +1,103 @@
+#pragma once
+// The scene's signed distance field psi on a dense grid of cubic voxels.
+//
+// Magnitude: the exact Euclidean distance to the nearest triangle at every grid point.
+// Sign (the rule, for open and non-manifold meshes as well as closed ones):
+//   psi(p) < 0  iff  w(p) > min(1/2, w_bar(t*)),
+// where w is the generalised winding number of the whole triangle set (sum of signed solid
+// angles / 4pi, Jacobson et al. 2013), t* the triangle nearest p, and w_bar(t) the winding
+// number at t's centroid (its principal value: the mean of the values just in front of and
+// just behind t). Consequences:
+//   - closed, outward-oriented meshes (also several intersecting ones): w is 0 outside and
+//     an integer >= 1 inside, w_bar is in (0, 1) (>= 1 on faces inside another part, hence
+//     the cap at 1/2), so this is the usual "inside iff w > 1/2";
+//   - a lone plane: w_bar = 0 (a flat sheet sees itself edge-on), w > 0 behind it and < 0 in
+//     front, so with the normal up it is negative below and positive above, also beyond
+//     its edges (the sign follows the plane's extension there);
+//   - an open box: inside, w exceeds the walls' w_bar, negative; far outside and above the
+//     opening w is small, positive.
+// Trilinear sampling with its analytic gradient; outside the grid the value is the border
+// value at the clamped point plus the distance to the grid box.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "a3syn/asset/triangle_mesh.h"
+#include "a3syn/core/progress.h"
+
+namespace a3syn {
+
+struct SdfOptions {
+  //! Samples along the longest side of the grid box (used when voxel <= 0).
+  int resolution = 128;
+  //! Voxel edge length in scene units; > 0 overrides resolution.
+  double voxel = 0.0;
+  //! Grid box: the scene bounds grown by this many voxels on every side (reduced for tiny
+  //! resolutions). Ignored when around is set.
+  int padding_voxels = 2;
+  //! Grid box = cube of half-size radius around this point instead of the scene bounds.
+  std::optional<Vec3> around;
+  double radius = 1.0;
+  //! Winding-number far-field accuracy (Barill et al.'s beta): larger is slower and closer.
+  double winding_beta = 2.0;
+  //! Largest grid (values plus build work space) allowed, in bytes; 0 = half the machine's
+  //! physical memory.
+  std::uint64_t max_bytes = 0;
+};
+
+//! Grid geometry: point (i, j, k) sits at origin + voxel * (i, j, k); x varies fastest.
+struct SdfGrid {
+  Vec3 origin = Vec3::Zero();
+  double voxel = 1.0;
+  Eigen::Vector3i dims = Eigen::Vector3i::Zero();
+
+  std::size_t point_count() const {
+    return static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) *
+           static_cast<std::size_t>(dims[2]);
+  }
+  std::size_t index(int i, int j, int k) const {
+    return (static_cast<std::size_t>(k) * static_cast<std::size_t>(dims[1]) +
+            static_cast<std::size_t>(j)) * static_cast<std::size_t>(dims[0]) +
+           static_cast<std::size_t>(i);
+  }
+  Vec3 point(int i, int j, int k) const { return origin + voxel * Vec3(i, j, k); }
+  Vec3 max_corner() const { return origin + voxel * (dims - Eigen::Vector3i::Ones()).cast<double>(); }
+};
+
+//! Grid a mesh gets under the options (no distances computed). InvalidInput for an empty or
+//! non-finite mesh, resolution < 2, a non-positive voxel or radius, or a grid over
+//! max_bytes (the message says how many bytes it would need).
+SdfGrid sdf_grid_for(const TriangleMesh& mesh, const SdfOptions& options);
+
+//! Bytes the build needs per grid point (values plus work space), for the memory check.
+std::uint64_t sdf_bytes_per_point();
+
+class SceneSdf {
+ public:
+  SceneSdf() = default;
+  //! Takes a finished grid; values.size() must equal grid.point_count().
+  SceneSdf(const SdfGrid& grid, std::vector<float> values);
+
+  const SdfGrid& grid() const { return grid_; }
+  const std::vector<float>& values() const { return values_; }
+  float at(int i, int j, int k) const { return values_[grid_.index(i, j, k)]; }
+
+  //! psi at any point: trilinear inside the grid, border value + distance to the box outside.
+  double sample(const Vec3& p) const;
+  //! psi and its gradient (the exact gradient of the function sample() evaluates).
+  double sample(const Vec3& p, Vec3& gradient) const;
+
+ private:
+  SdfGrid grid_;
+  std::vector<float> values_;
+};
+
+//! Builds the SDF of a world-space triangle set (see the sign rule above). Degenerate
+//! (zero-area) triangles are expected to be removed already (clean_scene_mesh); they do no
+//! harm to distances but carry no winding number. Parallel over all cores; progress gets
+//! fractions in [0, 1] with stage "sdf" from the calling thread.
+SceneSdf build_scene_sdf(const TriangleMesh& mesh, const SdfOptions& options = {},
+                         const ProgressFn& progress = {});
+
+}  // namespace a3syn

@@ -1,0 +1,21 @@
+#pragma once
+// SDF grid files, so repeated jobs reuse a grid: the 8 bytes "A3SYNSDF", a little-endian
+// uint64 header length, a JSON header {"format": "a3syn-sdf/1", "dims": [nx, ny, nz],
+// "origin": [x, y, z], "voxel": h, "dtype": "float32", "order": "x fastest, then y, then z",
+// "source": ...}, then nx*ny*nz little-endian float32 values.
+#include <filesystem>
+#include <string>
+
+#include "a3syn/scene/scene_sdf.h"
+
+namespace a3syn {
+
+//! Writes atomically (a failed write leaves nothing). source is recorded in the header.
+void save_scene_sdf(const std::filesystem::path& path, const SceneSdf& sdf,
+                    const std::string& source = "");
+
+//! Reads a grid; IoError/InvalidInput naming the file for a missing, foreign, truncated or
+//! inconsistent file.
+SceneSdf load_scene_sdf(const std::filesystem::path& path);
+
+}  // namespace a3syn
