@@ -46,12 +46,18 @@ inline TriangleMesh plane_mesh(double half, double height = 0.0, int n = 1) {
   return m;
 }
 
+//! Accuracy of the fast winding number (dipole far field, beta 2) the sign tests allow: a
+//! point whose exact w is this close to its threshold sits on the rule's sign surface.
+constexpr double kWindingTolerance = 2e-3;
+
 struct BruteSample {
   double distance = 0;
   double winding = 0;
   //! Sign by the SDF's rule over all triangles tied for nearest: -1 or +1, 0 when the tied
   //! triangles disagree (the rule leaves the choice to the tie-break).
   int sign = 0;
+  //! Smallest |w - threshold| over the tied triangles: how decisive the rule is here.
+  double margin = std::numeric_limits<double>::infinity();
 };
 
 inline double brute_winding(const TriangleMesh& m, const Vec3& p) {
@@ -86,6 +92,7 @@ inline BruteSample brute_force(const TriangleMesh& m, const Vec3& p) {
                            m.vertices[static_cast<std::size_t>(f[2])]) / 3.0;
     const double tau = std::min(0.5, brute_winding(m, centroid));
     (r.winding > tau ? any_in : any_out) = true;
+    r.margin = std::min(r.margin, std::abs(r.winding - tau));
   }
   r.sign = any_in && any_out ? 0 : (any_in ? -1 : 1);
   return r;

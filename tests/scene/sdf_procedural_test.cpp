@@ -54,7 +54,9 @@ TEST(SceneSdfProcedural, GridPointsMatchBruteForce) {
           const test::BruteSample r = test::brute_force(c.mesh, g.point(i, j, k));
           const double v = sdf.at(i, j, k);
           worst = std::max(worst, std::abs(std::abs(v) - r.distance));
-          if (r.distance > 0.5 * g.voxel && r.sign != 0) {
+          // Decisive points only: farther than half a voxel, and w not within the fast
+          // winding number's accuracy of the threshold (open sheets' sign surfaces).
+          if (r.distance > 0.5 * g.voxel && r.sign != 0 && r.margin > test::kWindingTolerance) {
             ++checked_sign;
             if ((v < 0 ? -1 : 1) != r.sign) ++wrong_sign;
           }

@@ -1,6 +1,7 @@
 add_library(a3syn_scene
   triangle_geometry.cpp
   bvh.cpp
+  boundary_edges.cpp
   scene_mesh.cpp
   scene_sdf.cpp
   sdf_io.cpp

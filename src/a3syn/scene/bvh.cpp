@@ -65,7 +65,7 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3>& V, const std::vector<Vec3i>& F
   a_ = std::move(A);
   b_ = std::move(B);
   c_ = std::move(C);
-  build(0, n, std::max(1, leaf_size), centroids);
+  build(0, n, std::max(1, leaf_size), centroids, 0);
   // order_ now lists input indices in tree order; permute corners into tree order.
   std::vector<Vec3> ta(F.size()), tb(F.size()), tc(F.size());
   for (int t = 0; t < n; ++t) {
@@ -79,7 +79,8 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3>& V, const std::vector<Vec3i>& F
   c_ = std::move(tc);
 }
 
-int TriangleBvh::build(int first, int count, int leaf_size, std::vector<Vec3>& centroids) {
+int TriangleBvh::build(int first, int count, int leaf_size, std::vector<Vec3>& centroids,
+                       int depth) {
   const int index = static_cast<int>(nodes_.size());
   nodes_.emplace_back();
   Node node;
@@ -113,18 +114,80 @@ int TriangleBvh::build(int first, int count, int leaf_size, std::vector<Vec3>& c
     nodes_[static_cast<std::size_t>(index)] = node;
     return index;
   }
-  // Median split of the centroids along the widest axis: balanced and fast to build.
+  // Binned surface-area heuristic on the triangles' boxes: it keeps large triangles (floors,
+  // walls) apart from small clutter, so nodes stay tight for both distance pruning and the
+  // winding number's far-field test. Median split past a depth cap bounds the stack depth.
+  int mid = -1;
   int axis = 0;
   cbox.sizes().maxCoeff(&axis);
-  const int mid = first + count / 2;
-  auto begin = order_.begin() + first;
-  std::nth_element(begin, order_.begin() + mid, begin + count, [&](int x, int y) {
-    return centroids[static_cast<std::size_t>(x)][axis] < centroids[static_cast<std::size_t>(y)][axis];
-  });
+  if (depth < 48) {
+    constexpr int kBins = 16;
+    double best_cost = std::numeric_limits<double>::infinity();
+    int best_axis = -1, best_split = -1;
+    for (int ax = 0; ax < 3; ++ax) {
+      const double lo = cbox.min()[ax], extent = cbox.max()[ax] - lo;
+      if (!(extent > 0)) continue;
+      Eigen::AlignedBox3d bin_box[kBins];
+      int bin_count[kBins] = {};
+      for (auto& bb : bin_box) bb.setEmpty();
+      for (int i = first; i < first + count; ++i) {
+        const auto s = static_cast<std::size_t>(order_[static_cast<std::size_t>(i)]);
+        const int bin = std::min(kBins - 1, static_cast<int>((centroids[s][ax] - lo) / extent * kBins));
+        ++bin_count[bin];
+        bin_box[bin].extend(a_[s]);
+        bin_box[bin].extend(b_[s]);
+        bin_box[bin].extend(c_[s]);
+      }
+      double right_area[kBins];
+      int right_count[kBins];
+      Eigen::AlignedBox3d acc;
+      acc.setEmpty();
+      int n = 0;
+      for (int bin = kBins - 1; bin > 0; --bin) {
+        acc.extend(bin_box[bin]);
+        n += bin_count[bin];
+        const Vec3 e = acc.isEmpty() ? Vec3::Zero() : Vec3(acc.sizes());
+        right_area[bin] = e.x() * e.y() + e.y() * e.z() + e.z() * e.x();
+        right_count[bin] = n;
+      }
+      acc.setEmpty();
+      n = 0;
+      for (int split = 1; split < kBins; ++split) {
+        acc.extend(bin_box[split - 1]);
+        n += bin_count[split - 1];
+        if (n == 0 || right_count[split] == 0) continue;
+        const Vec3 e = acc.sizes();
+        const double cost = (e.x() * e.y() + e.y() * e.z() + e.z() * e.x()) * n +
+                            right_area[split] * right_count[split];
+        if (cost < best_cost) {
+          best_cost = cost;
+          best_axis = ax;
+          best_split = split;
+        }
+      }
+    }
+    if (best_axis >= 0) {
+      const double lo = cbox.min()[best_axis], extent = cbox.max()[best_axis] - lo;
+      auto it = std::partition(order_.begin() + first, order_.begin() + first + count, [&](int t) {
+        const auto s = static_cast<std::size_t>(t);
+        return std::min(kBins - 1, static_cast<int>((centroids[s][best_axis] - lo) / extent * kBins)) <
+               best_split;
+      });
+      mid = static_cast<int>(it - order_.begin());
+      if (mid == first || mid == first + count) mid = -1;
+    }
+  }
+  if (mid < 0) {
+    mid = first + count / 2;
+    auto begin = order_.begin() + first;
+    std::nth_element(begin, order_.begin() + mid, begin + count, [&](int x, int y) {
+      return centroids[static_cast<std::size_t>(x)][axis] < centroids[static_cast<std::size_t>(y)][axis];
+    });
+  }
   node.count = 0;
   nodes_[static_cast<std::size_t>(index)] = node;
-  const int left = build(first, mid - first, leaf_size, centroids);
-  const int right = build(mid, first + count - mid, leaf_size, centroids);
+  const int left = build(first, mid - first, leaf_size, centroids, depth + 1);
+  const int right = build(mid, first + count - mid, leaf_size, centroids, depth + 1);
   nodes_[static_cast<std::size_t>(index)].first = left;
   nodes_[static_cast<std::size_t>(index)].right = right;
   return index;
@@ -136,7 +199,7 @@ TriangleBvh::ClosestHit TriangleBvh::closest_point(const Vec3& p, double max_dis
   double best2 = max_distance * max_distance;
   int best = -1;
   Vec3 best_point = Vec3::Zero();
-  int stack[128];
+  int stack[256];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
@@ -179,7 +242,7 @@ TriangleBvh::RayHit TriangleBvh::intersect_ray(const Vec3& origin, const Vec3& d
   RayHit hit;
   if (nodes_.empty()) return hit;
   const Vec3 inv_dir = dir.cwiseInverse();
-  int stack[128];
+  int stack[256];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
@@ -205,7 +268,7 @@ TriangleBvh::RayHit TriangleBvh::intersect_ray(const Vec3& origin, const Vec3& d
 void TriangleBvh::triangles_within(const Vec3& p, double radius, std::vector<int>& out) const {
   if (nodes_.empty()) return;
   const double r2 = radius * radius;
-  int stack[128];
+  int stack[256];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
@@ -224,7 +287,7 @@ void TriangleBvh::triangles_within(const Vec3& p, double radius, std::vector<int
 double TriangleBvh::winding_number(const Vec3& p, double beta) const {
   if (nodes_.empty()) return 0.0;
   double sum = 0;  // of solid angles; dipoles enter as area integrals of (x - p).n / r^3
-  int stack[128];
+  int stack[256];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {

@@ -66,7 +66,7 @@ class TriangleBvh {
   int input_index(int t) const { return order_[static_cast<std::size_t>(t)]; }
 
  private:
-  int build(int first, int count, int leaf_size, std::vector<Vec3>& centroids);
+  int build(int first, int count, int leaf_size, std::vector<Vec3>& centroids, int depth);
 
   std::vector<Node> nodes_;
   std::vector<int> order_;

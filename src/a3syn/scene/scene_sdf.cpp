@@ -11,6 +11,7 @@
 
 #include "a3syn/core/errors.h"
 #include "a3syn/core/parallel.h"
+#include "a3syn/scene/boundary_edges.h"
 #include "a3syn/scene/bvh.h"
 #include "a3syn/scene/triangle_geometry.h"
 
@@ -181,54 +182,178 @@ double SceneSdf::sample(const Vec3& p, Vec3& gradient) const {
   return value + out_len;
 }
 
+namespace {
+
+// Point-index block [lo, hi) of the grid.
+struct Block {
+  Eigen::Vector3i lo, hi;
+  int count() const { return (hi - lo).prod(); }
+};
+
+struct SignContext {
+  const SdfGrid& grid;
+  const TriangleBvh& bvh;
+  const BoundaryEdges& edges;
+  const std::vector<int>& nearest;      // tree-order triangle nearest each point
+  const std::vector<double>& threshold; // per tree-order triangle
+  double beta;
+  std::vector<float>& values;           // magnitudes in, signed values out
+};
+
+// Margin on winding numbers from the dipole far field (order 1, beta = 2 gives errors of a
+// few thousandths on the scenes tested; the margin keeps block decisions on the safe side).
+constexpr double kWindingMargin = 0.05;
+
+void sign_point(const SignContext& c, int i, int j, int k) {
+  const std::size_t at = c.grid.index(i, j, k);
+  const double w = c.bvh.winding_number(c.grid.point(i, j, k), c.beta);
+  if (w > c.threshold[static_cast<std::size_t>(c.nearest[at])]) c.values[at] = -c.values[at];
+}
+
+// Signs of a block: one winding number at its centre decides the whole block when the
+// surface stays clear of it (distance at the centre > half-diagonal, so no point's segment
+// to the centre crosses a sheet) and w cannot drift across any point's threshold there
+// (|grad w| bounded by the boundary edges). Otherwise split; small blocks go point by point.
+void sign_block(const SignContext& c, const Block& b) {
+  if (b.count() <= 8) {
+    for (int k = b.lo[2]; k < b.hi[2]; ++k)
+      for (int j = b.lo[1]; j < b.hi[1]; ++j)
+        for (int i = b.lo[0]; i < b.hi[0]; ++i) sign_point(c, i, j, k);
+    return;
+  }
+  const Vec3 pmin = c.grid.point(b.lo[0], b.lo[1], b.lo[2]);
+  const Vec3 pmax = c.grid.point(b.hi[0] - 1, b.hi[1] - 1, b.hi[2] - 1);
+  const Vec3 centre = 0.5 * (pmin + pmax);
+  const double r = 0.5 * (pmax - pmin).norm();
+  const TriangleBvh::ClosestHit hit = c.bvh.closest_point(centre, 1.001 * r + 1e-12);
+  if (hit.triangle < 0) {  // nothing within r: the block is clear of the surface
+    const double gradient = c.edges.gradient_bound(Eigen::AlignedBox3d(pmin, pmax),
+                                                   0.5 / std::max(r, 1e-300));
+    if (std::isfinite(gradient)) {
+      const double w = c.bvh.winding_number(centre, c.beta);
+      const double margin = gradient * r + kWindingMargin;
+      bool decided = true;
+      for (int k = b.lo[2]; k < b.hi[2] && decided; ++k)
+        for (int j = b.lo[1]; j < b.hi[1] && decided; ++j)
+          for (int i = b.lo[0]; i < b.hi[0]; ++i) {
+            const double tau = c.threshold[static_cast<std::size_t>(c.nearest[c.grid.index(i, j, k)])];
+            if (!(w - margin > tau || w + margin <= tau)) {
+              decided = false;
+              break;
+            }
+          }
+      if (decided) {
+        for (int k = b.lo[2]; k < b.hi[2]; ++k)
+          for (int j = b.lo[1]; j < b.hi[1]; ++j)
+            for (int i = b.lo[0]; i < b.hi[0]; ++i) {
+              const std::size_t at = c.grid.index(i, j, k);
+              if (w > c.threshold[static_cast<std::size_t>(c.nearest[at])]) c.values[at] = -c.values[at];
+            }
+        return;
+      }
+    }
+  }
+  // Split every axis longer than one sample in two.
+  const Eigen::Vector3i mid = (b.lo + b.hi) / 2;
+  for (int child = 0; child < 8; ++child) {
+    Block sub = b;
+    bool empty = false;
+    for (int a = 0; a < 3; ++a) {
+      const bool upper = (child >> a) & 1;
+      if (b.hi[a] - b.lo[a] < 2) {
+        if (upper) empty = true;
+        continue;
+      }
+      if (upper) sub.lo[a] = mid[a];
+      else sub.hi[a] = mid[a];
+    }
+    if (!empty) sign_block(c, sub);
+  }
+}
+
+}  // namespace
+
 SceneSdf build_scene_sdf(const TriangleMesh& mesh, const SdfOptions& options,
                          const ProgressFn& progress) {
   const SdfGrid grid = sdf_grid_for(mesh, options);
   const TriangleBvh bvh(mesh.vertices, mesh.triangles);
+  const BoundaryEdges edges(mesh.vertices, mesh.triangles);
   const int F = static_cast<int>(bvh.triangle_count());
   const double beta = options.winding_beta;
 
-  // Threshold per tree-order triangle: min(1/2, winding number at its centroid).
-  std::vector<double> threshold(static_cast<std::size_t>(F));
-  parallel_for(static_cast<std::size_t>(F), [&](std::size_t b, std::size_t e) {
-    for (std::size_t t = b; t < e; ++t) {
-      const int ti = static_cast<int>(t);
-      const Vec3 centroid = (bvh.a(ti) + bvh.b(ti) + bvh.c(ti)) / 3.0;
-      threshold[t] = std::min(0.5, bvh.winding_number(centroid, beta));
-    }
-  }, 256);
-
-  std::vector<float> values(grid.point_count());
   const int bx = (grid.dims[0] + kBrick - 1) / kBrick, by = (grid.dims[1] + kBrick - 1) / kBrick,
             bz = (grid.dims[2] + kBrick - 1) / kBrick;
   const std::size_t bricks = static_cast<std::size_t>(bx) * by * bz;
+  auto brick_block = [&](std::size_t brick) {
+    const int ib = static_cast<int>(brick % bx);
+    const int jb = static_cast<int>((brick / bx) % by);
+    const int kb = static_cast<int>(brick / (static_cast<std::size_t>(bx) * by));
+    Block b;
+    b.lo = Eigen::Vector3i(ib, jb, kb) * kBrick;
+    b.hi = (b.lo + Eigen::Vector3i::Constant(kBrick)).cwiseMin(grid.dims);
+    return b;
+  };
+  // Progress from the calling thread only (the callback need not be thread-safe); the
+  // distance pass is counted as the first half, the sign pass as the second.
   std::atomic<std::size_t> done{0};
   const std::thread::id caller = std::this_thread::get_id();
+  auto tick = [&]() {
+    const std::size_t n = ++done;
+    if (progress && std::this_thread::get_id() == caller)
+      progress(0.5 * static_cast<double>(n) / static_cast<double>(bricks), "sdf");
+  };
   if (progress) progress(0.0, "sdf");
+
+  // 1. Exact unsigned distance and nearest triangle at every point. Scanning a brick in
+  // order, the previous point's nearest triangle gives a tight starting bound.
+  std::vector<float> values(grid.point_count());
+  std::vector<int> nearest(grid.point_count());
   parallel_for(bricks, [&](std::size_t b0, std::size_t b1) {
     for (std::size_t brick = b0; brick < b1; ++brick) {
-      const int ib = static_cast<int>(brick % bx);
-      const int jb = static_cast<int>((brick / bx) % by);
-      const int kb = static_cast<int>(brick / (static_cast<std::size_t>(bx) * by));
-      int warm = -1;  // previous point's nearest triangle: its distance bounds the next query
-      for (int k = kb * kBrick; k < std::min(grid.dims[2], (kb + 1) * kBrick); ++k)
-        for (int j = jb * kBrick; j < std::min(grid.dims[1], (jb + 1) * kBrick); ++j)
-          for (int i = ib * kBrick; i < std::min(grid.dims[0], (ib + 1) * kBrick); ++i) {
+      const Block b = brick_block(brick);
+      int warm = -1;
+      for (int k = b.lo[2]; k < b.hi[2]; ++k)
+        for (int j = b.lo[1]; j < b.hi[1]; ++j)
+          for (int i = b.lo[0]; i < b.hi[0]; ++i) {
             const Vec3 p = grid.point(i, j, k);
             double bound = std::numeric_limits<double>::infinity();
             if (warm >= 0)
               bound = std::sqrt(closest_point_on_triangle(p, bvh.a(warm), bvh.b(warm), bvh.c(warm))) *
-                      (1 + 1e-12) + 1e-300;
+                          (1 + 1e-12) + 1e-300;
             TriangleBvh::ClosestHit hit = bvh.closest_point(p, bound);
             if (hit.tree_triangle < 0) hit = bvh.closest_point(p);
             warm = hit.tree_triangle;
-            const double w = bvh.winding_number(p, beta);
-            const bool inside = w > threshold[static_cast<std::size_t>(hit.tree_triangle)];
-            values[grid.index(i, j, k)] = static_cast<float>(inside ? -hit.distance : hit.distance);
+            const std::size_t at = grid.index(i, j, k);
+            values[at] = static_cast<float>(hit.distance);
+            nearest[at] = hit.tree_triangle;
           }
-      const std::size_t n = ++done;
-      if (progress && std::this_thread::get_id() == caller)
-        progress(static_cast<double>(n) / static_cast<double>(bricks), "sdf");
+      tick();
+    }
+  });
+
+  // 2. Thresholds min(1/2, w at the centroid) of the triangles some point is nearest to.
+  std::vector<double> threshold(static_cast<std::size_t>(F), 0.5);
+  {
+    std::vector<unsigned char> used(static_cast<std::size_t>(F), 0);
+    for (int t : nearest) used[static_cast<std::size_t>(t)] = 1;
+    std::vector<int> list;
+    for (int t = 0; t < F; ++t)
+      if (used[static_cast<std::size_t>(t)]) list.push_back(t);
+    parallel_for(list.size(), [&](std::size_t b, std::size_t e) {
+      for (std::size_t n = b; n < e; ++n) {
+        const int t = list[n];
+        const Vec3 centroid = (bvh.a(t) + bvh.b(t) + bvh.c(t)) / 3.0;
+        threshold[static_cast<std::size_t>(t)] = std::min(0.5, bvh.winding_number(centroid, beta));
+      }
+    }, 64);
+  }
+
+  // 3. Signs, block by block.
+  const SignContext context{grid, bvh, edges, nearest, threshold, beta, values};
+  parallel_for(bricks, [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t brick = b0; brick < b1; ++brick) {
+      sign_block(context, brick_block(brick));
+      tick();
     }
   });
   if (progress) progress(1.0, "sdf");
