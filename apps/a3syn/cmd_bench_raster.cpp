@@ -33,7 +33,7 @@ void run(const BenchArgs& a) {
   ObjectPlacement p;
   p.placement = Similarity::from_yaw(a.scale, a.yaw, Vec3(a.at[0], a.at[1], a.at[2]));
   const TriangleMesh object = posed_object_mesh(a.object, p);
-  const TriangleMesh scene = load_scene_mesh(a.scene);
+  const TriangleMesh scene = load_scene(a.scene);
   RingOptions ring;
   ring.width = ring.height = a.size;
   // N views: the standard rings, repeated with shifted azimuths when N > 100.

@@ -75,7 +75,7 @@ void run_render(const RenderArgs& a) {
   }
   const TriangleMesh object = posed_object_mesh(object_path, placement);
   std::unique_ptr<TriangleMesh> scene;
-  if (!scene_path.empty()) scene = std::make_unique<TriangleMesh>(load_scene_mesh(scene_path));
+  if (!scene_path.empty()) scene = std::make_unique<TriangleMesh>(load_scene(scene_path));
 
   const std::vector<double> bg = parse_numbers(a.background, 3, "--background");
   LayerOptions layer;

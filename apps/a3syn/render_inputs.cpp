@@ -9,6 +9,7 @@
 #include "a3syn/rig/forward_kinematics.h"
 #include "a3syn/rig/lbs.h"
 #include "a3syn/rig/posed_asset.h"
+#include "a3syn/scene/scene_mesh.h"
 
 namespace a3syn::cli {
 namespace {
@@ -36,14 +37,7 @@ TriangleMesh posed_object_mesh(const std::filesystem::path& path, const ObjectPl
   return mesh;
 }
 
-TriangleMesh load_scene_mesh(const std::filesystem::path& path) {
-  // Until the scene module's loader lands, a scene is an asset in its rest pose: every
-  // node's mesh rides its node into world space.
-  const RiggedAsset asset = load_asset(path);
-  TriangleMesh mesh = posed_mesh(asset, ObjectPlacement{});
-  if (mesh.triangles.empty()) throw InvalidInput(path.string() + ": the scene has no triangles");
-  return mesh;
-}
+TriangleMesh load_scene(const std::filesystem::path& path) { return a3syn::load_scene_mesh(path); }
 
 CaseInputs read_case(const std::filesystem::path& file, const std::filesystem::path& root, const std::string& id,
                      bool target) {

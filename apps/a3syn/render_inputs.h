@@ -22,8 +22,9 @@ struct ObjectPlacement {
 //! InvalidInput for an asset without triangles or an unknown clip.
 TriangleMesh posed_object_mesh(const std::filesystem::path& asset_path, const ObjectPlacement& placement);
 
-//! Every mesh of the scene file in world space, one triangle set.
-TriangleMesh load_scene_mesh(const std::filesystem::path& scene_path);
+//! Every mesh of the scene file in world space, one triangle set (the scene module's loader:
+//! degenerate triangles dropped, InvalidInput for an empty scene).
+TriangleMesh load_scene(const std::filesystem::path& scene_path);
 
 //! A case of an a3syn-cases/1 file: object and scene paths (relative to root) and the
 //! initial (rest pose) or target (clip) placement. InvalidInput naming the file and field.
