@@ -6,3 +6,10 @@ set(A3SYN_BENCH_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "shared 
 add_executable(a3syn_bench_skinning skinning_bench.cpp)
 target_link_libraries(a3syn_bench_skinning PRIVATE a3syn_asset a3syn_rig benchmark::benchmark a3syn_warnings)
 target_compile_definitions(a3syn_bench_skinning PRIVATE A3SYN_SHARED_DIR="${A3SYN_BENCH_SHARED_DIR}")
+
+# Rasterizer (issue 4's target: 100 ring views at 512x512 of living_room.glb with ShibaInu
+# placed in it, ids and depth, <= 0.75 s on both cores; Open3D's Embree ray casting 2.26 s).
+add_executable(a3syn_bench_raster raster_bench.cpp)
+target_link_libraries(a3syn_bench_raster PRIVATE a3syn_render a3syn_scene a3syn_asset a3syn_rig
+  benchmark::benchmark a3syn_warnings)
+target_compile_definitions(a3syn_bench_raster PRIVATE A3SYN_SHARED_DIR="${A3SYN_BENCH_SHARED_DIR}")
