@@ -105,6 +105,8 @@ int TriangleBvh::build(int first, int count, int leaf_size, std::vector<Vec3>& c
   node.center = area > 0 ? Vec3(weighted / area) : Vec3(plain / count);
   for (int i = first; i < first + count; ++i) {
     const auto s = static_cast<std::size_t>(order_[static_cast<std::size_t>(i)]);
+    const Vec3 an = 0.5 * (b_[s] - a_[s]).cross(c_[s] - a_[s]);
+    node.moment += an * (centroids[s] - node.center).transpose();
     node.radius = std::max({node.radius, (a_[s] - node.center).norm(),
                             (b_[s] - node.center).norm(), (c_[s] - node.center).norm()});
   }
@@ -295,7 +297,12 @@ double TriangleBvh::winding_number(const Vec3& p, double beta) const {
     const Vec3 d = node.center - p;
     const double r2 = d.squaredNorm();
     if (r2 > beta * beta * node.radius * node.radius) {
-      sum += d.dot(node.normal_area) / (r2 * std::sqrt(r2));
+      // integral of f(x).n with f(x) = (x - p) / |x - p|^3 expanded at the centre:
+      // f(c).N + J_f(c) : M with J_f = I / r^3 - 3 d d^T / r^5.
+      const double r = std::sqrt(r2);
+      const double inv3 = 1.0 / (r2 * r);
+      sum += d.dot(node.normal_area) * inv3 +
+             node.moment.trace() * inv3 - 3.0 * d.dot(node.moment * d) * inv3 / r2;
       continue;
     }
     if (node.count > 0) {

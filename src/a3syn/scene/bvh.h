@@ -1,6 +1,7 @@
 #pragma once
 // A bounding volume hierarchy over a triangle set: closest point, ray hits, triangles within
-// a radius, and the fast generalised winding number (Barill et al. 2018, dipole order).
+// a radius, and the fast generalised winding number (Barill et al. 2018, with the dipole
+// and the first-moment (second-order) terms of the far-field expansion).
 // Our own rather than Embree: the SDF's hot loop needs range queries and winding-number
 // moments on the same tree, which Embree does not offer, and the scenes here are small
 // (tens of thousands of triangles) so a plain binary tree builds in milliseconds.
@@ -23,6 +24,8 @@ class TriangleBvh {
     Vec3 center = Vec3::Zero();       //!< area-weighted centroid (winding-number expansion)
     Vec3 normal_area = Vec3::Zero();  //!< sum of area * unit normal of the triangles below
     double radius = 0;                //!< max distance from center to a vertex below
+    //! First moment sum_t area_t * n_t * (centroid_t - center)^T, the second-order term.
+    Mat3 moment = Mat3::Zero();
   };
   struct ClosestHit {
     double distance = std::numeric_limits<double>::infinity();
