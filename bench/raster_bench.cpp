@@ -37,7 +37,8 @@ std::vector<Camera> ring_cameras(const TriangleMesh& object, int size) {
   RingOptions ring;
   ring.width = ring.height = size;
   std::vector<Camera> cams;
-  for (const RingView& v : camera_ring(bounding_sphere(object.vertices), ring)) cams.push_back(v.camera);
+  for (const RingView& v : camera_ring(bounding_sphere(object.vertices), ring))
+    cams.push_back(v.camera);
   return cams;
 }
 
@@ -45,14 +46,16 @@ std::vector<Camera> ring_cameras(const TriangleMesh& object, int size) {
 // room's floor, where the husky lies in case husky_room_floor_lie.
 const Setup* living_room() {
   static std::unique_ptr<Setup> s = []() -> std::unique_ptr<Setup> {
-    const auto obj = shared_path("assets/rigs/ShibaInu.glb"), scn = shared_path("assets/scenes/living_room.glb");
+    const auto obj = shared_path("assets/rigs/ShibaInu.glb"),
+               scn = shared_path("assets/scenes/living_room.glb");
     if (!std::filesystem::exists(obj) || !std::filesystem::exists(scn)) return nullptr;
     auto out = std::make_unique<Setup>();
     const RiggedAsset asset = load_asset(obj);
     const SkinningData data = prepare_skinning(asset);
     Pose pose;
     pose.global = Similarity::from_yaw(0.202611, 0, Vec3(1.5, 0, -1.633));
-    out->object = posed_triangle_mesh(asset, data, skin_asset(asset, data, topological_order(asset), rest_state(asset), pose));
+    out->object = posed_triangle_mesh(
+        asset, data, skin_asset(asset, data, topological_order(asset), rest_state(asset), pose));
     out->scene = load_scene_mesh(scn);
     out->cameras = ring_cameras(out->object, 512);
     return out;
@@ -66,8 +69,11 @@ const Setup* procedural() {
     auto out = std::make_unique<Setup>();
     auto box = [](TriangleMesh& m, const Vec3& lo, const Vec3& hi) {
       const int b = static_cast<int>(m.vertices.size());
-      for (int i = 0; i < 8; ++i) m.vertices.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
-      const int q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+      for (int i = 0; i < 8; ++i)
+        m.vertices.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(),
+                                i & 4 ? hi.z() : lo.z());
+      const int q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
       for (const auto& f : q) {
         m.triangles.emplace_back(b + f[0], b + f[1], b + f[2]);
         m.triangles.emplace_back(b + f[0], b + f[2], b + f[3]);
@@ -83,7 +89,9 @@ const Setup* procedural() {
     for (int i = 0; i <= rings; ++i)
       for (int j = 0; j < segs; ++j) {
         const double th = 3.14159265 * i / rings, ph = 2 * 3.14159265 * j / segs;
-        out->object.vertices.emplace_back(0.3 * std::sin(th) * std::cos(ph), 0.35 + 0.3 * std::cos(th), 0.3 * std::sin(th) * std::sin(ph));
+        out->object.vertices.emplace_back(0.3 * std::sin(th) * std::cos(ph),
+                                          0.35 + 0.3 * std::cos(th),
+                                          0.3 * std::sin(th) * std::sin(ph));
       }
     for (int i = 0; i < rings; ++i)
       for (int j = 0; j < segs; ++j) {
@@ -111,14 +119,16 @@ void ring(benchmark::State& state, const Setup* s, bool rgb) {
         const RasterBuffers buf = rasterize(meshes, s->cameras[v]);
         benchmark::DoNotOptimize(buf.depth.data());
         if (rgb) {
-          const Image img = encode_srgb_image(shade_linear(buf, meshes, s->cameras[v]), buf.width, buf.height);
+          const Image img =
+              encode_srgb_image(shade_linear(buf, meshes, s->cameras[v]), buf.width, buf.height);
           benchmark::DoNotOptimize(img.data.data());
         }
       }
     });
   }
   state.counters["views"] = static_cast<double>(s->cameras.size());
-  state.counters["triangles"] = static_cast<double>(s->object.triangle_count() + s->scene.triangle_count());
+  state.counters["triangles"] =
+      static_cast<double>(s->object.triangle_count() + s->scene.triangle_count());
 }
 
 void BM_LivingRoomRing100IdsDepth(benchmark::State& st) { ring(st, living_room(), false); }
@@ -131,14 +141,16 @@ void BM_LivingRoomOneView(benchmark::State& state) {
     state.SkipWithError("shared living_room.glb / ShibaInu.glb not found (set A3SYN_SHARED)");
     return;
   }
-  for (auto _ : state) benchmark::DoNotOptimize(rasterize({&s->object, &s->scene}, s->cameras[27]).depth.data());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(rasterize({&s->object, &s->scene}, s->cameras[27]).depth.data());
 }
 
 void BM_Dilate512(benchmark::State& state) {
   Image m(512, 512, 1);
   for (int y = 200; y < 320; ++y)
     for (int x = 180; x < 330; ++x) m.at(x, y) = 255;
-  for (auto _ : state) benchmark::DoNotOptimize(dilate_mask(m, default_dilation_radius(512, 512)).data.data());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(dilate_mask(m, default_dilation_radius(512, 512)).data.data());
 }
 
 BENCHMARK(BM_LivingRoomRing100IdsDepth)->Unit(benchmark::kMillisecond)->UseRealTime();

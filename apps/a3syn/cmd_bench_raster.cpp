@@ -2,8 +2,8 @@
 // (optionally RGB too); the last line is `seconds X` (the best of --repeat runs).
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 
 #include "a3syn/core/errors.h"
@@ -67,16 +67,18 @@ void run(const BenchArgs& a) {
         hits[v] = n;
       }
     });
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    best = std::min(best,
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     best_cpu = std::min(best_cpu, cpu_now() - c0);
   }
   long long total = 0;
   for (long long h : hits) total += h;
   if (!common_flags().quiet) {
-    std::printf("triangles %zu (object %zu, scene %zu)\n", object.triangle_count() + scene.triangle_count(),
-                object.triangle_count(), scene.triangle_count());
-    std::printf("views %d size %d layers %s threads %d repeat %d\n", a.views, a.size, a.rgb ? "ids+depth+rgb" : "ids+depth",
-                hardware_threads(), a.repeat);
+    std::printf("triangles %zu (object %zu, scene %zu)\n",
+                object.triangle_count() + scene.triangle_count(), object.triangle_count(),
+                scene.triangle_count());
+    std::printf("views %d size %d layers %s threads %d repeat %d\n", a.views, a.size,
+                a.rgb ? "ids+depth+rgb" : "ids+depth", hardware_threads(), a.repeat);
     std::printf("covered pixels per view %.0f\n", static_cast<double>(total) / cams.size());
     // CPU time summed over threads: on a busy machine, cpu / threads estimates the wall time
     // the run would take with the cores to itself.
@@ -89,7 +91,8 @@ void run(const BenchArgs& a) {
 
 void register_bench_speed_raster(CLI::App& speed) {
   auto args = std::make_shared<BenchArgs>();
-  CLI::App* cmd = speed.add_subcommand("raster", "time N ring views of an object in a scene (ids and depth)");
+  CLI::App* cmd =
+      speed.add_subcommand("raster", "time N ring views of an object in a scene (ids and depth)");
   cmd->add_option("--scene", args->scene, "scene mesh file")->required();
   cmd->add_option("--object", args->object, "rigged object, rest pose")->required();
   cmd->add_option("--views", args->views, "number of views")->capture_default_str();

@@ -46,10 +46,13 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t n, const 
       v.push_back(std::stod(item, &used));
       if (used != item.size()) throw std::invalid_argument(item);
     } catch (const std::exception&) {
-      throw InvalidInput(flag + " '" + text + "': expected " + std::to_string(n) + " comma-separated numbers");
+      throw InvalidInput(flag + " '" + text + "': expected " + std::to_string(n) +
+                         " comma-separated numbers");
     }
   }
-  if (v.size() != n) throw InvalidInput(flag + " '" + text + "': expected " + std::to_string(n) + " comma-separated numbers");
+  if (v.size() != n)
+    throw InvalidInput(flag + " '" + text + "': expected " + std::to_string(n) +
+                       " comma-separated numbers");
   return v;
 }
 
@@ -60,8 +63,10 @@ void run_render(const RenderArgs& a) {
   ObjectPlacement placement;
   if (!a.cases.empty()) {
     if (a.id.empty()) throw InvalidInput("--case needs --id");
-    if (a.root.empty()) throw InvalidInput("--case needs --root (the folder its paths are relative to)");
-    if (a.initial == a.target) throw InvalidInput("--case needs exactly one of --initial and --target");
+    if (a.root.empty())
+      throw InvalidInput("--case needs --root (the folder its paths are relative to)");
+    if (a.initial == a.target)
+      throw InvalidInput("--case needs exactly one of --initial and --target");
     const CaseInputs c = read_case(a.cases, a.root, a.id, a.target);
     if (object_path.empty()) object_path = c.object;
     if (scene_path.empty()) scene_path = c.scene;
@@ -104,7 +109,8 @@ void run_render(const RenderArgs& a) {
     small.width = small.height = a.thumb;
     const std::vector<RingView> small_views = camera_ring(sphere, small);
     parallel_for(views.size(), [&](std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i) thumbs[i] = render_rgb(meshes, small_views[i].camera, layer.shade, a.supersample);
+      for (std::size_t i = b; i < e; ++i)
+        thumbs[i] = render_rgb(meshes, small_views[i].camera, layer.shade, a.supersample);
     });
     write_png(a.out, contact_sheet(thumbs, ring.azimuths));
     const int k0 = choose_stage1_view(stats);
@@ -123,21 +129,25 @@ void run_render(const RenderArgs& a) {
                               {"distance", fitting_distance(sphere, ring)},
                               {"center", {sphere.center.x(), sphere.center.y(), sphere.center.z()}},
                               {"radius", sphere.radius},
-                              {"sheet", {{"file", std::filesystem::path(a.out).filename().string()},
-                                         {"columns", ring.azimuths},
-                                         {"thumb", a.thumb},
-                                         {"order", "row = elevation, column = azimuth"}}},
+                              {"sheet",
+                               {{"file", std::filesystem::path(a.out).filename().string()},
+                                {"columns", ring.azimuths},
+                                {"thumb", a.thumb},
+                                {"order", "row = elevation, column = azimuth"}}},
                               {"stage1_view", k0},
                               {"stage2_views", k2},
                               {"seed", a.seed},
                               {"views", jv}};
     const std::filesystem::path json_path =
-        a.json_out.empty() ? std::filesystem::path(a.out).replace_extension(".json") : std::filesystem::path(a.json_out);
+        a.json_out.empty() ? std::filesystem::path(a.out).replace_extension(".json")
+                           : std::filesystem::path(a.json_out);
     write_json_file(json_path, j);
     if (!quiet)
-      std::printf("ring: %zu views, stage-1 view %d (azimuth %.0f, elevation %.0f, occlusion %.3f), sheet %s, json %s\n",
-                  views.size(), k0, views[k0].azimuth_deg, views[k0].elevation_deg, stats[k0].occlusion, a.out.c_str(),
-                  json_path.string().c_str());
+      std::printf(
+          "ring: %zu views, stage-1 view %d (azimuth %.0f, elevation %.0f, occlusion %.3f), sheet "
+          "%s, json %s\n",
+          views.size(), k0, views[k0].azimuth_deg, views[k0].elevation_deg, stats[k0].occlusion,
+          a.out.c_str(), json_path.string().c_str());
     return;
   }
 
@@ -149,17 +159,22 @@ void run_render(const RenderArgs& a) {
   if (!a.mask.empty()) write_png(a.mask, l.visible_mask);
   if (!a.object_mask.empty()) write_png(a.object_mask, l.object_mask);
   if (!a.dilated_mask.empty())
-    write_png(a.dilated_mask, dilate_mask(l.object_mask, default_dilation_radius(a.size, a.size, a.dilate)));
+    write_png(a.dilated_mask,
+              dilate_mask(l.object_mask, default_dilation_radius(a.size, a.size, a.dilate)));
   if (!a.depth.empty()) write_png(a.depth, depth_preview(l.buffers));
   if (!a.vertex_json.empty()) {
     int seen = 0;
     for (std::uint8_t v : l.vertex_visible) seen += v;
-    write_json_file(a.vertex_json, {{"visible", l.vertex_visible}, {"visible_count", seen}, {"count", l.vertex_visible.size()}});
+    write_json_file(a.vertex_json, {{"visible", l.vertex_visible},
+                                    {"visible_count", seen},
+                                    {"count", l.vertex_visible.size()}});
   }
   if (!quiet) {
     const double vis = l.object_pixels ? double(l.visible_pixels) / l.object_pixels : 0.0;
-    std::printf("view azimuth %g elevation %g: object pixels %d, visible %d, visibility %.4f, occlusion %.4f -> %s\n",
-                view[0], view[1], l.object_pixels, l.visible_pixels, vis, 1 - vis, a.out.c_str());
+    std::printf(
+        "view azimuth %g elevation %g: object pixels %d, visible %d, visibility %.4f, occlusion "
+        "%.4f -> %s\n",
+        view[0], view[1], l.object_pixels, l.visible_pixels, vis, 1 - vis, a.out.c_str());
   }
 }
 
@@ -167,35 +182,51 @@ void run_render(const RenderArgs& a) {
 
 void register_render(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* cmd = app.add_subcommand("render", "render an object (optionally in a scene): one view or the camera ring");
+  CLI::App* cmd = app.add_subcommand(
+      "render", "render an object (optionally in a scene): one view or the camera ring");
   cmd->add_option("--object", args->object, "rigged object (glTF/GLB, FBX, ...)");
-  cmd->add_option("--clip", args->clip, "animation clip to pose the object with (default: rest pose)");
+  cmd->add_option("--clip", args->clip,
+                  "animation clip to pose the object with (default: rest pose)");
   cmd->add_option("--time", args->time, "clip time in seconds");
   cmd->add_option("--scene", args->scene, "scene mesh file");
   cmd->add_option("--case", args->cases, "benchmark cases file (a3syn-cases/1)");
-  cmd->add_option("--root", args->root, "folder the case paths are relative to (the shared/ folder for shared/benchmark/cases.json)");
+  cmd->add_option(
+      "--root", args->root,
+      "folder the case paths are relative to (the shared/ folder for shared/benchmark/cases.json)");
   cmd->add_option("--id", args->id, "case id");
-  auto* ini = cmd->add_flag("--initial", args->initial, "place the object as the case's initial (rest-pose) drop");
-  auto* tgt = cmd->add_flag("--target", args->target, "place and pose the object as the case's target");
+  auto* ini = cmd->add_flag("--initial", args->initial,
+                            "place the object as the case's initial (rest-pose) drop");
+  auto* tgt =
+      cmd->add_flag("--target", args->target, "place and pose the object as the case's target");
   ini->excludes(tgt);
-  auto* view = cmd->add_option("--view", args->view, "azimuth,elevation in degrees (azimuth 0 = object's +Z side)")
+  auto* view = cmd->add_option("--view", args->view,
+                               "azimuth,elevation in degrees (azimuth 0 = object's +Z side)")
                    ->capture_default_str();
-  auto* ring = cmd->add_flag("--ring", args->ring, "render the 5 x 20 camera ring: contact sheet + visibility JSON");
+  auto* ring = cmd->add_flag("--ring", args->ring,
+                             "render the 5 x 20 camera ring: contact sheet + visibility JSON");
   view->excludes(ring);
   cmd->add_option("--size", args->size, "image side in pixels")->capture_default_str();
-  cmd->add_option("-o,--output", args->out, "output PNG (RGB; the contact sheet with --ring)")->required();
+  cmd->add_option("-o,--output", args->out, "output PNG (RGB; the contact sheet with --ring)")
+      ->required();
   cmd->add_option("--fov", args->fov, "vertical field of view, degrees")->capture_default_str();
-  cmd->add_option("--margin", args->margin, "bounding sphere margin of the framing distance")->capture_default_str();
-  cmd->add_option("--supersample", args->supersample, "RGB supersampling factor (1-8)")->capture_default_str();
-  cmd->add_option("--background", args->background, "background colour R,G,B (sRGB 0-255)")->capture_default_str();
+  cmd->add_option("--margin", args->margin, "bounding sphere margin of the framing distance")
+      ->capture_default_str();
+  cmd->add_option("--supersample", args->supersample, "RGB supersampling factor (1-8)")
+      ->capture_default_str();
+  cmd->add_option("--background", args->background, "background colour R,G,B (sRGB 0-255)")
+      ->capture_default_str();
   cmd->add_option("--mask", args->mask, "write the visible object mask (with the scene) PNG");
-  cmd->add_option("--object-mask", args->object_mask, "write the object mask (without the scene) PNG");
-  cmd->add_option("--dilated-mask", args->dilated_mask, "write the dilated object mask PNG (white = repaint)");
-  cmd->add_option("--dilate", args->dilate, "dilation radius as a fraction of the image side")->capture_default_str();
+  cmd->add_option("--object-mask", args->object_mask,
+                  "write the object mask (without the scene) PNG");
+  cmd->add_option("--dilated-mask", args->dilated_mask,
+                  "write the dilated object mask PNG (white = repaint)");
+  cmd->add_option("--dilate", args->dilate, "dilation radius as a fraction of the image side")
+      ->capture_default_str();
   cmd->add_option("--depth", args->depth, "write a depth preview PNG (near bright)");
   cmd->add_option("--vertex-visibility", args->vertex_json, "write per-vertex visibility JSON");
   cmd->add_option("--json", args->json_out, "ring JSON path (default: OUT with .json)");
-  cmd->add_option("--thumb", args->thumb, "contact sheet cell size in pixels")->capture_default_str();
+  cmd->add_option("--thumb", args->thumb, "contact sheet cell size in pixels")
+      ->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed of the stage-2 view draw")->capture_default_str();
   cmd->callback([args] { run_render(*args); });
 }

@@ -20,7 +20,8 @@ struct ObjectPlacement {
 
 //! The asset's vertices at the placement, as a flat mesh with its materials and textures.
 //! InvalidInput for an asset without triangles or an unknown clip.
-TriangleMesh posed_object_mesh(const std::filesystem::path& asset_path, const ObjectPlacement& placement);
+TriangleMesh posed_object_mesh(const std::filesystem::path& asset_path,
+                               const ObjectPlacement& placement);
 
 //! Every mesh of the scene file in world space, one triangle set (the scene module's loader:
 //! degenerate triangles dropped, InvalidInput for an empty scene).
@@ -33,7 +34,7 @@ struct CaseInputs {
   std::filesystem::path scene;
   ObjectPlacement placement;
 };
-CaseInputs read_case(const std::filesystem::path& cases_file, const std::filesystem::path& root, const std::string& id,
-                     bool target);
+CaseInputs read_case(const std::filesystem::path& cases_file, const std::filesystem::path& root,
+                     const std::string& id, bool target);
 
 }  // namespace a3syn::cli

@@ -20,8 +20,10 @@ inline TriangleMesh make_quad(const Vec3& a, const Vec3& b, const Vec3& c, const
 inline TriangleMesh make_box_mesh(const Vec3& lo, const Vec3& hi) {
   TriangleMesh m;
   for (int i = 0; i < 8; ++i)
-    m.vertices.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
-  const int q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    m.vertices.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(),
+                            i & 4 ? hi.z() : lo.z());
+  const int q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                       {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& f : q) {
     m.triangles.emplace_back(f[0], f[1], f[2]);
     m.triangles.emplace_back(f[0], f[2], f[3]);
@@ -37,7 +39,8 @@ inline TriangleMesh make_sphere_mesh(const Vec3& c, double r, int rings = 16, in
     const double th = 3.141592653589793 * i / rings;
     for (int j = 0; j < segments; ++j) {
       const double ph = 2 * 3.141592653589793 * j / segments;
-      m.vertices.push_back(c + r * Vec3(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph)));
+      m.vertices.push_back(
+          c + r * Vec3(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph)));
     }
   }
   for (int i = 0; i < rings; ++i)
@@ -52,12 +55,14 @@ inline TriangleMesh make_sphere_mesh(const Vec3& c, double r, int rings = 16, in
 }
 
 //! n random triangles in the box [lo, hi], each with sides up to `size`.
-inline TriangleMesh make_random_triangles(int n, const Vec3& lo, const Vec3& hi, double size, unsigned seed) {
+inline TriangleMesh make_random_triangles(int n, const Vec3& lo, const Vec3& hi, double size,
+                                          unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0, 1), s(-size, size);
   TriangleMesh m;
   for (int i = 0; i < n; ++i) {
-    const Vec3 p(lo.x() + u(rng) * (hi.x() - lo.x()), lo.y() + u(rng) * (hi.y() - lo.y()), lo.z() + u(rng) * (hi.z() - lo.z()));
+    const Vec3 p(lo.x() + u(rng) * (hi.x() - lo.x()), lo.y() + u(rng) * (hi.y() - lo.y()),
+                 lo.z() + u(rng) * (hi.z() - lo.z()));
     const int b = static_cast<int>(m.vertices.size());
     m.vertices.push_back(p);
     m.vertices.push_back(p + Vec3(s(rng), s(rng), s(rng)));

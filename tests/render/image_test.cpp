@@ -14,7 +14,8 @@ namespace {
 
 Image pattern(int w, int h, int c, int seed) {
   Image im(w, h, c);
-  for (std::size_t i = 0; i < im.data.size(); ++i) im.data[i] = static_cast<std::uint8_t>((i * 37 + seed * 11) % 256);
+  for (std::size_t i = 0; i < im.data.size(); ++i)
+    im.data[i] = static_cast<std::uint8_t>((i * 37 + seed * 11) % 256);
   return im;
 }
 

@@ -32,14 +32,16 @@ TEST(Layers, VertexVisibilityFrontBackAndBehindAWall) {
   EXPECT_EQ(open.object_pixels, open.visible_pixels);
 
   // A wall between camera and object hides everything.
-  const TriangleMesh wall = test::make_quad(Vec3(-3, -3, 2), Vec3(3, -3, 2), Vec3(3, 3, 2), Vec3(-3, 3, 2));
+  const TriangleMesh wall =
+      test::make_quad(Vec3(-3, -3, 2), Vec3(3, -3, 2), Vec3(3, 3, 2), Vec3(-3, 3, 2));
   const ObjectLayers hidden = render_layers(sphere, &wall, cam, opt);
   for (std::uint8_t v : hidden.vertex_visible) ASSERT_EQ(v, 0);
   EXPECT_EQ(hidden.visible_pixels, 0);
   EXPECT_EQ(hidden.object_pixels, open.object_pixels);
 
   // A wall covering the left half hides only vertices on the left.
-  const TriangleMesh half = test::make_quad(Vec3(-3, -3, 2), Vec3(0, -3, 2), Vec3(0, 3, 2), Vec3(-3, 3, 2));
+  const TriangleMesh half =
+      test::make_quad(Vec3(-3, -3, 2), Vec3(0, -3, 2), Vec3(0, 3, 2), Vec3(-3, 3, 2));
   const ObjectLayers part = render_layers(sphere, &half, cam, opt);
   for (std::size_t v = 0; v < sphere.vertices.size(); ++v) {
     const Vec3& p = sphere.vertices[v];

@@ -22,7 +22,8 @@ Camera front_camera(int w, int h, const Vec3& eye = Vec3(0, 0, 5)) {
 TEST(Rasterizer, TwoTrianglesCoverEveryPixelOnce) {
   // A quad bigger than the view: every pixel centre must land in exactly one of its halves,
   // including those on the shared diagonal.
-  const TriangleMesh quad = make_quad(Vec3(-10, -10, 0), Vec3(10, -10, 0), Vec3(10, 10, 0), Vec3(-10, 10, 0));
+  const TriangleMesh quad =
+      make_quad(Vec3(-10, -10, 0), Vec3(10, -10, 0), Vec3(10, 10, 0), Vec3(-10, 10, 0));
   for (int size : {64, 65}) {
     const RasterBuffers b = rasterize({&quad}, front_camera(size, size));
     int count[2] = {0, 0};
@@ -64,12 +65,14 @@ TEST(Rasterizer, FanIsWatertight) {
 TEST(Rasterizer, DepthAndBarycentricsArePerspectiveCorrect) {
   // A plane tilted away from the camera: depth at each pixel is the ray's hit, and the
   // barycentrics give back the hit point.
-  const TriangleMesh quad = make_quad(Vec3(-2, -1.5, 1.0), Vec3(2, -1.5, 1.0), Vec3(2, 1.5, -3.0), Vec3(-2, 1.5, -3.0));
+  const TriangleMesh quad =
+      make_quad(Vec3(-2, -1.5, 1.0), Vec3(2, -1.5, 1.0), Vec3(2, 1.5, -3.0), Vec3(-2, 1.5, -3.0));
   const Camera cam = front_camera(96, 80);
   RasterOptions opt;
   opt.barycentrics = true;
   const RasterBuffers b = rasterize({&quad}, cam, opt);
-  const Vec3 n = (quad.vertices[1] - quad.vertices[0]).cross(quad.vertices[2] - quad.vertices[0]).normalized();
+  const Vec3 n =
+      (quad.vertices[1] - quad.vertices[0]).cross(quad.vertices[2] - quad.vertices[0]).normalized();
   int hits = 0;
   double worst_depth = 0, worst_point = 0;
   for (int y = 0; y < cam.height; ++y)
@@ -82,7 +85,8 @@ TEST(Rasterizer, DepthAndBarycentricsArePerspectiveCorrect) {
       worst_depth = std::max(worst_depth, std::abs(b.depth[i] - t) / t);
       const Vec3i& f = quad.triangles[b.triangle_id[i]];
       const Vec2f bb = b.bary[i];
-      const Vec3 p = (1 - bb[0] - bb[1]) * quad.vertices[f[0]] + bb[0] * quad.vertices[f[1]] + bb[1] * quad.vertices[f[2]];
+      const Vec3 p = (1 - bb[0] - bb[1]) * quad.vertices[f[0]] + bb[0] * quad.vertices[f[1]] +
+                     bb[1] * quad.vertices[f[2]];
       worst_point = std::max(worst_point, (p - (cam.position() + t * d)).norm());
     }
   EXPECT_GT(hits, 1000);
@@ -91,8 +95,10 @@ TEST(Rasterizer, DepthAndBarycentricsArePerspectiveCorrect) {
 }
 
 TEST(Rasterizer, NearerSurfaceWinsWhateverTheOrder) {
-  const TriangleMesh far = make_quad(Vec3(-3, -3, -1), Vec3(3, -3, -1), Vec3(3, 3, -1), Vec3(-3, 3, -1));
-  const TriangleMesh near = make_quad(Vec3(-0.5, -0.5, 1), Vec3(0.5, -0.5, 1), Vec3(0.5, 0.5, 1), Vec3(-0.5, 0.5, 1));
+  const TriangleMesh far =
+      make_quad(Vec3(-3, -3, -1), Vec3(3, -3, -1), Vec3(3, 3, -1), Vec3(-3, 3, -1));
+  const TriangleMesh near =
+      make_quad(Vec3(-0.5, -0.5, 1), Vec3(0.5, -0.5, 1), Vec3(0.5, 0.5, 1), Vec3(-0.5, 0.5, 1));
   const Camera cam = front_camera(64, 64);
   const RasterBuffers a = rasterize({&far, &near}, cam);
   const RasterBuffers b = rasterize({&near, &far}, cam);
@@ -112,7 +118,8 @@ TEST(Rasterizer, BackFacesAreDrawn) {
   const Camera cam = front_camera(32, 32);
   const RasterBuffers a = rasterize({&front}, cam), b = rasterize({&back}, cam);
   int na = 0, nb = 0;
-  for (std::size_t i = 0; i < a.pixel_count(); ++i) na += a.mesh_id[i] == 0, nb += b.mesh_id[i] == 0;
+  for (std::size_t i = 0; i < a.pixel_count(); ++i)
+    na += a.mesh_id[i] == 0, nb += b.mesh_id[i] == 0;
   EXPECT_GT(na, 100);
   EXPECT_EQ(na, nb);
 }
@@ -120,7 +127,8 @@ TEST(Rasterizer, BackFacesAreDrawn) {
 TEST(Rasterizer, NearPlaneClipsGeometryBehindTheCamera) {
   // A ground plane running from far in front to far behind the camera: only the part in
   // front shows, as ray casting says; the part behind would otherwise project upside down.
-  const TriangleMesh ground = make_quad(Vec3(-50, -1, 50), Vec3(50, -1, 50), Vec3(50, -1, -50), Vec3(-50, -1, -50));
+  const TriangleMesh ground =
+      make_quad(Vec3(-50, -1, 50), Vec3(50, -1, 50), Vec3(50, -1, -50), Vec3(-50, -1, -50));
   Camera cam = camera_from_fov(80, 60, 45);
   look_at(cam, Vec3(0, 0, 0), Vec3(0, 0, -1));
   cam.near = 0.05;
@@ -153,7 +161,8 @@ TEST(Rasterizer, AgreesWithBruteForceRayCasting) {
   // least 99.5% of pixels, depth within 1e-4 relative where they agree.
   TriangleMesh boxes = make_box_mesh(Vec3(-1, -1, -1), Vec3(1, 0.5, 1));
   append_mesh(boxes, make_box_mesh(Vec3(0.3, -0.2, 0.2), Vec3(1.4, 1.3, 1.5)));
-  const TriangleMesh soup = test::make_random_triangles(300, Vec3(-2, -2, -2), Vec3(2, 2, 4.8), 1.5, 7);
+  const TriangleMesh soup =
+      test::make_random_triangles(300, Vec3(-2, -2, -2), Vec3(2, 2, 4.8), 1.5, 7);
   Camera cam = camera_from_fov(120, 90, 60);
   look_at(cam, Vec3(0.5, 1.0, 4.0), Vec3(0, 0, 0));
   cam.near = 0.1;
@@ -177,7 +186,8 @@ TEST(Rasterizer, AgreesWithBruteForceRayCasting) {
 }
 
 TEST(Rasterizer, BadInput) {
-  const TriangleMesh quad = make_quad(Vec3(-1, -1, 0), Vec3(1, -1, 0), Vec3(1, 1, 0), Vec3(-1, 1, 0));
+  const TriangleMesh quad =
+      make_quad(Vec3(-1, -1, 0), Vec3(1, -1, 0), Vec3(1, 1, 0), Vec3(-1, 1, 0));
   Camera cam = front_camera(16, 16);
   cam.width = 0;
   EXPECT_THROW(rasterize({&quad}, cam), InvalidInput);

@@ -15,7 +15,8 @@ struct RayHit {
 };
 
 //! Nearest hit with depth > camera.near of the ray through pixel centre (x, y).
-inline RayHit brute_force_cast(const std::vector<const TriangleMesh*>& meshes, const Camera& cam, int x, int y) {
+inline RayHit brute_force_cast(const std::vector<const TriangleMesh*>& meshes, const Camera& cam,
+                               int x, int y) {
   RayHit best;
   const Vec3 o = cam.position();
   const Vec3 d = pixel_ray(cam, x + 0.5, y + 0.5);  // ray parameter = depth
@@ -23,7 +24,8 @@ inline RayHit brute_force_cast(const std::vector<const TriangleMesh*>& meshes, c
     const TriangleMesh& mesh = *meshes[m];
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
       const Vec3i& f = mesh.triangles[t];
-      const Vec3 a = mesh.vertices[f[0]], e1 = mesh.vertices[f[1]] - a, e2 = mesh.vertices[f[2]] - a;
+      const Vec3 a = mesh.vertices[f[0]], e1 = mesh.vertices[f[1]] - a,
+                 e2 = mesh.vertices[f[2]] - a;
       const Vec3 p = d.cross(e2);
       const double det = e1.dot(p);
       if (det == 0) continue;
@@ -35,7 +37,8 @@ inline RayHit brute_force_cast(const std::vector<const TriangleMesh*>& meshes, c
       const double v = d.dot(q) * inv;
       if (v < 0 || u + v > 1) continue;
       const double depth = e2.dot(q) * inv;
-      if (depth > cam.near && depth < best.depth) best = {static_cast<int>(m), static_cast<int>(t), depth};
+      if (depth > cam.near && depth < best.depth)
+        best = {static_cast<int>(m), static_cast<int>(t), depth};
     }
   }
   return best;

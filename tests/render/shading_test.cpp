@@ -36,7 +36,8 @@ Camera front_camera(int w, int h) {
 TEST(Color, SrgbRoundTripAndKnownValues) {
   EXPECT_NEAR(srgb_to_linear(0.5), 0.214041, 1e-6);
   EXPECT_NEAR(linear_to_srgb(0.214041), 0.5, 1e-6);
-  for (int i = 0; i < 256; ++i) EXPECT_EQ(linear_to_srgb8(srgb8_to_linear(static_cast<std::uint8_t>(i))), i);
+  for (int i = 0; i < 256; ++i)
+    EXPECT_EQ(linear_to_srgb8(srgb8_to_linear(static_cast<std::uint8_t>(i))), i);
   EXPECT_EQ(linear_to_srgb8(2.0), 255);
   // The table lookup equals rounding the exact curve.
   for (int i = 0; i <= 100000; ++i) {
@@ -56,12 +57,14 @@ TEST(Color, TextureSamplingFiltersInLinearSpace) {
   EXPECT_NEAR(mid[0], 0.5 * srgb8_to_linear(200), 1e-6);
   EXPECT_NEAR(mid[2], 0.5 * srgb8_to_linear(200), 1e-6);
   // Wrapping (REPEAT).
-  EXPECT_NEAR((sample_texture_linear(t, 1.5, 2.2) - sample_texture_linear(t, 0.5, 0.2)).norm(), 0, 1e-6);
+  EXPECT_NEAR((sample_texture_linear(t, 1.5, 2.2) - sample_texture_linear(t, 0.5, 0.2)).norm(), 0,
+              1e-6);
 }
 
 TEST(Shading, TextureTimesFactorUprightWithLambert) {
   // A quad facing the camera, uv (0,0) at its top-left corner as glTF assets have it.
-  TriangleMesh quad = test::make_quad(Vec3(-1, 1, 0), Vec3(1, 1, 0), Vec3(1, -1, 0), Vec3(-1, -1, 0));
+  TriangleMesh quad =
+      test::make_quad(Vec3(-1, 1, 0), Vec3(1, 1, 0), Vec3(1, -1, 0), Vec3(-1, -1, 0));
   quad.textures.push_back(two_colour_texture());
   Material m;
   m.base_color_factor = Vec4(0.5, 1.0, 1.0, 1.0);
@@ -89,7 +92,8 @@ TEST(Shading, TextureTimesFactorUprightWithLambert) {
 }
 
 TEST(Shading, LambertFollowsTheLightAndBothSidesAreLit) {
-  TriangleMesh quad = test::make_quad(Vec3(-1, -1, 0), Vec3(1, -1, 0), Vec3(1, 1, 0), Vec3(-1, 1, 0));
+  TriangleMesh quad =
+      test::make_quad(Vec3(-1, -1, 0), Vec3(1, -1, 0), Vec3(1, 1, 0), Vec3(-1, 1, 0));
   const Camera cam = front_camera(32, 32);
   ShadeOptions opt;
   opt.default_color = Vec3::Constant(1.0);
@@ -105,7 +109,8 @@ TEST(Shading, LambertFollowsTheLightAndBothSidesAreLit) {
 }
 
 TEST(Shading, SupersamplingBlendsEdges) {
-  const TriangleMesh quad = test::make_quad(Vec3(-1, -1, 0), Vec3(0.013, -1, 0), Vec3(0.013, 1, 0), Vec3(-1, 1, 0));
+  const TriangleMesh quad =
+      test::make_quad(Vec3(-1, -1, 0), Vec3(0.013, -1, 0), Vec3(0.013, 1, 0), Vec3(-1, 1, 0));
   ShadeOptions opt;
   opt.background = {255, 255, 255};
   opt.default_color = Vec3::Zero();

@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <tuple>
-#include <nlohmann/json.hpp>
 
 #include "a3syn/asset/load.h"
 #include "a3syn/core/file_io.h"
@@ -23,19 +23,22 @@
 namespace a3syn {
 namespace {
 
-TriangleMesh posed(const std::filesystem::path& path, const std::string& clip, double time, const Similarity& place) {
+TriangleMesh posed(const std::filesystem::path& path, const std::string& clip, double time,
+                   const Similarity& place) {
   const RiggedAsset asset = load_asset(path);
   const SkinningData data = prepare_skinning(asset);
   const RigState state = clip.empty() ? rest_state(asset) : sample_clip(asset, clip, time);
   Pose pose;
   pose.global = place;
-  return posed_triangle_mesh(asset, data, skin_asset(asset, data, topological_order(asset), state, pose));
+  return posed_triangle_mesh(asset, data,
+                             skin_asset(asset, data, topological_order(asset), state, pose));
 }
 
 Similarity placement_of(const nlohmann::json& p) {
-  return Similarity::from_yaw(p["scale"].get<double>(), p["yaw_deg"].get<double>(),
-                              Vec3(p["translation"][0].get<double>(), p["translation"][1].get<double>(),
-                                   p["translation"][2].get<double>()));
+  return Similarity::from_yaw(
+      p["scale"].get<double>(), p["yaw_deg"].get<double>(),
+      Vec3(p["translation"][0].get<double>(), p["translation"][1].get<double>(),
+           p["translation"][2].get<double>()));
 }
 
 struct Agreement {
@@ -44,7 +47,8 @@ struct Agreement {
 };
 
 // Ids and depth of the rasterizer against the BVH's first hit along each pixel-centre ray.
-Agreement compare_with_bvh(const TriangleMesh& object, const TriangleMesh& scene, const Camera& cam) {
+Agreement compare_with_bvh(const TriangleMesh& object, const TriangleMesh& scene,
+                           const Camera& cam) {
   TriangleMesh both = object;
   append_mesh(both, scene);
   const TriangleBvh bvh(both.vertices, both.triangles);
@@ -68,7 +72,8 @@ Agreement compare_with_bvh(const TriangleMesh& object, const TriangleMesh& scene
         r.hits += mesh >= 0;
         if (mesh == b.mesh_id[i] && tri == b.triangle_id[i]) {
           ++r.agree;
-          if (mesh >= 0) r.worst_depth = std::max(r.worst_depth, std::abs(b.depth[i] - hit.t) / hit.t);
+          if (mesh >= 0)
+            r.worst_depth = std::max(r.worst_depth, std::abs(b.depth[i] - hit.t) / hit.t);
         }
       }
     }
@@ -92,8 +97,8 @@ TEST(SharedScenes, TriangleIdsAgreeWithBvhRayCasting) {
   std::set<std::string> scenes;
   for (const auto& c : cases["cases"]) {
     if (!scenes.insert(c["scene"].get<std::string>()).second) continue;
-    jobs.emplace_back(c["object"], c["scene"], c["target"]["clip"], c["target"]["time"].get<double>(),
-                      placement_of(c["target"]));
+    jobs.emplace_back(c["object"], c["scene"], c["target"]["clip"],
+                      c["target"]["time"].get<double>(), placement_of(c["target"]));
   }
   {
     const TriangleMesh roof = load_scene_mesh(dir / "assets/scenes/rooftop.glb");
@@ -120,8 +125,9 @@ TEST(SharedScenes, TriangleIdsAgreeWithBvhRayCasting) {
     EXPECT_GE(rate, 0.995) << obj << " in " << scn;
     EXPECT_LT(total.worst_depth, 1e-4) << obj << " in " << scn;
     EXPECT_GT(total.hits, total.pixels / 4) << obj << " in " << scn;
-    std::printf("  %-28s %-28s agreement %.6f  worst depth %.2e  hit pixels %.2f\n", obj.c_str(), scn.c_str(), rate,
-                total.worst_depth, static_cast<double>(total.hits) / total.pixels);
+    std::printf("  %-28s %-28s agreement %.6f  worst depth %.2e  hit pixels %.2f\n", obj.c_str(),
+                scn.c_str(), rate, total.worst_depth,
+                static_cast<double>(total.hits) / total.pixels);
   }
 }
 
@@ -129,7 +135,8 @@ TEST(SharedRigs, RendersAreTexturedAndUpright) {
   A3SYN_REQUIRE_SHARED();
   // The shiba from the front-left: fur (orange, red > green > blue) covers most of the body,
   // and the image is upright: its feet (lowest vertices) project below its back.
-  const TriangleMesh shiba = posed(test::shared_dir() / "assets/rigs/ShibaInu.glb", "", 0, Similarity());
+  const TriangleMesh shiba =
+      posed(test::shared_dir() / "assets/rigs/ShibaInu.glb", "", 0, Similarity());
   const BoundingSphere s = bounding_sphere(shiba.vertices);
   RingOptions ring;
   ring.width = ring.height = 256;

@@ -32,8 +32,10 @@ TEST(CameraRing, HundredViewsFramingTheObject) {
     }
   }
   // Azimuth 0 is the +Z side, azimuth 90 (index 5 of 20) the +X side.
-  EXPECT_GT((ring[0].camera.position() - s.center).z(), 0.9 * d * std::cos(10 * 3.141592653589793 / 180));
-  EXPECT_GT((ring[5].camera.position() - s.center).x(), 0.9 * d * std::cos(10 * 3.141592653589793 / 180));
+  EXPECT_GT((ring[0].camera.position() - s.center).z(),
+            0.9 * d * std::cos(10 * 3.141592653589793 / 180));
+  EXPECT_GT((ring[5].camera.position() - s.center).x(),
+            0.9 * d * std::cos(10 * 3.141592653589793 / 180));
 }
 
 TEST(CameraRing, BadInput) {
@@ -48,7 +50,8 @@ TEST(CameraRing, BadInput) {
 
 TEST(ViewSelection, StatsFromRenders) {
   const TriangleMesh box = test::make_box_mesh(Vec3(-1, -1, -1), Vec3(1, 1, 1));
-  const TriangleMesh wall = test::make_quad(Vec3(-4, -4, 2), Vec3(0, -4, 2), Vec3(0, 4, 2), Vec3(-4, 4, 2));
+  const TriangleMesh wall =
+      test::make_quad(Vec3(-4, -4, 2), Vec3(0, -4, 2), Vec3(0, 4, 2), Vec3(-4, 4, 2));
   const BoundingSphere s = bounding_sphere(box.vertices);
   RingOptions opt;
   opt.width = opt.height = 64;
@@ -67,7 +70,8 @@ TEST(ViewSelection, StatsFromRenders) {
 
 std::vector<ViewStats> made_up_stats() {
   // (object pixels, visible pixels)
-  const int data[][2] = {{100, 50}, {300, 285}, {200, 200}, {0, 0}, {250, 248}, {400, 100}, {500, 492}, {120, 120}};
+  const int data[][2] = {{100, 50},  {300, 285}, {200, 200}, {0, 0},
+                         {250, 248}, {400, 100}, {500, 492}, {120, 120}};
   std::vector<ViewStats> st;
   for (const auto& d : data) {
     ViewStats s;

@@ -9,8 +9,10 @@ namespace a3syn {
 
 Camera camera_from_fov(int width, int height, double fov_y_deg) {
   if (width <= 0 || height <= 0)
-    throw InvalidInput("camera image size must be positive, got " + std::to_string(width) + "x" + std::to_string(height));
-  if (!(fov_y_deg > 0 && fov_y_deg < 180)) throw InvalidInput("field of view must be in (0, 180) degrees");
+    throw InvalidInput("camera image size must be positive, got " + std::to_string(width) + "x" +
+                       std::to_string(height));
+  if (!(fov_y_deg > 0 && fov_y_deg < 180))
+    throw InvalidInput("field of view must be in (0, 180) degrees");
   Camera c;
   c.width = width;
   c.height = height;
@@ -23,7 +25,8 @@ Camera camera_from_fov(int width, int height, double fov_y_deg) {
 
 Camera camera_from_focal(int width, int height, double fx, double fy) {
   if (width <= 0 || height <= 0)
-    throw InvalidInput("camera image size must be positive, got " + std::to_string(width) + "x" + std::to_string(height));
+    throw InvalidInput("camera image size must be positive, got " + std::to_string(width) + "x" +
+                       std::to_string(height));
   if (!(fx > 0 && fy > 0 && std::isfinite(fx) && std::isfinite(fy)))
     throw InvalidInput("focal lengths must be positive and finite");
   Camera c;
@@ -37,7 +40,8 @@ Camera camera_from_focal(int width, int height, double fx, double fy) {
 }
 
 Camera scaled_camera(const Camera& camera, int factor) {
-  if (factor < 1) throw InvalidInput("camera scale factor must be at least 1, got " + std::to_string(factor));
+  if (factor < 1)
+    throw InvalidInput("camera scale factor must be at least 1, got " + std::to_string(factor));
   Camera c = camera;
   c.width *= factor;
   c.height *= factor;
@@ -53,7 +57,8 @@ void look_at(Camera& camera, const Vec3& eye, const Vec3& target, const Vec3& up
     throw InvalidInput("look_at needs distinct finite eye and target points");
   const Vec3 forward = (target - eye).normalized();  // camera -Z
   Vec3 right = forward.cross(up);
-  if (right.norm() < 1e-9) right = forward.cross(std::abs(forward.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitZ());
+  if (right.norm() < 1e-9)
+    right = forward.cross(std::abs(forward.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitZ());
   right.normalize();
   const Vec3 cam_up = right.cross(forward);
   // Rows are the camera axes in world coordinates: +X right, +Y up, +Z backwards.

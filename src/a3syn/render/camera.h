@@ -9,8 +9,8 @@ namespace a3syn {
 struct Camera {
   int width = 512;
   int height = 512;
-  double fx = 0, fy = 0;  //!< focal lengths in pixels
-  double cx = 0, cy = 0;  //!< principal point in pixels
+  double fx = 0, fy = 0;      //!< focal lengths in pixels
+  double cx = 0, cy = 0;      //!< principal point in pixels
   Mat3 R = Mat3::Identity();  //!< world -> camera rotation
   Vec3 t = Vec3::Zero();      //!< world -> camera translation: x_cam = R x + t
   double near = 0.01;

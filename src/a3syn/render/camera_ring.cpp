@@ -13,7 +13,8 @@ double rad(double deg) { return deg * std::numbers::pi / 180.0; }
 }  // namespace
 
 BoundingSphere bounding_sphere(const std::vector<Vec3>& points) {
-  if (points.empty()) throw InvalidInput("bounding sphere of an empty point set (the mesh has no vertices)");
+  if (points.empty())
+    throw InvalidInput("bounding sphere of an empty point set (the mesh has no vertices)");
   Vec3 lo = points[0], hi = points[0];
   for (const Vec3& p : points) {
     if (!p.allFinite()) throw InvalidInput("bounding sphere: a vertex is not finite");
@@ -30,7 +31,8 @@ double fitting_distance(const BoundingSphere& sphere, const RingOptions& options
   if (options.width <= 0 || options.height <= 0)
     throw InvalidInput("render size must be positive, got " + std::to_string(options.width) + "x" +
                        std::to_string(options.height));
-  if (!(options.fov_y_deg > 0 && options.fov_y_deg < 180)) throw InvalidInput("field of view must be in (0, 180) degrees");
+  if (!(options.fov_y_deg > 0 && options.fov_y_deg < 180))
+    throw InvalidInput("field of view must be in (0, 180) degrees");
   if (!(options.margin >= 1)) throw InvalidInput("ring margin must be at least 1");
   const double half_y = 0.5 * rad(options.fov_y_deg);
   const double half_x = std::atan(std::tan(half_y) * options.width / options.height);
@@ -38,10 +40,11 @@ double fitting_distance(const BoundingSphere& sphere, const RingOptions& options
   return std::max(options.margin * sphere.radius / std::sin(half), 1e-9);
 }
 
-Camera orbit_camera(const BoundingSphere& sphere, double azimuth_deg, double elevation_deg, double distance,
-                    const RingOptions& options) {
+Camera orbit_camera(const BoundingSphere& sphere, double azimuth_deg, double elevation_deg,
+                    double distance, const RingOptions& options) {
   if (!(distance > sphere.radius))
-    throw InvalidInput("camera at distance " + std::to_string(distance) + " from the object's centre is inside its bounding sphere (radius " +
+    throw InvalidInput("camera at distance " + std::to_string(distance) +
+                       " from the object's centre is inside its bounding sphere (radius " +
                        std::to_string(sphere.radius) + ")");
   Camera c = camera_from_fov(options.width, options.height, options.fov_y_deg);
   const double az = rad(azimuth_deg), el = rad(elevation_deg);
@@ -53,7 +56,8 @@ Camera orbit_camera(const BoundingSphere& sphere, double azimuth_deg, double ele
 }
 
 std::vector<RingView> camera_ring(const BoundingSphere& sphere, const RingOptions& options) {
-  if (options.azimuths <= 0 || options.elevations_deg.empty()) throw InvalidInput("camera ring needs at least one azimuth and elevation");
+  if (options.azimuths <= 0 || options.elevations_deg.empty())
+    throw InvalidInput("camera ring needs at least one azimuth and elevation");
   const double d = fitting_distance(sphere, options);
   std::vector<RingView> views;
   views.reserve(options.elevations_deg.size() * options.azimuths);

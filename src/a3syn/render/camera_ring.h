@@ -43,8 +43,8 @@ double fitting_distance(const BoundingSphere& sphere, const RingOptions& options
 //! One camera at (azimuth, elevation) and distance from the sphere's centre, looking at it.
 //! InvalidInput when distance <= radius (the camera would be inside the object's bounding
 //! sphere) or the image size is not positive.
-Camera orbit_camera(const BoundingSphere& sphere, double azimuth_deg, double elevation_deg, double distance,
-                    const RingOptions& options = {});
+Camera orbit_camera(const BoundingSphere& sphere, double azimuth_deg, double elevation_deg,
+                    double distance, const RingOptions& options = {});
 
 //! The whole ring (#elevations x azimuths views) at fitting_distance.
 std::vector<RingView> camera_ring(const BoundingSphere& sphere, const RingOptions& options = {});

@@ -11,32 +11,38 @@
 
 namespace a3syn {
 
-std::vector<std::uint8_t> vertex_visibility(const std::vector<Vec3>& vertices, const RasterBuffers& buffers,
-                                            const Camera& camera, const VisibilityOptions& options) {
+std::vector<std::uint8_t> vertex_visibility(const std::vector<Vec3>& vertices,
+                                            const RasterBuffers& buffers, const Camera& camera,
+                                            const VisibilityOptions& options) {
   if (buffers.width != camera.width || buffers.height != camera.height)
     throw InvalidInput("vertex visibility: buffers and camera sizes differ");
   std::vector<std::uint8_t> out(vertices.size(), 0);
   const int r = std::max(0, options.window);
-  parallel_for(vertices.size(), [&](std::size_t b, std::size_t e) {
-    for (std::size_t v = b; v < e; ++v) {
-      double z = 0;
-      const Vec2 uv = project(camera, vertices[v], &z);
-      if (!(z > camera.near) || !uv.allFinite()) continue;
-      const int px = static_cast<int>(std::floor(uv.x())), py = static_cast<int>(std::floor(uv.y()));
-      if (px < 0 || py < 0 || px >= buffers.width || py >= buffers.height) continue;
-      float farthest = 0;
-      for (int y = std::max(0, py - r); y <= std::min(buffers.height - 1, py + r); ++y)
-        for (int x = std::max(0, px - r); x <= std::min(buffers.width - 1, px + r); ++x)
-          farthest = std::max(farthest, buffers.depth[buffers.index(x, y)]);
-      out[v] = z <= farthest * (1.0 + options.relative_tolerance) ? 1 : 0;
-    }
-  }, 1024);
+  parallel_for(
+      vertices.size(),
+      [&](std::size_t b, std::size_t e) {
+        for (std::size_t v = b; v < e; ++v) {
+          double z = 0;
+          const Vec2 uv = project(camera, vertices[v], &z);
+          if (!(z > camera.near) || !uv.allFinite()) continue;
+          const int px = static_cast<int>(std::floor(uv.x())),
+                    py = static_cast<int>(std::floor(uv.y()));
+          if (px < 0 || py < 0 || px >= buffers.width || py >= buffers.height) continue;
+          float farthest = 0;
+          for (int y = std::max(0, py - r); y <= std::min(buffers.height - 1, py + r); ++y)
+            for (int x = std::max(0, px - r); x <= std::min(buffers.width - 1, px + r); ++x)
+              farthest = std::max(farthest, buffers.depth[buffers.index(x, y)]);
+          out[v] = z <= farthest * (1.0 + options.relative_tolerance) ? 1 : 0;
+        }
+      },
+      1024);
   return out;
 }
 
 Image mesh_mask(const RasterBuffers& buffers, int mesh) {
   Image mask(buffers.width, buffers.height, 1);
-  for (std::size_t i = 0; i < buffers.pixel_count(); ++i) mask.data[i] = buffers.mesh_id[i] == mesh ? 255 : 0;
+  for (std::size_t i = 0; i < buffers.pixel_count(); ++i)
+    mask.data[i] = buffers.mesh_id[i] == mesh ? 255 : 0;
   return mask;
 }
 
@@ -57,7 +63,8 @@ Image depth_preview(const RasterBuffers& buffers) {
 double winding_number(const TriangleMesh& mesh, const Vec3& p) {
   double total = 0;
   for (const Vec3i& f : mesh.triangles) {
-    const Vec3 a = mesh.vertices[f[0]] - p, b = mesh.vertices[f[1]] - p, c = mesh.vertices[f[2]] - p;
+    const Vec3 a = mesh.vertices[f[0]] - p, b = mesh.vertices[f[1]] - p,
+               c = mesh.vertices[f[2]] - p;
     const double la = a.norm(), lb = b.norm(), lc = c.norm();
     // Van Oosterom and Strackee: solid angle of the triangle seen from p.
     const double num = a.dot(b.cross(c));
@@ -67,18 +74,20 @@ double winding_number(const TriangleMesh& mesh, const Vec3& p) {
   return std::abs(total) / (4.0 * std::numbers::pi);
 }
 
-ObjectLayers render_layers(const TriangleMesh& object, const TriangleMesh* scene, const Camera& camera,
-                           const LayerOptions& options) {
+ObjectLayers render_layers(const TriangleMesh& object, const TriangleMesh* scene,
+                           const Camera& camera, const LayerOptions& options) {
   if (object.triangles.empty() || object.vertices.empty())
     throw InvalidInput("render: the object mesh is empty (no triangles)");
   if (camera.width <= 0 || camera.height <= 0)
     throw InvalidInput("render size must be positive, got " + std::to_string(camera.width) + "x" +
                        std::to_string(camera.height));
-  if (scene && scene->triangles.empty()) throw InvalidInput("render: the scene mesh is empty (no triangles)");
+  if (scene && scene->triangles.empty())
+    throw InvalidInput("render: the scene mesh is empty (no triangles)");
   const Vec3 eye = camera.position();
   if (winding_number(object, eye) > 0.5) {
-    throw InvalidInput("render: the camera at (" + std::to_string(eye.x()) + ", " + std::to_string(eye.y()) + ", " +
-                       std::to_string(eye.z()) + ") is inside the object");
+    throw InvalidInput("render: the camera at (" + std::to_string(eye.x()) + ", " +
+                       std::to_string(eye.y()) + ", " + std::to_string(eye.z()) +
+                       ") is inside the object");
   }
   ObjectLayers out;
   const RasterBuffers alone = rasterize({&object}, camera);
@@ -91,10 +100,13 @@ ObjectLayers render_layers(const TriangleMesh& object, const TriangleMesh* scene
     out.object_pixels += out.object_mask.data[i] != 0;
     out.visible_pixels += out.visible_mask.data[i] != 0;
   }
-  if (options.vertex_visibility) out.vertex_visible = vertex_visibility(object.vertices, out.buffers, camera, options.visibility);
+  if (options.vertex_visibility)
+    out.vertex_visible =
+        vertex_visibility(object.vertices, out.buffers, camera, options.visibility);
   if (options.rgb) {
     if (options.supersample == 1)
-      out.rgb = encode_srgb_image(shade_linear(out.buffers, meshes, camera, options.shade), camera.width, camera.height);
+      out.rgb = encode_srgb_image(shade_linear(out.buffers, meshes, camera, options.shade),
+                                  camera.width, camera.height);
     else
       out.rgb = render_rgb(meshes, camera, options.shade, options.supersample);
   }

@@ -21,8 +21,9 @@ struct VisibilityOptions {
 //! Per vertex 1 when visible from the camera in buffers (rendered with every occluder,
 //! the object itself included), 0 when behind something, behind the camera or outside the
 //! image. \param vertices #V world positions \return #V
-std::vector<std::uint8_t> vertex_visibility(const std::vector<Vec3>& vertices, const RasterBuffers& buffers,
-                                            const Camera& camera, const VisibilityOptions& options = {});
+std::vector<std::uint8_t> vertex_visibility(const std::vector<Vec3>& vertices,
+                                            const RasterBuffers& buffers, const Camera& camera,
+                                            const VisibilityOptions& options = {});
 
 //! One-channel mask, 255 where the pixel shows mesh `mesh`.
 Image mesh_mask(const RasterBuffers& buffers, int mesh);
@@ -43,19 +44,19 @@ struct LayerOptions {
 };
 
 struct ObjectLayers {
-  Image rgb;           //!< object in the scene, 3 channels (empty unless asked)
-  Image object_mask;   //!< object alone, 1 channel, 255 = object
-  Image visible_mask;  //!< object pixels not hidden by the scene, 1 channel
+  Image rgb;              //!< object in the scene, 3 channels (empty unless asked)
+  Image object_mask;      //!< object alone, 1 channel, 255 = object
+  Image visible_mask;     //!< object pixels not hidden by the scene, 1 channel
   RasterBuffers buffers;  //!< object (mesh 0) and scene (mesh 1) together: depth and ids
   std::vector<std::uint8_t> vertex_visible;  //!< #V of the object
-  int object_pixels = 0;   //!< pixels of object_mask
-  int visible_pixels = 0;  //!< pixels of visible_mask
+  int object_pixels = 0;                     //!< pixels of object_mask
+  int visible_pixels = 0;                    //!< pixels of visible_mask
 };
 
 //! Renders the object (mesh 0) alone and with the scene (mesh 1; null for none).
 //! InvalidInput for an empty object or scene and for a camera inside the object (winding number
 //! above one half), besides rasterize's.
-ObjectLayers render_layers(const TriangleMesh& object, const TriangleMesh* scene, const Camera& camera,
-                           const LayerOptions& options = {});
+ObjectLayers render_layers(const TriangleMesh& object, const TriangleMesh* scene,
+                           const Camera& camera, const LayerOptions& options = {});
 
 }  // namespace a3syn

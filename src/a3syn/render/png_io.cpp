@@ -12,10 +12,14 @@ namespace {
 
 png_uint_32 format_of(int channels) {
   switch (channels) {
-    case 1: return PNG_FORMAT_GRAY;
-    case 2: return PNG_FORMAT_GA;
-    case 3: return PNG_FORMAT_RGB;
-    default: return PNG_FORMAT_RGBA;
+    case 1:
+      return PNG_FORMAT_GRAY;
+    case 2:
+      return PNG_FORMAT_GA;
+    case 3:
+      return PNG_FORMAT_RGB;
+    default:
+      return PNG_FORMAT_RGBA;
   }
 }
 
@@ -25,7 +29,8 @@ Image decode_png(const std::vector<std::uint8_t>& bytes, const std::string& what
   png_image png;
   std::memset(&png, 0, sizeof png);
   png.version = PNG_IMAGE_VERSION;
-  if (bytes.size() < 8 || png_sig_cmp(bytes.data(), 0, 8) != 0) throw InvalidInput(what + ": not a PNG file");
+  if (bytes.size() < 8 || png_sig_cmp(bytes.data(), 0, 8) != 0)
+    throw InvalidInput(what + ": not a PNG file");
   if (!png_image_begin_read_from_memory(&png, bytes.data(), bytes.size()))
     throw InvalidInput(what + ": invalid PNG: " + png.message);
   const bool color = png.format & PNG_FORMAT_FLAG_COLOR;
@@ -33,8 +38,8 @@ Image decode_png(const std::vector<std::uint8_t>& bytes, const std::string& what
   const int channels = (color ? 3 : 1) + (alpha ? 1 : 0);
   if (png.width == 0 || png.height == 0 || png.width > (1u << 16) || png.height > (1u << 16)) {
     png_image_free(&png);
-    throw InvalidInput(what + ": PNG size " + std::to_string(png.width) + "x" + std::to_string(png.height) +
-                       " is out of range");
+    throw InvalidInput(what + ": PNG size " + std::to_string(png.width) + "x" +
+                       std::to_string(png.height) + " is out of range");
   }
   png.format = format_of(channels);
   Image image(static_cast<int>(png.width), static_cast<int>(png.height), channels);
@@ -64,7 +69,9 @@ std::vector<std::uint8_t> encode_png(const Image& image) {
   return out;
 }
 
-Image read_png(const std::filesystem::path& path) { return decode_png(read_file_bytes(path), path.string()); }
+Image read_png(const std::filesystem::path& path) {
+  return decode_png(read_file_bytes(path), path.string());
+}
 
 void write_png(const std::filesystem::path& path, const Image& image) {
   const std::vector<std::uint8_t> bytes = encode_png(image);

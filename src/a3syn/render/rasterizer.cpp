@@ -14,7 +14,8 @@ namespace {
 
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 constexpr int kBandRows = 16;
-constexpr std::size_t kSetupChunk = 1024;  // triangles per setup task (fixed: keeps draw order deterministic)
+constexpr std::size_t kSetupChunk =
+    1024;  // triangles per setup task (fixed: keeps draw order deterministic)
 
 struct ScreenVertex {
   double x = 0, y = 0;  // image position
@@ -37,7 +38,8 @@ struct Corner {
 };
 
 // Adds the triangle (a, b, c) to out when it covers a pixel centre of the image.
-void setup_triangle(const Corner (&c)[3], std::uint32_t id, int width, int height, std::vector<Setup>& out) {
+void setup_triangle(const Corner (&c)[3], std::uint32_t id, int width, int height,
+                    std::vector<Setup>& out) {
   const double minx = std::min({c[0].x, c[1].x, c[2].x}), maxx = std::max({c[0].x, c[1].x, c[2].x});
   const double miny = std::min({c[0].y, c[1].y, c[2].y}), maxy = std::max({c[0].y, c[1].y, c[2].y});
   // Pixel x covers centre x + 0.5; clamp in double before converting (clipped vertices can
@@ -100,8 +102,8 @@ ScreenVertex to_screen(const Camera& cam, const Vec3& p) {
 }
 
 // Clips triangle (camera-space p) against depth >= near and sets up the fan of pieces.
-void setup_clipped(const Camera& cam, const Vec3 (&p)[3], const std::uint64_t (&key)[3], std::uint64_t fresh_key,
-                   std::uint32_t id, std::vector<Setup>& out) {
+void setup_clipped(const Camera& cam, const Vec3 (&p)[3], const std::uint64_t (&key)[3],
+                   std::uint64_t fresh_key, std::uint32_t id, std::vector<Setup>& out) {
   Corner poly[4];
   int n = 0;
   for (int i = 0; i < 3; ++i) {
@@ -132,12 +134,13 @@ void validate(const std::vector<const TriangleMesh*>& meshes, const Camera& came
     throw InvalidInput("render size must be positive, got " + std::to_string(camera.width) + "x" +
                        std::to_string(camera.height));
   if (static_cast<double>(camera.width) * camera.height > 1 << 28)
-    throw InvalidInput("render size " + std::to_string(camera.width) + "x" + std::to_string(camera.height) +
-                       " is too large");
+    throw InvalidInput("render size " + std::to_string(camera.width) + "x" +
+                       std::to_string(camera.height) + " is too large");
   if (!(camera.fx > 0 && camera.fy > 0) || !std::isfinite(camera.fx) || !std::isfinite(camera.fy))
     throw InvalidInput("camera focal lengths must be positive and finite");
   if (!(camera.near > 0)) throw InvalidInput("camera near plane must be positive");
-  if (!camera.R.allFinite() || !camera.t.allFinite()) throw InvalidInput("camera pose is not finite");
+  if (!camera.R.allFinite() || !camera.t.allFinite())
+    throw InvalidInput("camera pose is not finite");
   std::size_t total = 0;
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     if (!meshes[m]) throw InvalidInput("mesh " + std::to_string(m) + " is null");
@@ -147,7 +150,8 @@ void validate(const std::vector<const TriangleMesh*>& meshes, const Camera& came
       const Vec3i& f = mesh.triangles[t];
       if (f.minCoeff() < 0 || f.maxCoeff() >= nv)
         throw InvalidInput("mesh " + std::to_string(m) + " triangle " + std::to_string(t) +
-                           " has a vertex index out of range (mesh has " + std::to_string(nv) + " vertices)");
+                           " has a vertex index out of range (mesh has " + std::to_string(nv) +
+                           " vertices)");
     }
     total += mesh.triangles.size();
   }
@@ -157,8 +161,8 @@ void validate(const std::vector<const TriangleMesh*>& meshes, const Camera& came
 
 }  // namespace
 
-bool ray_barycentrics(const TriangleMesh& mesh, int tri, const Camera& camera, double u, double v, Vec3& bary,
-                      double* depth) {
+bool ray_barycentrics(const TriangleMesh& mesh, int tri, const Camera& camera, double u, double v,
+                      Vec3& bary, double* depth) {
   const Vec3i& f = mesh.triangles[tri];
   // In camera space the ray is o = 0, d = (x, y, -1): its parameter is the depth.
   const Vec3 d((u - camera.cx) / camera.fx, -(v - camera.cy) / camera.fy, -1.0);
@@ -184,33 +188,39 @@ RasterBuffers rasterize(const std::vector<const TriangleMesh*>& meshes, const Ca
   const int W = camera.width, H = camera.height;
 
   // Flat global numbering of vertices and triangles over the meshes.
-  std::vector<std::size_t> vertex_offset(meshes.size() + 1, 0), triangle_offset(meshes.size() + 1, 0);
+  std::vector<std::size_t> vertex_offset(meshes.size() + 1, 0),
+      triangle_offset(meshes.size() + 1, 0);
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     vertex_offset[m + 1] = vertex_offset[m] + meshes[m]->vertices.size();
     triangle_offset[m + 1] = triangle_offset[m] + meshes[m]->triangles.size();
   }
   const std::size_t nv = vertex_offset.back(), nt = triangle_offset.back();
   auto mesh_of_triangle = [&](std::size_t g) {
-    return static_cast<std::size_t>(std::upper_bound(triangle_offset.begin(), triangle_offset.end(), g) -
-                                    triangle_offset.begin() - 1);
+    return static_cast<std::size_t>(
+        std::upper_bound(triangle_offset.begin(), triangle_offset.end(), g) -
+        triangle_offset.begin() - 1);
   };
   auto mesh_of_vertex = [&](std::size_t g) {
-    return static_cast<std::size_t>(std::upper_bound(vertex_offset.begin(), vertex_offset.end(), g) -
-                                    vertex_offset.begin() - 1);
+    return static_cast<std::size_t>(
+        std::upper_bound(vertex_offset.begin(), vertex_offset.end(), g) - vertex_offset.begin() -
+        1);
   };
 
   // 1. Vertices to the image.
   std::vector<ScreenVertex> screen(nv);
   std::vector<char> bad(nv > 0 ? (nv + 4095) / 4096 : 0, 0);
-  parallel_for(nv, [&](std::size_t b, std::size_t e) {
-    std::size_t m = mesh_of_vertex(b);
-    for (std::size_t g = b; g < e; ++g) {
-      while (g >= vertex_offset[m + 1]) ++m;
-      const Vec3& x = meshes[m]->vertices[g - vertex_offset[m]];
-      if (!x.allFinite()) bad[g / 4096] = 1;
-      screen[g] = to_screen(camera, camera.to_camera(x));
-    }
-  }, 4096);
+  parallel_for(
+      nv,
+      [&](std::size_t b, std::size_t e) {
+        std::size_t m = mesh_of_vertex(b);
+        for (std::size_t g = b; g < e; ++g) {
+          while (g >= vertex_offset[m + 1]) ++m;
+          const Vec3& x = meshes[m]->vertices[g - vertex_offset[m]];
+          if (!x.allFinite()) bad[g / 4096] = 1;
+          screen[g] = to_screen(camera, camera.to_camera(x));
+        }
+      },
+      4096);
   for (std::size_t i = 0; i < bad.size(); ++i)
     if (bad[i]) throw InvalidInput("a mesh has non-finite vertex positions");
 
@@ -237,9 +247,11 @@ RasterBuffers rasterize(const std::vector<const TriangleMesh*>& meshes, const Ca
                                {s[2]->x, s[2]->y, s[2]->w, key[2]}};
           setup_triangle(c, static_cast<std::uint32_t>(g), W, H, out);
         } else {
-          const Vec3 p[3] = {camera.to_camera(meshes[m]->vertices[f[0]]), camera.to_camera(meshes[m]->vertices[f[1]]),
+          const Vec3 p[3] = {camera.to_camera(meshes[m]->vertices[f[0]]),
+                             camera.to_camera(meshes[m]->vertices[f[1]]),
                              camera.to_camera(meshes[m]->vertices[f[2]])};
-          setup_clipped(camera, p, key, nv + 3 * static_cast<std::uint64_t>(g), static_cast<std::uint32_t>(g), out);
+          setup_clipped(camera, p, key, nv + 3 * static_cast<std::uint64_t>(g),
+                        static_cast<std::uint32_t>(g), out);
         }
       }
     }
@@ -272,15 +284,19 @@ RasterBuffers rasterize(const std::vector<const TriangleMesh*>& meshes, const Ca
         const int ya = std::max(s.y0, r0), yb = std::min(s.y1, r1 - 1);
         for (int y = ya; y <= yb; ++y) {
           const double py = y + 0.5;
-          const double r[3] = {s.eb[0] * py + s.ec[0], s.eb[1] * py + s.ec[1], s.eb[2] * py + s.ec[2]};
+          const double r[3] = {s.eb[0] * py + s.ec[0], s.eb[1] * py + s.ec[1],
+                               s.eb[2] * py + s.ec[2]};
           // Span of the row inside all three half-planes, widened by a pixel; the exact test
           // below decides the ends.
           double lo = s.x0, hi = s.x1;
           bool empty = false;
           for (int i = 0; i < 3; ++i) {
-            if (s.ea[i] > 0) lo = std::max(lo, std::floor(-r[i] / s.ea[i] - 0.5) - 1);
-            else if (s.ea[i] < 0) hi = std::min(hi, std::ceil(-r[i] / s.ea[i] - 0.5) + 1);
-            else if (r[i] < 0 || (r[i] == 0 && !s.tie[i])) empty = true;
+            if (s.ea[i] > 0)
+              lo = std::max(lo, std::floor(-r[i] / s.ea[i] - 0.5) - 1);
+            else if (s.ea[i] < 0)
+              hi = std::min(hi, std::ceil(-r[i] / s.ea[i] - 0.5) + 1);
+            else if (r[i] < 0 || (r[i] == 0 && !s.tie[i]))
+              empty = true;
           }
           if (empty || !(lo <= hi)) continue;
           int xa = static_cast<int>(lo), xb = static_cast<int>(hi);
@@ -288,7 +304,8 @@ RasterBuffers rasterize(const std::vector<const TriangleMesh*>& meshes, const Ca
           // pass the exact test form one run: find its ends exactly, then fill it untested.
           auto inside = [&](int x) {
             const double px = x + 0.5;
-            const double e0 = s.ea[0] * px + r[0], e1 = s.ea[1] * px + r[1], e2 = s.ea[2] * px + r[2];
+            const double e0 = s.ea[0] * px + r[0], e1 = s.ea[1] * px + r[1],
+                         e2 = s.ea[2] * px + r[2];
             return (e0 > 0 || (e0 == 0 && s.tie[0])) && (e1 > 0 || (e1 == 0 && s.tie[1])) &&
                    (e2 > 0 || (e2 == 0 && s.tie[2]));
           };

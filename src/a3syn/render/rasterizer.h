@@ -23,15 +23,16 @@
 namespace a3syn {
 
 struct RasterOptions {
-  bool barycentrics = false;  //!< fill RasterBuffers::bary (costs one ray-triangle test per hit pixel)
+  bool barycentrics =
+      false;  //!< fill RasterBuffers::bary (costs one ray-triangle test per hit pixel)
 };
 
 struct RasterBuffers {
   int width = 0;
   int height = 0;
-  std::vector<float> depth;       //!< #pixels, row-major top row first; +inf where nothing
-  std::vector<int> mesh_id;       //!< #pixels, index into the meshes given, -1 for background
-  std::vector<int> triangle_id;   //!< #pixels, triangle index within that mesh, -1 for background
+  std::vector<float> depth;      //!< #pixels, row-major top row first; +inf where nothing
+  std::vector<int> mesh_id;      //!< #pixels, index into the meshes given, -1 for background
+  std::vector<int> triangle_id;  //!< #pixels, triangle index within that mesh, -1 for background
   //! #pixels when requested: (b1, b2) of the hit, point = (1-b1-b2) v0 + b1 v1 + b2 v2.
   std::vector<Vec2f> bary;
 

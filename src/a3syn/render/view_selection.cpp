@@ -11,21 +11,26 @@
 namespace a3syn {
 
 ViewStats view_stats(const RasterBuffers& alone, const RasterBuffers& with_scene, int object_mesh) {
-  if (alone.pixel_count() != with_scene.pixel_count()) throw InvalidInput("view stats: buffers of different sizes");
+  if (alone.pixel_count() != with_scene.pixel_count())
+    throw InvalidInput("view stats: buffers of different sizes");
   ViewStats s;
   for (std::size_t i = 0; i < alone.pixel_count(); ++i) {
     s.object_pixels += alone.mesh_id[i] >= 0;
     s.visible_pixels += with_scene.mesh_id[i] == object_mesh;
   }
-  s.visibility = s.object_pixels > 0 ? std::min(1.0, static_cast<double>(s.visible_pixels) / s.object_pixels) : 0.0;
+  s.visibility = s.object_pixels > 0
+                     ? std::min(1.0, static_cast<double>(s.visible_pixels) / s.object_pixels)
+                     : 0.0;
   s.occlusion = 1.0 - s.visibility;
   return s;
 }
 
 std::vector<ViewStats> view_stats(const TriangleMesh& object, const TriangleMesh* scene,
                                   const std::vector<Camera>& cameras) {
-  if (object.triangles.empty()) throw InvalidInput("view stats: the object mesh is empty (no triangles)");
-  if (scene && scene->triangles.empty()) throw InvalidInput("view stats: the scene mesh is empty (no triangles)");
+  if (object.triangles.empty())
+    throw InvalidInput("view stats: the object mesh is empty (no triangles)");
+  if (scene && scene->triangles.empty())
+    throw InvalidInput("view stats: the scene mesh is empty (no triangles)");
   std::vector<ViewStats> out(cameras.size());
   parallel_for(cameras.size(), [&](std::size_t b, std::size_t e) {
     for (std::size_t v = b; v < e; ++v) {
@@ -44,7 +49,8 @@ int choose_stage1_view(const std::vector<ViewStats>& stats, const Stage1Options&
   double least = 2;
   for (const ViewStats& s : stats)
     if (s.object_pixels > 0) least = std::min(least, s.occlusion);
-  if (least > 1) throw InvalidInput("no camera sees the object (" + std::to_string(stats.size()) + " views)");
+  if (least > 1)
+    throw InvalidInput("no camera sees the object (" + std::to_string(stats.size()) + " views)");
   int best = -1;
   for (std::size_t i = 0; i < stats.size(); ++i) {
     const ViewStats& s = stats[i];
@@ -54,11 +60,13 @@ int choose_stage1_view(const std::vector<ViewStats>& stats, const Stage1Options&
   return best;
 }
 
-std::vector<int> choose_stage2_views(const std::vector<ViewStats>& stats, int count, std::uint64_t seed) {
+std::vector<int> choose_stage2_views(const std::vector<ViewStats>& stats, int count,
+                                     std::uint64_t seed) {
   if (count < 0) throw InvalidInput("stage-2 view count must not be negative");
   std::vector<int> order(stats.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return stats[a].visibility > stats[b].visibility; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return stats[a].visibility > stats[b].visibility; });
   order.resize((order.size() + 1) / 2);
   std::erase_if(order, [&](int i) { return stats[i].object_pixels == 0; });
   // Partial Fisher-Yates with raw generator output (std::uniform_int_distribution differs

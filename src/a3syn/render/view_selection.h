@@ -19,7 +19,8 @@ struct ViewStats {
 };
 
 //! Stats from the object rendered alone and with the scene (object = mesh object_mesh).
-ViewStats view_stats(const RasterBuffers& object_alone, const RasterBuffers& with_scene, int object_mesh = 0);
+ViewStats view_stats(const RasterBuffers& object_alone, const RasterBuffers& with_scene,
+                     int object_mesh = 0);
 
 //! Stats of every camera (rendered in parallel). scene may be null (visibility 1 wherever
 //! the object shows). InvalidInput for an empty object or scene.
@@ -40,6 +41,7 @@ int choose_stage1_view(const std::vector<ViewStats>& stats, const Stage1Options&
 //! (ceil(n/2)), drop views that do not see the object, then draw `count` of them without
 //! replacement with a Mersenne Twister (mt19937_64) seeded by `seed` (the same on every
 //! platform). Fewer when fewer remain. Indices into stats, in draw order.
-std::vector<int> choose_stage2_views(const std::vector<ViewStats>& stats, int count = 4, std::uint64_t seed = 0);
+std::vector<int> choose_stage2_views(const std::vector<ViewStats>& stats, int count = 4,
+                                     std::uint64_t seed = 0);
 
 }  // namespace a3syn
