@@ -26,6 +26,7 @@ struct ScreenVertex {
 // plane of 1/depth over the image.
 struct Setup {
   double ea[3], eb[3], ec[3];
+  double inv_ea[3];  // 1 / ea (0 where ea is 0), for the span of a row
   bool tie[3];  // whether E_i == 0 counts as inside
   double wa, wb, wc;
   int x0, x1, y0, y1;  // inclusive pixel box
@@ -80,6 +81,7 @@ void setup_triangle(const Corner (&c)[3], std::uint32_t id, int width, int heigh
     s.ec[i] *= f;
     // Exactly one of the two triangles on either side of an edge gets the tie.
     s.tie[i] = s.ea[i] > 0 || (s.ea[i] == 0 && s.eb[i] > 0);
+    s.inv_ea[i] = s.ea[i] != 0 ? 1.0 / s.ea[i] : 0.0;
   }
   // 1/depth = sum_i E_i(p) w_i / |area|, linear in the image.
   const double inv = 1.0 / std::abs(area);
@@ -286,15 +288,15 @@ RasterBuffers rasterize(const std::vector<const TriangleMesh*>& meshes, const Ca
           const double py = y + 0.5;
           const double r[3] = {s.eb[0] * py + s.ec[0], s.eb[1] * py + s.ec[1],
                                s.eb[2] * py + s.ec[2]};
-          // Span of the row inside all three half-planes, widened by a pixel; the exact test
-          // below decides the ends.
+          // Span of the row inside all three half-planes, rounded outwards (floor of the start,
+          // ceil of the end); the exact test below decides the ends.
           double lo = s.x0, hi = s.x1;
           bool empty = false;
           for (int i = 0; i < 3; ++i) {
             if (s.ea[i] > 0)
-              lo = std::max(lo, std::floor(-r[i] / s.ea[i] - 0.5) - 1);
+              lo = std::max(lo, std::floor(-r[i] * s.inv_ea[i] - 0.5));
             else if (s.ea[i] < 0)
-              hi = std::min(hi, std::ceil(-r[i] / s.ea[i] - 0.5) + 1);
+              hi = std::min(hi, std::ceil(-r[i] * s.inv_ea[i] - 0.5));
             else if (r[i] < 0 || (r[i] == 0 && !s.tie[i]))
               empty = true;
           }
