@@ -1,5 +1,6 @@
 add_executable(a3syn
   main.cpp
+  cli_util.cpp
   cmd_inspect.cpp
   cmd_check.cpp
   cmd_skin.cpp

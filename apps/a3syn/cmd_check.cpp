@@ -1,7 +1,38 @@
-#include "commands.h"
+// a3syn check ASSET [--json]: the rig checks; exit 3 when any is FAIL.
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "a3syn/asset/load.h"
+#include "a3syn/asset/rig_checks.h"
+#include "a3syn/core/errors.h"
+#include "cli_util.h"
 
 namespace a3syn::cli {
 
-void register_check(CLI::App& /*app*/) {}
+void register_check(CLI::App& app) {
+  auto* cmd = app.add_subcommand("check", "verify a rig: weights, joints, hierarchy, bind pose (exit 3 on FAIL)");
+  static std::filesystem::path path;
+  static bool json = false;
+  cmd->add_option("ASSET", path, "glTF/GLB, FBX or COLLADA file")->required();
+  cmd->add_flag("--json", json, "print JSON instead of text");
+  cmd->callback([] {
+    const RiggedAsset a = load_asset(path);
+    const std::vector<CheckResult> results = check_rig(a);
+    if (json) {
+      nlohmann::json j = to_json(results);
+      j["file"] = path.string();
+      std::cout << j.dump(1) << "\n";
+    } else {
+      std::cout << path.string() << "\n";
+      for (const CheckResult& r : results)
+        std::cout << "  " << to_string(r.status) << "  " << r.name << ": " << r.message << "\n";
+    }
+    if (any_failed(results)) {
+      int fails = 0;
+      for (const CheckResult& r : results) fails += r.status == CheckStatus::Fail;
+      throw UnusableRig(path.string() + ": " + std::to_string(fails) + " check(s) failed");
+    }
+  });
+}
 
 }  // namespace a3syn::cli

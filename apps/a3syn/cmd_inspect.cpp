@@ -1,7 +1,111 @@
-#include "commands.h"
+// a3syn inspect ASSET [--json]: what is in a file, at a glance.
+#include <algorithm>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "a3syn/asset/load.h"
+#include "cli_util.h"
 
 namespace a3syn::cli {
 
-void register_inspect(CLI::App& /*app*/) {}
+namespace {
+
+int tree_depth(const RiggedAsset& a, int node) {
+  int d = 0;
+  for (int c : a.nodes[node].children) d = std::max(d, tree_depth(a, c));
+  return d + 1;
+}
+
+nlohmann::json describe(const RiggedAsset& a) {
+  nlohmann::json meshes = nlohmann::json::array();
+  std::size_t total_v = 0, total_f = 0;
+  for (std::size_t m = 0; m < a.meshes.size(); ++m) {
+    std::size_t v = 0, f = 0, targets = 0;
+    for (const Primitive& p : a.meshes[m].primitives) {
+      v += p.positions.size();
+      f += p.triangles.size();
+      targets = std::max(targets, p.targets.size());
+    }
+    total_v += v;
+    total_f += f;
+    meshes.push_back({{"index", m}, {"name", a.meshes[m].name}, {"primitives", a.meshes[m].primitives.size()},
+                      {"vertices", v}, {"triangles", f}, {"morph_targets", targets}});
+  }
+  nlohmann::json skins = nlohmann::json::array();
+  for (std::size_t s = 0; s < a.skins.size(); ++s) {
+    int depth = 0;
+    for (int j : a.skins[s].joints) {
+      // Depth of the joint tree: longest chain of joints below the skin's top joints.
+      int d = 0;
+      for (int p = j; p >= 0; p = a.nodes[p].parent)
+        if (std::find(a.skins[s].joints.begin(), a.skins[s].joints.end(), p) != a.skins[s].joints.end()) ++d;
+      depth = std::max(depth, d);
+    }
+    skins.push_back({{"index", s}, {"name", a.skins[s].name}, {"joints", a.skins[s].joints.size()}, {"depth", depth}});
+  }
+  nlohmann::json clips = nlohmann::json::array();
+  for (const Clip& c : a.clips)
+    clips.push_back({{"name", c.name}, {"duration", c.duration}, {"channels", c.channels.size()}});
+  nlohmann::json textures = nlohmann::json::array();
+  for (const Texture& t : a.textures)
+    textures.push_back({{"name", t.name}, {"width", t.width}, {"height", t.height}, {"mime_type", t.mime_type}});
+  int depth = 0;
+  for (int r : a.roots) depth = std::max(depth, tree_depth(a, r));
+  return {{"file", a.source.string()},
+          {"nodes", a.nodes.size()},
+          {"node_tree_depth", depth},
+          {"meshes", meshes},
+          {"vertices", total_v},
+          {"triangles", total_f},
+          {"skins", skins},
+          {"materials", a.materials.size()},
+          {"textures", textures},
+          {"clips", clips},
+          {"warnings", a.warnings}};
+}
+
+}  // namespace
+
+void register_inspect(CLI::App& app) {
+  auto* cmd = app.add_subcommand("inspect", "list meshes, skins, joints, clips and textures of an asset");
+  static std::filesystem::path path;
+  static bool json = false;
+  cmd->add_option("ASSET", path, "glTF/GLB, FBX or COLLADA file")->required();
+  cmd->add_flag("--json", json, "print JSON instead of text");
+  cmd->callback([] {
+    const RiggedAsset a = load_asset(path);
+    const nlohmann::json d = describe(a);
+    if (json) {
+      std::cout << d.dump(1) << "\n";
+      return;
+    }
+    std::cout << path.string() << "\n";
+    std::cout << "  nodes      " << d["nodes"] << " (tree depth " << d["node_tree_depth"] << ")\n";
+    std::cout << "  meshes     " << a.meshes.size() << ": " << d["vertices"] << " vertices, " << d["triangles"]
+              << " triangles\n";
+    for (const auto& m : d["meshes"])
+      std::cout << "    [" << m["index"] << "] " << m["name"].get<std::string>() << ": " << m["vertices"]
+                << " vertices, " << m["triangles"] << " triangles, " << m["primitives"] << " primitives"
+                << (m["morph_targets"].get<int>() ? ", " + m["morph_targets"].dump() + " morph targets" : "")
+                << "\n";
+    std::cout << "  skins      " << a.skins.size() << "\n";
+    for (const auto& s : d["skins"])
+      std::cout << "    [" << s["index"] << "] " << s["name"].get<std::string>() << ": " << s["joints"]
+                << " joints, depth " << s["depth"] << "\n";
+    std::cout << "  clips      " << a.clips.size() << "\n";
+    for (const auto& c : d["clips"]) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.3f s", c["duration"].get<double>());
+      std::cout << "    " << c["name"].get<std::string>() << "  " << buf << "\n";
+    }
+    std::cout << "  materials  " << a.materials.size() << "\n";
+    std::cout << "  textures   " << a.textures.size() << "\n";
+    for (const auto& t : d["textures"])
+      std::cout << "    " << t["name"].get<std::string>() << " " << t["width"] << "x" << t["height"] << " "
+                << t["mime_type"].get<std::string>() << "\n";
+    std::cout << "  warnings   " << a.warnings.size() << "\n";
+    for (const auto& w : a.warnings) std::cout << "    " << w << "\n";
+  });
+}
 
 }  // namespace a3syn::cli

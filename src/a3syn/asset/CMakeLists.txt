@@ -1,6 +1,7 @@
 # The plain data model, below the rig module (which reads it).
 add_library(a3syn_asset_model
   asset.cpp
+  asset_edit.cpp
   triangle_mesh.cpp
 )
 target_link_libraries(a3syn_asset_model PUBLIC a3syn_core PRIVATE a3syn_warnings)

@@ -1,0 +1,18 @@
+#pragma once
+// Small pieces every subcommand shares: messages that honour --quiet/--verbose, output paths.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "commands.h"
+
+namespace a3syn::cli {
+
+//! Progress / status line on stderr unless --quiet.
+void info(const std::string& line);
+//! Detail line on stderr with -v.
+void detail(const std::string& line);
+//! Refuses to write an output over one of the inputs (InvalidInput).
+void check_output_differs(const std::filesystem::path& out, const std::filesystem::path& in);
+
+}  // namespace a3syn::cli
