@@ -1,0 +1,101 @@
+// The subcommands as a user runs them: --help everywhere, the demo, inspect, check, skin.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "support/run_cli.h"
+#include "support/shared_data.h"
+
+namespace fs = std::filesystem;
+using a3syn::test::run_cli;
+
+namespace {
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+double max_vertex_error(const nlohmann::json& a, const nlohmann::json& b, double* diagonal) {
+  double err = 0.0;
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (const auto& mb : b["meshes"]) {
+    const nlohmann::json* ma = nullptr;
+    for (const auto& m : a["meshes"])
+      if (m["node"] == mb["node"]) ma = &m;
+    EXPECT_NE(ma, nullptr) << "mesh of node " << mb["node"] << " missing";
+    if (!ma) return 1e300;
+    EXPECT_EQ((*ma)["vertices"].size(), mb["vertices"].size());
+    for (std::size_t v = 0; v < mb["vertices"].size() && v < (*ma)["vertices"].size(); ++v)
+      for (int k = 0; k < 3; ++k) {
+        const double x = mb["vertices"][v][k].get<double>();
+        lo[k] = std::min(lo[k], x);
+        hi[k] = std::max(hi[k], x);
+        err = std::max(err, std::abs((*ma)["vertices"][v][k].get<double>() - x));
+      }
+  }
+  *diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                        (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  return err;
+}
+
+}  // namespace
+
+TEST(CliCommands, HelpOnEverySubcommand) {
+  for (const std::string sub : {"", "inspect", "check", "skin", "convert", "demo", "bench"}) {
+    const auto r = run_cli(sub + " --help");
+    EXPECT_EQ(r.exit_code, 0) << sub << ": " << r.err;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
+  }
+}
+
+TEST(CliCommands, DemoWritesAnAssetThatInspectsAndChecks) {
+  const fs::path d = temp_dir("a3syn_cli_demo");
+  const auto r = run_cli("demo -o '" + d.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_TRUE(fs::exists(d / "demo.glb"));
+  ASSERT_TRUE(fs::exists(d / "quadruped_rest.glb"));
+  const auto inspect = run_cli("inspect --json '" + (d / "demo.glb").string() + "'");
+  ASSERT_EQ(inspect.exit_code, 0) << inspect.err;
+  const auto j = nlohmann::json::parse(inspect.out);
+  EXPECT_EQ(j["skins"].size(), 1u);
+  EXPECT_GE(j["skins"][0]["joints"].get<int>(), 15);
+  EXPECT_GE(j["clips"].size(), 4u);
+  const auto check = run_cli("check '" + (d / "quadruped_rest.glb").string() + "'");
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+  EXPECT_EQ(check.out.find("FAIL"), std::string::npos) << check.out;
+  fs::remove_all(d);
+}
+
+TEST(CliCommands, SkinMatchesEverySharedReference) {
+  A3SYN_REQUIRE_SHARED();
+  const fs::path d = temp_dir("a3syn_cli_skin");
+  for (const auto& e : fs::directory_iterator(a3syn::test::shared_dir() / "reference")) {
+    const auto ref = nlohmann::json::parse(a3syn::test::slurp(e.path()));
+    const fs::path asset = a3syn::test::shared_dir() / "assets" / "rigs" / ref["asset"].get<std::string>();
+    const fs::path out = d / e.path().filename();
+    const auto r = run_cli("skin '" + asset.string() + "' --clip " + ref["clip"].get<std::string>() + " --time " +
+                           std::to_string(ref["time"].get<double>()) + " -o '" + out.string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto got = nlohmann::json::parse(a3syn::test::slurp(out));
+    double diagonal = 0;
+    const double err = max_vertex_error(got, ref, &diagonal);
+    EXPECT_LE(err, 1e-4 * diagonal) << e.path().filename() << ": max error " << err << " diagonal " << diagonal;
+    ASSERT_EQ(got["joints"].size(), ref["joints"].size());
+  }
+  fs::remove_all(d);
+}
+
+TEST(CliCommands, CheckPassesEverySharedRig) {
+  A3SYN_REQUIRE_SHARED();
+  for (const auto& e : fs::directory_iterator(a3syn::test::shared_dir() / "assets" / "rigs")) {
+    if (e.path().extension() != ".glb") continue;
+    const auto r = run_cli("check --json '" + e.path().string() + "'");
+    EXPECT_EQ(r.exit_code, 0) << e.path().filename() << "\n" << r.out << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_NE(j["status"], "FAIL") << e.path().filename();
+  }
+}
