@@ -13,6 +13,7 @@ add_library(a3syn_asset
   gltf_writer.cpp
   rig_checks.cpp
   example_quadruped.cpp
+  example_quadruped_clips.cpp
   example_scene.cpp
 )
 target_link_libraries(a3syn_asset
