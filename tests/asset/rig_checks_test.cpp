@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "a3syn/asset/example_quadruped.h"
+#include "a3syn/asset/gltf_reader.h"
 #include "a3syn/asset/rig_checks.h"
 #include "support/shared_data.h"
 
@@ -140,7 +141,7 @@ TEST(RigChecks, WrongInverseBindReportsItsError) {
   std::snprintf(expected, sizeof expected, "max error %.3g of the bbox diagonal %.3g", 0.1 / std::sqrt(L * L + 8 * r * r),
                 std::sqrt(L * L + 8 * r * r));
   EXPECT_TRUE(contains(c.message, expected)) << c.message << " (expected " << expected << ")";
-  EXPECT_TRUE(contains(c.message, "1 of 2 joints")) << c.message;
+  EXPECT_TRUE(contains(c.message, "1 of 2 influencing joints")) << c.message;
   EXPECT_FALSE(any_failed(rs));
 }
 
@@ -220,6 +221,23 @@ TEST(RigChecks, QuadrupedWithInjectedDefects) {
   EXPECT_TRUE(contains(find(rs, "uniform-scale").message, "spine3")) << dump(rs);
   EXPECT_EQ(find(rs, "bind-matches-rest").status, CheckStatus::Warn) << dump(rs);
   EXPECT_FALSE(any_failed(rs));
+}
+
+TEST(RigChecks, SharedRigsHaveNoFailure) {
+  A3SYN_REQUIRE_SHARED();
+  const auto dir = test::shared_dir() / "assets" / "rigs";
+  int rigs = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".glb" && entry.path().extension() != ".gltf") continue;
+    ++rigs;
+    const RiggedAsset a = read_gltf(entry.path());
+    const auto rs = check_rig(a);
+    std::cout << entry.path().filename().string() << " -> " << to_json(rs)["status"].get<std::string>() << "\n";
+    for (const auto& r : rs)
+      std::cout << "  " << to_string(r.status) << " " << r.name << ": " << r.message << "\n";
+    EXPECT_FALSE(any_failed(rs)) << entry.path() << "\n" << dump(rs);
+  }
+  EXPECT_EQ(rigs, 13);
 }
 
 }  // namespace

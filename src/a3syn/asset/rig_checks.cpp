@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <set>
 #include <nlohmann/json.hpp>
 
@@ -288,16 +289,14 @@ void report_weights(const RiggedAsset& a, const WeightStats& st, const RigCheckO
   } else {
     f.add("vertices-influenced", CheckStatus::Pass, "every skinned vertex has at least one influence");
   }
-  std::vector<std::string> idle;
-  std::size_t total = 0;
+  // Counted per joint node: skins sharing a skeleton (one per mesh part) count each bone once.
+  std::map<int, bool> node_used;
   for (std::size_t s = 0; s < a.skins.size(); ++s)
-    for (std::size_t j = 0; j < a.skins[s].joints.size(); ++j) {
-      ++total;
-      if (!st.used[s][j]) {
-        const int node = a.skins[s].joints[j];
-        idle.push_back(a.nodes[node].name.empty() ? "node " + std::to_string(node) : a.nodes[node].name);
-      }
-    }
+    for (std::size_t j = 0; j < a.skins[s].joints.size(); ++j) node_used[a.skins[s].joints[j]] |= st.used[s][j];
+  std::vector<std::string> idle;
+  const std::size_t total = node_used.size();
+  for (const auto& [node, used] : node_used)
+    if (!used) idle.push_back(a.nodes[node].name.empty() ? "node " + std::to_string(node) : a.nodes[node].name);
   // Joints without vertices are usually helpers (roots, IK targets, end bones): worth a note, not a warning.
   f.add("joints-used", CheckStatus::Pass,
         idle.empty() ? "all " + std::to_string(total) + " joints influence vertices"
@@ -380,20 +379,24 @@ void check_bind(const RiggedAsset& a, const RigCheckOptions& o, Findings& f) {
   }
   const double diag_node = std::max(bbox_diagonal(ref_node), 1e-12), diag_bind = std::max(bbox_diagonal(ref_bind), 1e-12);
   const double rel_node = err_node / diag_node, rel_bind = err_bind / diag_bind;
-  // Joints whose world * inverse bind is not the mesh node's world matrix: where a mismatch comes from.
+  // Influencing joints whose world * inverse bind is not the mesh node's world matrix: where a
+  // mismatch comes from.
   std::size_t off_joints = 0, joints = 0;
-  std::set<std::pair<int, int>> seen;
+  std::set<int> seen_slots;
   for (const auto& inst : d.instances) {
-    if (inst.skin < 0 || !seen.insert({inst.node, inst.skin}).second) continue;
-    const Skin& skin = a.skins[inst.skin];
-    for (std::size_t j = 0; j < skin.joints.size(); ++j) {
-      ++joints;
-      const Mat4 M = world[skin.joints[j]] * skin.inverse_bind[j];
-      const Mat4& W = world[inst.node];
-      const double rot = (M.topLeftCorner<3, 3>() - W.topLeftCorner<3, 3>()).cwiseAbs().maxCoeff();
-      const double tr = (M.topRightCorner<3, 1>() - W.topRightCorner<3, 1>()).norm() / diag_node;
-      if (rot > o.bind_tolerance || tr > o.bind_tolerance) ++off_joints;
-    }
+    if (inst.skin < 0) continue;
+    const Mat4& W = world[inst.node];
+    for (std::size_t g = inst.first_vertex; g < inst.first_vertex + inst.vertex_count; ++g)
+      for (int k = 0; k < d.influences; ++k) {
+        const int slot = d.slot[g * d.influences + k];
+        if (slot < 0 || !seen_slots.insert(slot).second) continue;
+        ++joints;
+        const Mat4 M = world[d.slot_node[slot]] * d.slot_inverse_bind[slot];
+        const double rot = (M.topLeftCorner<3, 3>() - W.topLeftCorner<3, 3>()).cwiseAbs().maxCoeff() /
+                           std::max(W.topLeftCorner<3, 3>().cwiseAbs().maxCoeff(), 1e-12);
+        const double tr = (M.topRightCorner<3, 1>() - W.topRightCorner<3, 1>()).norm() / diag_node;
+        if (rot > o.bind_tolerance || tr > o.bind_tolerance) ++off_joints;
+      }
   }
   const std::string counts = std::to_string(checked) + " vertices";
   if (rel_node <= o.bind_tolerance) {
@@ -408,7 +411,7 @@ void check_bind(const RiggedAsset& a, const RigCheckOptions& o, Findings& f) {
     f.add("bind-matches-rest", CheckStatus::Warn,
           "rest pose differs from the bind mesh: max error " + num(rel_node) + " of the bbox diagonal " + num(diag_node) +
               " (" + worst_at + "); " + std::to_string(off_joints) + " of " + std::to_string(joints) +
-              " joints have world * inverse bind != the mesh node's world");
+              " influencing joints have world * inverse bind != the mesh node's world");
   }
 }
 
