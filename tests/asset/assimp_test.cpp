@@ -1,1 +1,234 @@
+// assimp import: FBX and COLLADA files written in the test by assimp's own exporter (from a
+// GLB that the a3syn writer wrote and assimp's glTF importer read) load through
+// read_with_assimp and skin like their source.
 #include <gtest/gtest.h>
+
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <filesystem>
+#include <iostream>
+
+#include "a3syn/asset/assimp_reader.h"
+#include "a3syn/asset/gltf_reader.h"
+#include "a3syn/asset/gltf_writer.h"
+#include "a3syn/core/errors.h"
+#include "a3syn/core/file_io.h"
+#include "a3syn/rig/clip_sampling.h"
+#include "a3syn/rig/forward_kinematics.h"
+#include "a3syn/rig/lbs.h"
+#include "writer_fixtures.h"
+
+namespace a3syn {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path out_dir() {
+  const fs::path d = test::binary_dir() / "test_out" / "assimp";
+  fs::create_directories(d);
+  return d;
+}
+
+std::vector<Vec3> skin(const RiggedAsset& a, const RigState& state) {
+  return skin_asset(a, prepare_skinning(a), topological_order(a), state, Pose{});
+}
+
+//! The fixture as assimp's exporters can carry it: no morph targets (not exported) and a
+//! clip of LINEAR rotation and translation keys only (the FBX importer re-interpolates
+//! Euler curves, so the clip is compared at a key time, 0.5 s).
+RiggedAsset exportable_fixture() {
+  RiggedAsset a = test::two_bone_fixture();
+  a.meshes[0].primitives[0].targets.clear();
+  a.meshes[0].default_weights.clear();
+  Clip& clip = a.clips[0];
+  clip.samplers.resize(2);
+  clip.samplers[1].interpolation = Interpolation::Linear;
+  clip.samplers[1].input = {0.0, 0.5, 1.0};
+  clip.samplers[1].output = {0, 0.1, 0, 0.05, 0.2, 0, 0, 0.3, 0.1};
+  clip.channels = {{2, ChannelPath::Rotation, 0}, {1, ChannelPath::Translation, 1}};
+  return a;
+}
+
+//! Exports `glb` with assimp (glTF importer, then the given exporter) to `out`.
+//! Key times are rescaled to seconds first: assimp 5.2's FBX exporter writes ticks as if
+//! they were seconds (the glTF importer counts milliseconds).
+void assimp_convert(const fs::path& glb, const std::string& format, const fs::path& out, bool animations) {
+  Assimp::Importer importer;
+  const aiScene* imported = importer.ReadFile(glb.string(), 0);
+  ASSERT_NE(imported, nullptr) << importer.GetErrorString();
+  aiScene* scene = const_cast<aiScene*>(imported);
+  for (unsigned a = 0; a < scene->mNumAnimations; ++a) {
+    aiAnimation* an = scene->mAnimations[a];
+    const double tps = an->mTicksPerSecond > 0 ? an->mTicksPerSecond : 25.0;
+    for (unsigned c = 0; c < an->mNumChannels; ++c) {
+      aiNodeAnim* ch = an->mChannels[c];
+      for (unsigned k = 0; k < ch->mNumPositionKeys; ++k) ch->mPositionKeys[k].mTime /= tps;
+      for (unsigned k = 0; k < ch->mNumRotationKeys; ++k) ch->mRotationKeys[k].mTime /= tps;
+      for (unsigned k = 0; k < ch->mNumScalingKeys; ++k) ch->mScalingKeys[k].mTime /= tps;
+    }
+    an->mDuration /= tps;
+    an->mTicksPerSecond = 1.0;
+  }
+  // The importer keeps ownership; hiding the animations from the exporter is enough.
+  const unsigned kept = scene->mNumAnimations;
+  if (!animations) scene->mNumAnimations = 0;
+  Assimp::Exporter exporter;
+  const aiReturn rc = exporter.Export(scene, format, out.string());
+  scene->mNumAnimations = kept;
+  ASSERT_EQ(rc, AI_SUCCESS) << exporter.GetErrorString();
+}
+
+//! Formats re-index vertices (FBX splits them per corner), so vertices are compared through
+//! a map: each loaded vertex to the source vertices at its rest position (within `tol`);
+//! among coincident ones (seams) the best match in the second pose counts. Distances are
+//! over the source's bounding-box diagonal; `unmatched_source` counts source vertices with
+//! no loaded vertex within tol.
+struct Match {
+  double rest = 1e9, posed = 1e9;
+  std::size_t unmatched_source = 0;
+};
+
+Match compare(const std::vector<Vec3>& got_rest, const std::vector<Vec3>& got_posed, const std::vector<Vec3>& src_rest,
+              const std::vector<Vec3>& src_posed, double tol = 1e-4) {
+  Match m;
+  const double diag = std::max(bbox_diagonal(src_rest), 1e-12);
+  const double tol2 = (tol * diag) * (tol * diag);
+  std::vector<double> src_nearest(src_rest.size(), 1e300);
+  double worst_rest = 0, worst_posed = 0;
+  for (std::size_t i = 0; i < got_rest.size(); ++i) {
+    double nearest = 1e300, posed_nearest = 0, best_posed = 1e300;
+    for (std::size_t j = 0; j < src_rest.size(); ++j) {
+      const double d = (got_rest[i] - src_rest[j]).squaredNorm();
+      src_nearest[j] = std::min(src_nearest[j], d);
+      const double p = (got_posed[i] - src_posed[j]).squaredNorm();
+      if (d < nearest) {
+        nearest = d;
+        posed_nearest = p;
+      }
+      if (d <= tol2) best_posed = std::min(best_posed, p);
+    }
+    worst_rest = std::max(worst_rest, std::sqrt(nearest));
+    worst_posed = std::max(worst_posed, std::sqrt(best_posed < 1e300 ? best_posed : posed_nearest));
+  }
+  m.rest = worst_rest / diag;
+  m.posed = worst_posed / diag;
+  m.unmatched_source = static_cast<std::size_t>(
+      std::count_if(src_nearest.begin(), src_nearest.end(), [&](double d) { return d > tol2; }));
+  return m;
+}
+
+void expect_skins_like_source(const RiggedAsset& src, const std::string& stem, const std::string& format,
+                              const std::string& ext, bool expect_clip, double t) {
+  const fs::path glb = out_dir() / (stem + "_source.glb");
+  write_gltf(src, glb);
+  const fs::path file = out_dir() / (stem + ext);
+  assimp_convert(glb, format, file, expect_clip);
+  if (::testing::Test::HasFatalFailure()) return;
+  const RiggedAsset got = read_with_assimp(file);
+  ASSERT_FALSE(got.skins.empty()) << file;
+  const std::vector<Vec3> src_rest = skin(src, rest_state(src));
+  const std::vector<Vec3> got_rest = skin(got, rest_state(got));
+  std::cout << "[ " << format << " ] " << got.nodes.size() << " nodes, " << got.skins.size() << " skins, "
+            << got_rest.size() << " vertices (source " << src_rest.size() << "), " << got.clips.size() << " clips\n";
+  Match m = compare(got_rest, got_rest, src_rest, src_rest);
+  std::cout << "[ " << format << " ] rest pose: worst " << m.rest << " x diagonal, " << m.unmatched_source
+            << " source vertices unmatched\n";
+  EXPECT_LT(m.rest, 1e-4);
+  EXPECT_EQ(m.unmatched_source, 0u);
+  // An articulation by joint name checks weights and inverse binds beyond the rest pose.
+  Pose src_pose, got_pose;
+  src_pose.rotations.assign(src.nodes.size(), Vec3::Zero());
+  got_pose.rotations.assign(got.nodes.size(), Vec3::Zero());
+  // Only nodes whose names survive (FBX renames the root "RootNode").
+  for (std::size_t i = 0; i < src.nodes.size(); ++i)
+    for (std::size_t g = 0; g < got.nodes.size(); ++g)
+      if (got.nodes[g].name == src.nodes[i].name) {
+        src_pose.rotations[i] = 0.4 * Vec3(std::sin(1.3 * i + 0.1), std::cos(0.7 * i + 0.4), std::sin(2.1 * i + 1.0)).normalized();
+        got_pose.rotations[g] = src_pose.rotations[i];
+      }
+  const SkinningData got_data = prepare_skinning(got), src_data = prepare_skinning(src);
+  m = compare(got_rest, skin_asset(got, got_data, topological_order(got), rest_state(got), got_pose), src_rest,
+              skin_asset(src, src_data, topological_order(src), rest_state(src), src_pose));
+  std::cout << "[ " << format << " ] articulated by joint name: worst " << m.posed << " x diagonal\n";
+  EXPECT_LT(m.posed, 1e-4);
+  if (!src.clips.empty() && !got.clips.empty()) {
+    const Clip& clip = src.clips[0];
+    int gi = got.find_clip(clip.name);
+    if (gi < 0) gi = 0;
+    const std::vector<Vec3> got_posed = skin(got, sample_clip(got, got.clips[gi], t));
+    const std::vector<Vec3> src_posed = skin(src, sample_clip(src, clip, t));
+    m = compare(got_rest, got_posed, src_rest, src_posed);
+    std::cout << "[ " << format << " ] clip '" << got.clips[gi].name << "' at " << t << " s: worst " << m.posed
+              << " x diagonal\n";
+    if (expect_clip) {
+      EXPECT_LT(m.posed, 1e-4);
+    }
+  } else if (expect_clip) {
+    ADD_FAILURE() << format << ": the clip did not survive export and import";
+  }
+}
+
+int textured_materials(const RiggedAsset& a) {
+  return static_cast<int>(std::count_if(a.materials.begin(), a.materials.end(), [&](const Material& m) {
+    return m.base_color_texture >= 0 && m.base_color_texture < static_cast<int>(a.textures.size()) &&
+           a.textures[m.base_color_texture].width > 0;
+  }));
+}
+
+// "fbxa" is ASCII FBX: assimp 5.2 cannot re-import its own binary FBX ("FBX-Tokenize ...
+// block offset is out of range").
+TEST(AssimpReader, FbxOfFixtureSkinsLikeTheSource) {
+  expect_skins_like_source(exportable_fixture(), "fixture", "fbxa", ".fbx", true, 0.5);
+}
+
+// assimp 5.2's COLLADA exporter writes animations its importer rejects ("Unable to resolve
+// library reference ..._matrix-input"), so the COLLADA file carries the rig without clips.
+TEST(AssimpReader, ColladaOfFixtureSkinsLikeTheSource) {
+  expect_skins_like_source(exportable_fixture(), "fixture", "collada", ".dae", false, 0.5);
+}
+
+TEST(AssimpReader, MaterialsAndTexturesSurviveFbxAndCollada) {
+  const RiggedAsset src = exportable_fixture();
+  for (const auto& [format, ext] : {std::pair<std::string, std::string>{"fbxa", ".fbx"}, {"collada", ".dae"}}) {
+    SCOPED_TRACE(format);
+    const fs::path glb = out_dir() / "materials_source.glb";
+    write_gltf(src, glb);
+    const fs::path file = out_dir() / ("materials" + ext);
+    assimp_convert(glb, format, file, false);
+    const RiggedAsset got = read_with_assimp(file);
+    EXPECT_EQ(textured_materials(got), 1) << got.warnings.size() << " warnings";
+    bool found = false;
+    for (const Material& m : got.materials)
+      if ((m.base_color_factor.head<3>() - src.materials[0].base_color_factor.head<3>()).norm() < 1e-5) found = true;
+    // COLLADA's diffuse is a colour or a texture, never both: only FBX keeps the factor.
+    if (format == "fbxa") {
+      EXPECT_TRUE(found) << "base colour factor lost";
+    }
+  }
+}
+
+TEST(AssimpReader, SharedFoxAsFbxSkinsLikeTheSource) {
+  A3SYN_REQUIRE_SHARED();
+  const RiggedAsset src = read_gltf(test::shared_dir() / "assets" / "rigs" / "Fox.glb");
+  ASSERT_FALSE(src.clips.empty());
+  // A key time of the first clip (Fox's channels share their key times).
+  const auto& input = src.clips[0].samplers[0].input;
+  expect_skins_like_source(src, "fox", "fbxa", ".fbx", true, input[input.size() / 2]);
+}
+
+TEST(AssimpReader, GarbageFbxIsInvalidInputNamingTheFile) {
+  const fs::path file = out_dir() / "garbage.fbx";
+  const std::string junk = "this is not an FBX file at all\n\x01\x02\x03";
+  write_file_atomic(file, junk);
+  try {
+    read_with_assimp(file);
+    ADD_FAILURE() << "no exception";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace a3syn

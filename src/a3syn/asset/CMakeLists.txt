@@ -13,6 +13,7 @@ add_library(a3syn_asset
   gltf_accessor.cpp
   gltf_reader.cpp
   assimp_reader.cpp
+  assimp_textures.cpp
   load.cpp
   gltf_writer.cpp
   png_encode.cpp
