@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "a3syn/asset/gltf_reader.h"
@@ -80,16 +81,6 @@ RoundTrip round_trip(const RiggedAsset& src, const std::string& stem) {
   return r;
 }
 
-int validator_errors(const fs::path& file, std::string& summary) {
-  const test::ValidatorResult v = test::run_gltf_validator(file);
-  if (!v.available) return -1;
-  summary = v.output;
-  const auto j = nlohmann::json::parse(v.output, nullptr, false);
-  EXPECT_FALSE(j.is_discarded()) << file << ": " << v.output;
-  EXPECT_EQ(v.exit_code, 0) << file << ": " << v.output;
-  return j.is_discarded() ? 1 : j["errors"].get<int>();
-}
-
 TEST(GltfRoundTrip, FixtureReloadsToTheSameVertices) {
   const RoundTrip r = round_trip(test::two_bone_fixture(), "fixture");
   EXPECT_LT(r.rest, 1e-5);
@@ -114,7 +105,8 @@ TEST(GltfRoundTrip, SharedRigsValidateAndReloadToTheSameVertices) {
     if (e.path().extension() == ".glb") rigs.push_back(e.path());
   std::sort(rigs.begin(), rigs.end());
   EXPECT_EQ(rigs.size(), 13u);
-  bool validated = true;
+  std::vector<fs::path> written;
+  std::vector<std::string> lines;
   for (const fs::path& rig : rigs) {
     SCOPED_TRACE(rig.filename().string());
     const RiggedAsset src = read_gltf(rig);
@@ -122,19 +114,32 @@ TEST(GltfRoundTrip, SharedRigsValidateAndReloadToTheSameVertices) {
     EXPECT_LT(r.rest, 1e-5);
     EXPECT_LT(r.clip, 1e-5);
     EXPECT_LT(r.posed, 1e-5);
-    std::string summary, posed_summary;
-    const int errors = validator_errors(out_dir() / (rig.stem().string() + ".glb"), summary);
-    const int posed_errors = validator_errors(out_dir() / (rig.stem().string() + "_posed.glb"), posed_summary);
-    validated = validated && errors >= 0;
-    EXPECT_LE(errors, 0) << summary;
-    EXPECT_LE(posed_errors, 0) << posed_summary;
-    int warnings = -1;
-    if (errors >= 0) warnings = nlohmann::json::parse(summary)["warnings"];
-    std::cout << "[ rig ] " << rig.filename().string() << ": validator errors " << errors << " (posed " << posed_errors
-              << "), warnings " << warnings << "; rest " << r.rest << ", clip '" << r.clip_name << "' " << r.clip
-              << ", posed " << r.posed << " (x bbox diagonal)\n";
+    written.push_back(out_dir() / (rig.stem().string() + ".glb"));
+    written.push_back(out_dir() / (rig.stem().string() + "_posed.glb"));
+    std::ostringstream line;
+    line << rig.filename().string() << ": rest " << r.rest << ", clip '" << r.clip_name << "' " << r.clip << ", posed "
+         << r.posed << " (x bbox diagonal)";
+    lines.push_back(line.str());
   }
-  if (!validated) GTEST_SKIP() << test::run_gltf_validator("").reason << " (vertex round trips were checked)";
+  // One validator process for all files (node's start-up dominates otherwise).
+  const test::ValidatorResult v = test::run_gltf_validator(written);
+  std::istringstream out(v.output);
+  std::string json_line;
+  std::size_t i = 0;
+  while (v.available && std::getline(out, json_line)) {
+    const auto j = nlohmann::json::parse(json_line, nullptr, false);
+    ASSERT_FALSE(j.is_discarded()) << v.output;
+    ASSERT_LT(i, written.size());
+    EXPECT_EQ(j["file"], written[i].string());
+    EXPECT_EQ(j["errors"], 0) << json_line;
+    lines[i / 2] += (i % 2 ? ", posed file: " : "; validator: ") + std::to_string(j["errors"].get<int>()) +
+                    " errors, " + std::to_string(j["warnings"].get<int>()) + " warnings";
+    ++i;
+  }
+  for (const std::string& l : lines) std::cout << "[ rig ] " << l << "\n";
+  if (!v.available) GTEST_SKIP() << v.reason << " (vertex round trips were checked)";
+  EXPECT_EQ(i, written.size()) << v.output;
+  EXPECT_EQ(v.exit_code, 0) << v.output;
 }
 
 }  // namespace

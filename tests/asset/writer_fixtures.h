@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "a3syn/asset/asset.h"
 #include "support/shared_data.h"
@@ -154,8 +155,9 @@ struct ValidatorResult {
   std::string output;  //!< the validator's JSON summary
 };
 
-//! Runs tools/gltf-validate/validate.js on a file (set up by scripts/setup.sh).
-inline ValidatorResult run_gltf_validator(const std::filesystem::path& file) {
+//! Runs tools/gltf-validate/validate.js on files (set up by scripts/setup.sh); with several
+//! files the output has one JSON line per file, in order.
+inline ValidatorResult run_gltf_validator(const std::vector<std::filesystem::path>& files) {
   ValidatorResult r;
   const std::filesystem::path tool = source_dir() / "tools" / "gltf-validate";
   if (!std::filesystem::exists(tool / "node_modules" / "gltf-validator")) {
@@ -167,7 +169,9 @@ inline ValidatorResult run_gltf_validator(const std::filesystem::path& file) {
     return r;
   }
   r.available = true;
-  const std::string cmd = "node '" + (tool / "validate.js").string() + "' '" + file.string() + "' 2>&1";
+  std::string cmd = "node '" + (tool / "validate.js").string() + "'";
+  for (const auto& file : files) cmd += " '" + file.string() + "'";
+  cmd += " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) {
     r.exit_code = -1;
@@ -179,6 +183,10 @@ inline ValidatorResult run_gltf_validator(const std::filesystem::path& file) {
   const int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+inline ValidatorResult run_gltf_validator(const std::filesystem::path& file) {
+  return run_gltf_validator(std::vector<std::filesystem::path>{file});
 }
 
 }  // namespace a3syn::test
