@@ -218,6 +218,48 @@ TEST(AssimpReader, SharedFoxAsFbxSkinsLikeTheSource) {
   expect_skins_like_source(src, "fox", "fbxa", ".fbx", true, input[input.size() / 2]);
 }
 
+// Morph targets (aiAnimMesh) and morph channels: assimp reads glTF itself, so the full
+// fixture (morph with default weight 0.25, a weights channel) goes through read_with_assimp.
+TEST(AssimpReader, MorphTargetsOfAGlbReadByAssimp) {
+  const RiggedAsset src = test::two_bone_fixture();
+  const fs::path glb = out_dir() / "morph_source.glb";
+  write_gltf(src, glb);
+  const RiggedAsset got = read_with_assimp(glb);
+  std::size_t targets = 0;
+  for (const Mesh& m : got.meshes)
+    for (const Primitive& p : m.primitives) targets = std::max(targets, p.targets.size());
+  EXPECT_EQ(targets, 1u);
+  const std::vector<Vec3> src_rest = skin(src, rest_state(src));
+  const std::vector<Vec3> got_rest = skin(got, rest_state(got));
+  const Match m = compare(got_rest, got_rest, src_rest, src_rest);
+  std::cout << "[ glb via assimp ] rest pose with morph weight 0.25: worst " << m.rest << " x diagonal\n";
+  EXPECT_LT(m.rest, 1e-4);
+  EXPECT_EQ(m.unmatched_source, 0u);
+  bool weights_channel = false;
+  for (const Clip& c : got.clips)
+    for (const AnimationChannel& ch : c.channels) weights_channel = weights_channel || ch.path == ChannelPath::Weights;
+  EXPECT_TRUE(weights_channel) << "morph animation lost";
+}
+
+TEST(AssimpReader, ObjAndPlyMeshesRideTheirNode) {
+  const fs::path obj = out_dir() / "quad.obj";
+  write_file_atomic(obj, std::string("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n"));
+  const RiggedAsset a = read_with_assimp(obj);
+  ASSERT_EQ(a.meshes.size(), 1u);
+  EXPECT_TRUE(a.skins.empty());
+  EXPECT_EQ(a.meshes[0].primitives[0].triangles.size(), 2u);  // the quad, triangulated
+  const std::vector<Vec3> v = skin(a, rest_state(a));
+  ASSERT_EQ(v.size(), 4u);
+  EXPECT_NEAR(bbox_diagonal(v), std::sqrt(2.0), 1e-12);
+  const fs::path ply = out_dir() / "tri.ply";
+  write_file_atomic(ply, std::string("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                     "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                     "end_header\n0 0 0\n2 0 0\n0 2 0\n3 0 1 2\n"));
+  const RiggedAsset b = read_with_assimp(ply);
+  ASSERT_EQ(b.meshes.size(), 1u);
+  EXPECT_NEAR(bbox_diagonal(skin(b, rest_state(b))), std::sqrt(8.0), 1e-12);
+}
+
 TEST(AssimpReader, GarbageFbxIsInvalidInputNamingTheFile) {
   const fs::path file = out_dir() / "garbage.fbx";
   const std::string junk = "this is not an FBX file at all\n\x01\x02\x03";
