@@ -12,6 +12,9 @@ packages=(
 )
 missing=()
 for p in "${packages[@]}"; do
+  # Node from another source (nodesource bundles npm) satisfies nodejs/npm; Debian's npm
+  # package would conflict with it.
+  case "$p" in nodejs) command -v node >/dev/null 2>&1 && continue ;; npm) command -v npm >/dev/null 2>&1 && continue ;; esac
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if ((${#missing[@]})); then
