@@ -60,7 +60,9 @@ void register_demo(CLI::App& app) {
     merge_assets(combined, posed);
     const std::filesystem::path glb = out / "demo.glb";
     write_gltf(combined, glb);
-    info("wrote " + glb.string() + " (scene + quadruped posed with '" + clip + "' at " + std::to_string(time) + " s)");
+    char when[32];
+    std::snprintf(when, sizeof when, "%.2f s", time);
+    info("wrote " + glb.string() + " (scene + quadruped posed with '" + clip + "' at " + when + ")");
     write_gltf(rig, out / "quadruped_rest.glb");
     info("wrote " + (out / "quadruped_rest.glb").string());
 
