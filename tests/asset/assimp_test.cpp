@@ -128,6 +128,14 @@ void expect_skins_like_source(const RiggedAsset& src, const std::string& stem, c
   if (::testing::Test::HasFatalFailure()) return;
   const RiggedAsset got = read_with_assimp(file);
   ASSERT_FALSE(got.skins.empty()) << file;
+  // What `a3syn convert` does with it: the GLB of an assimp import passes the validator.
+  const fs::path converted = out_dir() / (stem + "_" + format + "_converted.glb");
+  write_gltf(got, converted);
+  const test::ValidatorResult v = test::run_gltf_validator(converted);
+  if (v.available) {
+    EXPECT_EQ(v.exit_code, 0) << v.output;
+    std::cout << "[ " << format << " ] converted GLB validator: " << v.output.substr(0, 60) << "\n";
+  }
   const std::vector<Vec3> src_rest = skin(src, rest_state(src));
   const std::vector<Vec3> got_rest = skin(got, rest_state(got));
   std::cout << "[ " << format << " ] " << got.nodes.size() << " nodes, " << got.skins.size() << " skins, "
