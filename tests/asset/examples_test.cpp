@@ -28,12 +28,15 @@ double signed_volume(const std::vector<Vec3>& v, const std::vector<Vec3i>& tris)
 
 //! Every directed edge must meet its opposite exactly once: closed and consistently oriented.
 //! With weld, vertices are merged by exact position first (colour seams duplicate vertices).
-std::size_t unmatched_edges(const std::vector<Vec3>& v, const std::vector<Vec3i>& tris, bool weld = false) {
+std::size_t unmatched_edges(const std::vector<Vec3>& v, const std::vector<Vec3i>& tris,
+                            bool weld = false) {
   std::map<std::tuple<double, double, double>, int> welded;
   std::vector<int> id(v.size());
   for (std::size_t i = 0; i < v.size(); ++i)
-    id[i] = weld ? welded.try_emplace({v[i].x(), v[i].y(), v[i].z()}, static_cast<int>(welded.size())).first->second
-                 : static_cast<int>(i);
+    id[i] =
+        weld ? welded.try_emplace({v[i].x(), v[i].y(), v[i].z()}, static_cast<int>(welded.size()))
+                   .first->second
+             : static_cast<int>(i);
   std::map<std::pair<int, int>, int> edges;
   for (const Vec3i& t : tris)
     for (int k = 0; k < 3; ++k) ++edges[{id[t[k]], id[t[(k + 1) % 3]]}];
@@ -47,7 +50,8 @@ std::size_t unmatched_edges(const std::vector<Vec3>& v, const std::vector<Vec3i>
 
 double min_triangle_area(const std::vector<Vec3>& v, const std::vector<Vec3i>& tris) {
   double m = INFINITY;
-  for (const Vec3i& t : tris) m = std::min(m, 0.5 * (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]).norm());
+  for (const Vec3i& t : tris)
+    m = std::min(m, 0.5 * (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]).norm());
   return m;
 }
 
@@ -78,7 +82,8 @@ double min_y(const std::vector<Vec3>& v) {
 }
 
 //! Global vertices whose largest weight is on one of these joints.
-std::vector<std::size_t> vertices_of(const RiggedAsset& a, const SkinningData& d, const std::set<std::string>& joints) {
+std::vector<std::size_t> vertices_of(const RiggedAsset& a, const SkinningData& d,
+                                     const std::set<std::string>& joints) {
   std::vector<std::size_t> out;
   for (std::size_t v = 0; v < d.vertex_count(); ++v) {
     int best = 0;
@@ -112,8 +117,9 @@ TEST_F(Quadruped, HasAboutTwentyJointsInOneTree) {
   const RiggedAsset& a = *asset_;
   ASSERT_EQ(a.skins.size(), 1u);
   const Skin& skin = a.skins[0];
-  std::cout << "quadruped: " << skin.joints.size() << " joints, " << data_->vertex_count() << " vertices, "
-            << data_->triangles.size() << " triangles, " << a.clips.size() << " clips\n";
+  std::cout << "quadruped: " << skin.joints.size() << " joints, " << data_->vertex_count()
+            << " vertices, " << data_->triangles.size() << " triangles, " << a.clips.size()
+            << " clips\n";
   EXPECT_GE(skin.joints.size(), 18u);
   EXPECT_LE(skin.joints.size(), 24u);
   std::set<std::string> names;
@@ -124,19 +130,22 @@ TEST_F(Quadruped, HasAboutTwentyJointsInOneTree) {
     if (p < 0) {
       ++roots;
     } else {
-      EXPECT_NE(std::find(skin.joints.begin(), skin.joints.end(), p), skin.joints.end()) << a.nodes[j].name;
+      EXPECT_NE(std::find(skin.joints.begin(), skin.joints.end(), p), skin.joints.end())
+          << a.nodes[j].name;
     }
   }
   EXPECT_EQ(names.size(), skin.joints.size()) << "joint names are unique";
   EXPECT_EQ(roots, 1);
-  for (const char* n : {"hips", "spine1", "spine2", "spine3", "neck", "head", "tail1", "tail2", "tail3", "hind_upper_L",
-                        "hind_lower_L", "hind_foot_L", "front_upper_R", "front_lower_R", "front_foot_R"})
+  for (const char* n : {"hips", "spine1", "spine2", "spine3", "neck", "head", "tail1", "tail2",
+                        "tail3", "hind_upper_L", "hind_lower_L", "hind_foot_L", "front_upper_R",
+                        "front_lower_R", "front_foot_R"})
     EXPECT_TRUE(names.count(n)) << n;
   // Inverse binds are the inverses of the rest world matrices.
   const Posed rest = pose_at(a, *data_, "", 0);
   for (std::size_t j = 0; j < skin.joints.size(); ++j)
     EXPECT_TRUE((rest.world[skin.joints[j]] * skin.inverse_bind[j]).isIdentity(1e-12)) << j;
-  // Rest rotations are not all identity: a fixture that exercises rotations "after the rest rotation".
+  // Rest rotations are not all identity: a fixture that exercises rotations "after the rest
+  // rotation".
   int rotated = 0;
   for (int j : skin.joints) rotated += a.nodes[j].rotation.angularDistance(Quat::Identity()) > 0.1;
   EXPECT_GT(rotated, 10);
@@ -179,7 +188,8 @@ TEST_F(Quadruped, ClosedOutwardMeshWithThreeColours) {
   const RiggedAsset& a = *asset_;
   ASSERT_EQ(a.meshes[0].primitives.size(), 3u);
   std::set<std::tuple<double, double, double>> colours;
-  for (const Material& m : a.materials) colours.insert({m.base_color_factor[0], m.base_color_factor[1], m.base_color_factor[2]});
+  for (const Material& m : a.materials)
+    colours.insert({m.base_color_factor[0], m.base_color_factor[1], m.base_color_factor[2]});
   EXPECT_EQ(colours.size(), 3u);
   for (const Primitive& p : a.meshes[0].primitives) EXPECT_FALSE(p.triangles.empty());
   const Posed rest = pose_at(a, *data_, "", 0);
@@ -192,7 +202,8 @@ TEST_F(Quadruped, ClosedOutwardMeshWithThreeColours) {
   int agree = 0, total = 0;
   for (const Primitive& p : a.meshes[0].primitives)
     for (const Vec3i& t : p.triangles) {
-      const Vec3 n = (p.positions[t[1]] - p.positions[t[0]]).cross(p.positions[t[2]] - p.positions[t[0]]);
+      const Vec3 n =
+          (p.positions[t[1]] - p.positions[t[0]]).cross(p.positions[t[2]] - p.positions[t[0]]);
       for (int k = 0; k < 3; ++k) agree += n.dot(p.normals[t[k]]) > 0;
       total += 3;
     }
@@ -205,13 +216,15 @@ TEST(QuadrupedSize, NoseToTailBaseIsBodyLengthFeetOnGroundFacingPlusZ) {
     o.body_length = L;
     o.ring_segments = 8;
     const RiggedAsset a = make_example_quadruped(o);
+    EXPECT_FALSE(any_failed(check_rig(a))) << L;
     const SkinningData d = prepare_skinning(a);
     const Posed rest = pose_at(a, d, "", 0);
     double max_z = -INFINITY;
     for (const Vec3& p : rest.vertices) max_z = std::max(max_z, p.z());
     EXPECT_NEAR(max_z - position(rest, joint_node(a, "tail1")).z(), L, 1e-9 * L);
     EXPECT_NEAR(min_y(rest.vertices), 0.0, 1e-9 * L);
-    EXPECT_GT(position(rest, joint_node(a, "head")).z(), position(rest, joint_node(a, "hips")).z() + 0.3 * L);
+    EXPECT_GT(position(rest, joint_node(a, "head")).z(),
+              position(rest, joint_node(a, "hips")).z() + 0.3 * L);
     // The lowest points belong to the feet.
     const auto feet = vertices_of(a, d, {kFeet[0], kFeet[1], kFeet[2], kFeet[3]});
     double feet_min = INFINITY, other_min = INFINITY;
@@ -240,7 +253,9 @@ TEST_F(Quadruped, HasTheFourClips) {
     }
     // No part of the body sinks into the ground at any time.
     double lowest = INFINITY;
-    for (int i = 0; i <= 40; ++i) lowest = std::min(lowest, min_y(pose_at(*asset_, *data_, name, clip.duration * i / 40).vertices));
+    for (int i = 0; i <= 40; ++i)
+      lowest =
+          std::min(lowest, min_y(pose_at(*asset_, *data_, name, clip.duration * i / 40).vertices));
     std::cout << name << ": duration " << clip.duration << " s, lowest vertex " << lowest << " m\n";
     EXPECT_GT(lowest, -0.015) << name;
   }
@@ -249,7 +264,8 @@ TEST_F(Quadruped, HasTheFourClips) {
   for (const char* name : {"graze", "sit", "jump"}) {
     const Posed p = pose_at(*asset_, *data_, name, 0);
     double e = 0;
-    for (std::size_t v = 0; v < p.vertices.size(); ++v) e = std::max(e, (p.vertices[v] - rest.vertices[v]).norm());
+    for (std::size_t v = 0; v < p.vertices.size(); ++v)
+      e = std::max(e, (p.vertices[v] - rest.vertices[v]).norm());
     EXPECT_LT(e, 1e-9) << name;
   }
 }
@@ -259,7 +275,8 @@ TEST_F(Quadruped, WalkLoopsAndMovesFeetAlternately) {
   const double T = a.clips[a.find_clip("walk")].duration;
   const Posed p0 = pose_at(a, *data_, "walk", 0), p1 = pose_at(a, *data_, "walk", T);
   double loop = 0;
-  for (std::size_t v = 0; v < p0.vertices.size(); ++v) loop = std::max(loop, (p0.vertices[v] - p1.vertices[v]).norm());
+  for (std::size_t v = 0; v < p0.vertices.size(); ++v)
+    loop = std::max(loop, (p0.vertices[v] - p1.vertices[v]).norm());
   EXPECT_LT(loop, 1e-9);
   const Posed rest = pose_at(a, *data_, "", 0);
   const int n = 60;
@@ -279,7 +296,9 @@ TEST_F(Quadruped, WalkLoopsAndMovesFeetAlternately) {
     double mu = 0, mw = 0;
     for (int i = 0; i < n; ++i) mu += u[i] / n, mw += w[i] / n;
     double c = 0, su = 0, sw = 0;
-    for (int i = 0; i < n; ++i) c += (u[i] - mu) * (w[i] - mw), su += (u[i] - mu) * (u[i] - mu), sw += (w[i] - mw) * (w[i] - mw);
+    for (int i = 0; i < n; ++i)
+      c += (u[i] - mu) * (w[i] - mw), su += (u[i] - mu) * (u[i] - mu),
+          sw += (w[i] - mw) * (w[i] - mw);
     return c / std::sqrt(su * sw);
   };
   const double hind = corr(z[0], z[1]), front = corr(z[2], z[3]);
@@ -290,7 +309,8 @@ TEST_F(Quadruped, WalkLoopsAndMovesFeetAlternately) {
   for (int f = 0; f < 4; ++f) {
     const double rest_y = position(rest, joint_node(a, kFeet[f])).y();
     const double lift = *std::max_element(y[f].begin(), y[f].end()) - rest_y;
-    const double swing = *std::max_element(z[f].begin(), z[f].end()) - *std::min_element(z[f].begin(), z[f].end());
+    const double swing =
+        *std::max_element(z[f].begin(), z[f].end()) - *std::min_element(z[f].begin(), z[f].end());
     EXPECT_GT(lift, 0.03) << kFeet[f];
     EXPECT_GT(swing, 0.1) << kFeet[f];
   }
@@ -303,26 +323,33 @@ TEST_F(Quadruped, GrazeLowersTheHeadToTheGround) {
   const Posed down = pose_at(a, *data_, "graze", 1.5);
   EXPECT_LT(position(down, head).y(), position(rest, head).y() - 0.25);
   double head_low = INFINITY;
-  for (std::size_t v : vertices_of(a, *data_, {"head"})) head_low = std::min(head_low, down.vertices[v].y());
-  std::cout << "graze: head joint " << position(rest, head).y() << " -> " << position(down, head).y()
-            << " m, lowest head vertex " << head_low << " m\n";
+  for (std::size_t v : vertices_of(a, *data_, {"head"}))
+    head_low = std::min(head_low, down.vertices[v].y());
+  std::cout << "graze: head joint " << position(rest, head).y() << " -> "
+            << position(down, head).y() << " m, lowest head vertex " << head_low << " m\n";
   EXPECT_LT(head_low, 0.12);
   EXPECT_GT(head_low, -0.01);
-  for (const char* f : kFeet) EXPECT_LT((position(down, joint_node(a, f)) - position(rest, joint_node(a, f))).norm(), 1e-3) << f;
+  for (const char* f : kFeet)
+    EXPECT_LT((position(down, joint_node(a, f)) - position(rest, joint_node(a, f))).norm(), 1e-3)
+        << f;
 }
 
 TEST_F(Quadruped, SitLowersTheRearOnFoldedHindLegs) {
   const RiggedAsset& a = *asset_;
   const Posed rest = pose_at(a, *data_, "", 0);
   const Posed sat = pose_at(a, *data_, "sit", a.clips[a.find_clip("sit")].duration);
-  const int hips = joint_node(a, "hips"), tail = joint_node(a, "tail1"), head = joint_node(a, "head");
-  std::cout << "sit: hips " << position(rest, hips).y() << " -> " << position(sat, hips).y() << " m\n";
+  const int hips = joint_node(a, "hips"), tail = joint_node(a, "tail1"),
+            head = joint_node(a, "head");
+  std::cout << "sit: hips " << position(rest, hips).y() << " -> " << position(sat, hips).y()
+            << " m\n";
   EXPECT_LT(position(sat, hips).y(), position(rest, hips).y() - 0.15);
   EXPECT_LT(position(sat, tail).y(), position(rest, tail).y() - 0.2);
   EXPECT_GT(position(sat, head).y(), position(rest, head).y() - 0.05);  // head stays up
   for (const char* f : {"front_foot_L", "front_foot_R"})
-    EXPECT_LT((position(sat, joint_node(a, f)) - position(rest, joint_node(a, f))).norm(), 0.03) << f;
-  for (const char* f : {"hind_foot_L", "hind_foot_R"}) EXPECT_LT(position(sat, joint_node(a, f)).y(), 0.06) << f;
+    EXPECT_LT((position(sat, joint_node(a, f)) - position(rest, joint_node(a, f))).norm(), 0.03)
+        << f;
+  for (const char* f : {"hind_foot_L", "hind_foot_R"})
+    EXPECT_LT(position(sat, joint_node(a, f)).y(), 0.06) << f;
   // The rear comes close to the ground.
   double rump = INFINITY;
   for (std::size_t v : vertices_of(a, *data_, {"hips"})) rump = std::min(rump, sat.vertices[v].y());
@@ -332,7 +359,8 @@ TEST_F(Quadruped, SitLowersTheRearOnFoldedHindLegs) {
 TEST_F(Quadruped, JumpLeavesTheGroundAtMidTime) {
   const RiggedAsset& a = *asset_;
   const double T = a.clips[a.find_clip("jump")].duration;
-  const Posed start = pose_at(a, *data_, "jump", 0), mid = pose_at(a, *data_, "jump", T / 2), end = pose_at(a, *data_, "jump", T);
+  const Posed start = pose_at(a, *data_, "jump", 0), mid = pose_at(a, *data_, "jump", T / 2),
+              end = pose_at(a, *data_, "jump", T);
   std::cout << "jump: lowest vertex at mid-time " << min_y(mid.vertices) << " m\n";
   EXPECT_NEAR(min_y(start.vertices), 0.0, 1e-9);
   EXPECT_GT(min_y(mid.vertices), 0.1);
@@ -348,16 +376,19 @@ TEST(TwoBoneCylinder, BendsAtTheJoint) {
   const RiggedAsset a = make_two_bone_cylinder(L, r);
   ASSERT_EQ(a.skins.size(), 1u);
   EXPECT_EQ(a.skins[0].joints.size(), 2u);
-  for (const auto& c : check_rig(a)) EXPECT_EQ(c.status, CheckStatus::Pass) << c.name << ": " << c.message;
+  for (const auto& c : check_rig(a))
+    EXPECT_EQ(c.status, CheckStatus::Pass) << c.name << ": " << c.message;
   const SkinningData d = prepare_skinning(a);
   const Posed rest = pose_at(a, d, "", 0), bent = pose_at(a, d, "bend", 1.0);
   const auto& tris = d.triangles;
   EXPECT_EQ(unmatched_edges(rest.vertices, tris), 0u);
-  EXPECT_NEAR(signed_volume(rest.vertices, tris), 6 * r * r * std::sin(std::numbers::pi / 6) * L, 1e-9);  // 12-gon prism
+  EXPECT_NEAR(signed_volume(rest.vertices, tris), 6 * r * r * std::sin(std::numbers::pi / 6) * L,
+              1e-9);  // 12-gon prism
   // The top centre swings around the joint at (0, L/2, 0) by 90 degrees about +z.
   const std::size_t top = rest.vertices.size() - 1;
   ASSERT_TRUE(rest.vertices[top].isApprox(Vec3(0, L, 0)));
-  EXPECT_TRUE(bent.vertices[top].isApprox(Vec3(-L / 2, L / 2, 0), 1e-9)) << bent.vertices[top].transpose();
+  EXPECT_TRUE(bent.vertices[top].isApprox(Vec3(-L / 2, L / 2, 0), 1e-9))
+      << bent.vertices[top].transpose();
   // The bottom stays.
   EXPECT_TRUE(bent.vertices[top - 1].isApprox(Vec3(0, 0, 0)));
 }
@@ -368,12 +399,16 @@ void expect_valid(const TriangleMesh& m, const std::string& what) {
   ASSERT_EQ(m.triangle_material.size(), m.triangles.size()) << what;
   ASSERT_FALSE(m.materials.empty()) << what;
   for (const Vec3i& t : m.triangles)
-    for (int k = 0; k < 3; ++k) ASSERT_TRUE(t[k] >= 0 && t[k] < static_cast<int>(m.vertices.size())) << what;
-  for (int mat : m.triangle_material) ASSERT_TRUE(mat >= 0 && mat < static_cast<int>(m.materials.size())) << what;
-  EXPECT_GT(min_triangle_area(m.vertices, m.triangles), 1e-8) << what << " has a degenerate triangle";
+    for (int k = 0; k < 3; ++k)
+      ASSERT_TRUE(t[k] >= 0 && t[k] < static_cast<int>(m.vertices.size())) << what;
+  for (int mat : m.triangle_material)
+    ASSERT_TRUE(mat >= 0 && mat < static_cast<int>(m.materials.size())) << what;
+  EXPECT_GT(min_triangle_area(m.vertices, m.triangles), 1e-8)
+      << what << " has a degenerate triangle";
 }
 
-void expect_closed_solid(const TriangleMesh& m, double volume, double tol, const std::string& what) {
+void expect_closed_solid(const TriangleMesh& m, double volume, double tol,
+                         const std::string& what) {
   expect_valid(m, what);
   EXPECT_EQ(unmatched_edges(m.vertices, m.triangles), 0u) << what;
   const double v = signed_volume(m.vertices, m.triangles);
@@ -398,7 +433,8 @@ TEST(SceneKit, GroundFacesUp) {
 }
 
 TEST(SceneKit, PropsAreClosedOutwardSolids) {
-  expect_closed_solid(make_box(Vec3(-1, 0, 0), Vec3(1, 0.5, 2), Vec4(1, 0, 0, 1)), 2.0, 1e-12, "box");
+  expect_closed_solid(make_box(Vec3(-1, 0, 0), Vec3(1, 0.5, 2), Vec4(1, 0, 0, 1)), 2.0, 1e-12,
+                      "box");
   const int n = 4;
   const double h = 0.17, dpt = 0.3, w = 1.2;
   expect_closed_solid(make_stairs(n, h, dpt, w), w * dpt * h * n * (n + 1) / 2, 1e-12, "stairs");
@@ -407,7 +443,8 @@ TEST(SceneKit, PropsAreClosedOutwardSolids) {
   expect_closed_solid(make_chair(), 0, 0, "chair");
   expect_closed_solid(make_fence(3.0), 0, 0, "fence");
   const double H = 3.0, R = 0.25;
-  expect_closed_solid(make_tree_trunk(H, R), 12 * R * R * std::sin(2 * std::numbers::pi / 24) * H, 1e-12, "tree trunk");
+  expect_closed_solid(make_tree_trunk(H, R), 12 * R * R * std::sin(2 * std::numbers::pi / 24) * H,
+                      1e-12, "tree trunk");
   // The stairs' top tread is at steps * step height.
   double top = 0;
   for (const Vec3& v : make_stairs(n, h, dpt, w).vertices) top = std::max(top, v.y());
@@ -419,7 +456,8 @@ TEST(SceneKit, ExampleScenesAreGroundPlusProp) {
   for (const std::string& name : example_scene_names()) {
     const TriangleMesh s = make_example_scene(name);
     expect_valid(s, name);
-    EXPECT_GE(bbox_diagonal(s.vertices), 10.0 * std::sqrt(2.0)) << name << " includes the 10 m ground";
+    EXPECT_GE(bbox_diagonal(s.vertices), 10.0 * std::sqrt(2.0))
+        << name << " includes the 10 m ground";
     if (name == "meadow") {
       EXPECT_EQ(s.triangles.size(), ground);
     } else {
@@ -433,7 +471,8 @@ TEST(SceneKit, ExampleScenesAreGroundPlusProp) {
   } catch (const InvalidInput& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("volcano"), std::string::npos) << msg;
-    for (const std::string& name : example_scene_names()) EXPECT_NE(msg.find(name), std::string::npos) << msg;
+    for (const std::string& name : example_scene_names())
+      EXPECT_NE(msg.find(name), std::string::npos) << msg;
   }
 }
 

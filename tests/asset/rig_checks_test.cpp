@@ -23,11 +23,14 @@ const CheckResult& find(const std::vector<CheckResult>& rs, const std::string& n
   return missing;
 }
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
 
 std::string dump(const std::vector<CheckResult>& rs) {
   std::string s;
-  for (const auto& r : rs) s += std::string(to_string(r.status)) + " " + r.name + ": " + r.message + "\n";
+  for (const auto& r : rs)
+    s += std::string(to_string(r.status)) + " " + r.name + ": " + r.message + "\n";
   return s;
 }
 
@@ -35,9 +38,9 @@ Primitive& prim(RiggedAsset& a) { return a.meshes[0].primitives[0]; }
 
 TEST(RigChecks, CleanRigPassesEverything) {
   const auto rs = check_rig(make_two_bone_cylinder());
-  for (const char* name : {"hierarchy", "skin-references", "weights-finite", "weights-non-negative", "joint-indices",
-                           "weights-normalised", "vertices-influenced", "joints-used", "inverse-binds", "uniform-scale",
-                           "bind-matches-rest"})
+  for (const char* name : {"hierarchy", "skin-references", "weights-finite", "weights-non-negative",
+                           "joint-indices", "weights-normalised", "vertices-influenced",
+                           "joints-used", "inverse-binds", "uniform-scale", "bind-matches-rest"})
     EXPECT_EQ(find(rs, name).status, CheckStatus::Pass) << dump(rs);
   EXPECT_FALSE(any_failed(rs));
   const nlohmann::json j = to_json(rs);
@@ -101,7 +104,8 @@ TEST(RigChecks, InconsistentChildrenWarn) {
 
 TEST(RigChecks, UnnormalisedRowWarnsWithTheWorstRow) {
   RiggedAsset a = make_two_bone_cylinder();
-  for (int k = 0; k < 4; ++k) prim(a).weights[4 * 40 + k] *= 0.9f;  // a mid-cylinder row sums to 0.9
+  for (int k = 0; k < 4; ++k)
+    prim(a).weights[4 * 40 + k] *= 0.9f;  // a mid-cylinder row sums to 0.9
   for (int k = 0; k < 4; ++k) prim(a).weights[4 * 41 + k] *= 0.95f;
   const auto rs = check_rig(a);
   const auto& r = find(rs, "weights-normalised");
@@ -138,8 +142,8 @@ TEST(RigChecks, WrongInverseBindReportsItsError) {
   // Vertices weighted fully to bone1 move by exactly 0.1 m; the bind mesh's diagonal is
   // sqrt(L^2 + 8 r^2) (a 12-gon spans 2r in x and z).
   char expected[64];
-  std::snprintf(expected, sizeof expected, "max error %.3g of the bbox diagonal %.3g", 0.1 / std::sqrt(L * L + 8 * r * r),
-                std::sqrt(L * L + 8 * r * r));
+  std::snprintf(expected, sizeof expected, "max error %.3g of the bbox diagonal %.3g",
+                0.1 / std::sqrt(L * L + 8 * r * r), std::sqrt(L * L + 8 * r * r));
   EXPECT_TRUE(contains(c.message, expected)) << c.message << " (expected " << expected << ")";
   EXPECT_TRUE(contains(c.message, "1 of 2 influencing joints")) << c.message;
   EXPECT_FALSE(any_failed(rs));
@@ -217,7 +221,8 @@ TEST(RigChecks, QuadrupedWithInjectedDefects) {
   a.nodes[3].scale = Vec3(1, 1, 1.5);
   const auto rs = check_rig(a);
   EXPECT_EQ(find(rs, "weights-normalised").status, CheckStatus::Warn);
-  EXPECT_TRUE(contains(find(rs, "weights-normalised").message, "primitive 1 vertex 10")) << dump(rs);
+  EXPECT_TRUE(contains(find(rs, "weights-normalised").message, "primitive 1 vertex 10"))
+      << dump(rs);
   EXPECT_TRUE(contains(find(rs, "uniform-scale").message, "spine3")) << dump(rs);
   EXPECT_EQ(find(rs, "bind-matches-rest").status, CheckStatus::Warn) << dump(rs);
   EXPECT_FALSE(any_failed(rs));
@@ -232,7 +237,8 @@ TEST(RigChecks, SharedRigsHaveNoFailure) {
     ++rigs;
     const RiggedAsset a = read_gltf(entry.path());
     const auto rs = check_rig(a);
-    std::cout << entry.path().filename().string() << " -> " << to_json(rs)["status"].get<std::string>() << "\n";
+    std::cout << entry.path().filename().string() << " -> "
+              << to_json(rs)["status"].get<std::string>() << "\n";
     for (const auto& r : rs)
       std::cout << "  " << to_string(r.status) << " " << r.name << ": " << r.message << "\n";
     EXPECT_FALSE(any_failed(rs)) << entry.path() << "\n" << dump(rs);

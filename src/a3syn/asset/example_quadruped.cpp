@@ -97,8 +97,9 @@ struct Section {
 //! A closed tube: a pole vertex at each end, elliptical rings between. Frames are parallel-
 //! transported from up_hint so bent paths do not twist. Triangles are CCW seen from outside:
 //! with side x up = tangent, d(ring angle) x d(path) points outwards.
-void add_tube(Part& part, const Vec3& start_pole, const std::vector<Section>& rings, const Vec3& end_pole,
-              const Vec3& up_hint, int segments, const std::function<int(double)>& material_of_angle) {
+void add_tube(Part& part, const Vec3& start_pole, const std::vector<Section>& rings,
+              const Vec3& end_pole, const Vec3& up_hint, int segments,
+              const std::function<int(double)>& material_of_angle) {
   const int base = static_cast<int>(part.positions.size());
   const int n = static_cast<int>(rings.size());
   Vec3 side = Vec3::Zero(), prev_t = Vec3::Zero();
@@ -116,7 +117,8 @@ void add_tube(Part& part, const Vec3& start_pole, const std::vector<Section>& ri
     prev_t = t;
     for (int j = 0; j < segments; ++j) {
       const double a = 2 * std::numbers::pi * j / segments;
-      part.positions.push_back(rings[i].centre + rings[i].rx * std::cos(a) * side + rings[i].ry * std::sin(a) * up);
+      part.positions.push_back(rings[i].centre + rings[i].rx * std::cos(a) * side +
+                               rings[i].ry * std::sin(a) * up);
     }
   }
   const int p0 = static_cast<int>(part.positions.size());
@@ -160,7 +162,8 @@ void add_sphere(Part& part, const Vec3& c, double r, int segments, int material)
     const double a = std::numbers::pi * i / n;
     rings.push_back({c + Vec3(0, 0, -r * std::cos(a)), r * std::sin(a), r * std::sin(a)});
   }
-  add_tube(part, c - Vec3(0, 0, r), rings, c + Vec3(0, 0, r), Vec3::UnitY(), segments, [=](double) { return material; });
+  add_tube(part, c - Vec3(0, 0, r), rings, c + Vec3(0, 0, r), Vec3::UnitY(), segments,
+           [=](double) { return material; });
 }
 
 double segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
@@ -176,8 +179,8 @@ struct Built {
   std::vector<Vec3> positions, normals;
   std::vector<Vec3i> triangles;
   std::vector<int> triangle_material;
-  std::vector<int> joints;      // #V x 4
-  std::vector<float> weights;   // #V x 4
+  std::vector<int> joints;     // #V x 4
+  std::vector<float> weights;  // #V x 4
 };
 
 //! Inverse-distance (power 4) weights to the part's bone segments, the four largest kept and
@@ -186,7 +189,8 @@ void append_part(Built& out, const Part& part, const Skeleton& s) {
   const int base = static_cast<int>(out.positions.size());
   std::vector<Vec3> normals(part.positions.size(), Vec3::Zero());
   for (const Vec3i& t : part.triangles) {
-    const Vec3 n = (part.positions[t[1]] - part.positions[t[0]]).cross(part.positions[t[2]] - part.positions[t[0]]);
+    const Vec3 n = (part.positions[t[1]] - part.positions[t[0]])
+                       .cross(part.positions[t[2]] - part.positions[t[0]]);
     for (int k = 0; k < 3; ++k) normals[t[k]] += n;  // area-weighted
   }
   const double eps2 = 1e-4;
@@ -233,9 +237,11 @@ Built build_mesh(const Skeleton& s, int segments) {
       const double u = 0.5 - 0.5 * std::cos(std::numbers::pi * i / (rings + 1));
       const double z = z0 + u * (z1 - z0);
       const double f = std::pow(1.0 - std::pow(std::abs(2 * u - 1), 2.5), 0.4);
-      sec.push_back({Vec3(0, spine_y(z) - 0.05, z), (0.095 + 0.02 * u) * f, (0.12 + 0.025 * u) * f});
+      sec.push_back(
+          {Vec3(0, spine_y(z) - 0.05, z), (0.095 + 0.02 * u) * f, (0.12 + 0.025 * u) * f});
     }
-    add_tube(body, Vec3(0, spine_y(z0) - 0.05, z0), sec, Vec3(0, spine_y(z1) - 0.05, z1), Vec3::UnitY(), segments,
+    add_tube(body, Vec3(0, spine_y(z0) - 0.05, z0), sec, Vec3(0, spine_y(z1) - 0.05, z1),
+             Vec3::UnitY(), segments,
              [](double a) { return std::sin(a) < -0.55 ? kBellyLegs : kBody; });
     append_part(out, body, s);
   }
@@ -243,7 +249,9 @@ Built build_mesh(const Skeleton& s, int segments) {
     Part neck;
     neck.bones = {kSpine3, kNeck, kHead};
     add_tube(neck, Vec3(0, 0.50, 0.19),
-             along({{Vec3(0, 0.53, 0.23), 0.07}, {Vec3(0, 0.60, 0.28), 0.068}, {Vec3(0, 0.67, 0.33), 0.062},
+             along({{Vec3(0, 0.53, 0.23), 0.07},
+                    {Vec3(0, 0.60, 0.28), 0.068},
+                    {Vec3(0, 0.67, 0.33), 0.062},
                     {Vec3(0, 0.72, 0.36), 0.058}},
                    2),
              Vec3(0, 0.77, 0.39), Vec3::UnitY(), segments, fixed(kBody));
@@ -268,9 +276,11 @@ Built build_mesh(const Skeleton& s, int segments) {
     for (int side : {-1, 1}) {
       add_sphere(face, Vec3(side * 0.052, 0.78, 0.47), 0.016, segments, kEyesNose);
       // Ears: short cones standing on the skull.
-      add_tube(face, Vec3(side * 0.045, 0.79, 0.40),
-               along({{Vec3(side * 0.047, 0.82, 0.395), 0.03}, {Vec3(side * 0.053, 0.88, 0.385), 0.015}}, 2),
-               Vec3(side * 0.056, 0.92, 0.38), Vec3::UnitZ(), segments, fixed(kBody));
+      add_tube(
+          face, Vec3(side * 0.045, 0.79, 0.40),
+          along({{Vec3(side * 0.047, 0.82, 0.395), 0.03}, {Vec3(side * 0.053, 0.88, 0.385), 0.015}},
+                2),
+          Vec3(side * 0.056, 0.92, 0.38), Vec3::UnitZ(), segments, fixed(kBody));
     }
     add_sphere(face, Vec3(0, 0.668, 0.612), 0.02, segments, kEyesNose);
     append_part(out, face, s);
@@ -279,7 +289,11 @@ Built build_mesh(const Skeleton& s, int segments) {
     Part tail;
     tail.bones = {kHips, kTail1, kTail2, kTail3};
     add_tube(tail, Vec3(0, 0.53, -0.33),
-             along({{s.head[kTail1], 0.035}, {s.head[kTail2], 0.03}, {s.head[kTail3], 0.022}, {Vec3(0, 0.36, -0.69), 0.014}}, 3),
+             along({{s.head[kTail1], 0.035},
+                    {s.head[kTail2], 0.03},
+                    {s.head[kTail3], 0.022},
+                    {Vec3(0, 0.36, -0.69), 0.014}},
+                   3),
              s.tail[kTail3], Vec3::UnitY(), segments, fixed(kBody));
     append_part(out, tail, s);
   }
@@ -307,7 +321,8 @@ Built build_mesh(const Skeleton& s, int segments) {
 RiggedAsset make_example_quadruped(const QuadrupedOptions& options) {
   if (!(options.body_length > 0) || !std::isfinite(options.body_length))
     throw InvalidInput("example quadruped: body_length must be a positive number of metres");
-  if (options.ring_segments < 3) throw InvalidInput("example quadruped: ring_segments must be at least 3");
+  if (options.ring_segments < 3)
+    throw InvalidInput("example quadruped: ring_segments must be at least 3");
   const Skeleton design = design_skeleton();
   Built mesh = build_mesh(design, options.ring_segments);
 
@@ -380,7 +395,8 @@ RiggedAsset make_example_quadruped(const QuadrupedOptions& options) {
   Skin skin;
   skin.name = "quadruped_skin";
   skin.skeleton = kHips;
-  const std::vector<Mat4> world = forward_kinematics(asset, topological_order(asset), rest_state(asset), {});
+  const std::vector<Mat4> world =
+      forward_kinematics(asset, topological_order(asset), rest_state(asset), {});
   for (int j = 0; j < N; ++j) {
     skin.joints.push_back(j);
     skin.inverse_bind.push_back(world[j].inverse());
@@ -391,7 +407,8 @@ RiggedAsset make_example_quadruped(const QuadrupedOptions& options) {
 }
 
 RiggedAsset make_two_bone_cylinder(double length, double radius) {
-  if (!(length > 0) || !(radius > 0)) throw InvalidInput("two-bone cylinder: length and radius must be positive");
+  if (!(length > 0) || !(radius > 0))
+    throw InvalidInput("two-bone cylinder: length and radius must be positive");
   RiggedAsset asset;
   Node b0, b1, m;
   b0.name = "bone0";
@@ -417,7 +434,8 @@ RiggedAsset make_two_bone_cylinder(double length, double radius) {
       const double a = 2 * std::numbers::pi * j / segments;
       p.positions.emplace_back(radius * std::cos(a), y, -radius * std::sin(a));
       p.joints.insert(p.joints.end(), {0, 1, 0, 0});
-      p.weights.insert(p.weights.end(), {static_cast<float>(1 - w1), static_cast<float>(w1), 0.0f, 0.0f});
+      p.weights.insert(p.weights.end(),
+                       {static_cast<float>(1 - w1), static_cast<float>(w1), 0.0f, 0.0f});
     }
   }
   const int bottom = static_cast<int>(p.positions.size());
@@ -441,7 +459,8 @@ RiggedAsset make_two_bone_cylinder(double length, double radius) {
   }
   std::vector<Vec3> normals(p.positions.size(), Vec3::Zero());
   for (const Vec3i& t : p.triangles) {
-    const Vec3 n = (p.positions[t[1]] - p.positions[t[0]]).cross(p.positions[t[2]] - p.positions[t[0]]);
+    const Vec3 n =
+        (p.positions[t[1]] - p.positions[t[0]]).cross(p.positions[t[2]] - p.positions[t[0]]);
     for (int k = 0; k < 3; ++k) normals[t[k]] += n;
   }
   for (Vec3& n : normals) n.normalize();
@@ -460,7 +479,8 @@ RiggedAsset make_two_bone_cylinder(double length, double radius) {
   skin.name = "cylinder_skin";
   skin.skeleton = 0;
   skin.joints = {0, 1};
-  skin.inverse_bind = {Mat4::Identity(), compose_trs(Vec3(0, -length / 2, 0), Quat::Identity(), Vec3::Ones())};
+  skin.inverse_bind = {Mat4::Identity(),
+                       compose_trs(Vec3(0, -length / 2, 0), Quat::Identity(), Vec3::Ones())};
   asset.skins.push_back(skin);
 
   // "bend": bone1 turns 90 degrees about +z over one second.

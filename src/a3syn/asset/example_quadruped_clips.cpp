@@ -49,7 +49,8 @@ double wrap(double a) { return std::remainder(a, 2 * kPi); }
 double smooth(double u) { return u * u * (3 - 2 * u); }
 
 //! World positions and pitches of every joint (the tail's wag is ignored: nothing depends on it).
-void planar_fk(const Skeleton& s, const Frame& f, std::array<Vec3, N>& pos, std::array<double, N>& ang) {
+void planar_fk(const Skeleton& s, const Frame& f, std::array<Vec3, N>& pos,
+               std::array<double, N>& ang) {
   for (int j = 0; j < N; ++j) {
     const int p = s.parent[j];
     if (p < 0) {
@@ -92,7 +93,8 @@ void solve_leg(const Skeleton& s, int leg, const LegTarget& target, Frame& f) {
   const Vec2 d = ankle - hip;
   const double dist = std::clamp(d.norm(), std::abs(l1 - l2) + 1e-9, (l1 + l2) * (1 - 1e-9));
   const double phi_d = std::atan2(d.y(), d.x());
-  const double alpha = std::acos(std::clamp((l1 * l1 + dist * dist - l2 * l2) / (2 * l1 * dist), -1.0, 1.0));
+  const double alpha =
+      std::acos(std::clamp((l1 * l1 + dist * dist - l2 * l2) / (2 * l1 * dist), -1.0, 1.0));
   const bool hind = leg == kHindL || leg == kHindR;
   const double phi_u = hind ? phi_d - alpha : phi_d + alpha;
   const Vec2 knee = hip + l1 * Vec2(std::cos(phi_u), std::sin(phi_u));
@@ -126,7 +128,8 @@ BodyPose lerp(const BodyPose& a, const BodyPose& b, double u) {
   return o;
 }
 
-Frame keyed_frame(const Skeleton& s, const std::vector<KeyPose>& keys, const std::vector<Frame>& solved, double t) {
+Frame keyed_frame(const Skeleton& s, const std::vector<KeyPose>& keys,
+                  const std::vector<Frame>& solved, double t) {
   std::size_t k = 0;
   while (k + 2 < keys.size() && t > keys[k + 1].t) ++k;
   const double span = keys[k + 1].t - keys[k].t;
@@ -136,7 +139,10 @@ Frame keyed_frame(const Skeleton& s, const std::vector<KeyPose>& keys, const std
     const LegTarget& a = keys[k].legs[leg];
     const LegTarget& b = keys[k + 1].legs[leg];
     if (a.world && b.world) {
-      solve_leg(s, leg, {true, (1 - u) * a.y + u * b.y, (1 - u) * a.z + u * b.z, (1 - u) * a.foot + u * b.foot}, f);
+      solve_leg(
+          s, leg,
+          {true, (1 - u) * a.y + u * b.y, (1 - u) * a.z + u * b.z, (1 - u) * a.foot + u * b.foot},
+          f);
     } else {
       for (int j = kLegUpper[leg]; j < kLegUpper[leg] + 3; ++j)
         f.delta[j] = (1 - u) * solved[k].delta[j] + u * solved[k + 1].delta[j];
@@ -160,7 +166,8 @@ Clip to_clip(const std::string& name, const Skeleton& s, double duration, double
     const double t = i == frames ? duration : i / kFps;
     const Frame f = frame_at(t);
     for (int j = 0; j < N; ++j) {
-      Quat q = Quat(rot_x(s.local_pitch[j] + f.delta[j])) * Quat(Eigen::AngleAxisd(f.wag[j], Vec3::UnitZ()));
+      Quat q = Quat(rot_x(s.local_pitch[j] + f.delta[j])) *
+               Quat(Eigen::AngleAxisd(f.wag[j], Vec3::UnitZ()));
       // Keep neighbouring keys in one hemisphere so any interpolation takes the short way.
       if (i > 0 && q.dot(previous[j]) < 0) q.coeffs() *= -1;
       previous[j] = q;
@@ -178,14 +185,17 @@ Clip to_clip(const std::string& name, const Skeleton& s, double duration, double
   return clip;
 }
 
-Clip keyed_clip(const std::string& name, const Skeleton& s, const std::vector<KeyPose>& keys, double scale, double dy) {
+Clip keyed_clip(const std::string& name, const Skeleton& s, const std::vector<KeyPose>& keys,
+                double scale, double dy) {
   std::vector<Frame> solved;
   for (const KeyPose& k : keys) solved.push_back(resolve(s, k.body, k.legs));
-  return to_clip(name, s, keys.back().t, scale, dy, [&](double t) { return keyed_frame(s, keys, solved, t); });
+  return to_clip(name, s, keys.back().t, scale, dy,
+                 [&](double t) { return keyed_frame(s, keys, solved, t); });
 }
 
 std::array<LegTarget, 4> planted(const Skeleton& s, double dz = 0) {
-  return {rest_target(s, 0, dz), rest_target(s, 1, dz), rest_target(s, 2, dz), rest_target(s, 3, dz)};
+  return {rest_target(s, 0, dz), rest_target(s, 1, dz), rest_target(s, 2, dz),
+          rest_target(s, 3, dz)};
 }
 
 //! A four-beat walk in place, one second a cycle: each foot is planted 70% of the cycle and
@@ -285,22 +295,23 @@ Clip jump(const Skeleton& s, double scale, double dy) {
   push.body.delta[kNeck] = -0.2;
   push.body.delta[kHead] = 0.15;
   push.body.delta[kTail1] = 0.3;
-  push.legs = {rest_target(s, kHindL), rest_target(s, kHindR), body_target(-0.25, 0.12, 0.3), body_target(-0.25, 0.12, 0.3)};
+  push.legs = {rest_target(s, kHindL), rest_target(s, kHindR), body_target(-0.25, 0.12, 0.3),
+               body_target(-0.25, 0.12, 0.3)};
   KeyPose apex;
   apex.t = 0.65;
   apex.body.root = Vec3(0, 0.30, 0.35);
   apex.body.delta[kNeck] = -0.1;
   apex.body.delta[kTail1] = 0.4;
-  apex.legs = {body_target(-0.20, 0.10, -0.3), body_target(-0.20, 0.10, -0.3), body_target(-0.17, 0.04, 1.2),
-               body_target(-0.17, 0.04, 1.2)};
+  apex.legs = {body_target(-0.20, 0.10, -0.3), body_target(-0.20, 0.10, -0.3),
+               body_target(-0.17, 0.04, 1.2), body_target(-0.17, 0.04, 1.2)};
   KeyPose reach;
   reach.t = 0.85;
   reach.body.root = Vec3(0, 0.06, 0.55);
   reach.body.delta[kHips] = 0.12;
   reach.body.delta[kNeck] = 0.1;
   reach.body.delta[kTail1] = 0.2;
-  reach.legs = {body_target(-0.30, -0.02, 0.0), body_target(-0.30, -0.02, 0.0), body_target(-0.36, 0.12, 0.0),
-                body_target(-0.36, 0.12, 0.0)};
+  reach.legs = {body_target(-0.30, -0.02, 0.0), body_target(-0.30, -0.02, 0.0),
+                body_target(-0.36, 0.12, 0.0), body_target(-0.36, 0.12, 0.0)};
   KeyPose land = rest;
   land.t = 1.0;
   land.body.root = Vec3(0, -0.08, ahead);
@@ -316,7 +327,8 @@ Clip jump(const Skeleton& s, double scale, double dy) {
 }  // namespace
 
 std::vector<Clip> make_clips(const Skeleton& skeleton, double scale, double dy) {
-  return {walk(skeleton, scale, dy), graze(skeleton, scale, dy), sit(skeleton, scale, dy), jump(skeleton, scale, dy)};
+  return {walk(skeleton, scale, dy), graze(skeleton, scale, dy), sit(skeleton, scale, dy),
+          jump(skeleton, scale, dy)};
 }
 
 }  // namespace a3syn::quadruped

@@ -10,9 +10,27 @@
 namespace a3syn::quadruped {
 
 enum Joint {
-  kHips, kSpine1, kSpine2, kSpine3, kNeck, kHead, kTail1, kTail2, kTail3,
-  kHindUpperL, kHindLowerL, kHindFootL, kHindUpperR, kHindLowerR, kHindFootR,
-  kFrontUpperL, kFrontLowerL, kFrontFootL, kFrontUpperR, kFrontLowerR, kFrontFootR,
+  kHips,
+  kSpine1,
+  kSpine2,
+  kSpine3,
+  kNeck,
+  kHead,
+  kTail1,
+  kTail2,
+  kTail3,
+  kHindUpperL,
+  kHindLowerL,
+  kHindFootL,
+  kHindUpperR,
+  kHindLowerR,
+  kHindFootR,
+  kFrontUpperL,
+  kFrontLowerL,
+  kFrontFootL,
+  kFrontUpperR,
+  kFrontLowerR,
+  kFrontFootR,
   kJointCount
 };
 constexpr int N = kJointCount;

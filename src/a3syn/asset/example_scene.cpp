@@ -21,7 +21,9 @@ struct Builder {
   TriangleMesh mesh;
   int material = 0;
 
-  Builder(const std::string& name, const Vec4& color) { mesh.materials.push_back(make_material(name, color)); }
+  Builder(const std::string& name, const Vec4& color) {
+    mesh.materials.push_back(make_material(name, color));
+  }
 
   int vertex(const Vec3& p) {
     mesh.vertices.push_back(p);
@@ -44,7 +46,8 @@ struct Builder {
   void box(const Vec3& lo, const Vec3& hi) {
     int v[8];
     for (int i = 0; i < 8; ++i)
-      v[i] = vertex(Vec3((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z()));
+      v[i] = vertex(
+          Vec3((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z()));
     quad(v[0], v[2], v[6], v[4], -Vec3::UnitX());
     quad(v[1], v[3], v[7], v[5], Vec3::UnitX());
     quad(v[0], v[1], v[5], v[4], -Vec3::UnitY());
@@ -62,7 +65,8 @@ TriangleMesh translated(TriangleMesh m, const Vec3& offset) {
 }  // namespace
 
 TriangleMesh make_ground(double half_size) {
-  if (!(half_size > 0)) throw InvalidInput("make_ground: half_size must be positive, got " + std::to_string(half_size));
+  if (!(half_size > 0))
+    throw InvalidInput("make_ground: half_size must be positive, got " + std::to_string(half_size));
   Builder b("ground", Vec4(0.36, 0.52, 0.25, 1.0));
   // A grid of about 1 m cells rather than one quad: huge triangles are hard on rasterizer
   // clipping and on per-vertex interpolation.
@@ -70,16 +74,18 @@ TriangleMesh make_ground(double half_size) {
   const double step = 2 * half_size / n;
   std::vector<int> idx((n + 1) * (n + 1));
   for (int i = 0; i <= n; ++i)
-    for (int j = 0; j <= n; ++j) idx[i * (n + 1) + j] = b.vertex(Vec3(-half_size + j * step, 0.0, -half_size + i * step));
+    for (int j = 0; j <= n; ++j)
+      idx[i * (n + 1) + j] = b.vertex(Vec3(-half_size + j * step, 0.0, -half_size + i * step));
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
-      b.quad(idx[i * (n + 1) + j], idx[i * (n + 1) + j + 1], idx[(i + 1) * (n + 1) + j + 1], idx[(i + 1) * (n + 1) + j],
-             Vec3::UnitY());
+      b.quad(idx[i * (n + 1) + j], idx[i * (n + 1) + j + 1], idx[(i + 1) * (n + 1) + j + 1],
+             idx[(i + 1) * (n + 1) + j], Vec3::UnitY());
   return b.mesh;
 }
 
 TriangleMesh make_box(const Vec3& min, const Vec3& max, const Vec4& color) {
-  if (!((max - min).minCoeff() > 0)) throw InvalidInput("make_box: max must exceed min on every axis");
+  if (!((max - min).minCoeff() > 0))
+    throw InvalidInput("make_box: max must exceed min on every axis");
   Builder b("box", color);
   b.box(min, max);
   return b.mesh;
@@ -127,10 +133,12 @@ TriangleMesh make_stairs(int steps, double step_height, double step_depth, doubl
   }
   for (int i = 0; i < steps; ++i) {
     // Riser (facing -z), tread (facing +y), bottom strip (facing -y).
-    const int rl = i == 0 ? L.bottom_front : L.tr[i - 1], rr = i == 0 ? R.bottom_front : R.tr[i - 1];
+    const int rl = i == 0 ? L.bottom_front : L.tr[i - 1],
+              rr = i == 0 ? R.bottom_front : R.tr[i - 1];
     b.quad(rl, rr, R.tl[i], L.tl[i], -Vec3::UnitZ());
     b.quad(L.tl[i], R.tl[i], R.tr[i], L.tr[i], Vec3::UnitY());
-    const int bl = i == 0 ? L.bottom_front : L.bottom[i - 1], brr = i == 0 ? R.bottom_front : R.bottom[i - 1];
+    const int bl = i == 0 ? L.bottom_front : L.bottom[i - 1],
+              brr = i == 0 ? R.bottom_front : R.bottom[i - 1];
     b.quad(bl, brr, R.bottom[i], L.bottom[i], -Vec3::UnitY());
   }
   b.quad(L.bottom[steps - 1], R.bottom[steps - 1], R.tr[steps - 1], L.tr[steps - 1], Vec3::UnitZ());
@@ -162,12 +170,14 @@ TriangleMesh make_fence(double length) {
     b.box(Vec3(x - post / 2, 0, -post / 2), Vec3(x + post / 2, post_h, post / 2));
   }
   for (double y : {0.35, 0.75})
-    b.box(Vec3(-length / 2 - post / 2, y - rail_h / 2, -rail_t / 2), Vec3(length / 2 + post / 2, y + rail_h / 2, rail_t / 2));
+    b.box(Vec3(-length / 2 - post / 2, y - rail_h / 2, -rail_t / 2),
+          Vec3(length / 2 + post / 2, y + rail_h / 2, rail_t / 2));
   return b.mesh;
 }
 
 TriangleMesh make_tree_trunk(double height, double radius) {
-  if (!(height > 0) || !(radius > 0)) throw InvalidInput("make_tree_trunk: height and radius must be positive");
+  if (!(height > 0) || !(radius > 0))
+    throw InvalidInput("make_tree_trunk: height and radius must be positive");
   Builder b("bark", Vec4(0.40, 0.27, 0.16, 1.0));
   const int segments = 24;
   std::vector<int> lo, hi;
@@ -187,17 +197,25 @@ TriangleMesh make_tree_trunk(double height, double radius) {
   return b.mesh;
 }
 
-std::vector<std::string> example_scene_names() { return {"meadow", "stairs", "box", "chair", "fence", "tree"}; }
+std::vector<std::string> example_scene_names() {
+  return {"meadow", "stairs", "box", "chair", "fence", "tree"};
+}
 
 TriangleMesh make_example_scene(const std::string& name) {
   // Props stand in front of the origin (+z, where the example quadruped faces).
   TriangleMesh scene = make_ground();
   if (name == "meadow") return scene;
-  if (name == "stairs") append_mesh(scene, translated(make_stairs(), Vec3(0, 0, 0.6)));
-  else if (name == "box") append_mesh(scene, make_box(Vec3(-0.3, 0, 0.6), Vec3(0.3, 0.4, 1.2), Vec4(0.70, 0.55, 0.35, 1.0)));
-  else if (name == "chair") append_mesh(scene, translated(make_chair(), Vec3(0, 0, 0.9)));
-  else if (name == "fence") append_mesh(scene, translated(make_fence(), Vec3(0, 0, 0.8)));
-  else if (name == "tree") append_mesh(scene, translated(make_tree_trunk(), Vec3(0, 0, 1.0)));
+  if (name == "stairs")
+    append_mesh(scene, translated(make_stairs(), Vec3(0, 0, 0.6)));
+  else if (name == "box")
+    append_mesh(scene,
+                make_box(Vec3(-0.3, 0, 0.6), Vec3(0.3, 0.4, 1.2), Vec4(0.70, 0.55, 0.35, 1.0)));
+  else if (name == "chair")
+    append_mesh(scene, translated(make_chair(), Vec3(0, 0, 0.9)));
+  else if (name == "fence")
+    append_mesh(scene, translated(make_fence(), Vec3(0, 0, 0.8)));
+  else if (name == "tree")
+    append_mesh(scene, translated(make_tree_trunk(), Vec3(0, 0, 1.0)));
   else {
     std::string names;
     for (const std::string& n : example_scene_names()) names += (names.empty() ? "" : ", ") + n;
