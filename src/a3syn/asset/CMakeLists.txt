@@ -19,6 +19,7 @@ add_library(a3syn_asset
   png_encode.cpp
   rig_checks.cpp
   example_quadruped.cpp
+  example_quadruped_clips.cpp
   example_scene.cpp
 )
 target_link_libraries(a3syn_asset
