@@ -7,6 +7,7 @@
 #include <sstream>
 #include <nlohmann/json.hpp>
 
+#include "a3syn/asset/example_quadruped.h"
 #include "a3syn/asset/gltf_reader.h"
 #include "a3syn/asset/gltf_writer.h"
 #include "a3syn/rig/clip_sampling.h"
@@ -95,6 +96,30 @@ TEST(GltfRoundTrip, FixtureReloadsToTheSameVertices) {
   ASSERT_EQ(back.textures.size(), 1u);
   EXPECT_EQ(back.textures[0].rgba, src.textures[0].rgba);  // PNG encoded by the writer, lossless
   EXPECT_EQ(back.materials[0].double_sided, true);
+}
+
+// The built-in example rig (what `a3syn demo` writes) validates and reloads the same way.
+TEST(GltfRoundTrip, ExampleQuadrupedValidatesAndReloads) {
+  const RiggedAsset src = make_example_quadruped();
+  const RoundTrip r = round_trip(src, "example_quadruped");
+  EXPECT_LT(r.rest, 1e-5);
+  EXPECT_LT(r.clip, 1e-5);
+  EXPECT_LT(r.posed, 1e-5);
+  std::cout << "[ example ] rest " << r.rest << ", clip '" << r.clip_name << "' " << r.clip << ", posed " << r.posed << "\n";
+  const std::vector<fs::path> files = {out_dir() / "example_quadruped.glb", out_dir() / "example_quadruped_posed.glb"};
+  const test::ValidatorResult v = test::run_gltf_validator(files);
+  if (!v.available) GTEST_SKIP() << v.reason << " (vertex round trips were checked)";
+  EXPECT_EQ(v.exit_code, 0) << v.output;
+  std::istringstream out(v.output);
+  std::string line;
+  int files_seen = 0;
+  while (std::getline(out, line)) {
+    const auto j = nlohmann::json::parse(line, nullptr, false);
+    ASSERT_FALSE(j.is_discarded()) << v.output;
+    EXPECT_EQ(j["errors"], 0) << line;
+    ++files_seen;
+  }
+  EXPECT_EQ(files_seen, 2) << v.output;
 }
 
 TEST(GltfRoundTrip, SharedRigsValidateAndReloadToTheSameVertices) {
