@@ -178,6 +178,38 @@ void expect_skins_like_source(const RiggedAsset& src, const std::string& stem, c
   }
 }
 
+// glTF ignores the transform of the node carrying a skinned mesh. assimp's glTF importer keeps
+// the inverse binds as they are, and its FBX exporter then writes the mesh node's world
+// matrix as the cluster Transform, so the FBX file means the skin moved by that matrix (FBX
+// folds it into the bone offsets); its COLLADA exporter does not. read_with_assimp applies
+// the offsets exactly as stored and ignores the mesh node, so it must reproduce each file's
+// own meaning: FBX = the source with the node matrix baked into the bind positions.
+TEST(AssimpReader, SkinnedMeshNodeTransformIsTakenFromTheOffsets) {
+  RiggedAsset a = exportable_fixture();
+  a.nodes[3].translation = Vec3(0.7, -0.3, 0.2);
+  a.nodes[3].rotation = Quat(Eigen::AngleAxisd(0.5, Vec3(1, 0, 0)));
+  expect_skins_like_source(a, "moved_mesh_node", "collada", ".dae", false, 0.5);
+  // What the FBX means, written as a glTF-semantics asset.
+  RiggedAsset baked = a;
+  const Mat4 W = a.nodes[3].local_matrix();  // its parent (the root) is the identity
+  for (Vec3& v : baked.meshes[0].primitives[0].positions) v = W.topLeftCorner<3, 3>() * v + W.topRightCorner<3, 1>();
+  for (Vec3& n : baked.meshes[0].primitives[0].normals) n = W.topLeftCorner<3, 3>() * n;
+  baked.nodes[3].translation = Vec3::Zero();
+  baked.nodes[3].rotation = Quat::Identity();
+  const fs::path glb = out_dir() / "moved_mesh_node_fbx_source.glb";
+  write_gltf(a, glb);
+  const fs::path file = out_dir() / "moved_mesh_node.fbx";
+  assimp_convert(glb, "fbxa", file, true);
+  const RiggedAsset got = read_with_assimp(file);
+  const std::vector<Vec3> got_rest = skin(got, rest_state(got));
+  const Match m = compare(got_rest, skin(got, sample_clip(got, got.clips.at(0), 0.5)), skin(baked, rest_state(baked)),
+                          skin(baked, sample_clip(baked, baked.clips[0], 0.5)));
+  std::cout << "[ fbxa ] moved mesh node: rest " << m.rest << ", clip " << m.posed << " x diagonal\n";
+  EXPECT_LT(m.rest, 1e-4);
+  EXPECT_LT(m.posed, 1e-4);
+  EXPECT_EQ(m.unmatched_source, 0u);
+}
+
 int textured_materials(const RiggedAsset& a) {
   return static_cast<int>(std::count_if(a.materials.begin(), a.materials.end(), [&](const Material& m) {
     return m.base_color_texture >= 0 && m.base_color_texture < static_cast<int>(a.textures.size()) &&
