@@ -3,10 +3,10 @@
 // read_with_assimp and skin like their source.
 #include <gtest/gtest.h>
 
-#include <assimp/Exporter.hpp>
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
 #include <filesystem>
 #include <iostream>
 
@@ -54,7 +54,8 @@ RiggedAsset exportable_fixture() {
 //! Exports `glb` with assimp (glTF importer, then the given exporter) to `out`.
 //! Key times are rescaled to seconds first: assimp 5.2's FBX exporter writes ticks as if
 //! they were seconds (the glTF importer counts milliseconds).
-void assimp_convert(const fs::path& glb, const std::string& format, const fs::path& out, bool animations) {
+void assimp_convert(const fs::path& glb, const std::string& format, const fs::path& out,
+                    bool animations) {
   Assimp::Importer importer;
   const aiScene* imported = importer.ReadFile(glb.string(), 0);
   ASSERT_NE(imported, nullptr) << importer.GetErrorString();
@@ -90,8 +91,9 @@ struct Match {
   std::size_t unmatched_source = 0;
 };
 
-Match compare(const std::vector<Vec3>& got_rest, const std::vector<Vec3>& got_posed, const std::vector<Vec3>& src_rest,
-              const std::vector<Vec3>& src_posed, double tol = 1e-4) {
+Match compare(const std::vector<Vec3>& got_rest, const std::vector<Vec3>& got_posed,
+              const std::vector<Vec3>& src_rest, const std::vector<Vec3>& src_posed,
+              double tol = 1e-4) {
   Match m;
   const double diag = std::max(bbox_diagonal(src_rest), 1e-12);
   const double tol2 = (tol * diag) * (tol * diag);
@@ -119,8 +121,9 @@ Match compare(const std::vector<Vec3>& got_rest, const std::vector<Vec3>& got_po
   return m;
 }
 
-void expect_skins_like_source(const RiggedAsset& src, const std::string& stem, const std::string& format,
-                              const std::string& ext, bool expect_clip, double t) {
+void expect_skins_like_source(const RiggedAsset& src, const std::string& stem,
+                              const std::string& format, const std::string& ext, bool expect_clip,
+                              double t) {
   const fs::path glb = out_dir() / (stem + "_source.glb");
   write_gltf(src, glb);
   const fs::path file = out_dir() / (stem + ext);
@@ -138,11 +141,12 @@ void expect_skins_like_source(const RiggedAsset& src, const std::string& stem, c
   }
   const std::vector<Vec3> src_rest = skin(src, rest_state(src));
   const std::vector<Vec3> got_rest = skin(got, rest_state(got));
-  std::cout << "[ " << format << " ] " << got.nodes.size() << " nodes, " << got.skins.size() << " skins, "
-            << got_rest.size() << " vertices (source " << src_rest.size() << "), " << got.clips.size() << " clips\n";
+  std::cout << "[ " << format << " ] " << got.nodes.size() << " nodes, " << got.skins.size()
+            << " skins, " << got_rest.size() << " vertices (source " << src_rest.size() << "), "
+            << got.clips.size() << " clips\n";
   Match m = compare(got_rest, got_rest, src_rest, src_rest);
-  std::cout << "[ " << format << " ] rest pose: worst " << m.rest << " x diagonal, " << m.unmatched_source
-            << " source vertices unmatched\n";
+  std::cout << "[ " << format << " ] rest pose: worst " << m.rest << " x diagonal, "
+            << m.unmatched_source << " source vertices unmatched\n";
   EXPECT_LT(m.rest, 1e-4);
   EXPECT_EQ(m.unmatched_source, 0u);
   // An articulation by joint name checks weights and inverse binds beyond the rest pose.
@@ -153,13 +157,17 @@ void expect_skins_like_source(const RiggedAsset& src, const std::string& stem, c
   for (std::size_t i = 0; i < src.nodes.size(); ++i)
     for (std::size_t g = 0; g < got.nodes.size(); ++g)
       if (got.nodes[g].name == src.nodes[i].name) {
-        src_pose.rotations[i] = 0.4 * Vec3(std::sin(1.3 * i + 0.1), std::cos(0.7 * i + 0.4), std::sin(2.1 * i + 1.0)).normalized();
+        src_pose.rotations[i] =
+            0.4 * Vec3(std::sin(1.3 * i + 0.1), std::cos(0.7 * i + 0.4), std::sin(2.1 * i + 1.0))
+                      .normalized();
         got_pose.rotations[g] = src_pose.rotations[i];
       }
   const SkinningData got_data = prepare_skinning(got), src_data = prepare_skinning(src);
-  m = compare(got_rest, skin_asset(got, got_data, topological_order(got), rest_state(got), got_pose), src_rest,
-              skin_asset(src, src_data, topological_order(src), rest_state(src), src_pose));
-  std::cout << "[ " << format << " ] articulated by joint name: worst " << m.posed << " x diagonal\n";
+  m = compare(
+      got_rest, skin_asset(got, got_data, topological_order(got), rest_state(got), got_pose),
+      src_rest, skin_asset(src, src_data, topological_order(src), rest_state(src), src_pose));
+  std::cout << "[ " << format << " ] articulated by joint name: worst " << m.posed
+            << " x diagonal\n";
   EXPECT_LT(m.posed, 1e-4);
   if (!src.clips.empty() && !got.clips.empty()) {
     const Clip& clip = src.clips[0];
@@ -168,8 +176,8 @@ void expect_skins_like_source(const RiggedAsset& src, const std::string& stem, c
     const std::vector<Vec3> got_posed = skin(got, sample_clip(got, got.clips[gi], t));
     const std::vector<Vec3> src_posed = skin(src, sample_clip(src, clip, t));
     m = compare(got_rest, got_posed, src_rest, src_posed);
-    std::cout << "[ " << format << " ] clip '" << got.clips[gi].name << "' at " << t << " s: worst " << m.posed
-              << " x diagonal\n";
+    std::cout << "[ " << format << " ] clip '" << got.clips[gi].name << "' at " << t << " s: worst "
+              << m.posed << " x diagonal\n";
     if (expect_clip) {
       EXPECT_LT(m.posed, 1e-4);
     }
@@ -192,7 +200,8 @@ TEST(AssimpReader, SkinnedMeshNodeTransformIsTakenFromTheOffsets) {
   // What the FBX means, written as a glTF-semantics asset.
   RiggedAsset baked = a;
   const Mat4 W = a.nodes[3].local_matrix();  // its parent (the root) is the identity
-  for (Vec3& v : baked.meshes[0].primitives[0].positions) v = W.topLeftCorner<3, 3>() * v + W.topRightCorner<3, 1>();
+  for (Vec3& v : baked.meshes[0].primitives[0].positions)
+    v = W.topLeftCorner<3, 3>() * v + W.topRightCorner<3, 1>();
   for (Vec3& n : baked.meshes[0].primitives[0].normals) n = W.topLeftCorner<3, 3>() * n;
   baked.nodes[3].translation = Vec3::Zero();
   baked.nodes[3].rotation = Quat::Identity();
@@ -202,19 +211,23 @@ TEST(AssimpReader, SkinnedMeshNodeTransformIsTakenFromTheOffsets) {
   assimp_convert(glb, "fbxa", file, true);
   const RiggedAsset got = read_with_assimp(file);
   const std::vector<Vec3> got_rest = skin(got, rest_state(got));
-  const Match m = compare(got_rest, skin(got, sample_clip(got, got.clips.at(0), 0.5)), skin(baked, rest_state(baked)),
-                          skin(baked, sample_clip(baked, baked.clips[0], 0.5)));
-  std::cout << "[ fbxa ] moved mesh node: rest " << m.rest << ", clip " << m.posed << " x diagonal\n";
+  const Match m =
+      compare(got_rest, skin(got, sample_clip(got, got.clips.at(0), 0.5)),
+              skin(baked, rest_state(baked)), skin(baked, sample_clip(baked, baked.clips[0], 0.5)));
+  std::cout << "[ fbxa ] moved mesh node: rest " << m.rest << ", clip " << m.posed
+            << " x diagonal\n";
   EXPECT_LT(m.rest, 1e-4);
   EXPECT_LT(m.posed, 1e-4);
   EXPECT_EQ(m.unmatched_source, 0u);
 }
 
 int textured_materials(const RiggedAsset& a) {
-  return static_cast<int>(std::count_if(a.materials.begin(), a.materials.end(), [&](const Material& m) {
-    return m.base_color_texture >= 0 && m.base_color_texture < static_cast<int>(a.textures.size()) &&
-           a.textures[m.base_color_texture].width > 0;
-  }));
+  return static_cast<int>(
+      std::count_if(a.materials.begin(), a.materials.end(), [&](const Material& m) {
+        return m.base_color_texture >= 0 &&
+               m.base_color_texture < static_cast<int>(a.textures.size()) &&
+               a.textures[m.base_color_texture].width > 0;
+      }));
 }
 
 // "fbxa" is ASCII FBX: assimp 5.2 cannot re-import its own binary FBX ("FBX-Tokenize ...
@@ -231,7 +244,8 @@ TEST(AssimpReader, ColladaOfFixtureSkinsLikeTheSource) {
 
 TEST(AssimpReader, MaterialsAndTexturesSurviveFbxAndCollada) {
   const RiggedAsset src = exportable_fixture();
-  for (const auto& [format, ext] : {std::pair<std::string, std::string>{"fbxa", ".fbx"}, {"collada", ".dae"}}) {
+  for (const auto& [format, ext] :
+       {std::pair<std::string, std::string>{"fbxa", ".fbx"}, {"collada", ".dae"}}) {
     SCOPED_TRACE(format);
     const fs::path glb = out_dir() / "materials_source.glb";
     write_gltf(src, glb);
@@ -241,7 +255,9 @@ TEST(AssimpReader, MaterialsAndTexturesSurviveFbxAndCollada) {
     EXPECT_EQ(textured_materials(got), 1) << got.warnings.size() << " warnings";
     bool found = false;
     for (const Material& m : got.materials)
-      if ((m.base_color_factor.head<3>() - src.materials[0].base_color_factor.head<3>()).norm() < 1e-5) found = true;
+      if ((m.base_color_factor.head<3>() - src.materials[0].base_color_factor.head<3>()).norm() <
+          1e-5)
+        found = true;
     // COLLADA's diffuse is a colour or a texture, never both: only FBX keeps the factor.
     if (format == "fbxa") {
       EXPECT_TRUE(found) << "base colour factor lost";
@@ -272,12 +288,14 @@ TEST(AssimpReader, MorphTargetsOfAGlbReadByAssimp) {
   const std::vector<Vec3> src_rest = skin(src, rest_state(src));
   const std::vector<Vec3> got_rest = skin(got, rest_state(got));
   const Match m = compare(got_rest, got_rest, src_rest, src_rest);
-  std::cout << "[ glb via assimp ] rest pose with morph weight 0.25: worst " << m.rest << " x diagonal\n";
+  std::cout << "[ glb via assimp ] rest pose with morph weight 0.25: worst " << m.rest
+            << " x diagonal\n";
   EXPECT_LT(m.rest, 1e-4);
   EXPECT_EQ(m.unmatched_source, 0u);
   bool weights_channel = false;
   for (const Clip& c : got.clips)
-    for (const AnimationChannel& ch : c.channels) weights_channel = weights_channel || ch.path == ChannelPath::Weights;
+    for (const AnimationChannel& ch : c.channels)
+      weights_channel = weights_channel || ch.path == ChannelPath::Weights;
   EXPECT_TRUE(weights_channel) << "morph animation lost";
 }
 
@@ -292,9 +310,11 @@ TEST(AssimpReader, ObjAndPlyMeshesRideTheirNode) {
   ASSERT_EQ(v.size(), 4u);
   EXPECT_NEAR(bbox_diagonal(v), std::sqrt(2.0), 1e-12);
   const fs::path ply = out_dir() / "tri.ply";
-  write_file_atomic(ply, std::string("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                                     "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
-                                     "end_header\n0 0 0\n2 0 0\n0 2 0\n3 0 1 2\n"));
+  write_file_atomic(
+      ply,
+      std::string("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                  "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                  "end_header\n0 0 0\n2 0 0\n0 2 0\n3 0 1 2\n"));
   const RiggedAsset b = read_with_assimp(ply);
   ASSERT_EQ(b.meshes.size(), 1u);
   EXPECT_NEAR(bbox_diagonal(skin(b, rest_state(b))), std::sqrt(8.0), 1e-12);

@@ -4,8 +4,8 @@
 
 #include <filesystem>
 #include <iostream>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "a3syn/asset/example_quadruped.h"
 #include "a3syn/asset/gltf_reader.h"
@@ -43,7 +43,8 @@ double relative_error(const std::vector<Vec3>& got, const std::vector<Vec3>& wan
 std::vector<Vec3> test_rotations(std::size_t n) {
   std::vector<Vec3> r(n);
   for (std::size_t i = 0; i < n; ++i)
-    r[i] = 0.3 * Vec3(std::sin(1.3 * i + 0.1), std::cos(0.7 * i + 0.4), std::sin(2.1 * i + 1.0)).normalized();
+    r[i] = 0.3 * Vec3(std::sin(1.3 * i + 0.1), std::cos(0.7 * i + 0.4), std::sin(2.1 * i + 1.0))
+                     .normalized();
   return r;
 }
 
@@ -65,7 +66,8 @@ RoundTrip round_trip(const RiggedAsset& src, const std::string& stem) {
     const int bi = back.find_clip(clip.name);
     EXPECT_GE(bi, 0) << stem << ": clip " << clip.name << " lost";
     if (bi >= 0)
-      r.clip = relative_error(skin(back, sample_clip(back, back.clips[bi], t)), skin(src, sample_clip(src, clip, t)));
+      r.clip = relative_error(skin(back, sample_clip(back, back.clips[bi], t)),
+                              skin(src, sample_clip(src, clip, t)));
   }
   // Posed write: the pose becomes node rotations and the global a new root; the reloaded
   // file at its own rest state must reproduce the posed vertices.
@@ -105,8 +107,10 @@ TEST(GltfRoundTrip, ExampleQuadrupedValidatesAndReloads) {
   EXPECT_LT(r.rest, 1e-5);
   EXPECT_LT(r.clip, 1e-5);
   EXPECT_LT(r.posed, 1e-5);
-  std::cout << "[ example ] rest " << r.rest << ", clip '" << r.clip_name << "' " << r.clip << ", posed " << r.posed << "\n";
-  const std::vector<fs::path> files = {out_dir() / "example_quadruped.glb", out_dir() / "example_quadruped_posed.glb"};
+  std::cout << "[ example ] rest " << r.rest << ", clip '" << r.clip_name << "' " << r.clip
+            << ", posed " << r.posed << "\n";
+  const std::vector<fs::path> files = {out_dir() / "example_quadruped.glb",
+                                       out_dir() / "example_quadruped_posed.glb"};
   const test::ValidatorResult v = test::run_gltf_validator(files);
   if (!v.available) GTEST_SKIP() << v.reason << " (vertex round trips were checked)";
   EXPECT_EQ(v.exit_code, 0) << v.output;
@@ -142,8 +146,8 @@ TEST(GltfRoundTrip, SharedRigsValidateAndReloadToTheSameVertices) {
     written.push_back(out_dir() / (rig.stem().string() + ".glb"));
     written.push_back(out_dir() / (rig.stem().string() + "_posed.glb"));
     std::ostringstream line;
-    line << rig.filename().string() << ": rest " << r.rest << ", clip '" << r.clip_name << "' " << r.clip << ", posed "
-         << r.posed << " (x bbox diagonal)";
+    line << rig.filename().string() << ": rest " << r.rest << ", clip '" << r.clip_name << "' "
+         << r.clip << ", posed " << r.posed << " (x bbox diagonal)";
     lines.push_back(line.str());
   }
   // One validator process for all files (node's start-up dominates otherwise).
@@ -157,8 +161,9 @@ TEST(GltfRoundTrip, SharedRigsValidateAndReloadToTheSameVertices) {
     ASSERT_LT(i, written.size());
     EXPECT_EQ(j["file"], written[i].string());
     EXPECT_EQ(j["errors"], 0) << json_line;
-    lines[i / 2] += (i % 2 ? ", posed file: " : "; validator: ") + std::to_string(j["errors"].get<int>()) +
-                    " errors, " + std::to_string(j["warnings"].get<int>()) + " warnings";
+    lines[i / 2] += (i % 2 ? ", posed file: " : "; validator: ") +
+                    std::to_string(j["errors"].get<int>()) + " errors, " +
+                    std::to_string(j["warnings"].get<int>()) + " warnings";
     ++i;
   }
   for (const std::string& l : lines) std::cout << "[ rig ] " << l << "\n";

@@ -144,8 +144,10 @@ TEST(GltfWriter, PoseComposesAfterRestRotationAndGlobalIsANewRoot) {
   write_gltf(a, file, opt);
   const Glb g = split_glb(file);
   const auto& r = g.doc["nodes"][2]["rotation"];
-  const Quat written(r[3].get<double>(), r[0].get<double>(), r[1].get<double>(), r[2].get<double>());
-  const Quat expected = a.nodes[2].rotation * Quat(Eigen::AngleAxisd(rotation_from_axis_angle(opt.rotations[2])));
+  const Quat written(r[3].get<double>(), r[0].get<double>(), r[1].get<double>(),
+                     r[2].get<double>());
+  const Quat expected =
+      a.nodes[2].rotation * Quat(Eigen::AngleAxisd(rotation_from_axis_angle(opt.rotations[2])));
   EXPECT_LT(written.angularDistance(expected), 1e-12);
   ASSERT_EQ(g.doc["nodes"].size(), a.nodes.size() + 1);
   EXPECT_EQ(g.doc["scenes"][0]["nodes"], nlohmann::json({static_cast<int>(a.nodes.size())}));

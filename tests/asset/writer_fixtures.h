@@ -71,7 +71,8 @@ inline RiggedAsset two_bone_fixture() {
     }
   p.influences_per_vertex = 3;
   p.texcoords.resize(1);
-  for (const Vec3& v : p.positions) p.texcoords[0].emplace_back(std::atan2(v.z(), v.x()) / 6.3 + 0.5, v.y() / 2.1);
+  for (const Vec3& v : p.positions)
+    p.texcoords[0].emplace_back(std::atan2(v.z(), v.x()) / 6.3 + 0.5, v.y() / 2.1);
   for (int r = 0; r + 1 < rings; ++r)
     for (int s = 0; s < segs; ++s) {
       const int a0 = r * segs + s, a1 = r * segs + (s + 1) % segs;
@@ -89,7 +90,8 @@ inline RiggedAsset two_bone_fixture() {
   Mesh box;
   box.name = "box";
   Primitive b;
-  for (int i = 0; i < 8; ++i) b.positions.emplace_back(i & 1 ? 0.1 : -0.1, i & 2 ? 0.1 : -0.1, i & 4 ? 0.1 : -0.1);
+  for (int i = 0; i < 8; ++i)
+    b.positions.emplace_back(i & 1 ? 0.1 : -0.1, i & 2 ? 0.1 : -0.1, i & 4 ? 0.1 : -0.1);
   const int faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                             {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
   for (const auto& f : faces) b.triangles.emplace_back(f[0], f[1], f[2]);
@@ -141,7 +143,9 @@ inline RiggedAsset two_bone_fixture() {
   mw.components = 1;
   mw.output = {0.0, 1.0};
   clip.samplers = {rot, tr, sc, mw};
-  clip.channels = {{2, ChannelPath::Rotation, 0}, {1, ChannelPath::Translation, 1}, {4, ChannelPath::Scale, 2},
+  clip.channels = {{2, ChannelPath::Rotation, 0},
+                   {1, ChannelPath::Translation, 1},
+                   {4, ChannelPath::Scale, 2},
                    {3, ChannelPath::Weights, 3}};
   clip.duration = 1.0;
   a.clips.push_back(clip);

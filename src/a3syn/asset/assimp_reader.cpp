@@ -1,10 +1,10 @@
 #include "a3syn/asset/assimp_reader.h"
 
-#include <algorithm>
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <algorithm>
+#include <assimp/Importer.hpp>
 #include <cmath>
 #include <map>
 #include <string>
@@ -19,7 +19,8 @@ namespace {
 
 Mat4 to_mat4(const aiMatrix4x4& m) {
   Mat4 out;
-  out << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3, m.d4;
+  out << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
+      m.d4;
   return out;
 }
 
@@ -81,10 +82,12 @@ class Converter {
       aiString name;
       if (am->Get(AI_MATKEY_NAME, name) == AI_SUCCESS) m.name = name.C_Str();
       aiColor4D c(1, 1, 1, 1);
-      if (am->Get(AI_MATKEY_BASE_COLOR, c) == AI_SUCCESS || am->Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS)
+      if (am->Get(AI_MATKEY_BASE_COLOR, c) == AI_SUCCESS ||
+          am->Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS)
         m.base_color_factor = Vec4(c.r, c.g, c.b, c.a);
       float opacity = 1.0f;
-      if (am->Get(AI_MATKEY_OPACITY, opacity) == AI_SUCCESS && opacity < 1.0f) m.base_color_factor[3] = opacity;
+      if (am->Get(AI_MATKEY_OPACITY, opacity) == AI_SUCCESS && opacity < 1.0f)
+        m.base_color_factor[3] = opacity;
       int two_sided = 0;
       if (am->Get(AI_MATKEY_TWOSIDED, two_sided) == AI_SUCCESS) m.double_sided = two_sided != 0;
       for (aiTextureType type : {aiTextureType_BASE_COLOR, aiTextureType_DIFFUSE}) {
@@ -150,9 +153,11 @@ class Converter {
     }
   }
 
-  int make_mesh(const std::vector<const aiMesh*>& parts, const std::string& node_name, bool skinned) {
+  int make_mesh(const std::vector<const aiMesh*>& parts, const std::string& node_name,
+                bool skinned) {
     Mesh mesh;
-    mesh.name = parts.size() == 1 && parts[0]->mName.length > 0 ? parts[0]->mName.C_Str() : node_name;
+    mesh.name =
+        parts.size() == 1 && parts[0]->mName.length > 0 ? parts[0]->mName.C_Str() : node_name;
     Skin skin;
     skin.name = node_name;
     std::map<int, int> joint_of_node;  // node -> joint index in skin
@@ -162,17 +167,21 @@ class Converter {
       Primitive p;
       const unsigned nv = m->mNumVertices;
       p.positions.reserve(nv);
-      for (unsigned v = 0; v < nv; ++v) p.positions.emplace_back(m->mVertices[v].x, m->mVertices[v].y, m->mVertices[v].z);
+      for (unsigned v = 0; v < nv; ++v)
+        p.positions.emplace_back(m->mVertices[v].x, m->mVertices[v].y, m->mVertices[v].z);
       if (m->mNormals)
-        for (unsigned v = 0; v < nv; ++v) p.normals.emplace_back(m->mNormals[v].x, m->mNormals[v].y, m->mNormals[v].z);
+        for (unsigned v = 0; v < nv; ++v)
+          p.normals.emplace_back(m->mNormals[v].x, m->mNormals[v].y, m->mNormals[v].z);
       for (unsigned s = 0; s < AI_MAX_NUMBER_OF_TEXTURECOORDS && m->mTextureCoords[s]; ++s) {
         p.texcoords.emplace_back();
         // aiProcess_FlipUVs already put (0,0) at the image's top-left, as glTF has it.
-        for (unsigned v = 0; v < nv; ++v) p.texcoords.back().emplace_back(m->mTextureCoords[s][v].x, m->mTextureCoords[s][v].y);
+        for (unsigned v = 0; v < nv; ++v)
+          p.texcoords.back().emplace_back(m->mTextureCoords[s][v].x, m->mTextureCoords[s][v].y);
       }
       if (m->mColors[0])
         for (unsigned v = 0; v < nv; ++v)
-          p.colors.emplace_back(m->mColors[0][v].r, m->mColors[0][v].g, m->mColors[0][v].b, m->mColors[0][v].a);
+          p.colors.emplace_back(m->mColors[0][v].r, m->mColors[0][v].g, m->mColors[0][v].b,
+                                m->mColors[0][v].a);
       for (unsigned f = 0; f < m->mNumFaces; ++f) {
         const aiFace& face = m->mFaces[f];
         if (face.mNumIndices != 3) continue;  // points and lines of a mixed mesh
@@ -188,10 +197,13 @@ class Converter {
           // assimp stores morphed positions (base + delta); the model keeps deltas.
           if (am->mVertices && am->mNumVertices == nv)
             for (unsigned v = 0; v < nv; ++v)
-              target.positions.push_back(Vec3(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z) - p.positions[v]);
+              target.positions.push_back(
+                  Vec3(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z) -
+                  p.positions[v]);
           if (am->mNormals && am->mNumVertices == nv && m->mNormals)
             for (unsigned v = 0; v < nv; ++v)
-              target.normals.push_back(Vec3(am->mNormals[v].x, am->mNormals[v].y, am->mNormals[v].z) - p.normals[v]);
+              target.normals.push_back(
+                  Vec3(am->mNormals[v].x, am->mNormals[v].y, am->mNormals[v].z) - p.normals[v]);
           if (mesh.default_weights.size() <= t) mesh.default_weights.resize(t + 1, 0.0);
           mesh.default_weights[t] = am->mWeight;
         }
@@ -203,22 +215,24 @@ class Converter {
           const aiBone* bone = m->mBones[b];
           auto it = by_name_.find(bone->mName.C_Str());
           if (it == by_name_.end())
-            throw InvalidInput(path_.string() + ": bone '" + std::string(bone->mName.C_Str()) + "' of mesh '" +
-                               m->mName.C_Str() + "' names no node");
-          auto [jt, fresh] = joint_of_node.try_emplace(it->second, static_cast<int>(skin.joints.size()));
+            throw InvalidInput(path_.string() + ": bone '" + std::string(bone->mName.C_Str()) +
+                               "' of mesh '" + m->mName.C_Str() + "' names no node");
+          auto [jt, fresh] =
+              joint_of_node.try_emplace(it->second, static_cast<int>(skin.joints.size()));
           if (fresh) {
             skin.joints.push_back(it->second);
             skin.inverse_bind.push_back(to_mat4(bone->mOffsetMatrix));
           } else if (!skin.inverse_bind[jt->second].isApprox(to_mat4(bone->mOffsetMatrix), 1e-6)) {
             out_.warnings.push_back(path_.string() + ": bone '" + bone->mName.C_Str() +
-                                    "' has different offset matrices in the meshes of node '" + skin.name +
-                                    "'; the first is used");
+                                    "' has different offset matrices in the meshes of node '" +
+                                    skin.name + "'; the first is used");
           }
           for (unsigned w = 0; w < bone->mNumWeights; ++w) {
             const aiVertexWeight& vw = bone->mWeights[w];
             if (vw.mVertexId >= nv)
-              throw InvalidInput(path_.string() + ": bone '" + std::string(bone->mName.C_Str()) + "' weights vertex " +
-                                 std::to_string(vw.mVertexId) + " of a mesh with " + std::to_string(nv));
+              throw InvalidInput(path_.string() + ": bone '" + std::string(bone->mName.C_Str()) +
+                                 "' weights vertex " + std::to_string(vw.mVertexId) +
+                                 " of a mesh with " + std::to_string(nv));
             rows[vw.mVertexId].emplace_back(jt->second, vw.mWeight);
           }
         }
@@ -244,7 +258,8 @@ class Converter {
 
   //! Key times in seconds, strictly increasing: a repeated time keeps its last value.
   template <typename Key, typename Emit>
-  void keys_to_sampler(const Key* keys, unsigned count, double tps, int components, Emit emit, AnimationSampler& s) {
+  void keys_to_sampler(const Key* keys, unsigned count, double tps, int components, Emit emit,
+                       AnimationSampler& s) {
     s.components = components;
     for (unsigned k = 0; k < count; ++k) {
       const double t = keys[k].mTime / tps;
@@ -295,14 +310,24 @@ class Converter {
         }
         const int node = it->second;
         AnimationSampler tr, rot, sc;
-        keys_to_sampler(ch->mPositionKeys, ch->mNumPositionKeys, tps, 3,
-                        [](const aiVectorKey& k, std::vector<double>& o) { o.insert(o.end(), {k.mValue.x, k.mValue.y, k.mValue.z}); }, tr);
-        keys_to_sampler(ch->mRotationKeys, ch->mNumRotationKeys, tps, 4,
-                        [](const aiQuatKey& k, std::vector<double>& o) {
-                          o.insert(o.end(), {k.mValue.x, k.mValue.y, k.mValue.z, k.mValue.w});
-                        }, rot);
-        keys_to_sampler(ch->mScalingKeys, ch->mNumScalingKeys, tps, 3,
-                        [](const aiVectorKey& k, std::vector<double>& o) { o.insert(o.end(), {k.mValue.x, k.mValue.y, k.mValue.z}); }, sc);
+        keys_to_sampler(
+            ch->mPositionKeys, ch->mNumPositionKeys, tps, 3,
+            [](const aiVectorKey& k, std::vector<double>& o) {
+              o.insert(o.end(), {k.mValue.x, k.mValue.y, k.mValue.z});
+            },
+            tr);
+        keys_to_sampler(
+            ch->mRotationKeys, ch->mNumRotationKeys, tps, 4,
+            [](const aiQuatKey& k, std::vector<double>& o) {
+              o.insert(o.end(), {k.mValue.x, k.mValue.y, k.mValue.z, k.mValue.w});
+            },
+            rot);
+        keys_to_sampler(
+            ch->mScalingKeys, ch->mNumScalingKeys, tps, 3,
+            [](const aiVectorKey& k, std::vector<double>& o) {
+              o.insert(o.end(), {k.mValue.x, k.mValue.y, k.mValue.z});
+            },
+            sc);
         add(node, ChannelPath::Translation, std::move(tr));
         add(node, ChannelPath::Rotation, std::move(rot));
         add(node, ChannelPath::Scale, std::move(sc));
@@ -314,22 +339,27 @@ class Converter {
         if (auto star = name.rfind('*'); star != std::string::npos) name = name.substr(0, star);
         auto it = by_name_.find(name);
         if (it == by_name_.end() || out_.nodes[it->second].mesh < 0) {
-          out_.warnings.push_back(path_.string() + ": morph animation of '" + name + "' names no mesh node; dropped");
+          out_.warnings.push_back(path_.string() + ": morph animation of '" + name +
+                                  "' names no mesh node; dropped");
           continue;
         }
         const int node = it->second;
         std::size_t targets = 0;
-        for (const Primitive& p : out_.meshes[out_.nodes[node].mesh].primitives) targets = std::max(targets, p.targets.size());
+        for (const Primitive& p : out_.meshes[out_.nodes[node].mesh].primitives)
+          targets = std::max(targets, p.targets.size());
         if (targets == 0) continue;
         AnimationSampler s;
         const int comps = static_cast<int>(targets);
-        keys_to_sampler(ch->mKeys, ch->mNumKeys, tps, comps,
-                        [comps](const aiMeshMorphKey& k, std::vector<double>& o) {
-                          const std::size_t at = o.size();
-                          o.resize(at + comps, 0.0);
-                          for (unsigned i = 0; i < k.mNumValuesAndWeights; ++i)
-                            if (k.mValues[i] < static_cast<unsigned>(comps)) o[at + k.mValues[i]] = k.mWeights[i];
-                        }, s);
+        keys_to_sampler(
+            ch->mKeys, ch->mNumKeys, tps, comps,
+            [comps](const aiMeshMorphKey& k, std::vector<double>& o) {
+              const std::size_t at = o.size();
+              o.resize(at + comps, 0.0);
+              for (unsigned i = 0; i < k.mNumValuesAndWeights; ++i)
+                if (k.mValues[i] < static_cast<unsigned>(comps))
+                  o[at + k.mValues[i]] = k.mWeights[i];
+            },
+            s);
         add(node, ChannelPath::Weights, std::move(s));
       }
       if (!clip.channels.empty()) out_.clips.push_back(std::move(clip));
@@ -353,16 +383,19 @@ RiggedAsset read_with_assimp(const std::filesystem::path& path) {
   // Pivot helper nodes ("$AssimpFbx$") would add joints the file does not have.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   // Vertex order stays the file's (no JoinIdenticalVertices); UVs flipped to glTF's top-left.
-  const unsigned flags = aiProcess_Triangulate | aiProcess_FlipUVs | aiProcess_ValidateDataStructure;
+  const unsigned flags =
+      aiProcess_Triangulate | aiProcess_FlipUVs | aiProcess_ValidateDataStructure;
   const aiScene* scene = importer.ReadFile(path.string(), flags);
   if (!scene || !scene->mRootNode)
     throw InvalidInput(path.string() + ": assimp cannot import it: " + importer.GetErrorString());
   if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
-    throw InvalidInput(path.string() + ": assimp imported an incomplete scene (" + importer.GetErrorString() + ")");
+    throw InvalidInput(path.string() + ": assimp imported an incomplete scene (" +
+                       importer.GetErrorString() + ")");
   RiggedAsset asset;
   asset.source = path;
   Converter(*scene, path, asset).run();
-  if (asset.meshes.empty()) throw InvalidInput(path.string() + ": not a model (assimp found no triangle meshes)");
+  if (asset.meshes.empty())
+    throw InvalidInput(path.string() + ": not a model (assimp found no triangle meshes)");
   return asset;
 }
 

@@ -9,7 +9,8 @@ namespace a3syn {
 
 namespace {
 
-bool decode_bytes(const std::uint8_t* data, std::size_t size, const std::string& ref, Texture& out, std::string& warning) {
+bool decode_bytes(const std::uint8_t* data, std::size_t size, const std::string& ref, Texture& out,
+                  std::string& warning) {
   std::string error;
   if (!decode_image_rgba(data, size, out, error)) {
     warning = "texture '" + ref + "' cannot be decoded: " + error;
@@ -17,16 +18,19 @@ bool decode_bytes(const std::uint8_t* data, std::size_t size, const std::string&
   }
   out.mime_type = sniff_image_mime(data, size);
   // Only PNG and JPEG bytes can be reused by a glTF writer; others are re-encoded there.
-  if (out.mime_type == "image/png" || out.mime_type == "image/jpeg") out.encoded.assign(data, data + size);
+  if (out.mime_type == "image/png" || out.mime_type == "image/jpeg")
+    out.encoded.assign(data, data + size);
   return true;
 }
 
 }  // namespace
 
-bool decode_embedded_texture(const aiTexture& tex, const std::string& ref, Texture& out, std::string& warning) {
+bool decode_embedded_texture(const aiTexture& tex, const std::string& ref, Texture& out,
+                             std::string& warning) {
   out.name = tex.mFilename.length ? tex.mFilename.C_Str() : ref;
   if (tex.mHeight == 0) {
-    return decode_bytes(reinterpret_cast<const std::uint8_t*>(tex.pcData), tex.mWidth, ref, out, warning);
+    return decode_bytes(reinterpret_cast<const std::uint8_t*>(tex.pcData), tex.mWidth, ref, out,
+                        warning);
   }
   // Raw texels, aiTexel is B, G, R, A.
   out.width = static_cast<int>(tex.mWidth);

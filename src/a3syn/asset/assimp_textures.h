@@ -12,7 +12,8 @@ namespace a3syn {
 
 //! Decodes an embedded aiTexture (compressed bytes, or raw ARGB8888 texels) into out.
 //! Returns false with warning set when it cannot.
-bool decode_embedded_texture(const aiTexture& tex, const std::string& ref, Texture& out, std::string& warning);
+bool decode_embedded_texture(const aiTexture& tex, const std::string& ref, Texture& out,
+                             std::string& warning);
 
 //! Reads and decodes an image file named by a material, relative to the model's folder.
 bool load_texture_file(const std::filesystem::path& model_dir, const std::string& ref, Texture& out,

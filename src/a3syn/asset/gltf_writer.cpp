@@ -84,7 +84,8 @@ class BufferBuilder {
     data.reserve(ms.size() * 16);
     for (const Mat4& m : ms)
       for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) data.push_back(r == 3 ? (c == 3 ? 1.0f : 0.0f) : static_cast<float>(m(r, c)));
+        for (int r = 0; r < 4; ++r)
+          data.push_back(r == 3 ? (c == 3 ? 1.0f : 0.0f) : static_cast<float>(m(r, c)));
     return push({{"bufferView", add_view(data.data(), data.size() * sizeof(float), 0)},
                  {"componentType", kFloat},
                  {"count", ms.size()},
@@ -98,12 +99,19 @@ class BufferBuilder {
  private:
   static const char* type_name(int comps) {
     switch (comps) {
-      case 1: return "SCALAR";
-      case 2: return "VEC2";
-      case 3: return "VEC3";
-      case 4: return "VEC4";
-      case 16: return "MAT4";
-      default: throw InvalidInput("glTF writer: no accessor type has " + std::to_string(comps) + " components");
+      case 1:
+        return "SCALAR";
+      case 2:
+        return "VEC2";
+      case 3:
+        return "VEC3";
+      case 4:
+        return "VEC4";
+      case 16:
+        return "MAT4";
+      default:
+        throw InvalidInput("glTF writer: no accessor type has " + std::to_string(comps) +
+                           " components");
     }
   }
   int push(json acc) {
@@ -159,7 +167,8 @@ bool decompose_trs(const Mat4& m, Vec3& t, Quat& q, Vec3& s) {
   const Mat3 R = A * s.cwiseInverse().asDiagonal();
   q = Quat(R).normalized();
   const Mat3 back = q.toRotationMatrix() * s.asDiagonal();
-  return (back - A).norm() <= 1e-9 * std::max(1.0, A.norm()) && m.row(3) == Eigen::RowVector4d(0, 0, 0, 1);
+  return (back - A).norm() <= 1e-9 * std::max(1.0, A.norm()) &&
+         m.row(3) == Eigen::RowVector4d(0, 0, 0, 1);
 }
 
 void set_trs(json& node, const Vec3& t, const Quat& q, const Vec3& s) {
@@ -181,7 +190,8 @@ std::vector<Influence> vertex_influences(const Primitive& p, std::size_t v) {
     const double w = p.weights[v * p.influences_per_vertex + k];
     if (!(w > 0.0) || !std::isfinite(w)) continue;
     const int j = p.joints[v * p.influences_per_vertex + k];
-    auto it = std::find_if(out.begin(), out.end(), [j](const Influence& i) { return i.joint == j; });
+    auto it =
+        std::find_if(out.begin(), out.end(), [j](const Influence& i) { return i.joint == j; });
     if (it != out.end())
       it->weight += w;
     else
@@ -192,13 +202,15 @@ std::vector<Influence> vertex_influences(const Primitive& p, std::size_t v) {
 
 class Writer {
  public:
-  Writer(const RiggedAsset& asset, const std::filesystem::path& path, const GltfWriteOptions& options)
+  Writer(const RiggedAsset& asset, const std::filesystem::path& path,
+         const GltfWriteOptions& options)
       : asset_(asset), path_(path), options_(options) {}
 
   json build() {
     const std::size_t n = asset_.nodes.size();
     if (!options_.rotations.empty() && options_.rotations.size() != n)
-      throw InvalidInput(path_.string() + ": pose has " + std::to_string(options_.rotations.size()) +
+      throw InvalidInput(path_.string() + ": pose has " +
+                         std::to_string(options_.rotations.size()) +
                          " rotations but the asset has " + std::to_string(n) + " nodes");
     json doc;
     doc["asset"] = {{"version", "2.0"}, {"generator", options_.generator}};
@@ -241,7 +253,8 @@ class Writer {
         bytes = &png;
         mime = "image/png";
       }
-      json image = {{"bufferView", buf_.add_view(bytes->data(), bytes->size(), 0)}, {"mimeType", mime}};
+      json image = {{"bufferView", buf_.add_view(bytes->data(), bytes->size(), 0)},
+                    {"mimeType", mime}};
       if (!t.name.empty()) image["name"] = t.name;
       images_.push_back(std::move(image));
       textures_.push_back({{"source", images_.size() - 1}, {"sampler", 0}});
@@ -280,8 +293,9 @@ class Writer {
 
   //! One glTF primitive; positions overrides the vertex positions (baked meshes) and
   //! skinned = write JOINTS/WEIGHTS (with `joint_count` joints in the skin).
-  json primitive_json(const Primitive& p, const std::vector<Vec3>& positions, bool skinned, int joint_count,
-                      std::size_t targets, bool with_morphs, const std::string& where) {
+  json primitive_json(const Primitive& p, const std::vector<Vec3>& positions, bool skinned,
+                      int joint_count, std::size_t targets, bool with_morphs,
+                      const std::string& where) {
     const std::size_t nv = positions.size();
     json attrs;
     attrs["POSITION"] = buf_.floats(flat3(positions), 3, kArrayBuffer, true);
@@ -289,8 +303,9 @@ class Writer {
       attrs["NORMAL"] = buf_.floats(unit_normals(p.normals), 3, kArrayBuffer, false);
     for (std::size_t s = 0; s < p.texcoords.size(); ++s) {
       if (p.texcoords[s].size() != nv)
-        throw InvalidInput(path_.string() + ": " + where + " TEXCOORD_" + std::to_string(s) + " has " +
-                           std::to_string(p.texcoords[s].size()) + " entries for " + std::to_string(nv) + " vertices");
+        throw InvalidInput(path_.string() + ": " + where + " TEXCOORD_" + std::to_string(s) +
+                           " has " + std::to_string(p.texcoords[s].size()) + " entries for " +
+                           std::to_string(nv) + " vertices");
       std::vector<float> uv;
       uv.reserve(nv * 2);
       for (const Vec2& t : p.texcoords[s]) {
@@ -312,8 +327,9 @@ class Writer {
       for (const Vec3i& t : p.triangles)
         for (int k = 0; k < 3; ++k)
           if (t[k] < 0 || t[k] >= static_cast<int>(nv))
-            throw InvalidInput(path_.string() + ": " + where + " has a triangle index " + std::to_string(t[k]) +
-                               " outside its " + std::to_string(nv) + " vertices");
+            throw InvalidInput(path_.string() + ": " + where + " has a triangle index " +
+                               std::to_string(t[k]) + " outside its " + std::to_string(nv) +
+                               " vertices");
       // 65535 is the primitive-restart value of unsigned short indices, so it stays below.
       if (nv <= 65535) {
         std::vector<std::uint16_t> idx;
@@ -334,8 +350,8 @@ class Writer {
     }
     if (p.material >= 0) {
       if (p.material >= static_cast<int>(asset_.materials.size()))
-        throw InvalidInput(path_.string() + ": " + where + " names material " + std::to_string(p.material) +
-                           " that does not exist");
+        throw InvalidInput(path_.string() + ": " + where + " names material " +
+                           std::to_string(p.material) + " that does not exist");
       prim["material"] = p.material;
     }
     if (with_morphs && targets > 0) {
@@ -349,7 +365,8 @@ class Writer {
         std::vector<Vec3> d(nv, Vec3::Zero());
         if (t < p.targets.size() && p.targets[t].positions.size() == nv) d = p.targets[t].positions;
         target["POSITION"] = buf_.floats(flat3(d), 3, kArrayBuffer, true);
-        if (normals) target["NORMAL"] = buf_.floats(flat3(p.targets[t].normals), 3, kArrayBuffer, false);
+        if (normals)
+          target["NORMAL"] = buf_.floats(flat3(p.targets[t].normals), 3, kArrayBuffer, false);
         tj.push_back(std::move(target));
       }
       prim["targets"] = tj;
@@ -359,18 +376,20 @@ class Writer {
 
   //! JOINTS_n (unsigned short) and WEIGHTS_n (float) in sets of four; each row renormalised
   //! in double, then the last weight set so that the float row sums to one.
-  void write_influences(const Primitive& p, std::size_t nv, int joint_count, json& attrs, const std::string& where) {
+  void write_influences(const Primitive& p, std::size_t nv, int joint_count, json& attrs,
+                        const std::string& where) {
     std::vector<std::vector<Influence>> rows(nv);
     std::size_t kmax = 1;
-    if (p.influences_per_vertex > 0 &&
-        (p.joints.size() != nv * p.influences_per_vertex || p.weights.size() != nv * p.influences_per_vertex))
+    if (p.influences_per_vertex > 0 && (p.joints.size() != nv * p.influences_per_vertex ||
+                                        p.weights.size() != nv * p.influences_per_vertex))
       throw InvalidInput(path_.string() + ": " + where + " has skin tables of the wrong size");
     for (std::size_t v = 0; v < nv; ++v) {
       rows[v] = vertex_influences(p, v);
       for (const Influence& in : rows[v])
         if (in.joint < 0 || in.joint >= joint_count)
-          throw InvalidInput(path_.string() + ": " + where + " vertex " + std::to_string(v) + " names joint " +
-                             std::to_string(in.joint) + " but its skin has " + std::to_string(joint_count) + " joints");
+          throw InvalidInput(path_.string() + ": " + where + " vertex " + std::to_string(v) +
+                             " names joint " + std::to_string(in.joint) + " but its skin has " +
+                             std::to_string(joint_count) + " joints");
       // A row without influence cannot be written as weights summing to one; it follows
       // joint 0 (the same place in the rest pose when the bind pose is the rest pose).
       if (rows[v].empty()) rows[v].push_back({0, 1.0});
@@ -419,7 +438,8 @@ class Writer {
                            std::to_string(node.skin) + " that does not exist");
       if (node.skin >= 0) {
         const int jc = static_cast<int>(asset_.skins[node.skin].joints.size());
-        skin_joints[node.mesh] = skin_joints[node.mesh] < 0 ? jc : std::min(skin_joints[node.mesh], jc);
+        skin_joints[node.mesh] =
+            skin_joints[node.mesh] < 0 ? jc : std::min(skin_joints[node.mesh], jc);
       } else {
         plain_use[node.mesh] = true;
       }
@@ -427,8 +447,10 @@ class Writer {
     mesh_index_.assign(nm, -1);
     plain_index_.assign(nm, -1);
     for (std::size_t m = 0; m < nm; ++m) {
-      if (skin_joints[m] >= 0) mesh_index_[m] = add_mesh(asset_.meshes[m], static_cast<int>(m), true, skin_joints[m]);
-      if (plain_use[m] || skin_joints[m] < 0) plain_index_[m] = add_mesh(asset_.meshes[m], static_cast<int>(m), false, 0);
+      if (skin_joints[m] >= 0)
+        mesh_index_[m] = add_mesh(asset_.meshes[m], static_cast<int>(m), true, skin_joints[m]);
+      if (plain_use[m] || skin_joints[m] < 0)
+        plain_index_[m] = add_mesh(asset_.meshes[m], static_cast<int>(m), false, 0);
     }
   }
 
@@ -438,10 +460,12 @@ class Writer {
     for (std::size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
       const Primitive& p = mesh.primitives[pi];
       if (p.positions.empty()) continue;
-      const std::string where = "mesh " + std::to_string(index) + " primitive " + std::to_string(pi);
+      const std::string where =
+          "mesh " + std::to_string(index) + " primitive " + std::to_string(pi);
       prims.push_back(primitive_json(p, p.positions, skinned, joint_count, targets, true, where));
     }
-    if (prims.empty()) throw InvalidInput(path_.string() + ": mesh " + std::to_string(index) + " has no vertices");
+    if (prims.empty())
+      throw InvalidInput(path_.string() + ": mesh " + std::to_string(index) + " has no vertices");
     json m = {{"primitives", prims}};
     if (!mesh.name.empty()) m["name"] = mesh.name;
     if (targets > 0) {
@@ -464,11 +488,14 @@ class Writer {
     }
     std::vector<int> roots;
     for (int r : asset_.roots)
-      if (r >= 0 && r < n && asset_.nodes[r].parent < 0 && std::find(roots.begin(), roots.end(), r) == roots.end())
+      if (r >= 0 && r < n && asset_.nodes[r].parent < 0 &&
+          std::find(roots.begin(), roots.end(), r) == roots.end())
         roots.push_back(r);
     for (int i = 0; i < n; ++i) {
       const int p = asset_.nodes[i].parent;
-      if (p >= n) throw InvalidInput(path_.string() + ": node " + std::to_string(i) + " has parent out of range");
+      if (p >= n)
+        throw InvalidInput(path_.string() + ": node " + std::to_string(i) +
+                           " has parent out of range");
       if (p < 0) {
         if (std::find(roots.begin(), roots.end(), i) == roots.end()) roots.push_back(i);
       } else if (std::find(children[p].begin(), children[p].end(), i) == children[p].end()) {
@@ -478,7 +505,8 @@ class Writer {
     animated_.assign(n, false);
     for (const Clip& clip : asset_.clips)
       for (const AnimationChannel& ch : clip.channels)
-        if (ch.node >= 0 && ch.node < n && ch.path != ChannelPath::Weights) animated_[ch.node] = true;
+        if (ch.node >= 0 && ch.node < n && ch.path != ChannelPath::Weights)
+          animated_[ch.node] = true;
     for (int i = 0; i < n; ++i) {
       const Node& node = asset_.nodes[i];
       json j = json::object();
@@ -548,9 +576,10 @@ class Writer {
       if (!skin.name.empty()) j["name"] = skin.name;
       for (int jn : skin.joints)
         if (jn < 0 || jn >= static_cast<int>(asset_.nodes.size()))
-          throw InvalidInput(path_.string() + ": skin " + std::to_string(si) + " names joint node " +
-                             std::to_string(jn) + " that does not exist");
-      if (skin.joints.empty()) throw InvalidInput(path_.string() + ": skin " + std::to_string(si) + " has no joints");
+          throw InvalidInput(path_.string() + ": skin " + std::to_string(si) +
+                             " names joint node " + std::to_string(jn) + " that does not exist");
+      if (skin.joints.empty())
+        throw InvalidInput(path_.string() + ": skin " + std::to_string(si) + " has no joints");
       j["joints"] = skin.joints;
       std::vector<Mat4> ibm = skin.inverse_bind;
       ibm.resize(skin.joints.size(), Mat4::Identity());
@@ -572,9 +601,11 @@ class Writer {
       std::map<int, int> sampler_index;  // clip sampler -> written sampler
       std::map<std::pair<int, int>, bool> seen;
       for (const AnimationChannel& ch : clip.channels) {
-        if (ch.node < 0 || ch.node >= n || ch.sampler < 0 || ch.sampler >= static_cast<int>(clip.samplers.size()))
+        if (ch.node < 0 || ch.node >= n || ch.sampler < 0 ||
+            ch.sampler >= static_cast<int>(clip.samplers.size()))
           throw InvalidInput(path_.string() + ": clip " + clip.name + " has a channel with node " +
-                             std::to_string(ch.node) + " / sampler " + std::to_string(ch.sampler) + " out of range");
+                             std::to_string(ch.node) + " / sampler " + std::to_string(ch.sampler) +
+                             " out of range");
         std::size_t targets = 0;
         if (ch.path == ChannelPath::Weights) {
           const Node& node = asset_.nodes[ch.node];
@@ -586,14 +617,18 @@ class Writer {
         const AnimationSampler& s = clip.samplers[ch.sampler];
         if (s.input.empty()) continue;
         // Weights samplers are keyed per (sampler, target count), the rest per sampler.
-        const int key = ch.path == ChannelPath::Weights ? -1 - ch.sampler * 1024 - static_cast<int>(targets) : ch.sampler;
+        const int key = ch.path == ChannelPath::Weights
+                            ? -1 - ch.sampler * 1024 - static_cast<int>(targets)
+                            : ch.sampler;
         auto it = sampler_index.find(key);
         if (it == sampler_index.end()) {
           samplers.push_back(sampler_json(clip, s, ch.path, targets));
           it = sampler_index.emplace(key, static_cast<int>(samplers.size()) - 1).first;
         }
         static const char* kPaths[] = {"translation", "rotation", "scale", "weights"};
-        channels.push_back({{"sampler", it->second}, {"target", {{"node", ch.node}, {"path", kPaths[static_cast<int>(ch.path)]}}}});
+        channels.push_back(
+            {{"sampler", it->second},
+             {"target", {{"node", ch.node}, {"path", kPaths[static_cast<int>(ch.path)]}}}});
       }
       if (channels.empty()) continue;  // glTF requires at least one channel
       json anim = {{"samplers", samplers}, {"channels", channels}};
@@ -602,23 +637,29 @@ class Writer {
     }
   }
 
-  json sampler_json(const Clip& clip, const AnimationSampler& s, ChannelPath path, std::size_t targets) {
+  json sampler_json(const Clip& clip, const AnimationSampler& s, ChannelPath path,
+                    std::size_t targets) {
     const std::size_t keys = s.input.size();
     std::vector<float> input(keys);
     for (std::size_t k = 0; k < keys; ++k) {
       input[k] = static_cast<float>(s.input[k]);
       if (!(input[k] >= 0.0f) || (k > 0 && !(input[k] > input[k - 1])))
-        throw InvalidInput(path_.string() + ": clip " + clip.name + " has key times that are negative or not increasing");
+        throw InvalidInput(path_.string() + ": clip " + clip.name +
+                           " has key times that are negative or not increasing");
     }
     const bool cubic = s.interpolation == Interpolation::CubicSpline;
     const std::size_t per_key = cubic ? 3 : 1;
-    const int expected = path == ChannelPath::Rotation ? 4 : path == ChannelPath::Weights ? static_cast<int>(targets) : 3;
+    const int expected = path == ChannelPath::Rotation  ? 4
+                         : path == ChannelPath::Weights ? static_cast<int>(targets)
+                                                        : 3;
     const int comps = s.components;
     if (path != ChannelPath::Weights && comps != expected)
-      throw InvalidInput(path_.string() + ": clip " + clip.name + " has a sampler of " + std::to_string(comps) +
-                         " components for a channel that needs " + std::to_string(expected));
+      throw InvalidInput(path_.string() + ": clip " + clip.name + " has a sampler of " +
+                         std::to_string(comps) + " components for a channel that needs " +
+                         std::to_string(expected));
     if (comps <= 0 || s.output.size() != keys * per_key * comps)
-      throw InvalidInput(path_.string() + ": clip " + clip.name + " has a sampler whose output size does not match its keys");
+      throw InvalidInput(path_.string() + ": clip " + clip.name +
+                         " has a sampler whose output size does not match its keys");
     std::vector<float> out;
     out.reserve(keys * per_key * expected);
     for (std::size_t e = 0; e < keys * per_key; ++e) {
@@ -626,9 +667,11 @@ class Writer {
       if (path == ChannelPath::Rotation && (!cubic || e % 3 == 1)) {
         Eigen::Map<const Eigen::Vector4d> q(v);
         const double len = q.norm();
-        for (int c = 0; c < 4; ++c) out.push_back(static_cast<float>(len > 0 ? q[c] / len : (c == 3 ? 1.0 : 0.0)));
+        for (int c = 0; c < 4; ++c)
+          out.push_back(static_cast<float>(len > 0 ? q[c] / len : (c == 3 ? 1.0 : 0.0)));
       } else {
-        for (int c = 0; c < expected; ++c) out.push_back(c < comps ? static_cast<float>(v[c]) : 0.0f);
+        for (int c = 0; c < expected; ++c)
+          out.push_back(c < comps ? static_cast<float>(v[c]) : 0.0f);
       }
     }
     json j;
@@ -644,7 +687,8 @@ class Writer {
     const SkinningData data = prepare_skinning(asset_);
     if (options_.baked_vertices.size() != data.vertex_count())
       throw InvalidInput(path_.string() + ": " + std::to_string(options_.baked_vertices.size()) +
-                         " baked vertices for an asset with " + std::to_string(data.vertex_count()));
+                         " baked vertices for an asset with " +
+                         std::to_string(data.vertex_count()));
     for (const auto& inst : data.instances) {
       const Mesh& mesh = asset_.meshes[inst.mesh];
       json prims = json::array();
@@ -653,12 +697,15 @@ class Writer {
         const Primitive& p = mesh.primitives[pi];
         const std::size_t nv = p.positions.size();
         if (nv == 0) continue;
-        std::vector<Vec3> pos(options_.baked_vertices.begin() + offset, options_.baked_vertices.begin() + offset + nv);
+        std::vector<Vec3> pos(options_.baked_vertices.begin() + offset,
+                              options_.baked_vertices.begin() + offset + nv);
         offset += nv;
-        const std::string where = "baked mesh " + std::to_string(inst.mesh) + " primitive " + std::to_string(pi);
+        const std::string where =
+            "baked mesh " + std::to_string(inst.mesh) + " primitive " + std::to_string(pi);
         prims.push_back(primitive_json(p, pos, false, 0, 0, false, where));
       }
-      json m = {{"name", (mesh.name.empty() ? std::string("mesh") : mesh.name) + "_baked"}, {"primitives", prims}};
+      json m = {{"name", (mesh.name.empty() ? std::string("mesh") : mesh.name) + "_baked"},
+                {"primitives", prims}};
       meshes_.push_back(std::move(m));
       const std::string node_name = asset_.nodes[inst.node].name;
       nodes_.push_back({{"name", (node_name.empty() ? std::string("node") : node_name) + "_baked"},
@@ -672,8 +719,9 @@ class Writer {
   const std::filesystem::path& path_;
   const GltfWriteOptions& options_;
   BufferBuilder buf_;
-  json nodes_ = json::array(), meshes_ = json::array(), skins_ = json::array(), materials_ = json::array(),
-       textures_ = json::array(), images_ = json::array(), samplers_ = json::array(), animations_ = json::array();
+  json nodes_ = json::array(), meshes_ = json::array(), skins_ = json::array(),
+       materials_ = json::array(), textures_ = json::array(), images_ = json::array(),
+       samplers_ = json::array(), animations_ = json::array();
   json scene_nodes_ = json::array();
   std::vector<int> mesh_index_, plain_index_, parent_;
   std::vector<bool> animated_;
@@ -702,9 +750,11 @@ void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
 
 }  // namespace
 
-void write_gltf(const RiggedAsset& asset, const std::filesystem::path& path, const GltfWriteOptions& options) {
+void write_gltf(const RiggedAsset& asset, const std::filesystem::path& path,
+                const GltfWriteOptions& options) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext != ".glb" && ext != ".gltf")
     throw InvalidInput(path.string() + ": the glTF writer writes .glb or .gltf, not '" + ext + "'");
   Writer writer(asset, path, options);
@@ -725,7 +775,8 @@ void write_gltf(const RiggedAsset& asset, const std::filesystem::path& path, con
   std::vector<std::uint8_t> out;
   const std::size_t total = 12 + 8 + text.size() + (bin.empty() ? 0 : 8 + bin.size());
   if (total > std::numeric_limits<std::uint32_t>::max())
-    throw InvalidInput(path.string() + ": asset too large for a GLB (" + std::to_string(total) + " bytes)");
+    throw InvalidInput(path.string() + ": asset too large for a GLB (" + std::to_string(total) +
+                       " bytes)");
   out.reserve(total);
   put_u32(out, 0x46546C67u);  // "glTF"
   put_u32(out, 2);

@@ -20,10 +20,11 @@ void no_flush(png_structp) {}
 
 }  // namespace
 
-std::vector<std::uint8_t> encode_png_rgba(int width, int height, const std::vector<std::uint8_t>& rgba) {
+std::vector<std::uint8_t> encode_png_rgba(int width, int height,
+                                          const std::vector<std::uint8_t>& rgba) {
   if (width <= 0 || height <= 0 || rgba.size() != static_cast<std::size_t>(width) * height * 4)
-    throw InvalidInput("texture of " + std::to_string(width) + "x" + std::to_string(height) + " has " +
-                       std::to_string(rgba.size()) + " RGBA bytes");
+    throw InvalidInput("texture of " + std::to_string(width) + "x" + std::to_string(height) +
+                       " has " + std::to_string(rgba.size()) + " RGBA bytes");
   std::vector<std::uint8_t> out;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   if (!png) throw IoError("libpng: cannot create a write struct");
