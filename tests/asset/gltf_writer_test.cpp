@@ -225,3 +225,29 @@ TEST(GltfWriter, ValidatorRejectsADenormalisedWeight) {
 
 }  // namespace
 }  // namespace a3syn
+
+namespace a3syn {
+namespace {
+
+// A node kept as a raw matrix (shear) is written as `matrix`; one without shear as TRS.
+TEST(GltfWriter, MatrixNodesAreWrittenAsTrsWhenTheyCanBe) {
+  RiggedAsset a = test::two_bone_fixture();
+  Mat4 shear = Mat4::Identity();
+  shear(0, 1) = 0.3;
+  shear(1, 3) = 0.5;
+  a.nodes[3].has_matrix = true;  // not animated (node 4 is: animated nodes must be TRS)
+  a.nodes[3].matrix = shear;
+  a.nodes[0].has_matrix = true;
+  a.nodes[0].matrix =
+      compose_trs(Vec3(1, 2, 3), Quat(Eigen::AngleAxisd(0.4, Vec3::UnitY())), Vec3(2, 2, 2));
+  const fs::path file = out_dir() / "matrix_nodes.glb";
+  write_gltf(a, file);
+  const Glb g = split_glb(file);
+  EXPECT_TRUE(g.doc["nodes"][3].contains("matrix"));
+  EXPECT_FALSE(g.doc["nodes"][0].contains("matrix"));
+  EXPECT_NEAR(g.doc["nodes"][0]["scale"][1].get<double>(), 2.0, 1e-12);
+  expect_valid(file);
+}
+
+}  // namespace
+}  // namespace a3syn
