@@ -144,8 +144,10 @@ TEST(GltfWriter, PoseComposesAfterRestRotationAndGlobalIsANewRoot) {
   write_gltf(a, file, opt);
   const Glb g = split_glb(file);
   const auto& r = g.doc["nodes"][2]["rotation"];
-  const Quat written(r[3].get<double>(), r[0].get<double>(), r[1].get<double>(), r[2].get<double>());
-  const Quat expected = a.nodes[2].rotation * Quat(Eigen::AngleAxisd(rotation_from_axis_angle(opt.rotations[2])));
+  const Quat written(r[3].get<double>(), r[0].get<double>(), r[1].get<double>(),
+                     r[2].get<double>());
+  const Quat expected =
+      a.nodes[2].rotation * Quat(Eigen::AngleAxisd(rotation_from_axis_angle(opt.rotations[2])));
   EXPECT_LT(written.angularDistance(expected), 1e-12);
   ASSERT_EQ(g.doc["nodes"].size(), a.nodes.size() + 1);
   EXPECT_EQ(g.doc["scenes"][0]["nodes"], nlohmann::json({static_cast<int>(a.nodes.size())}));
@@ -219,6 +221,32 @@ TEST(GltfWriter, ValidatorRejectsADenormalisedWeight) {
   if (!r.available) GTEST_SKIP() << r.reason;
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("ACCESSOR_WEIGHTS_NON_NORMALIZED"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace a3syn
+
+namespace a3syn {
+namespace {
+
+// A node kept as a raw matrix (shear) is written as `matrix`; one without shear as TRS.
+TEST(GltfWriter, MatrixNodesAreWrittenAsTrsWhenTheyCanBe) {
+  RiggedAsset a = test::two_bone_fixture();
+  Mat4 shear = Mat4::Identity();
+  shear(0, 1) = 0.3;
+  shear(1, 3) = 0.5;
+  a.nodes[3].has_matrix = true;  // not animated (node 4 is: animated nodes must be TRS)
+  a.nodes[3].matrix = shear;
+  a.nodes[0].has_matrix = true;
+  a.nodes[0].matrix =
+      compose_trs(Vec3(1, 2, 3), Quat(Eigen::AngleAxisd(0.4, Vec3::UnitY())), Vec3(2, 2, 2));
+  const fs::path file = out_dir() / "matrix_nodes.glb";
+  write_gltf(a, file);
+  const Glb g = split_glb(file);
+  EXPECT_TRUE(g.doc["nodes"][3].contains("matrix"));
+  EXPECT_FALSE(g.doc["nodes"][0].contains("matrix"));
+  EXPECT_NEAR(g.doc["nodes"][0]["scale"][1].get<double>(), 2.0, 1e-12);
+  expect_valid(file);
 }
 
 }  // namespace
