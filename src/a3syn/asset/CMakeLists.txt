@@ -1,6 +1,7 @@
 # The plain data model, below the rig module (which reads it).
 add_library(a3syn_asset_model
   asset.cpp
+  asset_edit.cpp
   triangle_mesh.cpp
 )
 target_link_libraries(a3syn_asset_model PUBLIC a3syn_core PRIVATE a3syn_warnings)
@@ -13,14 +14,17 @@ add_library(a3syn_asset
   gltf_accessor.cpp
   gltf_reader.cpp
   assimp_reader.cpp
+  assimp_textures.cpp
   load.cpp
   gltf_writer.cpp
+  png_encode.cpp
   rig_checks.cpp
   example_quadruped.cpp
+  example_quadruped_clips.cpp
   example_scene.cpp
 )
 target_link_libraries(a3syn_asset
   PUBLIC a3syn_asset_model a3syn_rig
-  PRIVATE assimp::assimp a3syn_warnings)
+  PRIVATE assimp::assimp PNG::PNG a3syn_warnings)
 # stb_image's implementation is compiled in one of our sources (image decoding for textures).
 target_include_directories(a3syn_asset SYSTEM PRIVATE /usr/include/stb)
