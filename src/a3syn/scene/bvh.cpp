@@ -77,6 +77,15 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3>& V, const std::vector<Vec3i>& F
   a_ = std::move(ta);
   b_ = std::move(tb);
   c_ = std::move(tc);
+  centroid_.resize(F.size());
+  area_normal_.resize(F.size());
+  radius2_.resize(F.size());
+  for (std::size_t t = 0; t < F.size(); ++t) {
+    centroid_[t] = (a_[t] + b_[t] + c_[t]) / 3.0;
+    area_normal_[t] = 0.5 * (b_[t] - a_[t]).cross(c_[t] - a_[t]);
+    radius2_[t] = std::max({(a_[t] - centroid_[t]).squaredNorm(), (b_[t] - centroid_[t]).squaredNorm(),
+                            (c_[t] - centroid_[t]).squaredNorm()});
+  }
 }
 
 int TriangleBvh::build(int first, int count, int leaf_size, std::vector<Vec3>& centroids,
@@ -306,8 +315,15 @@ double TriangleBvh::winding_number(const Vec3& p, double beta) const {
       continue;
     }
     if (node.count > 0) {
-      for (int t = node.first; t < node.first + node.count; ++t)
-        sum += triangle_solid_angle(p, a(t), b(t), c(t));
+      const double beta2 = beta * beta;
+      for (int t = node.first; t < node.first + node.count; ++t) {
+        const auto s = static_cast<std::size_t>(t);
+        const Vec3 e = centroid_[s] - p;
+        const double e2 = e.squaredNorm();
+        // The first moment about its own centroid vanishes: the dipole is second-order.
+        if (e2 > beta2 * radius2_[s]) sum += e.dot(area_normal_[s]) / (e2 * std::sqrt(e2));
+        else sum += triangle_solid_angle(p, a(t), b(t), c(t));
+      }
       continue;
     }
     stack[top++] = node.first;

@@ -74,6 +74,10 @@ class TriangleBvh {
   std::vector<Node> nodes_;
   std::vector<int> order_;
   std::vector<Vec3> a_, b_, c_;
+  // Per tree-order triangle: centroid, area * normal, squared max corner distance from the
+  // centroid (a far triangle's solid angle is its dipole, exact to second order).
+  std::vector<Vec3> centroid_, area_normal_;
+  std::vector<double> radius2_;
 };
 
 }  // namespace a3syn
