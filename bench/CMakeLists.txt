@@ -1,1 +1,8 @@
 # Google Benchmark micro-benchmarks, added per module
+set(A3SYN_BENCH_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "shared data for benchmarks")
+
+# Scene SDF (issue 3's target: 128^3 grid over living_room.glb <= 0.6 s for the whole
+# `a3syn sdf` process on both cores; Open3D 0.16 RaycastingScene 1.27 s).
+add_executable(a3syn_bench_sdf sdf_bench.cpp)
+target_link_libraries(a3syn_bench_sdf PRIVATE a3syn_scene a3syn_asset benchmark::benchmark a3syn_warnings)
+target_compile_definitions(a3syn_bench_sdf PRIVATE A3SYN_SHARED_DIR="${A3SYN_BENCH_SHARED_DIR}")
