@@ -91,7 +91,7 @@ inline BruteSample brute_force(const TriangleMesh& m, const Vec3& p) {
     const Vec3 centroid = (m.vertices[static_cast<std::size_t>(f[0])] +
                            m.vertices[static_cast<std::size_t>(f[1])] +
                            m.vertices[static_cast<std::size_t>(f[2])]) / 3.0;
-    const double tau = std::min(0.5, brute_winding(m, centroid));
+    const double tau = std::clamp(brute_winding(m, centroid), 0.0, 0.5);
     (r.winding > tau ? any_in : any_out) = true;
     r.margin = std::min(r.margin, std::abs(r.winding - tau));
   }

@@ -331,7 +331,7 @@ SceneSdf build_scene_sdf(const TriangleMesh& mesh, const SdfOptions& options,
     }
   });
 
-  // 2. Thresholds min(1/2, w at the centroid) of the triangles some point is nearest to.
+  // 2. Thresholds clamp(w at the centroid, 0, 1/2) of the triangles some point is nearest to.
   std::vector<double> threshold(static_cast<std::size_t>(F), 0.5);
   {
     std::vector<unsigned char> used(static_cast<std::size_t>(F), 0);
@@ -343,7 +343,7 @@ SceneSdf build_scene_sdf(const TriangleMesh& mesh, const SdfOptions& options,
       for (std::size_t n = b; n < e; ++n) {
         const int t = list[n];
         const Vec3 centroid = (bvh.a(t) + bvh.b(t) + bvh.c(t)) / 3.0;
-        threshold[static_cast<std::size_t>(t)] = std::min(0.5, bvh.winding_number(centroid, beta));
+        threshold[static_cast<std::size_t>(t)] = std::clamp(bvh.winding_number(centroid, beta), 0.0, 0.5);
       }
     }, 64);
   }

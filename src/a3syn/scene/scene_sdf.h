@@ -3,19 +3,25 @@
 //
 // Magnitude: the exact Euclidean distance to the nearest triangle at every grid point.
 // Sign (the rule, for open and non-manifold meshes as well as closed ones):
-//   psi(p) < 0  iff  w(p) > min(1/2, w_bar(t*)),
+//   psi(p) < 0  iff  w(p) > clamp(w_bar(t*), 0, 1/2),
 // where w is the generalised winding number of the whole triangle set (sum of signed solid
 // angles / 4pi, Jacobson et al. 2013), t* the triangle nearest p, and w_bar(t) the winding
 // number at t's centroid (its principal value: the mean of the values just in front of and
 // just behind t). Consequences:
 //   - closed, outward-oriented meshes (also several intersecting ones): w is 0 outside and
-//     an integer >= 1 inside, w_bar is in (0, 1) (>= 1 on faces inside another part, hence
-//     the cap at 1/2), so this is the usual "inside iff w > 1/2";
+//     an integer >= 1 inside, the threshold is in (0, 1/2], so this is the usual "inside
+//     iff w > 1/2";
 //   - a lone plane: w_bar = 0 (a flat sheet sees itself edge-on), w > 0 behind it and < 0 in
 //     front, so with the normal up it is negative below and positive above, also beyond
 //     its edges (the sign follows the plane's extension there);
 //   - an open box: inside, w exceeds the walls' w_bar, negative; far outside and above the
-//     opening w is small, positive.
+//     opening w is small, positive. The lower clamp at 0 keeps air in front of open
+//     furniture (w < 0) outside even where the nearest face's w_bar is negative.
+// w is evaluated with the fast winding number (second order, beta 2; errors up to about
+// 0.02 on the scenes tested), so points whose exact w lies that close to their threshold
+// (the rule's sign surfaces of open meshes, away from the geometry) may take either sign.
+// For open meshes psi jumps where the sign flips away from the surface; trilinear values in
+// cells across such a jump are not within a voxel of the exact field.
 // Trilinear sampling with its analytic gradient; outside the grid the value is the border
 // value at the clamped point plus the distance to the grid box.
 #include <cstdint>

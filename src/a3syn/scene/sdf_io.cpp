@@ -26,7 +26,7 @@ void save_scene_sdf(const std::filesystem::path& path, const SceneSdf& sdf, cons
       {"voxel", g.voxel},
       {"dtype", "float32"},
       {"order", "x fastest, then y, then z"},
-      {"sign", "negative inside: winding number above min(1/2, winding number at the nearest triangle's centroid)"},
+      {"sign", "negative inside: winding number above clamp(winding number at the nearest triangle's centroid, 0, 1/2)"},
       {"source", source}};
   const std::string text = header.dump();
   const std::uint64_t length = text.size();

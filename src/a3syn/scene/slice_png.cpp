@@ -21,9 +21,9 @@ SliceImage sdf_slice_image(const SceneSdf& sdf, int axis, double at, int scale) 
   img.width = g.dims[ua] * scale;
   img.height = g.dims[va] * scale;
   img.rgb.assign(static_cast<std::size_t>(img.width) * img.height * 3, 0);
-  double range = 0;
-  for (float v : sdf.values()) range = std::max(range, static_cast<double>(std::abs(v)));
-  const double band = range > 0 ? range / 10.0 : 1.0;
+  // Colour saturates at a third of the grid's longest side; bands every 1/20 of it.
+  const double range = std::max(1e-300, (g.max_corner() - g.origin).maxCoeff() / 3.0);
+  const double band = range / 6.0;
   const double step = g.voxel / scale;
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) {
@@ -34,7 +34,8 @@ SliceImage sdf_slice_image(const SceneSdf& sdf, int axis, double at, int scale) 
       const double s = sdf.sample(p);
       const double t = std::min(1.0, std::abs(s) / range);
       const double shade = 0.75 + 0.25 * std::cos(2.0 * 3.14159265358979 * std::abs(s) / band);
-      double r = s < 0 ? 0.2 : 1.0, gr = 1.0 - 0.7 * t, b = s < 0 ? 1.0 : 0.2;
+      // White at the surface, towards red outside and blue inside.
+      double r = s < 0 ? 1.0 - t : 1.0, gr = 1.0 - t, b = s < 0 ? 1.0 : 1.0 - t;
       if (std::abs(s) < 0.5 * step) r = gr = b = 0;
       std::uint8_t* px = &img.rgb[(static_cast<std::size_t>(y) * img.width + x) * 3];
       px[0] = static_cast<std::uint8_t>(std::clamp(255.0 * r * shade, 0.0, 255.0));
