@@ -3,6 +3,8 @@
 // colour), Lambert shading from one directional light plus ambient, a background colour,
 // optional supersampling. Shading is flat (face normals, turned towards the camera since
 // back faces are drawn): the rigs are low-poly and the images only need to read clearly.
+// Everything is opaque (base colour alpha is ignored) and textures are sampled bilinearly
+// without mipmaps, wrapping (the asset model keeps no sampler settings).
 #include <array>
 #include <cstdint>
 #include <vector>
