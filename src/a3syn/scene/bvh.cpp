@@ -322,7 +322,7 @@ double TriangleBvh::winding_number(const Vec3& p, double beta) const {
         const double e2 = e.squaredNorm();
         // The first moment about its own centroid vanishes: the dipole is second-order.
         if (e2 > beta2 * radius2_[s]) sum += e.dot(area_normal_[s]) / (e2 * std::sqrt(e2));
-        else sum += triangle_solid_angle(p, a(t), b(t), c(t));
+        else sum += triangle_solid_angle_fast(p, a(t), b(t), c(t));
       }
       continue;
     }

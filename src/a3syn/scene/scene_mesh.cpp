@@ -55,8 +55,12 @@ std::size_t clean_scene_mesh(TriangleMesh& mesh, const std::string& what) {
 }
 
 TriangleMesh load_scene_mesh(const std::filesystem::path& path, std::vector<std::string>* warnings) {
-  const RiggedAsset asset = load_asset(path);
+  RiggedAsset asset = load_asset(path);
+  // Decoded textures are large: move them instead of letting the conversion copy them.
+  std::vector<Texture> textures = std::move(asset.textures);
+  asset.textures.clear();
   TriangleMesh mesh = scene_mesh_from_asset(asset);
+  mesh.textures = std::move(textures);
   const std::size_t removed = clean_scene_mesh(mesh, path.string());
   if (warnings) {
     warnings->insert(warnings->end(), asset.warnings.begin(), asset.warnings.end());

@@ -15,6 +15,10 @@ double closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, co
 //! triangle's own plane gets 0 (the principal value: it sees the triangle edge-on).
 double triangle_solid_angle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 
+//! triangle_solid_angle with a polynomial atan2 (absolute error below 2e-5 sr): the fast
+//! winding number's near field, whose tolerance is far coarser.
+double triangle_solid_angle_fast(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
+
 //! Ray-triangle intersection (Moeller-Trumbore); t along dir when it hits with t in
 //! [t_min, t_max], else a negative value.
 double ray_triangle(const Vec3& origin, const Vec3& dir, const Vec3& a, const Vec3& b,
