@@ -151,7 +151,8 @@ TEST(SceneBvh, QueriesMatchBruteForce) {
     EXPECT_NEAR(hit.distance, r.distance, 1e-12);
     EXPECT_NEAR((hit.point - p).norm(), r.distance, 1e-12);
     EXPECT_NEAR(bvh.winding_number(p, 2.0), r.winding, test::kWindingTolerance);
-    EXPECT_NEAR(bvh.winding_number(p, 1e9), r.winding, 1e-9);  // beta huge: exact sum
+    // beta huge: every triangle summed exactly, up to the polynomial atan2 (1e-5 rad each).
+    EXPECT_NEAR(bvh.winding_number(p, 1e9), r.winding, 2e-4);
     // Ray towards a random direction: first hit equals the brute-force first hit.
     const Vec3 dir = Vec3(u(rng), u(rng), u(rng)).normalized();
     double best = -1;
