@@ -9,6 +9,7 @@
 #include "a3syn/scene/bvh.h"
 #include "a3syn/scene/metrics.h"
 #include "a3syn/scene/scene_mesh.h"
+#include "a3syn/scene/scene_sdf.h"
 #include "a3syn/scene/sdf_io.h"
 #include "fixtures.h"
 #include "support/shared_data.h"
@@ -173,6 +174,21 @@ TEST(SceneBvh, QueriesMatchBruteForce) {
                   (r.distance + 0.5) * (r.distance + 0.5);
     EXPECT_EQ(near.size(), expected);
   }
+}
+
+// OBJ goes through assimp: a unit cube of quads, negative inside.
+TEST(SceneMesh, LoadsObjThroughAssimp) {
+  const auto path = test::binary_dir() / "scene_test_out" / "cube.obj";
+  write_file_atomic(path, std::string("v -1 -1 -1\nv 1 -1 -1\nv -1 1 -1\nv 1 1 -1\nv -1 -1 1\n"
+                                      "v 1 -1 1\nv -1 1 1\nv 1 1 1\nf 1 5 7 3\nf 2 4 8 6\n"
+                                      "f 1 2 6 5\nf 3 7 8 4\nf 1 3 4 2\nf 5 6 8 7\n"));
+  const TriangleMesh m = load_scene_mesh(path);
+  ASSERT_EQ(m.triangle_count(), 12u);
+  SdfOptions o;
+  o.resolution = 33;
+  const SceneSdf sdf = build_scene_sdf(m, o);
+  EXPECT_LT(sdf.sample(Vec3(0, 0, 0)), -0.9);
+  EXPECT_NEAR(sdf.sample(Vec3(0.2, 1.5, 0.1)), 0.5, 1e-6);
 }
 
 TEST(SceneMesh, LoadsSharedSceneInWorldSpace) {
