@@ -204,21 +204,48 @@ struct SignContext {
 // few thousandths on the scenes tested; the margin keeps block decisions on the safe side).
 constexpr double kWindingMargin = 0.05;
 
-void sign_point(const SignContext& c, int i, int j, int k) {
-  const std::size_t at = c.grid.index(i, j, k);
-  const double w = c.bvh.winding_number(c.grid.point(i, j, k), c.beta);
-  if (w > c.threshold[static_cast<std::size_t>(c.nearest[at])]) c.values[at] = -c.values[at];
-}
 
 // Signs of a block: one winding number at its centre decides the whole block when the
 // surface stays clear of it (distance at the centre > half-diagonal, so no point's segment
 // to the centre crosses a sheet) and w cannot drift across any point's threshold there
 // (|grad w| bounded by the boundary edges). Otherwise split; small blocks go point by point.
+void sign_small_block(const SignContext& c, const Block& b) {
+  // One exact winding number at the first point; each other point inherits it when the
+  // segment between them misses the surface (d(p) + d(q) > |p - q|) and the boundary's
+  // gradient bound keeps w on the same side of q's threshold; else q is evaluated itself.
+  const int i0 = b.lo[0], j0 = b.lo[1], k0 = b.lo[2];
+  const std::size_t at0 = c.grid.index(i0, j0, k0);
+  const Vec3 p0 = c.grid.point(i0, j0, k0);
+  const double w0 = c.bvh.winding_number(p0, c.beta);
+  const double d0 = c.values[at0];
+  double gradient = -1;  // computed on first use
+  for (int k = b.lo[2]; k < b.hi[2]; ++k)
+    for (int j = b.lo[1]; j < b.hi[1]; ++j)
+      for (int i = b.lo[0]; i < b.hi[0]; ++i) {
+        const std::size_t at = c.grid.index(i, j, k);
+        const double tau = c.threshold[static_cast<std::size_t>(c.nearest[at])];
+        double w = w0;
+        if (at != at0) {
+          const Vec3 q = c.grid.point(i, j, k);
+          const double len = (q - p0).norm();
+          // Distances are stored as float: a relative slack well above float rounding.
+          bool inherit = d0 + c.values[at] > len * (1 + 1e-5);
+          if (inherit) {
+            if (gradient < 0)
+              gradient = c.edges.gradient_bound(
+                  Eigen::AlignedBox3d(p0, c.grid.point(b.hi[0] - 1, b.hi[1] - 1, b.hi[2] - 1)));
+            const double margin = gradient * len + kWindingMargin;
+            inherit = w0 - margin > tau || w0 + margin <= tau;
+          }
+          if (!inherit) w = c.bvh.winding_number(q, c.beta);
+        }
+        if (w > tau) c.values[at] = -c.values[at];
+      }
+}
+
 void sign_block(const SignContext& c, const Block& b) {
   if (b.count() <= 8) {
-    for (int k = b.lo[2]; k < b.hi[2]; ++k)
-      for (int j = b.lo[1]; j < b.hi[1]; ++j)
-        for (int i = b.lo[0]; i < b.hi[0]; ++i) sign_point(c, i, j, k);
+    sign_small_block(c, b);
     return;
   }
   const Vec3 pmin = c.grid.point(b.lo[0], b.lo[1], b.lo[2]);
