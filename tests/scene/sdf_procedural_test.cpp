@@ -61,6 +61,8 @@ TEST(SceneSdfProcedural, GridPointsMatchBruteForce) {
             if ((v < 0 ? -1 : 1) != r.sign) ++wrong_sign;
           }
         }
+    std::printf("%-10s grid %dx%dx%d: worst |d| error %.2e (%.1e of diag), %zu decisive signs, %zu wrong\n",
+                c.name, g.dims[0], g.dims[1], g.dims[2], worst, worst / diag, checked_sign, wrong_sign);
     EXPECT_LE(worst, 1e-5 * diag) << c.name;
     EXPECT_EQ(wrong_sign, 0u) << c.name << " of " << checked_sign;
     EXPECT_GT(checked_sign, g.point_count() / 2) << c.name;
@@ -119,6 +121,8 @@ TEST(SceneSdfProcedural, SamplesBetweenGridPoints) {
       ++tested;
       worst = std::max(worst, std::abs(sdf.sample(p) - r.sign * r.distance));
     }
+    std::printf("%-10s between grid points: worst error %.4f (voxel diagonal %.4f), %d tested, %d across jumps\n",
+                c.name, worst, diag, tested, jumps);
     EXPECT_LE(worst, diag) << c.name;
     EXPECT_GT(tested, 1800) << c.name << ": " << jumps << " samples in cells across a jump";
   }

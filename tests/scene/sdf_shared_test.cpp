@@ -35,7 +35,7 @@ TEST(SceneSdfShared, GridPointsMatchBruteForce) {
     const SdfGrid& g = sdf.grid();
     const double diag = (g.max_corner() - g.origin).norm();
     // All points for small scenes; a few thousand random ones where brute force is slow.
-    const std::size_t budget = 12'000'000 / mesh.triangle_count();
+    const std::size_t budget = std::max<std::size_t>(3000, 12'000'000 / mesh.triangle_count());
     std::vector<std::size_t> picks;
     if (g.point_count() <= budget) {
       for (std::size_t n = 0; n < g.point_count(); ++n) picks.push_back(n);
@@ -58,6 +58,9 @@ TEST(SceneSdfShared, GridPointsMatchBruteForce) {
         if ((v < 0 ? -1 : 1) != r.sign) ++wrong;
       }
     }
+    std::printf("%-12s %4zu triangles, grid %dx%dx%d, %zu points checked: worst |d| error %.2e (%.1e of diag), %zu decisive signs, %zu wrong\n",
+                name, mesh.triangle_count(), g.dims[0], g.dims[1], g.dims[2], picks.size(), worst,
+                worst / diag, checked, wrong);
     EXPECT_LE(worst, 1e-5 * diag) << name;
     EXPECT_EQ(wrong, 0u) << name << ": of " << checked << " decisive points";
     EXPECT_GT(checked, picks.size() / 2) << name;
