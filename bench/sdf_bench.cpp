@@ -15,8 +15,10 @@ a3syn::TriangleMesh boxes_scene() {
   auto box = [&m](const a3syn::Vec3& lo, const a3syn::Vec3& hi) {
     const int v0 = static_cast<int>(m.vertices.size());
     for (int i = 0; i < 8; ++i)
-      m.vertices.emplace_back((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
-    const int q[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+      m.vertices.emplace_back((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(),
+                              (i & 4) ? hi.z() : lo.z());
+    const int q[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                         {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
     for (const auto& f : q) {
       m.triangles.emplace_back(v0 + f[0], v0 + f[1], v0 + f[2]);
       m.triangles.emplace_back(v0 + f[0], v0 + f[2], v0 + f[3]);
@@ -33,7 +35,8 @@ const a3syn::TriangleMesh* living_room() {
   static const a3syn::TriangleMesh* mesh = [] {
     const std::filesystem::path p =
         std::filesystem::path(A3SYN_SHARED_DIR) / "assets" / "scenes" / "living_room.glb";
-    return std::filesystem::exists(p) ? new a3syn::TriangleMesh(a3syn::load_scene_mesh(p)) : nullptr;
+    return std::filesystem::exists(p) ? new a3syn::TriangleMesh(a3syn::load_scene_mesh(p))
+                                      : nullptr;
   }();
   return mesh;
 }

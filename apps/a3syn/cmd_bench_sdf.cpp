@@ -18,8 +18,10 @@ void register_bench_speed_sdf(CLI::App& speed) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = speed.add_subcommand("sdf", "time building the scene SDF grid");
   cmd->add_option("--scene", args->scene, "scene file")->required();
-  cmd->add_option("--resolution", args->resolution, "samples along the longest side")->capture_default_str();
-  cmd->add_option("--repeat", args->repeat, "builds to time; the best is reported")->capture_default_str();
+  cmd->add_option("--resolution", args->resolution, "samples along the longest side")
+      ->capture_default_str();
+  cmd->add_option("--repeat", args->repeat, "builds to time; the best is reported")
+      ->capture_default_str();
   cmd->callback([args]() {
     const TriangleMesh mesh = load_scene_mesh(args->scene);
     SdfOptions options;
@@ -32,7 +34,8 @@ void register_bench_speed_sdf(CLI::App& speed) {
       best = std::min(best, s);
       if (!common_flags().quiet)
         std::printf("build %d: %.4f s, grid %d x %d x %d, %zu triangles\n", r, s,
-                    sdf.grid().dims[0], sdf.grid().dims[1], sdf.grid().dims[2], mesh.triangle_count());
+                    sdf.grid().dims[0], sdf.grid().dims[1], sdf.grid().dims[2],
+                    mesh.triangle_count());
     }
     std::printf("seconds %.6f\n", best);
   });

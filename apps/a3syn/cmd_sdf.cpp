@@ -46,7 +46,8 @@ std::vector<Vec3> read_query_points(const std::filesystem::path& path) {
   std::vector<Vec3> points;
   for (std::size_t i = 0; i < j["points"].size(); ++i) {
     const nlohmann::json& p = j["points"][i];
-    if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
+    if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
+        !p[2].is_number())
       throw InvalidInput(path.string() + ": points[" + std::to_string(i) + "] is not [x, y, z]");
     points.emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
   }
@@ -63,10 +64,14 @@ void run_sdf(const SdfArgs& a) {
   if (!a.query.empty()) queries = read_query_points(a.query);
   int axis = -1;
   if (!a.slice_png.empty()) {
-    if (a.axis == "x") axis = 0;
-    else if (a.axis == "y") axis = 1;
-    else if (a.axis == "z") axis = 2;
-    else throw InvalidInput("sdf: --axis must be x, y or z, got '" + a.axis + "'");
+    if (a.axis == "x")
+      axis = 0;
+    else if (a.axis == "y")
+      axis = 1;
+    else if (a.axis == "z")
+      axis = 2;
+    else
+      throw InvalidInput("sdf: --axis must be x, y or z, got '" + a.axis + "'");
   }
   SdfOptions options;
   options.resolution = a.resolution;
@@ -87,9 +92,9 @@ void run_sdf(const SdfArgs& a) {
     sdf = build_scene_sdf(mesh, options, terminal_progress(flags.quiet));
     if (!flags.quiet) {
       const SdfGrid& g = sdf.grid();
-      std::printf("sdf %d x %d x %d, voxel %.6g, origin %.6g %.6g %.6g, %zu triangles\n",
-                  g.dims[0], g.dims[1], g.dims[2], g.voxel, g.origin[0], g.origin[1],
-                  g.origin[2], mesh.triangle_count());
+      std::printf("sdf %d x %d x %d, voxel %.6g, origin %.6g %.6g %.6g, %zu triangles\n", g.dims[0],
+                  g.dims[1], g.dims[2], g.voxel, g.origin[0], g.origin[1], g.origin[2],
+                  mesh.triangle_count());
     }
     if (!a.output.empty() && a.query.empty()) {
       save_scene_sdf(a.output, sdf, scene.string());
@@ -110,7 +115,8 @@ void run_sdf(const SdfArgs& a) {
     const SdfGrid& g = sdf.grid();
     const double at = a.at_given ? a.at : 0.5 * (g.origin[axis] + g.max_corner()[axis]);
     write_slice_png(a.slice_png, sdf_slice_image(sdf, axis, at));
-    if (!flags.quiet) std::printf("wrote %s (%s = %.6g)\n", a.slice_png.c_str(), a.axis.c_str(), at);
+    if (!flags.quiet)
+      std::printf("wrote %s (%s = %.6g)\n", a.slice_png.c_str(), a.axis.c_str(), at);
   }
 }
 
@@ -125,8 +131,11 @@ void register_sdf(CLI::App& app) {
   cmd->add_option("--resolution", args->resolution, "samples along the longest side")
       ->capture_default_str();
   cmd->add_option("--voxel", args->voxel, "voxel size in scene units (instead of --resolution)");
-  cmd->add_option("--around", args->around, "grid around this point: x,y,z")->delimiter(',')->expected(3);
-  cmd->add_option("--radius", args->radius, "half-size of the grid around --around")->capture_default_str();
+  cmd->add_option("--around", args->around, "grid around this point: x,y,z")
+      ->delimiter(',')
+      ->expected(3);
+  cmd->add_option("--radius", args->radius, "half-size of the grid around --around")
+      ->capture_default_str();
   cmd->add_option("-o,--output", args->output, "grid file to write, or OUT.json with --query");
   cmd->add_option("--query", args->query, "POINTS.json {\"points\": [[x,y,z],...]} to sample");
   cmd->add_option("--slice-png", args->slice_png, "write a PNG of one slice");

@@ -88,9 +88,10 @@ inline BruteSample brute_force(const TriangleMesh& m, const Vec3& p) {
   for (std::size_t t = 0; t < m.triangles.size(); ++t) {
     if (!(std::sqrt(d2[t]) <= r.distance * (1 + 1e-9) + 1e-12)) continue;
     const Vec3i& f = m.triangles[t];
-    const Vec3 centroid = (m.vertices[static_cast<std::size_t>(f[0])] +
-                           m.vertices[static_cast<std::size_t>(f[1])] +
-                           m.vertices[static_cast<std::size_t>(f[2])]) / 3.0;
+    const Vec3 centroid =
+        (m.vertices[static_cast<std::size_t>(f[0])] + m.vertices[static_cast<std::size_t>(f[1])] +
+         m.vertices[static_cast<std::size_t>(f[2])]) /
+        3.0;
     const double tau = std::clamp(brute_winding(m, centroid), 0.0, 0.5);
     (r.winding > tau ? any_in : any_out) = true;
     r.margin = std::min(r.margin, std::abs(r.winding - tau));

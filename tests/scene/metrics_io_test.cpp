@@ -45,14 +45,16 @@ SceneSdf ground_sdf() {
 
 TEST(SceneMetrics, CubeRestingOnAPlane) {
   const SceneSdf sdf = ground_sdf();
-  const PhysicalMetrics m = physical_metrics(sdf, cube_surface_samples(Vec3(-0.5, 0, -0.5), 1.0, 20));
+  const PhysicalMetrics m =
+      physical_metrics(sdf, cube_surface_samples(Vec3(-0.5, 0, -0.5), 1.0, 20));
   EXPECT_EQ(m.non_collision, 1.0);
   EXPECT_EQ(m.contact, 1.0);
 }
 
 TEST(SceneMetrics, CubeSunkHalfway) {
   const SceneSdf sdf = ground_sdf();
-  const PhysicalMetrics m = physical_metrics(sdf, cube_surface_samples(Vec3(-0.5, -0.5, -0.5), 1.0, 20));
+  const PhysicalMetrics m =
+      physical_metrics(sdf, cube_surface_samples(Vec3(-0.5, -0.5, -0.5), 1.0, 20));
   // Bottom face and half of each side are below: 3 of 6 faces' area.
   EXPECT_NEAR(m.non_collision, 0.5, 0.01);
   EXPECT_EQ(m.contact, 1.0);
@@ -116,7 +118,7 @@ TEST(SceneSdfIo, BadFilesNameTheFile) {
 TEST(SceneMesh, CleanRemovesDegenerateAndRejectsNaN) {
   TriangleMesh m = test::box_mesh(Vec3(0, 0, 0), Vec3(1, 1, 1));
   m.vertices.emplace_back(2, 2, 2);
-  m.triangles.emplace_back(0, 0, 1);                                      // repeated corner
+  m.triangles.emplace_back(0, 0, 1);                                        // repeated corner
   m.triangles.emplace_back(0, 7, static_cast<int>(m.vertices.size()) - 1);  // collinear
   m.triangle_material.resize(m.triangles.size(), -1);
   EXPECT_EQ(clean_scene_mesh(m, "test"), 2u);

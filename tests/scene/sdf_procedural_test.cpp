@@ -61,8 +61,9 @@ TEST(SceneSdfProcedural, GridPointsMatchBruteForce) {
             if ((v < 0 ? -1 : 1) != r.sign) ++wrong_sign;
           }
         }
-    std::printf("%-10s grid %dx%dx%d: worst |d| error %.2e (%.1e of diag), %zu decisive signs, %zu wrong\n",
-                c.name, g.dims[0], g.dims[1], g.dims[2], worst, worst / diag, checked_sign, wrong_sign);
+    std::printf(
+        "%-10s grid %dx%dx%d: worst |d| error %.2e (%.1e of diag), %zu decisive signs, %zu wrong\n",
+        c.name, g.dims[0], g.dims[1], g.dims[2], worst, worst / diag, checked_sign, wrong_sign);
     EXPECT_LE(worst, 1e-5 * diag) << c.name;
     EXPECT_EQ(wrong_sign, 0u) << c.name << " of " << checked_sign;
     EXPECT_GT(checked_sign, g.point_count() / 2) << c.name;
@@ -102,10 +103,15 @@ TEST(SceneSdfProcedural, SamplesBetweenGridPoints) {
     int jumps = 0, tested = 0;
     const double diag = std::sqrt(3.0) * g.voxel;
     for (int s = 0; s < 2000; ++s) {
-      const Vec3 p = g.origin + (g.max_corner() - g.origin).cwiseProduct(Vec3(u(rng), u(rng), u(rng)));
+      const Vec3 p =
+          g.origin + (g.max_corner() - g.origin).cwiseProduct(Vec3(u(rng), u(rng), u(rng)));
       const test::BruteSample r = test::brute_force(c.mesh, p);
       if (r.sign == 0) continue;
-      const Eigen::Vector3i cell = ((p - g.origin) / g.voxel).array().floor().cast<int>().matrix()
+      const Eigen::Vector3i cell = ((p - g.origin) / g.voxel)
+                                       .array()
+                                       .floor()
+                                       .cast<int>()
+                                       .matrix()
                                        .cwiseMin(g.dims - Eigen::Vector3i::Constant(2));
       bool jump = false;
       for (int corner = 0; corner < 8; ++corner) {
@@ -121,8 +127,10 @@ TEST(SceneSdfProcedural, SamplesBetweenGridPoints) {
       ++tested;
       worst = std::max(worst, std::abs(sdf.sample(p) - r.sign * r.distance));
     }
-    std::printf("%-10s between grid points: worst error %.4f (voxel diagonal %.4f), %d tested, %d across jumps\n",
-                c.name, worst, diag, tested, jumps);
+    std::printf(
+        "%-10s between grid points: worst error %.4f (voxel diagonal %.4f), %d tested, %d across "
+        "jumps\n",
+        c.name, worst, diag, tested, jumps);
     EXPECT_LE(worst, diag) << c.name;
     EXPECT_GT(tested, 1800) << c.name << ": " << jumps << " samples in cells across a jump";
   }
@@ -142,14 +150,14 @@ TEST(SceneSdfProcedural, GradientMatchesFiniteDifferences) {
     sdf.sample(p, grad);
     const Vec3 cell = (p - g.origin) / g.voxel;
     bool near_face = false;
-    for (int a = 0; a < 3; ++a)
-      near_face |= std::abs(cell[a] - std::round(cell[a])) < 1e-3;
+    for (int a = 0; a < 3; ++a) near_face |= std::abs(cell[a] - std::round(cell[a])) < 1e-3;
     if (near_face) continue;
     for (int a = 0; a < 3; ++a) {
       Vec3 d = Vec3::Zero();
       d[a] = eps;
       const double fd = (sdf.sample(p + d) - sdf.sample(p - d)) / (2 * eps);
-      EXPECT_NEAR(grad[a], fd, 1e-5 * std::max(1.0, std::abs(fd))) << p.transpose() << " axis " << a;
+      EXPECT_NEAR(grad[a], fd, 1e-5 * std::max(1.0, std::abs(fd)))
+          << p.transpose() << " axis " << a;
     }
   }
 }
@@ -168,7 +176,8 @@ TEST(SceneSdfProcedural, GradientUnitLengthAwayFromSurface) {
     std::uniform_real_distribution<double> u(0, 1);
     int tested = 0;
     for (int s = 0; s < 4000; ++s) {
-      const Vec3 p = g.origin + (g.max_corner() - g.origin).cwiseProduct(Vec3(u(rng), u(rng), u(rng)));
+      const Vec3 p =
+          g.origin + (g.max_corner() - g.origin).cwiseProduct(Vec3(u(rng), u(rng), u(rng)));
       Vec3 grad;
       const double v = sdf.sample(p, grad);
       if (which == 0 ? v < 2 * g.voxel : std::abs(v) < 2 * g.voxel) continue;
@@ -179,16 +188,18 @@ TEST(SceneSdfProcedural, GradientUnitLengthAwayFromSurface) {
         int outside = 0;
         bool margin = true;
         for (int a = 0; a < 3; ++a) {
-          if (std::abs(p[a]) > half[a]) ++outside;
-          else if (std::abs(p[a]) > half[a] - g.voxel) margin = false;
+          if (std::abs(p[a]) > half[a])
+            ++outside;
+          else if (std::abs(p[a]) > half[a] - g.voxel)
+            margin = false;
         }
         if (!(outside == 1 && margin) && v < 6 * g.voxel) continue;
       }
       // Beyond the plane's edge its sign jumps across the plane's extension.
       if (which == 3 && (std::abs(p.x()) > 1 - g.voxel || std::abs(p.z()) > 1 - g.voxel)) continue;
       ++tested;
-      EXPECT_NEAR(grad.norm(), 1.0, 0.05) << cases[static_cast<std::size_t>(which)].name << " at "
-                                         << p.transpose();
+      EXPECT_NEAR(grad.norm(), 1.0, 0.05)
+          << cases[static_cast<std::size_t>(which)].name << " at " << p.transpose();
     }
     EXPECT_GT(tested, 500);
   }

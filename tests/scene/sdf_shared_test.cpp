@@ -21,7 +21,7 @@
 namespace a3syn {
 namespace {
 
-const char* kScenes[] = {"bridge", "chair", "fence", "living_room",
+const char* kScenes[] = {"bridge", "chair",   "fence",  "living_room",
                          "meadow", "rooftop", "stairs", "tree"};
 
 TEST(SceneSdfShared, GridPointsMatchBruteForce) {
@@ -58,9 +58,11 @@ TEST(SceneSdfShared, GridPointsMatchBruteForce) {
         if ((v < 0 ? -1 : 1) != r.sign) ++wrong;
       }
     }
-    std::printf("%-12s %4zu triangles, grid %dx%dx%d, %zu points checked: worst |d| error %.2e (%.1e of diag), %zu decisive signs, %zu wrong\n",
-                name, mesh.triangle_count(), g.dims[0], g.dims[1], g.dims[2], picks.size(), worst,
-                worst / diag, checked, wrong);
+    std::printf(
+        "%-12s %4zu triangles, grid %dx%dx%d, %zu points checked: worst |d| error %.2e (%.1e of "
+        "diag), %zu decisive signs, %zu wrong\n",
+        name, mesh.triangle_count(), g.dims[0], g.dims[1], g.dims[2], picks.size(), worst,
+        worst / diag, checked, wrong);
     EXPECT_LE(worst, 1e-5 * diag) << name;
     EXPECT_EQ(wrong, 0u) << name << ": of " << checked << " decisive points";
     EXPECT_GT(checked, picks.size() / 2) << name;
@@ -82,7 +84,8 @@ TEST(SceneSdfShared, BenchmarkTargetPosesMetrics) {
     if (!scenes.count(scene)) scenes[scene] = load_scene_mesh(test::shared_dir() / scene);
     const RiggedAsset asset = load_asset(test::shared_dir() / c.at("object").get<std::string>());
     const nlohmann::json& t = c.at("target");
-    const RigState state = sample_clip(asset, t.at("clip").get<std::string>(), t.at("time").get<double>());
+    const RigState state =
+        sample_clip(asset, t.at("clip").get<std::string>(), t.at("time").get<double>());
     Pose pose;
     pose.global = Similarity::from_yaw(
         t.at("scale").get<double>(), t.at("yaw_deg").get<double>(),
@@ -112,8 +115,9 @@ TEST(SceneSdfShared, BenchmarkTargetPosesMetrics) {
         const test::BruteSample r = test::brute_force(scenes[scene], v);
         brute_inside += r.sign < 0 && r.distance > 1e-3;
       }
-    std::printf("%-24s tolerance 0: non-collision %.4f contact %.0f | brute force inside %zu of %zu\n",
-                id.c_str(), strict.non_collision, strict.contact, brute_inside, grid_inside);
+    std::printf(
+        "%-24s tolerance 0: non-collision %.4f contact %.0f | brute force inside %zu of %zu\n",
+        id.c_str(), strict.non_collision, strict.contact, brute_inside, grid_inside);
     double lowest = 1e300, lowest_y = 1e300;
     for (const Vec3& v : V) {
       lowest = std::min(lowest, sdf.sample(v));

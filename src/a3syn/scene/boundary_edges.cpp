@@ -43,7 +43,8 @@ BoundaryEdges::BoundaryEdges(const std::vector<Vec3>& V, const std::vector<Vec3i
   net.reserve(F.size() * 3);
   for (const Vec3i& f : F)
     for (int k = 0; k < 3; ++k) {
-      const int a = id[static_cast<std::size_t>(f[k])], b = id[static_cast<std::size_t>(f[(k + 1) % 3])];
+      const int a = id[static_cast<std::size_t>(f[k])],
+                b = id[static_cast<std::size_t>(f[(k + 1) % 3])];
       if (a == b) continue;
       const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
                                 static_cast<std::uint32_t>(std::max(a, b));

@@ -30,7 +30,7 @@ class BoundaryEdges {
  private:
   struct Node {
     Eigen::AlignedBox3d box;
-    double length = 0;  //!< sum of multiplicity * length below
+    double length = 0;                     //!< sum of multiplicity * length below
     int first = 0, count = 0, right = -1;  //!< leaf: edge range; inner: left = first
   };
   int build(int first, int count);

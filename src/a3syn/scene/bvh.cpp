@@ -44,7 +44,8 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3>& V, const std::vector<Vec3i>& F
     const Vec3i& f = F[static_cast<std::size_t>(i)];
     centroids[static_cast<std::size_t>(i)] =
         (V[static_cast<std::size_t>(f[0])] + V[static_cast<std::size_t>(f[1])] +
-         V[static_cast<std::size_t>(f[2])]) / 3.0;
+         V[static_cast<std::size_t>(f[2])]) /
+        3.0;
   }
   a_.resize(F.size());
   b_.resize(F.size());
@@ -83,8 +84,9 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3>& V, const std::vector<Vec3i>& F
   for (std::size_t t = 0; t < F.size(); ++t) {
     centroid_[t] = (a_[t] + b_[t] + c_[t]) / 3.0;
     area_normal_[t] = 0.5 * (b_[t] - a_[t]).cross(c_[t] - a_[t]);
-    radius2_[t] = std::max({(a_[t] - centroid_[t]).squaredNorm(), (b_[t] - centroid_[t]).squaredNorm(),
-                            (c_[t] - centroid_[t]).squaredNorm()});
+    radius2_[t] =
+        std::max({(a_[t] - centroid_[t]).squaredNorm(), (b_[t] - centroid_[t]).squaredNorm(),
+                  (c_[t] - centroid_[t]).squaredNorm()});
   }
 }
 
@@ -116,8 +118,8 @@ int TriangleBvh::build(int first, int count, int leaf_size, std::vector<Vec3>& c
     const auto s = static_cast<std::size_t>(order_[static_cast<std::size_t>(i)]);
     const Vec3 an = 0.5 * (b_[s] - a_[s]).cross(c_[s] - a_[s]);
     node.moment += an * (centroids[s] - node.center).transpose();
-    node.radius = std::max({node.radius, (a_[s] - node.center).norm(),
-                            (b_[s] - node.center).norm(), (c_[s] - node.center).norm()});
+    node.radius = std::max({node.radius, (a_[s] - node.center).norm(), (b_[s] - node.center).norm(),
+                            (c_[s] - node.center).norm()});
   }
   if (count <= leaf_size) {
     node.first = first;
@@ -143,7 +145,8 @@ int TriangleBvh::build(int first, int count, int leaf_size, std::vector<Vec3>& c
       for (auto& bb : bin_box) bb.setEmpty();
       for (int i = first; i < first + count; ++i) {
         const auto s = static_cast<std::size_t>(order_[static_cast<std::size_t>(i)]);
-        const int bin = std::min(kBins - 1, static_cast<int>((centroids[s][ax] - lo) / extent * kBins));
+        const int bin =
+            std::min(kBins - 1, static_cast<int>((centroids[s][ax] - lo) / extent * kBins));
         ++bin_count[bin];
         bin_box[bin].extend(a_[s]);
         bin_box[bin].extend(b_[s]);
@@ -181,8 +184,8 @@ int TriangleBvh::build(int first, int count, int leaf_size, std::vector<Vec3>& c
       const double lo = cbox.min()[best_axis], extent = cbox.max()[best_axis] - lo;
       auto it = std::partition(order_.begin() + first, order_.begin() + first + count, [&](int t) {
         const auto s = static_cast<std::size_t>(t);
-        return std::min(kBins - 1, static_cast<int>((centroids[s][best_axis] - lo) / extent * kBins)) <
-               best_split;
+        return std::min(kBins - 1, static_cast<int>((centroids[s][best_axis] - lo) / extent *
+                                                    kBins)) < best_split;
       });
       mid = static_cast<int>(it - order_.begin());
       if (mid == first || mid == first + count) mid = -1;
@@ -192,7 +195,8 @@ int TriangleBvh::build(int first, int count, int leaf_size, std::vector<Vec3>& c
     mid = first + count / 2;
     auto begin = order_.begin() + first;
     std::nth_element(begin, order_.begin() + mid, begin + count, [&](int x, int y) {
-      return centroids[static_cast<std::size_t>(x)][axis] < centroids[static_cast<std::size_t>(y)][axis];
+      return centroids[static_cast<std::size_t>(x)][axis] <
+             centroids[static_cast<std::size_t>(y)][axis];
     });
   }
   node.count = 0;
@@ -310,8 +314,8 @@ double TriangleBvh::winding_number(const Vec3& p, double beta) const {
       // f(c).N + J_f(c) : M with J_f = I / r^3 - 3 d d^T / r^5.
       const double r = std::sqrt(r2);
       const double inv3 = 1.0 / (r2 * r);
-      sum += d.dot(node.normal_area) * inv3 +
-             node.moment.trace() * inv3 - 3.0 * d.dot(node.moment * d) * inv3 / r2;
+      sum += d.dot(node.normal_area) * inv3 + node.moment.trace() * inv3 -
+             3.0 * d.dot(node.moment * d) * inv3 / r2;
       continue;
     }
     if (node.count > 0) {
@@ -321,8 +325,10 @@ double TriangleBvh::winding_number(const Vec3& p, double beta) const {
         const Vec3 e = centroid_[s] - p;
         const double e2 = e.squaredNorm();
         // The first moment about its own centroid vanishes: the dipole is second-order.
-        if (e2 > beta2 * radius2_[s]) sum += e.dot(area_normal_[s]) / (e2 * std::sqrt(e2));
-        else sum += triangle_solid_angle_fast(p, a(t), b(t), c(t));
+        if (e2 > beta2 * radius2_[s])
+          sum += e.dot(area_normal_[s]) / (e2 * std::sqrt(e2));
+        else
+          sum += triangle_solid_angle_fast(p, a(t), b(t), c(t));
       }
       continue;
     }

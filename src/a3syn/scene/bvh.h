@@ -18,9 +18,9 @@ class TriangleBvh {
  public:
   struct Node {
     Eigen::AlignedBox3d box;
-    int first = 0;  //!< leaf: first triangle (tree order); inner: left child
-    int count = 0;  //!< leaf: triangle count; inner: 0
-    int right = -1; //!< inner: right child
+    int first = 0;                    //!< leaf: first triangle (tree order); inner: left child
+    int count = 0;                    //!< leaf: triangle count; inner: 0
+    int right = -1;                   //!< inner: right child
     Vec3 center = Vec3::Zero();       //!< area-weighted centroid (winding-number expansion)
     Vec3 normal_area = Vec3::Zero();  //!< sum of area * unit normal of the triangles below
     double radius = 0;                //!< max distance from center to a vertex below
@@ -30,16 +30,17 @@ class TriangleBvh {
   struct ClosestHit {
     double distance = std::numeric_limits<double>::infinity();
     Vec3 point = Vec3::Zero();
-    int triangle = -1;  //!< input triangle index, -1 when nothing within max_distance
+    int triangle = -1;       //!< input triangle index, -1 when nothing within max_distance
     int tree_triangle = -1;  //!< the same triangle in tree order (for a(), b(), c())
   };
   struct RayHit {
-    double t = -1;       //!< distance along the (unit or not) direction, -1 for a miss
-    int triangle = -1;   //!< input triangle index
+    double t = -1;      //!< distance along the (unit or not) direction, -1 for a miss
+    int triangle = -1;  //!< input triangle index
   };
 
   TriangleBvh() = default;
-  //! \param V #V vertices, \param F #F triangles (indices into V), \param leaf_size triangles per leaf
+  //! \param V #V vertices, \param F #F triangles (indices into V), \param leaf_size triangles per
+  //! leaf
   TriangleBvh(const std::vector<Vec3>& V, const std::vector<Vec3i>& F, int leaf_size = 4);
 
   std::size_t triangle_count() const { return order_.size(); }

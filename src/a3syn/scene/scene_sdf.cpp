@@ -40,7 +40,8 @@ std::uint64_t default_max_bytes() {
 }
 
 void check_mesh(const TriangleMesh& mesh) {
-  if (mesh.triangles.empty()) throw InvalidInput("scene has no triangles: nothing to build a distance field of");
+  if (mesh.triangles.empty())
+    throw InvalidInput("scene has no triangles: nothing to build a distance field of");
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
     if (!mesh.vertices[v].allFinite())
       throw InvalidInput("scene vertex " + std::to_string(v) + " is not finite (NaN or inf)");
@@ -194,16 +195,15 @@ struct SignContext {
   const SdfGrid& grid;
   const TriangleBvh& bvh;
   const BoundaryEdges& edges;
-  const std::vector<int>& nearest;      // tree-order triangle nearest each point
-  const std::vector<double>& threshold; // per tree-order triangle
+  const std::vector<int>& nearest;       // tree-order triangle nearest each point
+  const std::vector<double>& threshold;  // per tree-order triangle
   double beta;
-  std::vector<float>& values;           // magnitudes in, signed values out
+  std::vector<float>& values;  // magnitudes in, signed values out
 };
 
 // Margin on winding numbers from the dipole far field (order 1, beta = 2 gives errors of a
 // few thousandths on the scenes tested; the margin keeps block decisions on the safe side).
 constexpr double kWindingMargin = 0.05;
-
 
 // Signs of a block: one winding number at its centre decides the whole block when the
 // surface stays clear of it (distance at the centre > half-diagonal, so no point's segment
@@ -254,8 +254,8 @@ void sign_block(const SignContext& c, const Block& b) {
   const double r = 0.5 * (pmax - pmin).norm();
   const TriangleBvh::ClosestHit hit = c.bvh.closest_point(centre, 1.001 * r + 1e-12);
   if (hit.triangle < 0) {  // nothing within r: the block is clear of the surface
-    const double gradient = c.edges.gradient_bound(Eigen::AlignedBox3d(pmin, pmax),
-                                                   0.5 / std::max(r, 1e-300));
+    const double gradient =
+        c.edges.gradient_bound(Eigen::AlignedBox3d(pmin, pmax), 0.5 / std::max(r, 1e-300));
     if (std::isfinite(gradient)) {
       const double w = c.bvh.winding_number(centre, c.beta);
       const double margin = gradient * r + kWindingMargin;
@@ -263,7 +263,8 @@ void sign_block(const SignContext& c, const Block& b) {
       for (int k = b.lo[2]; k < b.hi[2] && decided; ++k)
         for (int j = b.lo[1]; j < b.hi[1] && decided; ++j)
           for (int i = b.lo[0]; i < b.hi[0]; ++i) {
-            const double tau = c.threshold[static_cast<std::size_t>(c.nearest[c.grid.index(i, j, k)])];
+            const double tau =
+                c.threshold[static_cast<std::size_t>(c.nearest[c.grid.index(i, j, k)])];
             if (!(w - margin > tau || w + margin <= tau)) {
               decided = false;
               break;
@@ -274,7 +275,8 @@ void sign_block(const SignContext& c, const Block& b) {
           for (int j = b.lo[1]; j < b.hi[1]; ++j)
             for (int i = b.lo[0]; i < b.hi[0]; ++i) {
               const std::size_t at = c.grid.index(i, j, k);
-              if (w > c.threshold[static_cast<std::size_t>(c.nearest[at])]) c.values[at] = -c.values[at];
+              if (w > c.threshold[static_cast<std::size_t>(c.nearest[at])])
+                c.values[at] = -c.values[at];
             }
         return;
       }
@@ -291,8 +293,10 @@ void sign_block(const SignContext& c, const Block& b) {
         if (upper) empty = true;
         continue;
       }
-      if (upper) sub.lo[a] = mid[a];
-      else sub.hi[a] = mid[a];
+      if (upper)
+        sub.lo[a] = mid[a];
+      else
+        sub.hi[a] = mid[a];
     }
     if (!empty) sign_block(c, sub);
   }
@@ -345,8 +349,10 @@ SceneSdf build_scene_sdf(const TriangleMesh& mesh, const SdfOptions& options,
             const Vec3 p = grid.point(i, j, k);
             double bound = std::numeric_limits<double>::infinity();
             if (warm >= 0)
-              bound = std::sqrt(closest_point_on_triangle(p, bvh.a(warm), bvh.b(warm), bvh.c(warm))) *
-                          (1 + 1e-12) + 1e-300;
+              bound =
+                  std::sqrt(closest_point_on_triangle(p, bvh.a(warm), bvh.b(warm), bvh.c(warm))) *
+                      (1 + 1e-12) +
+                  1e-300;
             TriangleBvh::ClosestHit hit = bvh.closest_point(p, bound);
             if (hit.tree_triangle < 0) hit = bvh.closest_point(p);
             warm = hit.tree_triangle;
@@ -366,13 +372,17 @@ SceneSdf build_scene_sdf(const TriangleMesh& mesh, const SdfOptions& options,
     std::vector<int> list;
     for (int t = 0; t < F; ++t)
       if (used[static_cast<std::size_t>(t)]) list.push_back(t);
-    parallel_for(list.size(), [&](std::size_t b, std::size_t e) {
-      for (std::size_t n = b; n < e; ++n) {
-        const int t = list[n];
-        const Vec3 centroid = (bvh.a(t) + bvh.b(t) + bvh.c(t)) / 3.0;
-        threshold[static_cast<std::size_t>(t)] = std::clamp(bvh.winding_number(centroid, beta), 0.0, 0.5);
-      }
-    }, 64);
+    parallel_for(
+        list.size(),
+        [&](std::size_t b, std::size_t e) {
+          for (std::size_t n = b; n < e; ++n) {
+            const int t = list[n];
+            const Vec3 centroid = (bvh.a(t) + bvh.b(t) + bvh.c(t)) / 3.0;
+            threshold[static_cast<std::size_t>(t)] =
+                std::clamp(bvh.winding_number(centroid, beta), 0.0, 0.5);
+          }
+        },
+        64);
   }
 
   // 3. Signs, block by block.

@@ -64,11 +64,14 @@ struct SdfGrid {
   }
   std::size_t index(int i, int j, int k) const {
     return (static_cast<std::size_t>(k) * static_cast<std::size_t>(dims[1]) +
-            static_cast<std::size_t>(j)) * static_cast<std::size_t>(dims[0]) +
+            static_cast<std::size_t>(j)) *
+               static_cast<std::size_t>(dims[0]) +
            static_cast<std::size_t>(i);
   }
   Vec3 point(int i, int j, int k) const { return origin + voxel * Vec3(i, j, k); }
-  Vec3 max_corner() const { return origin + voxel * (dims - Eigen::Vector3i::Ones()).cast<double>(); }
+  Vec3 max_corner() const {
+    return origin + voxel * (dims - Eigen::Vector3i::Ones()).cast<double>();
+  }
 };
 
 //! Grid a mesh gets under the options (no distances computed). InvalidInput for an empty or

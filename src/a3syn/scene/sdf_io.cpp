@@ -17,17 +17,19 @@ static_assert(std::endian::native == std::endian::little, "sdf files are little-
 
 }  // namespace
 
-void save_scene_sdf(const std::filesystem::path& path, const SceneSdf& sdf, const std::string& source) {
+void save_scene_sdf(const std::filesystem::path& path, const SceneSdf& sdf,
+                    const std::string& source) {
   const SdfGrid& g = sdf.grid();
-  nlohmann::json header = {
-      {"format", "a3syn-sdf/1"},
-      {"dims", {g.dims[0], g.dims[1], g.dims[2]}},
-      {"origin", {g.origin[0], g.origin[1], g.origin[2]}},
-      {"voxel", g.voxel},
-      {"dtype", "float32"},
-      {"order", "x fastest, then y, then z"},
-      {"sign", "negative inside: winding number above clamp(winding number at the nearest triangle's centroid, 0, 1/2)"},
-      {"source", source}};
+  nlohmann::json header = {{"format", "a3syn-sdf/1"},
+                           {"dims", {g.dims[0], g.dims[1], g.dims[2]}},
+                           {"origin", {g.origin[0], g.origin[1], g.origin[2]}},
+                           {"voxel", g.voxel},
+                           {"dtype", "float32"},
+                           {"order", "x fastest, then y, then z"},
+                           {"sign",
+                            "negative inside: winding number above clamp(winding number at the "
+                            "nearest triangle's centroid, 0, 1/2)"},
+                           {"source", source}};
   const std::string text = header.dump();
   const std::uint64_t length = text.size();
   const std::size_t data_bytes = sdf.values().size() * sizeof(float);
@@ -38,7 +40,8 @@ void save_scene_sdf(const std::filesystem::path& path, const SceneSdf& sdf, cons
   std::memcpy(out + sizeof(kMagic), &length, sizeof(length));
   std::memcpy(out + sizeof(kMagic) + sizeof(length), text.data(), text.size());
   if (data_bytes > 0)
-    std::memcpy(out + sizeof(kMagic) + sizeof(length) + text.size(), sdf.values().data(), data_bytes);
+    std::memcpy(out + sizeof(kMagic) + sizeof(length) + text.size(), sdf.values().data(),
+                data_bytes);
   write_file_atomic(path, bytes.data(), bytes.size());
 }
 

@@ -54,7 +54,8 @@ void png_no_flush(png_structp) {}
 }  // namespace
 
 void write_slice_png(const std::filesystem::path& path, const SliceImage& image) {
-  if (image.width <= 0 || image.height <= 0) throw InvalidInput(path.string() + ": empty slice image");
+  if (image.width <= 0 || image.height <= 0)
+    throw InvalidInput(path.string() + ": empty slice image");
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info) {
@@ -64,16 +65,16 @@ void write_slice_png(const std::filesystem::path& path, const SliceImage& image)
   std::vector<std::uint8_t> encoded;
   std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
   for (int y = 0; y < image.height; ++y)
-    rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(
-        image.rgb.data() + static_cast<std::size_t>(y) * image.width * 3);
+    rows[static_cast<std::size_t>(y)] =
+        const_cast<png_bytep>(image.rgb.data() + static_cast<std::size_t>(y) * image.width * 3);
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
     throw IoError(path.string() + ": PNG encoding failed");
   }
   png_set_write_fn(png, &encoded, png_append, png_no_flush);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height),
-               8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
+               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   png_write_image(png, rows.data());
   png_write_end(png, nullptr);
