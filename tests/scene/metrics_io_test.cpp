@@ -9,6 +9,7 @@
 #include "a3syn/scene/bvh.h"
 #include "a3syn/scene/metrics.h"
 #include "a3syn/scene/scene_mesh.h"
+#include "a3syn/scene/scene_sdf.h"
 #include "a3syn/scene/sdf_io.h"
 #include "fixtures.h"
 #include "support/shared_data.h"
@@ -44,14 +45,16 @@ SceneSdf ground_sdf() {
 
 TEST(SceneMetrics, CubeRestingOnAPlane) {
   const SceneSdf sdf = ground_sdf();
-  const PhysicalMetrics m = physical_metrics(sdf, cube_surface_samples(Vec3(-0.5, 0, -0.5), 1.0, 20));
+  const PhysicalMetrics m =
+      physical_metrics(sdf, cube_surface_samples(Vec3(-0.5, 0, -0.5), 1.0, 20));
   EXPECT_EQ(m.non_collision, 1.0);
   EXPECT_EQ(m.contact, 1.0);
 }
 
 TEST(SceneMetrics, CubeSunkHalfway) {
   const SceneSdf sdf = ground_sdf();
-  const PhysicalMetrics m = physical_metrics(sdf, cube_surface_samples(Vec3(-0.5, -0.5, -0.5), 1.0, 20));
+  const PhysicalMetrics m =
+      physical_metrics(sdf, cube_surface_samples(Vec3(-0.5, -0.5, -0.5), 1.0, 20));
   // Bottom face and half of each side are below: 3 of 6 faces' area.
   EXPECT_NEAR(m.non_collision, 0.5, 0.01);
   EXPECT_EQ(m.contact, 1.0);
@@ -115,7 +118,7 @@ TEST(SceneSdfIo, BadFilesNameTheFile) {
 TEST(SceneMesh, CleanRemovesDegenerateAndRejectsNaN) {
   TriangleMesh m = test::box_mesh(Vec3(0, 0, 0), Vec3(1, 1, 1));
   m.vertices.emplace_back(2, 2, 2);
-  m.triangles.emplace_back(0, 0, 1);                                      // repeated corner
+  m.triangles.emplace_back(0, 0, 1);                                        // repeated corner
   m.triangles.emplace_back(0, 7, static_cast<int>(m.vertices.size()) - 1);  // collinear
   m.triangle_material.resize(m.triangles.size(), -1);
   EXPECT_EQ(clean_scene_mesh(m, "test"), 2u);
@@ -151,7 +154,8 @@ TEST(SceneBvh, QueriesMatchBruteForce) {
     EXPECT_NEAR(hit.distance, r.distance, 1e-12);
     EXPECT_NEAR((hit.point - p).norm(), r.distance, 1e-12);
     EXPECT_NEAR(bvh.winding_number(p, 2.0), r.winding, test::kWindingTolerance);
-    EXPECT_NEAR(bvh.winding_number(p, 1e9), r.winding, 1e-9);  // beta huge: exact sum
+    // beta huge: every triangle summed exactly, up to the polynomial atan2 (1e-5 rad each).
+    EXPECT_NEAR(bvh.winding_number(p, 1e9), r.winding, 2e-4);
     // Ray towards a random direction: first hit equals the brute-force first hit.
     const Vec3 dir = Vec3(u(rng), u(rng), u(rng)).normalized();
     double best = -1;
@@ -172,6 +176,21 @@ TEST(SceneBvh, QueriesMatchBruteForce) {
                   (r.distance + 0.5) * (r.distance + 0.5);
     EXPECT_EQ(near.size(), expected);
   }
+}
+
+// OBJ goes through assimp: a unit cube of quads, negative inside.
+TEST(SceneMesh, LoadsObjThroughAssimp) {
+  const auto path = test::binary_dir() / "scene_test_out" / "cube.obj";
+  write_file_atomic(path, std::string("v -1 -1 -1\nv 1 -1 -1\nv -1 1 -1\nv 1 1 -1\nv -1 -1 1\n"
+                                      "v 1 -1 1\nv -1 1 1\nv 1 1 1\nf 1 5 7 3\nf 2 4 8 6\n"
+                                      "f 1 2 6 5\nf 3 7 8 4\nf 1 3 4 2\nf 5 6 8 7\n"));
+  const TriangleMesh m = load_scene_mesh(path);
+  ASSERT_EQ(m.triangle_count(), 12u);
+  SdfOptions o;
+  o.resolution = 33;
+  const SceneSdf sdf = build_scene_sdf(m, o);
+  EXPECT_LT(sdf.sample(Vec3(0, 0, 0)), -0.9);
+  EXPECT_NEAR(sdf.sample(Vec3(0.2, 1.5, 0.1)), 0.5, 1e-6);
 }
 
 TEST(SceneMesh, LoadsSharedSceneInWorldSpace) {

@@ -40,7 +40,8 @@ std::uint64_t default_max_bytes() {
 }
 
 void check_mesh(const TriangleMesh& mesh) {
-  if (mesh.triangles.empty()) throw InvalidInput("scene has no triangles: nothing to build a distance field of");
+  if (mesh.triangles.empty())
+    throw InvalidInput("scene has no triangles: nothing to build a distance field of");
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
     if (!mesh.vertices[v].allFinite())
       throw InvalidInput("scene vertex " + std::to_string(v) + " is not finite (NaN or inf)");
@@ -194,31 +195,57 @@ struct SignContext {
   const SdfGrid& grid;
   const TriangleBvh& bvh;
   const BoundaryEdges& edges;
-  const std::vector<int>& nearest;      // tree-order triangle nearest each point
-  const std::vector<double>& threshold; // per tree-order triangle
+  const std::vector<int>& nearest;       // tree-order triangle nearest each point
+  const std::vector<double>& threshold;  // per tree-order triangle
   double beta;
-  std::vector<float>& values;           // magnitudes in, signed values out
+  std::vector<float>& values;  // magnitudes in, signed values out
 };
 
 // Margin on winding numbers from the dipole far field (order 1, beta = 2 gives errors of a
 // few thousandths on the scenes tested; the margin keeps block decisions on the safe side).
 constexpr double kWindingMargin = 0.05;
 
-void sign_point(const SignContext& c, int i, int j, int k) {
-  const std::size_t at = c.grid.index(i, j, k);
-  const double w = c.bvh.winding_number(c.grid.point(i, j, k), c.beta);
-  if (w > c.threshold[static_cast<std::size_t>(c.nearest[at])]) c.values[at] = -c.values[at];
-}
-
 // Signs of a block: one winding number at its centre decides the whole block when the
 // surface stays clear of it (distance at the centre > half-diagonal, so no point's segment
 // to the centre crosses a sheet) and w cannot drift across any point's threshold there
 // (|grad w| bounded by the boundary edges). Otherwise split; small blocks go point by point.
+void sign_small_block(const SignContext& c, const Block& b) {
+  // One exact winding number at the first point; each other point inherits it when the
+  // segment between them misses the surface (d(p) + d(q) > |p - q|) and the boundary's
+  // gradient bound keeps w on the same side of q's threshold; else q is evaluated itself.
+  const int i0 = b.lo[0], j0 = b.lo[1], k0 = b.lo[2];
+  const std::size_t at0 = c.grid.index(i0, j0, k0);
+  const Vec3 p0 = c.grid.point(i0, j0, k0);
+  const double w0 = c.bvh.winding_number(p0, c.beta);
+  const double d0 = c.values[at0];
+  double gradient = -1;  // computed on first use
+  for (int k = b.lo[2]; k < b.hi[2]; ++k)
+    for (int j = b.lo[1]; j < b.hi[1]; ++j)
+      for (int i = b.lo[0]; i < b.hi[0]; ++i) {
+        const std::size_t at = c.grid.index(i, j, k);
+        const double tau = c.threshold[static_cast<std::size_t>(c.nearest[at])];
+        double w = w0;
+        if (at != at0) {
+          const Vec3 q = c.grid.point(i, j, k);
+          const double len = (q - p0).norm();
+          // Distances are stored as float: a relative slack well above float rounding.
+          bool inherit = d0 + c.values[at] > len * (1 + 1e-5);
+          if (inherit) {
+            if (gradient < 0)
+              gradient = c.edges.gradient_bound(
+                  Eigen::AlignedBox3d(p0, c.grid.point(b.hi[0] - 1, b.hi[1] - 1, b.hi[2] - 1)));
+            const double margin = gradient * len + kWindingMargin;
+            inherit = w0 - margin > tau || w0 + margin <= tau;
+          }
+          if (!inherit) w = c.bvh.winding_number(q, c.beta);
+        }
+        if (w > tau) c.values[at] = -c.values[at];
+      }
+}
+
 void sign_block(const SignContext& c, const Block& b) {
   if (b.count() <= 8) {
-    for (int k = b.lo[2]; k < b.hi[2]; ++k)
-      for (int j = b.lo[1]; j < b.hi[1]; ++j)
-        for (int i = b.lo[0]; i < b.hi[0]; ++i) sign_point(c, i, j, k);
+    sign_small_block(c, b);
     return;
   }
   const Vec3 pmin = c.grid.point(b.lo[0], b.lo[1], b.lo[2]);
@@ -227,8 +254,8 @@ void sign_block(const SignContext& c, const Block& b) {
   const double r = 0.5 * (pmax - pmin).norm();
   const TriangleBvh::ClosestHit hit = c.bvh.closest_point(centre, 1.001 * r + 1e-12);
   if (hit.triangle < 0) {  // nothing within r: the block is clear of the surface
-    const double gradient = c.edges.gradient_bound(Eigen::AlignedBox3d(pmin, pmax),
-                                                   0.5 / std::max(r, 1e-300));
+    const double gradient =
+        c.edges.gradient_bound(Eigen::AlignedBox3d(pmin, pmax), 0.5 / std::max(r, 1e-300));
     if (std::isfinite(gradient)) {
       const double w = c.bvh.winding_number(centre, c.beta);
       const double margin = gradient * r + kWindingMargin;
@@ -236,7 +263,8 @@ void sign_block(const SignContext& c, const Block& b) {
       for (int k = b.lo[2]; k < b.hi[2] && decided; ++k)
         for (int j = b.lo[1]; j < b.hi[1] && decided; ++j)
           for (int i = b.lo[0]; i < b.hi[0]; ++i) {
-            const double tau = c.threshold[static_cast<std::size_t>(c.nearest[c.grid.index(i, j, k)])];
+            const double tau =
+                c.threshold[static_cast<std::size_t>(c.nearest[c.grid.index(i, j, k)])];
             if (!(w - margin > tau || w + margin <= tau)) {
               decided = false;
               break;
@@ -247,7 +275,8 @@ void sign_block(const SignContext& c, const Block& b) {
           for (int j = b.lo[1]; j < b.hi[1]; ++j)
             for (int i = b.lo[0]; i < b.hi[0]; ++i) {
               const std::size_t at = c.grid.index(i, j, k);
-              if (w > c.threshold[static_cast<std::size_t>(c.nearest[at])]) c.values[at] = -c.values[at];
+              if (w > c.threshold[static_cast<std::size_t>(c.nearest[at])])
+                c.values[at] = -c.values[at];
             }
         return;
       }
@@ -264,8 +293,10 @@ void sign_block(const SignContext& c, const Block& b) {
         if (upper) empty = true;
         continue;
       }
-      if (upper) sub.lo[a] = mid[a];
-      else sub.hi[a] = mid[a];
+      if (upper)
+        sub.lo[a] = mid[a];
+      else
+        sub.hi[a] = mid[a];
     }
     if (!empty) sign_block(c, sub);
   }
@@ -318,8 +349,10 @@ SceneSdf build_scene_sdf(const TriangleMesh& mesh, const SdfOptions& options,
             const Vec3 p = grid.point(i, j, k);
             double bound = std::numeric_limits<double>::infinity();
             if (warm >= 0)
-              bound = std::sqrt(closest_point_on_triangle(p, bvh.a(warm), bvh.b(warm), bvh.c(warm))) *
-                          (1 + 1e-12) + 1e-300;
+              bound =
+                  std::sqrt(closest_point_on_triangle(p, bvh.a(warm), bvh.b(warm), bvh.c(warm))) *
+                      (1 + 1e-12) +
+                  1e-300;
             TriangleBvh::ClosestHit hit = bvh.closest_point(p, bound);
             if (hit.tree_triangle < 0) hit = bvh.closest_point(p);
             warm = hit.tree_triangle;
@@ -339,13 +372,17 @@ SceneSdf build_scene_sdf(const TriangleMesh& mesh, const SdfOptions& options,
     std::vector<int> list;
     for (int t = 0; t < F; ++t)
       if (used[static_cast<std::size_t>(t)]) list.push_back(t);
-    parallel_for(list.size(), [&](std::size_t b, std::size_t e) {
-      for (std::size_t n = b; n < e; ++n) {
-        const int t = list[n];
-        const Vec3 centroid = (bvh.a(t) + bvh.b(t) + bvh.c(t)) / 3.0;
-        threshold[static_cast<std::size_t>(t)] = std::clamp(bvh.winding_number(centroid, beta), 0.0, 0.5);
-      }
-    }, 64);
+    parallel_for(
+        list.size(),
+        [&](std::size_t b, std::size_t e) {
+          for (std::size_t n = b; n < e; ++n) {
+            const int t = list[n];
+            const Vec3 centroid = (bvh.a(t) + bvh.b(t) + bvh.c(t)) / 3.0;
+            threshold[static_cast<std::size_t>(t)] =
+                std::clamp(bvh.winding_number(centroid, beta), 0.0, 0.5);
+          }
+        },
+        64);
   }
 
   // 3. Signs, block by block.
