@@ -23,7 +23,9 @@ void register_bench_speed_sdf(CLI::App& speed) {
   cmd->add_option("--repeat", args->repeat, "builds to time; the best is reported")
       ->capture_default_str();
   cmd->callback([args]() {
-    const TriangleMesh mesh = load_scene_mesh(args->scene);
+    LoadOptions geometry_only;
+    geometry_only.decode_textures = false;
+    const TriangleMesh mesh = load_scene_mesh(args->scene, nullptr, geometry_only);
     SdfOptions options;
     options.resolution = args->resolution;
     double best = 1e300;

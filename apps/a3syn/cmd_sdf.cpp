@@ -86,7 +86,10 @@ void run_sdf(const SdfArgs& a) {
     sdf = load_scene_sdf(scene);
   } else {
     std::vector<std::string> warnings;
-    const TriangleMesh mesh = load_scene_mesh(scene, &warnings);
+    // Distances need geometry only; skipping texture decoding halves the load of textured scenes.
+    LoadOptions geometry_only;
+    geometry_only.decode_textures = false;
+    const TriangleMesh mesh = load_scene_mesh(scene, &warnings, geometry_only);
     if (!flags.quiet)
       for (const std::string& w : warnings) std::fprintf(stderr, "a3syn: warning: %s\n", w.c_str());
     sdf = build_scene_sdf(mesh, options, terminal_progress(flags.quiet));

@@ -30,14 +30,16 @@ std::string head_bytes(const std::filesystem::path& path, std::size_t n) {
 
 }  // namespace
 
-RiggedAsset load_asset(const std::filesystem::path& path) {
+RiggedAsset load_asset(const std::filesystem::path& path, const LoadOptions& options) {
+  GltfReadOptions gltf;
+  gltf.decode_textures = options.decode_textures;
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw IoError(path.string() + ": file not found");
   if (std::filesystem::is_directory(path, ec)) throw InvalidInput(path.string() + ": not a model (it is a directory)");
   const std::string head = head_bytes(path, 64);
   const std::string ext = lower_extension(path);
-  if (head.size() >= 4 && std::memcmp(head.data(), "glTF", 4) == 0) return read_gltf(path);
-  if (ext == ".glb" || ext == ".gltf") return read_gltf(path);
+  if (head.size() >= 4 && std::memcmp(head.data(), "glTF", 4) == 0) return read_gltf(path, gltf);
+  if (ext == ".glb" || ext == ".gltf") return read_gltf(path, gltf);
   if (ext == ".fbx" || ext == ".dae" || ext == ".obj" || ext == ".ply") return read_with_assimp(path);
   throw InvalidInput(path.string() + ": not a model (" +
                      (ext.empty() ? std::string("no file extension") : "extension '" + ext + "'") +

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "a3syn/asset/load.h"
 #include "a3syn/asset/triangle_mesh.h"
 
 namespace a3syn {
@@ -21,6 +22,7 @@ std::size_t clean_scene_mesh(TriangleMesh& mesh, const std::string& what);
 //! load_asset + scene_mesh_from_asset + clean_scene_mesh. The loader's warnings and one
 //! about removed degenerate triangles are appended to warnings when given.
 TriangleMesh load_scene_mesh(const std::filesystem::path& path,
-                             std::vector<std::string>* warnings = nullptr);
+                             std::vector<std::string>* warnings = nullptr,
+                             const LoadOptions& options = {});
 
 }  // namespace a3syn
