@@ -607,12 +607,12 @@ void GltfBuilder::materials_and_textures() {
       }
       it = decoded.emplace(src, std::move(d)).first;
     }
-    const std::string name = tex.name.empty()
-                                 ? gltf::string_member(ctx_, gltf::array_member(ctx_, doc_, "images", "document")[src], "name", "",
-                                                       "image " + std::to_string(src))
-                                 : tex.name;
+    const std::string own_name = tex.name;
     tex = it->second;
-    tex.name = name;
+    // Unnamed textures take their image's name.
+    tex.name = own_name.empty() ? gltf::string_member(ctx_, gltf::array_member(ctx_, doc_, "images", "document")[src],
+                                                      "name", "", "image " + std::to_string(src))
+                                : own_name;
   }
   const json& materials = gltf::array_member(ctx_, doc_, "materials", "document");
   for (std::size_t m = 0; m < materials.size(); ++m) {
@@ -626,7 +626,9 @@ void GltfBuilder::materials_and_textures() {
       if (const json* bct = gltf::find(*pbr, "baseColorTexture")) {
         const std::string bwhere = where + ".baseColorTexture";
         mat.base_color_texture = gltf::index_member(ctx_, *bct, "index", textures.size(), "textures", bwhere);
-        mat.base_color_texcoord = static_cast<int>(gltf::int_member(ctx_, *bct, "texCoord", 0, bwhere));
+        const std::int64_t set = gltf::int_member(ctx_, *bct, "texCoord", 0, bwhere);
+        if (set < 0 || set > 255) ctx_.fail(bwhere + ".texCoord " + std::to_string(set) + " is not a TEXCOORD set");
+        mat.base_color_texcoord = static_cast<int>(set);
         if (gltf::find(*bct, "extensions") && gltf::find((*bct)["extensions"], "KHR_texture_transform"))
           ctx_.warn(bwhere + ": KHR_texture_transform is ignored");
       }
