@@ -18,7 +18,8 @@ inline std::string base64_encode(const std::vector<std::uint8_t>& in) {
   static const char* a = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
   for (std::size_t i = 0; i < in.size(); i += 3) {
-    const std::uint32_t n = (std::uint32_t{in[i]} << 16) | (i + 1 < in.size() ? std::uint32_t{in[i + 1]} << 8 : 0u) |
+    const std::uint32_t n = (std::uint32_t{in[i]} << 16) |
+                            (i + 1 < in.size() ? std::uint32_t{in[i + 1]} << 8 : 0u) |
                             (i + 2 < in.size() ? std::uint32_t{in[i + 2]} : 0u);
     out += a[(n >> 18) & 63];
     out += a[(n >> 12) & 63];
@@ -30,9 +31,11 @@ inline std::string base64_encode(const std::vector<std::uint8_t>& in) {
 
 //! A 2x2 RGBA PNG: red, green / blue, (10,20,30,128) (encoded once with zlib, kept as text).
 inline const char* kTinyPngBase64 =
-    "iVBORw0KGgoAAAANSUhEUgAAAAIAAAACCAYAAABytg0kAAAAFUlEQVR4nGP4z8DwHwyB9H8uEbkGAEDyBrcbhBVDAAAAAElFTkSuQmCC";
+    "iVBORw0KGgoAAAANSUhEUgAAAAIAAAACCAYAAABytg0kAAAAFUlEQVR4nGP4z8DwHwyB9H8uEbkGAEDyBrcbhBVDAAAAAE"
+    "lFTkSuQmCC";
 
-constexpr int kByte = 5120, kUByte = 5121, kShort = 5122, kUShort = 5123, kUInt = 5125, kFloat = 5126;
+constexpr int kByte = 5120, kUByte = 5121, kShort = 5122, kUShort = 5123, kUInt = 5125,
+              kFloat = 5126;
 
 struct GltfFixture {
   nlohmann::json doc = {{"asset", {{"version", "2.0"}}}};
@@ -59,8 +62,13 @@ struct GltfFixture {
   }
   //! View + accessor over tightly packed data of componentType ctype.
   template <typename T>
-  int accessor(const std::vector<T>& data, int ctype, const std::string& type, bool normalized = false) {
-    const int width = type == "SCALAR" ? 1 : type == "VEC2" ? 2 : type == "VEC3" ? 3 : type == "VEC4" ? 4 : 16;
+  int accessor(const std::vector<T>& data, int ctype, const std::string& type,
+               bool normalized = false) {
+    const int width = type == "SCALAR" ? 1
+                      : type == "VEC2" ? 2
+                      : type == "VEC3" ? 3
+                      : type == "VEC4" ? 4
+                                       : 16;
     nlohmann::json a = {{"bufferView", add_view(data)},
                         {"componentType", ctype},
                         {"count", data.size() / width},
@@ -68,11 +76,14 @@ struct GltfFixture {
     if (normalized) a["normalized"] = true;
     return add_accessor(a);
   }
-  int floats(const std::vector<float>& v, const std::string& type) { return accessor(v, kFloat, type); }
+  int floats(const std::vector<float>& v, const std::string& type) {
+    return accessor(v, kFloat, type);
+  }
 
   nlohmann::json with_data_uri() const {
     nlohmann::json d = doc;
-    d["buffers"] = {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64_encode(bin)}}};
+    d["buffers"] = {{{"byteLength", bin.size()},
+                     {"uri", "data:application/octet-stream;base64," + base64_encode(bin)}}};
     return d;
   }
   std::vector<std::uint8_t> glb() const {
@@ -104,16 +115,19 @@ struct TempDir {
   std::filesystem::path path;
   TempDir() {
     std::random_device rd;
-    path = std::filesystem::temp_directory_path() / ("a3syn_test_" + std::to_string(rd()) + std::to_string(rd()));
+    path = std::filesystem::temp_directory_path() /
+           ("a3syn_test_" + std::to_string(rd()) + std::to_string(rd()));
     std::filesystem::create_directories(path);
   }
   ~TempDir() {
     std::error_code ec;
     std::filesystem::remove_all(path, ec);
   }
-  std::filesystem::path write(const std::string& name, const std::vector<std::uint8_t>& bytes) const {
-    std::ofstream(path / name, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
-                                                        static_cast<std::streamsize>(bytes.size()));
+  std::filesystem::path write(const std::string& name,
+                              const std::vector<std::uint8_t>& bytes) const {
+    std::ofstream(path / name, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()),
+               static_cast<std::streamsize>(bytes.size()));
     return path / name;
   }
   std::filesystem::path write(const std::string& name, const std::string& text) const {
@@ -127,15 +141,18 @@ inline GltfFixture two_joint_strip() {
   GltfFixture f;
   const int pos = f.floats({0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0}, "VEC3");
   const int idx = f.accessor(std::vector<std::uint16_t>{0, 1, 2, 2, 1, 3}, kUShort, "SCALAR");
-  const int joints = f.accessor(std::vector<std::uint8_t>{0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, kUByte, "VEC4");
+  const int joints = f.accessor(
+      std::vector<std::uint8_t>{0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, kUByte, "VEC4");
   const int weights = f.floats({1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, "VEC4");
   // Inverse binds: joint 1 at the origin, joint 2 at y = 1.
-  const int ibm = f.floats({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1,  //
+  const int ibm = f.floats({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0,  0, 1,  //
                             1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1, 0, 1},
                            "MAT4");
-  f.doc["meshes"] = {{{"name", "strip"},
-                      {"primitives", {{{"attributes", {{"POSITION", pos}, {"JOINTS_0", joints}, {"WEIGHTS_0", weights}}},
-                                       {"indices", idx}}}}}};
+  f.doc["meshes"] = {
+      {{"name", "strip"},
+       {"primitives",
+        {{{"attributes", {{"POSITION", pos}, {"JOINTS_0", joints}, {"WEIGHTS_0", weights}}},
+          {"indices", idx}}}}}};
   f.doc["skins"] = {{{"joints", {1, 2}}, {"inverseBindMatrices", ibm}, {"skeleton", 1}}};
   f.doc["nodes"] = {{{"name", "body"}, {"mesh", 0}, {"skin", 0}},
                     {{"name", "root"}, {"children", {2}}},

@@ -22,7 +22,8 @@ using test::kUByte;
 using test::kUShort;
 using test::TempDir;
 
-RiggedAsset load_json(const TempDir& dir, const nlohmann::json& doc, const std::string& name = "a.gltf") {
+RiggedAsset load_json(const TempDir& dir, const nlohmann::json& doc,
+                      const std::string& name = "a.gltf") {
   return read_gltf(dir.write(name, doc.dump()));
 }
 
@@ -76,12 +77,17 @@ TEST(GltfReader, NormalizedIntegerWeightsStoredAsIs) {
   TempDir dir;
   GltfFixture f;
   const int pos = f.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
-  const int j = f.accessor(std::vector<std::uint8_t>{0, 1, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0}, kUByte, "VEC4");
+  const int j =
+      f.accessor(std::vector<std::uint8_t>{0, 1, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0}, kUByte, "VEC4");
   // ubyte: 255 -> 1; 100 + 100 sums to 200/255 and must NOT be renormalised by the reader.
-  const int wb = f.accessor(std::vector<std::uint8_t>{255, 0, 0, 0, 100, 100, 0, 0, 0, 51, 0, 0}, kUByte, "VEC4", true);
-  const int ws = f.accessor(std::vector<std::uint16_t>{65535, 0, 0, 0, 32768, 0, 0, 0, 0, 0, 0, 0}, kUShort, "VEC4", true);
-  f.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pos}, {"JOINTS_0", j}, {"WEIGHTS_0", wb}}}},
-                                      {{"attributes", {{"POSITION", pos}, {"JOINTS_0", j}, {"WEIGHTS_0", ws}}}}}}}};
+  const int wb = f.accessor(std::vector<std::uint8_t>{255, 0, 0, 0, 100, 100, 0, 0, 0, 51, 0, 0},
+                            kUByte, "VEC4", true);
+  const int ws = f.accessor(std::vector<std::uint16_t>{65535, 0, 0, 0, 32768, 0, 0, 0, 0, 0, 0, 0},
+                            kUShort, "VEC4", true);
+  f.doc["meshes"] = {
+      {{"primitives",
+        {{{"attributes", {{"POSITION", pos}, {"JOINTS_0", j}, {"WEIGHTS_0", wb}}}},
+         {{"attributes", {{"POSITION", pos}, {"JOINTS_0", j}, {"WEIGHTS_0", ws}}}}}}}};
   f.doc["nodes"] = {{{"mesh", 0}, {"skin", 0}}, {{"name", "j0"}}, {{"name", "j1"}}};
   f.doc["skins"] = {{{"joints", {1, 2}}}};
   const RiggedAsset a = load_json(dir, f.with_data_uri());
@@ -104,19 +110,26 @@ TEST(GltfReader, TwoJointSetsConcatenate) {
   TempDir dir;
   GltfFixture f;
   const int pos = f.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
-  const int j0 = f.accessor(std::vector<std::uint8_t>{0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3}, kUByte, "VEC4");
-  const int j1 = f.accessor(std::vector<std::uint16_t>{4, 5, 0, 0, 4, 5, 0, 0, 4, 5, 0, 0}, kUShort, "VEC4");
+  const int j0 =
+      f.accessor(std::vector<std::uint8_t>{0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3}, kUByte, "VEC4");
+  const int j1 =
+      f.accessor(std::vector<std::uint16_t>{4, 5, 0, 0, 4, 5, 0, 0, 4, 5, 0, 0}, kUShort, "VEC4");
   const int w0 = f.floats({.1f, .1f, .1f, .1f, .1f, .1f, .1f, .1f, .1f, .1f, .1f, .1f}, "VEC4");
   const int w1 = f.floats({.4f, .2f, 0, 0, .4f, .2f, 0, 0, .4f, .2f, 0, 0}, "VEC4");
   f.doc["meshes"] = {{{"primitives",
                        {{{"attributes",
-                          {{"POSITION", pos}, {"JOINTS_0", j0}, {"WEIGHTS_0", w0}, {"JOINTS_1", j1}, {"WEIGHTS_1", w1}}}}}}}};
+                          {{"POSITION", pos},
+                           {"JOINTS_0", j0},
+                           {"WEIGHTS_0", w0},
+                           {"JOINTS_1", j1},
+                           {"WEIGHTS_1", w1}}}}}}}};
   f.doc["nodes"] = {{{"mesh", 0}, {"skin", 0}}, {}, {}, {}, {}, {}, {}};
   f.doc["skins"] = {{{"joints", {1, 2, 3, 4, 5, 6}}}};
   const RiggedAsset a = load_json(dir, f.with_data_uri());
   const Primitive& p = a.meshes[0].primitives[0];
   ASSERT_EQ(p.influences_per_vertex, 8);
-  EXPECT_EQ(std::vector<int>(p.joints.begin() + 8, p.joints.begin() + 16), (std::vector<int>{0, 1, 2, 3, 4, 5, 0, 0}));
+  EXPECT_EQ(std::vector<int>(p.joints.begin() + 8, p.joints.begin() + 16),
+            (std::vector<int>{0, 1, 2, 3, 4, 5, 0, 0}));
   EXPECT_FLOAT_EQ(p.weights[8 + 4], 0.4f);
   EXPECT_FLOAT_EQ(p.weights[8 + 5], 0.2f);
   // The rig uses all eight: vertex 1 moves with joint 4 (node 5) by 0.4 of its translation.
@@ -132,9 +145,10 @@ TEST(GltfReader, SparseAccessors) {
   const int base = f.floats({0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0}, "VEC3");
   const int iv = f.add_view(std::vector<std::uint16_t>{1, 3});
   const int vv = f.add_view(std::vector<float>{5, 5, 5, 7, 7, 7});
-  f.doc["accessors"][base]["sparse"] = {{"count", 2},
-                                        {"indices", {{"bufferView", iv}, {"componentType", kUShort}}},
-                                        {"values", {{"bufferView", vv}}}};
+  f.doc["accessors"][base]["sparse"] = {
+      {"count", 2},
+      {"indices", {{"bufferView", iv}, {"componentType", kUShort}}},
+      {"values", {{"bufferView", vv}}}};
   // Sparse without a bufferView: zeros except element 2 (a typical morph target).
   const int iv2 = f.add_view(std::vector<std::uint8_t>{2, 0, 0, 0});
   const int vv2 = f.add_view(std::vector<float>{0, 0, 3});
@@ -145,7 +159,9 @@ TEST(GltfReader, SparseAccessors) {
                                      {{"count", 1},
                                       {"indices", {{"bufferView", iv2}, {"componentType", kUByte}}},
                                       {"values", {{"bufferView", vv2}}}}}});
-  f.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", base}}}, {"targets", {{{"POSITION", delta}}}}}}}}};
+  f.doc["meshes"] = {
+      {{"primitives",
+        {{{"attributes", {{"POSITION", base}}}, {"targets", {{{"POSITION", delta}}}}}}}}};
   f.doc["nodes"] = {{{"mesh", 0}}};
   const RiggedAsset a = load_json(dir, f.with_data_uri());
   const Primitive& p = a.meshes[0].primitives[0];
@@ -164,8 +180,13 @@ TEST(GltfReader, ByteStrideInterleaved) {
   // position (3 floats) + uv (2 floats) interleaved, stride 20.
   const std::vector<float> inter = {0, 0, 0, 0.25f, 0.5f, 1, 0, 0, 0.75f, 1, 0, 1, 0, 0, 0};
   const int view = f.add_view(inter, 20);
-  const int pos = f.add_accessor({{"bufferView", view}, {"componentType", kFloat}, {"count", 3}, {"type", "VEC3"}});
-  const int uv = f.add_accessor({{"bufferView", view}, {"byteOffset", 12}, {"componentType", kFloat}, {"count", 3}, {"type", "VEC2"}});
+  const int pos = f.add_accessor(
+      {{"bufferView", view}, {"componentType", kFloat}, {"count", 3}, {"type", "VEC3"}});
+  const int uv = f.add_accessor({{"bufferView", view},
+                                 {"byteOffset", 12},
+                                 {"componentType", kFloat},
+                                 {"count", 3},
+                                 {"type", "VEC2"}});
   f.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pos}, {"TEXCOORD_0", uv}}}}}}}};
   f.doc["nodes"] = {{{"mesh", 0}}};
   const RiggedAsset a = load_json(dir, f.with_data_uri());
@@ -208,12 +229,16 @@ TEST(GltfReader, StripFanAndPointsModes) {
 TEST(GltfReader, MatrixNodes) {
   TempDir dir;
   GltfFixture f;
-  const Mat4 trs = compose_trs(Vec3(1, 2, 3), Quat(Eigen::AngleAxisd(0.7, Vec3(1, 2, 0.5).normalized())), Vec3(2, 0.5, 1.5));
-  Mat4 mirror = compose_trs(Vec3(0, 1, 0), Quat(Eigen::AngleAxisd(0.3, Vec3::UnitY())), Vec3(-1, 1, 1));
+  const Mat4 trs = compose_trs(
+      Vec3(1, 2, 3), Quat(Eigen::AngleAxisd(0.7, Vec3(1, 2, 0.5).normalized())), Vec3(2, 0.5, 1.5));
+  Mat4 mirror =
+      compose_trs(Vec3(0, 1, 0), Quat(Eigen::AngleAxisd(0.3, Vec3::UnitY())), Vec3(-1, 1, 1));
   Mat4 shear = Mat4::Identity();
   shear(0, 1) = 0.5;
   auto col_major = [](const Mat4& m) { return std::vector<double>(m.data(), m.data() + 16); };
-  f.doc["nodes"] = {{{"matrix", col_major(trs)}, {"children", {1, 2}}}, {{"matrix", col_major(mirror)}}, {{"matrix", col_major(shear)}}};
+  f.doc["nodes"] = {{{"matrix", col_major(trs)}, {"children", {1, 2}}},
+                    {{"matrix", col_major(mirror)}},
+                    {{"matrix", col_major(shear)}}};
   const RiggedAsset a = load_json(dir, f.doc);
   EXPECT_FALSE(a.nodes[0].has_matrix);
   EXPECT_TRUE(a.nodes[0].translation.isApprox(Vec3(1, 2, 3)));
@@ -236,10 +261,12 @@ TEST(GltfReader, MorphTargetsWithDefaultAndNodeWeights) {
   const int d0 = f.floats({0, 0, 1, 0, 0, 1, 0, 0, 1}, "VEC3");
   const int d1 = f.floats({1, 0, 0, 0, 0, 0, 0, 0, 0}, "VEC3");
   const int n1 = f.floats({0, 1, 0, 0, 1, 0, 0, 1, 0}, "VEC3");
-  f.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pos}}},
-                                       {"targets", {{{"POSITION", d0}}, {{"POSITION", d1}, {"NORMAL", n1}}}}}}},
+  f.doc["meshes"] = {{{"primitives",
+                       {{{"attributes", {{"POSITION", pos}}},
+                         {"targets", {{{"POSITION", d0}}, {{"POSITION", d1}, {"NORMAL", n1}}}}}}},
                       {"weights", {0.5, 0.25}}}};
-  f.doc["nodes"] = {{{"mesh", 0}}, {{"mesh", 0}, {"weights", {1.0, 0.0}}, {"translation", {10, 0, 0}}}};
+  f.doc["nodes"] = {{{"mesh", 0}},
+                    {{"mesh", 0}, {"weights", {1.0, 0.0}}, {"translation", {10, 0, 0}}}};
   const RiggedAsset a = load_json(dir, f.with_data_uri());
   ASSERT_EQ(a.meshes[0].default_weights, (std::vector<double>{0.5, 0.25}));
   ASSERT_EQ(a.meshes[0].primitives[0].targets.size(), 2u);
@@ -268,8 +295,11 @@ TEST(GltfReader, AnimationSamplersStepLinearCubic) {
   const int w_out = f.floats({0, 1, 1, 0}, "SCALAR");  // two targets per key
   const int pos = f.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
   const int d = f.floats({0, 0, 1, 0, 0, 1, 0, 0, 1}, "VEC3");
-  f.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pos}}}, {"targets", {{{"POSITION", d}}, {{"POSITION", d}}}}}}}}};
-  f.doc["nodes"] = {{{"name", "a"}}, {{"name", "b"}}, {{"name", "c"}}, {{"name", "m"}, {"mesh", 0}}};
+  f.doc["meshes"] = {{{"primitives",
+                       {{{"attributes", {{"POSITION", pos}}},
+                         {"targets", {{{"POSITION", d}}, {{"POSITION", d}}}}}}}}};
+  f.doc["nodes"] = {
+      {{"name", "a"}}, {{"name", "b"}}, {{"name", "c"}}, {{"name", "m"}, {"mesh", 0}}};
   f.doc["animations"] = {{{"name", "clip"},
                           {"samplers",
                            {{{"input", times}, {"output", step_out}, {"interpolation", "STEP"}},
@@ -290,7 +320,7 @@ TEST(GltfReader, AnimationSamplersStepLinearCubic) {
   EXPECT_EQ(c.samplers[3].components, 2);
   EXPECT_EQ(c.samplers[1].components, 3);
   const RigState s = sample_clip(a, "clip", 2.0);
-  EXPECT_DOUBLE_EQ(s.locals[0].translation.x(), 10.0);  // STEP holds key 1
+  EXPECT_DOUBLE_EQ(s.locals[0].translation.x(), 10.0);               // STEP holds key 1
   EXPECT_TRUE(s.locals[1].translation.isApprox(Vec3(1, 0.5, 0.5)));  // halfway 1 -> 3
   // Hermite at u = 0.5, dt = 2: 0.5*1 + 0.125*2*1 + 0.5*2 - 0.125*2*0 = 1.75.
   const RigState s1 = sample_clip(a, "clip", 1.0);
@@ -310,14 +340,20 @@ TEST(GltfReader, MaterialAndTextureFromDataUri) {
   GltfFixture f;
   const int pos = f.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
   const int uv0 = f.floats({0, 0, 1, 0, 0, 1}, "VEC2");
-  const int uv1 = f.accessor(std::vector<std::uint16_t>{0, 0, 65535, 0, 0, 65535}, kUShort, "VEC2", true);
-  f.doc["images"] = {{{"uri", std::string("data:image/png;base64,") + test::kTinyPngBase64}, {"name", "tiny"}}};
+  const int uv1 =
+      f.accessor(std::vector<std::uint16_t>{0, 0, 65535, 0, 0, 65535}, kUShort, "VEC2", true);
+  f.doc["images"] = {
+      {{"uri", std::string("data:image/png;base64,") + test::kTinyPngBase64}, {"name", "tiny"}}};
   f.doc["textures"] = {{{"source", 0}}};
   f.doc["materials"] = {{{"name", "skin"},
                          {"doubleSided", true},
                          {"pbrMetallicRoughness",
-                          {{"baseColorFactor", {0.5, 0.25, 1.0, 0.75}}, {"baseColorTexture", {{"index", 0}, {"texCoord", 1}}}}}}};
-  f.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pos}, {"TEXCOORD_0", uv0}, {"TEXCOORD_1", uv1}}}, {"material", 0}}}}}};
+                          {{"baseColorFactor", {0.5, 0.25, 1.0, 0.75}},
+                           {"baseColorTexture", {{"index", 0}, {"texCoord", 1}}}}}}};
+  f.doc["meshes"] = {
+      {{"primitives",
+        {{{"attributes", {{"POSITION", pos}, {"TEXCOORD_0", uv0}, {"TEXCOORD_1", uv1}}},
+          {"material", 0}}}}}};
   f.doc["nodes"] = {{{"mesh", 0}}};
   const RiggedAsset a = load_json(dir, f.with_data_uri());
   ASSERT_EQ(a.materials.size(), 1u);
@@ -335,9 +371,12 @@ TEST(GltfReader, MaterialAndTextureFromDataUri) {
   ASSERT_EQ(t.width, 2);
   ASSERT_EQ(t.height, 2);
   // Row 0: red, green; row 1: blue, (10, 20, 30, 128).
-  EXPECT_EQ(std::vector<int>(t.rgba.begin(), t.rgba.begin() + 4), (std::vector<int>{255, 0, 0, 255}));
-  EXPECT_EQ(std::vector<int>(t.rgba.begin() + 4, t.rgba.begin() + 8), (std::vector<int>{0, 255, 0, 255}));
-  EXPECT_EQ(std::vector<int>(t.rgba.begin() + 12, t.rgba.end()), (std::vector<int>{10, 20, 30, 128}));
+  EXPECT_EQ(std::vector<int>(t.rgba.begin(), t.rgba.begin() + 4),
+            (std::vector<int>{255, 0, 0, 255}));
+  EXPECT_EQ(std::vector<int>(t.rgba.begin() + 4, t.rgba.begin() + 8),
+            (std::vector<int>{0, 255, 0, 255}));
+  EXPECT_EQ(std::vector<int>(t.rgba.begin() + 12, t.rgba.end()),
+            (std::vector<int>{10, 20, 30, 128}));
   EXPECT_GT(t.encoded.size(), 8u);
   EXPECT_EQ(t.encoded[1], 'P');
   // The skinning tables pick TEXCOORD_1, the material's set.
@@ -351,7 +390,8 @@ TEST(GltfReader, TextureFromBufferViewAndExternalFile) {
   {
     // Decode the fixture PNG's base64 with the GLB path: put its bytes in a bufferView.
     const std::string b64 = test::kTinyPngBase64;
-    static const std::string abc = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    static const std::string abc =
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     std::uint32_t acc = 0;
     int bits = 0;
     for (char ch : b64) {
@@ -385,10 +425,12 @@ TEST(GltfReader, SeveralSkinsAndARigidMesh) {
   TempDir dir;
   GltfFixture f;
   const int pos = f.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
-  const int j = f.accessor(std::vector<std::uint8_t>{0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, kUByte, "VEC4");
+  const int j =
+      f.accessor(std::vector<std::uint8_t>{0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, kUByte, "VEC4");
   const int w = f.floats({1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, "VEC4");
-  f.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pos}, {"JOINTS_0", j}, {"WEIGHTS_0", w}}}}}}},
-                     {{"primitives", {{{"attributes", {{"POSITION", pos}}}}}}}};
+  f.doc["meshes"] = {
+      {{"primitives", {{{"attributes", {{"POSITION", pos}, {"JOINTS_0", j}, {"WEIGHTS_0", w}}}}}}},
+      {{"primitives", {{{"attributes", {{"POSITION", pos}}}}}}}};
   // Node 0, 1 carry the skinned mesh with skins 0 and 1; node 2 the rigid mesh under joint 4.
   f.doc["nodes"] = {{{"mesh", 0}, {"skin", 0}, {"translation", {100, 0, 0}}},
                     {{"mesh", 0}, {"skin", 1}},
@@ -433,12 +475,18 @@ TEST(GltfReader, SharedRigsLoadWithExpectedCounts) {
   A3SYN_REQUIRE_SHARED();
   // Counts read independently from each file's JSON chunk.
   const std::vector<RigCounts> rigs = {
-      {"Alpaca.glb", 4185, 2060, 48, {46}, 13, 0},     {"Cow.glb", 4984, 2450, 44, {42}, 13, 0},
-      {"Deer.glb", 4312, 2098, 48, {46}, 13, 0},       {"Donkey.glb", 4082, 2000, 52, {50}, 13, 0},
-      {"Dragon.glb", 2740, 4562, 15, {13}, 8, 0},      {"Fox.glb", 3778, 1848, 53, {51}, 12, 0},
-      {"Horse.glb", 4462, 2182, 52, {50}, 13, 0},      {"Husky.glb", 3937, 1920, 51, {49}, 12, 0},
-      {"KhronosFox.glb", 1728, 576, 26, {24}, 3, 0},   {"RobotExpressive.glb", 7214, 3237, 84, {43, 43, 43, 43}, 14, 3},
-      {"ShibaInu.glb", 3986, 1950, 48, {46}, 12, 0},   {"Stag.glb", 7468, 3670, 41, {38}, 13, 0},
+      {"Alpaca.glb", 4185, 2060, 48, {46}, 13, 0},
+      {"Cow.glb", 4984, 2450, 44, {42}, 13, 0},
+      {"Deer.glb", 4312, 2098, 48, {46}, 13, 0},
+      {"Donkey.glb", 4082, 2000, 52, {50}, 13, 0},
+      {"Dragon.glb", 2740, 4562, 15, {13}, 8, 0},
+      {"Fox.glb", 3778, 1848, 53, {51}, 12, 0},
+      {"Horse.glb", 4462, 2182, 52, {50}, 13, 0},
+      {"Husky.glb", 3937, 1920, 51, {49}, 12, 0},
+      {"KhronosFox.glb", 1728, 576, 26, {24}, 3, 0},
+      {"RobotExpressive.glb", 7214, 3237, 84, {43, 43, 43, 43}, 14, 3},
+      {"ShibaInu.glb", 3986, 1950, 48, {46}, 12, 0},
+      {"Stag.glb", 7468, 3670, 41, {38}, 13, 0},
       {"Wolf.glb", 4026, 1962, 53, {51}, 12, 0},
   };
   for (const RigCounts& r : rigs) {
@@ -451,7 +499,8 @@ TEST(GltfReader, SharedRigsLoadWithExpectedCounts) {
         nv += p.positions.size();
         nt += p.triangles.size();
         has_targets = has_targets || !p.targets.empty();
-        EXPECT_EQ(p.influences_per_vertex == 0 ? 0u : p.joints.size(), p.positions.size() * p.influences_per_vertex);
+        EXPECT_EQ(p.influences_per_vertex == 0 ? 0u : p.joints.size(),
+                  p.positions.size() * p.influences_per_vertex);
       }
       morph += has_targets;
     }
@@ -474,7 +523,8 @@ TEST(GltfReader, SharedRigsLoadWithExpectedCounts) {
   ASSERT_EQ(fox.textures.size(), 1u);
   EXPECT_EQ(fox.textures[0].mime_type, "image/png");
   EXPECT_GT(fox.textures[0].width, 0);
-  EXPECT_EQ(fox.textures[0].rgba.size(), static_cast<std::size_t>(fox.textures[0].width * fox.textures[0].height * 4));
+  EXPECT_EQ(fox.textures[0].rgba.size(),
+            static_cast<std::size_t>(fox.textures[0].width * fox.textures[0].height * 4));
   EXPECT_GE(fox.materials.at(0).base_color_texture, 0);
 }
 

@@ -31,7 +31,8 @@ void expect_error(const std::function<void()>& f, const std::vector<std::string>
     const std::string what = e.what();
     if (std::getenv("A3SYN_PRINT_ERRORS")) std::printf("%s\n", what.c_str());
     EXPECT_EQ(what.find('\n'), std::string::npos) << "message is not one line: " << what;
-    for (const std::string& p : pieces) EXPECT_NE(what.find(p), std::string::npos) << "'" << p << "' not in: " << what;
+    for (const std::string& p : pieces)
+      EXPECT_NE(what.find(p), std::string::npos) << "'" << p << "' not in: " << what;
   } catch (const std::exception& e) {
     ADD_FAILURE() << "wrong exception type: " << e.what();
   }
@@ -41,7 +42,8 @@ TEST(ReaderErrors, TruncatedGlb) {
   TempDir dir;
   const std::vector<std::uint8_t> glb = test::two_joint_strip().glb();
   for (std::size_t cut : {std::size_t{7}, std::size_t{16}, std::size_t{40}, glb.size() - 5}) {
-    const auto path = dir.write("cut" + std::to_string(cut) + ".glb", std::vector<std::uint8_t>(glb.begin(), glb.begin() + cut));
+    const auto path = dir.write("cut" + std::to_string(cut) + ".glb",
+                                std::vector<std::uint8_t>(glb.begin(), glb.begin() + cut));
     expect_error<InvalidInput>([&] { read_gltf(path); }, {path.string(), "truncated GLB"});
   }
   // A BIN chunk shorter than the buffer it holds (header lengths made consistent).
@@ -66,7 +68,8 @@ TEST(ReaderErrors, TruncatedGlb) {
 
 TEST(ReaderErrors, BrokenJson) {
   TempDir dir;
-  const auto path = dir.write("broken.gltf", std::string("{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [ {"));
+  const auto path =
+      dir.write("broken.gltf", std::string("{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [ {"));
   expect_error<InvalidInput>([&] { read_gltf(path); }, {path.string(), "invalid JSON"});
   expect_error<InvalidInput>([&] { load_asset(path); }, {path.string(), "invalid JSON"});
   // Broken JSON inside a GLB.
@@ -83,7 +86,8 @@ TEST(ReaderErrors, MissingBufferFile) {
   nlohmann::json d = f.doc;
   d["buffers"] = {{{"byteLength", f.bin.size()}, {"uri", "gone.bin"}}};
   const auto path = dir.write("m.gltf", d.dump());
-  expect_error<IoError>([&] { read_gltf(path); }, {path.string(), "buffer 0", "gone.bin", "not found"});
+  expect_error<IoError>([&] { read_gltf(path); },
+                        {path.string(), "buffer 0", "gone.bin", "not found"});
   expect_error<IoError>([&] { load_asset(path); }, {path.string(), "gone.bin"});
 }
 
@@ -93,58 +97,69 @@ TEST(ReaderErrors, AccessorOutOfRange) {
     GltfFixture f = test::two_joint_strip();
     f.doc["accessors"][0]["count"] = 400;  // POSITION reads past its bufferView
     const auto path = dir.write("a.gltf", f.with_data_uri().dump());
-    expect_error<InvalidInput>([&] { read_gltf(path); }, {path.string(), "accessor 0", "POSITION", "bufferView has 48 bytes"});
+    expect_error<InvalidInput>([&] { read_gltf(path); }, {path.string(), "accessor 0", "POSITION",
+                                                          "bufferView has 48 bytes"});
   }
   {
     GltfFixture f = test::two_joint_strip();
     f.doc["bufferViews"][0]["byteLength"] = 100000;  // bufferView past its buffer
     const auto path = dir.write("b.gltf", f.with_data_uri().dump());
-    expect_error<InvalidInput>([&] { read_gltf(path); }, {path.string(), "accessor 0", "outside buffer 0"});
+    expect_error<InvalidInput>([&] { read_gltf(path); },
+                               {path.string(), "accessor 0", "outside buffer 0"});
   }
   {
     GltfFixture f = test::two_joint_strip();
     f.doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 42;  // no such accessor
     const auto path = dir.write("c.gltf", f.with_data_uri().dump());
-    expect_error<InvalidInput>([&] { read_gltf(path); }, {path.string(), "attributes.POSITION = 42", "accessors"});
+    expect_error<InvalidInput>([&] { read_gltf(path); },
+                               {path.string(), "attributes.POSITION = 42", "accessors"});
   }
   {
     GltfFixture f = test::two_joint_strip();
     const std::vector<std::uint16_t> bad = {0, 1, 9};
     f.doc["meshes"][0]["primitives"][0]["indices"] = f.accessor(bad, test::kUShort, "SCALAR");
     const auto path = dir.write("d.gltf", f.with_data_uri().dump());
-    expect_error<InvalidInput>([&] { read_gltf(path); }, {path.string(), "indices", "index 9", "out of range"});
+    expect_error<InvalidInput>([&] { read_gltf(path); },
+                               {path.string(), "indices", "index 9", "out of range"});
   }
   {
     GltfFixture f = test::two_joint_strip();
     const int iv = f.add_view(std::vector<std::uint16_t>{7, 0});
     const int vv = f.add_view(std::vector<float>{1, 1, 1});
-    f.doc["accessors"][0]["sparse"] = {{"count", 1},
-                                       {"indices", {{"bufferView", iv}, {"componentType", test::kUShort}}},
-                                       {"values", {{"bufferView", vv}}}};
+    f.doc["accessors"][0]["sparse"] = {
+        {"count", 1},
+        {"indices", {{"bufferView", iv}, {"componentType", test::kUShort}}},
+        {"values", {{"bufferView", vv}}}};
     const auto path = dir.write("e.gltf", f.with_data_uri().dump());
-    expect_error<InvalidInput>([&] { read_gltf(path); }, {path.string(), "accessor 0", "sparse index 7"});
+    expect_error<InvalidInput>([&] { read_gltf(path); },
+                               {path.string(), "accessor 0", "sparse index 7"});
   }
 }
 
 TEST(ReaderErrors, WeightsNameMissingJoint) {
   TempDir dir;
   GltfFixture f = test::two_joint_strip();
-  const int joints = f.accessor(std::vector<std::uint8_t>{0, 0, 0, 0, 5, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, test::kUByte, "VEC4");
+  const int joints =
+      f.accessor(std::vector<std::uint8_t>{0, 0, 0, 0, 5, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0},
+                 test::kUByte, "VEC4");
   f.doc["meshes"][0]["primitives"][0]["attributes"]["JOINTS_0"] = joints;
   const auto path = dir.write("w.glb", f.glb());
-  expect_error<InvalidInput>([&] { read_gltf(path); },
-                             {path.string(), "vertex 1", "weights name joint 5 but skin 0 has 2 joints"});
+  expect_error<InvalidInput>(
+      [&] { read_gltf(path); },
+      {path.string(), "vertex 1", "weights name joint 5 but skin 0 has 2 joints"});
 }
 
 TEST(ReaderErrors, NotAModel) {
   TempDir dir;
   const auto txt = dir.write("notes.txt", std::string("hello, not a model\n"));
   expect_error<InvalidInput>([&] { load_asset(txt); }, {txt.string(), "not a model"});
-  const auto png = dir.write("picture.glb", std::vector<std::uint8_t>{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0});
+  const auto png = dir.write(
+      "picture.glb", std::vector<std::uint8_t>{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0});
   expect_error<InvalidInput>([&] { load_asset(png); }, {png.string(), "not a model"});
   const auto empty = dir.write("empty.gltf", std::string());
   expect_error<InvalidInput>([&] { read_gltf(empty); }, {empty.string(), "not a model", "empty"});
-  expect_error<IoError>([&] { load_asset(dir.path / "nowhere.glb"); }, {"nowhere.glb", "not found"});
+  expect_error<IoError>([&] { load_asset(dir.path / "nowhere.glb"); },
+                        {"nowhere.glb", "not found"});
   expect_error<InvalidInput>([&] { load_asset(dir.path); }, {dir.path.string(), "not a model"});
 }
 
@@ -153,11 +168,14 @@ TEST(ReaderErrors, UnknownClipName) {
   GltfFixture f = test::two_joint_strip();
   const int t = f.floats({0, 1}, "SCALAR");
   const int v = f.floats({0, 0, 0, 1, 0, 0}, "VEC3");
-  f.doc["animations"] = {{{"name", "Walk"}, {"samplers", {{{"input", t}, {"output", v}}}},
-                          {"channels", {{{"sampler", 0}, {"target", {{"node", 1}, {"path", "translation"}}}}}}}};
+  f.doc["animations"] = {
+      {{"name", "Walk"},
+       {"samplers", {{{"input", t}, {"output", v}}}},
+       {"channels", {{{"sampler", 0}, {"target", {{"node", 1}, {"path", "translation"}}}}}}}};
   const auto path = dir.write("clips.glb", f.glb());
   const RiggedAsset a = read_gltf(path);
-  expect_error<InvalidInput>([&] { sample_clip(a, "Fly", 0.5); }, {path.string(), "no clip named 'Fly'", "Walk"});
+  expect_error<InvalidInput>([&] { sample_clip(a, "Fly", 0.5); },
+                             {path.string(), "no clip named 'Fly'", "Walk"});
 }
 
 TEST(ReaderErrors, UnknownRequiredExtensionAndOtherMalformations) {
@@ -171,32 +189,44 @@ TEST(ReaderErrors, UnknownRequiredExtensionAndOtherMalformations) {
     all.push_back(path.string());
     expect_error<InvalidInput>([&] { read_gltf(path); }, all);
   };
-  expect_invalid("ext.gltf", [](GltfFixture& f) { f.doc["extensionsRequired"] = {"KHR_draco_mesh_compression"}; },
-                 {"requires extension", "KHR_draco_mesh_compression"});
-  expect_invalid("ver.gltf", [](GltfFixture& f) { f.doc["asset"]["version"] = "1.0"; }, {"version '1.0'"});
-  expect_invalid("cycle.gltf", [](GltfFixture& f) { f.doc["nodes"][2]["children"] = {1}; }, {"cycle"});
-  expect_invalid("twoparents.gltf", [](GltfFixture& f) { f.doc["nodes"][0]["children"] = {2}; }, {"child of both"});
-  expect_invalid("type.gltf", [](GltfFixture& f) { f.doc["accessors"][0]["type"] = "VEC7"; }, {"accessor 0", "VEC7"});
-  expect_invalid("ctype.gltf", [](GltfFixture& f) { f.doc["accessors"][0]["componentType"] = 1234; }, {"accessor 0", "1234"});
+  expect_invalid(
+      "ext.gltf",
+      [](GltfFixture& f) { f.doc["extensionsRequired"] = {"KHR_draco_mesh_compression"}; },
+      {"requires extension", "KHR_draco_mesh_compression"});
+  expect_invalid("ver.gltf", [](GltfFixture& f) { f.doc["asset"]["version"] = "1.0"; },
+                 {"version '1.0'"});
+  expect_invalid("cycle.gltf", [](GltfFixture& f) { f.doc["nodes"][2]["children"] = {1}; },
+                 {"cycle"});
+  expect_invalid("twoparents.gltf", [](GltfFixture& f) { f.doc["nodes"][0]["children"] = {2}; },
+                 {"child of both"});
+  expect_invalid("type.gltf", [](GltfFixture& f) { f.doc["accessors"][0]["type"] = "VEC7"; },
+                 {"accessor 0", "VEC7"});
+  expect_invalid("ctype.gltf",
+                 [](GltfFixture& f) { f.doc["accessors"][0]["componentType"] = 1234; },
+                 {"accessor 0", "1234"});
   expect_invalid("ibm.gltf", [](GltfFixture& f) { f.doc["accessors"][4]["count"] = 1; },
                  {"inverseBindMatrices", "1 matrices for 2 joints"});
-  expect_invalid("count.gltf", [](GltfFixture& f) { f.doc["accessors"][1]["count"] = "six"; }, {"count is not an integer"});
+  expect_invalid("count.gltf", [](GltfFixture& f) { f.doc["accessors"][1]["count"] = "six"; },
+                 {"count is not an integer"});
   expect_invalid("mismatch.gltf", [](GltfFixture& f) { f.doc["accessors"][3]["count"] = 3; },
                  {"WEIGHTS_0", "3 elements but POSITION has 4"});
-  expect_invalid("b64.gltf", [](GltfFixture& f) { f.doc["nodes"][0]["mesh"] = 3; }, {"node 0.mesh = 3"});
+  expect_invalid("b64.gltf", [](GltfFixture& f) { f.doc["nodes"][0]["mesh"] = 3; },
+                 {"node 0.mesh = 3"});
   {
     GltfFixture f = test::two_joint_strip();
     nlohmann::json d = f.with_data_uri();
     d["buffers"][0]["uri"] = "data:application/octet-stream;base64,@@@@";
     const auto path = dir.write("badb64.gltf", d.dump());
-    expect_error<InvalidInput>([&] { read_gltf(path); }, {path.string(), "buffer 0", "not valid base64"});
+    expect_error<InvalidInput>([&] { read_gltf(path); },
+                               {path.string(), "buffer 0", "not valid base64"});
   }
   {
     GltfFixture f = test::two_joint_strip();
     nlohmann::json d = f.with_data_uri();
     d["buffers"][0]["byteLength"] = f.bin.size() * 2;
     const auto path = dir.write("short.gltf", d.dump());
-    expect_error<InvalidInput>([&] { read_gltf(path); }, {path.string(), "buffer 0", "byteLength says"});
+    expect_error<InvalidInput>([&] { read_gltf(path); },
+                               {path.string(), "buffer 0", "byteLength says"});
   }
 }
 
@@ -213,13 +243,20 @@ std::vector<std::uint8_t> kitchen_sink_glb() {
   const int v = f.floats({0, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0}, "VEC4");
   const int iv = f.add_view(std::vector<std::uint16_t>{1, 0});
   const int vv = f.add_view(std::vector<float>{0, 0, 1});
-  const int delta = f.add_accessor({{"componentType", test::kFloat}, {"count", 4}, {"type", "VEC3"},
-                                    {"sparse", {{"count", 1}, {"indices", {{"bufferView", iv}, {"componentType", test::kUShort}}},
-                                                {"values", {{"bufferView", vv}}}}}});
+  const int delta =
+      f.add_accessor({{"componentType", test::kFloat},
+                      {"count", 4},
+                      {"type", "VEC3"},
+                      {"sparse",
+                       {{"count", 1},
+                        {"indices", {{"bufferView", iv}, {"componentType", test::kUShort}}},
+                        {"values", {{"bufferView", vv}}}}}});
   f.doc["meshes"][0]["primitives"][0]["targets"] = {{{"POSITION", delta}}};
   f.doc["meshes"][0]["weights"] = {0.5};
-  f.doc["animations"] = {{{"name", "Spin"}, {"samplers", {{{"input", t}, {"output", v}, {"interpolation", "LINEAR"}}}},
-                          {"channels", {{{"sampler", 0}, {"target", {{"node", 2}, {"path", "rotation"}}}}}}}};
+  f.doc["animations"] = {
+      {{"name", "Spin"},
+       {"samplers", {{{"input", t}, {"output", v}, {"interpolation", "LINEAR"}}}},
+       {"channels", {{{"sampler", 0}, {"target", {{"node", 2}, {"path", "rotation"}}}}}}}};
   f.doc["images"] = {{{"uri", std::string("data:image/png;base64,") + test::kTinyPngBase64}}};
   f.doc["textures"] = {{{"source", 0}}};
   f.doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
@@ -237,7 +274,8 @@ TEST(ReaderErrors, DamagedFilesOnlyThrowInvalidInputOrIoError) {
   int loaded = 0, rejected = 0;
   auto attempt = [&](const std::vector<std::uint8_t>& bytes, const std::string& what) {
     try {
-      const RiggedAsset a = read_gltf_bytes(bytes, std::filesystem::temp_directory_path(), "damaged.glb");
+      const RiggedAsset a =
+          read_gltf_bytes(bytes, std::filesystem::temp_directory_path(), "damaged.glb");
       const SkinningData d = prepare_skinning(a);
       (void)skin_asset(a, d, topological_order(a), rest_state(a), Pose{});
       ++loaded;
@@ -250,7 +288,8 @@ TEST(ReaderErrors, DamagedFilesOnlyThrowInvalidInputOrIoError) {
     }
   };
   for (std::size_t n = 0; n < good.size(); ++n)
-    attempt(std::vector<std::uint8_t>(good.begin(), good.begin() + static_cast<std::ptrdiff_t>(n)), "cut at " + std::to_string(n));
+    attempt(std::vector<std::uint8_t>(good.begin(), good.begin() + static_cast<std::ptrdiff_t>(n)),
+            "cut at " + std::to_string(n));
   std::mt19937 rng(1234);
   for (int trial = 0; trial < 3000; ++trial) {
     std::vector<std::uint8_t> bad = good;
@@ -258,7 +297,8 @@ TEST(ReaderErrors, DamagedFilesOnlyThrowInvalidInputOrIoError) {
     for (int k = 0; k < flips; ++k) {
       const std::size_t at = std::uniform_int_distribution<std::size_t>(0, bad.size() - 1)(rng);
       // Digits keep JSON valid more often, so numbers (counts, offsets, indices) get damaged.
-      bad[at] = trial % 2 ? static_cast<std::uint8_t>('0' + rng() % 10) : static_cast<std::uint8_t>(rng());
+      bad[at] = trial % 2 ? static_cast<std::uint8_t>('0' + rng() % 10)
+                          : static_cast<std::uint8_t>(rng());
     }
     attempt(bad, "trial " + std::to_string(trial));
   }

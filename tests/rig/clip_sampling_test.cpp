@@ -11,7 +11,8 @@
 namespace a3syn {
 namespace {
 
-AnimationSampler sampler(std::vector<double> in, std::vector<double> out, int components, Interpolation i) {
+AnimationSampler sampler(std::vector<double> in, std::vector<double> out, int components,
+                         Interpolation i) {
   AnimationSampler s;
   s.input = std::move(in);
   s.output = std::move(out);
@@ -25,14 +26,18 @@ double rotation_distance(const Quat& a, const Quat& b) { return a.angularDistanc
 TEST(ClipSampling, SlerpTakesTheShorterArc) {
   const Quat q90(Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitZ()));
   // The second key is -q90: the same rotation on the other side of the quaternion sphere.
-  const auto s = sampler({0, 1}, {0, 0, 0, 1, -q90.x(), -q90.y(), -q90.z(), -q90.w()}, 4, Interpolation::Linear);
+  const auto s = sampler({0, 1}, {0, 0, 0, 1, -q90.x(), -q90.y(), -q90.z(), -q90.w()}, 4,
+                         Interpolation::Linear);
   const auto v = sample_sampler(s, 0.5, true);
   const Quat q(v[3], v[0], v[1], v[2]);
   EXPECT_NEAR(q.norm(), 1.0, 1e-12);
-  EXPECT_LT(rotation_distance(q, Quat(Eigen::AngleAxisd(std::numbers::pi / 4, Vec3::UnitZ()))), 1e-12);
+  EXPECT_LT(rotation_distance(q, Quat(Eigen::AngleAxisd(std::numbers::pi / 4, Vec3::UnitZ()))),
+            1e-12);
   // Slerp, not lerp: a quarter of the way is 22.5 degrees exactly.
   const auto w = sample_sampler(s, 0.25, true);
-  EXPECT_LT(rotation_distance(Quat(w[3], w[0], w[1], w[2]), Quat(Eigen::AngleAxisd(std::numbers::pi / 8, Vec3::UnitZ()))), 1e-12);
+  EXPECT_LT(rotation_distance(Quat(w[3], w[0], w[1], w[2]),
+                              Quat(Eigen::AngleAxisd(std::numbers::pi / 8, Vec3::UnitZ()))),
+            1e-12);
 }
 
 TEST(ClipSampling, StepHoldsTheEarlierKey) {
@@ -98,12 +103,14 @@ TEST(ClipSampling, SampleClipSetsOnlyAnimatedChannels) {
   const RigState s = sample_clip(a, "Move", 0.5);
   EXPECT_TRUE(s.locals[0].translation.isApprox(Vec3(1, 0, 0)));
   EXPECT_EQ(s.locals[1].scale, Vec3(2, 2, 2));  // untouched
-  EXPECT_FALSE(s.locals[2].use_matrix);          // an animated node is TRS
+  EXPECT_FALSE(s.locals[2].use_matrix);         // an animated node is TRS
   try {
     sample_clip(a, "Run", 0.0);
     ADD_FAILURE() << "no exception";
   } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("mem.glb: no clip named 'Run' (clips: Move)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("mem.glb: no clip named 'Run' (clips: Move)"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -13,7 +13,9 @@
 namespace a3syn {
 namespace {
 
-Quat axis_angle(double angle, const Vec3& axis) { return Quat(Eigen::AngleAxisd(angle, axis.normalized())); }
+Quat axis_angle(double angle, const Vec3& axis) {
+  return Quat(Eigen::AngleAxisd(angle, axis.normalized()));
+}
 
 //! Node 0 carries the mesh (with a transform skinning must ignore); joints 1 -> 2 -> 3, a
 //! chain with rest rotations and a non-uniform scale; inverse binds of the rest pose.
@@ -45,7 +47,8 @@ RiggedAsset chain_asset() {
   for (int v = 0; v < 30; ++v) {
     p.positions.emplace_back(u(rng), 1.5 + 1.5 * u(rng), u(rng));
     // Two or three joints per vertex, weights not summing to one (the rig normalises).
-    const float w0 = static_cast<float>(0.2 + 0.5 * (u(rng) + 1)), w1 = static_cast<float>(0.1 + 0.3 * (u(rng) + 1));
+    const float w0 = static_cast<float>(0.2 + 0.5 * (u(rng) + 1)),
+                w1 = static_cast<float>(0.1 + 0.3 * (u(rng) + 1));
     const float w2 = v % 3 == 0 ? 0.25f : 0.0f;
     p.joints.insert(p.joints.end(), {v % 3, (v + 1) % 3, (v + 2) % 3, 0});
     p.weights.insert(p.weights.end(), {w0, w1, w2, 0.0f});
@@ -69,7 +72,8 @@ TEST(Lbs, RestPoseReproducesBindPositions) {
   const auto v = skin(a, rest_state(a));
   const auto& bind = a.meshes[0].primitives[0].positions;
   ASSERT_EQ(v.size(), bind.size());
-  for (std::size_t i = 0; i < v.size(); ++i) EXPECT_LT((v[i] - bind[i]).norm(), 1e-12) << i;  // carrier's +50 x ignored
+  for (std::size_t i = 0; i < v.size(); ++i)
+    EXPECT_LT((v[i] - bind[i]).norm(), 1e-12) << i;  // carrier's +50 x ignored
 }
 
 TEST(Lbs, MatchesPerVertexFormula) {
@@ -90,7 +94,8 @@ TEST(Lbs, MatchesPerVertexFormula) {
     for (int k = 0; k < 4; ++k) {
       const int j = p.joints[4 * i + k];
       const Mat4 M = world[a.skins[0].joints[j]] * a.skins[0].inverse_bind[j];
-      want += p.weights[4 * i + k] / sum * (M.topLeftCorner<3, 3>() * p.positions[i] + M.topRightCorner<3, 1>());
+      want += p.weights[4 * i + k] / sum *
+              (M.topLeftCorner<3, 3>() * p.positions[i] + M.topRightCorner<3, 1>());
     }
     EXPECT_LT((v[i] - want).norm(), 1e-12) << i;
   }
@@ -108,13 +113,15 @@ TEST(Lbs, ArticulationRotatesInLocalFrameAfterRestRotation) {
   const Node& mid = a.nodes[2];
   // local(mid) = T * R * exp([a]) * S.
   Mat4 local = Mat4::Identity();
-  local.topLeftCorner<3, 3>() = mid.rotation.toRotationMatrix() * rotation_from_axis_angle(art) * mid.scale.asDiagonal();
+  local.topLeftCorner<3, 3>() =
+      mid.rotation.toRotationMatrix() * rotation_from_axis_angle(art) * mid.scale.asDiagonal();
   local.topRightCorner<3, 1>() = mid.translation;
   EXPECT_TRUE(world[2].isApprox(rest[1] * local, 1e-12));
   EXPECT_TRUE(world[3].isApprox(rest[1] * local * a.nodes[3].local_matrix(), 1e-12));
   // The other order (articulation before the rest rotation) is a different pose.
   Mat4 wrong = local;
-  wrong.topLeftCorner<3, 3>() = rotation_from_axis_angle(art) * mid.rotation.toRotationMatrix() * mid.scale.asDiagonal();
+  wrong.topLeftCorner<3, 3>() =
+      rotation_from_axis_angle(art) * mid.rotation.toRotationMatrix() * mid.scale.asDiagonal();
   EXPECT_GT((world[3] - rest[1] * wrong * a.nodes[3].local_matrix()).norm(), 1e-3);
   // a = 0 is exactly the rest pose.
   EXPECT_TRUE(local_matrix(s.locals[2], Vec3::Zero()).isApprox(mid.local_matrix(), 0.0));

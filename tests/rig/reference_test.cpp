@@ -34,9 +34,11 @@ TEST(Reference, EveryFileReproduced) {
     const nlohmann::json ref = read_json_file(f);
     const std::string name = ref.at("asset").get<std::string>();
     auto it = assets.find(name);
-    if (it == assets.end()) it = assets.emplace(name, read_gltf(test::shared_dir() / "assets" / "rigs" / name)).first;
+    if (it == assets.end())
+      it = assets.emplace(name, read_gltf(test::shared_dir() / "assets" / "rigs" / name)).first;
     const RiggedAsset& asset = it->second;
-    const RigState state = sample_clip(asset, ref.at("clip").get<std::string>(), ref.at("time").get<double>());
+    const RigState state =
+        sample_clip(asset, ref.at("clip").get<std::string>(), ref.at("time").get<double>());
     const SkinningData data = prepare_skinning(asset);
     const std::vector<int> order = topological_order(asset);
     const std::vector<Vec3> verts = skin_asset(asset, data, order, state, Pose{});
@@ -45,7 +47,8 @@ TEST(Reference, EveryFileReproduced) {
     // Tolerance from the reference's own posed bounding box.
     std::vector<Vec3> ref_points;
     for (const auto& m : ref.at("meshes"))
-      for (const auto& v : m.at("vertices")) ref_points.emplace_back(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+      for (const auto& v : m.at("vertices"))
+        ref_points.emplace_back(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
     const double diag = bbox_diagonal(ref_points);
     ASSERT_GT(diag, 0.0);
     const double tol = 1e-4 * diag;
@@ -55,7 +58,8 @@ TEST(Reference, EveryFileReproduced) {
     ASSERT_EQ(ref.at("meshes").size(), data.instances.size());
     for (const auto& m : ref.at("meshes")) {
       const int node = m.at("node").get<int>();
-      const auto inst = std::find_if(data.instances.begin(), data.instances.end(), [&](const auto& i) { return i.node == node; });
+      const auto inst = std::find_if(data.instances.begin(), data.instances.end(),
+                                     [&](const auto& i) { return i.node == node; });
       ASSERT_NE(inst, data.instances.end()) << "no mesh instance for node " << node;
       ASSERT_EQ(inst->vertex_count, m.at("vertices").size()) << "node " << node;
       for (std::size_t v = 0; v < inst->vertex_count; ++v) {
@@ -77,8 +81,9 @@ TEST(Reference, EveryFileReproduced) {
       ASSERT_LE(err, tol) << "joint node " << node;
     }
     EXPECT_EQ(ref.at("joints").size(), skin_joint_nodes(asset).size());
-    std::printf("[reference] %-34s %6zu vertices  worst %.3e (%.2e of diag %.4g)  joints worst %.3e\n",
-                f.filename().string().c_str(), compared, worst, worst / diag, diag, worst_joint);
+    std::printf(
+        "[reference] %-34s %6zu vertices  worst %.3e (%.2e of diag %.4g)  joints worst %.3e\n",
+        f.filename().string().c_str(), compared, worst, worst / diag, diag, worst_joint);
   }
 }
 

@@ -16,7 +16,8 @@ const json* find(const json& obj, const char* key) {
   return it == obj.end() ? nullptr : &*it;
 }
 
-const json& array_member(const Context& ctx, const json& obj, const char* key, const std::string& where) {
+const json& array_member(const Context& ctx, const json& obj, const char* key,
+                         const std::string& where) {
   static const json empty = json::array();
   const json* v = find(obj, key);
   if (!v) return empty;
@@ -37,40 +38,43 @@ std::int64_t int_member(const Context& ctx, const json& obj, const char* key, st
   ctx.fail(where + "." + key + " is not an integer (" + v->dump() + ")");
 }
 
-int index_member(const Context& ctx, const json& obj, const char* key, std::size_t size, const char* kind,
-                 const std::string& where, int dflt) {
+int index_member(const Context& ctx, const json& obj, const char* key, std::size_t size,
+                 const char* kind, const std::string& where, int dflt) {
   const json* v = find(obj, key);
   if (!v) return dflt;
   const std::int64_t i = int_member(ctx, obj, key, dflt, where);
   if (i < 0 || static_cast<std::uint64_t>(i) >= size)
-    ctx.fail(where + "." + key + " = " + std::to_string(i) + " but the file has " + std::to_string(size) + " " + kind);
+    ctx.fail(where + "." + key + " = " + std::to_string(i) + " but the file has " +
+             std::to_string(size) + " " + kind);
   return static_cast<int>(i);
 }
 
-double number_member(const Context& ctx, const json& obj, const char* key, double dflt, const std::string& where) {
+double number_member(const Context& ctx, const json& obj, const char* key, double dflt,
+                     const std::string& where) {
   const json* v = find(obj, key);
   if (!v) return dflt;
   if (!v->is_number()) ctx.fail(where + "." + key + " is not a number (" + v->dump() + ")");
   return v->get<double>();
 }
 
-bool bool_member(const Context& ctx, const json& obj, const char* key, bool dflt, const std::string& where) {
+bool bool_member(const Context& ctx, const json& obj, const char* key, bool dflt,
+                 const std::string& where) {
   const json* v = find(obj, key);
   if (!v) return dflt;
   if (!v->is_boolean()) ctx.fail(where + "." + key + " is not a boolean (" + v->dump() + ")");
   return v->get<bool>();
 }
 
-std::string string_member(const Context& ctx, const json& obj, const char* key, const std::string& dflt,
-                          const std::string& where) {
+std::string string_member(const Context& ctx, const json& obj, const char* key,
+                          const std::string& dflt, const std::string& where) {
   const json* v = find(obj, key);
   if (!v) return dflt;
   if (!v->is_string()) ctx.fail(where + "." + key + " is not a string (" + v->dump() + ")");
   return v->get<std::string>();
 }
 
-std::vector<double> number_array(const Context& ctx, const json& obj, const char* key, std::size_t n,
-                                 const std::string& where) {
+std::vector<double> number_array(const Context& ctx, const json& obj, const char* key,
+                                 std::size_t n, const std::string& where) {
   const json* v = find(obj, key);
   if (!v) return {};
   if (!v->is_array() || v->size() != n)
@@ -78,7 +82,8 @@ std::vector<double> number_array(const Context& ctx, const json& obj, const char
   std::vector<double> out;
   out.reserve(n);
   for (const json& x : *v) {
-    if (!x.is_number()) ctx.fail(where + "." + key + " must be an array of " + std::to_string(n) + " numbers");
+    if (!x.is_number())
+      ctx.fail(where + "." + key + " must be an array of " + std::to_string(n) + " numbers");
     out.push_back(x.get<double>());
   }
   return out;

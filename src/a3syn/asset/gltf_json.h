@@ -24,7 +24,8 @@ struct Context {
 const json* find(const json& obj, const char* key);
 
 //! Array member; an empty array when absent; fails when present but not an array.
-const json& array_member(const Context& ctx, const json& obj, const char* key, const std::string& where);
+const json& array_member(const Context& ctx, const json& obj, const char* key,
+                         const std::string& where);
 
 //! Integer member (dflt when absent); fails when present but not an integer.
 std::int64_t int_member(const Context& ctx, const json& obj, const char* key, std::int64_t dflt,
@@ -32,16 +33,18 @@ std::int64_t int_member(const Context& ctx, const json& obj, const char* key, st
 
 //! Index into an array of `size` items (dflt when absent); fails when out of range.
 //! kind names the array in the message ("accessors").
-int index_member(const Context& ctx, const json& obj, const char* key, std::size_t size, const char* kind,
-                 const std::string& where, int dflt = -1);
+int index_member(const Context& ctx, const json& obj, const char* key, std::size_t size,
+                 const char* kind, const std::string& where, int dflt = -1);
 
-double number_member(const Context& ctx, const json& obj, const char* key, double dflt, const std::string& where);
-bool bool_member(const Context& ctx, const json& obj, const char* key, bool dflt, const std::string& where);
-std::string string_member(const Context& ctx, const json& obj, const char* key, const std::string& dflt,
-                          const std::string& where);
+double number_member(const Context& ctx, const json& obj, const char* key, double dflt,
+                     const std::string& where);
+bool bool_member(const Context& ctx, const json& obj, const char* key, bool dflt,
+                 const std::string& where);
+std::string string_member(const Context& ctx, const json& obj, const char* key,
+                          const std::string& dflt, const std::string& where);
 
 //! Array of numbers of exactly n entries (fails otherwise); empty vector when absent.
-std::vector<double> number_array(const Context& ctx, const json& obj, const char* key, std::size_t n,
-                                 const std::string& where);
+std::vector<double> number_array(const Context& ctx, const json& obj, const char* key,
+                                 std::size_t n, const std::string& where);
 
 }  // namespace a3syn::gltf

@@ -66,27 +66,31 @@ Container parse_container(const Context& ctx, const std::vector<std::uint8_t>& b
   Container c;
   if (bytes.size() >= 4 && le32(bytes.data()) == kGlbMagic) {
     c.glb = true;
-    if (bytes.size() < 12) ctx.fail("truncated GLB: " + std::to_string(bytes.size()) + " bytes, the header alone is 12");
+    if (bytes.size() < 12)
+      ctx.fail("truncated GLB: " + std::to_string(bytes.size()) + " bytes, the header alone is 12");
     const std::uint32_t version = le32(bytes.data() + 4);
-    if (version != 2) ctx.fail("GLB version " + std::to_string(version) + " is not supported (only glTF 2.0)");
+    if (version != 2)
+      ctx.fail("GLB version " + std::to_string(version) + " is not supported (only glTF 2.0)");
     const std::uint64_t length = le32(bytes.data() + 8);
     if (length > bytes.size())
-      ctx.fail("truncated GLB: header says " + std::to_string(length) + " bytes, the file has " + std::to_string(bytes.size()));
+      ctx.fail("truncated GLB: header says " + std::to_string(length) + " bytes, the file has " +
+               std::to_string(bytes.size()));
     if (length < bytes.size())
-      ctx.warn("GLB: " + std::to_string(bytes.size() - length) + " bytes after the length the header gives are ignored");
+      ctx.warn("GLB: " + std::to_string(bytes.size() - length) +
+               " bytes after the length the header gives are ignored");
     std::size_t pos = 12;
     bool have_json = false;
     int chunk = 0;
     while (pos < length) {
       if (length - pos < 8)
-        ctx.fail("truncated GLB: chunk " + std::to_string(chunk) + " header at byte " + std::to_string(pos) +
-                 " needs 8 bytes, " + std::to_string(length - pos) + " left");
+        ctx.fail("truncated GLB: chunk " + std::to_string(chunk) + " header at byte " +
+                 std::to_string(pos) + " needs 8 bytes, " + std::to_string(length - pos) + " left");
       const std::uint64_t clen = le32(bytes.data() + pos);
       const std::uint32_t ctype = le32(bytes.data() + pos + 4);
       const std::size_t start = pos + 8;
       if (clen > length - start)
-        ctx.fail("truncated GLB: chunk " + std::to_string(chunk) + " says " + std::to_string(clen) + " bytes, only " +
-                 std::to_string(length - start) + " remain");
+        ctx.fail("truncated GLB: chunk " + std::to_string(chunk) + " says " + std::to_string(clen) +
+                 " bytes, only " + std::to_string(length - start) + " remain");
       if (chunk == 0 && ctype != kChunkJson) ctx.fail("GLB: the first chunk is not JSON");
       if (ctype == kChunkJson && chunk == 0) {
         c.doc = parse_json(ctx, reinterpret_cast<const char*>(bytes.data() + start),
@@ -99,7 +103,8 @@ Container parse_container(const Context& ctx, const std::vector<std::uint8_t>& b
       } else {
         ctx.warn("GLB: chunk " + std::to_string(chunk) + " of unknown type or position ignored");
       }
-      if (clen % 4 != 0) ctx.warn("GLB: chunk " + std::to_string(chunk) + " length is not a multiple of 4");
+      if (clen % 4 != 0)
+        ctx.warn("GLB: chunk " + std::to_string(chunk) + " length is not a multiple of 4");
       pos = start + clen;
       ++chunk;
     }
@@ -111,8 +116,10 @@ Container parse_container(const Context& ctx, const std::vector<std::uint8_t>& b
   if (bytes.size() >= 3 && std::memcmp(bytes.data(), "\xEF\xBB\xBF", 3) == 0) first = 3;
   while (first < bytes.size() && std::isspace(bytes[first])) ++first;
   if (first == bytes.size() || bytes[first] != '{')
-    ctx.fail("not a model (neither a GLB nor glTF JSON: " +
-             std::string(bytes.empty() ? "the file is empty" : "it does not start with 'glTF' or '{'") + ")");
+    ctx.fail(
+        "not a model (neither a GLB nor glTF JSON: " +
+        std::string(bytes.empty() ? "the file is empty" : "it does not start with 'glTF' or '{'") +
+        ")");
   c.doc = parse_json(ctx, reinterpret_cast<const char*>(bytes.data()),
                      reinterpret_cast<const char*>(bytes.data() + bytes.size()), false);
   return c;
@@ -135,8 +142,9 @@ std::string percent_decode(const std::string& s) {
 
 // Bytes of a URI: a data URI (base64) or a file relative to base_dir. mime gets the data
 // URI's media type when there is one.
-std::vector<std::uint8_t> load_uri(const Context& ctx, const std::filesystem::path& base_dir, const std::string& uri,
-                                   const std::string& where, std::string* mime) {
+std::vector<std::uint8_t> load_uri(const Context& ctx, const std::filesystem::path& base_dir,
+                                   const std::string& uri, const std::string& where,
+                                   std::string* mime) {
   if (uri.rfind("data:", 0) == 0) {
     const std::size_t comma = uri.find(',');
     if (comma == std::string::npos) ctx.fail(where + ": data URI without ','");
@@ -156,7 +164,8 @@ std::vector<std::uint8_t> load_uri(const Context& ctx, const std::filesystem::pa
   if (rel.rfind("file://", 0) == 0) rel = rel.substr(7);
   const auto scheme = rel.find("://");
   if (scheme != std::string::npos && scheme < rel.find('/'))
-    ctx.fail(where + ": URI '" + uri + "' is not a local file (only relative paths and data URIs are read)");
+    ctx.fail(where + ": URI '" + uri +
+             "' is not a local file (only relative paths and data URIs are read)");
   const std::filesystem::path p = base_dir / std::filesystem::path(percent_decode(rel));
   try {
     return read_file_bytes(p);
@@ -165,8 +174,9 @@ std::vector<std::uint8_t> load_uri(const Context& ctx, const std::filesystem::pa
   }
 }
 
-std::vector<std::vector<std::uint8_t>> load_buffers(const Context& ctx, const json& doc, Container& c,
-                                                     const std::filesystem::path& base_dir) {
+std::vector<std::vector<std::uint8_t>> load_buffers(const Context& ctx, const json& doc,
+                                                    Container& c,
+                                                    const std::filesystem::path& base_dir) {
   const json& buffers = gltf::array_member(ctx, doc, "buffers", "document");
   std::vector<std::vector<std::uint8_t>> out(buffers.size());
   for (std::size_t i = 0; i < buffers.size(); ++i) {
@@ -176,17 +186,21 @@ std::vector<std::vector<std::uint8_t>> load_buffers(const Context& ctx, const js
     if (len < 0) ctx.fail(where + ": byteLength is missing or negative");
     const json* uri = gltf::find(b, "uri");
     if (!uri) {
-      if (!(c.glb && i == 0 && c.has_bin)) ctx.fail(where + " has no uri and the file has no GLB BIN chunk for it");
+      if (!(c.glb && i == 0 && c.has_bin))
+        ctx.fail(where + " has no uri and the file has no GLB BIN chunk for it");
       out[i] = std::move(c.bin);
       if (out[i].size() < static_cast<std::size_t>(len))
-        ctx.fail("truncated GLB: BIN chunk has " + std::to_string(out[i].size()) + " bytes, buffer 0 byteLength is " +
-                 std::to_string(len));
+        ctx.fail("truncated GLB: BIN chunk has " + std::to_string(out[i].size()) +
+                 " bytes, buffer 0 byteLength is " + std::to_string(len));
     } else {
       if (!uri->is_string()) ctx.fail(where + ".uri is not a string");
       out[i] = load_uri(ctx, base_dir, uri->get<std::string>(), where, nullptr);
       if (out[i].size() < static_cast<std::size_t>(len))
-        ctx.fail(where + " ('" + (uri->get<std::string>().rfind("data:", 0) == 0 ? std::string("data URI") : uri->get<std::string>()) +
-                 "') has " + std::to_string(out[i].size()) + " bytes but byteLength says " + std::to_string(len));
+        ctx.fail(where + " ('" +
+                 (uri->get<std::string>().rfind("data:", 0) == 0 ? std::string("data URI")
+                                                                 : uri->get<std::string>()) +
+                 "') has " + std::to_string(out[i].size()) + " bytes but byteLength says " +
+                 std::to_string(len));
     }
     // Accessors are checked against the declared length, not against padding beyond it.
     out[i].resize(static_cast<std::size_t>(len));
@@ -245,7 +259,8 @@ void read_nodes(const Context& ctx, const json& doc, RiggedAsset& asset) {
       node.rotation = Quat(r[3], r[0], r[1], r[2]);
       const double norm = node.rotation.norm();
       if (!(norm > 0)) ctx.fail(where + ".rotation is a zero quaternion");
-      if (std::abs(norm - 1.0) > 1e-3) ctx.warn(where + ".rotation is not unit length (" + std::to_string(norm) + "); normalised");
+      if (std::abs(norm - 1.0) > 1e-3)
+        ctx.warn(where + ".rotation is not unit length (" + std::to_string(norm) + "); normalised");
       node.rotation.normalize();
     }
     if (!s.empty()) node.scale = Vec3(s[0], s[1], s[2]);
@@ -256,11 +271,12 @@ void read_nodes(const Context& ctx, const json& doc, RiggedAsset& asset) {
       if (!cj.is_number_integer()) ctx.fail(where + ".children has a non-integer");
       const std::int64_t c = cj.get<std::int64_t>();
       if (c < 0 || static_cast<std::size_t>(c) >= nodes.size())
-        ctx.fail(where + " has child " + std::to_string(c) + " but the file has " + std::to_string(nodes.size()) + " nodes");
+        ctx.fail(where + " has child " + std::to_string(c) + " but the file has " +
+                 std::to_string(nodes.size()) + " nodes");
       Node& child = asset.nodes[c];
       if (child.parent >= 0)
-        ctx.fail("node " + std::to_string(c) + " is a child of both node " + std::to_string(child.parent) + " and node " +
-                 std::to_string(i));
+        ctx.fail("node " + std::to_string(c) + " is a child of both node " +
+                 std::to_string(child.parent) + " and node " + std::to_string(i));
       if (static_cast<std::size_t>(c) == i) ctx.fail(where + " is its own child");
       child.parent = static_cast<int>(i);
       asset.nodes[i].children.push_back(static_cast<int>(c));
@@ -273,22 +289,26 @@ void read_nodes(const Context& ctx, const json& doc, RiggedAsset& asset) {
   }
 }
 
-void triangles_from_indices(const Context& ctx, const std::vector<std::uint32_t>& idx, int mode, const std::string& where,
-                            std::vector<Vec3i>& out) {
+void triangles_from_indices(const Context& ctx, const std::vector<std::uint32_t>& idx, int mode,
+                            const std::string& where, std::vector<Vec3i>& out) {
   auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, bool drop_degenerate) {
     if (drop_degenerate && (a == b || b == c || a == c)) return;
     out.emplace_back(static_cast<int>(a), static_cast<int>(b), static_cast<int>(c));
   };
   const std::size_t n = idx.size();
   if (mode == 4) {
-    if (n % 3 != 0) ctx.warn(where + ": " + std::to_string(n % 3) + " indices after the last full triangle ignored");
+    if (n % 3 != 0)
+      ctx.warn(where + ": " + std::to_string(n % 3) +
+               " indices after the last full triangle ignored");
     out.reserve(n / 3);
     for (std::size_t i = 0; i + 2 < n; i += 3) tri(idx[i], idx[i + 1], idx[i + 2], false);
   } else if (mode == 5) {
     // glTF 2.0 section 3.7.2.1: odd triangles swap their last two vertices to keep winding.
     for (std::size_t i = 0; i + 2 < n; ++i) {
-      if (i % 2 == 0) tri(idx[i], idx[i + 1], idx[i + 2], true);
-      else tri(idx[i], idx[i + 2], idx[i + 1], true);
+      if (i % 2 == 0)
+        tri(idx[i], idx[i + 1], idx[i + 2], true);
+      else
+        tri(idx[i], idx[i + 2], idx[i + 1], true);
     }
   } else if (mode == 6) {
     for (std::size_t i = 0; i + 2 < n; ++i) tri(idx[i + 1], idx[i + 2], idx[0], true);
@@ -297,16 +317,23 @@ void triangles_from_indices(const Context& ctx, const std::vector<std::uint32_t>
 
 std::vector<Vec3> to_vec3(const AccessorValues& a) {
   std::vector<Vec3> out(a.count);
-  for (std::size_t i = 0; i < a.count; ++i) out[i] = Vec3(a.values[3 * i], a.values[3 * i + 1], a.values[3 * i + 2]);
+  for (std::size_t i = 0; i < a.count; ++i)
+    out[i] = Vec3(a.values[3 * i], a.values[3 * i + 1], a.values[3 * i + 2]);
   return out;
 }
 
 class GltfBuilder {
  public:
   GltfBuilder(const Context& ctx, const json& doc, AccessorReader& reader, RiggedAsset& asset,
-              const std::filesystem::path& base_dir, const std::vector<std::vector<std::uint8_t>>& buffers,
-              const GltfReadOptions& options)
-      : ctx_(ctx), doc_(doc), reader_(reader), asset_(asset), base_dir_(base_dir), buffers_(buffers), options_(options) {}
+              const std::filesystem::path& base_dir,
+              const std::vector<std::vector<std::uint8_t>>& buffers, const GltfReadOptions& options)
+      : ctx_(ctx),
+        doc_(doc),
+        reader_(reader),
+        asset_(asset),
+        base_dir_(base_dir),
+        buffers_(buffers),
+        options_(options) {}
 
   void meshes();
   void skins();
@@ -316,8 +343,9 @@ class GltfBuilder {
   void scene();
 
  private:
-  std::shared_ptr<const AccessorValues> attribute(const json& attrs, const std::string& key, const std::string& where,
-                                                  int width, std::size_t count, bool normalized = false);
+  std::shared_ptr<const AccessorValues> attribute(const json& attrs, const std::string& key,
+                                                  const std::string& where, int width,
+                                                  std::size_t count, bool normalized = false);
   Primitive primitive(const json& p, const std::string& where);
   bool image_bytes(int image, std::vector<std::uint8_t>& bytes, std::string& mime);
 
@@ -330,18 +358,20 @@ class GltfBuilder {
   const GltfReadOptions& options_;
 };
 
-std::shared_ptr<const AccessorValues> GltfBuilder::attribute(const json& attrs, const std::string& key,
-                                                             const std::string& where, int width, std::size_t count,
-                                                             bool normalized) {
-  const int a = gltf::index_member(ctx_, attrs, key.c_str(), reader_.accessor_count(), "accessors", where + " attributes");
+std::shared_ptr<const AccessorValues> GltfBuilder::attribute(const json& attrs,
+                                                             const std::string& key,
+                                                             const std::string& where, int width,
+                                                             std::size_t count, bool normalized) {
+  const int a = gltf::index_member(ctx_, attrs, key.c_str(), reader_.accessor_count(), "accessors",
+                                   where + " attributes");
   if (a < 0) return nullptr;
   auto v = reader_.read(a, key + " of " + where, normalized);
   if (width > 0 && v->width != width)
-    ctx_.fail("accessor " + std::to_string(a) + " (" + key + " of " + where + ") has " + std::to_string(v->width) +
-              " components, " + key + " needs " + std::to_string(width));
+    ctx_.fail("accessor " + std::to_string(a) + " (" + key + " of " + where + ") has " +
+              std::to_string(v->width) + " components, " + key + " needs " + std::to_string(width));
   if (count != static_cast<std::size_t>(-1) && v->count != count)
-    ctx_.fail("accessor " + std::to_string(a) + " (" + key + " of " + where + ") has " + std::to_string(v->count) +
-              " elements but POSITION has " + std::to_string(count));
+    ctx_.fail("accessor " + std::to_string(a) + " (" + key + " of " + where + ") has " +
+              std::to_string(v->count) + " elements but POSITION has " + std::to_string(count));
   return v;
 }
 
@@ -350,7 +380,8 @@ Primitive GltfBuilder::primitive(const json& p, const std::string& where) {
   const json* attrs_p = gltf::find(p, "attributes");
   if (!attrs_p || !attrs_p->is_object()) ctx_.fail(where + " has no attributes object");
   const json& attrs = *attrs_p;
-  prim.material = gltf::index_member(ctx_, p, "material", gltf::array_member(ctx_, doc_, "materials", "document").size(),
+  prim.material = gltf::index_member(ctx_, p, "material",
+                                     gltf::array_member(ctx_, doc_, "materials", "document").size(),
                                      "materials", where);
   const auto pos = attribute(attrs, "POSITION", where, 3, static_cast<std::size_t>(-1));
   if (!pos) {
@@ -379,16 +410,20 @@ Primitive GltfBuilder::primitive(const json& p, const std::string& where) {
   std::vector<std::shared_ptr<const AccessorValues>> jsets, wsets;
   for (int set = 0;; ++set) {
     const std::string jk = "JOINTS_" + std::to_string(set), wk = "WEIGHTS_" + std::to_string(set);
-    const bool hj = gltf::find(attrs, jk.c_str()) != nullptr, hw = gltf::find(attrs, wk.c_str()) != nullptr;
+    const bool hj = gltf::find(attrs, jk.c_str()) != nullptr,
+               hw = gltf::find(attrs, wk.c_str()) != nullptr;
     if (!hj && !hw) break;
     if (hj != hw) {
-      ctx_.warn(where + " has " + (hj ? jk : wk) + " without " + (hj ? wk : jk) + "; that set is ignored");
+      ctx_.warn(where + " has " + (hj ? jk : wk) + " without " + (hj ? wk : jk) +
+                "; that set is ignored");
       break;
     }
     auto j = attribute(attrs, jk, where, 4, nv);
     if (j->component_type == 5126 || j->normalized)
-      ctx_.fail(where + ": " + jk + " must be unsigned integers (componentType " + std::to_string(j->component_type) + ")");
-    const int wi = gltf::index_member(ctx_, attrs, wk.c_str(), reader_.accessor_count(), "accessors", where);
+      ctx_.fail(where + ": " + jk + " must be unsigned integers (componentType " +
+                std::to_string(j->component_type) + ")");
+    const int wi =
+        gltf::index_member(ctx_, attrs, wk.c_str(), reader_.accessor_count(), "accessors", where);
     const json& wacc = (*gltf::find(doc_, "accessors"))[static_cast<std::size_t>(wi)];
     const bool w_int = gltf::int_member(ctx_, wacc, "componentType", 5126, wk) != 5126;
     if (w_int && !gltf::bool_member(ctx_, wacc, "normalized", false, wk))
@@ -407,9 +442,11 @@ Primitive GltfBuilder::primitive(const json& p, const std::string& where) {
         for (int k = 0; k < 4; ++k) {
           const double jv = jsets[s]->values[4 * v + k];
           if (!(jv >= 0 && jv <= static_cast<double>(std::numeric_limits<int>::max())))
-            ctx_.fail(where + " vertex " + std::to_string(v) + ": joint index " + std::to_string(jv) + " is out of range");
+            ctx_.fail(where + " vertex " + std::to_string(v) + ": joint index " +
+                      std::to_string(jv) + " is out of range");
           prim.joints[v * prim.influences_per_vertex + 4 * s + k] = static_cast<int>(jv);
-          prim.weights[v * prim.influences_per_vertex + 4 * s + k] = static_cast<float>(wsets[s]->values[4 * v + k]);
+          prim.weights[v * prim.influences_per_vertex + 4 * s + k] =
+              static_cast<float>(wsets[s]->values[4 * v + k]);
         }
   }
   // Morph targets: displacements added to the base before skinning.
@@ -425,18 +462,21 @@ Primitive GltfBuilder::primitive(const json& p, const std::string& where) {
 
   const std::int64_t mode = gltf::int_member(ctx_, p, "mode", 4, where);
   std::vector<std::uint32_t> idx;
-  const int ia = gltf::index_member(ctx_, p, "indices", reader_.accessor_count(), "accessors", where);
+  const int ia =
+      gltf::index_member(ctx_, p, "indices", reader_.accessor_count(), "accessors", where);
   if (ia >= 0) {
     auto iv = reader_.read(ia, "indices of " + where);
-    if (iv->width != 1 || (iv->component_type != 5121 && iv->component_type != 5123 && iv->component_type != 5125))
-      ctx_.fail("accessor " + std::to_string(ia) + " (indices of " + where + ") must be SCALAR unsigned integers");
+    if (iv->width != 1 ||
+        (iv->component_type != 5121 && iv->component_type != 5123 && iv->component_type != 5125))
+      ctx_.fail("accessor " + std::to_string(ia) + " (indices of " + where +
+                ") must be SCALAR unsigned integers");
     idx.resize(iv->count);
     for (std::size_t i = 0; i < iv->count; ++i) {
       const double x = iv->values[i];
       if (x >= static_cast<double>(nv))
         ctx_.fail("accessor " + std::to_string(ia) + " (indices of " + where + "): index " +
-                  std::to_string(static_cast<std::uint64_t>(x)) + " at position " + std::to_string(i) +
-                  " is out of range (" + std::to_string(nv) + " vertices)");
+                  std::to_string(static_cast<std::uint64_t>(x)) + " at position " +
+                  std::to_string(i) + " is out of range (" + std::to_string(nv) + " vertices)");
       idx[i] = static_cast<std::uint32_t>(x);
     }
   } else {
@@ -448,7 +488,8 @@ Primitive GltfBuilder::primitive(const json& p, const std::string& where) {
   } else {
     // Points and lines keep their vertices (the reference layout counts them) but no faces.
     static const char* names[] = {"POINTS", "LINES", "LINE_LOOP", "LINE_STRIP"};
-    ctx_.warn(where + ": mode " + (mode >= 0 && mode < 4 ? std::string(names[mode]) : std::to_string(mode)) +
+    ctx_.warn(where + ": mode " +
+              (mode >= 0 && mode < 4 ? std::string(names[mode]) : std::to_string(mode)) +
               " has no triangles; skipped (its vertices are kept)");
   }
   return prim;
@@ -474,8 +515,8 @@ void GltfBuilder::meshes() {
       if (p.targets.size() != targets && !p.positions.empty())
         ctx_.warn(where + ": primitives have different morph target counts");
     if (!mesh.default_weights.empty() && mesh.default_weights.size() != targets)
-      ctx_.warn(where + ": " + std::to_string(mesh.default_weights.size()) + " default weights for " +
-                std::to_string(targets) + " morph targets");
+      ctx_.warn(where + ": " + std::to_string(mesh.default_weights.size()) +
+                " default weights for " + std::to_string(targets) + " morph targets");
   }
 }
 
@@ -489,19 +530,26 @@ void GltfBuilder::skins() {
     const json& joints = gltf::array_member(ctx_, skins[s], "joints", where);
     if (joints.empty()) ctx_.fail(where + " has no joints");
     for (const json& j : joints) {
-      if (!j.is_number_integer() || j.get<std::int64_t>() < 0 || static_cast<std::size_t>(j.get<std::int64_t>()) >= nodes)
-        ctx_.fail(where + " names joint node " + j.dump() + " but the file has " + std::to_string(nodes) + " nodes");
+      if (!j.is_number_integer() || j.get<std::int64_t>() < 0 ||
+          static_cast<std::size_t>(j.get<std::int64_t>()) >= nodes)
+        ctx_.fail(where + " names joint node " + j.dump() + " but the file has " +
+                  std::to_string(nodes) + " nodes");
       skin.joints.push_back(j.get<int>());
     }
     skin.skeleton = gltf::index_member(ctx_, skins[s], "skeleton", nodes, "nodes", where);
-    const int ibm = gltf::index_member(ctx_, skins[s], "inverseBindMatrices", reader_.accessor_count(), "accessors", where);
+    const int ibm = gltf::index_member(ctx_, skins[s], "inverseBindMatrices",
+                                       reader_.accessor_count(), "accessors", where);
     if (ibm >= 0) {
       auto m = reader_.read(ibm, "inverseBindMatrices of " + where);
-      if (m->width != 16) ctx_.fail("accessor " + std::to_string(ibm) + " (inverseBindMatrices of " + where + ") is not MAT4");
+      if (m->width != 16)
+        ctx_.fail("accessor " + std::to_string(ibm) + " (inverseBindMatrices of " + where +
+                  ") is not MAT4");
       if (m->count < skin.joints.size())
-        ctx_.fail("accessor " + std::to_string(ibm) + " (inverseBindMatrices of " + where + ") has " +
-                  std::to_string(m->count) + " matrices for " + std::to_string(skin.joints.size()) + " joints");
-      for (std::size_t j = 0; j < skin.joints.size(); ++j) skin.inverse_bind.push_back(Eigen::Map<const Mat4>(m->values.data() + 16 * j));
+        ctx_.fail("accessor " + std::to_string(ibm) + " (inverseBindMatrices of " + where +
+                  ") has " + std::to_string(m->count) + " matrices for " +
+                  std::to_string(skin.joints.size()) + " joints");
+      for (std::size_t j = 0; j < skin.joints.size(); ++j)
+        skin.inverse_bind.push_back(Eigen::Map<const Mat4>(m->values.data() + 16 * j));
     } else {
       skin.inverse_bind.assign(skin.joints.size(), Mat4::Identity());
     }
@@ -527,18 +575,21 @@ void GltfBuilder::check_skinned_joints() {
         if (j < joint_count) continue;
         // A zero weight on a bad index changes nothing; a real weight would skin garbage.
         if (prim.weights[i] != 0.0f)
-          ctx_.fail("mesh " + std::to_string(node.mesh) + " primitive " + std::to_string(p) + " vertex " +
-                    std::to_string(i / K) + ": weights name joint " + std::to_string(j) + " but skin " +
-                    std::to_string(node.skin) + " has " + std::to_string(joint_count) + " joints");
+          ctx_.fail("mesh " + std::to_string(node.mesh) + " primitive " + std::to_string(p) +
+                    " vertex " + std::to_string(i / K) + ": weights name joint " +
+                    std::to_string(j) + " but skin " + std::to_string(node.skin) + " has " +
+                    std::to_string(joint_count) + " joints");
         if (!warned)
-          ctx_.warn("mesh " + std::to_string(node.mesh) + " primitive " + std::to_string(p) + ": zero-weight influences name joint " +
-                    std::to_string(j) + " beyond skin " + std::to_string(node.skin) + "'s " + std::to_string(joint_count) + " joints");
+          ctx_.warn("mesh " + std::to_string(node.mesh) + " primitive " + std::to_string(p) +
+                    ": zero-weight influences name joint " + std::to_string(j) + " beyond skin " +
+                    std::to_string(node.skin) + "'s " + std::to_string(joint_count) + " joints");
         warned = true;
       }
     }
     if (!any_influence)
-      ctx_.warn("node " + std::to_string(n) + " has skin " + std::to_string(node.skin) + " but mesh " +
-                std::to_string(node.mesh) + " has no JOINTS_0/WEIGHTS_0; its vertices stay at the bind pose");
+      ctx_.warn("node " + std::to_string(n) + " has skin " + std::to_string(node.skin) +
+                " but mesh " + std::to_string(node.mesh) +
+                " has no JOINTS_0/WEIGHTS_0; its vertices stay at the bind pose");
   }
 }
 
@@ -555,7 +606,8 @@ bool GltfBuilder::image_bytes(int image, std::vector<std::uint8_t>& bytes, std::
     const std::int64_t len = gltf::int_member(ctx_, views[bv], "byteLength", -1, vwhere);
     if (b < 0 || off < 0 || len < 0 || static_cast<std::uint64_t>(off) > buffers_[b].size() ||
         static_cast<std::uint64_t>(len) > buffers_[b].size() - static_cast<std::uint64_t>(off))
-      ctx_.fail(vwhere + ": bytes " + std::to_string(off) + ".." + std::to_string(off + len) + " lie outside its buffer");
+      ctx_.fail(vwhere + ": bytes " + std::to_string(off) + ".." + std::to_string(off + len) +
+                " lie outside its buffer");
     bytes.assign(buffers_[b].begin() + off, buffers_[b].begin() + off + len);
     return true;
   }
@@ -587,7 +639,8 @@ void GltfBuilder::materials_and_textures() {
     if (src < 0)
       if (const json* ext = gltf::find(textures[t], "extensions"))
         for (const auto& [name, e] : ext->items())
-          if (src < 0 && gltf::find(e, "source")) src = gltf::index_member(ctx_, e, "source", images, "images", where + " " + name);
+          if (src < 0 && gltf::find(e, "source"))
+            src = gltf::index_member(ctx_, e, "source", images, "images", where + " " + name);
     Texture& tex = asset_.textures[t];
     tex.name = gltf::string_member(ctx_, textures[t], "name", "", where);
     if (src < 0) {
@@ -601,8 +654,10 @@ void GltfBuilder::materials_and_textures() {
         const std::string sniffed = sniff_image_mime(d.encoded.data(), d.encoded.size());
         if (d.mime_type.empty()) d.mime_type = sniffed;
         std::string error;
-        if (options_.decode_textures && !decode_image_rgba(d.encoded.data(), d.encoded.size(), d, error))
-          ctx_.warn("image " + std::to_string(src) + " (" + (d.mime_type.empty() ? "unknown type" : d.mime_type) +
+        if (options_.decode_textures &&
+            !decode_image_rgba(d.encoded.data(), d.encoded.size(), d, error))
+          ctx_.warn("image " + std::to_string(src) + " (" +
+                    (d.mime_type.empty() ? "unknown type" : d.mime_type) +
                     ") cannot be decoded: " + error);
       }
       it = decoded.emplace(src, std::move(d)).first;
@@ -610,9 +665,11 @@ void GltfBuilder::materials_and_textures() {
     const std::string own_name = tex.name;
     tex = it->second;
     // Unnamed textures take their image's name.
-    tex.name = own_name.empty() ? gltf::string_member(ctx_, gltf::array_member(ctx_, doc_, "images", "document")[src],
-                                                      "name", "", "image " + std::to_string(src))
-                                : own_name;
+    tex.name =
+        own_name.empty()
+            ? gltf::string_member(ctx_, gltf::array_member(ctx_, doc_, "images", "document")[src],
+                                  "name", "", "image " + std::to_string(src))
+            : own_name;
   }
   const json& materials = gltf::array_member(ctx_, doc_, "materials", "document");
   for (std::size_t m = 0; m < materials.size(); ++m) {
@@ -621,15 +678,19 @@ void GltfBuilder::materials_and_textures() {
     mat.name = gltf::string_member(ctx_, materials[m], "name", "", where);
     mat.double_sided = gltf::bool_member(ctx_, materials[m], "doubleSided", false, where);
     if (const json* pbr = gltf::find(materials[m], "pbrMetallicRoughness")) {
-      const std::vector<double> f = gltf::number_array(ctx_, *pbr, "baseColorFactor", 4, where + ".pbrMetallicRoughness");
+      const std::vector<double> f =
+          gltf::number_array(ctx_, *pbr, "baseColorFactor", 4, where + ".pbrMetallicRoughness");
       if (!f.empty()) mat.base_color_factor = Vec4(f[0], f[1], f[2], f[3]);
       if (const json* bct = gltf::find(*pbr, "baseColorTexture")) {
         const std::string bwhere = where + ".baseColorTexture";
-        mat.base_color_texture = gltf::index_member(ctx_, *bct, "index", textures.size(), "textures", bwhere);
+        mat.base_color_texture =
+            gltf::index_member(ctx_, *bct, "index", textures.size(), "textures", bwhere);
         const std::int64_t set = gltf::int_member(ctx_, *bct, "texCoord", 0, bwhere);
-        if (set < 0 || set > 255) ctx_.fail(bwhere + ".texCoord " + std::to_string(set) + " is not a TEXCOORD set");
+        if (set < 0 || set > 255)
+          ctx_.fail(bwhere + ".texCoord " + std::to_string(set) + " is not a TEXCOORD set");
         mat.base_color_texcoord = static_cast<int>(set);
-        if (gltf::find(*bct, "extensions") && gltf::find((*bct)["extensions"], "KHR_texture_transform"))
+        if (gltf::find(*bct, "extensions") &&
+            gltf::find((*bct)["extensions"], "KHR_texture_transform"))
           ctx_.warn(bwhere + ": KHR_texture_transform is ignored");
       }
     }
@@ -642,18 +703,21 @@ void GltfBuilder::animations() {
   for (std::size_t a = 0; a < anims.size(); ++a) {
     const std::string where = "animation " + std::to_string(a);
     Clip clip;
-    clip.name = gltf::string_member(ctx_, anims[a], "name", "animation_" + std::to_string(a), where);
+    clip.name =
+        gltf::string_member(ctx_, anims[a], "name", "animation_" + std::to_string(a), where);
     const json& samplers = gltf::array_member(ctx_, anims[a], "samplers", where);
     const json& channels = gltf::array_member(ctx_, anims[a], "channels", where);
     // Components per sampler follow from what its channels animate.
     std::vector<int> components(samplers.size(), 0);
     for (std::size_t c = 0; c < channels.size(); ++c) {
       const std::string cwhere = where + " channel " + std::to_string(c);
-      const int s = gltf::index_member(ctx_, channels[c], "sampler", samplers.size(), "samplers in the animation", cwhere);
+      const int s = gltf::index_member(ctx_, channels[c], "sampler", samplers.size(),
+                                       "samplers in the animation", cwhere);
       if (s < 0) ctx_.fail(cwhere + " has no sampler");
       const json* target = gltf::find(channels[c], "target");
       if (!target) ctx_.fail(cwhere + " has no target");
-      const int node = gltf::index_member(ctx_, *target, "node", asset_.nodes.size(), "nodes", cwhere + ".target");
+      const int node = gltf::index_member(ctx_, *target, "node", asset_.nodes.size(), "nodes",
+                                          cwhere + ".target");
       const std::string path = gltf::string_member(ctx_, *target, "path", "", cwhere + ".target");
       if (node < 0) {
         ctx_.warn(cwhere + " has no target node (extension?); skipped");
@@ -663,23 +727,32 @@ void GltfBuilder::animations() {
       ch.node = node;
       ch.sampler = s;
       int comp = 0;
-      if (path == "translation") ch.path = ChannelPath::Translation, comp = 3;
-      else if (path == "rotation") ch.path = ChannelPath::Rotation, comp = 4;
-      else if (path == "scale") ch.path = ChannelPath::Scale, comp = 3;
+      if (path == "translation")
+        ch.path = ChannelPath::Translation, comp = 3;
+      else if (path == "rotation")
+        ch.path = ChannelPath::Rotation, comp = 4;
+      else if (path == "scale")
+        ch.path = ChannelPath::Scale, comp = 3;
       else if (path == "weights") {
         ch.path = ChannelPath::Weights;
         const int mesh = asset_.nodes[node].mesh;
-        if (mesh < 0) ctx_.fail(cwhere + " animates morph weights of node " + std::to_string(node) + ", which has no mesh");
+        if (mesh < 0)
+          ctx_.fail(cwhere + " animates morph weights of node " + std::to_string(node) +
+                    ", which has no mesh");
         std::size_t targets = 0;
-        for (const Primitive& p : asset_.meshes[mesh].primitives) targets = std::max(targets, p.targets.size());
-        if (targets == 0) ctx_.fail(cwhere + " animates morph weights of mesh " + std::to_string(mesh) + ", which has no targets");
+        for (const Primitive& p : asset_.meshes[mesh].primitives)
+          targets = std::max(targets, p.targets.size());
+        if (targets == 0)
+          ctx_.fail(cwhere + " animates morph weights of mesh " + std::to_string(mesh) +
+                    ", which has no targets");
         comp = static_cast<int>(targets);
       } else {
         ctx_.warn(cwhere + ": path '" + path + "' is not supported; skipped");
         continue;
       }
       if (asset_.nodes[node].has_matrix && ch.path != ChannelPath::Weights)
-        ctx_.warn(cwhere + " animates node " + std::to_string(node) + ", which is given by a matrix");
+        ctx_.warn(cwhere + " animates node " + std::to_string(node) +
+                  ", which is given by a matrix");
       if (components[s] != 0 && components[s] != comp)
         ctx_.fail(where + " sampler " + std::to_string(s) + " drives channels of different widths");
       components[s] = comp;
@@ -688,29 +761,40 @@ void GltfBuilder::animations() {
     for (std::size_t s = 0; s < samplers.size(); ++s) {
       const std::string swhere = where + " sampler " + std::to_string(s);
       AnimationSampler smp;
-      const std::string interp = gltf::string_member(ctx_, samplers[s], "interpolation", "LINEAR", swhere);
-      if (interp == "LINEAR") smp.interpolation = Interpolation::Linear;
-      else if (interp == "STEP") smp.interpolation = Interpolation::Step;
-      else if (interp == "CUBICSPLINE") smp.interpolation = Interpolation::CubicSpline;
-      else ctx_.fail(swhere + ": interpolation '" + interp + "' is not LINEAR, STEP or CUBICSPLINE");
-      const int in = gltf::index_member(ctx_, samplers[s], "input", reader_.accessor_count(), "accessors", swhere);
-      const int out = gltf::index_member(ctx_, samplers[s], "output", reader_.accessor_count(), "accessors", swhere);
+      const std::string interp =
+          gltf::string_member(ctx_, samplers[s], "interpolation", "LINEAR", swhere);
+      if (interp == "LINEAR")
+        smp.interpolation = Interpolation::Linear;
+      else if (interp == "STEP")
+        smp.interpolation = Interpolation::Step;
+      else if (interp == "CUBICSPLINE")
+        smp.interpolation = Interpolation::CubicSpline;
+      else
+        ctx_.fail(swhere + ": interpolation '" + interp + "' is not LINEAR, STEP or CUBICSPLINE");
+      const int in = gltf::index_member(ctx_, samplers[s], "input", reader_.accessor_count(),
+                                        "accessors", swhere);
+      const int out = gltf::index_member(ctx_, samplers[s], "output", reader_.accessor_count(),
+                                         "accessors", swhere);
       if (in < 0 || out < 0) ctx_.fail(swhere + " needs input and output");
       auto iv = reader_.read(in, "input of " + swhere);
       auto ov = reader_.read(out, "output of " + swhere);
-      if (iv->width != 1) ctx_.fail("accessor " + std::to_string(in) + " (input of " + swhere + ") is not SCALAR");
+      if (iv->width != 1)
+        ctx_.fail("accessor " + std::to_string(in) + " (input of " + swhere + ") is not SCALAR");
       smp.input = iv->values;
       for (std::size_t k = 0; k < smp.input.size(); ++k)
         if (!std::isfinite(smp.input[k]))
-          ctx_.fail("accessor " + std::to_string(in) + " (input of " + swhere + "): key time " + std::to_string(k) + " is not finite");
+          ctx_.fail("accessor " + std::to_string(in) + " (input of " + swhere + "): key time " +
+                    std::to_string(k) + " is not finite");
       for (std::size_t k = 1; k < smp.input.size(); ++k)
         if (smp.input[k] < smp.input[k - 1])
-          ctx_.fail("accessor " + std::to_string(in) + " (input of " + swhere + "): key times decrease at key " + std::to_string(k));
+          ctx_.fail("accessor " + std::to_string(in) + " (input of " + swhere +
+                    "): key times decrease at key " + std::to_string(k));
       const int comp = components[s] != 0 ? components[s] : ov->width;
       const std::size_t per_key = smp.interpolation == Interpolation::CubicSpline ? 3 : 1;
       if (ov->values.size() != smp.input.size() * per_key * static_cast<std::size_t>(comp))
-        ctx_.fail("accessor " + std::to_string(out) + " (output of " + swhere + ") has " + std::to_string(ov->values.size()) +
-                  " values, expected " + std::to_string(smp.input.size()) + " keys x " + std::to_string(per_key) + " x " +
+        ctx_.fail("accessor " + std::to_string(out) + " (output of " + swhere + ") has " +
+                  std::to_string(ov->values.size()) + " values, expected " +
+                  std::to_string(smp.input.size()) + " keys x " + std::to_string(per_key) + " x " +
                   std::to_string(comp) + " components");
       if (smp.interpolation == Interpolation::CubicSpline && smp.input.size() < 2)
         ctx_.warn(swhere + ": CUBICSPLINE with fewer than two keys");
@@ -734,18 +818,22 @@ void GltfBuilder::scene() {
   }
   const std::string where = "scene " + std::to_string(s);
   for (const json& n : gltf::array_member(ctx_, scenes[s], "nodes", where)) {
-    if (!n.is_number_integer() || n.get<std::int64_t>() < 0 || static_cast<std::size_t>(n.get<std::int64_t>()) >= asset_.nodes.size())
-      ctx_.fail(where + " names node " + n.dump() + " but the file has " + std::to_string(asset_.nodes.size()) + " nodes");
+    if (!n.is_number_integer() || n.get<std::int64_t>() < 0 ||
+        static_cast<std::size_t>(n.get<std::int64_t>()) >= asset_.nodes.size())
+      ctx_.fail(where + " names node " + n.dump() + " but the file has " +
+                std::to_string(asset_.nodes.size()) + " nodes");
     const int i = n.get<int>();
-    if (asset_.nodes[i].parent >= 0) ctx_.fail(where + " lists node " + std::to_string(i) + ", which has a parent, as a root");
+    if (asset_.nodes[i].parent >= 0)
+      ctx_.fail(where + " lists node " + std::to_string(i) + ", which has a parent, as a root");
     asset_.roots.push_back(i);
   }
 }
 
 }  // namespace
 
-RiggedAsset read_gltf_bytes(const std::vector<std::uint8_t>& bytes, const std::filesystem::path& base_dir,
-                            const std::string& name, const GltfReadOptions& options) {
+RiggedAsset read_gltf_bytes(const std::vector<std::uint8_t>& bytes,
+                            const std::filesystem::path& base_dir, const std::string& name,
+                            const GltfReadOptions& options) {
   RiggedAsset asset;
   asset.source = name;
   Context ctx{name, &asset.warnings};
@@ -786,8 +874,9 @@ RiggedAsset read_gltf_bytes(const std::vector<std::uint8_t>& bytes, const std::f
 
 RiggedAsset read_gltf(const std::filesystem::path& path, const GltfReadOptions& options) {
   const std::vector<std::uint8_t> bytes = read_file_bytes(path);
-  return read_gltf_bytes(bytes, path.has_parent_path() ? path.parent_path() : std::filesystem::path("."), path.string(),
-                         options);
+  return read_gltf_bytes(bytes,
+                         path.has_parent_path() ? path.parent_path() : std::filesystem::path("."),
+                         path.string(), options);
 }
 
 }  // namespace a3syn

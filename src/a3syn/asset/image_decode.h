@@ -13,6 +13,7 @@ std::string sniff_image_mime(const std::uint8_t* data, std::size_t size);
 
 //! Decodes into out.width/height/rgba (4 channels, rows top to bottom). Returns false and
 //! sets error to stb_image's reason when the bytes are not a decodable image.
-bool decode_image_rgba(const std::uint8_t* data, std::size_t size, Texture& out, std::string& error);
+bool decode_image_rgba(const std::uint8_t* data, std::size_t size, Texture& out,
+                       std::string& error);
 
 }  // namespace a3syn

@@ -15,7 +15,8 @@ namespace {
 
 std::string lower_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 
@@ -33,12 +34,14 @@ std::string head_bytes(const std::filesystem::path& path, std::size_t n) {
 RiggedAsset load_asset(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw IoError(path.string() + ": file not found");
-  if (std::filesystem::is_directory(path, ec)) throw InvalidInput(path.string() + ": not a model (it is a directory)");
+  if (std::filesystem::is_directory(path, ec))
+    throw InvalidInput(path.string() + ": not a model (it is a directory)");
   const std::string head = head_bytes(path, 64);
   const std::string ext = lower_extension(path);
   if (head.size() >= 4 && std::memcmp(head.data(), "glTF", 4) == 0) return read_gltf(path);
   if (ext == ".glb" || ext == ".gltf") return read_gltf(path);
-  if (ext == ".fbx" || ext == ".dae" || ext == ".obj" || ext == ".ply") return read_with_assimp(path);
+  if (ext == ".fbx" || ext == ".dae" || ext == ".obj" || ext == ".ply")
+    return read_with_assimp(path);
   throw InvalidInput(path.string() + ": not a model (" +
                      (ext.empty() ? std::string("no file extension") : "extension '" + ext + "'") +
                      " is not one of .glb .gltf .fbx .dae .obj .ply and the content is not GLB)");
