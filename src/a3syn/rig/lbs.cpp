@@ -1,5 +1,6 @@
 #include "a3syn/rig/lbs.h"
 
+#include <algorithm>
 #include <map>
 #include <string>
 
@@ -175,7 +176,13 @@ std::vector<Vec3> skin_asset(const RiggedAsset& asset, const SkinningData& data,
                              const std::vector<int>& order, const RigState& state, const Pose& pose) {
   const std::vector<Mat4> world = forward_kinematics(asset, order, state, pose.rotations);
   std::vector<Vec3> out;
-  lbs(data, slot_matrices(data, world), morphed_positions(asset, data, state), out);
+  // Without morph targets the bind positions are skinned in place of a copy of them.
+  const bool morphs = std::any_of(data.instances.begin(), data.instances.end(),
+                                  [](const SkinningData::Instance& i) { return !i.morph_deltas.empty(); });
+  if (morphs)
+    lbs(data, slot_matrices(data, world), morphed_positions(asset, data, state), out);
+  else
+    lbs(data, slot_matrices(data, world), data.bind_positions, out);
   const Mat4 G = pose.global.matrix();
   if (!G.isIdentity(0.0))
     for (Vec3& v : out) v = G.topLeftCorner<3, 3>() * v + G.topRightCorner<3, 1>();
