@@ -15,7 +15,8 @@ namespace {
 
 std::string lower_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 
@@ -35,7 +36,8 @@ RiggedAsset load_asset(const std::filesystem::path& path, const LoadOptions& opt
   gltf.decode_textures = options.decode_textures;
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw IoError(path.string() + ": file not found");
-  if (std::filesystem::is_directory(path, ec)) throw InvalidInput(path.string() + ": not a model (it is a directory)");
+  if (std::filesystem::is_directory(path, ec))
+    throw InvalidInput(path.string() + ": not a model (it is a directory)");
   const std::string head = head_bytes(path, 64);
   const std::string ext = lower_extension(path);
   if (head.size() >= 4 && std::memcmp(head.data(), "glTF", 4) == 0) return read_gltf(path, gltf);
