@@ -1,1 +1,3 @@
-# tests of this module are added by the issue that builds it
+a3syn_add_test(a3syn_optim_tests
+  SOURCES gradient_test.cpp
+  LIBS a3syn_optim a3syn_asset)

@@ -1,3 +1,14 @@
-# Placeholder until the module is written; replaced by its real library.
-add_library(a3syn_optim INTERFACE)
-target_link_libraries(a3syn_optim INTERFACE a3syn_asset)
+add_library(a3syn_optim
+  parameters.cpp
+  rotation_gradient.cpp
+  articulation.cpp
+  sdf_field.cpp
+  losses.cpp
+  objective.cpp
+  adam.cpp
+  fit.cpp
+  synthetic_targets.cpp
+)
+target_link_libraries(a3syn_optim
+  PUBLIC a3syn_rig a3syn_render a3syn_corr
+  PRIVATE a3syn_warnings)

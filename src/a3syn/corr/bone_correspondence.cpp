@@ -1,0 +1,74 @@
+#include "a3syn/corr/bone_correspondence.h"
+
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "a3syn/core/errors.h"
+
+namespace a3syn {
+
+BoneCorrespondence bone_correspondence(const std::vector<int>& vertex_bone, int bone_count,
+                                       const std::vector<VertexMatch>& matches,
+                                       const BoneCorrespondenceOptions& o) {
+  if (matches.empty()) throw InvalidInput("view has no matches (no visible vertex with a target pixel)");
+  BoneCorrespondence out;
+  out.matches = static_cast<int>(matches.size());
+  const int nv = static_cast<int>(vertex_bone.size());
+  std::vector<char> seen(nv, 0);
+  std::map<int, std::vector<const VertexMatch*>> per_bone;
+  for (std::size_t i = 0; i < matches.size(); ++i) {
+    const VertexMatch& m = matches[i];
+    const std::string where = "match " + std::to_string(i);
+    if (m.vertex < 0 || m.vertex >= nv)
+      throw InvalidInput(where + ": vertex " + std::to_string(m.vertex) + " out of range (the object has " +
+                         std::to_string(nv) + " vertices)");
+    if (seen[m.vertex]) throw InvalidInput(where + ": vertex " + std::to_string(m.vertex) + " is listed twice");
+    seen[m.vertex] = 1;
+    if (!std::isfinite(m.pixel.x()) || !std::isfinite(m.pixel.y()))
+      throw InvalidInput(where + " (vertex " + std::to_string(m.vertex) + "): pixel is not a finite number");
+    if (!std::isfinite(m.score))
+      throw InvalidInput(where + " (vertex " + std::to_string(m.vertex) + "): score is not a finite number");
+    if (m.bone >= bone_count)
+      throw InvalidInput(where + ": bone " + std::to_string(m.bone) + " does not exist (the rig has " +
+                         std::to_string(bone_count) + " bones)");
+    const int b = m.bone >= 0 ? m.bone : vertex_bone[m.vertex];
+    if (b < 0) {
+      ++out.unassigned;
+      continue;
+    }
+    if (m.score < o.tau) {
+      ++out.dropped_score;
+      continue;
+    }
+    per_bone[b].push_back(&m);
+  }
+  for (auto& [bone, list] : per_bone) {
+    Vec2 mean = Vec2::Zero();
+    for (const VertexMatch* m : list) mean += m->pixel;
+    mean /= static_cast<double>(list.size());
+    double var = 0.0;
+    for (const VertexMatch* m : list) var += (m->pixel - mean).squaredNorm();
+    // Standard deviation of the 2D points: root mean squared distance to their mean.
+    const double sigma = std::sqrt(var / static_cast<double>(list.size()));
+    BoneCluster c;
+    c.bone = bone;
+    for (const VertexMatch* m : list) {
+      if ((m->pixel - mean).norm() > o.std_factor * sigma) {
+        ++out.dropped_outlier;
+        continue;
+      }
+      c.vertices.push_back(m->vertex);
+      c.target += m->pixel;
+    }
+    if (static_cast<int>(c.vertices.size()) < std::max(o.min_vertices, 1)) {
+      out.dropped_small += static_cast<int>(c.vertices.size());
+      continue;
+    }
+    c.target /= static_cast<double>(c.vertices.size());
+    out.clusters.push_back(std::move(c));
+  }
+  return out;
+}
+
+}  // namespace a3syn

@@ -1,0 +1,57 @@
+#pragma once
+// Bone correspondence (DESIGN.md 5): every visible vertex belongs to its argmax-weight bone;
+// per bone, the matches of its vertices are filtered (score below tau, then farther than one
+// standard deviation from the bone's mean target) and averaged into one 2D target u*_b. The
+// optimiser compares it with the mean projection u_b of the same vertex set, recomputed from
+// the current pose at every step.
+#include <string>
+#include <vector>
+
+#include "a3syn/core/math.h"
+
+namespace a3syn {
+
+//! One visible vertex of the object in a view and the pixel it was matched to.
+struct VertexMatch {
+  int vertex = -1;     //!< global vertex index (SkinningData order)
+  Vec2 pixel;          //!< matched target pixel (u right, v down)
+  double score = 1.0;  //!< similarity of the match (cosine for feature matching)
+  int bone = -1;       //!< -1 = the vertex's argmax-weight bone; else this bone
+};
+
+struct BoneCorrespondenceOptions {
+  //! Matches with score below tau are dropped. DESIGN.md names the filter, not its value;
+  //! 0.5 keeps clear feature matches and drops near-random ones.
+  double tau = 0.5;
+  //! Matches farther than std_factor standard deviations from their bone's mean target go.
+  double std_factor = 1.0;
+  //! Bones with fewer surviving matches than this are left out of the loss.
+  int min_vertices = 1;
+};
+
+//! One bone's share of a view.
+struct BoneCluster {
+  int bone = -1;
+  std::vector<int> vertices;  //!< the surviving vertices; the source mean is over these
+  Vec2 target = Vec2::Zero();  //!< u*_b, mean of their matched pixels
+};
+
+struct BoneCorrespondence {
+  std::vector<BoneCluster> clusters;  //!< bones in increasing order
+  int matches = 0;          //!< input matches
+  int unassigned = 0;       //!< vertices whose argmax influence is not a bone
+  int dropped_score = 0;    //!< below tau
+  int dropped_outlier = 0;  //!< beyond one standard deviation
+  int dropped_small = 0;    //!< in bones with fewer than min_vertices matches
+};
+
+//! \param vertex_bone #V argmax-weight bone per vertex (-1 none), Articulation::vertex_bone
+//! \param bone_count number of bones (a match's explicit bone must be below it)
+//! \param matches one view's matches
+//! InvalidInput (naming the match) for a vertex out of range, a bone that does not exist, a
+//! non-finite pixel or score, or a vertex listed twice; an empty list is InvalidInput too.
+BoneCorrespondence bone_correspondence(const std::vector<int>& vertex_bone, int bone_count,
+                                       const std::vector<VertexMatch>& matches,
+                                       const BoneCorrespondenceOptions& options = {});
+
+}  // namespace a3syn

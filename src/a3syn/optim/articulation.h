@@ -1,0 +1,109 @@
+#pragma once
+// The differentiable forward chain of a fit: FK -> LBS -> similarity, each with its
+// vector-Jacobian product, written out by hand (no autodiff framework: the chain is four
+// fixed stages and the hand-written adjoints keep one step in the tens of microseconds).
+//
+// The similarity G = [e^s R(r) | t] is folded into the per-slot skinning matrices,
+// S_s = G * world(node_s) * inverseBind_s, so a posed vertex is y_v = sum_k S_{s_vk} q_vk
+// with the per-vertex constants q_vk = w_vk [p_v; 1] precomputed once (p_v = morphed bind
+// position of the rig state). The backward pass runs the same way round: vertex adjoints
+// -> slot adjoints (per-slot sums) -> node adjoints -> bone rotations and similarity.
+#include <span>
+#include <vector>
+
+#include "a3syn/optim/parameters.h"
+#include "a3syn/rig/lbs.h"
+
+namespace a3syn {
+
+using Mat34 = Eigen::Matrix<double, 3, 4>;
+
+//! Everything about an asset that stays fixed during a fit. Bones are the skin joint nodes
+//! (rig/posed_asset.h skin_joint_nodes order).
+class Articulation {
+ public:
+  //! \param state rest state or a clip state the articulation sits on
+  Articulation(const RiggedAsset& asset, const RigState& state);
+
+  int bone_count() const { return static_cast<int>(bone_node_.size()); }
+  std::size_t vertex_count() const { return influence_begin_.size() - 1; }
+  std::size_t node_count() const { return parent_.size(); }
+
+  const std::vector<int>& bone_node() const { return bone_node_; }   //!< #B node index
+  const std::vector<int>& bone_level() const { return bone_level_; } //!< #B depth among bones, root 0
+  const std::vector<std::string>& bone_name() const { return bone_name_; }
+  const std::vector<int>& node_bone() const { return node_bone_; }   //!< #nodes bone or -1
+  //! #V bone of each vertex's largest skin weight, -1 when that influence is not a bone
+  //! (a mesh riding a plain node) or the vertex has no influence.
+  const std::vector<int>& vertex_bone() const { return vertex_bone_; }
+  const SkinningData& skinning() const { return skinning_; }
+  const std::vector<Vec3>& positions() const { return positions_; }  //!< #V morphed bind positions
+
+  // Read by the chain functions below.
+  const std::vector<int>& order() const { return order_; }
+  const std::vector<int>& parent() const { return parent_; }
+  const std::vector<Mat34>& local_fixed_left() const { return left_; }  //!< #nodes [T*R | t] part
+  const std::vector<Mat3>& local_fixed_right() const { return right_; } //!< #nodes S part
+  const std::vector<int>& slot_node() const { return skinning_.slot_node; }
+  const std::vector<Mat4>& slot_inverse_bind() const { return skinning_.slot_inverse_bind; }
+  const std::vector<int>& influence_begin() const { return influence_begin_; }  //!< #V+1 (CSR)
+  const std::vector<int>& influence_slot() const { return influence_slot_; }
+  const std::vector<Vec4>& influence_q() const { return influence_q_; }  //!< w_vk [p_v; 1]
+
+ private:
+  SkinningData skinning_;
+  std::vector<Vec3> positions_;
+  std::vector<int> order_, parent_;
+  // local(a) = left * [exp([a]) * right, 0; 0 1]: left = [M | t] with M = R (TRS) or the
+  // linear part of a raw matrix, right = diag(S) (identity for raw matrices).
+  std::vector<Mat34> left_;
+  std::vector<Mat3> right_;
+  std::vector<int> bone_node_, bone_level_, node_bone_, vertex_bone_;
+  std::vector<std::string> bone_name_;
+  std::vector<int> influence_begin_, influence_slot_;
+  std::vector<Vec4> influence_q_;
+};
+
+//! Intermediate values of one forward pass, kept for the backward pass.
+struct ChainState {
+  std::vector<Mat34> local;  //!< #nodes local matrices with the articulation
+  std::vector<Mat34> world;  //!< #nodes world matrices (top three rows), no similarity
+  std::vector<Mat34> slot;   //!< #S similarity * world(node) * inverse bind
+  Mat34 global = Mat34::Identity();         //!< [e^s R(r) | t]
+  Mat3 global_rotation = Mat3::Identity();  //!< R(r)
+  double global_scale = 1.0;                //!< e^s
+  std::vector<Vec3> y;       //!< #V posed world vertices (when requested)
+};
+
+//! FK and slot matrices for parameters p (A in bone order).
+void chain_forward_matrices(const Articulation& model, const FitParameters& p, ChainState& state);
+
+//! Posed vertices y (#V) from the slot matrices; the LBS of every vertex.
+void chain_forward_vertices(const Articulation& model, ChainState& state);
+
+//! y_v for one vertex.
+Vec3 posed_vertex(const Articulation& model, const ChainState& state, int v);
+
+//! LBS adjoint: slot_bar[s] += sum_k ybar * q_vk^T over the given vertices.
+//! \param vertices indices; \param ybar one adjoint per listed vertex
+void lbs_vjp(const Articulation& model, std::span<const int> vertices, std::span<const Vec3> ybar,
+             std::vector<Mat34>& slot_bar);
+
+//! Adjoint of one vertex, added into slot_bar.
+void lbs_vjp_vertex(const Articulation& model, int v, const Vec3& ybar, std::vector<Mat34>& slot_bar);
+
+//! Adjoint of the node world matrices (with the similarity applied) into the flat gradient:
+//! grad += d/dx of sum_n <world_bar_n, G * world_n> where world_bar_n is 3x4.
+//! Used for slot adjoints (via slot_vjp) and for joint-position losses.
+void world_vjp(const Articulation& model, const FitParameters& p, const ChainState& state,
+               std::vector<Mat34>& world_bar_with_global, VecX& grad);
+
+//! Slot adjoints -> flat gradient (FK and similarity VJPs), grad has packed_size entries
+//! and is added to.
+void slot_vjp(const Articulation& model, const FitParameters& p, const ChainState& state,
+              const std::vector<Mat34>& slot_bar, VecX& grad);
+
+//! World positions (similarity applied) of every bone's joint, #B.
+std::vector<Vec3> bone_positions(const Articulation& model, const ChainState& state);
+
+}  // namespace a3syn

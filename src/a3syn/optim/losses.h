@@ -1,0 +1,65 @@
+#pragma once
+// The loss terms of DESIGN.md 5, each a forward value plus its adjoint into the chain:
+//   L_BC  = mean over the view's bones |u_b - u*_b|^2 (pixels^2), u_b the mean projection of
+//           the bone's cluster vertices; L_MVBC = mean of L_BC over the views kept by epsilon
+//   L_RP  = mean_b alpha^level(b) |a_b|^2
+//   L_SDF = min_v psi(y_v) when every psi > 0 (pull to contact), else sum_v |min(psi(y_v), 0)|
+//           (push out); weighted by lambda_no-contact resp. lambda_pen.
+// Adjoints go to per-slot 3x4 sums (BC, SDF) or straight into the flat gradient (RP).
+#include <vector>
+
+#include "a3syn/corr/bone_correspondence.h"
+#include "a3syn/optim/articulation.h"
+#include "a3syn/optim/sdf_field.h"
+#include "a3syn/render/camera.h"
+
+namespace a3syn {
+
+//! One view of a fit: its camera and its bone clusters (corr/bone_correspondence.h).
+struct FitView {
+  Camera camera;
+  std::vector<BoneCluster> clusters;
+};
+
+//! Pixel of x in camera c and, when J is given, d pixel / d x (2x3) — project() and
+//! project_jacobian() in one pass.
+inline Vec2 project_point(const Camera& c, const Vec3& x, Eigen::Matrix<double, 2, 3>* J = nullptr) {
+  const Vec3 p = c.R * x + c.t;
+  const double iz = -1.0 / p.z();
+  const Vec2 u(c.cx + c.fx * p.x() * iz, c.cy - c.fy * p.y() * iz);
+  if (J) {
+    Eigen::Matrix<double, 2, 3> dp;
+    dp << c.fx * iz, 0, c.fx * p.x() * iz * iz, 0, -c.fy * iz, -c.fy * p.y() * iz * iz;
+    *J = dp * c.R;
+  }
+  return u;
+}
+
+//! L_BC of one view. When slot_bar is given, adds weight * dL_BC/dS to it.
+//! \param y #V posed vertices, or empty to pose only the cluster vertices here
+double bc_loss(const Articulation& model, const ChainState& state, const FitView& view, double weight,
+               std::vector<Mat34>* slot_bar);
+
+//! Bone residuals u_b - u*_b of one view (one per cluster), for reports.
+std::vector<Vec2> bc_residuals(const Articulation& model, const ChainState& state, const FitView& view);
+
+//! L_RP; when grad is given adds weight * dL_RP/dA to its articulation block.
+double rp_loss(const Articulation& model, const FitParameters& p, double alpha, double weight, VecX* grad);
+
+struct SdfLossOptions {
+  double lambda_penetration = 1000.0;  //!< push-out weight
+  double lambda_contact = 1000.0;      //!< pull-to-contact weight
+};
+
+struct SdfLossValue {
+  double value = 0.0;     //!< unweighted L_SDF
+  double weighted = 0.0;  //!< with the weight of the active branch
+  bool pulling = false;   //!< every psi > 0: the min term is active
+  int penetrating = 0;    //!< vertices with psi < 0
+};
+
+//! L_SDF over all posed vertices state.y (must hold #V points). psi is scratch (#V).
+SdfLossValue sdf_loss(const Articulation& model, const ChainState& state, const SdfField& sdf,
+                      const SdfLossOptions& options, std::vector<double>& psi, std::vector<Mat34>* slot_bar);
+
+}  // namespace a3syn

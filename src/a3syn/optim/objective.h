@@ -1,0 +1,58 @@
+#pragma once
+// The whole objective of one fit step, L = lambda_BC L_(MV)BC + lambda_RP L_RP + L_SDF, and
+// its gradient in the flat parameter vector. Owns the buffers so a step allocates nothing.
+#include <vector>
+
+#include "a3syn/optim/losses.h"
+
+namespace a3syn {
+
+//! The paper's weights (DESIGN.md 5).
+struct LossOptions {
+  double lambda_bc = 1.0;  //!< lambda_BC = lambda_MVBC
+  double lambda_rp = 100.0;
+  double alpha = 1.2;  //!< rotation penalty base, alpha^level(b)
+  SdfLossOptions sdf;
+};
+
+struct LossTerms {
+  double total = 0.0;  //!< weighted sum
+  double bc = 0.0;     //!< L_BC (one view) or L_MVBC (mean over the active views), pixels^2
+  double rp = 0.0;     //!< L_RP, radians^2
+  double sdf = 0.0;    //!< L_SDF unweighted, metres
+  bool sdf_pulling = false;
+};
+
+class FitObjective {
+ public:
+  //! \param sdf may be null (no scene term); kept by pointer, must outlive the objective
+  FitObjective(const Articulation& model, std::vector<FitView> views, const SdfField* sdf,
+               const LossOptions& options = {});
+
+  //! Terms at x; when grad is given it is resized to x and set to dL/dx.
+  LossTerms evaluate(const VecX& x, VecX* grad);
+
+  //! L_BC of every view at x (the epsilon check of stage 2).
+  std::vector<double> view_losses(const VecX& x);
+
+  //! Which views L_MVBC averages over (all by default).
+  void set_active_views(const std::vector<bool>& active);
+  const std::vector<bool>& active_views() const { return active_; }
+
+  const Articulation& model() const { return model_; }
+  const std::vector<FitView>& views() const { return views_; }
+  const ChainState& state() const { return state_; }
+  const LossOptions& options() const { return options_; }
+
+ private:
+  const Articulation& model_;
+  std::vector<FitView> views_;
+  std::vector<bool> active_;
+  const SdfField* sdf_;
+  LossOptions options_;
+  ChainState state_;
+  std::vector<Mat34> slot_bar_;
+  std::vector<double> psi_;
+};
+
+}  // namespace a3syn

@@ -1,0 +1,68 @@
+#pragma once
+// What the fit needs from a scene: a signed distance psi (positive outside, metres) and its
+// gradient at points. The scene module's SceneSdf plugs in through a small adapter; tests use
+// the analytic fields below, the speed bench the dense grid.
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "a3syn/core/math.h"
+
+namespace a3syn {
+
+class SdfField {
+ public:
+  virtual ~SdfField() = default;
+  //! psi at every point (values.size() == points.size()).
+  virtual void values(std::span<const Vec3> points, std::span<double> values) const = 0;
+  //! psi at x and d psi / d x.
+  virtual double value_and_gradient(const Vec3& x, Vec3& gradient) const = 0;
+};
+
+//! Any callable f(x, gradient*) -> psi (gradient may be null) as a field.
+class FunctionSdf : public SdfField {
+ public:
+  using Fn = std::function<double(const Vec3&, Vec3*)>;
+  explicit FunctionSdf(Fn f) : f_(std::move(f)) {}
+  void values(std::span<const Vec3> points, std::span<double> values) const override;
+  double value_and_gradient(const Vec3& x, Vec3& gradient) const override { return f_(x, &gradient); }
+
+ private:
+  Fn f_;
+};
+
+//! Half space: psi = n . x - offset (n normalised), e.g. a floor at height h: n = +Y, offset h.
+class PlaneSdf : public SdfField {
+ public:
+  PlaneSdf(const Vec3& normal, double offset) : n_(normal.normalized()), d_(offset) {}
+  void values(std::span<const Vec3> points, std::span<double> values) const override;
+  double value_and_gradient(const Vec3& x, Vec3& gradient) const override {
+    gradient = n_;
+    return n_.dot(x) - d_;
+  }
+
+ private:
+  Vec3 n_;
+  double d_;
+};
+
+//! Dense n^3 grid of samples over a box, trilinear between them; outside the box the value is
+//! clamped to the nearest boundary sample plus the distance to the box (gradient of the
+//! clamped interpolant plus the outward direction).
+class GridSdf : public SdfField {
+ public:
+  //! Samples `field` at the n^3 grid nodes spanning [lo, hi]; InvalidInput for n < 2 or an
+  //! empty box.
+  GridSdf(const SdfField& field, const Vec3& lo, const Vec3& hi, int n);
+  void values(std::span<const Vec3> points, std::span<double> values) const override;
+  double value_and_gradient(const Vec3& x, Vec3& gradient) const override;
+  int resolution() const { return n_; }
+
+ private:
+  double eval(const Vec3& x, Vec3* gradient) const;
+  Vec3 lo_, hi_, inv_cell_;
+  int n_;
+  std::vector<double> v_;  //!< n^3, x fastest
+};
+
+}  // namespace a3syn
