@@ -1,7 +1,156 @@
+// `a3syn bench speed fit`: time one fitting step. `a3syn bench fit`: the recovery report
+// (exact targets, 200 + 100 steps, joint error per asset).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "a3syn/asset/load.h"
+#include "a3syn/core/errors.h"
+#include "a3syn/core/file_io.h"
+#include "a3syn/optim/recovery.h"
+#include "a3syn/optim/step_benchmark.h"
 #include "commands.h"
 
 namespace a3syn::cli {
 
-void register_bench_speed_fit(CLI::App& /*speed*/) {}
+namespace {
+
+struct SpeedArgs {
+  std::string object;
+  int iterations = 1000;
+  double visible_fraction = 0.5;
+  int sdf_resolution = 64;
+};
+
+void run_speed(const SpeedArgs& a) {
+  if (a.iterations < 1) throw InvalidInput("--iterations must be at least 1");
+  const RiggedAsset asset = load_asset(a.object);
+  StepBenchmark bench(asset, a.visible_fraction, a.sdf_resolution);
+  const bool quiet = common_flags().quiet;
+  if (!quiet)
+    std::printf("object %s: %d vertices, %d bones, %d visible vertices in %d bone clusters, %d below the floor, SDF %d^3\n",
+                a.object.c_str(), bench.vertex_count(), bench.bone_count(), bench.visible_count(), bench.cluster_count(),
+                bench.penetrating(), a.sdf_resolution);
+  for (int i = 0; i < std::min(a.iterations, 20); ++i) bench.step();  // warm caches
+  double loss = 0.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < a.iterations; ++i) loss = bench.step();
+  const auto t1 = std::chrono::steady_clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(t1 - t0).count() / a.iterations;
+  if (!quiet) std::printf("iterations %d, last loss %.6g\n", a.iterations, loss);
+  std::printf("ms_per_iteration %.6f\n", ms);
+}
+
+struct RecoveryArgs {
+  std::vector<std::string> objects;
+  std::string clip;
+  double time = -1;
+  unsigned seed = 1;
+  int views = 4;
+  double outliers = 0.0;
+  int mirrored = -1;
+  bool no_rp = false;
+  bool facing = false;
+  std::string json;
+};
+
+void run_recovery_report(const RecoveryArgs& a) {
+  nlohmann::json report = nlohmann::json::array();
+  std::printf("%-16s %6s %6s %8s %8s %8s %8s  %s\n", "asset", "bones", "vis0", "init%", "1view%", "final%", "leaf_deg",
+              "view L_BC at stage-2 start (kept?)");
+  for (const std::string& path : a.objects) {
+    const RiggedAsset asset = load_asset(path);
+    RecoveryOptions o;
+    o.clip = a.clip;
+    o.time = a.time;
+    o.seed = a.seed;
+    o.views = a.views;
+    o.outlier_fraction = a.outliers;
+    o.mirrored_view = a.mirrored;
+    o.use_rasterizer = !a.facing;
+    if (a.no_rp) o.fit.loss.lambda_rp = 0.0;
+    const RecoveryResult r = run_recovery(asset, o);
+    // Leaf bones: no bone child. Their mean final angle shows what the penalty does.
+    std::vector<bool> has_child(r.bone_level.size(), false);
+    const RigState rest = rest_state(asset);
+    const Articulation model(asset, rest);
+    for (int b = 0; b < model.bone_count(); ++b)
+      for (int p = asset.nodes[model.bone_node()[b]].parent; p >= 0; p = asset.nodes[p].parent)
+        if (model.node_bone()[p] >= 0) {
+          has_child[model.node_bone()[p]] = true;
+          break;
+        }
+    double leaf = 0.0;
+    int leaves = 0;
+    for (std::size_t b = 0; b < has_child.size(); ++b)
+      if (!has_child[b]) {
+        leaf += r.final_angle_deg[b];
+        ++leaves;
+      }
+    leaf = leaves ? leaf / leaves : 0.0;
+    std::string views;
+    for (std::size_t c = 0; c < r.view_loss.size(); ++c) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, " %.1f%s", r.view_loss[c], r.view_kept[c] ? "" : "(dropped)");
+      views += buf;
+    }
+    const std::string name = std::filesystem::path(path).stem().string();
+    std::printf("%-16s %6zu %6d %8.3f %8.3f %8.3f %8.2f %s%s\n", name.c_str(), r.final_angle_deg.size(),
+                r.visible_vertices, 100 * r.initial_error, 100 * r.stage1_error, 100 * r.final_error, leaf, views.c_str(),
+                r.stage2.diverged ? "  DIVERGED" : "");
+    std::fflush(stdout);
+    report.push_back({{"asset", name},
+                      {"bones", r.final_angle_deg.size()},
+                      {"body_length", r.body_length},
+                      {"initial_error", r.initial_error},
+                      {"single_view_error", r.stage1_error},
+                      {"final_error", r.final_error},
+                      {"mean_leaf_angle_deg", leaf},
+                      {"view_loss", r.view_loss},
+                      {"view_kept", r.view_kept},
+                      {"final_angle_deg", r.final_angle_deg},
+                      {"target_angle_deg", r.target_angle_deg},
+                      {"stage2_final_bc", r.stage2.terms.bc},
+                      {"stage2_final_rp", r.stage2.terms.rp}});
+  }
+  if (!a.json.empty()) write_json_file(a.json, report);
+}
+
+}  // namespace
+
+void register_bench_speed_fit(CLI::App& speed) {
+  auto args = std::make_shared<SpeedArgs>();
+  CLI::App* cmd = speed.add_subcommand(
+      "fit", "time one single-view fitting step (LBS, projection, L_BC, L_RP, L_SDF, all gradients, Adam)");
+  cmd->add_option("--object", args->object, "rigged asset (.glb/.gltf/...)")->required();
+  cmd->add_option("--iterations", args->iterations, "timed steps")->capture_default_str();
+  cmd->add_option("--visible-fraction", args->visible_fraction, "share of vertices with targets")->capture_default_str();
+  cmd->add_option("--sdf-resolution", args->sdf_resolution, "SDF grid size per axis")->capture_default_str();
+  cmd->callback([args] { run_speed(*args); });
+
+  // `a3syn bench fit` beside `a3syn bench speed`.
+  CLI::App* bench = speed.get_parent();
+  auto rec = std::make_shared<RecoveryArgs>();
+  CLI::App* rcmd = bench->add_subcommand(
+      "fit", "recovery with exact targets: clip pose under a random similarity, fit from rest with a yaw error, "
+             "200 steps in one view + 100 in all views; prints the mean joint error in % of the body length");
+  rcmd->add_option("--object", rec->objects, "rigged assets (one or more)")->required();
+  rcmd->add_option("--clip", rec->clip, "target clip (default: the first)");
+  rcmd->add_option("--time", rec->time, "clip time (default: 40% of the clip)");
+  rcmd->add_option("--seed", rec->seed, "target similarity and cameras")->capture_default_str();
+  rcmd->add_option("--views", rec->views, "stage-2 views")->capture_default_str();
+  rcmd->add_option("--outliers", rec->outliers, "fraction of matches moved to random pixels")->capture_default_str();
+  rcmd->add_option("--mirror-view", rec->mirrored, "mirror this view's targets head-to-tail");
+  rcmd->add_flag("--no-rp", rec->no_rp, "drop the rotation penalty (lambda_RP = 0)");
+  rcmd->add_flag("--facing", rec->facing, "visibility by normals instead of the z-buffer");
+  rcmd->add_option("--json", rec->json, "write the numbers to this file");
+  rcmd->callback([rec] { run_recovery_report(*rec); });
+}
 
 }  // namespace a3syn::cli

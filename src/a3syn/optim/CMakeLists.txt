@@ -8,6 +8,10 @@ add_library(a3syn_optim
   adam.cpp
   fit.cpp
   synthetic_targets.cpp
+  recovery.cpp
+  step_benchmark.cpp
+  targets_io.cpp
+  convergence_plot.cpp
 )
 target_link_libraries(a3syn_optim
   PUBLIC a3syn_rig a3syn_render a3syn_corr

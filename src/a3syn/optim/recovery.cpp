@@ -1,0 +1,155 @@
+#include "a3syn/optim/recovery.h"
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "a3syn/core/errors.h"
+#include "a3syn/optim/synthetic_targets.h"
+#include "a3syn/render/rasterizer.h"
+#include "a3syn/rig/clip_sampling.h"
+#include "a3syn/rig/forward_kinematics.h"
+
+namespace a3syn {
+
+std::vector<int> visible_vertices(const Camera& camera, const std::vector<Vec3>& vertices,
+                                  const std::vector<Vec3i>& triangles, double tolerance) {
+  TriangleMesh mesh;
+  mesh.vertices = vertices;
+  mesh.triangles = triangles;
+  mesh.triangle_material.assign(triangles.size(), -1);
+  const RasterBuffers rb = rasterize({&mesh}, camera);
+  std::vector<int> out;
+  for (std::size_t v = 0; v < vertices.size(); ++v) {
+    double depth = 0.0;
+    const Vec2 u = project(camera, vertices[v], &depth);
+    if (!(depth > camera.near)) continue;
+    const int x = static_cast<int>(std::floor(u.x())), y = static_cast<int>(std::floor(u.y()));
+    if (x < 0 || y < 0 || x >= camera.width || y >= camera.height) continue;
+    // The nearest surface over the pixel's neighbourhood: a vertex sits on triangle corners,
+    // where the pixel centre may fall just beside its own triangles.
+    float nearest = rb.depth[rb.index(x, y)];
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int xx = x + dx, yy = y + dy;
+        if (xx < 0 || yy < 0 || xx >= camera.width || yy >= camera.height) continue;
+        const float d = rb.depth[rb.index(xx, yy)];
+        if (std::isfinite(d)) nearest = std::isfinite(nearest) ? std::min(nearest, d) : d;
+      }
+    if (std::isfinite(nearest) && depth <= nearest + tolerance) out.push_back(static_cast<int>(v));
+  }
+  return out;
+}
+
+namespace {
+
+double mean_joint_error(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += (a[i] - b[i]).norm();
+  return a.empty() ? 0.0 : s / static_cast<double>(a.size());
+}
+
+}  // namespace
+
+RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) {
+  if (asset.skins.empty()) throw InvalidInput(asset.source.string() + ": the asset has no skin to fit");
+  if (asset.clips.empty()) throw InvalidInput(asset.source.string() + ": the asset has no clip to take a target pose from");
+  const Clip* clip = &asset.clips.front();
+  if (!o.clip.empty()) {
+    const int c = asset.find_clip(o.clip);
+    if (c < 0) throw InvalidInput(asset.source.string() + ": no clip named " + o.clip);
+    clip = &asset.clips[c];
+  }
+  const double t = o.time >= 0 ? o.time : 0.4 * clip->duration;
+  const RigState rest = rest_state(asset);
+  const RigState target_state = sample_clip(asset, *clip, t);
+  const Articulation model(asset, rest);
+  const Articulation target_model(asset, target_state);
+  const int B = model.bone_count();
+  const auto& tris = model.skinning().triangles;
+
+  // Native size of the rest pose; the target similarity scales it to about one metre.
+  ChainState st;
+  chain_forward_matrices(model, rest_parameters(B, Similarity{}), st);
+  chain_forward_vertices(model, st);
+  Vec3 lo = st.y[0], hi = st.y[0];
+  for (const Vec3& y : st.y) {
+    lo = lo.cwiseMin(y);
+    hi = hi.cwiseMax(y);
+  }
+  const double native = (hi - lo).maxCoeff();
+  std::mt19937 rng(o.seed);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  const double scale = (0.8 + 0.4 * uni(rng)) / native;
+  const double yaw = 360.0 * uni(rng);
+  const Vec3 trans(uni(rng) - 0.5, 0.2 * uni(rng), uni(rng) - 0.5);
+  const Similarity target_T = Similarity::from_yaw(scale, yaw, trans);
+
+  RecoveryResult res;
+  res.body_length = native * scale;
+  res.bone_level = model.bone_level();
+  // Target: clip state, no extra articulation, under target_T.
+  ChainState tst;
+  chain_forward_matrices(target_model, rest_parameters(B, target_T), tst);
+  chain_forward_vertices(target_model, tst);
+  const std::vector<Vec3> target_joints = bone_positions(target_model, tst);
+  for (int b = 0; b < B; ++b) {
+    const int n = model.bone_node()[b];
+    const Quat rel = rest.locals[n].rotation.normalized().conjugate() * target_state.locals[n].rotation.normalized();
+    res.target_angle_deg.push_back(Eigen::AngleAxisd(rel).angle() * 180.0 / std::numbers::pi);
+  }
+
+  // Cameras on a ring around the target, 25 degrees up, filling about half the image.
+  Vec3 tlo = tst.y[0], thi = tst.y[0];
+  for (const Vec3& y : tst.y) {
+    tlo = tlo.cwiseMin(y);
+    thi = thi.cwiseMax(y);
+  }
+  const Vec3 center = 0.5 * (tlo + thi);
+  const double fov = 40.0;
+  const double distance = 1.25 * (thi - tlo).norm() / std::tan(0.5 * fov * std::numbers::pi / 180.0);
+  const double ring0 = 360.0 * uni(rng);
+  std::vector<FitView> views;
+  for (int c = 0; c < o.views; ++c) {
+    FitView view;
+    view.camera = orbit_camera(center, distance, ring0 + 360.0 * c / o.views, 25.0, o.image_size, o.image_size, fov);
+    const std::vector<int> vis = o.use_rasterizer ? visible_vertices(view.camera, tst.y, tris, 0.01 * res.body_length)
+                                                  : facing_vertices(view.camera, tst.y, tris);
+    if (c == 0) res.visible_vertices = static_cast<int>(vis.size());
+    std::vector<VertexMatch> matches = exact_matches(view.camera, tst.y, vis);
+    if (c == o.mirrored_view) {
+      // Head-to-tail: mirror the pixels about the vertical line through their centroid.
+      double mu = 0.0;
+      for (const VertexMatch& m : matches) mu += m.pixel.x();
+      mu /= static_cast<double>(std::max<std::size_t>(matches.size(), 1));
+      for (VertexMatch& m : matches) m.pixel.x() = 2 * mu - m.pixel.x();
+    }
+    if (o.outlier_fraction > 0.0)
+      for (VertexMatch& m : matches)
+        if (uni(rng) < o.outlier_fraction) m.pixel = Vec2(uni(rng) * o.image_size, uni(rng) * o.image_size);
+    view.clusters = bone_correspondence(model.vertex_bone(), B, matches, o.correspondence).clusters;
+    views.push_back(std::move(view));
+  }
+
+  const FitParameters initial = rest_parameters(B, Similarity::from_yaw(scale, yaw + o.yaw_error_deg, trans));
+  auto joint_error = [&](const FitParameters& p) {
+    ChainState s;
+    chain_forward_matrices(model, p, s);
+    return mean_joint_error(bone_positions(model, s), target_joints) / res.body_length;
+  };
+  res.initial_error = joint_error(initial);
+  FitOptions f1 = o.fit;
+  f1.steps = o.stage1_steps;
+  res.stage1 = fit(model, {views[0]}, nullptr, initial, f1);
+  res.stage1_error = joint_error(res.stage1.parameters);
+  FitOptions f2 = o.fit;
+  f2.steps = o.stage2_steps;
+  res.stage2 = fit(model, views, nullptr, res.stage1.parameters, f2);
+  res.view_loss = res.stage2.view_loss;
+  res.view_kept = res.stage2.view_kept;
+  res.final_error = joint_error(res.stage2.parameters);
+  for (int b = 0; b < B; ++b) res.final_angle_deg.push_back(res.stage2.parameters.A[b].norm() * 180.0 / std::numbers::pi);
+  return res;
+}
+
+}  // namespace a3syn

@@ -1,0 +1,51 @@
+#pragma once
+// The recovery experiment of the fitting issue: a known target pose (a clip pose under a
+// similarity), exact targets in a few views, a fit from the rest pose with a yaw error, and
+// the joint position error of the result. Tests, the speed bench and `a3syn bench fit`
+// share it; nothing here reads the target while fitting except through the view targets.
+#include <string>
+#include <vector>
+
+#include "a3syn/optim/fit.h"
+
+namespace a3syn {
+
+struct RecoveryOptions {
+  std::string clip;          //!< clip name; empty = the first clip
+  double time = -1.0;        //!< clip time; < 0 = 40% of the clip
+  unsigned seed = 1;         //!< target similarity and camera ring offset
+  double yaw_error_deg = 20.0;
+  int views = 4;             //!< stage-2 views; stage 1 uses the first
+  int stage1_steps = 200;
+  int stage2_steps = 100;
+  double outlier_fraction = 0.0;  //!< matches moved to random pixels in every view
+  int mirrored_view = -1;         //!< this view's targets mirrored head-to-tail (-1 none)
+  bool use_rasterizer = true;     //!< z-buffer visibility (else normal facing)
+  FitOptions fit;                 //!< steps are taken from the stage counts above
+  BoneCorrespondenceOptions correspondence;
+  int image_size = 512;
+};
+
+struct RecoveryResult {
+  double body_length = 0.0;        //!< largest extent of the rest-pose box, target scale
+  double stage1_error = 0.0;       //!< mean joint error / body length after stage 1 (one view)
+  double final_error = 0.0;        //!< after stage 2
+  double initial_error = 0.0;      //!< at the start
+  std::vector<double> view_loss;   //!< stage-2 L_BC per view at its start
+  std::vector<bool> view_kept;
+  std::vector<double> final_angle_deg;  //!< #B |a_b| of the result
+  std::vector<double> target_angle_deg; //!< #B angle of the clip's rotation relative to rest
+  std::vector<int> bone_level;
+  int visible_vertices = 0;        //!< in view 0
+  FitResult stage1, stage2;
+};
+
+//! \param asset must have skins and at least one clip (InvalidInput otherwise)
+RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& options);
+
+//! Vertices of `mesh` (vertices, triangles) that the camera sees: in the image and not
+//! hidden, by a z-buffer of the mesh itself (depth within tolerance of the nearest surface).
+std::vector<int> visible_vertices(const Camera& camera, const std::vector<Vec3>& vertices,
+                                  const std::vector<Vec3i>& triangles, double tolerance);
+
+}  // namespace a3syn

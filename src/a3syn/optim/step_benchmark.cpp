@@ -1,0 +1,70 @@
+#include "a3syn/optim/step_benchmark.h"
+
+#include <cmath>
+#include <random>
+
+#include "a3syn/core/errors.h"
+#include "a3syn/optim/synthetic_targets.h"
+
+namespace a3syn {
+
+StepBenchmark::StepBenchmark(const RiggedAsset& asset, double visible_fraction, int sdf_resolution) {
+  if (!(visible_fraction > 0.0 && visible_fraction <= 1.0)) throw InvalidInput("visible fraction must be in (0, 1]");
+  model_ = std::make_unique<Articulation>(asset, rest_state(asset));
+  const int B = model_->bone_count();
+  if (B == 0) throw InvalidInput(asset.source.string() + ": the asset has no skin joints to fit");
+  // Rest pose scaled to about a metre.
+  ChainState st;
+  chain_forward_matrices(*model_, rest_parameters(B, Similarity{}), st);
+  chain_forward_vertices(*model_, st);
+  Vec3 lo = st.y[0], hi = st.y[0];
+  for (const Vec3& y : st.y) {
+    lo = lo.cwiseMin(y);
+    hi = hi.cwiseMax(y);
+  }
+  const double scale = 1.0 / (hi - lo).maxCoeff();
+  const Similarity T = Similarity::from_yaw(scale, 30.0, Vec3::Zero());
+  // Targets: a perturbed pose's exact projections, so every term has a gradient.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  FitParameters target = rest_parameters(B, T);
+  for (Vec3& a : target.A) a = Vec3(u(rng), u(rng), u(rng));
+  chain_forward_matrices(*model_, target, st);
+  chain_forward_vertices(*model_, st);
+  lo = hi = st.y[0];
+  for (const Vec3& y : st.y) {
+    lo = lo.cwiseMin(y);
+    hi = hi.cwiseMax(y);
+  }
+  const Vec3 center = 0.5 * (lo + hi);
+  FitView view;
+  view.camera = orbit_camera(center, 3.0 * (hi - lo).norm(), 60.0, 25.0);
+  const int stride = std::max(1, static_cast<int>(std::lround(1.0 / visible_fraction)));
+  std::vector<int> vis;
+  for (int v = 0; v < vertex_count(); v += stride) vis.push_back(v);
+  visible_ = static_cast<int>(vis.size());
+  BoneCorrespondenceOptions co;
+  co.std_factor = 1e9;  // keep every listed vertex: the step cost is per visible vertex
+  view.clusters = bone_correspondence(model_->vertex_bone(), B, exact_matches(view.camera, st.y, vis), co).clusters;
+  clusters_ = static_cast<int>(view.clusters.size());
+  // A floor through the lowest 2% of the object's height.
+  const double floor = lo.y() + 0.02 * (hi.y() - lo.y());
+  const PlaneSdf plane(Vec3::UnitY(), floor);
+  const Vec3 pad = Vec3::Constant(0.25 * (hi - lo).norm());
+  sdf_ = std::make_unique<GridSdf>(plane, lo - pad, hi + pad, sdf_resolution);
+  objective_ = std::make_unique<FitObjective>(*model_, std::vector<FitView>{view}, sdf_.get());
+  x_ = pack(rest_parameters(B, T));
+  grad_.resize(x_.size());
+  adam_ = std::make_unique<Adam>(static_cast<int>(x_.size()), parameter_groups(B));
+  std::vector<double> psi(st.y.size());
+  sdf_->values(st.y, psi);
+  for (double p : psi) penetrating_ += p < 0 ? 1 : 0;
+}
+
+double StepBenchmark::step() {
+  const LossTerms t = objective_->evaluate(x_, &grad_);
+  adam_->step(x_, grad_);
+  return t.total;
+}
+
+}  // namespace a3syn
