@@ -1,8 +1,10 @@
 // `a3syn bench speed fit`: time one fitting step. `a3syn bench fit`: the recovery report
 // (exact targets, 200 + 100 steps, joint error per asset).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <numeric>
 #include <string>
@@ -21,6 +23,12 @@ namespace a3syn::cli {
 
 namespace {
 
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
 struct SpeedArgs {
   std::string object;
   int iterations = 1000;
@@ -38,12 +46,30 @@ void run_speed(const SpeedArgs& a) {
                 a.object.c_str(), bench.vertex_count(), bench.bone_count(), bench.visible_count(), bench.cluster_count(),
                 bench.penetrating(), a.sdf_resolution);
   for (int i = 0; i < std::min(a.iterations, 20); ++i) bench.step();  // warm caches
+  // Ten batches; the machine is shared, so the best batch is the step's cost and the median
+  // shows how much the neighbours took.
+  const int batches = std::min(10, a.iterations);
+  const int per = a.iterations / batches;
+  std::vector<double> batch_ms, batch_cpu_ms;
   double loss = 0.0;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < a.iterations; ++i) loss = bench.step();
-  const auto t1 = std::chrono::steady_clock::now();
-  const double ms = std::chrono::duration<double, std::milli>(t1 - t0).count() / a.iterations;
-  if (!quiet) std::printf("iterations %d, last loss %.6g\n", a.iterations, loss);
+  for (int b = 0; b < batches; ++b) {
+    const double c0 = thread_cpu_ms();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < per; ++i) loss = bench.step();
+    const auto t1 = std::chrono::steady_clock::now();
+    batch_cpu_ms.push_back((thread_cpu_ms() - c0) / per);
+    batch_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count() / per);
+  }
+  std::sort(batch_ms.begin(), batch_ms.end());
+  std::sort(batch_cpu_ms.begin(), batch_cpu_ms.end());
+  // The step runs on one thread. On a shared machine the wall clock also counts the time other
+  // processes hold the core, so the figure is the thread's CPU time (median batch).
+  const double ms = batch_cpu_ms[batch_cpu_ms.size() / 2];
+  if (!quiet)
+    std::printf("iterations %d in %d batches, last loss %.6g; wall ms per step: median %.6f, best %.6f; "
+                "thread CPU ms per step: median %.6f, best %.6f\n",
+                per * batches, batches, loss, batch_ms[batch_ms.size() / 2], batch_ms.front(), ms,
+                batch_cpu_ms.front());
   std::printf("ms_per_iteration %.6f\n", ms);
 }
 

@@ -1,6 +1,7 @@
 // Every gradient of the fit against central finite differences (double precision).
 #include <gtest/gtest.h>
 
+#include "a3syn/optim/adam.h"
 #include "a3syn/optim/losses.h"
 #include "a3syn/optim/objective.h"
 #include "a3syn/optim/rotation_gradient.h"
@@ -257,6 +258,46 @@ TEST_F(LossFixture, WholeStepMultiViewWithSdf) {
     // The multi-view term is the mean of the per-view terms.
     const auto per_view = obj.view_losses(x);
     EXPECT_NEAR(t.bc, 0.5 * (per_view[0] + per_view[1]), 1e-9 * t.bc);
+  }
+}
+
+}  // namespace
+}  // namespace a3syn
+
+namespace a3syn {
+namespace {
+
+TEST_F(LossFixture, SdfCullingGivesTheSameLossAndGradient) {
+  // A grid floor just under the lowest vertex (pull to contact) or through the legs (push
+  // out); the culled and the plain objective walk the same Adam path.
+  ChainState st;
+  chain_forward_matrices(model, p, st);
+  chain_forward_vertices(model, st);
+  double low = 1e9;
+  for (const Vec3& y : st.y) low = std::min(low, y.y());
+  for (double offset : {low - 0.02, low + 0.05}) {
+  const PlaneSdf plane(Vec3::UnitY(), offset);
+  const GridSdf grid(plane, Vec3(-2, -1, -2), Vec3(2, 3, 2), 32);
+  EXPECT_GE(grid.lipschitz(), 1.0);
+  EXPECT_LT(grid.lipschitz(), 2.0 + 1e-9);
+  FitObjective culled(model, views, &grid), plain(model, views, &grid);
+  plain.set_sdf_culling(false);
+  LearningRates small;
+  small.articulation = small.translation = small.rotation = 1e-3;
+  Adam adam(packed_size(model.bone_count()), parameter_groups(model.bone_count(), small));
+  VecX x = pack(p), g1, g2;
+  std::size_t lookups = 0, total = 0;
+  for (int step = 0; step < 60; ++step) {
+    const LossTerms a = culled.evaluate(x, &g1);
+    const LossTerms b = plain.evaluate(x, &g2);
+    ASSERT_NEAR(a.sdf, b.sdf, 1e-12 * std::max(1.0, std::abs(b.sdf))) << "step " << step;  // posed in a different summation order
+    ASSERT_EQ(a.sdf_pulling, b.sdf_pulling);
+    ASSERT_LT((g1 - g2).norm(), 1e-12 * std::max(1.0, g2.norm())) << "step " << step;
+    lookups += culled.sdf_lookups();
+    total += plain.sdf_lookups();
+    adam.step(x, g1);
+  }
+  EXPECT_LT(lookups, total / 2) << "offset " << offset;  // most vertices were skipped
   }
 }
 

@@ -128,7 +128,30 @@ Vec3 posed_vertex(const Articulation& m, const ChainState& st, int v) {
 void chain_forward_vertices(const Articulation& m, ChainState& st) {
   const std::size_t nv = m.vertex_count();
   st.y.resize(nv);
-  for (std::size_t v = 0; v < nv; ++v) st.y[v] = posed_vertex(m, st, static_cast<int>(v));
+  const int* begin = m.influence_begin().data();
+  const int* slot = m.influence_slot().data();
+  const double* q = m.influence_q().data()->data();
+  const Mat34* S = st.slot.data();
+  const Vec3* rest = m.positions().data();
+  Vec3* y = st.y.data();
+  for (std::size_t v = 0; v < nv; ++v) {
+    const int b = begin[v], e = begin[v + 1];
+    if (b == e) {
+      y[v] = rest[v];
+      continue;
+    }
+    // Plain scalar sums over the column-major 3x4 slot matrices: the compiler keeps the three
+    // accumulators in registers across the influences.
+    double y0 = 0, y1 = 0, y2 = 0;
+    for (int k = b; k < e; ++k) {
+      const double* M = S[slot[k]].data();
+      const double* qk = q + 4 * k;
+      y0 += M[0] * qk[0] + M[3] * qk[1] + M[6] * qk[2] + M[9] * qk[3];
+      y1 += M[1] * qk[0] + M[4] * qk[1] + M[7] * qk[2] + M[10] * qk[3];
+      y2 += M[2] * qk[0] + M[5] * qk[1] + M[8] * qk[2] + M[11] * qk[3];
+    }
+    y[v] = Vec3(y0, y1, y2);
+  }
 }
 
 void lbs_vjp_vertex(const Articulation& m, int v, const Vec3& ybar, std::vector<Mat34>& slot_bar) {

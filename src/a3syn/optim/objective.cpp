@@ -1,5 +1,6 @@
 #include "a3syn/optim/objective.h"
 
+#include <limits>
 #include <string>
 
 #include "a3syn/core/errors.h"
@@ -18,6 +19,145 @@ FitObjective::FitObjective(const Articulation& model, std::vector<FitView> views
         if (v < 0 || v >= static_cast<int>(model.vertex_count()))
           throw InvalidInput("view " + std::to_string(c) + ": vertex " + std::to_string(v) + " out of range");
     }
+  for (const FitView& v : views_) {
+    FlatView f;
+    f.cluster_begin.push_back(0);
+    for (const BoneCluster& cl : v.clusters) {
+      f.vertex.insert(f.vertex.end(), cl.vertices.begin(), cl.vertices.end());
+      f.cluster_begin.push_back(static_cast<int>(f.vertex.size()));
+      f.target.push_back(cl.target);
+    }
+    flat_.push_back(std::move(f));
+  }
+  culling_ = sdf_ && std::isfinite(sdf_->lipschitz());
+  for (const Vec4& q : model.influence_q()) q_norm_.push_back(q.norm());
+}
+
+SdfLossValue FitObjective::sdf_term(std::vector<Mat34>* slot_bar) {
+  const SdfField& sdf = *sdf_;
+  const SdfLossOptions& o = options_.sdf;
+  const std::size_t nv = model_.vertex_count();
+  const std::size_t ns = state_.slot.size();
+  const double L = sdf.lipschitz();
+  const int* ib = model_.influence_begin().data();
+  const int* slot = model_.influence_slot().data();
+  exact_.clear();
+  bool full = !have_reference_;
+  if (!full) {
+    slot_change_.resize(ns);
+    for (std::size_t s = 0; s < ns; ++s) slot_change_[s] = L * (state_.slot[s] - reference_slot_[s]).norm();
+    // Upper bound of the minimum, then every vertex whose lower bound reaches below it or 0.
+    std::vector<double>& bound = psi_;
+    bound.resize(nv);
+    double upper = std::numeric_limits<double>::infinity();
+    for (std::size_t v = 0; v < nv; ++v) {
+      double d = 0.0;
+      for (int k = ib[v]; k < ib[v + 1]; ++k) d += slot_change_[slot[k]] * q_norm_[k];
+      // A little slack for rounding in the bound itself.
+      d = d * (1.0 + 1e-9) + 1e-12;
+      bound[v] = d;
+      upper = std::min(upper, reference_psi_[v] + d);
+    }
+    const double threshold = std::max(upper, 0.0);
+    for (std::size_t v = 0; v < nv; ++v)
+      if (reference_psi_[v] - bound[v] <= threshold) exact_.push_back(static_cast<int>(v));
+    full = exact_.size() * 4 > nv;
+  }
+  if (full) {
+    exact_.resize(nv);
+    for (std::size_t v = 0; v < nv; ++v) exact_[v] = static_cast<int>(v);
+  }
+  exact_y_.resize(exact_.size());
+  for (std::size_t i = 0; i < exact_.size(); ++i) exact_y_[i] = posed_vertex(model_, state_, exact_[i]);
+  exact_psi_.resize(exact_.size());
+  sdf.values(exact_y_, exact_psi_);
+  sdf_lookups_ = exact_.size();
+  if (full) {
+    reference_slot_ = state_.slot;
+    reference_psi_ = exact_psi_;
+    have_reference_ = true;
+  }
+  SdfLossValue out;
+  if (exact_.empty()) return out;  // no vertices
+  std::size_t argmin = 0;
+  double penetration = 0.0;
+  for (std::size_t i = 0; i < exact_.size(); ++i) {
+    // Ties go to the lowest vertex index, as in sdf_loss over all vertices.
+    if (exact_psi_[i] < exact_psi_[argmin]) argmin = i;
+    if (exact_psi_[i] < 0.0) {
+      penetration -= exact_psi_[i];
+      ++out.penetrating;
+    }
+  }
+  out.pulling = exact_psi_[argmin] > 0.0;
+  if (out.pulling) {
+    out.value = exact_psi_[argmin];
+    out.weighted = o.lambda_contact * out.value;
+    if (slot_bar) {
+      Vec3 g;
+      sdf.value_and_gradient(exact_y_[argmin], g);
+      lbs_vjp_vertex(model_, exact_[argmin], o.lambda_contact * g, *slot_bar);
+    }
+    return out;
+  }
+  out.value = penetration;
+  out.weighted = o.lambda_penetration * penetration;
+  if (slot_bar)
+    for (std::size_t i = 0; i < exact_.size(); ++i) {
+      if (!(exact_psi_[i] < 0.0)) continue;
+      Vec3 g;
+      sdf.value_and_gradient(exact_y_[i], g);
+      lbs_vjp_vertex(model_, exact_[i], -o.lambda_penetration * g, *slot_bar);
+    }
+  return out;
+}
+
+double FitObjective::bc_term(std::size_t c, double weight, std::vector<Mat34>* slot_bar) {
+  const FlatView& f = flat_[c];
+  const Camera& cam = views_[c].camera;
+  const std::size_t nc = f.target.size();
+  if (nc == 0) return 0.0;
+  projected_.resize(f.vertex.size());
+  const bool posed = !state_.y.empty();
+  const Mat3 R = cam.R;
+  const Vec3 t = cam.t;
+  double loss = 0.0;
+  if (slot_bar) slot_bar_camera_.assign(state_.slot.size(), Mat34::Zero());
+  const int* slot = model_.influence_slot().data();
+  const Vec4* q = model_.influence_q().data();
+  const int* ib = model_.influence_begin().data();
+  for (std::size_t b = 0; b < nc; ++b) {
+    const int e0 = f.cluster_begin[b], e1 = f.cluster_begin[b + 1];
+    double sa = 0.0, sb = 0.0;
+    for (int e = e0; e < e1; ++e) {
+      const int v = f.vertex[e];
+      const Vec3 y = posed ? state_.y[v] : posed_vertex(model_, state_, v);
+      const Vec3 p = R * y + t;
+      const double iz = -1.0 / p.z();
+      const double a = p.x() * iz, bb = p.y() * iz;
+      projected_[e] = Vec3(a, bb, iz);
+      sa += a;
+      sb += bb;
+    }
+    const double inv_n = 1.0 / (e1 - e0);
+    const Vec2 r(cam.cx + cam.fx * sa * inv_n - f.target[b].x(), cam.cy - cam.fy * sb * inv_n - f.target[b].y());
+    loss += r.squaredNorm();
+    if (!slot_bar) continue;
+    // d/du_v of weight |mean - target|^2 / nc is g = 2 weight r / (nc n_b); in camera space
+    // the pinhole adjoint is iz (fx g0, -fy g1, fx a g0 - fy b g1).
+    const double s = 2.0 * weight * inv_n / static_cast<double>(nc);
+    const double G0 = cam.fx * s * r.x(), G1 = cam.fy * s * r.y();
+    for (int e = e0; e < e1; ++e) {
+      const Vec3& pr = projected_[e];
+      const Vec3 gp = pr.z() * Vec3(G0, -G1, G0 * pr.x() - G1 * pr.y());
+      const int v = f.vertex[e];
+      for (int k = ib[v]; k < ib[v + 1]; ++k) slot_bar_camera_[slot[k]].noalias() += gp * q[k].transpose();
+    }
+  }
+  if (slot_bar)
+    for (std::size_t sidx = 0; sidx < slot_bar_camera_.size(); ++sidx)
+      (*slot_bar)[sidx].noalias() += R.transpose() * slot_bar_camera_[sidx];
+  return loss / static_cast<double>(nc);
 }
 
 void FitObjective::set_active_views(const std::vector<bool>& active) {
@@ -30,7 +170,7 @@ void FitObjective::set_active_views(const std::vector<bool>& active) {
 LossTerms FitObjective::evaluate(const VecX& x, VecX* grad) {
   const FitParameters p = unpack(x, model_.bone_count());
   chain_forward_matrices(model_, p, state_);
-  if (sdf_)
+  if (sdf_ && !culling_)
     chain_forward_vertices(model_, state_);
   else
     state_.y.clear();
@@ -46,13 +186,14 @@ LossTerms FitObjective::evaluate(const VecX& x, VecX* grad) {
   if (active > 0) {
     const double w = options_.lambda_bc / active;
     for (std::size_t c = 0; c < views_.size(); ++c)
-      if (active_[c]) t.bc += bc_loss(model_, state_, views_[c], w, sb);
+      if (active_[c]) t.bc += bc_term(c, w, sb);
     t.bc /= active;
   }
   t.rp = rp_loss(model_, p, options_.alpha, options_.lambda_rp, grad);
   double sdf_weighted = 0.0;
   if (sdf_) {
-    const SdfLossValue s = sdf_loss(model_, state_, *sdf_, options_.sdf, psi_, sb);
+    const SdfLossValue s = culling_ ? sdf_term(sb) : sdf_loss(model_, state_, *sdf_, options_.sdf, psi_, sb);
+    if (!culling_) sdf_lookups_ = model_.vertex_count();
     t.sdf = s.value;
     t.sdf_pulling = s.pulling;
     sdf_weighted = s.weighted;
@@ -67,7 +208,7 @@ std::vector<double> FitObjective::view_losses(const VecX& x) {
   chain_forward_matrices(model_, p, state_);
   state_.y.clear();
   std::vector<double> out;
-  for (const FitView& v : views_) out.push_back(bc_loss(model_, state_, v, 1.0, nullptr));
+  for (std::size_t c = 0; c < views_.size(); ++c) out.push_back(bc_term(c, 1.0, nullptr));
   return out;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The whole objective of one fit step, L = lambda_BC L_(MV)BC + lambda_RP L_RP + L_SDF, and
 // its gradient in the flat parameter vector. Owns the buffers so a step allocates nothing.
+#include <cmath>
 #include <vector>
 
 #include "a3syn/optim/losses.h"
@@ -50,9 +51,44 @@ class FitObjective {
   std::vector<bool> active_;
   const SdfField* sdf_;
   LossOptions options_;
+  // Flattened clusters per view for the step: vertices concatenated, cluster offsets.
+  struct FlatView {
+    std::vector<int> vertex;
+    std::vector<int> cluster_begin;  //!< #clusters + 1
+    std::vector<Vec2> target;
+  };
+  //! L_BC of view c; with slot_bar, adds weight * gradient.
+  double bc_term(std::size_t c, double weight, std::vector<Mat34>* slot_bar);
+
+  std::vector<FlatView> flat_;
   ChainState state_;
-  std::vector<Mat34> slot_bar_;
+  std::vector<Mat34> slot_bar_, slot_bar_camera_;
+  std::vector<Vec3> projected_;  //!< per cluster vertex: (x/z', y/z', 1/z') with z' = -z
   std::vector<double> psi_;
+
+  //! L_SDF with the Lipschitz bound of the field: against a reference (slot matrices and
+  //! psi of every vertex at some earlier step), |y_v - y_v,ref| <= sum_k |S_s - S_s,ref|_F |q_vk|,
+  //! so psi_v lies within L times that of its reference value. Only vertices whose interval
+  //! reaches below max(0, min upper bound) are posed and looked up; the rest can neither
+  //! penetrate nor be the minimum. The reference is renewed when that set grows past a
+  //! quarter of the vertices. Same value and gradient as sdf_loss over all vertices.
+  SdfLossValue sdf_term(std::vector<Mat34>* slot_bar);
+  bool culling_ = false;
+  bool have_reference_ = false;
+  std::vector<Mat34> reference_slot_;
+  std::vector<double> reference_psi_, slot_change_, q_norm_;
+  std::vector<int> exact_;
+  std::vector<Vec3> exact_y_;
+  std::vector<double> exact_psi_;
+
+ public:
+  //! Vertices whose psi was looked up in the last evaluate (all of them without culling).
+  std::size_t sdf_lookups() const { return sdf_lookups_; }
+  //! Turns the bound-based skipping off (it is on when the field has a finite Lipschitz bound).
+  void set_sdf_culling(bool on) { culling_ = on && sdf_ && std::isfinite(sdf_->lipschitz()); have_reference_ = false; }
+
+ private:
+  std::size_t sdf_lookups_ = 0;
 };
 
 }  // namespace a3syn

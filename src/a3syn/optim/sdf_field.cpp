@@ -27,6 +27,19 @@ GridSdf::GridSdf(const SdfField& field, const Vec3& lo, const Vec3& hi, int n) :
             lo + Vec3(i, j, k).cwiseQuotient(inv_cell_);
   v_.resize(pts.size());
   field.values(pts, v_);
+  // In a cell, d/dx of the trilinear interpolant blends the cell's x-edge slopes, so its
+  // size is at most the largest x-edge slope; likewise y and z.
+  double L[3] = {0, 0, 0};
+  const std::size_t N = n;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const std::size_t id = (static_cast<std::size_t>(k) * N + j) * N + i;
+        if (i + 1 < n) L[0] = std::max(L[0], std::abs(v_[id + 1] - v_[id]) * inv_cell_.x());
+        if (j + 1 < n) L[1] = std::max(L[1], std::abs(v_[id + N] - v_[id]) * inv_cell_.y());
+        if (k + 1 < n) L[2] = std::max(L[2], std::abs(v_[id + N * N] - v_[id]) * inv_cell_.z());
+      }
+  lipschitz_ = std::sqrt(L[0] * L[0] + L[1] * L[1] + L[2] * L[2]) + 1.0;
 }
 
 double GridSdf::eval(const Vec3& x, Vec3* gradient) const {
@@ -67,7 +80,40 @@ double GridSdf::eval(const Vec3& x, Vec3* gradient) const {
 }
 
 void GridSdf::values(std::span<const Vec3> points, std::span<double> values) const {
-  for (std::size_t i = 0; i < points.size(); ++i) values[i] = eval(points[i], nullptr);
+  // Value-only fast path of eval: no gradient, the distance outside the box only when a
+  // coordinate was clamped.
+  const double lo[3] = {lo_.x(), lo_.y(), lo_.z()}, hi[3] = {hi_.x(), hi_.y(), hi_.z()};
+  const double inv[3] = {inv_cell_.x(), inv_cell_.y(), inv_cell_.z()};
+  const std::size_t n = n_;
+  const int top = n_ - 2;
+  const double* grid = v_.data();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    double f[3], out2 = 0.0;
+    int i0[3];
+    for (int a = 0; a < 3; ++a) {
+      double x = points[i][a];
+      if (x < lo[a]) {
+        out2 += (lo[a] - x) * (lo[a] - x);
+        x = lo[a];
+      } else if (x > hi[a]) {
+        out2 += (x - hi[a]) * (x - hi[a]);
+        x = hi[a];
+      }
+      const double g = (x - lo[a]) * inv[a];
+      int c = static_cast<int>(g);  // g >= 0, so truncation is floor
+      c = c > top ? top : c;
+      i0[a] = c;
+      f[a] = g - c;
+    }
+    const double* base = grid + (static_cast<std::size_t>(i0[2]) * n + i0[1]) * n + i0[0];
+    const double c00 = base[0] + f[0] * (base[1] - base[0]);
+    const double c10 = base[n] + f[0] * (base[n + 1] - base[n]);
+    const double c01 = base[n * n] + f[0] * (base[n * n + 1] - base[n * n]);
+    const double c11 = base[n * n + n] + f[0] * (base[n * n + n + 1] - base[n * n + n]);
+    const double c0 = c00 + f[1] * (c10 - c00), c1 = c01 + f[1] * (c11 - c01);
+    const double v = c0 + f[2] * (c1 - c0);
+    values[i] = out2 > 0.0 ? v + std::sqrt(out2) : v;
+  }
 }
 
 double GridSdf::value_and_gradient(const Vec3& x, Vec3& gradient) const { return eval(x, &gradient); }

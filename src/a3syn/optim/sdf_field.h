@@ -3,6 +3,7 @@
 // gradient at points. The scene module's SceneSdf plugs in through a small adapter; tests use
 // the analytic fields below, the speed bench the dense grid.
 #include <functional>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -17,6 +18,10 @@ class SdfField {
   virtual void values(std::span<const Vec3> points, std::span<double> values) const = 0;
   //! psi at x and d psi / d x.
   virtual double value_and_gradient(const Vec3& x, Vec3& gradient) const = 0;
+  //! An upper bound of |grad psi| everywhere (a Lipschitz constant), or +infinity when
+  //! unknown. With a finite bound the fit skips vertices that provably neither penetrate nor
+  //! come near the minimum, with the same loss and gradient.
+  virtual double lipschitz() const { return std::numeric_limits<double>::infinity(); }
 };
 
 //! Any callable f(x, gradient*) -> psi (gradient may be null) as a field.
@@ -40,6 +45,7 @@ class PlaneSdf : public SdfField {
     gradient = n_;
     return n_.dot(x) - d_;
   }
+  double lipschitz() const override { return 1.0; }
 
  private:
   Vec3 n_;
@@ -56,12 +62,15 @@ class GridSdf : public SdfField {
   GridSdf(const SdfField& field, const Vec3& lo, const Vec3& hi, int n);
   void values(std::span<const Vec3> points, std::span<double> values) const override;
   double value_and_gradient(const Vec3& x, Vec3& gradient) const override;
+  //! From the largest sample difference along each axis, plus 1 for the part outside the box.
+  double lipschitz() const override { return lipschitz_; }
   int resolution() const { return n_; }
 
  private:
   double eval(const Vec3& x, Vec3* gradient) const;
   Vec3 lo_, hi_, inv_cell_;
   int n_;
+  double lipschitz_ = 0.0;
   std::vector<double> v_;  //!< n^3, x fastest
 };
 
