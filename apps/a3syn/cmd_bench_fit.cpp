@@ -82,13 +82,16 @@ struct RecoveryArgs {
   double outliers = 0.0;
   int mirrored = -1;
   bool no_rp = false;
+  int passes = 2;
+  bool full_clip = false;
+  int stage1 = 200, stage2 = 100;
   bool facing = false;
   std::string json;
 };
 
 void run_recovery_report(const RecoveryArgs& a) {
   nlohmann::json report = nlohmann::json::array();
-  std::printf("%-16s %6s %6s %8s %8s %8s %8s  %s\n", "asset", "bones", "vis0", "init%", "1view%", "final%", "leaf_deg",
+  std::printf("%-16s %6s %6s %6s %8s %8s %8s %8s %8s  %s\n", "asset", "bones", "moved", "vis0", "floor%", "init%", "1view%", "final%", "leaf_deg",
               "view L_BC at stage-2 start (kept?)");
   for (const std::string& path : a.objects) {
     const RiggedAsset asset = load_asset(path);
@@ -101,6 +104,10 @@ void run_recovery_report(const RecoveryArgs& a) {
     o.mirrored_view = a.mirrored;
     o.use_rasterizer = !a.facing;
     if (a.no_rp) o.fit.loss.lambda_rp = 0.0;
+    o.rotations_only = !a.full_clip;
+    o.correspondence.filter_passes = a.passes;
+    o.stage1_steps = a.stage1;
+    o.stage2_steps = a.stage2;
     const RecoveryResult r = run_recovery(asset, o);
     // Leaf bones: no bone child. Their mean final angle shows what the penalty does.
     std::vector<bool> has_child(r.bone_level.size(), false);
@@ -127,14 +134,16 @@ void run_recovery_report(const RecoveryArgs& a) {
       views += buf;
     }
     const std::string name = std::filesystem::path(path).stem().string();
-    std::printf("%-16s %6zu %6d %8.3f %8.3f %8.3f %8.2f %s%s\n", name.c_str(), r.final_angle_deg.size(),
-                r.visible_vertices, 100 * r.initial_error, 100 * r.stage1_error, 100 * r.final_error, leaf, views.c_str(),
+    std::printf("%-16s %6zu %6d %6d %8.3f %8.3f %8.3f %8.3f %8.2f %s%s\n", name.c_str(), r.final_angle_deg.size(),
+                r.translated_bones, r.visible_vertices, 100 * r.oracle_error, 100 * r.initial_error, 100 * r.stage1_error, 100 * r.final_error, leaf, views.c_str(),
                 r.stage2.diverged ? "  DIVERGED" : "");
     std::fflush(stdout);
     report.push_back({{"asset", name},
                       {"bones", r.final_angle_deg.size()},
                       {"body_length", r.body_length},
                       {"initial_error", r.initial_error},
+                      {"representable_floor_error", r.oracle_error},
+                      {"translated_bones", r.translated_bones},
                       {"single_view_error", r.stage1_error},
                       {"final_error", r.final_error},
                       {"mean_leaf_angle_deg", leaf},
@@ -173,6 +182,10 @@ void register_bench_speed_fit(CLI::App& speed) {
   rcmd->add_option("--views", rec->views, "stage-2 views")->capture_default_str();
   rcmd->add_option("--outliers", rec->outliers, "fraction of matches moved to random pixels")->capture_default_str();
   rcmd->add_option("--mirror-view", rec->mirrored, "mirror this view's targets head-to-tail");
+  rcmd->add_option("--stage1-steps", rec->stage1, "single-view steps")->capture_default_str();
+  rcmd->add_option("--stage2-steps", rec->stage2, "multi-view steps")->capture_default_str();
+  rcmd->add_flag("--full-clip", rec->full_clip, "keep the clip's joint translations and scales in the target (not expressible by A)");
+  rcmd->add_option("--filter-passes", rec->passes, "standard-deviation filter passes")->capture_default_str();
   rcmd->add_flag("--no-rp", rec->no_rp, "drop the rotation penalty (lambda_RP = 0)");
   rcmd->add_flag("--facing", rec->facing, "visibility by normals instead of the z-buffer");
   rcmd->add_option("--json", rec->json, "write the numbers to this file");

@@ -44,20 +44,28 @@ BoneCorrespondence bone_correspondence(const std::vector<int>& vertex_bone, int 
     per_bone[b].push_back(&m);
   }
   for (auto& [bone, list] : per_bone) {
-    Vec2 mean = Vec2::Zero();
-    for (const VertexMatch* m : list) mean += m->pixel;
-    mean /= static_cast<double>(list.size());
-    double var = 0.0;
-    for (const VertexMatch* m : list) var += (m->pixel - mean).squaredNorm();
-    // Standard deviation of the 2D points: root mean squared distance to their mean.
-    const double sigma = std::sqrt(var / static_cast<double>(list.size()));
+    std::vector<const VertexMatch*> keep = list;
+    for (int pass = 0; pass < std::max(o.filter_passes, 1) && !keep.empty(); ++pass) {
+      Vec2 mean = Vec2::Zero();
+      for (const VertexMatch* m : keep) mean += m->pixel;
+      mean /= static_cast<double>(keep.size());
+      double var = 0.0;
+      for (const VertexMatch* m : keep) var += (m->pixel - mean).squaredNorm();
+      // Standard deviation of the 2D points: root mean squared distance to their mean.
+      const double sigma = std::sqrt(var / static_cast<double>(keep.size()));
+      std::vector<const VertexMatch*> next;
+      for (const VertexMatch* m : keep) {
+        if ((m->pixel - mean).norm() > o.std_factor * sigma) {
+          ++out.dropped_outlier;
+          continue;
+        }
+        next.push_back(m);
+      }
+      keep.swap(next);
+    }
     BoneCluster c;
     c.bone = bone;
-    for (const VertexMatch* m : list) {
-      if ((m->pixel - mean).norm() > o.std_factor * sigma) {
-        ++out.dropped_outlier;
-        continue;
-      }
+    for (const VertexMatch* m : keep) {
       c.vertices.push_back(m->vertex);
       c.target += m->pixel;
     }

@@ -62,7 +62,13 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
   }
   const double t = o.time >= 0 ? o.time : 0.4 * clip->duration;
   const RigState rest = rest_state(asset);
-  const RigState target_state = sample_clip(asset, *clip, t);
+  RigState target_state = sample_clip(asset, *clip, t);
+  if (o.rotations_only)
+    for (std::size_t n = 0; n < target_state.locals.size(); ++n) {
+      const Quat r = target_state.locals[n].rotation;
+      target_state.locals[n] = rest.locals[n];
+      if (!rest.locals[n].use_matrix) target_state.locals[n].rotation = r;
+    }
   const Articulation model(asset, rest);
   const Articulation target_model(asset, target_state);
   const int B = model.bone_count();
@@ -107,8 +113,14 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
   }
   const Vec3 center = 0.5 * (tlo + thi);
   const double fov = 40.0;
-  const double distance = 1.25 * (thi - tlo).norm() / std::tan(0.5 * fov * std::numbers::pi / 180.0);
-  const double ring0 = 360.0 * uni(rng);
+  // The box diagonal spans about 60% of the image height.
+  const double distance = 0.85 * (thi - tlo).norm() / std::tan(0.5 * fov * std::numbers::pi / 180.0);
+  // Head-to-tail axis: the longer horizontal side of the rest box, turned by the target yaw.
+  // The ring starts 45 degrees off it, so every view sees the body obliquely.
+  const Vec3 native_axis = (hi - lo).x() >= (hi - lo).z() ? Vec3::UnitX() : Vec3::UnitZ();
+  const Vec3 body_axis = rotation_from_axis_angle(target_T.rotation) * native_axis;
+  const double axis_azimuth = std::atan2(body_axis.x(), body_axis.z()) * 180.0 / std::numbers::pi;
+  const double ring0 = axis_azimuth + 45.0 + 20.0 * (uni(rng) - 0.5);
   std::vector<FitView> views;
   for (int c = 0; c < o.views; ++c) {
     FitView view;
@@ -118,11 +130,11 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
     if (c == 0) res.visible_vertices = static_cast<int>(vis.size());
     std::vector<VertexMatch> matches = exact_matches(view.camera, tst.y, vis);
     if (c == o.mirrored_view) {
-      // Head-to-tail: mirror the pixels about the vertical line through their centroid.
-      double mu = 0.0;
-      for (const VertexMatch& m : matches) mu += m.pixel.x();
-      mu /= static_cast<double>(std::max<std::size_t>(matches.size(), 1));
-      for (VertexMatch& m : matches) m.pixel.x() = 2 * mu - m.pixel.x();
+      // Head-to-tail: the target mirrored through its centre along the body axis, projected.
+      for (VertexMatch& m : matches) {
+        const Vec3& y = tst.y[m.vertex];
+        m.pixel = project(view.camera, y - 2.0 * (y - center).dot(body_axis) * body_axis);
+      }
     }
     if (o.outlier_fraction > 0.0)
       for (VertexMatch& m : matches)
@@ -138,6 +150,26 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
     return mean_joint_error(bone_positions(model, s), target_joints) / res.body_length;
   };
   res.initial_error = joint_error(initial);
+  {
+    // The clip's own rotations as articulation under the target similarity: what the
+    // parameters can express at best (clips also move and scale joints, which A cannot).
+    FitParameters oracle = rest_parameters(B, target_T);
+    for (int b = 0; b < B; ++b) {
+      const int n = model.bone_node()[b];
+      const Quat rel = rest.locals[n].rotation.normalized().conjugate() * target_state.locals[n].rotation.normalized();
+      const Eigen::AngleAxisd aa(rel);
+      oracle.A[b] = aa.axis() * aa.angle();
+    }
+    res.oracle_error = joint_error(oracle);
+    int moved = 0;
+    for (int b = 0; b < B; ++b) {
+      const int n = model.bone_node()[b];
+      if ((rest.locals[n].translation - target_state.locals[n].translation).norm() > 1e-6 * native ||
+          (rest.locals[n].scale - target_state.locals[n].scale).norm() > 1e-6)
+        ++moved;
+    }
+    res.translated_bones = moved;
+  }
   FitOptions f1 = o.fit;
   f1.steps = o.stage1_steps;
   res.stage1 = fit(model, {views[0]}, nullptr, initial, f1);

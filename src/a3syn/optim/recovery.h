@@ -13,6 +13,9 @@ namespace a3syn {
 struct RecoveryOptions {
   std::string clip;          //!< clip name; empty = the first clip
   double time = -1.0;        //!< clip time; < 0 = 40% of the clip
+  //! Take only the clip's joint rotations (rest translations and scales), so the target is
+  //! exactly expressible by A and T; false keeps the clip's translations and scales too.
+  bool rotations_only = true;
   unsigned seed = 1;         //!< target similarity and camera ring offset
   double yaw_error_deg = 20.0;
   int views = 4;             //!< stage-2 views; stage 1 uses the first
@@ -31,6 +34,10 @@ struct RecoveryResult {
   double stage1_error = 0.0;       //!< mean joint error / body length after stage 1 (one view)
   double final_error = 0.0;        //!< after stage 2
   double initial_error = 0.0;      //!< at the start
+  //! The clip's rotations as A under the target similarity: the floor of what A and T can
+  //! express (clips may also translate or scale joints).
+  double oracle_error = 0.0;
+  int translated_bones = 0;        //!< bones whose clip translation or scale differs from rest
   std::vector<double> view_loss;   //!< stage-2 L_BC per view at its start
   std::vector<bool> view_kept;
   std::vector<double> final_angle_deg;  //!< #B |a_b| of the result
