@@ -72,7 +72,7 @@ TriangleMesh make_ground(double half_size) {
   // clipping and on per-vertex interpolation.
   const int n = std::max(1, static_cast<int>(std::ceil(2 * half_size)));
   const double step = 2 * half_size / n;
-  std::vector<int> idx((n + 1) * (n + 1));
+  std::vector<int> idx(static_cast<std::size_t>(n + 1) * (n + 1));
   for (int i = 0; i <= n; ++i)
     for (int j = 0; j <= n; ++j)
       idx[i * (n + 1) + j] = b.vertex(Vec3(-half_size + j * step, 0.0, -half_size + i * step));
