@@ -130,13 +130,11 @@ AccessorValues AccessorReader::decode(int index, const std::string& usage, bool 
   auto check_range = [&](const std::string& what, std::size_t offset, std::size_t n, std::size_t stride,
                          std::size_t size, std::size_t length) {
     if (n == 0) return;
-    // Compare in long double-free integer arithmetic without overflow: n is bounded first.
-    const bool too_many = n > length;  // every element takes at least one byte
-    const std::size_t end = too_many ? 0 : offset + (n - 1) * stride + size;
-    if (too_many || offset > length || end > length)
-      fail(what + " needs bytes " + std::to_string(offset) + ".." +
-           (too_many ? std::string("(huge)") : std::to_string(end)) + " (" + std::to_string(n) + " elements of " +
-           std::to_string(size) + " bytes, stride " + std::to_string(stride) + ") but its bufferView has " +
+    // No overflow: count is capped at 2^32 below and stride at 252.
+    const std::uint64_t end = std::uint64_t{offset} + (std::uint64_t{n} - 1) * stride + size;
+    if (end > length)
+      fail(what + " needs bytes " + std::to_string(offset) + ".." + std::to_string(end) + " (" + std::to_string(n) +
+           " elements of " + std::to_string(size) + " bytes, stride " + std::to_string(stride) + ") but its bufferView has " +
            std::to_string(length) + " bytes");
   };
 
@@ -162,7 +160,10 @@ AccessorValues AccessorReader::decode(int index, const std::string& usage, bool 
   if (acc_offset < 0) fail("byteOffset is negative");
   if (bv < 0 && acc_offset != 0) fail("byteOffset without a bufferView");
   if (out.count > (std::size_t{1} << 32)) fail("count " + std::to_string(out.count) + " is implausibly large");
-  out.values.assign(out.count * out.width, 0.0);  // no bufferView: zeros (sparse may fill in)
+  // Without a bufferView nothing bounds the count by the file's size; a sparse morph target
+  // of 16 M vertices is already far beyond any rig.
+  if (bv < 0 && out.count > (std::size_t{1} << 24))
+    fail("count " + std::to_string(out.count) + " without a bufferView is implausibly large");
   if (bv >= 0) {
     std::size_t length = 0, stride = 0;
     const std::uint8_t* base = view_bytes(bv, "its", length, stride);
@@ -170,8 +171,12 @@ AccessorValues AccessorReader::decode(int index, const std::string& usage, bool 
     if (stride < elem_size)
       fail("bufferView " + std::to_string(bv) + " byteStride " + std::to_string(stride) + " is smaller than one element (" +
            std::to_string(elem_size) + " bytes)");
+    // Checked before allocating: the count is now bounded by real bytes.
     check_range("reading it", static_cast<std::size_t>(acc_offset), out.count, stride, elem_size, length);
+    out.values.resize(out.count * out.width);
     if (out.count > 0) decode_elements(base + acc_offset, out.count, stride, out.values.data());
+  } else {
+    out.values.assign(out.count * out.width, 0.0);  // zeros (sparse may fill in)
   }
 
   if (const json* sparse = find(acc, "sparse")) {
