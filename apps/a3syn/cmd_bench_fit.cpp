@@ -87,6 +87,7 @@ struct RecoveryArgs {
   int stage1 = 200, stage2 = 100;
   bool facing = false;
   std::string json;
+  std::string write_targets;
 };
 
 void run_recovery_report(const RecoveryArgs& a) {
@@ -109,6 +110,17 @@ void run_recovery_report(const RecoveryArgs& a) {
     o.stage1_steps = a.stage1;
     o.stage2_steps = a.stage2;
     const RecoveryResult r = run_recovery(asset, o);
+    if (!a.write_targets.empty()) {
+      // Inputs for `a3syn fit` from this case (the last object's when several are given).
+      const Articulation m(asset, rest_state(asset));
+      const std::filesystem::path dir = a.write_targets;
+      write_json_file(dir / "TARGETS.json", targets_to_json(r.targets, m), -1);
+      const Similarity& T = r.initial.T;
+      write_json_file(dir / "PLACEMENT.json",
+                      {{"translation", {T.translation.x(), T.translation.y(), T.translation.z()}},
+                       {"rotation", {T.rotation.x(), T.rotation.y(), T.rotation.z()}},
+                       {"log_scale", T.log_scale}});
+    }
     // Leaf bones: no bone child. Their mean final angle shows what the penalty does.
     std::vector<bool> has_child(r.bone_level.size(), false);
     const RigState rest = rest_state(asset);
@@ -189,6 +201,7 @@ void register_bench_speed_fit(CLI::App& speed) {
   rcmd->add_flag("--no-rp", rec->no_rp, "drop the rotation penalty (lambda_RP = 0)");
   rcmd->add_flag("--facing", rec->facing, "visibility by normals instead of the z-buffer");
   rcmd->add_option("--json", rec->json, "write the numbers to this file");
+  rcmd->add_option("--write-targets", rec->write_targets, "write TARGETS.json and PLACEMENT.json of the case into this folder");
   rcmd->callback([rec] { run_recovery_report(*rec); });
 }
 

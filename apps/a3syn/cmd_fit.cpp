@@ -1,7 +1,156 @@
+// a3syn fit --object ASSET [--scene SCENE | --floor Y] --initial PLACEMENT.json
+//           --targets TARGETS.json -o RESULT.json [--plot FILE.png]
+// Solves the bone rotations A and the similarity T so the object's bones land on the 2D
+// targets (docs/targets_format.md), with the rotation penalty and the scene SDF loss.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "a3syn/asset/load.h"
+#include "a3syn/core/errors.h"
+#include "a3syn/core/file_io.h"
+#include "a3syn/optim/convergence_plot.h"
+#include "a3syn/optim/scene_sdf_field.h"
+#include "a3syn/optim/targets_io.h"
+#include "a3syn/render/png_io.h"
+#include "a3syn/scene/scene_mesh.h"
+#include "a3syn/scene/sdf_io.h"
 #include "commands.h"
 
 namespace a3syn::cli {
 
-void register_fit(CLI::App& /*app*/) {}
+namespace {
+
+// A grid written by `a3syn sdf -o` (magic "A3SYNSDF") instead of a mesh.
+bool is_grid_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  char magic[8] = {};
+  in.read(magic, 8);
+  return in && std::string(magic, 8) == "A3SYNSDF";
+}
+
+struct FitArgs {
+  std::string object, scene, initial, targets, output, plot;
+  double floor = 0.0;
+  bool floor_given = false;
+  int sdf_resolution = 128;
+  int steps = -1;
+  double lambda_rp = 100.0, lambda_bc = 1.0, lambda_pen = 1000.0, lambda_contact = 1000.0, alpha = 1.2;
+  double lr = 1e-2, lr_scale = 1e-5;
+  double epsilon = 1000.0, tau = 0.5;
+  int filter_passes = 2;
+  bool no_view_filter = false;
+};
+
+void run_fit(const FitArgs& a) {
+  const bool quiet = common_flags().quiet;
+  const int verbose = common_flags().verbose;
+  const RiggedAsset asset = load_asset(a.object);
+  if (asset.skins.empty()) throw UnusableRig(a.object + ": the asset has no skin, nothing to articulate");
+  const Articulation model(asset, rest_state(asset));
+  const FitParameters initial = parse_placement(read_json_file(a.initial), model, a.initial);
+  const std::vector<TargetView> targets = parse_targets(read_json_file(a.targets), model, a.targets);
+
+  BoneCorrespondenceOptions co;
+  co.tau = a.tau;
+  co.filter_passes = a.filter_passes;
+  std::vector<FitView> views;
+  nlohmann::json corr = nlohmann::json::array();
+  for (std::size_t c = 0; c < targets.size(); ++c) {
+    const BoneCorrespondence bc = bone_correspondence(model.vertex_bone(), model.bone_count(), targets[c].matches, co);
+    if (bc.clusters.empty())
+      throw InvalidInput(a.targets + ": view " + std::to_string(c) + ": no bone keeps a match after the filters (" +
+                         std::to_string(bc.dropped_score) + " below tau, " + std::to_string(bc.dropped_outlier) +
+                         " outliers, " + std::to_string(bc.unassigned) + " on no bone)");
+    if (!quiet)
+      std::printf("view %zu: %d matches -> %zu bones (%d below tau, %d beyond one standard deviation, %d on no bone)\n", c,
+                  bc.matches, bc.clusters.size(), bc.dropped_score, bc.dropped_outlier, bc.unassigned);
+    corr.push_back({{"matches", bc.matches},
+                    {"bones", bc.clusters.size()},
+                    {"dropped_score", bc.dropped_score},
+                    {"dropped_outlier", bc.dropped_outlier},
+                    {"unassigned", bc.unassigned}});
+    views.push_back({targets[c].camera, bc.clusters});
+  }
+
+  std::unique_ptr<SdfField> field;
+  SceneSdf scene_sdf;
+  if (!a.scene.empty() && a.floor_given) throw InvalidInput("fit: give --scene or --floor, not both");
+  if (!a.scene.empty()) {
+    if (is_grid_file(a.scene)) {
+      scene_sdf = load_scene_sdf(a.scene);
+    } else {
+      SdfOptions so;
+      so.resolution = a.sdf_resolution;
+      scene_sdf = build_scene_sdf(load_scene_mesh(a.scene), so, terminal_progress(quiet));
+    }
+    field = std::make_unique<SceneSdfField>(scene_sdf);
+  } else if (a.floor_given) {
+    field = std::make_unique<PlaneSdf>(Vec3::UnitY(), a.floor);
+  }
+
+  FitOptions o;
+  o.steps = a.steps >= 0 ? a.steps : (views.size() > 1 ? 100 : 200);
+  o.learning_rates.articulation = o.learning_rates.translation = o.learning_rates.rotation = a.lr;
+  o.learning_rates.log_scale = a.lr_scale;
+  o.loss.lambda_bc = a.lambda_bc;
+  o.loss.lambda_rp = a.lambda_rp;
+  o.loss.alpha = a.alpha;
+  o.loss.sdf.lambda_penetration = a.lambda_pen;
+  o.loss.sdf.lambda_contact = a.lambda_contact;
+  o.view_threshold = a.epsilon;
+  o.filter_views = !a.no_view_filter;
+  // Joint limits: the asset model carries none yet, so FitOptions::max_bone_angle stays empty.
+  const FitResult r = fit(model, views, field.get(), initial, o);
+
+  if (!quiet) {
+    for (std::size_t c = 0; c < r.view_loss.size() && views.size() > 1; ++c)
+      std::printf("view %zu: L_BC %.3f at the start%s\n", c, r.view_loss[c], r.view_kept[c] ? "" : " >= epsilon, dropped");
+    const int every = verbose > 0 ? 1 : std::max(1, o.steps / 10);
+    for (const StepRecord& s : r.log)
+      if (s.step % every == 0 || s.step == r.log.back().step)
+        std::printf("step %4d  total %.6g  bc %.6g  rp %.6g  sdf %.6g\n", s.step, s.terms.total, s.terms.bc, s.terms.rp,
+                    s.terms.sdf);
+  }
+  nlohmann::json out = fit_result_to_json(r, model);
+  out["object"] = a.object;
+  out["correspondence"] = corr;
+  write_json_file(a.output, out);
+  if (!a.plot.empty() && !r.log.empty()) write_png(a.plot, plot_bone_angles(r.log));
+  if (r.diverged) throw SolverError(r.message + " (written to " + a.output + ")");
+  if (!quiet) std::printf("wrote %s\n", a.output.c_str());
+}
+
+}  // namespace
+
+void register_fit(CLI::App& app) {
+  auto a = std::make_shared<FitArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "fit", "solve bone rotations A and similarity T so the bones land on 2D targets (docs/targets_format.md)");
+  cmd->add_option("--object", a->object, "rigged asset (.glb/.gltf/.fbx/...)")->required();
+  cmd->add_option("--scene", a->scene, "scene mesh or .sdf grid for the SDF loss (optional)");
+  cmd->add_option("--floor", a->floor, "instead of a scene: a floor plane y = FLOOR for the SDF loss")
+      ->each([a](const std::string&) { a->floor_given = true; });
+  cmd->add_option("--sdf-resolution", a->sdf_resolution, "SDF grid samples along the scene's longest side")->capture_default_str();
+  cmd->add_option("--initial", a->initial, "PLACEMENT.json: initial similarity (and bone rotations)")->required();
+  cmd->add_option("--targets", a->targets, "TARGETS.json: per view a camera and target pixels per vertex")->required();
+  cmd->add_option("-o,--output", a->output, "RESULT.json")->required();
+  cmd->add_option("--plot", a->plot, "PNG of each bone's angle against the step");
+  cmd->add_option("--steps", a->steps, "Adam steps (default 200 for one view, 100 for several)");
+  cmd->add_option("--lr", a->lr, "learning rate of A, translation and rotation")->capture_default_str();
+  cmd->add_option("--lr-scale", a->lr_scale, "learning rate of the log-scale")->capture_default_str();
+  cmd->add_option("--lambda-bc", a->lambda_bc, "weight of L_BC / L_MVBC")->capture_default_str();
+  cmd->add_option("--lambda-rp", a->lambda_rp, "weight of the rotation penalty L_RP")->capture_default_str();
+  cmd->add_option("--alpha", a->alpha, "rotation penalty base, alpha^level")->capture_default_str();
+  cmd->add_option("--lambda-pen", a->lambda_pen, "SDF push-out weight")->capture_default_str();
+  cmd->add_option("--lambda-contact", a->lambda_contact, "SDF pull-to-contact weight")->capture_default_str();
+  cmd->add_option("--epsilon", a->epsilon, "views with L_BC >= epsilon (pixels^2) at the start are dropped")->capture_default_str();
+  cmd->add_flag("--no-view-filter", a->no_view_filter, "keep every view whatever its loss");
+  cmd->add_option("--tau", a->tau, "matches with a score below tau are dropped")->capture_default_str();
+  cmd->add_option("--filter-passes", a->filter_passes, "passes of the one-standard-deviation filter")->capture_default_str();
+  cmd->callback([a] { run_fit(*a); });
+}
 
 }  // namespace a3syn::cli

@@ -12,7 +12,8 @@ add_library(a3syn_optim
   step_benchmark.cpp
   targets_io.cpp
   convergence_plot.cpp
+  scene_sdf_field.cpp
 )
 target_link_libraries(a3syn_optim
-  PUBLIC a3syn_rig a3syn_render a3syn_corr
+  PUBLIC a3syn_rig a3syn_render a3syn_scene a3syn_corr
   PRIVATE a3syn_warnings)

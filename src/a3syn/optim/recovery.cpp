@@ -140,6 +140,7 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
       for (VertexMatch& m : matches)
         if (uni(rng) < o.outlier_fraction) m.pixel = Vec2(uni(rng) * o.image_size, uni(rng) * o.image_size);
     view.clusters = bone_correspondence(model.vertex_bone(), B, matches, o.correspondence).clusters;
+    res.targets.push_back({view.camera, matches});
     views.push_back(std::move(view));
   }
 
@@ -150,6 +151,7 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
     return mean_joint_error(bone_positions(model, s), target_joints) / res.body_length;
   };
   res.initial_error = joint_error(initial);
+  res.initial = initial;
   {
     // The clip's own rotations as articulation under the target similarity: what the
     // parameters can express at best (clips also move and scale joints, which A cannot).

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "a3syn/optim/fit.h"
+#include "a3syn/optim/targets_io.h"
 
 namespace a3syn {
 
@@ -45,6 +46,8 @@ struct RecoveryResult {
   std::vector<int> bone_level;
   int visible_vertices = 0;        //!< in view 0
   FitResult stage1, stage2;
+  std::vector<TargetView> targets;  //!< the views' matches as a TARGETS.json would hold them
+  FitParameters initial;            //!< the start (rest pose, yaw error)
 };
 
 //! \param asset must have skins and at least one clip (InvalidInput otherwise)
