@@ -1,6 +1,7 @@
 #include "a3syn/optim/losses.h"
 
 #include <cmath>
+#include <limits>
 
 namespace a3syn {
 
@@ -71,12 +72,19 @@ SdfLossValue sdf_loss(const Articulation& m, const ChainState& st, const SdfFiel
   sdf.values(st.y, psi);
   std::size_t argmin = 0;
   double penetration = 0.0;
+  bool finite = true;
   for (std::size_t v = 0; v < nv; ++v) {
+    finite = finite && std::isfinite(psi[v]);
     if (psi[v] < psi[argmin]) argmin = v;
     if (psi[v] < 0.0) {
       penetration -= psi[v];
       ++out.penetrating;
     }
+  }
+  if (!finite) {
+    // A broken field makes the loss NaN, so the fit stops instead of ignoring it.
+    out.value = out.weighted = std::numeric_limits<double>::quiet_NaN();
+    return out;
   }
   out.pulling = psi[argmin] > 0.0;
   if (out.pulling) {

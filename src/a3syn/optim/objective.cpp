@@ -81,13 +81,20 @@ SdfLossValue FitObjective::sdf_term(std::vector<Mat34>* slot_bar) {
   if (exact_.empty()) return out;  // no vertices
   std::size_t argmin = 0;
   double penetration = 0.0;
+  bool finite = true;
   for (std::size_t i = 0; i < exact_.size(); ++i) {
+    finite = finite && std::isfinite(exact_psi_[i]);
     // Ties go to the lowest vertex index, as in sdf_loss over all vertices.
     if (exact_psi_[i] < exact_psi_[argmin]) argmin = i;
     if (exact_psi_[i] < 0.0) {
       penetration -= exact_psi_[i];
       ++out.penetrating;
     }
+  }
+  if (!finite) {
+    out.value = out.weighted = std::numeric_limits<double>::quiet_NaN();
+    have_reference_ = false;
+    return out;
   }
   out.pulling = exact_psi_[argmin] > 0.0;
   if (out.pulling) {
