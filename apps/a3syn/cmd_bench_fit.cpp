@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "a3syn/asset/example_quadruped.h"
 #include "a3syn/asset/load.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
@@ -36,9 +37,14 @@ struct SpeedArgs {
   int sdf_resolution = 64;
 };
 
+// "example" = the built-in procedural quadruped.
+RiggedAsset load_object(const std::string& path) {
+  return path == "example" ? make_example_quadruped() : load_asset(path);
+}
+
 void run_speed(const SpeedArgs& a) {
   if (a.iterations < 1) throw InvalidInput("--iterations must be at least 1");
-  const RiggedAsset asset = load_asset(a.object);
+  const RiggedAsset asset = load_object(a.object);
   StepBenchmark bench(asset, a.visible_fraction, a.sdf_resolution);
   const bool quiet = common_flags().quiet;
   if (!quiet)
@@ -95,7 +101,7 @@ void run_recovery_report(const RecoveryArgs& a) {
   std::printf("%-16s %6s %6s %6s %8s %8s %8s %8s %8s  %s\n", "asset", "bones", "moved", "vis0", "floor%", "init%", "1view%", "final%", "leaf_deg",
               "view L_BC at stage-2 start (kept?)");
   for (const std::string& path : a.objects) {
-    const RiggedAsset asset = load_asset(path);
+    const RiggedAsset asset = load_object(path);
     RecoveryOptions o;
     o.clip = a.clip;
     o.time = a.time;
@@ -175,7 +181,7 @@ void register_bench_speed_fit(CLI::App& speed) {
   auto args = std::make_shared<SpeedArgs>();
   CLI::App* cmd = speed.add_subcommand(
       "fit", "time one single-view fitting step (LBS, projection, L_BC, L_RP, L_SDF, all gradients, Adam)");
-  cmd->add_option("--object", args->object, "rigged asset (.glb/.gltf/...)")->required();
+  cmd->add_option("--object", args->object, "rigged asset (.glb/.gltf/...) or \"example\" (built-in quadruped)")->required();
   cmd->add_option("--iterations", args->iterations, "timed steps")->capture_default_str();
   cmd->add_option("--visible-fraction", args->visible_fraction, "share of vertices with targets")->capture_default_str();
   cmd->add_option("--sdf-resolution", args->sdf_resolution, "SDF grid size per axis")->capture_default_str();
@@ -187,7 +193,7 @@ void register_bench_speed_fit(CLI::App& speed) {
   CLI::App* rcmd = bench->add_subcommand(
       "fit", "recovery with exact targets: clip pose under a random similarity, fit from rest with a yaw error, "
              "200 steps in one view + 100 in all views; prints the mean joint error in % of the body length");
-  rcmd->add_option("--object", rec->objects, "rigged assets (one or more)")->required();
+  rcmd->add_option("--object", rec->objects, "rigged assets (one or more; \"example\" = built-in quadruped)")->required();
   rcmd->add_option("--clip", rec->clip, "target clip (default: the first)");
   rcmd->add_option("--time", rec->time, "clip time (default: 40% of the clip)");
   rcmd->add_option("--seed", rec->seed, "target similarity and cameras")->capture_default_str();
