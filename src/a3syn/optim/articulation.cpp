@@ -115,16 +115,6 @@ void chain_forward_matrices(const Articulation& m, const FitParameters& p, Chain
   for (std::size_t s = 0; s < sn.size(); ++s) st.slot[s].noalias() = affine_mul(G, st.world[sn[s]]) * ib[s];
 }
 
-Vec3 posed_vertex(const Articulation& m, const ChainState& st, int v) {
-  const int b = m.influence_begin()[v], e = m.influence_begin()[v + 1];
-  if (b == e) return m.positions()[v];
-  const int* slot = m.influence_slot().data();
-  const Vec4* q = m.influence_q().data();
-  Vec3 y = st.slot[slot[b]] * q[b];
-  for (int k = b + 1; k < e; ++k) y.noalias() += st.slot[slot[k]] * q[k];
-  return y;
-}
-
 void chain_forward_vertices(const Articulation& m, ChainState& st) {
   const std::size_t nv = m.vertex_count();
   st.y.resize(nv);

@@ -81,8 +81,22 @@ void chain_forward_matrices(const Articulation& model, const FitParameters& p, C
 //! Posed vertices y (#V) from the slot matrices; the LBS of every vertex.
 void chain_forward_vertices(const Articulation& model, ChainState& state);
 
-//! y_v for one vertex.
-Vec3 posed_vertex(const Articulation& model, const ChainState& state, int v);
+//! y_v for one vertex (inline: the step poses the visible vertices one by one).
+inline Vec3 posed_vertex(const Articulation& m, const ChainState& st, int v) {
+  const int b = m.influence_begin()[v], e = m.influence_begin()[v + 1];
+  if (b == e) return m.positions()[v];
+  const int* slot = m.influence_slot().data();
+  const double* q = m.influence_q().data()->data();
+  double y0 = 0, y1 = 0, y2 = 0;
+  for (int k = b; k < e; ++k) {
+    const double* M = st.slot[slot[k]].data();  // column-major 3x4
+    const double* qk = q + 4 * k;
+    y0 += M[0] * qk[0] + M[3] * qk[1] + M[6] * qk[2] + M[9] * qk[3];
+    y1 += M[1] * qk[0] + M[4] * qk[1] + M[7] * qk[2] + M[10] * qk[3];
+    y2 += M[2] * qk[0] + M[5] * qk[1] + M[8] * qk[2] + M[11] * qk[3];
+  }
+  return Vec3(y0, y1, y2);
+}
 
 //! LBS adjoint: slot_bar[s] += sum_k ybar * q_vk^T over the given vertices.
 //! \param vertices indices; \param ybar one adjoint per listed vertex

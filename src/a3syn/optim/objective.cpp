@@ -158,7 +158,15 @@ double FitObjective::bc_term(std::size_t c, double weight, std::vector<Mat34>* s
       const Vec3& pr = projected_[e];
       const Vec3 gp = pr.z() * Vec3(G0, -G1, G0 * pr.x() - G1 * pr.y());
       const int v = f.vertex[e];
-      for (int k = ib[v]; k < ib[v + 1]; ++k) slot_bar_camera_[slot[k]].noalias() += gp * q[k].transpose();
+      for (int k = ib[v]; k < ib[v + 1]; ++k) {
+        double* M = slot_bar_camera_[slot[k]].data();  // column-major 3x4 += gp q^T
+        const double* qk = q[k].data();
+        for (int c = 0; c < 4; ++c) {
+          M[3 * c] += gp.x() * qk[c];
+          M[3 * c + 1] += gp.y() * qk[c];
+          M[3 * c + 2] += gp.z() * qk[c];
+        }
+      }
     }
   }
   if (slot_bar)
