@@ -8,6 +8,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "a3syn/asset/example_quadruped.h"
 #include "a3syn/asset/load.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
@@ -47,7 +48,7 @@ struct FitArgs {
 void run_fit(const FitArgs& a) {
   const bool quiet = common_flags().quiet;
   const int verbose = common_flags().verbose;
-  const RiggedAsset asset = load_asset(a.object);
+  const RiggedAsset asset = a.object == "example" ? make_example_quadruped() : load_asset(a.object);
   if (asset.skins.empty()) throw UnusableRig(a.object + ": the asset has no skin, nothing to articulate");
   const Articulation model(asset, rest_state(asset));
   const FitParameters initial = parse_placement(read_json_file(a.initial), model, a.initial);
@@ -129,7 +130,7 @@ void register_fit(CLI::App& app) {
   auto a = std::make_shared<FitArgs>();
   CLI::App* cmd = app.add_subcommand(
       "fit", "solve bone rotations A and similarity T so the bones land on 2D targets (docs/targets_format.md)");
-  cmd->add_option("--object", a->object, "rigged asset (.glb/.gltf/.fbx/...)")->required();
+  cmd->add_option("--object", a->object, "rigged asset (.glb/.gltf/.fbx/...) or \"example\" (built-in quadruped)")->required();
   cmd->add_option("--scene", a->scene, "scene mesh or .sdf grid for the SDF loss (optional)");
   cmd->add_option("--floor", a->floor, "instead of a scene: a floor plane y = FLOOR for the SDF loss")
       ->each([a](const std::string&) { a->floor_given = true; });

@@ -1,0 +1,97 @@
+// `a3syn fit` and `a3syn bench speed fit` end to end on the built-in quadruped.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <nlohmann/json.hpp>
+
+#include "a3syn/core/file_io.h"
+#include "support/shared_data.h"
+
+namespace a3syn {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandRun {
+  int rc = -1;
+  std::string out;
+};
+
+CommandRun run(const std::string& args) {
+  const std::string cmd = (test::binary_dir() / "apps" / "a3syn" / "a3syn").string() + " " + args + " 2>&1";
+  CommandRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), p)) r.out += buf.data();
+  const int status = pclose(p);
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+struct FitCli : ::testing::Test {
+  fs::path dir;
+  void SetUp() override {
+    dir = fs::temp_directory_path() / ("a3syn_fit_cli_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const CommandRun r = run("bench fit --object example --write-targets " + dir.string());
+    ASSERT_EQ(r.rc, 0) << r.out;
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  std::string fit_args(const fs::path& targets) const {
+    return "fit --object example --initial " + (dir / "PLACEMENT.json").string() + " --targets " + targets.string() +
+           " -o " + (dir / "RESULT.json").string();
+  }
+};
+
+TEST_F(FitCli, FitsWritesResultAndPlot) {
+  const CommandRun r = run(fit_args(dir / "TARGETS.json") + " --floor -10 --plot " + (dir / "plot.png").string());
+  ASSERT_EQ(r.rc, 0) << r.out;
+  const nlohmann::json res = read_json_file(dir / "RESULT.json");
+  EXPECT_EQ(res["status"], "done");
+  EXPECT_EQ(res["format"], "a3syn-fit/1");
+  EXPECT_EQ(res["log"].size(), 101u);  // four views: 100 steps
+  EXPECT_LT(res["terms"]["bc"].get<double>(), res["log"][0]["bc"].get<double>());
+  EXPECT_GT(fs::file_size(dir / "plot.png"), 1000u);
+  EXPECT_NE(r.out.find("step  100"), std::string::npos) << r.out;
+}
+
+TEST_F(FitCli, BadTargetsGiveClearErrors) {
+  nlohmann::json t = read_json_file(dir / "TARGETS.json");
+  auto expect_error = [&](const nlohmann::json& bad, const std::string& part) {
+    write_json_file(dir / "bad.json", bad);
+    const CommandRun r = run(fit_args(dir / "bad.json"));
+    EXPECT_EQ(r.rc, 2) << r.out;
+    EXPECT_NE(r.out.find(part), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("bad.json"), std::string::npos) << r.out;
+  };
+  nlohmann::json b = t;
+  b["views"][0]["bones"] = nlohmann::json::array();
+  for (std::size_t i = 0; i < b["views"][0]["vertices"].size(); ++i) b["views"][0]["bones"].push_back(nullptr);
+  b["views"][0]["bones"][0] = "no_such_bone";
+  expect_error(b, "bone \"no_such_bone\" does not exist");
+  b = t;
+  b["views"][1]["pixels"][0][1] = nullptr;
+  expect_error(b, "not a finite number");
+  b = t;
+  b["views"][2]["vertices"] = nlohmann::json::array();
+  b["views"][2]["pixels"] = nlohmann::json::array();
+  b["views"][2]["scores"] = nlohmann::json::array();
+  expect_error(b, "view is empty");
+}
+
+TEST(FitCliSpeed, PrintsMsPerIterationLast) {
+  const CommandRun r = run("bench speed fit --object example --iterations 50");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  const auto last = r.out.rfind("ms_per_iteration ");
+  ASSERT_NE(last, std::string::npos) << r.out;
+  EXPECT_GT(std::stod(r.out.substr(last + 17)), 0.0);
+  EXPECT_EQ(r.out.find('\n', last), r.out.size() - 1);
+}
+
+}  // namespace
+}  // namespace a3syn
