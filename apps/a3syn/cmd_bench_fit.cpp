@@ -48,9 +48,11 @@ void run_speed(const SpeedArgs& a) {
   StepBenchmark bench(asset, a.visible_fraction, a.sdf_resolution);
   const bool quiet = common_flags().quiet;
   if (!quiet)
-    std::printf("object %s: %d vertices, %d bones, %d visible vertices in %d bone clusters, %d below the floor, SDF %d^3\n",
-                a.object.c_str(), bench.vertex_count(), bench.bone_count(), bench.visible_count(), bench.cluster_count(),
-                bench.penetrating(), a.sdf_resolution);
+    std::printf(
+        "object %s: %d vertices, %d bones, %d visible vertices in %d bone clusters, %d below the "
+        "floor, SDF %d^3\n",
+        a.object.c_str(), bench.vertex_count(), bench.bone_count(), bench.visible_count(),
+        bench.cluster_count(), bench.penetrating(), a.sdf_resolution);
   for (int i = 0; i < std::min(a.iterations, 20); ++i) bench.step();  // warm caches
   // Ten batches; the machine is shared, so the best batch is the step's cost and the median
   // shows how much the neighbours took.
@@ -72,10 +74,11 @@ void run_speed(const SpeedArgs& a) {
   // processes hold the core, so the figure is the thread's CPU time (median batch).
   const double ms = batch_cpu_ms[batch_cpu_ms.size() / 2];
   if (!quiet)
-    std::printf("iterations %d in %d batches, last loss %.6g; wall ms per step: median %.6f, best %.6f; "
-                "thread CPU ms per step: median %.6f, best %.6f\n",
-                per * batches, batches, loss, batch_ms[batch_ms.size() / 2], batch_ms.front(), ms,
-                batch_cpu_ms.front());
+    std::printf(
+        "iterations %d in %d batches, last loss %.6g; wall ms per step: median %.6f, best %.6f; "
+        "thread CPU ms per step: median %.6f, best %.6f\n",
+        per * batches, batches, loss, batch_ms[batch_ms.size() / 2], batch_ms.front(), ms,
+        batch_cpu_ms.front());
   std::printf("ms_per_iteration %.6f\n", ms);
 }
 
@@ -98,7 +101,8 @@ struct RecoveryArgs {
 
 void run_recovery_report(const RecoveryArgs& a) {
   nlohmann::json report = nlohmann::json::array();
-  std::printf("%-16s %6s %6s %6s %8s %8s %8s %8s %8s  %s\n", "asset", "bones", "moved", "vis0", "floor%", "init%", "1view%", "final%", "leaf_deg",
+  std::printf("%-16s %6s %6s %6s %8s %8s %8s %8s %8s  %s\n", "asset", "bones", "moved", "vis0",
+              "floor%", "init%", "1view%", "final%", "leaf_deg",
               "view L_BC at stage-2 start (kept?)");
   for (const std::string& path : a.objects) {
     const RiggedAsset asset = load_object(path);
@@ -152,9 +156,10 @@ void run_recovery_report(const RecoveryArgs& a) {
       views += buf;
     }
     const std::string name = std::filesystem::path(path).stem().string();
-    std::printf("%-16s %6zu %6d %6d %8.3f %8.3f %8.3f %8.3f %8.2f %s%s\n", name.c_str(), r.final_angle_deg.size(),
-                r.translated_bones, r.visible_vertices, 100 * r.oracle_error, 100 * r.initial_error, 100 * r.stage1_error, 100 * r.final_error, leaf, views.c_str(),
-                r.stage2.diverged ? "  DIVERGED" : "");
+    std::printf("%-16s %6zu %6d %6d %8.3f %8.3f %8.3f %8.3f %8.2f %s%s\n", name.c_str(),
+                r.final_angle_deg.size(), r.translated_bones, r.visible_vertices,
+                100 * r.oracle_error, 100 * r.initial_error, 100 * r.stage1_error,
+                100 * r.final_error, leaf, views.c_str(), r.stage2.diverged ? "  DIVERGED" : "");
     std::fflush(stdout);
     report.push_back({{"asset", name},
                       {"bones", r.final_angle_deg.size()},
@@ -179,35 +184,49 @@ void run_recovery_report(const RecoveryArgs& a) {
 
 void register_bench_speed_fit(CLI::App& speed) {
   auto args = std::make_shared<SpeedArgs>();
-  CLI::App* cmd = speed.add_subcommand(
-      "fit", "time one single-view fitting step (LBS, projection, L_BC, L_RP, L_SDF, all gradients, Adam)");
-  cmd->add_option("--object", args->object, "rigged asset (.glb/.gltf/...) or \"example\" (built-in quadruped)")->required();
+  CLI::App* cmd = speed.add_subcommand("fit",
+                                       "time one single-view fitting step (LBS, projection, L_BC, "
+                                       "L_RP, L_SDF, all gradients, Adam)");
+  cmd->add_option("--object", args->object,
+                  "rigged asset (.glb/.gltf/...) or \"example\" (built-in quadruped)")
+      ->required();
   cmd->add_option("--iterations", args->iterations, "timed steps")->capture_default_str();
-  cmd->add_option("--visible-fraction", args->visible_fraction, "share of vertices with targets")->capture_default_str();
-  cmd->add_option("--sdf-resolution", args->sdf_resolution, "SDF grid size per axis")->capture_default_str();
+  cmd->add_option("--visible-fraction", args->visible_fraction, "share of vertices with targets")
+      ->capture_default_str();
+  cmd->add_option("--sdf-resolution", args->sdf_resolution, "SDF grid size per axis")
+      ->capture_default_str();
   cmd->callback([args] { run_speed(*args); });
 
   // `a3syn bench fit` beside `a3syn bench speed`.
   CLI::App* bench = speed.get_parent();
   auto rec = std::make_shared<RecoveryArgs>();
-  CLI::App* rcmd = bench->add_subcommand(
-      "fit", "recovery with exact targets: clip pose under a random similarity, fit from rest with a yaw error, "
-             "200 steps in one view + 100 in all views; prints the mean joint error in % of the body length");
-  rcmd->add_option("--object", rec->objects, "rigged assets (one or more; \"example\" = built-in quadruped)")->required();
+  CLI::App* rcmd = bench->add_subcommand("fit",
+                                         "recovery with exact targets: clip pose under a random "
+                                         "similarity, fit from rest with a yaw error, "
+                                         "200 steps in one view + 100 in all views; prints the "
+                                         "mean joint error in % of the body length");
+  rcmd->add_option("--object", rec->objects,
+                   "rigged assets (one or more; \"example\" = built-in quadruped)")
+      ->required();
   rcmd->add_option("--clip", rec->clip, "target clip (default: the first)");
   rcmd->add_option("--time", rec->time, "clip time (default: 40% of the clip)");
   rcmd->add_option("--seed", rec->seed, "target similarity and cameras")->capture_default_str();
   rcmd->add_option("--views", rec->views, "stage-2 views")->capture_default_str();
-  rcmd->add_option("--outliers", rec->outliers, "fraction of matches moved to random pixels")->capture_default_str();
+  rcmd->add_option("--outliers", rec->outliers, "fraction of matches moved to random pixels")
+      ->capture_default_str();
   rcmd->add_option("--mirror-view", rec->mirrored, "mirror this view's targets head-to-tail");
   rcmd->add_option("--stage1-steps", rec->stage1, "single-view steps")->capture_default_str();
   rcmd->add_option("--stage2-steps", rec->stage2, "multi-view steps")->capture_default_str();
-  rcmd->add_flag("--full-clip", rec->full_clip, "keep the clip's joint translations and scales in the target (not expressible by A)");
-  rcmd->add_option("--filter-passes", rec->passes, "standard-deviation filter passes")->capture_default_str();
+  rcmd->add_flag(
+      "--full-clip", rec->full_clip,
+      "keep the clip's joint translations and scales in the target (not expressible by A)");
+  rcmd->add_option("--filter-passes", rec->passes, "standard-deviation filter passes")
+      ->capture_default_str();
   rcmd->add_flag("--no-rp", rec->no_rp, "drop the rotation penalty (lambda_RP = 0)");
   rcmd->add_flag("--facing", rec->facing, "visibility by normals instead of the z-buffer");
   rcmd->add_option("--json", rec->json, "write the numbers to this file");
-  rcmd->add_option("--write-targets", rec->write_targets, "write TARGETS.json and PLACEMENT.json of the case into this folder");
+  rcmd->add_option("--write-targets", rec->write_targets,
+                   "write TARGETS.json and PLACEMENT.json of the case into this folder");
   rcmd->callback([rec] { run_recovery_report(*rec); });
 }
 

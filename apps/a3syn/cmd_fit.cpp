@@ -38,7 +38,8 @@ struct FitArgs {
   bool floor_given = false;
   int sdf_resolution = 128;
   int steps = -1;
-  double lambda_rp = 100.0, lambda_bc = 1.0, lambda_pen = 1000.0, lambda_contact = 1000.0, alpha = 1.2;
+  double lambda_rp = 100.0, lambda_bc = 1.0, lambda_pen = 1000.0, lambda_contact = 1000.0,
+         alpha = 1.2;
   double lr = 1e-2, lr_scale = 1e-5;
   double epsilon = 1000.0, tau = 0.5;
   int filter_passes = 2;
@@ -49,10 +50,12 @@ void run_fit(const FitArgs& a) {
   const bool quiet = common_flags().quiet;
   const int verbose = common_flags().verbose;
   const RiggedAsset asset = a.object == "example" ? make_example_quadruped() : load_asset(a.object);
-  if (asset.skins.empty()) throw UnusableRig(a.object + ": the asset has no skin, nothing to articulate");
+  if (asset.skins.empty())
+    throw UnusableRig(a.object + ": the asset has no skin, nothing to articulate");
   const Articulation model(asset, rest_state(asset));
   const FitParameters initial = parse_placement(read_json_file(a.initial), model, a.initial);
-  const std::vector<TargetView> targets = parse_targets(read_json_file(a.targets), model, a.targets);
+  const std::vector<TargetView> targets =
+      parse_targets(read_json_file(a.targets), model, a.targets);
 
   BoneCorrespondenceOptions co;
   co.tau = a.tau;
@@ -60,14 +63,19 @@ void run_fit(const FitArgs& a) {
   std::vector<FitView> views;
   nlohmann::json corr = nlohmann::json::array();
   for (std::size_t c = 0; c < targets.size(); ++c) {
-    const BoneCorrespondence bc = bone_correspondence(model.vertex_bone(), model.bone_count(), targets[c].matches, co);
+    const BoneCorrespondence bc =
+        bone_correspondence(model.vertex_bone(), model.bone_count(), targets[c].matches, co);
     if (bc.clusters.empty())
-      throw InvalidInput(a.targets + ": view " + std::to_string(c) + ": no bone keeps a match after the filters (" +
-                         std::to_string(bc.dropped_score) + " below tau, " + std::to_string(bc.dropped_outlier) +
-                         " outliers, " + std::to_string(bc.unassigned) + " on no bone)");
+      throw InvalidInput(a.targets + ": view " + std::to_string(c) +
+                         ": no bone keeps a match after the filters (" +
+                         std::to_string(bc.dropped_score) + " below tau, " +
+                         std::to_string(bc.dropped_outlier) + " outliers, " +
+                         std::to_string(bc.unassigned) + " on no bone)");
     if (!quiet)
-      std::printf("view %zu: %d matches -> %zu bones (%d below tau, %d beyond one standard deviation, %d on no bone)\n", c,
-                  bc.matches, bc.clusters.size(), bc.dropped_score, bc.dropped_outlier, bc.unassigned);
+      std::printf(
+          "view %zu: %d matches -> %zu bones (%d below tau, %d beyond one standard deviation, %d "
+          "on no bone)\n",
+          c, bc.matches, bc.clusters.size(), bc.dropped_score, bc.dropped_outlier, bc.unassigned);
     corr.push_back({{"matches", bc.matches},
                     {"bones", bc.clusters.size()},
                     {"dropped_score", bc.dropped_score},
@@ -78,7 +86,8 @@ void run_fit(const FitArgs& a) {
 
   std::unique_ptr<SdfField> field;
   SceneSdf scene_sdf;
-  if (!a.scene.empty() && a.floor_given) throw InvalidInput("fit: give --scene or --floor, not both");
+  if (!a.scene.empty() && a.floor_given)
+    throw InvalidInput("fit: give --scene or --floor, not both");
   if (!a.scene.empty()) {
     if (is_grid_file(a.scene)) {
       scene_sdf = load_scene_sdf(a.scene);
@@ -108,12 +117,13 @@ void run_fit(const FitArgs& a) {
 
   if (!quiet) {
     for (std::size_t c = 0; c < r.view_loss.size() && views.size() > 1; ++c)
-      std::printf("view %zu: L_BC %.3f at the start%s\n", c, r.view_loss[c], r.view_kept[c] ? "" : " >= epsilon, dropped");
+      std::printf("view %zu: L_BC %.3f at the start%s\n", c, r.view_loss[c],
+                  r.view_kept[c] ? "" : " >= epsilon, dropped");
     const int every = verbose > 0 ? 1 : std::max(1, o.steps / 10);
     for (const StepRecord& s : r.log)
       if (s.step % every == 0 || s.step == r.log.back().step)
-        std::printf("step %4d  total %.6g  bc %.6g  rp %.6g  sdf %.6g\n", s.step, s.terms.total, s.terms.bc, s.terms.rp,
-                    s.terms.sdf);
+        std::printf("step %4d  total %.6g  bc %.6g  rp %.6g  sdf %.6g\n", s.step, s.terms.total,
+                    s.terms.bc, s.terms.rp, s.terms.sdf);
   }
   nlohmann::json out = fit_result_to_json(r, model);
   out["object"] = a.object;
@@ -128,29 +138,48 @@ void run_fit(const FitArgs& a) {
 
 void register_fit(CLI::App& app) {
   auto a = std::make_shared<FitArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "fit", "solve bone rotations A and similarity T so the bones land on 2D targets (docs/targets_format.md)");
-  cmd->add_option("--object", a->object, "rigged asset (.glb/.gltf/.fbx/...) or \"example\" (built-in quadruped)")->required();
+  CLI::App* cmd = app.add_subcommand("fit",
+                                     "solve bone rotations A and similarity T so the bones land on "
+                                     "2D targets (docs/targets_format.md)");
+  cmd->add_option("--object", a->object,
+                  "rigged asset (.glb/.gltf/.fbx/...) or \"example\" (built-in quadruped)")
+      ->required();
   cmd->add_option("--scene", a->scene, "scene mesh or .sdf grid for the SDF loss (optional)");
-  cmd->add_option("--floor", a->floor, "instead of a scene: a floor plane y = FLOOR for the SDF loss")
+  cmd->add_option("--floor", a->floor,
+                  "instead of a scene: a floor plane y = FLOOR for the SDF loss")
       ->each([a](const std::string&) { a->floor_given = true; });
-  cmd->add_option("--sdf-resolution", a->sdf_resolution, "SDF grid samples along the scene's longest side")->capture_default_str();
-  cmd->add_option("--initial", a->initial, "PLACEMENT.json: initial similarity (and bone rotations)")->required();
-  cmd->add_option("--targets", a->targets, "TARGETS.json: per view a camera and target pixels per vertex")->required();
+  cmd->add_option("--sdf-resolution", a->sdf_resolution,
+                  "SDF grid samples along the scene's longest side")
+      ->capture_default_str();
+  cmd->add_option("--initial", a->initial,
+                  "PLACEMENT.json: initial similarity (and bone rotations)")
+      ->required();
+  cmd->add_option("--targets", a->targets,
+                  "TARGETS.json: per view a camera and target pixels per vertex")
+      ->required();
   cmd->add_option("-o,--output", a->output, "RESULT.json")->required();
   cmd->add_option("--plot", a->plot, "PNG of each bone's angle against the step");
   cmd->add_option("--steps", a->steps, "Adam steps (default 200 for one view, 100 for several)");
-  cmd->add_option("--lr", a->lr, "learning rate of A, translation and rotation")->capture_default_str();
-  cmd->add_option("--lr-scale", a->lr_scale, "learning rate of the log-scale")->capture_default_str();
+  cmd->add_option("--lr", a->lr, "learning rate of A, translation and rotation")
+      ->capture_default_str();
+  cmd->add_option("--lr-scale", a->lr_scale, "learning rate of the log-scale")
+      ->capture_default_str();
   cmd->add_option("--lambda-bc", a->lambda_bc, "weight of L_BC / L_MVBC")->capture_default_str();
-  cmd->add_option("--lambda-rp", a->lambda_rp, "weight of the rotation penalty L_RP")->capture_default_str();
+  cmd->add_option("--lambda-rp", a->lambda_rp, "weight of the rotation penalty L_RP")
+      ->capture_default_str();
   cmd->add_option("--alpha", a->alpha, "rotation penalty base, alpha^level")->capture_default_str();
   cmd->add_option("--lambda-pen", a->lambda_pen, "SDF push-out weight")->capture_default_str();
-  cmd->add_option("--lambda-contact", a->lambda_contact, "SDF pull-to-contact weight")->capture_default_str();
-  cmd->add_option("--epsilon", a->epsilon, "views with L_BC >= epsilon (pixels^2) at the start are dropped")->capture_default_str();
+  cmd->add_option("--lambda-contact", a->lambda_contact, "SDF pull-to-contact weight")
+      ->capture_default_str();
+  cmd->add_option("--epsilon", a->epsilon,
+                  "views with L_BC >= epsilon (pixels^2) at the start are dropped")
+      ->capture_default_str();
   cmd->add_flag("--no-view-filter", a->no_view_filter, "keep every view whatever its loss");
-  cmd->add_option("--tau", a->tau, "matches with a score below tau are dropped")->capture_default_str();
-  cmd->add_option("--filter-passes", a->filter_passes, "passes of the one-standard-deviation filter")->capture_default_str();
+  cmd->add_option("--tau", a->tau, "matches with a score below tau are dropped")
+      ->capture_default_str();
+  cmd->add_option("--filter-passes", a->filter_passes,
+                  "passes of the one-standard-deviation filter")
+      ->capture_default_str();
   cmd->callback([a] { run_fit(*a); });
 }
 

@@ -47,8 +47,10 @@ void check_all_gradients(const RiggedAsset& asset) {
   for (double az : {30.0, 200.0}) {
     FitView v;
     v.camera = orbit_camera(Vec3(0, 0.3, 0), 3.0, az, 25);
-    v.clusters = bone_correspondence(model.vertex_bone(), B,
-                                     exact_matches(v.camera, st.y, facing_vertices(v.camera, st.y, model.skinning().triangles)))
+    v.clusters = bone_correspondence(
+                     model.vertex_bone(), B,
+                     exact_matches(v.camera, st.y,
+                                   facing_vertices(v.camera, st.y, model.skinning().triangles)))
                      .clusters;
     ASSERT_GT(v.clusters.size(), 5u);
     views.push_back(v);
@@ -64,11 +66,14 @@ void check_all_gradients(const RiggedAsset& asset) {
     VecX g;
     const LossTerms t = obj.evaluate(x, &g);
     EXPECT_EQ(t.sdf_pulling, floor < low);
-    const VecX fd = test::central_differences([&](const VecX& y) { return obj.evaluate(y, nullptr).total; }, x, 1e-6);
+    const VecX fd = test::central_differences(
+        [&](const VecX& y) { return obj.evaluate(y, nullptr).total; }, x, 1e-6);
     const double err = test::relative_error(g, fd);
     EXPECT_LT(err, kTol) << "floor " << floor;
-    std::printf("[ numbers  ] %zu vertices, %d bones, %s: whole-step gradient vs central differences, max error / max |g| = %.2e\n",
-                model.vertex_count(), B, t.sdf_pulling ? "SDF pull" : "SDF push", err);
+    std::printf(
+        "[ numbers  ] %zu vertices, %d bones, %s: whole-step gradient vs central differences, max "
+        "error / max |g| = %.2e\n",
+        model.vertex_count(), B, t.sdf_pulling ? "SDF pull" : "SDF push", err);
     EXPECT_GT(g.head(3 * B).cwiseAbs().maxCoeff(), 0.0);
   }
 }

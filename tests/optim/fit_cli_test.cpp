@@ -1,11 +1,11 @@
 // `a3syn fit` and `a3syn bench speed fit` end to end on the built-in quadruped.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <array>
 #include <cstdio>
 #include <filesystem>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include "a3syn/core/file_io.h"
@@ -22,7 +22,8 @@ struct CommandRun {
 };
 
 CommandRun run(const std::string& args) {
-  const std::string cmd = (test::binary_dir() / "apps" / "a3syn" / "a3syn").string() + " " + args + " 2>&1";
+  const std::string cmd =
+      (test::binary_dir() / "apps" / "a3syn" / "a3syn").string() + " " + args + " 2>&1";
   CommandRun r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -43,13 +44,14 @@ struct FitCli : ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir); }
   std::string fit_args(const fs::path& targets) const {
-    return "fit --object example --initial " + (dir / "PLACEMENT.json").string() + " --targets " + targets.string() +
-           " -o " + (dir / "RESULT.json").string();
+    return "fit --object example --initial " + (dir / "PLACEMENT.json").string() + " --targets " +
+           targets.string() + " -o " + (dir / "RESULT.json").string();
   }
 };
 
 TEST_F(FitCli, FitsWritesResultAndPlot) {
-  const CommandRun r = run(fit_args(dir / "TARGETS.json") + " --floor -10 --plot " + (dir / "plot.png").string());
+  const CommandRun r =
+      run(fit_args(dir / "TARGETS.json") + " --floor -10 --plot " + (dir / "plot.png").string());
   ASSERT_EQ(r.rc, 0) << r.out;
   const nlohmann::json res = read_json_file(dir / "RESULT.json");
   EXPECT_EQ(res["status"], "done");
@@ -71,7 +73,8 @@ TEST_F(FitCli, BadTargetsGiveClearErrors) {
   };
   nlohmann::json b = t;
   b["views"][0]["bones"] = nlohmann::json::array();
-  for (std::size_t i = 0; i < b["views"][0]["vertices"].size(); ++i) b["views"][0]["bones"].push_back(nullptr);
+  for (std::size_t i = 0; i < b["views"][0]["vertices"].size(); ++i)
+    b["views"][0]["bones"].push_back(nullptr);
   b["views"][0]["bones"][0] = "no_such_bone";
   expect_error(b, "bone \"no_such_bone\" does not exist");
   b = t;

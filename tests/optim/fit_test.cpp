@@ -42,13 +42,17 @@ struct Creature : ::testing::Test {
     for (double az : {10.0, 100.0, 190.0, 280.0}) {
       TargetView tv;
       tv.camera = orbit_camera(0.5 * (lo + hi), 2.5 * (hi - lo).norm(), az, 25.0);
-      tv.matches = exact_matches(tv.camera, st.y, facing_vertices(tv.camera, st.y, model.skinning().triangles));
+      tv.matches = exact_matches(tv.camera, st.y,
+                                 facing_vertices(tv.camera, st.y, model.skinning().triangles));
       target_views.push_back(tv);
-      views.push_back({tv.camera, bone_correspondence(model.vertex_bone(), model.bone_count(), tv.matches).clusters});
+      views.push_back(
+          {tv.camera,
+           bone_correspondence(model.vertex_bone(), model.bone_count(), tv.matches).clusters});
     }
   }
   FitParameters start() const {
-    FitParameters p = rest_parameters(model.bone_count(), Similarity::from_yaw(1.0, 60.0, target.T.translation));
+    FitParameters p =
+        rest_parameters(model.bone_count(), Similarity::from_yaw(1.0, 60.0, target.T.translation));
     return p;
   }
   double joint_error(const FitParameters& p) const {
@@ -143,7 +147,8 @@ TEST(Adam, EachGroupMovesByItsLearningRateOnTheFirstStep) {
   VecX g = VecX::Constant(packed_size(B), 3.0);
   adam.step(x, g);
   for (const ParameterGroup& gr : groups)
-    for (int i = gr.begin; i < gr.begin + gr.size; ++i) EXPECT_NEAR(x[i], -gr.learning_rate, 1e-8 * gr.learning_rate);  // eps/|g| off
+    for (int i = gr.begin; i < gr.begin + gr.size; ++i)
+      EXPECT_NEAR(x[i], -gr.learning_rate, 1e-8 * gr.learning_rate);  // eps/|g| off
   EXPECT_NEAR(x[3 * B + 6], -1e-5, 1e-13);
   EXPECT_NEAR(x[0], -1e-2, 1e-10);
   EXPECT_THROW(Adam(packed_size(B), {{"a", 0, 3, 0.1}}), InvalidInput);
@@ -177,7 +182,8 @@ TEST_F(Creature, TargetsFileRoundTripAndBadInput) {
   };
   nlohmann::json b = j;
   b["views"][0]["bones"] = nlohmann::json::array();
-  for (std::size_t i = 0; i < b["views"][0]["vertices"].size(); ++i) b["views"][0]["bones"].push_back("tail");
+  for (std::size_t i = 0; i < b["views"][0]["vertices"].size(); ++i)
+    b["views"][0]["bones"].push_back("tail");
   b["views"][0]["bones"][2] = "wing";
   expect_invalid(b, "bone \"wing\" does not exist");
   b = j;
@@ -197,11 +203,16 @@ TEST_F(Creature, TargetsFileRoundTripAndBadInput) {
   b["views"][0]["camera"].erase("fx");
   expect_invalid(b, "missing \"fx\"");
   // Placement: the cases' form and bone names.
-  const nlohmann::json pl = {{"scale", 2.0}, {"yaw_deg", 90}, {"translation", {1, 2, 3}}, {"bones", {{"neck", {0.1, 0, 0}}}}};
+  const nlohmann::json pl = {{"scale", 2.0},
+                             {"yaw_deg", 90},
+                             {"translation", {1, 2, 3}},
+                             {"bones", {{"neck", {0.1, 0, 0}}}}};
   const FitParameters p = parse_placement(pl, model, "P.json");
   EXPECT_NEAR(p.T.scale(), 2.0, 1e-12);
   EXPECT_NEAR(p.A[2].x(), 0.1, 1e-15);
-  EXPECT_THROW(parse_placement({{"translation", {1, 2, 3}}, {"bones", {{"wing", {0, 0, 0}}}}}, model, "P.json"), InvalidInput);
+  EXPECT_THROW(parse_placement({{"translation", {1, 2, 3}}, {"bones", {{"wing", {0, 0, 0}}}}},
+                               model, "P.json"),
+               InvalidInput);
 }
 
 TEST_F(Creature, EmptyViewsAreRejected) {

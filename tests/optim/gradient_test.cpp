@@ -20,7 +20,8 @@ constexpr double kTol = 1e-5;
 TEST(RotationGradient, MatchesFiniteDifferences) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(-2.0, 2.0);
-  for (const Vec3& a : {Vec3(u(rng), u(rng), u(rng)), Vec3(0.3, -0.1, 0.2), Vec3(1e-9, 0, 2e-9), Vec3::Zero().eval()}) {
+  for (const Vec3& a : {Vec3(u(rng), u(rng), u(rng)), Vec3(0.3, -0.1, 0.2), Vec3(1e-9, 0, 2e-9),
+                        Vec3::Zero().eval()}) {
     Mat3 G;
     G.setRandom();
     const VecX x = a;
@@ -108,7 +109,8 @@ TEST(Projection, JacobianMatchesFiniteDifferencesAndCameraModule) {
   EXPECT_LT((u - project(cam, x)).norm(), 1e-12);
   EXPECT_LT((J - project_jacobian(cam, x)).norm(), 1e-12);
   for (int r = 0; r < 2; ++r) {
-    const VecX fd = central_differences([&](const VecX& y) { return project(cam, Vec3(y))[r]; }, VecX(x), 1e-6);
+    const VecX fd =
+        central_differences([&](const VecX& y) { return project(cam, Vec3(y))[r]; }, VecX(x), 1e-6);
     EXPECT_LT(relative_error(J.row(r).transpose(), fd), kTol);
   }
 }
@@ -132,7 +134,8 @@ struct LossFixture : ::testing::Test {
       v.camera = orbit_camera(Vec3(0, 1, 0.3), 4.0, az, 25);
       const auto vis = facing_vertices(v.camera, st.y, tris);
       v.clusters = bone_correspondence(model.vertex_bone(), model.bone_count(),
-                                       exact_matches(v.camera, st.y, vis)).clusters;
+                                       exact_matches(v.camera, st.y, vis))
+                       .clusters;
       views.push_back(v);
     }
   }
@@ -160,7 +163,11 @@ TEST_F(LossFixture, RotationPenalty) {
   VecX g = VecX::Zero(x.size());
   const double L = rp_loss(model, p, 1.2, 1.0, &g);
   EXPECT_GT(L, 0.0);
-  const VecX fd = central_differences([&](const VecX& y) { return rp_loss(model, unpack(y, model.bone_count()), 1.2, 1.0, nullptr); }, x);
+  const VecX fd = central_differences(
+      [&](const VecX& y) {
+        return rp_loss(model, unpack(y, model.bone_count()), 1.2, 1.0, nullptr);
+      },
+      x);
   EXPECT_LT(relative_error(g, fd), kTol);
   // alpha^level: the same rotation costs more on a deeper bone (head level 3 vs root 0).
   FitParameters q = rest_parameters(model.bone_count(), Similarity{});
@@ -168,12 +175,14 @@ TEST_F(LossFixture, RotationPenalty) {
   const double root = rp_loss(model, q, 1.2, 1.0, nullptr);
   q.A[0].setZero();
   q.A[3] = Vec3(0.1, 0, 0);
-  EXPECT_NEAR(rp_loss(model, q, 1.2, 1.0, nullptr) / root, std::pow(1.2, model.bone_level()[3]), 1e-12);
+  EXPECT_NEAR(rp_loss(model, q, 1.2, 1.0, nullptr) / root, std::pow(1.2, model.bone_level()[3]),
+              1e-12);
   EXPECT_EQ(model.bone_level()[0], 0);
   EXPECT_EQ(model.bone_level()[3], 3);
 }
 
-double sdf_value(const Articulation& model, const SdfField& sdf, const VecX& x, SdfLossValue* info = nullptr) {
+double sdf_value(const Articulation& model, const SdfField& sdf, const VecX& x,
+                 SdfLossValue* info = nullptr) {
   ChainState st;
   chain_forward_matrices(model, unpack(x, model.bone_count()), st);
   chain_forward_vertices(model, st);
@@ -183,7 +192,8 @@ double sdf_value(const Articulation& model, const SdfField& sdf, const VecX& x, 
   return s.weighted;
 }
 
-void check_sdf_gradient(const Articulation& model, const SdfField& sdf, const FitParameters& p, bool expect_pull) {
+void check_sdf_gradient(const Articulation& model, const SdfField& sdf, const FitParameters& p,
+                        bool expect_pull) {
   const VecX x = pack(p);
   SdfLossValue info;
   sdf_value(model, sdf, x, &info);
@@ -196,7 +206,8 @@ void check_sdf_gradient(const Articulation& model, const SdfField& sdf, const Fi
   sdf_loss(model, st, sdf, {}, psi, &sb);
   VecX g = VecX::Zero(x.size());
   slot_vjp(model, p, st, sb, g);
-  const VecX fd = central_differences([&](const VecX& y) { return sdf_value(model, sdf, y); }, x, 1e-7);
+  const VecX fd =
+      central_differences([&](const VecX& y) { return sdf_value(model, sdf, y); }, x, 1e-7);
   EXPECT_LT(relative_error(g, fd), kTol);
   EXPECT_GT(g.norm(), 0.0);
 }
@@ -233,10 +244,16 @@ TEST(GridSdf, InterpolatesAndDifferentiatesInsideCells) {
   Vec3 gt;
   EXPECT_NEAR(grid.value_and_gradient(x, g), ball.value_and_gradient(x, gt), 1e-3);
   EXPECT_LT((g - gt).norm(), 0.05);
-  const VecX fd = central_differences([&](const VecX& y) { Vec3 d; return grid.value_and_gradient(Vec3(y), d); }, VecX(x), 1e-7);
+  const VecX fd = central_differences(
+      [&](const VecX& y) {
+        Vec3 d;
+        return grid.value_and_gradient(Vec3(y), d);
+      },
+      VecX(x), 1e-7);
   EXPECT_LT(relative_error(g, fd), kTol);
   // Outside the box the value keeps growing.
-  EXPECT_GT(grid.value_and_gradient(Vec3(2, 0, 0), g), grid.value_and_gradient(Vec3(1, 0, 0), gt) + 0.9);
+  EXPECT_GT(grid.value_and_gradient(Vec3(2, 0, 0), g),
+            grid.value_and_gradient(Vec3(1, 0, 0), gt) + 0.9);
   std::vector<Vec3> pts = {x, node};
   std::vector<double> vals(2);
   grid.values(pts, vals);
@@ -245,7 +262,8 @@ TEST(GridSdf, InterpolatesAndDifferentiatesInsideCells) {
 
 TEST_F(LossFixture, WholeStepMultiViewWithSdf) {
   const PlaneSdf floor(Vec3(0.1, 1, 0.05), 0.9);
-  for (const SdfField* sdf : {static_cast<const SdfField*>(&floor), static_cast<const SdfField*>(nullptr)}) {
+  for (const SdfField* sdf :
+       {static_cast<const SdfField*>(&floor), static_cast<const SdfField*>(nullptr)}) {
     FitObjective obj(model, views, sdf);
     const VecX x = pack(p);
     VecX g;
@@ -253,7 +271,8 @@ TEST_F(LossFixture, WholeStepMultiViewWithSdf) {
     EXPECT_GT(t.bc, 0.0);
     EXPECT_GT(t.rp, 0.0);
     EXPECT_NEAR(t.total, t.bc + 100 * t.rp + (sdf ? 1000 * t.sdf : 0.0), 1e-9 * t.total);
-    const VecX fd = central_differences([&](const VecX& y) { return obj.evaluate(y, nullptr).total; }, x);
+    const VecX fd =
+        central_differences([&](const VecX& y) { return obj.evaluate(y, nullptr).total; }, x);
     EXPECT_LT(relative_error(g, fd), kTol);
     // The multi-view term is the mean of the per-view terms.
     const auto per_view = obj.view_losses(x);
@@ -276,28 +295,29 @@ TEST_F(LossFixture, SdfCullingGivesTheSameLossAndGradient) {
   double low = 1e9;
   for (const Vec3& y : st.y) low = std::min(low, y.y());
   for (double offset : {low - 0.02, low + 0.05}) {
-  const PlaneSdf plane(Vec3::UnitY(), offset);
-  const GridSdf grid(plane, Vec3(-2, -1, -2), Vec3(2, 3, 2), 32);
-  EXPECT_GE(grid.lipschitz(), 1.0);
-  EXPECT_LT(grid.lipschitz(), 2.0 + 1e-9);
-  FitObjective culled(model, views, &grid), plain(model, views, &grid);
-  plain.set_sdf_culling(false);
-  LearningRates small;
-  small.articulation = small.translation = small.rotation = 1e-3;
-  Adam adam(packed_size(model.bone_count()), parameter_groups(model.bone_count(), small));
-  VecX x = pack(p), g1, g2;
-  std::size_t lookups = 0, total = 0;
-  for (int step = 0; step < 60; ++step) {
-    const LossTerms a = culled.evaluate(x, &g1);
-    const LossTerms b = plain.evaluate(x, &g2);
-    ASSERT_NEAR(a.sdf, b.sdf, 1e-12 * std::max(1.0, std::abs(b.sdf))) << "step " << step;  // posed in a different summation order
-    ASSERT_EQ(a.sdf_pulling, b.sdf_pulling);
-    ASSERT_LT((g1 - g2).norm(), 1e-12 * std::max(1.0, g2.norm())) << "step " << step;
-    lookups += culled.sdf_lookups();
-    total += plain.sdf_lookups();
-    adam.step(x, g1);
-  }
-  EXPECT_LT(lookups, total / 2) << "offset " << offset;  // most vertices were skipped
+    const PlaneSdf plane(Vec3::UnitY(), offset);
+    const GridSdf grid(plane, Vec3(-2, -1, -2), Vec3(2, 3, 2), 32);
+    EXPECT_GE(grid.lipschitz(), 1.0);
+    EXPECT_LT(grid.lipschitz(), 2.0 + 1e-9);
+    FitObjective culled(model, views, &grid), plain(model, views, &grid);
+    plain.set_sdf_culling(false);
+    LearningRates small;
+    small.articulation = small.translation = small.rotation = 1e-3;
+    Adam adam(packed_size(model.bone_count()), parameter_groups(model.bone_count(), small));
+    VecX x = pack(p), g1, g2;
+    std::size_t lookups = 0, total = 0;
+    for (int step = 0; step < 60; ++step) {
+      const LossTerms a = culled.evaluate(x, &g1);
+      const LossTerms b = plain.evaluate(x, &g2);
+      ASSERT_NEAR(a.sdf, b.sdf, 1e-12 * std::max(1.0, std::abs(b.sdf)))
+          << "step " << step;  // posed in a different summation order
+      ASSERT_EQ(a.sdf_pulling, b.sdf_pulling);
+      ASSERT_LT((g1 - g2).norm(), 1e-12 * std::max(1.0, g2.norm())) << "step " << step;
+      lookups += culled.sdf_lookups();
+      total += plain.sdf_lookups();
+      adam.step(x, g1);
+    }
+    EXPECT_LT(lookups, total / 2) << "offset " << offset;  // most vertices were skipped
   }
 }
 

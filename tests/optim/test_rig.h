@@ -13,7 +13,9 @@
 
 namespace a3syn::test {
 
-inline Quat quat_aa(double angle, Vec3 axis) { return Quat(Eigen::AngleAxisd(angle, axis.normalized())); }
+inline Quat quat_aa(double angle, Vec3 axis) {
+  return Quat(Eigen::AngleAxisd(angle, axis.normalized()));
+}
 
 inline RiggedAsset make_test_creature(bool raw_matrix_joint = true) {
   RiggedAsset a;
@@ -26,14 +28,18 @@ inline RiggedAsset make_test_creature(bool raw_matrix_joint = true) {
     n.scale = s;
     a.nodes.push_back(n);
     const int id = static_cast<int>(a.nodes.size()) - 1;
-    if (parent >= 0) a.nodes[parent].children.push_back(id);
-    else a.roots.push_back(id);
+    if (parent >= 0)
+      a.nodes[parent].children.push_back(id);
+    else
+      a.roots.push_back(id);
     return id;
   };
-  const int arm = add("Armature", -1, Vec3(0.1, -0.2, 0.3), quat_aa(0.3, Vec3(1, 2, 3)), Vec3(1.1, 0.9, 1.2));
+  const int arm =
+      add("Armature", -1, Vec3(0.1, -0.2, 0.3), quat_aa(0.3, Vec3(1, 2, 3)), Vec3(1.1, 0.9, 1.2));
   const int root = add("root", arm, Vec3(0, 1, 0), quat_aa(0.2, Vec3(0, 1, 0)));
   const int spine = add("spine", root, Vec3(0, 0.05, 0.5), quat_aa(0.1, Vec3(1, 0, 0)));
-  const int neck = add("neck", spine, Vec3(0, 0.2, 0.4), quat_aa(-0.3, Vec3(1, 0, 0)), Vec3(0.9, 0.9, 0.9));
+  const int neck =
+      add("neck", spine, Vec3(0, 0.2, 0.4), quat_aa(-0.3, Vec3(1, 0, 0)), Vec3(0.9, 0.9, 0.9));
   const int head = add("head", neck, Vec3(0, 0.1, 0.25), quat_aa(0.2, Vec3(0, 0, 1)));
   const int fleg = add("front_leg", spine, Vec3(0.1, -0.1, 0.3), quat_aa(0.15, Vec3(0, 0, 1)));
   const int ffoot = add("front_foot", fleg, Vec3(0, -0.45, 0), quat_aa(0.1, Vec3(1, 0, 0)));
@@ -69,7 +75,11 @@ inline RiggedAsset make_test_creature(bool raw_matrix_joint = true) {
   for (int j : joints) {
     const Vec3 p0 = world[j].topRightCorner<3, 1>();
     int child = -1;
-    for (int c : a.nodes[j].children) if (joint_index(c) >= 0) { child = c; break; }
+    for (int c : a.nodes[j].children)
+      if (joint_index(c) >= 0) {
+        child = c;
+        break;
+      }
     const Vec3 p1 = child >= 0 ? Vec3(world[child].topRightCorner<3, 1>())
                                : Vec3(p0 + 0.2 * world[j].block<3, 1>(0, 1).normalized());
     const Vec3 axis = (p1 - p0).normalized();
@@ -80,9 +90,11 @@ inline RiggedAsset make_test_creature(bool raw_matrix_joint = true) {
       const double t = (r + 0.5) / rings;
       for (int k = 0; k < around; ++k) {
         const double ang = 2 * M_PI * k / around;
-        prim.positions.push_back(p0 + t * (p1 - p0) + 0.06 * (std::cos(ang) * u + std::sin(ang) * w));
+        prim.positions.push_back(p0 + t * (p1 - p0) +
+                                 0.06 * (std::cos(ang) * u + std::sin(ang) * w));
         const int ja = joint_index(j);
-        const int jb = child >= 0 ? joint_index(child) : (a.nodes[j].parent >= 0 ? joint_index(a.nodes[j].parent) : -1);
+        const int jb = child >= 0 ? joint_index(child)
+                                  : (a.nodes[j].parent >= 0 ? joint_index(a.nodes[j].parent) : -1);
         const double wb = child >= 0 ? 0.45 * t : 0.2 * (1 - t);
         prim.joints.push_back(ja);
         prim.joints.push_back(jb >= 0 ? jb : ja);
@@ -93,7 +105,8 @@ inline RiggedAsset make_test_creature(bool raw_matrix_joint = true) {
     for (int r = 0; r + 1 < rings; ++r)
       for (int k = 0; k < around; ++k) {
         const int i00 = base + r * around + k, i01 = base + r * around + (k + 1) % around;
-        const int i10 = base + (r + 1) * around + k, i11 = base + (r + 1) * around + (k + 1) % around;
+        const int i10 = base + (r + 1) * around + k,
+                  i11 = base + (r + 1) * around + (k + 1) % around;
         for (Vec3i tri : {Vec3i(i00, i01, i11), Vec3i(i00, i11, i10)}) {
           const Vec3& A = prim.positions[tri[0]];
           const Vec3 n = (prim.positions[tri[1]] - A).cross(prim.positions[tri[2]] - A);
@@ -118,7 +131,8 @@ inline RiggedAsset make_test_creature(bool raw_matrix_joint = true) {
 inline FitParameters random_parameters(int bones, std::mt19937& rng, double max_angle = 0.6) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   FitParameters p;
-  for (int b = 0; b < bones; ++b) p.A.push_back(max_angle / std::sqrt(3.0) * Vec3(u(rng), u(rng), u(rng)));
+  for (int b = 0; b < bones; ++b)
+    p.A.push_back(max_angle / std::sqrt(3.0) * Vec3(u(rng), u(rng), u(rng)));
   p.T.translation = Vec3(u(rng), u(rng), u(rng)) * 0.3;
   p.T.rotation = Vec3(u(rng), u(rng), u(rng)) * 0.5;
   p.T.log_scale = 0.2 * u(rng);

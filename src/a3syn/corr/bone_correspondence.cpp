@@ -11,7 +11,8 @@ namespace a3syn {
 BoneCorrespondence bone_correspondence(const std::vector<int>& vertex_bone, int bone_count,
                                        const std::vector<VertexMatch>& matches,
                                        const BoneCorrespondenceOptions& o) {
-  if (matches.empty()) throw InvalidInput("view has no matches (no visible vertex with a target pixel)");
+  if (matches.empty())
+    throw InvalidInput("view has no matches (no visible vertex with a target pixel)");
   BoneCorrespondence out;
   out.matches = static_cast<int>(matches.size());
   const int nv = static_cast<int>(vertex_bone.size());
@@ -21,17 +22,20 @@ BoneCorrespondence bone_correspondence(const std::vector<int>& vertex_bone, int 
     const VertexMatch& m = matches[i];
     const std::string where = "match " + std::to_string(i);
     if (m.vertex < 0 || m.vertex >= nv)
-      throw InvalidInput(where + ": vertex " + std::to_string(m.vertex) + " out of range (the object has " +
-                         std::to_string(nv) + " vertices)");
-    if (seen[m.vertex]) throw InvalidInput(where + ": vertex " + std::to_string(m.vertex) + " is listed twice");
+      throw InvalidInput(where + ": vertex " + std::to_string(m.vertex) +
+                         " out of range (the object has " + std::to_string(nv) + " vertices)");
+    if (seen[m.vertex])
+      throw InvalidInput(where + ": vertex " + std::to_string(m.vertex) + " is listed twice");
     seen[m.vertex] = 1;
     if (!std::isfinite(m.pixel.x()) || !std::isfinite(m.pixel.y()))
-      throw InvalidInput(where + " (vertex " + std::to_string(m.vertex) + "): pixel is not a finite number");
+      throw InvalidInput(where + " (vertex " + std::to_string(m.vertex) +
+                         "): pixel is not a finite number");
     if (!std::isfinite(m.score))
-      throw InvalidInput(where + " (vertex " + std::to_string(m.vertex) + "): score is not a finite number");
+      throw InvalidInput(where + " (vertex " + std::to_string(m.vertex) +
+                         "): score is not a finite number");
     if (m.bone >= bone_count)
-      throw InvalidInput(where + ": bone " + std::to_string(m.bone) + " does not exist (the rig has " +
-                         std::to_string(bone_count) + " bones)");
+      throw InvalidInput(where + ": bone " + std::to_string(m.bone) +
+                         " does not exist (the rig has " + std::to_string(bone_count) + " bones)");
     const int b = m.bone >= 0 ? m.bone : vertex_bone[m.vertex];
     if (b < 0) {
       ++out.unassigned;

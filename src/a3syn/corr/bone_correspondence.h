@@ -37,17 +37,17 @@ struct BoneCorrespondenceOptions {
 //! One bone's share of a view.
 struct BoneCluster {
   int bone = -1;
-  std::vector<int> vertices;  //!< the surviving vertices; the source mean is over these
+  std::vector<int> vertices;   //!< the surviving vertices; the source mean is over these
   Vec2 target = Vec2::Zero();  //!< u*_b, mean of their matched pixels
 };
 
 struct BoneCorrespondence {
   std::vector<BoneCluster> clusters;  //!< bones in increasing order
-  int matches = 0;          //!< input matches
-  int unassigned = 0;       //!< vertices whose argmax influence is not a bone
-  int dropped_score = 0;    //!< below tau
-  int dropped_outlier = 0;  //!< beyond one standard deviation
-  int dropped_small = 0;    //!< in bones with fewer than min_vertices matches
+  int matches = 0;                    //!< input matches
+  int unassigned = 0;                 //!< vertices whose argmax influence is not a bone
+  int dropped_score = 0;              //!< below tau
+  int dropped_outlier = 0;            //!< beyond one standard deviation
+  int dropped_small = 0;              //!< in bones with fewer than min_vertices matches
 };
 
 //! \param vertex_bone #V argmax-weight bone per vertex (-1 none), Articulation::vertex_bone

@@ -11,9 +11,11 @@ Adam::Adam(int size, const std::vector<ParameterGroup>& groups, const AdamOption
     : o_(options), lr_(VecX::Constant(size, -1.0)), m_(VecX::Zero(size)), v_(VecX::Zero(size)) {
   for (const ParameterGroup& g : groups) {
     if (g.begin < 0 || g.size < 0 || g.begin + g.size > size)
-      throw InvalidInput("parameter group " + g.name + " lies outside the " + std::to_string(size) + " parameters");
+      throw InvalidInput("parameter group " + g.name + " lies outside the " + std::to_string(size) +
+                         " parameters");
     for (int i = g.begin; i < g.begin + g.size; ++i) {
-      if (lr_[i] >= 0.0) throw InvalidInput("parameter groups overlap at entry " + std::to_string(i));
+      if (lr_[i] >= 0.0)
+        throw InvalidInput("parameter groups overlap at entry " + std::to_string(i));
       lr_[i] = g.learning_rate;
     }
   }

@@ -33,8 +33,8 @@ Articulation::Articulation(const RiggedAsset& asset, const RigState& state)
       order_(topological_order(asset)) {
   const std::size_t n = asset.nodes.size();
   if (state.locals.size() != n)
-    throw InvalidInput("rig state has " + std::to_string(state.locals.size()) + " node transforms, asset has " +
-                       std::to_string(n) + " nodes");
+    throw InvalidInput("rig state has " + std::to_string(state.locals.size()) +
+                       " node transforms, asset has " + std::to_string(n) + " nodes");
   parent_.resize(n);
   left_.resize(n);
   right_.resize(n);
@@ -52,7 +52,8 @@ Articulation::Articulation(const RiggedAsset& asset, const RigState& state)
   }
   bone_node_ = skin_joint_nodes(asset);
   node_bone_.assign(n, -1);
-  for (std::size_t b = 0; b < bone_node_.size(); ++b) node_bone_[bone_node_[b]] = static_cast<int>(b);
+  for (std::size_t b = 0; b < bone_node_.size(); ++b)
+    node_bone_[bone_node_[b]] = static_cast<int>(b);
   bone_level_.resize(bone_node_.size());
   bone_name_.resize(bone_node_.size());
   for (std::size_t b = 0; b < bone_node_.size(); ++b) {
@@ -74,7 +75,8 @@ Articulation::Articulation(const RiggedAsset& asset, const RigState& state)
       const double w = skinning_.weight[v * K + k];
       if (s < 0 || !(w > 0.0)) continue;
       influence_slot_.push_back(s);
-      influence_q_.push_back(w * Vec4(positions_[v].x(), positions_[v].y(), positions_[v].z(), 1.0));
+      influence_q_.push_back(w *
+                             Vec4(positions_[v].x(), positions_[v].y(), positions_[v].z(), 1.0));
       if (w > best) {
         best = w;
         vertex_bone_[v] = node_bone_[skinning_.slot_node[s]];
@@ -87,8 +89,8 @@ Articulation::Articulation(const RiggedAsset& asset, const RigState& state)
 void chain_forward_matrices(const Articulation& m, const FitParameters& p, ChainState& st) {
   const std::size_t n = m.node_count();
   if (static_cast<int>(p.A.size()) != m.bone_count())
-    throw InvalidInput("parameters have " + std::to_string(p.A.size()) + " bone rotations, the rig has " +
-                       std::to_string(m.bone_count()) + " bones");
+    throw InvalidInput("parameters have " + std::to_string(p.A.size()) +
+                       " bone rotations, the rig has " + std::to_string(m.bone_count()) + " bones");
   st.local.resize(n);
   st.world.resize(n);
   const auto& nb = m.node_bone();
@@ -97,7 +99,8 @@ void chain_forward_matrices(const Articulation& m, const FitParameters& p, Chain
     Mat34& L = st.local[i];
     const int b = nb[i];
     if (b >= 0 && p.A[b].squaredNorm() > 0.0)
-      L.leftCols<3>().noalias() = left.leftCols<3>() * rotation_from_axis_angle(p.A[b]) * m.local_fixed_right()[i];
+      L.leftCols<3>().noalias() =
+          left.leftCols<3>() * rotation_from_axis_angle(p.A[b]) * m.local_fixed_right()[i];
     else
       L.leftCols<3>().noalias() = left.leftCols<3>() * m.local_fixed_right()[i];
     L.col(3) = left.col(3);
@@ -112,7 +115,8 @@ void chain_forward_matrices(const Articulation& m, const FitParameters& p, Chain
   const auto& sn = m.slot_node();
   const auto& ib = m.slot_inverse_bind();
   st.slot.resize(sn.size());
-  for (std::size_t s = 0; s < sn.size(); ++s) st.slot[s].noalias() = affine_mul(G, st.world[sn[s]]) * ib[s];
+  for (std::size_t s = 0; s < sn.size(); ++s)
+    st.slot[s].noalias() = affine_mul(G, st.world[sn[s]]) * ib[s];
 }
 
 void chain_forward_vertices(const Articulation& m, ChainState& st) {
@@ -153,7 +157,8 @@ void lbs_vjp_vertex(const Articulation& m, int v, const Vec3& ybar, std::vector<
 
 void lbs_vjp(const Articulation& m, std::span<const int> vertices, std::span<const Vec3> ybar,
              std::vector<Mat34>& slot_bar) {
-  for (std::size_t i = 0; i < vertices.size(); ++i) lbs_vjp_vertex(m, vertices[i], ybar[i], slot_bar);
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    lbs_vjp_vertex(m, vertices[i], ybar[i], slot_bar);
 }
 
 void world_vjp(const Articulation& m, const FitParameters& p, const ChainState& st,
@@ -178,8 +183,10 @@ void world_vjp(const Articulation& m, const FitParameters& p, const ChainState& 
     const int b = nb[i];
     if (b >= 0) {
       // L_lin = M E(a) S: dE = M^T Lbar_lin S^T, Lbar_lin = Wp_lin^T Wbar_lin.
-      Mat3 Lbar = par >= 0 ? Mat3(st.world[par].leftCols<3>().transpose() * Wbar.leftCols<3>()) : Mat3(Wbar.leftCols<3>());
-      const Mat3 Ebar = m.local_fixed_left()[i].leftCols<3>().transpose() * Lbar * m.local_fixed_right()[i].transpose();
+      Mat3 Lbar = par >= 0 ? Mat3(st.world[par].leftCols<3>().transpose() * Wbar.leftCols<3>())
+                           : Mat3(Wbar.leftCols<3>());
+      const Mat3 Ebar = m.local_fixed_left()[i].leftCols<3>().transpose() * Lbar *
+                        m.local_fixed_right()[i].transpose();
       grad.segment<3>(3 * b) += rotation_vjp(p.A[b], Ebar);
     }
     if (par >= 0) affine_mul_vjp_left(Wbar, st.local[i], wg_bar[par]);
@@ -197,7 +204,8 @@ void slot_vjp(const Articulation& m, const FitParameters& p, const ChainState& s
   const auto& sn = m.slot_node();
   const auto& ib = m.slot_inverse_bind();
   // S_s = Wg_n * IB_s with Wg's top three rows (IB a full 4x4): Wg_bar_n += S_bar_s * IB_s^T.
-  for (std::size_t s = 0; s < sn.size(); ++s) wg_bar[sn[s]].noalias() += slot_bar[s] * ib[s].transpose();
+  for (std::size_t s = 0; s < sn.size(); ++s)
+    wg_bar[sn[s]].noalias() += slot_bar[s] * ib[s].transpose();
   world_vjp(m, p, st, wg_bar, grad);
 }
 

@@ -29,10 +29,12 @@ class Articulation {
   std::size_t vertex_count() const { return influence_begin_.size() - 1; }
   std::size_t node_count() const { return parent_.size(); }
 
-  const std::vector<int>& bone_node() const { return bone_node_; }   //!< #B node index
-  const std::vector<int>& bone_level() const { return bone_level_; } //!< #B depth among bones, root 0
+  const std::vector<int>& bone_node() const { return bone_node_; }  //!< #B node index
+  const std::vector<int>& bone_level() const {
+    return bone_level_;
+  }  //!< #B depth among bones, root 0
   const std::vector<std::string>& bone_name() const { return bone_name_; }
-  const std::vector<int>& node_bone() const { return node_bone_; }   //!< #nodes bone or -1
+  const std::vector<int>& node_bone() const { return node_bone_; }  //!< #nodes bone or -1
   //! #V bone of each vertex's largest skin weight, -1 when that influence is not a bone
   //! (a mesh riding a plain node) or the vertex has no influence.
   const std::vector<int>& vertex_bone() const { return vertex_bone_; }
@@ -42,8 +44,8 @@ class Articulation {
   // Read by the chain functions below.
   const std::vector<int>& order() const { return order_; }
   const std::vector<int>& parent() const { return parent_; }
-  const std::vector<Mat34>& local_fixed_left() const { return left_; }  //!< #nodes [T*R | t] part
-  const std::vector<Mat3>& local_fixed_right() const { return right_; } //!< #nodes S part
+  const std::vector<Mat34>& local_fixed_left() const { return left_; }   //!< #nodes [T*R | t] part
+  const std::vector<Mat3>& local_fixed_right() const { return right_; }  //!< #nodes S part
   const std::vector<int>& slot_node() const { return skinning_.slot_node; }
   const std::vector<Mat4>& slot_inverse_bind() const { return skinning_.slot_inverse_bind; }
   const std::vector<int>& influence_begin() const { return influence_begin_; }  //!< #V+1 (CSR)
@@ -66,13 +68,13 @@ class Articulation {
 
 //! Intermediate values of one forward pass, kept for the backward pass.
 struct ChainState {
-  std::vector<Mat34> local;  //!< #nodes local matrices with the articulation
-  std::vector<Mat34> world;  //!< #nodes world matrices (top three rows), no similarity
-  std::vector<Mat34> slot;   //!< #S similarity * world(node) * inverse bind
-  Mat34 global = Mat34::Identity();         //!< [e^s R(r) | t]
+  std::vector<Mat34> local;          //!< #nodes local matrices with the articulation
+  std::vector<Mat34> world;          //!< #nodes world matrices (top three rows), no similarity
+  std::vector<Mat34> slot;           //!< #S similarity * world(node) * inverse bind
+  Mat34 global = Mat34::Identity();  //!< [e^s R(r) | t]
   Mat3 global_rotation = Mat3::Identity();  //!< R(r)
   double global_scale = 1.0;                //!< e^s
-  std::vector<Vec3> y;       //!< #V posed world vertices (when requested)
+  std::vector<Vec3> y;                      //!< #V posed world vertices (when requested)
 };
 
 //! FK and slot matrices for parameters p (A in bone order).
@@ -104,7 +106,8 @@ void lbs_vjp(const Articulation& model, std::span<const int> vertices, std::span
              std::vector<Mat34>& slot_bar);
 
 //! Adjoint of one vertex, added into slot_bar.
-void lbs_vjp_vertex(const Articulation& model, int v, const Vec3& ybar, std::vector<Mat34>& slot_bar);
+void lbs_vjp_vertex(const Articulation& model, int v, const Vec3& ybar,
+                    std::vector<Mat34>& slot_bar);
 
 //! Adjoint of the node world matrices (with the similarity applied) into the flat gradient:
 //! grad += d/dx of sum_n <world_bar_n, G * world_n> where world_bar_n is 3x4.

@@ -12,21 +12,24 @@ namespace a3syn {
 namespace {
 
 // 3x5 digit glyphs, one row per 3 bits (top row first).
-constexpr unsigned char kDigits[11][5] = {
-    {7, 5, 5, 5, 7}, {2, 6, 2, 2, 7}, {7, 1, 7, 4, 7}, {7, 1, 7, 1, 7}, {5, 5, 7, 1, 1}, {7, 4, 7, 1, 7},
-    {7, 4, 7, 5, 7}, {7, 1, 1, 1, 1}, {7, 5, 7, 5, 7}, {7, 5, 7, 1, 7}, {0, 0, 0, 0, 2}};  // last: '.'
+constexpr unsigned char kDigits[11][5] = {{7, 5, 5, 5, 7}, {2, 6, 2, 2, 7}, {7, 1, 7, 4, 7},
+                                          {7, 1, 7, 1, 7}, {5, 5, 7, 1, 1}, {7, 4, 7, 1, 7},
+                                          {7, 4, 7, 5, 7}, {7, 1, 1, 1, 1}, {7, 5, 7, 5, 7},
+                                          {7, 5, 7, 1, 7}, {0, 0, 0, 0, 2}};  // last: '.'
 
 struct Canvas {
   Image& img;
   void put(int x, int y, const Vec3& c) {
     if (x < 0 || y < 0 || x >= img.width || y >= img.height) return;
-    for (int k = 0; k < 3; ++k) img.at(x, y, k) = static_cast<std::uint8_t>(std::clamp(c[k], 0.0, 1.0) * 255 + 0.5);
+    for (int k = 0; k < 3; ++k)
+      img.at(x, y, k) = static_cast<std::uint8_t>(std::clamp(c[k], 0.0, 1.0) * 255 + 0.5);
   }
   void line(double x0, double y0, double x1, double y1, const Vec3& c) {
     const int n = static_cast<int>(std::ceil(std::max(std::abs(x1 - x0), std::abs(y1 - y0)))) + 1;
     for (int i = 0; i <= n; ++i) {
       const double t = static_cast<double>(i) / n;
-      put(static_cast<int>(std::lround(x0 + t * (x1 - x0))), static_cast<int>(std::lround(y0 + t * (y1 - y0))), c);
+      put(static_cast<int>(std::lround(x0 + t * (x1 - x0))),
+          static_cast<int>(std::lround(y0 + t * (y1 - y0))), c);
     }
   }
   void text(int x, int y, const std::string& s, int scale = 2) {
@@ -37,7 +40,8 @@ struct Canvas {
           for (int b = 0; b < 3; ++b)
             if (kDigits[g][r] & (4 >> b))
               for (int dy = 0; dy < scale; ++dy)
-                for (int dx = 0; dx < scale; ++dx) put(x + b * scale + dx, y + r * scale + dy, Vec3::Zero());
+                for (int dx = 0; dx < scale; ++dx)
+                  put(x + b * scale + dx, y + r * scale + dy, Vec3::Zero());
       x += 4 * scale;
     }
   }
@@ -45,7 +49,8 @@ struct Canvas {
 
 Vec3 hue(double h) {
   // Fully saturated, slightly dark colours so lines read on white.
-  const double r = std::abs(h * 6 - 3) - 1, g = 2 - std::abs(h * 6 - 2), b = 2 - std::abs(h * 6 - 4);
+  const double r = std::abs(h * 6 - 3) - 1, g = 2 - std::abs(h * 6 - 2),
+               b = 2 - std::abs(h * 6 - 4);
   return 0.85 * Vec3(std::clamp(r, 0.0, 1.0), std::clamp(g, 0.0, 1.0), std::clamp(b, 0.0, 1.0));
 }
 
@@ -75,7 +80,8 @@ Image plot_bone_angles(const std::vector<StepRecord>& log, const PlotOptions& o)
     cv.line(X(0), Y(max_angle * k / 4), X(max_step), Y(max_angle * k / 4), grid);
     cv.text(4, static_cast<int>(Y(max_angle * k / 4)) - 5, fmt(max_angle * k / 4));
     cv.line(X(max_step * k / 4), Y(0), X(max_step * k / 4), Y(0) + 5, axis);
-    cv.text(static_cast<int>(X(max_step * k / 4)) - 8, static_cast<int>(Y(0)) + 10, fmt(std::round(max_step * k / 4)));
+    cv.text(static_cast<int>(X(max_step * k / 4)) - 8, static_cast<int>(Y(0)) + 10,
+            fmt(std::round(max_step * k / 4)));
   }
   cv.line(X(0), Y(0), X(max_step), Y(0), axis);
   cv.line(X(0), Y(0), X(0), Y(max_angle), axis);
@@ -83,7 +89,8 @@ Image plot_bone_angles(const std::vector<StepRecord>& log, const PlotOptions& o)
   for (std::size_t b = 0; b < B; ++b) {
     const Vec3 c = hue(static_cast<double>(b) / std::max<std::size_t>(B, 1));
     for (std::size_t i = 1; i < log.size(); ++i)
-      cv.line(X(log[i - 1].step), Y(log[i - 1].bone_angle_deg[b]), X(log[i].step), Y(log[i].bone_angle_deg[b]), c);
+      cv.line(X(log[i - 1].step), Y(log[i - 1].bone_angle_deg[b]), X(log[i].step),
+              Y(log[i].bone_angle_deg[b]), c);
   }
   return img;
 }

@@ -10,14 +10,18 @@ namespace a3syn {
 
 namespace {
 
-bool finite(const LossTerms& t) { return std::isfinite(t.total) && std::isfinite(t.bc) && std::isfinite(t.rp) && std::isfinite(t.sdf); }
+bool finite(const LossTerms& t) {
+  return std::isfinite(t.total) && std::isfinite(t.bc) && std::isfinite(t.rp) &&
+         std::isfinite(t.sdf);
+}
 
 StepRecord record(int step, const LossTerms& t, const VecX& x, int bones) {
   StepRecord r;
   r.step = step;
   r.terms = t;
   r.bone_angle_deg.resize(bones);
-  for (int b = 0; b < bones; ++b) r.bone_angle_deg[b] = x.segment<3>(3 * b).norm() * 180.0 / std::numbers::pi;
+  for (int b = 0; b < bones; ++b)
+    r.bone_angle_deg[b] = x.segment<3>(3 * b).norm() * 180.0 / std::numbers::pi;
   return r;
 }
 
@@ -35,11 +39,12 @@ FitResult fit(const Articulation& model, const std::vector<FitView>& views, cons
               const FitParameters& initial, const FitOptions& o) {
   if (views.empty()) throw InvalidInput("fit needs at least one view with targets");
   for (std::size_t c = 0; c < views.size(); ++c)
-    if (views[c].clusters.empty()) throw InvalidInput("view " + std::to_string(c) + " has no bone targets");
+    if (views[c].clusters.empty())
+      throw InvalidInput("view " + std::to_string(c) + " has no bone targets");
   if (o.steps < 0) throw InvalidInput("step count must not be negative");
   if (!o.max_bone_angle.empty() && static_cast<int>(o.max_bone_angle.size()) != model.bone_count())
-    throw InvalidInput("joint limits given for " + std::to_string(o.max_bone_angle.size()) + " bones, the rig has " +
-                       std::to_string(model.bone_count()));
+    throw InvalidInput("joint limits given for " + std::to_string(o.max_bone_angle.size()) +
+                       " bones, the rig has " + std::to_string(model.bone_count()));
   const int B = model.bone_count();
   FitObjective objective(model, views, sdf, o.loss);
   VecX x = pack(initial);
@@ -74,9 +79,10 @@ FitResult fit(const Articulation& model, const std::vector<FitView>& views, cons
     if (bad) {
       res.diverged = true;
       std::ostringstream s;
-      s << "fit diverged at step " << step << " (loss " << t.total << (finite(t) ? ", above the limit " : "")
-        << (finite(t) ? std::to_string(limit) : std::string()) << "); keeping the parameters of step "
-        << (step > 0 ? step - 1 : 0);
+      s << "fit diverged at step " << step << " (loss " << t.total
+        << (finite(t) ? ", above the limit " : "")
+        << (finite(t) ? std::to_string(limit) : std::string())
+        << "); keeping the parameters of step " << (step > 0 ? step - 1 : 0);
       res.message = s.str();
       if (step == 0) {
         // Nothing good to keep beyond the input itself.

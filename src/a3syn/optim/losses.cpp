@@ -12,7 +12,8 @@ inline Vec3 vertex_of(const Articulation& m, const ChainState& st, int v) {
 }
 
 // Mean projection of a cluster.
-inline Vec2 cluster_mean(const Articulation& m, const ChainState& st, const Camera& cam, const BoneCluster& c) {
+inline Vec2 cluster_mean(const Articulation& m, const ChainState& st, const Camera& cam,
+                         const BoneCluster& c) {
   Vec2 sum = Vec2::Zero();
   for (int v : c.vertices) sum += project_point(cam, vertex_of(m, st, v));
   return sum / static_cast<double>(c.vertices.size());
@@ -47,11 +48,13 @@ double bc_loss(const Articulation& m, const ChainState& st, const FitView& view,
 
 std::vector<Vec2> bc_residuals(const Articulation& m, const ChainState& st, const FitView& view) {
   std::vector<Vec2> out;
-  for (const BoneCluster& c : view.clusters) out.push_back(cluster_mean(m, st, view.camera, c) - c.target);
+  for (const BoneCluster& c : view.clusters)
+    out.push_back(cluster_mean(m, st, view.camera, c) - c.target);
   return out;
 }
 
-double rp_loss(const Articulation& m, const FitParameters& p, double alpha, double weight, VecX* grad) {
+double rp_loss(const Articulation& m, const FitParameters& p, double alpha, double weight,
+               VecX* grad) {
   const int B = m.bone_count();
   if (B == 0) return 0.0;
   double loss = 0.0;
@@ -64,7 +67,8 @@ double rp_loss(const Articulation& m, const FitParameters& p, double alpha, doub
 }
 
 SdfLossValue sdf_loss(const Articulation& m, const ChainState& st, const SdfField& sdf,
-                      const SdfLossOptions& o, std::vector<double>& psi, std::vector<Mat34>* slot_bar) {
+                      const SdfLossOptions& o, std::vector<double>& psi,
+                      std::vector<Mat34>* slot_bar) {
   SdfLossValue out;
   const std::size_t nv = st.y.size();
   if (nv == 0) return out;

@@ -23,7 +23,8 @@ struct FitView {
 
 //! Pixel of x in camera c and, when J is given, d pixel / d x (2x3) — project() and
 //! project_jacobian() in one pass.
-inline Vec2 project_point(const Camera& c, const Vec3& x, Eigen::Matrix<double, 2, 3>* J = nullptr) {
+inline Vec2 project_point(const Camera& c, const Vec3& x,
+                          Eigen::Matrix<double, 2, 3>* J = nullptr) {
   const Vec3 p = c.R * x + c.t;
   const double iz = -1.0 / p.z();
   const Vec2 u(c.cx + c.fx * p.x() * iz, c.cy - c.fy * p.y() * iz);
@@ -36,15 +37,17 @@ inline Vec2 project_point(const Camera& c, const Vec3& x, Eigen::Matrix<double, 
 }
 
 //! L_BC of one view. When slot_bar is given, adds weight * dL_BC/dS to it.
-//! \param y #V posed vertices, or empty to pose only the cluster vertices here
-double bc_loss(const Articulation& model, const ChainState& state, const FitView& view, double weight,
-               std::vector<Mat34>* slot_bar);
+//! Uses state.y when it holds the posed vertices, else poses the cluster vertices here.
+double bc_loss(const Articulation& model, const ChainState& state, const FitView& view,
+               double weight, std::vector<Mat34>* slot_bar);
 
 //! Bone residuals u_b - u*_b of one view (one per cluster), for reports.
-std::vector<Vec2> bc_residuals(const Articulation& model, const ChainState& state, const FitView& view);
+std::vector<Vec2> bc_residuals(const Articulation& model, const ChainState& state,
+                               const FitView& view);
 
 //! L_RP; when grad is given adds weight * dL_RP/dA to its articulation block.
-double rp_loss(const Articulation& model, const FitParameters& p, double alpha, double weight, VecX* grad);
+double rp_loss(const Articulation& model, const FitParameters& p, double alpha, double weight,
+               VecX* grad);
 
 struct SdfLossOptions {
   double lambda_penetration = 1000.0;  //!< push-out weight
@@ -60,6 +63,7 @@ struct SdfLossValue {
 
 //! L_SDF over all posed vertices state.y (must hold #V points). psi is scratch (#V).
 SdfLossValue sdf_loss(const Articulation& model, const ChainState& state, const SdfField& sdf,
-                      const SdfLossOptions& options, std::vector<double>& psi, std::vector<Mat34>* slot_bar);
+                      const SdfLossOptions& options, std::vector<double>& psi,
+                      std::vector<Mat34>* slot_bar);
 
 }  // namespace a3syn

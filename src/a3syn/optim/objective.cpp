@@ -7,17 +7,24 @@
 
 namespace a3syn {
 
-FitObjective::FitObjective(const Articulation& model, std::vector<FitView> views, const SdfField* sdf,
-                           const LossOptions& options)
-    : model_(model), views_(std::move(views)), active_(views_.size(), true), sdf_(sdf), options_(options) {
+FitObjective::FitObjective(const Articulation& model, std::vector<FitView> views,
+                           const SdfField* sdf, const LossOptions& options)
+    : model_(model),
+      views_(std::move(views)),
+      active_(views_.size(), true),
+      sdf_(sdf),
+      options_(options) {
   for (std::size_t c = 0; c < views_.size(); ++c)
     for (const BoneCluster& cl : views_[c].clusters) {
       if (cl.bone < 0 || cl.bone >= model.bone_count())
-        throw InvalidInput("view " + std::to_string(c) + ": bone " + std::to_string(cl.bone) + " does not exist");
-      if (cl.vertices.empty()) throw InvalidInput("view " + std::to_string(c) + ": bone cluster without vertices");
+        throw InvalidInput("view " + std::to_string(c) + ": bone " + std::to_string(cl.bone) +
+                           " does not exist");
+      if (cl.vertices.empty())
+        throw InvalidInput("view " + std::to_string(c) + ": bone cluster without vertices");
       for (int v : cl.vertices)
         if (v < 0 || v >= static_cast<int>(model.vertex_count()))
-          throw InvalidInput("view " + std::to_string(c) + ": vertex " + std::to_string(v) + " out of range");
+          throw InvalidInput("view " + std::to_string(c) + ": vertex " + std::to_string(v) +
+                             " out of range");
     }
   for (const FitView& v : views_) {
     FlatView f;
@@ -45,7 +52,8 @@ SdfLossValue FitObjective::sdf_term(std::vector<Mat34>* slot_bar) {
   bool full = !have_reference_;
   if (!full) {
     slot_change_.resize(ns);
-    for (std::size_t s = 0; s < ns; ++s) slot_change_[s] = L * (state_.slot[s] - reference_slot_[s]).norm();
+    for (std::size_t s = 0; s < ns; ++s)
+      slot_change_[s] = L * (state_.slot[s] - reference_slot_[s]).norm();
     // Upper bound of the minimum, then every vertex whose lower bound reaches below it or 0.
     std::vector<double>& bound = psi_;
     bound.resize(nv);
@@ -68,7 +76,8 @@ SdfLossValue FitObjective::sdf_term(std::vector<Mat34>* slot_bar) {
     for (std::size_t v = 0; v < nv; ++v) exact_[v] = static_cast<int>(v);
   }
   exact_y_.resize(exact_.size());
-  for (std::size_t i = 0; i < exact_.size(); ++i) exact_y_[i] = posed_vertex(model_, state_, exact_[i]);
+  for (std::size_t i = 0; i < exact_.size(); ++i)
+    exact_y_[i] = posed_vertex(model_, state_, exact_[i]);
   exact_psi_.resize(exact_.size());
   sdf.values(exact_y_, exact_psi_);
   sdf_lookups_ = exact_.size();
@@ -147,7 +156,8 @@ double FitObjective::bc_term(std::size_t c, double weight, std::vector<Mat34>* s
       sb += bb;
     }
     const double inv_n = 1.0 / (e1 - e0);
-    const Vec2 r(cam.cx + cam.fx * sa * inv_n - f.target[b].x(), cam.cy - cam.fy * sb * inv_n - f.target[b].y());
+    const Vec2 r(cam.cx + cam.fx * sa * inv_n - f.target[b].x(),
+                 cam.cy - cam.fy * sb * inv_n - f.target[b].y());
     loss += r.squaredNorm();
     if (!slot_bar) continue;
     // d/du_v of weight |mean - target|^2 / nc is g = 2 weight r / (nc n_b); in camera space
@@ -207,7 +217,8 @@ LossTerms FitObjective::evaluate(const VecX& x, VecX* grad) {
   t.rp = rp_loss(model_, p, options_.alpha, options_.lambda_rp, grad);
   double sdf_weighted = 0.0;
   if (sdf_) {
-    const SdfLossValue s = culling_ ? sdf_term(sb) : sdf_loss(model_, state_, *sdf_, options_.sdf, psi_, sb);
+    const SdfLossValue s =
+        culling_ ? sdf_term(sb) : sdf_loss(model_, state_, *sdf_, options_.sdf, psi_, sb);
     if (!culling_) sdf_lookups_ = model_.vertex_count();
     t.sdf = s.value;
     t.sdf_pulling = s.pulling;

@@ -85,7 +85,10 @@ class FitObjective {
   //! Vertices whose psi was looked up in the last evaluate (all of them without culling).
   std::size_t sdf_lookups() const { return sdf_lookups_; }
   //! Turns the bound-based skipping off (it is on when the field has a finite Lipschitz bound).
-  void set_sdf_culling(bool on) { culling_ = on && sdf_ && std::isfinite(sdf_->lipschitz()); have_reference_ = false; }
+  void set_sdf_culling(bool on) {
+    culling_ = on && sdf_ && std::isfinite(sdf_->lipschitz());
+    have_reference_ = false;
+  }
 
  private:
   std::size_t sdf_lookups_ = 0;

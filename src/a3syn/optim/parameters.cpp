@@ -19,7 +19,8 @@ VecX pack(const FitParameters& p) {
 FitParameters unpack(const VecX& x, int bones) {
   if (x.size() != packed_size(bones))
     throw InvalidInput("parameter vector has " + std::to_string(x.size()) + " entries, expected " +
-                       std::to_string(packed_size(bones)) + " for " + std::to_string(bones) + " bones");
+                       std::to_string(packed_size(bones)) + " for " + std::to_string(bones) +
+                       " bones");
   FitParameters p;
   p.A.resize(bones);
   for (int b = 0; b < bones; ++b) p.A[b] = x.segment<3>(3 * b);

@@ -52,8 +52,11 @@ double mean_joint_error(const std::vector<Vec3>& a, const std::vector<Vec3>& b) 
 }  // namespace
 
 RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) {
-  if (asset.skins.empty()) throw InvalidInput(asset.source.string() + ": the asset has no skin to fit");
-  if (asset.clips.empty()) throw InvalidInput(asset.source.string() + ": the asset has no clip to take a target pose from");
+  if (asset.skins.empty())
+    throw InvalidInput(asset.source.string() + ": the asset has no skin to fit");
+  if (asset.clips.empty())
+    throw InvalidInput(asset.source.string() +
+                       ": the asset has no clip to take a target pose from");
   const Clip* clip = &asset.clips.front();
   if (!o.clip.empty()) {
     const int c = asset.find_clip(o.clip);
@@ -101,7 +104,8 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
   const std::vector<Vec3> target_joints = bone_positions(target_model, tst);
   for (int b = 0; b < B; ++b) {
     const int n = model.bone_node()[b];
-    const Quat rel = rest.locals[n].rotation.normalized().conjugate() * target_state.locals[n].rotation.normalized();
+    const Quat rel = rest.locals[n].rotation.normalized().conjugate() *
+                     target_state.locals[n].rotation.normalized();
     res.target_angle_deg.push_back(Eigen::AngleAxisd(rel).angle() * 180.0 / std::numbers::pi);
   }
 
@@ -114,7 +118,8 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
   const Vec3 center = 0.5 * (tlo + thi);
   const double fov = 40.0;
   // The box diagonal spans about 60% of the image height.
-  const double distance = 0.85 * (thi - tlo).norm() / std::tan(0.5 * fov * std::numbers::pi / 180.0);
+  const double distance =
+      0.85 * (thi - tlo).norm() / std::tan(0.5 * fov * std::numbers::pi / 180.0);
   // Head-to-tail axis: the longer horizontal side of the rest box, turned by the target yaw.
   // The ring starts 45 degrees off it, so every view sees the body obliquely.
   const Vec3 native_axis = (hi - lo).x() >= (hi - lo).z() ? Vec3::UnitX() : Vec3::UnitZ();
@@ -124,9 +129,11 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
   std::vector<FitView> views;
   for (int c = 0; c < o.views; ++c) {
     FitView view;
-    view.camera = orbit_camera(center, distance, ring0 + 360.0 * c / o.views, 25.0, o.image_size, o.image_size, fov);
-    const std::vector<int> vis = o.use_rasterizer ? visible_vertices(view.camera, tst.y, tris, 0.01 * res.body_length)
-                                                  : facing_vertices(view.camera, tst.y, tris);
+    view.camera = orbit_camera(center, distance, ring0 + 360.0 * c / o.views, 25.0, o.image_size,
+                               o.image_size, fov);
+    const std::vector<int> vis =
+        o.use_rasterizer ? visible_vertices(view.camera, tst.y, tris, 0.01 * res.body_length)
+                         : facing_vertices(view.camera, tst.y, tris);
     if (c == 0) res.visible_vertices = static_cast<int>(vis.size());
     std::vector<VertexMatch> matches = exact_matches(view.camera, tst.y, vis);
     if (c == o.mirrored_view) {
@@ -138,13 +145,15 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
     }
     if (o.outlier_fraction > 0.0)
       for (VertexMatch& m : matches)
-        if (uni(rng) < o.outlier_fraction) m.pixel = Vec2(uni(rng) * o.image_size, uni(rng) * o.image_size);
+        if (uni(rng) < o.outlier_fraction)
+          m.pixel = Vec2(uni(rng) * o.image_size, uni(rng) * o.image_size);
     view.clusters = bone_correspondence(model.vertex_bone(), B, matches, o.correspondence).clusters;
     res.targets.push_back({view.camera, matches});
     views.push_back(std::move(view));
   }
 
-  const FitParameters initial = rest_parameters(B, Similarity::from_yaw(scale, yaw + o.yaw_error_deg, trans));
+  const FitParameters initial =
+      rest_parameters(B, Similarity::from_yaw(scale, yaw + o.yaw_error_deg, trans));
   auto joint_error = [&](const FitParameters& p) {
     ChainState s;
     chain_forward_matrices(model, p, s);
@@ -158,7 +167,8 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
     FitParameters oracle = rest_parameters(B, target_T);
     for (int b = 0; b < B; ++b) {
       const int n = model.bone_node()[b];
-      const Quat rel = rest.locals[n].rotation.normalized().conjugate() * target_state.locals[n].rotation.normalized();
+      const Quat rel = rest.locals[n].rotation.normalized().conjugate() *
+                       target_state.locals[n].rotation.normalized();
       const Eigen::AngleAxisd aa(rel);
       oracle.A[b] = aa.axis() * aa.angle();
     }
@@ -166,7 +176,8 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
     int moved = 0;
     for (int b = 0; b < B; ++b) {
       const int n = model.bone_node()[b];
-      if ((rest.locals[n].translation - target_state.locals[n].translation).norm() > 1e-6 * native ||
+      if ((rest.locals[n].translation - target_state.locals[n].translation).norm() >
+              1e-6 * native ||
           (rest.locals[n].scale - target_state.locals[n].scale).norm() > 1e-6)
         ++moved;
     }
@@ -182,7 +193,8 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
   res.view_loss = res.stage2.view_loss;
   res.view_kept = res.stage2.view_kept;
   res.final_error = joint_error(res.stage2.parameters);
-  for (int b = 0; b < B; ++b) res.final_angle_deg.push_back(res.stage2.parameters.A[b].norm() * 180.0 / std::numbers::pi);
+  for (int b = 0; b < B; ++b)
+    res.final_angle_deg.push_back(res.stage2.parameters.A[b].norm() * 180.0 / std::numbers::pi);
   return res;
 }
 

@@ -12,14 +12,14 @@
 namespace a3syn {
 
 struct RecoveryOptions {
-  std::string clip;          //!< clip name; empty = the first clip
-  double time = -1.0;        //!< clip time; < 0 = 40% of the clip
+  std::string clip;    //!< clip name; empty = the first clip
+  double time = -1.0;  //!< clip time; < 0 = 40% of the clip
   //! Take only the clip's joint rotations (rest translations and scales), so the target is
   //! exactly expressible by A and T; false keeps the clip's translations and scales too.
   bool rotations_only = true;
-  unsigned seed = 1;         //!< target similarity and camera ring offset
+  unsigned seed = 1;  //!< target similarity and camera ring offset
   double yaw_error_deg = 20.0;
-  int views = 4;             //!< stage-2 views; stage 1 uses the first
+  int views = 4;  //!< stage-2 views; stage 1 uses the first
   int stage1_steps = 200;
   int stage2_steps = 100;
   double outlier_fraction = 0.0;  //!< matches moved to random pixels in every view
@@ -31,20 +31,20 @@ struct RecoveryOptions {
 };
 
 struct RecoveryResult {
-  double body_length = 0.0;        //!< largest extent of the rest-pose box, target scale
-  double stage1_error = 0.0;       //!< mean joint error / body length after stage 1 (one view)
-  double final_error = 0.0;        //!< after stage 2
-  double initial_error = 0.0;      //!< at the start
+  double body_length = 0.0;    //!< largest extent of the rest-pose box, target scale
+  double stage1_error = 0.0;   //!< mean joint error / body length after stage 1 (one view)
+  double final_error = 0.0;    //!< after stage 2
+  double initial_error = 0.0;  //!< at the start
   //! The clip's rotations as A under the target similarity: the floor of what A and T can
   //! express (clips may also translate or scale joints).
   double oracle_error = 0.0;
-  int translated_bones = 0;        //!< bones whose clip translation or scale differs from rest
-  std::vector<double> view_loss;   //!< stage-2 L_BC per view at its start
+  int translated_bones = 0;       //!< bones whose clip translation or scale differs from rest
+  std::vector<double> view_loss;  //!< stage-2 L_BC per view at its start
   std::vector<bool> view_kept;
-  std::vector<double> final_angle_deg;  //!< #B |a_b| of the result
-  std::vector<double> target_angle_deg; //!< #B angle of the clip's rotation relative to rest
+  std::vector<double> final_angle_deg;   //!< #B |a_b| of the result
+  std::vector<double> target_angle_deg;  //!< #B angle of the clip's rotation relative to rest
   std::vector<int> bone_level;
-  int visible_vertices = 0;        //!< in view 0
+  int visible_vertices = 0;  //!< in view 0
   FitResult stage1, stage2;
   std::vector<TargetView> targets;  //!< the views' matches as a TARGETS.json would hold them
   FitParameters initial;            //!< the start (rest pose, yaw error)

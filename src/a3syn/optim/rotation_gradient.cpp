@@ -14,7 +14,8 @@ std::array<Mat3, 3> rotation_derivatives(const Vec3& a) {
   std::array<Mat3, 3> d;
   const double n2 = a.squaredNorm();
   if (n2 < 1e-14) {
-    // R = I + [a] + [a]^2/2 + O(|a|^3): derivative [e_k] + ([e_k][a] + [a][e_k]) / 2, error O(|a|^2).
+    // R = I + [a] + [a]^2/2 + O(|a|^3): derivative [e_k] + ([e_k][a] + [a][e_k]) / 2, error
+    // O(|a|^2).
     const Mat3 A = skew(a);
     for (int k = 0; k < 3; ++k) {
       const Mat3 E = skew(Vec3::Unit(k));

@@ -15,7 +15,8 @@ void PlaneSdf::values(std::span<const Vec3> points, std::span<double> values) co
   for (std::size_t i = 0; i < points.size(); ++i) values[i] = n_.dot(points[i]) - d_;
 }
 
-GridSdf::GridSdf(const SdfField& field, const Vec3& lo, const Vec3& hi, int n) : lo_(lo), hi_(hi), n_(n) {
+GridSdf::GridSdf(const SdfField& field, const Vec3& lo, const Vec3& hi, int n)
+    : lo_(lo), hi_(hi), n_(n) {
   if (n < 2) throw InvalidInput("SDF grid resolution must be at least 2, got " + std::to_string(n));
   if (!((hi - lo).minCoeff() > 0.0)) throw InvalidInput("SDF grid box is empty");
   inv_cell_ = Vec3::Constant(n - 1).cwiseQuotient(hi - lo);
@@ -57,7 +58,8 @@ double GridSdf::eval(const Vec3& x, Vec3* gradient) const {
   const std::size_t n = n_;
   const double* base = v_.data() + (static_cast<std::size_t>(i0[2]) * n + i0[1]) * n + i0[0];
   const double c000 = base[0], c100 = base[1], c010 = base[n], c110 = base[n + 1];
-  const double c001 = base[n * n], c101 = base[n * n + 1], c011 = base[n * n + n], c111 = base[n * n + n + 1];
+  const double c001 = base[n * n], c101 = base[n * n + 1], c011 = base[n * n + n],
+               c111 = base[n * n + n + 1];
   const double fx = f[0], fy = f[1], fz = f[2];
   const double c00 = c000 + fx * (c100 - c000), c10 = c010 + fx * (c110 - c010);
   const double c01 = c001 + fx * (c101 - c001), c11 = c011 + fx * (c111 - c011);
@@ -116,6 +118,8 @@ void GridSdf::values(std::span<const Vec3> points, std::span<double> values) con
   }
 }
 
-double GridSdf::value_and_gradient(const Vec3& x, Vec3& gradient) const { return eval(x, &gradient); }
+double GridSdf::value_and_gradient(const Vec3& x, Vec3& gradient) const {
+  return eval(x, &gradient);
+}
 
 }  // namespace a3syn

@@ -30,7 +30,9 @@ class FunctionSdf : public SdfField {
   using Fn = std::function<double(const Vec3&, Vec3*)>;
   explicit FunctionSdf(Fn f) : f_(std::move(f)) {}
   void values(std::span<const Vec3> points, std::span<double> values) const override;
-  double value_and_gradient(const Vec3& x, Vec3& gradient) const override { return f_(x, &gradient); }
+  double value_and_gradient(const Vec3& x, Vec3& gradient) const override {
+    return f_(x, &gradient);
+  }
 
  private:
   Fn f_;

@@ -8,8 +8,10 @@
 
 namespace a3syn {
 
-StepBenchmark::StepBenchmark(const RiggedAsset& asset, double visible_fraction, int sdf_resolution) {
-  if (!(visible_fraction > 0.0 && visible_fraction <= 1.0)) throw InvalidInput("visible fraction must be in (0, 1]");
+StepBenchmark::StepBenchmark(const RiggedAsset& asset, double visible_fraction,
+                             int sdf_resolution) {
+  if (!(visible_fraction > 0.0 && visible_fraction <= 1.0))
+    throw InvalidInput("visible fraction must be in (0, 1]");
   model_ = std::make_unique<Articulation>(asset, rest_state(asset));
   const int B = model_->bone_count();
   if (B == 0) throw InvalidInput(asset.source.string() + ": the asset has no skin joints to fit");
@@ -45,7 +47,9 @@ StepBenchmark::StepBenchmark(const RiggedAsset& asset, double visible_fraction, 
   visible_ = static_cast<int>(vis.size());
   BoneCorrespondenceOptions co;
   co.std_factor = 1e9;  // keep every listed vertex: the step cost is per visible vertex
-  view.clusters = bone_correspondence(model_->vertex_bone(), B, exact_matches(view.camera, st.y, vis), co).clusters;
+  view.clusters =
+      bone_correspondence(model_->vertex_bone(), B, exact_matches(view.camera, st.y, vis), co)
+          .clusters;
   clusters_ = static_cast<int>(view.clusters.size());
   // A floor through the lowest 2% of the object's height.
   const double floor = lo.y() + 0.02 * (hi.y() - lo.y());

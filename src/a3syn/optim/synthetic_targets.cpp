@@ -5,7 +5,8 @@
 
 namespace a3syn {
 
-std::vector<Vec3> vertex_normals(const std::vector<Vec3>& vertices, const std::vector<Vec3i>& triangles) {
+std::vector<Vec3> vertex_normals(const std::vector<Vec3>& vertices,
+                                 const std::vector<Vec3i>& triangles) {
   std::vector<Vec3> n(vertices.size(), Vec3::Zero());
   for (const Vec3i& t : triangles) {
     const Vec3 fn = (vertices[t[1]] - vertices[t[0]]).cross(vertices[t[2]] - vertices[t[0]]);
@@ -38,10 +39,11 @@ std::vector<VertexMatch> exact_matches(const Camera& camera, const std::vector<V
   return out;
 }
 
-Camera orbit_camera(const Vec3& center, double distance, double azimuth_deg, double elevation_deg, int width,
-                    int height, double fov_y_deg) {
+Camera orbit_camera(const Vec3& center, double distance, double azimuth_deg, double elevation_deg,
+                    int width, int height, double fov_y_deg) {
   Camera c = camera_from_fov(width, height, fov_y_deg);
-  const double az = azimuth_deg * std::numbers::pi / 180.0, el = elevation_deg * std::numbers::pi / 180.0;
+  const double az = azimuth_deg * std::numbers::pi / 180.0,
+               el = elevation_deg * std::numbers::pi / 180.0;
   const Vec3 dir(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
   look_at(c, center + distance * dir, center);
   return c;

@@ -11,7 +11,8 @@
 namespace a3syn {
 
 //! Area-weighted vertex normals (#V) of a triangle set.
-std::vector<Vec3> vertex_normals(const std::vector<Vec3>& vertices, const std::vector<Vec3i>& triangles);
+std::vector<Vec3> vertex_normals(const std::vector<Vec3>& vertices,
+                                 const std::vector<Vec3i>& triangles);
 
 //! Vertices whose normal faces the camera and whose projection lies inside the image, in
 //! front of the near plane. Vertices without triangles count as facing.

@@ -1,8 +1,8 @@
 #include "a3syn/optim/targets_io.h"
 
 #include <cmath>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "a3syn/core/errors.h"
 
@@ -12,7 +12,9 @@ namespace {
 
 using nlohmann::json;
 
-[[noreturn]] void fail(const std::string& what, const std::string& msg) { throw InvalidInput(what + ": " + msg); }
+[[noreturn]] void fail(const std::string& what, const std::string& msg) {
+  throw InvalidInput(what + ": " + msg);
+}
 
 double number(const json& j, const std::string& key, const std::string& what) {
   if (!j.contains(key)) fail(what, "missing \"" + key + "\"");
@@ -39,7 +41,8 @@ int bone_by_name_or_index(const json& b, const Articulation& m, const std::strin
   if (b.is_number_integer()) {
     const int i = b.get<int>();
     if (i < 0 || i >= m.bone_count())
-      fail(what, "bone " + std::to_string(i) + " does not exist (the rig has " + std::to_string(m.bone_count()) + " bones)");
+      fail(what, "bone " + std::to_string(i) + " does not exist (the rig has " +
+                     std::to_string(m.bone_count()) + " bones)");
     return i;
   }
   if (b.is_string()) {
@@ -56,10 +59,12 @@ int bone_by_name_or_index(const json& b, const Articulation& m, const std::strin
 
 Camera camera_from_json(const json& j, const std::string& what) {
   if (!j.is_object()) fail(what, "camera must be an object");
-  const int w = static_cast<int>(number(j, "width", what)), h = static_cast<int>(number(j, "height", what));
+  const int w = static_cast<int>(number(j, "width", what)),
+            h = static_cast<int>(number(j, "height", what));
   if (j.contains("fov_y_deg")) {
     Camera c = camera_from_fov(w, h, number(j, "fov_y_deg", what));
-    if (!j.contains("eye") || !j.contains("target")) fail(what, "a fov camera needs \"eye\" and \"target\"");
+    if (!j.contains("eye") || !j.contains("target"))
+      fail(what, "a fov camera needs \"eye\" and \"target\"");
     const Vec3 up = j.contains("up") ? vec3(j["up"], what + " up") : Vec3::UnitY();
     look_at(c, vec3(j["eye"], what + " eye"), vec3(j["target"], what + " target"), up);
     return c;
@@ -73,7 +78,8 @@ Camera camera_from_json(const json& j, const std::string& what) {
   c.cx = number(j, "cx", what);
   c.cy = number(j, "cy", what);
   if (!(c.fx > 0 && c.fy > 0)) fail(what, "focal lengths must be positive");
-  if (!j.contains("R") || !j["R"].is_array() || j["R"].size() != 3) fail(what, "\"R\" must be 3 rows of 3 numbers");
+  if (!j.contains("R") || !j["R"].is_array() || j["R"].size() != 3)
+    fail(what, "\"R\" must be 3 rows of 3 numbers");
   for (int r = 0; r < 3; ++r) c.R.row(r) = vec3(j["R"][r], what + " R").transpose();
   if ((c.R * c.R.transpose() - Mat3::Identity()).norm() > 1e-6 || c.R.determinant() < 0)
     fail(what, "\"R\" is not a rotation");
@@ -86,11 +92,13 @@ Camera camera_from_json(const json& j, const std::string& what) {
 json camera_to_json(const Camera& c) {
   json R = json::array();
   for (int r = 0; r < 3; ++r) R.push_back(vec_json(c.R.row(r).transpose()));
-  return {{"width", c.width}, {"height", c.height}, {"fx", c.fx}, {"fy", c.fy}, {"cx", c.cx},
-          {"cy", c.cy},       {"R", R},             {"t", vec_json(c.t)}, {"near", c.near}};
+  return {{"width", c.width}, {"height", c.height}, {"fx", c.fx},
+          {"fy", c.fy},       {"cx", c.cx},         {"cy", c.cy},
+          {"R", R},           {"t", vec_json(c.t)}, {"near", c.near}};
 }
 
-std::vector<TargetView> parse_targets(const json& j, const Articulation& m, const std::string& what) {
+std::vector<TargetView> parse_targets(const json& j, const Articulation& m,
+                                      const std::string& what) {
   if (!j.is_object()) fail(what, "targets must be a JSON object");
   if (j.contains("format") && j["format"] != "a3syn-targets/1")
     fail(what, "unknown format " + j["format"].dump() + " (expected \"a3syn-targets/1\")");
@@ -105,18 +113,22 @@ std::vector<TargetView> parse_targets(const json& j, const Articulation& m, cons
     TargetView v;
     if (!jv.contains("camera")) fail(w, "missing \"camera\"");
     v.camera = camera_from_json(jv["camera"], w + " camera");
-    if (!jv.contains("vertices") || !jv["vertices"].is_array()) fail(w, "missing \"vertices\" array");
+    if (!jv.contains("vertices") || !jv["vertices"].is_array())
+      fail(w, "missing \"vertices\" array");
     if (!jv.contains("pixels") || !jv["pixels"].is_array()) fail(w, "missing \"pixels\" array");
     const json& jverts = jv["vertices"];
     const json& jpix = jv["pixels"];
     const std::size_t n = jverts.size();
     if (n == 0) fail(w, "view is empty (no vertices with target pixels)");
     if (jpix.size() != n)
-      fail(w, "\"pixels\" has " + std::to_string(jpix.size()) + " entries for " + std::to_string(n) + " vertices");
+      fail(w, "\"pixels\" has " + std::to_string(jpix.size()) + " entries for " +
+                  std::to_string(n) + " vertices");
     const json* jscore = jv.contains("scores") ? &jv["scores"] : nullptr;
     const json* jbone = jv.contains("bones") ? &jv["bones"] : nullptr;
-    if (jscore && (!jscore->is_array() || jscore->size() != n)) fail(w, "\"scores\" must have one number per vertex");
-    if (jbone && (!jbone->is_array() || jbone->size() != n)) fail(w, "\"bones\" must have one entry per vertex");
+    if (jscore && (!jscore->is_array() || jscore->size() != n))
+      fail(w, "\"scores\" must have one number per vertex");
+    if (jbone && (!jbone->is_array() || jbone->size() != n))
+      fail(w, "\"bones\" must have one entry per vertex");
     v.matches.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const std::string wi = w + " match " + std::to_string(i);
@@ -124,7 +136,8 @@ std::vector<TargetView> parse_targets(const json& j, const Articulation& m, cons
       if (!jverts[i].is_number_integer()) fail(wi, "vertex must be an integer");
       mt.vertex = jverts[i].get<int>();
       if (mt.vertex < 0 || mt.vertex >= nv)
-        fail(wi, "vertex " + std::to_string(mt.vertex) + " out of range (the object has " + std::to_string(nv) + " vertices)");
+        fail(wi, "vertex " + std::to_string(mt.vertex) + " out of range (the object has " +
+                     std::to_string(nv) + " vertices)");
       const json& p = jpix[i];
       if (!p.is_array() || p.size() != 2) fail(wi, "pixel must be [u, v]");
       for (int k = 0; k < 2; ++k) {
@@ -132,7 +145,8 @@ std::vector<TargetView> parse_targets(const json& j, const Articulation& m, cons
         if (!p[k].is_number()) fail(wi, "pixel is not a finite number (" + p.dump() + ")");
         mt.pixel[k] = p[k].get<double>();
       }
-      if (!std::isfinite(mt.pixel.x()) || !std::isfinite(mt.pixel.y())) fail(wi, "pixel is not finite");
+      if (!std::isfinite(mt.pixel.x()) || !std::isfinite(mt.pixel.y()))
+        fail(wi, "pixel is not finite");
       if (jscore) {
         if (!(*jscore)[i].is_number()) fail(wi, "score is not a number");
         mt.score = (*jscore)[i].get<double>();
@@ -156,7 +170,10 @@ json targets_to_json(const std::vector<TargetView>& views, const Articulation& m
       bones.push_back(mt.bone >= 0 ? json(m.bone_name()[mt.bone]) : json(nullptr));
       any_bone = any_bone || mt.bone >= 0;
     }
-    json o = {{"camera", camera_to_json(v.camera)}, {"vertices", verts}, {"pixels", pix}, {"scores", scores}};
+    json o = {{"camera", camera_to_json(v.camera)},
+              {"vertices", verts},
+              {"pixels", pix},
+              {"scores", scores}};
     if (any_bone) o["bones"] = bones;
     jv.push_back(o);
   }
@@ -196,7 +213,8 @@ json fit_result_to_json(const FitResult& r, const Articulation& m) {
                      {"rotation", vec_json(r.parameters.A[b])},
                      {"angle_deg", r.parameters.A[b].norm() * 180.0 / std::numbers::pi}});
   json views = json::array();
-  for (std::size_t c = 0; c < r.view_loss.size(); ++c) views.push_back({{"initial_bc", r.view_loss[c]}, {"kept", bool(r.view_kept[c])}});
+  for (std::size_t c = 0; c < r.view_loss.size(); ++c)
+    views.push_back({{"initial_bc", r.view_loss[c]}, {"kept", bool(r.view_kept[c])}});
   json log = json::array();
   for (const StepRecord& s : r.log)
     log.push_back({{"step", s.step},
@@ -206,19 +224,21 @@ json fit_result_to_json(const FitResult& r, const Articulation& m) {
                    {"sdf", s.terms.sdf},
                    {"angle_deg", s.bone_angle_deg}});
   const Similarity& T = r.parameters.T;
-  return {{"format", "a3syn-fit/1"},
-          {"status", r.diverged ? "diverged" : "done"},
-          {"message", r.message},
-          {"steps", r.steps_done},
-          {"global",
-           {{"translation", vec_json(T.translation)},
-            {"rotation", vec_json(T.rotation)},
-            {"log_scale", T.log_scale},
-            {"scale", T.scale()}}},
-          {"bones", bones},
-          {"terms", {{"total", r.terms.total}, {"bc", r.terms.bc}, {"rp", r.terms.rp}, {"sdf", r.terms.sdf}}},
-          {"views", views},
-          {"log", log}};
+  return {
+      {"format", "a3syn-fit/1"},
+      {"status", r.diverged ? "diverged" : "done"},
+      {"message", r.message},
+      {"steps", r.steps_done},
+      {"global",
+       {{"translation", vec_json(T.translation)},
+        {"rotation", vec_json(T.rotation)},
+        {"log_scale", T.log_scale},
+        {"scale", T.scale()}}},
+      {"bones", bones},
+      {"terms",
+       {{"total", r.terms.total}, {"bc", r.terms.bc}, {"rp", r.terms.rp}, {"sdf", r.terms.sdf}}},
+      {"views", views},
+      {"log", log}};
 }
 
 }  // namespace a3syn

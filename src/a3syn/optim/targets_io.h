@@ -20,7 +20,8 @@ struct TargetView {
 //! Parses "a3syn-targets/1". Bone names resolve against model.bone_name(). InvalidInput naming
 //! `what` and the view for: a missing or malformed field, arrays of different lengths, a bone
 //! that does not exist, a non-finite pixel, an empty view, no views at all.
-std::vector<TargetView> parse_targets(const nlohmann::json& j, const Articulation& model, const std::string& what);
+std::vector<TargetView> parse_targets(const nlohmann::json& j, const Articulation& model,
+                                      const std::string& what);
 
 //! The camera object of a view: either intrinsics + extrinsics {width, height, fx, fy, cx, cy,
 //! R (3x3 rows, world -> camera), t} or {width, height, fov_y_deg, eye, target, up?}.
@@ -32,7 +33,8 @@ nlohmann::json targets_to_json(const std::vector<TargetView>& views, const Artic
 
 //! PLACEMENT.json: {scale, yaw_deg, translation} (the benchmark cases' `initial`) or
 //! {translation, rotation (axis-angle), log_scale}; optional "bones": {name: [ax, ay, az]}.
-FitParameters parse_placement(const nlohmann::json& j, const Articulation& model, const std::string& what);
+FitParameters parse_placement(const nlohmann::json& j, const Articulation& model,
+                              const std::string& what);
 
 //! RESULT.json of a fit.
 nlohmann::json fit_result_to_json(const FitResult& r, const Articulation& model);
