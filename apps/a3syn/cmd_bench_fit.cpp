@@ -101,8 +101,8 @@ struct RecoveryArgs {
 
 void run_recovery_report(const RecoveryArgs& a) {
   nlohmann::json report = nlohmann::json::array();
-  std::printf("%-16s %6s %6s %6s %8s %8s %8s %8s %8s  %s\n", "asset", "bones", "moved", "vis0",
-              "floor%", "init%", "1view%", "final%", "leaf_deg",
+  std::printf("%-16s %6s %6s %6s %8s %8s %8s %8s %8s %8s  %s\n", "asset", "bones", "moved", "vis0",
+              "floor%", "init%", "1view%", "final%", "leaf_deg", "leaf_tgt",
               "view L_BC at stage-2 start (kept?)");
   for (const std::string& path : a.objects) {
     const RiggedAsset asset = load_object(path);
@@ -141,14 +141,16 @@ void run_recovery_report(const RecoveryArgs& a) {
           has_child[model.node_bone()[p]] = true;
           break;
         }
-    double leaf = 0.0;
+    double leaf = 0.0, leaf_target = 0.0;
     int leaves = 0;
     for (std::size_t b = 0; b < has_child.size(); ++b)
       if (!has_child[b]) {
         leaf += r.final_angle_deg[b];
+        leaf_target += r.target_angle_deg[b];
         ++leaves;
       }
     leaf = leaves ? leaf / leaves : 0.0;
+    leaf_target = leaves ? leaf_target / leaves : 0.0;
     std::string views;
     for (std::size_t c = 0; c < r.view_loss.size(); ++c) {
       char buf[64];
@@ -156,10 +158,11 @@ void run_recovery_report(const RecoveryArgs& a) {
       views += buf;
     }
     const std::string name = std::filesystem::path(path).stem().string();
-    std::printf("%-16s %6zu %6d %6d %8.3f %8.3f %8.3f %8.3f %8.2f %s%s\n", name.c_str(),
+    std::printf("%-16s %6zu %6d %6d %8.3f %8.3f %8.3f %8.3f %8.2f %8.2f %s%s\n", name.c_str(),
                 r.final_angle_deg.size(), r.translated_bones, r.visible_vertices,
                 100 * r.oracle_error, 100 * r.initial_error, 100 * r.stage1_error,
-                100 * r.final_error, leaf, views.c_str(), r.stage2.diverged ? "  DIVERGED" : "");
+                100 * r.final_error, leaf, leaf_target, views.c_str(),
+                r.stage2.diverged ? "  DIVERGED" : "");
     std::fflush(stdout);
     report.push_back({{"asset", name},
                       {"bones", r.final_angle_deg.size()},
@@ -170,6 +173,7 @@ void run_recovery_report(const RecoveryArgs& a) {
                       {"single_view_error", r.stage1_error},
                       {"final_error", r.final_error},
                       {"mean_leaf_angle_deg", leaf},
+                      {"mean_leaf_target_angle_deg", leaf_target},
                       {"view_loss", r.view_loss},
                       {"view_kept", r.view_kept},
                       {"final_angle_deg", r.final_angle_deg},
