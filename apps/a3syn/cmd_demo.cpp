@@ -13,6 +13,11 @@
 #include "a3syn/rig/clip_sampling.h"
 #include "a3syn/rig/forward_kinematics.h"
 #include "a3syn/rig/lbs.h"
+#include "a3syn/rig/posed_asset.h"
+#include "a3syn/render/camera_ring.h"
+#include "a3syn/render/image.h"
+#include "a3syn/render/png_io.h"
+#include "a3syn/render/shading.h"
 #include "cli_util.h"
 
 namespace a3syn::cli {
@@ -35,6 +40,22 @@ RiggedAsset freeze_pose(const RiggedAsset& a, const RigState& state) {
   return posed;
 }
 
+//! Rest pose (left) and the clip pose (right) in the scene, seen from the front-left, one
+//! camera for both so the change reads at a glance.
+Image render_before_after(const TriangleMesh& rest, const TriangleMesh& posed, const TriangleMesh& scene) {
+  std::vector<Vec3> both = rest.vertices;
+  both.insert(both.end(), posed.vertices.begin(), posed.vertices.end());
+  const BoundingSphere sphere = bounding_sphere(both);
+  RingOptions ring;
+  ring.width = 480;
+  ring.height = 360;
+  const Camera camera = orbit_camera(sphere, 35.0, 20.0, 1.6 * fitting_distance(sphere, ring), ring);
+  Image sheet(2 * ring.width, ring.height, 3, 255);
+  paste(sheet, render_rgb({&rest, &scene}, camera, {}, 2), 0, 0);
+  paste(sheet, render_rgb({&posed, &scene}, camera, {}, 2), ring.width, 0);
+  return sheet;
+}
+
 }  // namespace
 
 void register_demo(CLI::App& app) {
@@ -42,7 +63,7 @@ void register_demo(CLI::App& app) {
   static std::filesystem::path out = "demo-out";
   static std::string scene_name = "stairs";
   static std::string clip = "graze";
-  static double time = 0.5;
+  static double time = 1.0;
   cmd->add_option("-o,--output", out, "output directory")->capture_default_str();
   cmd->add_option("--scene", scene_name, "built-in scene: meadow, stairs, box, chair, fence, tree")->capture_default_str();
   cmd->add_option("--clip", clip, "clip of the example rig: walk, graze, sit, jump")->capture_default_str();
@@ -67,10 +88,15 @@ void register_demo(CLI::App& app) {
     info("wrote " + (out / "quadruped_rest.glb").string());
 
     const SkinningData data = prepare_skinning(rig);
-    const std::vector<Vec3> v = skin_asset(rig, data, topological_order(rig), state, Pose{});
+    const std::vector<int> order = topological_order(rig);
+    const std::vector<Vec3> v = skin_asset(rig, data, order, state, Pose{});
+    const TriangleMesh rest_mesh = posed_triangle_mesh(rig, data, skin_asset(rig, data, order, rest_state(rig), Pose{}));
+    const TriangleMesh posed_mesh = posed_triangle_mesh(rig, data, v);
+    write_png(out / "demo.png", render_before_after(rest_mesh, posed_mesh, scene));
+    info("wrote " + (out / "demo.png").string() + " (rest pose left, '" + clip + "' right)");
     nlohmann::json summary = {{"scene", scene_name}, {"clip", clip}, {"time", time},
                               {"joints", rig.nodes.size()}, {"vertices", v.size()},
-                              {"outputs", {"demo.glb", "quadruped_rest.glb"}}};
+                              {"outputs", {"demo.glb", "quadruped_rest.glb", "demo.png"}}};
     write_json_file(out / "demo.json", summary);
     info("wrote " + (out / "demo.json").string());
   });
