@@ -17,7 +17,6 @@ add_library(a3syn_asset
   assimp_textures.cpp
   load.cpp
   gltf_writer.cpp
-  png_encode.cpp
   rig_checks.cpp
   example_quadruped.cpp
   example_quadruped_clips.cpp
@@ -25,6 +24,6 @@ add_library(a3syn_asset
 )
 target_link_libraries(a3syn_asset
   PUBLIC a3syn_asset_model a3syn_rig
-  PRIVATE assimp::assimp PNG::PNG a3syn_warnings)
+  PRIVATE assimp::assimp a3syn_warnings)
 # stb_image's implementation is compiled in one of our sources (image decoding for textures).
 target_include_directories(a3syn_asset SYSTEM PRIVATE /usr/include/stb)

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "a3syn/asset/png_encode.h"
+#include "a3syn/core/png_codec.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
 #include "a3syn/rig/lbs.h"
@@ -249,7 +249,7 @@ class Writer {
       const std::vector<std::uint8_t>* bytes = &t.encoded;
       std::string mime = t.mime_type;
       if (t.encoded.empty() || (mime != "image/png" && mime != "image/jpeg")) {
-        png = encode_png_rgba(t.width, t.height, t.rgba);
+        png = encode_png_bytes(t.width, t.height, 4, t.rgba.data(), t.rgba.size());
         bytes = &png;
         mime = "image/png";
       }

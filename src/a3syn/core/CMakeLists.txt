@@ -2,9 +2,10 @@ add_library(a3syn_core
   math.cpp
   file_io.cpp
   parallel.cpp
+  png_codec.cpp
   progress.cpp
 )
 target_include_directories(a3syn_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(a3syn_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE TBB::tbb a3syn_warnings)
+  PRIVATE TBB::tbb PNG::PNG a3syn_warnings)

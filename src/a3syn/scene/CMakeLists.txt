@@ -10,4 +10,4 @@ add_library(a3syn_scene
 )
 target_link_libraries(a3syn_scene
   PUBLIC a3syn_asset
-  PRIVATE a3syn_warnings PNG::PNG)
+  PRIVATE a3syn_warnings)

@@ -1,12 +1,11 @@
 #include "a3syn/scene/slice_png.h"
 
-#include <png.h>
-
 #include <algorithm>
 #include <cmath>
 
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "a3syn/core/png_codec.h"
 
 namespace a3syn {
 
@@ -45,41 +44,9 @@ SliceImage sdf_slice_image(const SceneSdf& sdf, int axis, double at, int scale) 
   return img;
 }
 
-namespace {
-void png_append(png_structp png, png_bytep data, png_size_t length) {
-  auto* out = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(png));
-  out->insert(out->end(), data, data + length);
-}
-void png_no_flush(png_structp) {}
-}  // namespace
-
 void write_slice_png(const std::filesystem::path& path, const SliceImage& image) {
-  if (image.width <= 0 || image.height <= 0)
-    throw InvalidInput(path.string() + ": empty slice image");
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!png || !info) {
-    png_destroy_write_struct(&png, &info);
-    throw IoError(path.string() + ": cannot start the PNG encoder");
-  }
-  std::vector<std::uint8_t> encoded;
-  std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
-  for (int y = 0; y < image.height; ++y)
-    rows[static_cast<std::size_t>(y)] =
-        const_cast<png_bytep>(image.rgb.data() + static_cast<std::size_t>(y) * image.width * 3);
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    throw IoError(path.string() + ": PNG encoding failed");
-  }
-  png_set_write_fn(png, &encoded, png_append, png_no_flush);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
-               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  png_write_image(png, rows.data());
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  write_file_atomic(path, encoded.data(), encoded.size());
+  const std::vector<std::uint8_t> png = encode_png_bytes(image.width, image.height, 3, image.rgb.data(), image.rgb.size());
+  write_file_atomic(path, png.data(), png.size());
 }
 
 }  // namespace a3syn
