@@ -92,6 +92,11 @@ struct RecoveryArgs {
   int mirrored = -1;
   bool no_rp = false;
   int passes = 2;
+  bool mean_center = false;
+  bool median_scale = false;
+  double std_factor = 1.0;
+  double keep_ratio = -1.0;
+  int min_vertices = -1;
   bool full_clip = false;
   int stage1 = 200, stage2 = 100;
   bool facing = false;
@@ -117,6 +122,11 @@ void run_recovery_report(const RecoveryArgs& a) {
     if (a.no_rp) o.fit.loss.lambda_rp = 0.0;
     o.rotations_only = !a.full_clip;
     o.correspondence.filter_passes = a.passes;
+    if (a.mean_center) o.correspondence.center = FilterCenter::mean;
+    if (a.median_scale) o.correspondence.scale = FilterScale::median;
+    o.correspondence.std_factor = a.std_factor;
+    if (a.min_vertices >= 0) o.correspondence.min_vertices = a.min_vertices;
+    if (a.keep_ratio >= 0.0) o.fit.view_keep_ratio = a.keep_ratio;
     o.stage1_steps = a.stage1;
     o.stage2_steps = a.stage2;
     const RecoveryResult r = run_recovery(asset, o);
@@ -226,6 +236,16 @@ void register_bench_speed_fit(CLI::App& speed) {
       "keep the clip's joint translations and scales in the target (not expressible by A)");
   rcmd->add_option("--filter-passes", rec->passes, "standard-deviation filter passes")
       ->capture_default_str();
+  rcmd->add_flag("--mean-center", rec->mean_center,
+                 "centre the standard-deviation filter on the mean (default: the median)");
+  rcmd->add_flag("--median-scale", rec->median_scale,
+                 "filter scale: median distance to the centre (default: root mean square)");
+  rcmd->add_option("--std-factor", rec->std_factor, "filter radius in deviations")
+      ->capture_default_str();
+  rcmd->add_option("--view-keep-ratio", rec->keep_ratio,
+                   "view filter guard: keep views below this multiple of the best (0 off)");
+  rcmd->add_option("--min-vertices", rec->min_vertices,
+                   "bones with fewer surviving matches are left out");
   rcmd->add_flag("--no-rp", rec->no_rp, "drop the rotation penalty (lambda_RP = 0)");
   rcmd->add_flag("--facing", rec->facing, "visibility by normals instead of the z-buffer");
   rcmd->add_option("--json", rec->json, "write the numbers to this file");

@@ -119,6 +119,7 @@ void run_fit(const FitArgs& a) {
     for (std::size_t c = 0; c < r.view_loss.size() && views.size() > 1; ++c)
       std::printf("view %zu: L_BC %.3f at the start%s\n", c, r.view_loss[c],
                   r.view_kept[c] ? "" : " >= epsilon, dropped");
+    if (!r.view_note.empty()) std::printf("%s\n", r.view_note.c_str());
     const int every = verbose > 0 ? 1 : std::max(1, o.steps / 10);
     for (const StepRecord& s : r.log)
       if (s.step % every == 0 || s.step == r.log.back().step)

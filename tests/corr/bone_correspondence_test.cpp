@@ -58,6 +58,57 @@ TEST(BoneCorrespondence, OneStandardDeviationDropsFarMatches) {
   EXPECT_LT((c2.clusters[0].target - Vec2(100, 100)).norm(), 2.0);
 }
 
+TEST(BoneCorrespondence, MedianCentreResistsRandomPixels) {
+  // 70 matches tight around (60, 60) and 30 at uniformly random pixels of a 512 image: the
+  // mean is dragged towards the image centre, the median stays on the bone.
+  std::vector<int> vb(100, 0);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n(0.0, 3.0);
+  std::uniform_real_distribution<double> uni(0.0, 512.0);
+  std::vector<VertexMatch> m;
+  for (int v = 0; v < 70; ++v) m.push_back({v, Vec2(60 + n(rng), 60 + n(rng)), 1.0, -1});
+  for (int v = 70; v < 100; ++v) m.push_back({v, Vec2(uni(rng), uni(rng)), 1.0, -1});
+  BoneCorrespondenceOptions mean;
+  mean.center = FilterCenter::mean;
+  mean.filter_passes = 1;
+  BoneCorrespondenceOptions median = mean;
+  median.center = FilterCenter::median;
+  const BoneCorrespondence a = bone_correspondence(vb, 1, m, mean);
+  const BoneCorrespondence b = bone_correspondence(vb, 1, m, median);
+  ASSERT_EQ(a.clusters.size(), 1u);
+  ASSERT_EQ(b.clusters.size(), 1u);
+  auto outliers_kept = [](const BoneCluster& c) {
+    int k = 0;
+    for (int v : c.vertices) k += v >= 70 ? 1 : 0;
+    return k;
+  };
+  const double ea = (a.clusters[0].target - Vec2(60, 60)).norm();
+  const double eb = (b.clusters[0].target - Vec2(60, 60)).norm();
+  EXPECT_LT(eb, ea) << "mean-centred error " << ea;
+  EXPECT_LT(outliers_kept(b.clusters[0]), outliers_kept(a.clusters[0]));
+  // The default (median, two passes) ends on the bone.
+  const BoneCorrespondence d = bone_correspondence(vb, 1, m);
+  EXPECT_LT((d.clusters[0].target - Vec2(60, 60)).norm(), 3.0);
+}
+
+TEST(BoneCorrespondence, MedianScaleAndMinimumCount) {
+  // Median distance as the scale: about half the points fall inside it.
+  std::vector<int> vb = {0, 0, 0, 0, 0, 1};
+  std::vector<VertexMatch> m;
+  for (int v = 0; v < 5; ++v) m.push_back({v, Vec2(10.0 * v, 0), 1.0, -1});
+  m.push_back({5, Vec2(7, 7), 1.0, -1});  // bone 1: a single match
+  BoneCorrespondenceOptions o;
+  o.scale = FilterScale::median;
+  o.filter_passes = 1;
+  const BoneCorrespondence c = bone_correspondence(vb, 2, m, o);
+  // Centre 20, distances 20 10 0 10 20, median 10: the two ends go.
+  ASSERT_EQ(c.clusters.size(), 1u) << "the one-match bone is left out by default";
+  EXPECT_EQ(c.clusters[0].vertices, (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(c.dropped_small, 1);
+  o.min_vertices = 1;
+  EXPECT_EQ(bone_correspondence(vb, 2, m, o).clusters.size(), 2u);
+}
+
 TEST(BoneCorrespondence, BadInputIsRejectedWithClearMessages) {
   auto expect_invalid = [](const std::vector<VertexMatch>& m, const std::string& part) {
     try {

@@ -123,6 +123,38 @@ TEST(AssetRecovery, ShibaInuOutliersAndMirroredView) {
   EXPECT_LE(mirrored.final_error, 0.02);
 }
 
+// 30% of the matches at random pixels: the cases that failed with the mean-centred filter,
+// single-match bones and no view guard (KhronosFox seed 1 at 111% of the body length, the
+// procedural quadruped seed 3 at 70%), and one where the guard keeps views epsilon drops
+// (RobotExpressive seed 6). `a3syn bench fit --outliers 0.3` runs all assets and seeds.
+TEST(AssetRecovery, OutliersOnFormerFailures) {
+  A3SYN_REQUIRE_SHARED();
+  struct Case {
+    RiggedAsset asset;
+    unsigned seed;
+    bool guard;
+  };
+  const auto rigs = test::shared_dir() / "assets" / "rigs";
+  std::vector<Case> cases;
+  cases.push_back({load_asset(rigs / "KhronosFox.glb"), 1, false});
+  cases.push_back({make_example_quadruped(), 3, false});
+  cases.push_back({load_asset(rigs / "RobotExpressive.glb"), 6, true});
+  for (const Case& c : cases) {
+    RecoveryOptions o;
+    o.outlier_fraction = 0.3;
+    o.seed = c.seed;
+    const RecoveryResult r = run_recovery(c.asset, o);
+    const std::string name = c.asset.source.stem().string() + " seed " + std::to_string(c.seed);
+    EXPECT_LE(r.final_error, 0.05) << name << ", single view " << r.stage1_error;
+    if (c.guard) {
+      EXPECT_FALSE(r.stage2.view_note.empty()) << name;
+    }
+    int kept = 0;
+    for (bool k : r.view_kept) kept += k ? 1 : 0;
+    EXPECT_GE(kept, 2) << name;
+  }
+}
+
 TEST(AssetRecovery, RotationPenaltyKeepsLeafAnglesSmall) {
   A3SYN_REQUIRE_SHARED();
   const RiggedAsset asset = shiba();

@@ -1,5 +1,6 @@
 #include "a3syn/corr/bone_correspondence.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -7,6 +8,29 @@
 #include "a3syn/core/errors.h"
 
 namespace a3syn {
+
+namespace {
+
+//! Per-axis median of the matches' pixels (mean of the middle two for an even count, so two
+//! matches are centred between them like the mean).
+Vec2 median_pixel(const std::vector<const VertexMatch*>& list) {
+  std::vector<double> x, y;
+  x.reserve(list.size());
+  y.reserve(list.size());
+  for (const VertexMatch* m : list) {
+    x.push_back(m->pixel.x());
+    y.push_back(m->pixel.y());
+  }
+  const std::size_t k = list.size() / 2;
+  auto median = [k](std::vector<double>& a) {
+    std::nth_element(a.begin(), a.begin() + k, a.end());
+    if (a.size() % 2 == 1) return a[k];
+    return 0.5 * (a[k] + *std::max_element(a.begin(), a.begin() + k));
+  };
+  return Vec2(median(x), median(y));
+}
+
+}  // namespace
 
 BoneCorrespondence bone_correspondence(const std::vector<int>& vertex_bone, int bone_count,
                                        const std::vector<VertexMatch>& matches,
@@ -50,16 +74,29 @@ BoneCorrespondence bone_correspondence(const std::vector<int>& vertex_bone, int 
   for (auto& [bone, list] : per_bone) {
     std::vector<const VertexMatch*> keep = list;
     for (int pass = 0; pass < std::max(o.filter_passes, 1) && !keep.empty(); ++pass) {
-      Vec2 mean = Vec2::Zero();
-      for (const VertexMatch* m : keep) mean += m->pixel;
-      mean /= static_cast<double>(keep.size());
-      double var = 0.0;
-      for (const VertexMatch* m : keep) var += (m->pixel - mean).squaredNorm();
-      // Standard deviation of the 2D points: root mean squared distance to their mean.
-      const double sigma = std::sqrt(var / static_cast<double>(keep.size()));
+      Vec2 centre = Vec2::Zero();
+      if (o.center == FilterCenter::median) {
+        centre = median_pixel(keep);
+      } else {
+        for (const VertexMatch* m : keep) centre += m->pixel;
+        centre /= static_cast<double>(keep.size());
+      }
+      double sigma = 0.0;
+      if (o.scale == FilterScale::median) {
+        std::vector<double> d;
+        d.reserve(keep.size());
+        for (const VertexMatch* m : keep) d.push_back((m->pixel - centre).norm());
+        std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+        sigma = d[d.size() / 2];
+      } else {
+        double var = 0.0;
+        for (const VertexMatch* m : keep) var += (m->pixel - centre).squaredNorm();
+        // Standard deviation of the 2D points: root mean squared distance to the centre.
+        sigma = std::sqrt(var / static_cast<double>(keep.size()));
+      }
       std::vector<const VertexMatch*> next;
       for (const VertexMatch* m : keep) {
-        if ((m->pixel - mean).norm() > o.std_factor * sigma) {
+        if ((m->pixel - centre).norm() > o.std_factor * sigma) {
           ++out.dropped_outlier;
           continue;
         }

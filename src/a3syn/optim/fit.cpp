@@ -57,6 +57,21 @@ FitResult fit(const Articulation& model, const std::vector<FitView>& views, cons
       res.view_kept[c] = res.view_loss[c] < o.view_threshold;
       kept += res.view_kept[c] ? 1 : 0;
     }
+    if (kept <= 1 && views.size() > 2 && o.view_keep_ratio > 0.0) {
+      const double relaxed = o.view_keep_ratio * o.view_threshold;
+      std::ostringstream s;
+      s << "epsilon = " << o.view_threshold << " pixels^2 kept " << kept << " of "
+        << views.size() << " views; also kept, with L_BC below " << relaxed << ", view";
+      int added = 0;
+      for (std::size_t c = 0; c < views.size(); ++c)
+        if (!res.view_kept[c] && res.view_loss[c] < relaxed) {
+          res.view_kept[c] = true;
+          ++kept;
+          ++added;
+          s << ' ' << c;
+        }
+      if (added > 0) res.view_note = s.str();
+    }
     if (kept == 0) {
       std::ostringstream s;
       s << "no view has L_BC below epsilon = " << o.view_threshold << " pixels^2 (view losses:";

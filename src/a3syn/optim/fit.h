@@ -20,6 +20,14 @@ struct FitOptions {
   //! are left out. SolverError when none passes (the pipeline re-proposes).
   double view_threshold = 1000.0;
   bool filter_views = true;
+  //! Guard of the view filter (not in the paper): when epsilon leaves at most one view of
+  //! three or more, the views whose L_BC is below view_keep_ratio * epsilon are kept as well
+  //! (FitResult::view_note says which). With 30% outlier matches the single-view start can be
+  //! a little off in depth, so that every other view fails epsilon together (L_BC 1000-2400,
+  //! bench fit --outliers 0.3, RobotExpressive and Dragon seeds 6-10), and dropping them all
+  //! throws away the depth they would restore. A head-to-tail mirrored view stays far above
+  //! (L_BC >= 6600 over the 14 bench assets, seeds 1-3). <= 0 turns the guard off.
+  double view_keep_ratio = 3.0;
   //! A step whose loss is not finite, or above divergence_factor * max(initial loss, 1),
   //! stops the fit.
   double divergence_factor = 1e6;
@@ -44,6 +52,7 @@ struct FitResult {
   std::vector<StepRecord> log;
   std::vector<double> view_loss;  //!< L_BC of each view at the start
   std::vector<bool> view_kept;
+  std::string view_note;  //!< set when the view_keep_ratio guard kept views epsilon dropped
   int steps_done = 0;
   bool diverged = false;
   std::string message;  //!< why it stopped early, empty when it ran all steps
