@@ -54,10 +54,10 @@ struct BoneCorrespondenceOptions {
   //! Bones with fewer surviving matches than this are left out of the loss. Not in the paper:
   //! a single match cannot be told from an outlier (the disc around one point keeps it), and
   //! a bone pulled to a random pixel bends the single-view fit into a wrong pose (bench fit
-  //! --outliers 0.3, seeds 1-5, 14 assets: with 1, KhronosFox seed 1 ends at 111% of the body
-  //! length and the example seed 3 at 70%; with 2, all within 4%). 3 also passes seeds 1-10
-  //! with outliers but drops Dragon's two-vertex bones and costs its exact-target recovery
-  //! (seed 1: 2.1% instead of 1.4%).
+  //! --outliers 0.3, 14 assets: with 1 and the mean centre, 9 of 140 runs over seeds 1-10 end
+  //! above 5% of the body length, up to 116%; with 2 and the median, 1 of 140, KhronosFox
+  //! seed 10). 3 passes all 140 but drops Dragon's two-match bones and costs its
+  //! exact-target recovery (seed 5: 3.8% instead of 1.4%), so 2 is the default.
   int min_vertices = 2;
 };
 

@@ -24,9 +24,9 @@ struct FitOptions {
   //! three or more, the views whose L_BC is below view_keep_ratio * epsilon are kept as well
   //! (FitResult::view_note says which). With 30% outlier matches the single-view start can be
   //! a little off in depth, so that every other view fails epsilon together (L_BC 1000-2400,
-  //! bench fit --outliers 0.3, RobotExpressive and Dragon seeds 6-10), and dropping them all
-  //! throws away the depth they would restore. A head-to-tail mirrored view stays far above
-  //! (L_BC >= 6600 over the 14 bench assets, seeds 1-3). <= 0 turns the guard off.
+  //! bench fit --outliers 0.3, e.g. RobotExpressive seed 6), and dropping them all throws
+  //! away the depth they would restore. A head-to-tail mirrored view stays far above (L_BC
+  //! >= 6800 over the 14 bench assets, seeds 1-3, --mirror-view 2). <= 0 turns it off.
   double view_keep_ratio = 3.0;
   //! A step whose loss is not finite, or above divergence_factor * max(initial loss, 1),
   //! stops the fit.
