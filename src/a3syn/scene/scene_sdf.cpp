@@ -195,10 +195,37 @@ struct SignContext {
   const SdfGrid& grid;
   const TriangleBvh& bvh;
   const BoundaryEdges& edges;
-  const std::vector<int>& nearest;       // tree-order triangle nearest each point
-  const std::vector<double>& threshold;  // per tree-order triangle
+  const std::vector<int>& nearest;  // tree-order triangle nearest each point
+  // Per tree-order triangle clamp(w at the centroid, 0, 1/2), computed on first use (< 0:
+  // not yet); racing threads store the same value, so relaxed order suffices.
+  std::vector<std::atomic<double>>& threshold;
   double beta;
   std::vector<float>& values;  // magnitudes in, signed values out
+
+  double tau(std::size_t at) const {
+    const auto t = static_cast<std::size_t>(nearest[at]);
+    double v = threshold[t].load(std::memory_order_relaxed);
+    if (v < 0) {
+      const int tt = static_cast<int>(t);
+      const Vec3 centroid = (bvh.a(tt) + bvh.b(tt) + bvh.c(tt)) / 3.0;
+      v = std::clamp(bvh.winding_number(centroid, beta), 0.0, 0.5);
+      threshold[t].store(v, std::memory_order_relaxed);
+    }
+    return v;
+  }
+  // Whether w +- margin lies on one side of the point's threshold; inside = w > threshold.
+  // Thresholds lie in [0, 1/2], so w - margin > 1/2 or w + margin <= 0 decides without one
+  // (most points far inside or below zero never need their triangle's threshold).
+  bool decided(double w, double margin, std::size_t at) const {
+    if (w - margin > 0.5 || w + margin <= 0) return true;
+    const double t = tau(at);
+    return w - margin > t || w + margin <= t;
+  }
+  bool inside(double w, std::size_t at) const {
+    if (w > 0.5) return true;
+    if (w <= 0) return false;
+    return w > tau(at);
+  }
 };
 
 // Margin on winding numbers from the dipole far field (order 1, beta = 2 gives errors of a
@@ -223,7 +250,6 @@ void sign_small_block(const SignContext& c, const Block& b) {
     for (int j = b.lo[1]; j < b.hi[1]; ++j)
       for (int i = b.lo[0]; i < b.hi[0]; ++i) {
         const std::size_t at = c.grid.index(i, j, k);
-        const double tau = c.threshold[static_cast<std::size_t>(c.nearest[at])];
         double w = w0;
         if (at != at0) {
           const Vec3 q = c.grid.point(i, j, k);
@@ -235,11 +261,11 @@ void sign_small_block(const SignContext& c, const Block& b) {
               gradient = c.edges.gradient_bound(
                   Eigen::AlignedBox3d(p0, c.grid.point(b.hi[0] - 1, b.hi[1] - 1, b.hi[2] - 1)));
             const double margin = gradient * len + kWindingMargin;
-            inherit = w0 - margin > tau || w0 + margin <= tau;
+            inherit = c.decided(w0, margin, at);
           }
           if (!inherit) w = c.bvh.winding_number(q, c.beta);
         }
-        if (w > tau) c.values[at] = -c.values[at];
+        if (c.inside(w, at)) c.values[at] = -c.values[at];
       }
 }
 
@@ -263,9 +289,7 @@ void sign_block(const SignContext& c, const Block& b) {
       for (int k = b.lo[2]; k < b.hi[2] && decided; ++k)
         for (int j = b.lo[1]; j < b.hi[1] && decided; ++j)
           for (int i = b.lo[0]; i < b.hi[0]; ++i) {
-            const double tau =
-                c.threshold[static_cast<std::size_t>(c.nearest[c.grid.index(i, j, k)])];
-            if (!(w - margin > tau || w + margin <= tau)) {
+            if (!c.decided(w, margin, c.grid.index(i, j, k))) {
               decided = false;
               break;
             }
@@ -275,8 +299,7 @@ void sign_block(const SignContext& c, const Block& b) {
           for (int j = b.lo[1]; j < b.hi[1]; ++j)
             for (int i = b.lo[0]; i < b.hi[0]; ++i) {
               const std::size_t at = c.grid.index(i, j, k);
-              if (w > c.threshold[static_cast<std::size_t>(c.nearest[at])])
-                c.values[at] = -c.values[at];
+              if (c.inside(w, at)) c.values[at] = -c.values[at];
             }
         return;
       }
@@ -364,26 +387,10 @@ SceneSdf build_scene_sdf(const TriangleMesh& mesh, const SdfOptions& options,
     }
   });
 
-  // 2. Thresholds clamp(w at the centroid, 0, 1/2) of the triangles some point is nearest to.
-  std::vector<double> threshold(static_cast<std::size_t>(F), 0.5);
-  {
-    std::vector<unsigned char> used(static_cast<std::size_t>(F), 0);
-    for (int t : nearest) used[static_cast<std::size_t>(t)] = 1;
-    std::vector<int> list;
-    for (int t = 0; t < F; ++t)
-      if (used[static_cast<std::size_t>(t)]) list.push_back(t);
-    parallel_for(
-        list.size(),
-        [&](std::size_t b, std::size_t e) {
-          for (std::size_t n = b; n < e; ++n) {
-            const int t = list[n];
-            const Vec3 centroid = (bvh.a(t) + bvh.b(t) + bvh.c(t)) / 3.0;
-            threshold[static_cast<std::size_t>(t)] =
-                std::clamp(bvh.winding_number(centroid, beta), 0.0, 0.5);
-          }
-        },
-        64);
-  }
+  // 2. Thresholds clamp(w at the centroid, 0, 1/2) of the triangles nearest to points whose
+  // sign needs one, computed lazily by the sign pass.
+  std::vector<std::atomic<double>> threshold(static_cast<std::size_t>(F));
+  for (auto& t : threshold) t.store(-1.0, std::memory_order_relaxed);
 
   // 3. Signs, block by block.
   const SignContext context{grid, bvh, edges, nearest, threshold, beta, values};
