@@ -237,33 +237,43 @@ constexpr double kWindingMargin = 0.05;
 // to the centre crosses a sheet) and w cannot drift across any point's threshold there
 // (|grad w| bounded by the boundary edges). Otherwise split; small blocks go point by point.
 void sign_small_block(const SignContext& c, const Block& b) {
-  // One exact winding number at the first point; each other point inherits it when the
-  // segment between them misses the surface (d(p) + d(q) > |p - q|) and the boundary's
-  // gradient bound keeps w on the same side of q's threshold; else q is evaluated itself.
-  const int i0 = b.lo[0], j0 = b.lo[1], k0 = b.lo[2];
-  const std::size_t at0 = c.grid.index(i0, j0, k0);
-  const Vec3 p0 = c.grid.point(i0, j0, k0);
-  const double w0 = c.bvh.winding_number(p0, c.beta);
-  const double d0 = c.values[at0];
+  // Exact winding numbers at the points that need one; each other point inherits the value
+  // of an exactly evaluated point of the block when the segment between them misses the
+  // surface (d(p) + d(q) > |p - q|) and the boundary's gradient bound (over the whole block)
+  // keeps w on the same side of q's threshold. Only exact values are passed on, so the
+  // margin never accumulates.
+  struct Source {
+    Vec3 p;
+    double w, d;
+  };
+  Source sources[8];
+  int n_sources = 0;
   double gradient = -1;  // computed on first use
   for (int k = b.lo[2]; k < b.hi[2]; ++k)
     for (int j = b.lo[1]; j < b.hi[1]; ++j)
       for (int i = b.lo[0]; i < b.hi[0]; ++i) {
         const std::size_t at = c.grid.index(i, j, k);
-        double w = w0;
-        if (at != at0) {
-          const Vec3 q = c.grid.point(i, j, k);
-          const double len = (q - p0).norm();
+        const Vec3 q = c.grid.point(i, j, k);
+        const double dq = c.values[at];
+        double w = 0;
+        bool inherit = false;
+        for (int s = 0; s < n_sources && !inherit; ++s) {
+          const double len = (q - sources[s].p).norm();
           // Distances are stored as float: a relative slack well above float rounding.
-          bool inherit = d0 + c.values[at] > len * (1 + 1e-5);
-          if (inherit) {
-            if (gradient < 0)
-              gradient = c.edges.gradient_bound(
-                  Eigen::AlignedBox3d(p0, c.grid.point(b.hi[0] - 1, b.hi[1] - 1, b.hi[2] - 1)));
-            const double margin = gradient * len + kWindingMargin;
-            inherit = c.decided(w0, margin, at);
+          if (!(sources[s].d + dq > len * (1 + 1e-5))) continue;
+          if (gradient < 0)
+            gradient = c.edges.gradient_bound(Eigen::AlignedBox3d(
+                c.grid.point(b.lo[0], b.lo[1], b.lo[2]),
+                c.grid.point(b.hi[0] - 1, b.hi[1] - 1, b.hi[2] - 1)));
+          const double margin = gradient * len + kWindingMargin;
+          if (c.decided(sources[s].w, margin, at)) {
+            inherit = true;
+            w = sources[s].w;
           }
-          if (!inherit) w = c.bvh.winding_number(q, c.beta);
+        }
+        if (!inherit) {
+          w = c.bvh.winding_number(q, c.beta);
+          sources[n_sources++] = Source{q, w, dq};
         }
         if (c.inside(w, at)) c.values[at] = -c.values[at];
       }
