@@ -195,10 +195,37 @@ struct SignContext {
   const SdfGrid& grid;
   const TriangleBvh& bvh;
   const BoundaryEdges& edges;
-  const std::vector<int>& nearest;       // tree-order triangle nearest each point
-  const std::vector<double>& threshold;  // per tree-order triangle
+  const std::vector<int>& nearest;  // tree-order triangle nearest each point
+  // Per tree-order triangle clamp(w at the centroid, 0, 1/2), computed on first use (< 0:
+  // not yet); racing threads store the same value, so relaxed order suffices.
+  std::vector<std::atomic<double>>& threshold;
   double beta;
   std::vector<float>& values;  // magnitudes in, signed values out
+
+  double tau(std::size_t at) const {
+    const auto t = static_cast<std::size_t>(nearest[at]);
+    double v = threshold[t].load(std::memory_order_relaxed);
+    if (v < 0) {
+      const int tt = static_cast<int>(t);
+      const Vec3 centroid = (bvh.a(tt) + bvh.b(tt) + bvh.c(tt)) / 3.0;
+      v = std::clamp(bvh.winding_number(centroid, beta), 0.0, 0.5);
+      threshold[t].store(v, std::memory_order_relaxed);
+    }
+    return v;
+  }
+  // Whether w +- margin lies on one side of the point's threshold; inside = w > threshold.
+  // Thresholds lie in [0, 1/2], so w - margin > 1/2 or w + margin <= 0 decides without one
+  // (most points far inside or below zero never need their triangle's threshold).
+  bool decided(double w, double margin, std::size_t at) const {
+    if (w - margin > 0.5 || w + margin <= 0) return true;
+    const double t = tau(at);
+    return w - margin > t || w + margin <= t;
+  }
+  bool inside(double w, std::size_t at) const {
+    if (w > 0.5) return true;
+    if (w <= 0) return false;
+    return w > tau(at);
+  }
 };
 
 // Margin on winding numbers from the dipole far field (order 1, beta = 2 gives errors of a
@@ -210,36 +237,45 @@ constexpr double kWindingMargin = 0.05;
 // to the centre crosses a sheet) and w cannot drift across any point's threshold there
 // (|grad w| bounded by the boundary edges). Otherwise split; small blocks go point by point.
 void sign_small_block(const SignContext& c, const Block& b) {
-  // One exact winding number at the first point; each other point inherits it when the
-  // segment between them misses the surface (d(p) + d(q) > |p - q|) and the boundary's
-  // gradient bound keeps w on the same side of q's threshold; else q is evaluated itself.
-  const int i0 = b.lo[0], j0 = b.lo[1], k0 = b.lo[2];
-  const std::size_t at0 = c.grid.index(i0, j0, k0);
-  const Vec3 p0 = c.grid.point(i0, j0, k0);
-  const double w0 = c.bvh.winding_number(p0, c.beta);
-  const double d0 = c.values[at0];
+  // Exact winding numbers at the points that need one; each other point inherits the value
+  // of an exactly evaluated point of the block when the segment between them misses the
+  // surface (d(p) + d(q) > |p - q|) and the boundary's gradient bound (over the whole block)
+  // keeps w on the same side of q's threshold. Only exact values are passed on, so the
+  // margin never accumulates.
+  struct Source {
+    Vec3 p;
+    double w, d;
+  };
+  Source sources[8];
+  int n_sources = 0;
   double gradient = -1;  // computed on first use
   for (int k = b.lo[2]; k < b.hi[2]; ++k)
     for (int j = b.lo[1]; j < b.hi[1]; ++j)
       for (int i = b.lo[0]; i < b.hi[0]; ++i) {
         const std::size_t at = c.grid.index(i, j, k);
-        const double tau = c.threshold[static_cast<std::size_t>(c.nearest[at])];
-        double w = w0;
-        if (at != at0) {
-          const Vec3 q = c.grid.point(i, j, k);
-          const double len = (q - p0).norm();
+        const Vec3 q = c.grid.point(i, j, k);
+        const double dq = c.values[at];
+        double w = 0;
+        bool inherit = false;
+        for (int s = 0; s < n_sources && !inherit; ++s) {
+          const double len = (q - sources[s].p).norm();
           // Distances are stored as float: a relative slack well above float rounding.
-          bool inherit = d0 + c.values[at] > len * (1 + 1e-5);
-          if (inherit) {
-            if (gradient < 0)
-              gradient = c.edges.gradient_bound(
-                  Eigen::AlignedBox3d(p0, c.grid.point(b.hi[0] - 1, b.hi[1] - 1, b.hi[2] - 1)));
-            const double margin = gradient * len + kWindingMargin;
-            inherit = w0 - margin > tau || w0 + margin <= tau;
+          if (!(sources[s].d + dq > len * (1 + 1e-5))) continue;
+          if (gradient < 0)
+            gradient = c.edges.gradient_bound(Eigen::AlignedBox3d(
+                c.grid.point(b.lo[0], b.lo[1], b.lo[2]),
+                c.grid.point(b.hi[0] - 1, b.hi[1] - 1, b.hi[2] - 1)));
+          const double margin = gradient * len + kWindingMargin;
+          if (c.decided(sources[s].w, margin, at)) {
+            inherit = true;
+            w = sources[s].w;
           }
-          if (!inherit) w = c.bvh.winding_number(q, c.beta);
         }
-        if (w > tau) c.values[at] = -c.values[at];
+        if (!inherit) {
+          w = c.bvh.winding_number(q, c.beta);
+          sources[n_sources++] = Source{q, w, dq};
+        }
+        if (c.inside(w, at)) c.values[at] = -c.values[at];
       }
 }
 
@@ -263,9 +299,7 @@ void sign_block(const SignContext& c, const Block& b) {
       for (int k = b.lo[2]; k < b.hi[2] && decided; ++k)
         for (int j = b.lo[1]; j < b.hi[1] && decided; ++j)
           for (int i = b.lo[0]; i < b.hi[0]; ++i) {
-            const double tau =
-                c.threshold[static_cast<std::size_t>(c.nearest[c.grid.index(i, j, k)])];
-            if (!(w - margin > tau || w + margin <= tau)) {
+            if (!c.decided(w, margin, c.grid.index(i, j, k))) {
               decided = false;
               break;
             }
@@ -275,8 +309,7 @@ void sign_block(const SignContext& c, const Block& b) {
           for (int j = b.lo[1]; j < b.hi[1]; ++j)
             for (int i = b.lo[0]; i < b.hi[0]; ++i) {
               const std::size_t at = c.grid.index(i, j, k);
-              if (w > c.threshold[static_cast<std::size_t>(c.nearest[at])])
-                c.values[at] = -c.values[at];
+              if (c.inside(w, at)) c.values[at] = -c.values[at];
             }
         return;
       }
@@ -364,26 +397,10 @@ SceneSdf build_scene_sdf(const TriangleMesh& mesh, const SdfOptions& options,
     }
   });
 
-  // 2. Thresholds clamp(w at the centroid, 0, 1/2) of the triangles some point is nearest to.
-  std::vector<double> threshold(static_cast<std::size_t>(F), 0.5);
-  {
-    std::vector<unsigned char> used(static_cast<std::size_t>(F), 0);
-    for (int t : nearest) used[static_cast<std::size_t>(t)] = 1;
-    std::vector<int> list;
-    for (int t = 0; t < F; ++t)
-      if (used[static_cast<std::size_t>(t)]) list.push_back(t);
-    parallel_for(
-        list.size(),
-        [&](std::size_t b, std::size_t e) {
-          for (std::size_t n = b; n < e; ++n) {
-            const int t = list[n];
-            const Vec3 centroid = (bvh.a(t) + bvh.b(t) + bvh.c(t)) / 3.0;
-            threshold[static_cast<std::size_t>(t)] =
-                std::clamp(bvh.winding_number(centroid, beta), 0.0, 0.5);
-          }
-        },
-        64);
-  }
+  // 2. Thresholds clamp(w at the centroid, 0, 1/2) of the triangles nearest to points whose
+  // sign needs one, computed lazily by the sign pass.
+  std::vector<std::atomic<double>> threshold(static_cast<std::size_t>(F));
+  for (auto& t : threshold) t.store(-1.0, std::memory_order_relaxed);
 
   // 3. Signs, block by block.
   const SignContext context{grid, bvh, edges, nearest, threshold, beta, values};
