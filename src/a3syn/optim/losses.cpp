@@ -66,51 +66,59 @@ double rp_loss(const Articulation& m, const FitParameters& p, double alpha, doub
   return loss / B;
 }
 
-SdfLossValue sdf_loss(const Articulation& m, const ChainState& st, const SdfField& sdf,
-                      const SdfLossOptions& o, std::vector<double>& psi,
-                      std::vector<Mat34>* slot_bar) {
+SdfLossValue sdf_loss_from_values(const Articulation& m, const SdfField& sdf,
+                                  const SdfLossOptions& o, const std::vector<Vec3>& y,
+                                  const std::vector<double>& psi, const std::vector<int>* ids,
+                                  std::vector<Mat34>* slot_bar) {
   SdfLossValue out;
-  const std::size_t nv = st.y.size();
-  if (nv == 0) return out;
-  psi.resize(nv);
-  sdf.values(st.y, psi);
+  const std::size_t n = psi.size();
+  if (n == 0) return out;
   std::size_t argmin = 0;
   double penetration = 0.0;
   bool finite = true;
-  for (std::size_t v = 0; v < nv; ++v) {
-    finite = finite && std::isfinite(psi[v]);
-    if (psi[v] < psi[argmin]) argmin = v;
-    if (psi[v] < 0.0) {
-      penetration -= psi[v];
+  for (std::size_t i = 0; i < n; ++i) {
+    finite = finite && std::isfinite(psi[i]);
+    if (psi[i] < psi[argmin]) argmin = i;
+    if (psi[i] < 0.0) {
+      penetration -= psi[i];
       ++out.penetrating;
     }
   }
   if (!finite) {
-    // A broken field makes the loss NaN, so the fit stops instead of ignoring it.
     out.value = out.weighted = std::numeric_limits<double>::quiet_NaN();
     return out;
   }
+  auto vertex = [&](std::size_t i) { return ids ? (*ids)[i] : static_cast<int>(i); };
   out.pulling = psi[argmin] > 0.0;
   if (out.pulling) {
     out.value = psi[argmin];
     out.weighted = o.lambda_contact * out.value;
     if (slot_bar) {
       Vec3 g;
-      sdf.value_and_gradient(st.y[argmin], g);
-      lbs_vjp_vertex(m, static_cast<int>(argmin), o.lambda_contact * g, *slot_bar);
+      sdf.value_and_gradient(y[argmin], g);
+      lbs_vjp_vertex(m, vertex(argmin), o.lambda_contact * g, *slot_bar);
     }
     return out;
   }
   out.value = penetration;
   out.weighted = o.lambda_penetration * penetration;
   if (slot_bar)
-    for (std::size_t v = 0; v < nv; ++v) {
-      if (!(psi[v] < 0.0)) continue;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(psi[i] < 0.0)) continue;
       Vec3 g;
-      sdf.value_and_gradient(st.y[v], g);
-      lbs_vjp_vertex(m, static_cast<int>(v), -o.lambda_penetration * g, *slot_bar);
+      sdf.value_and_gradient(y[i], g);
+      lbs_vjp_vertex(m, vertex(i), -o.lambda_penetration * g, *slot_bar);
     }
   return out;
+}
+
+SdfLossValue sdf_loss(const Articulation& m, const ChainState& st, const SdfField& sdf,
+                      const SdfLossOptions& o, std::vector<double>& psi,
+                      std::vector<Mat34>* slot_bar) {
+  if (st.y.empty()) return {};
+  psi.resize(st.y.size());
+  sdf.values(st.y, psi);
+  return sdf_loss_from_values(m, sdf, o, st.y, psi, nullptr, slot_bar);
 }
 
 }  // namespace a3syn

@@ -61,6 +61,15 @@ struct SdfLossValue {
   int penetrating = 0;    //!< vertices with psi < 0
 };
 
+//! L_SDF from already looked-up distances: psi[i] of the posed point y[i] of vertex ids[i]
+//! (ids null = vertex i). Shared by sdf_loss and the fit objective's culled lookups, so both
+//! reduce (min / penetration sum, ties to the lowest index) and differentiate identically.
+//! A non-finite psi gives a NaN value so the fit stops instead of ignoring a broken field.
+SdfLossValue sdf_loss_from_values(const Articulation& model, const SdfField& sdf,
+                                  const SdfLossOptions& options, const std::vector<Vec3>& y,
+                                  const std::vector<double>& psi, const std::vector<int>* ids,
+                                  std::vector<Mat34>* slot_bar);
+
 //! L_SDF over all posed vertices state.y (must hold #V points). psi is scratch (#V).
 SdfLossValue sdf_loss(const Articulation& model, const ChainState& state, const SdfField& sdf,
                       const SdfLossOptions& options, std::vector<double>& psi,

@@ -86,45 +86,9 @@ SdfLossValue FitObjective::sdf_term(std::vector<Mat34>* slot_bar) {
     reference_psi_ = exact_psi_;
     have_reference_ = true;
   }
-  SdfLossValue out;
-  if (exact_.empty()) return out;  // no vertices
-  std::size_t argmin = 0;
-  double penetration = 0.0;
-  bool finite = true;
-  for (std::size_t i = 0; i < exact_.size(); ++i) {
-    finite = finite && std::isfinite(exact_psi_[i]);
-    // Ties go to the lowest vertex index, as in sdf_loss over all vertices.
-    if (exact_psi_[i] < exact_psi_[argmin]) argmin = i;
-    if (exact_psi_[i] < 0.0) {
-      penetration -= exact_psi_[i];
-      ++out.penetrating;
-    }
-  }
-  if (!finite) {
-    out.value = out.weighted = std::numeric_limits<double>::quiet_NaN();
-    have_reference_ = false;
-    return out;
-  }
-  out.pulling = exact_psi_[argmin] > 0.0;
-  if (out.pulling) {
-    out.value = exact_psi_[argmin];
-    out.weighted = o.lambda_contact * out.value;
-    if (slot_bar) {
-      Vec3 g;
-      sdf.value_and_gradient(exact_y_[argmin], g);
-      lbs_vjp_vertex(model_, exact_[argmin], o.lambda_contact * g, *slot_bar);
-    }
-    return out;
-  }
-  out.value = penetration;
-  out.weighted = o.lambda_penetration * penetration;
-  if (slot_bar)
-    for (std::size_t i = 0; i < exact_.size(); ++i) {
-      if (!(exact_psi_[i] < 0.0)) continue;
-      Vec3 g;
-      sdf.value_and_gradient(exact_y_[i], g);
-      lbs_vjp_vertex(model_, exact_[i], -o.lambda_penetration * g, *slot_bar);
-    }
+  const SdfLossValue out = sdf_loss_from_values(model_, sdf, o, exact_y_, exact_psi_, &exact_, slot_bar);
+  // A broken field invalidates the cached reference distances too.
+  if (std::isnan(out.value)) have_reference_ = false;
   return out;
 }
 
