@@ -16,7 +16,7 @@ target_compile_definitions(a3syn_bench_raster PRIVATE A3SYN_SHARED_DIR="${A3SYN_
 
 # Fitting (issue 5's target: one step <= 0.14 ms on ShibaInu; PyTorch 14.0 ms, Horse 20.3 ms).
 add_executable(a3syn_bench_fit bench_fit.cpp)
-target_link_libraries(a3syn_bench_fit PRIVATE a3syn_optim a3syn_asset benchmark::benchmark a3syn_warnings)
+target_link_libraries(a3syn_bench_fit PRIVATE a3syn_optim a3syn_asset a3syn_examples a3syn_bench_harness benchmark::benchmark a3syn_warnings)
 target_compile_definitions(a3syn_bench_fit PRIVATE A3SYN_SHARED_DIR="${A3SYN_BENCH_SHARED_DIR}")
 
 # Scene SDF (issue 3's target: 128^3 grid over living_room.glb <= 0.6 s for the whole

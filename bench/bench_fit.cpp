@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "a3syn/asset/load.h"
-#include "a3syn/optim/step_benchmark.h"
+#include "a3syn/bench/step_benchmark.h"
 
 namespace {
 

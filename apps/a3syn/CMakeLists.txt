@@ -16,5 +16,5 @@ add_executable(a3syn
   render_inputs.cpp
 )
 target_link_libraries(a3syn PRIVATE
-  a3syn_asset a3syn_rig a3syn_scene a3syn_render a3syn_optim
+  a3syn_asset a3syn_rig a3syn_scene a3syn_render a3syn_optim a3syn_examples a3syn_bench_harness
   CLI11::CLI11 a3syn_warnings)

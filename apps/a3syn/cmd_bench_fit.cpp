@@ -12,12 +12,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "a3syn/asset/example_quadruped.h"
+#include "a3syn/examples/example_quadruped.h"
 #include "a3syn/asset/load.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
-#include "a3syn/optim/recovery.h"
-#include "a3syn/optim/step_benchmark.h"
+#include "a3syn/bench/recovery.h"
+#include "a3syn/bench/step_benchmark.h"
 #include "commands.h"
 
 namespace a3syn::cli {

@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "a3syn/asset/load.h"
-#include "a3syn/asset/rig_checks.h"
+#include "a3syn/rig/rig_checks.h"
 #include "a3syn/core/errors.h"
 #include "cli_util.h"
 

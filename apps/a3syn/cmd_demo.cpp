@@ -4,10 +4,10 @@
 #include <nlohmann/json.hpp>
 
 #include "a3syn/asset/asset_edit.h"
-#include "a3syn/asset/example_quadruped.h"
-#include "a3syn/asset/example_scene.h"
+#include "a3syn/examples/example_quadruped.h"
+#include "a3syn/examples/example_scene.h"
 #include "a3syn/asset/gltf_writer.h"
-#include "a3syn/asset/rig_checks.h"
+#include "a3syn/rig/rig_checks.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
 #include "a3syn/rig/clip_sampling.h"
@@ -15,8 +15,8 @@
 #include "a3syn/rig/lbs.h"
 #include "a3syn/rig/posed_asset.h"
 #include "a3syn/render/camera_ring.h"
-#include "a3syn/render/image.h"
-#include "a3syn/render/png_io.h"
+#include "a3syn/core/image.h"
+#include "a3syn/core/png_io.h"
 #include "a3syn/render/shading.h"
 #include "cli_util.h"
 

@@ -8,14 +8,14 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "a3syn/asset/example_quadruped.h"
+#include "a3syn/examples/example_quadruped.h"
 #include "a3syn/asset/load.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
 #include "a3syn/optim/convergence_plot.h"
 #include "a3syn/optim/scene_sdf_field.h"
 #include "a3syn/optim/targets_io.h"
-#include "a3syn/render/png_io.h"
+#include "a3syn/core/png_io.h"
 #include "a3syn/scene/scene_mesh.h"
 #include "a3syn/scene/sdf_io.h"
 #include "commands.h"

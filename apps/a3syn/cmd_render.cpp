@@ -12,7 +12,7 @@
 #include "a3syn/render/grid.h"
 #include "a3syn/render/layers.h"
 #include "a3syn/render/mask.h"
-#include "a3syn/render/png_io.h"
+#include "a3syn/core/png_io.h"
 #include "a3syn/render/view_selection.h"
 #include "commands.h"
 #include "render_inputs.h"

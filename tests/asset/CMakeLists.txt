@@ -3,7 +3,7 @@ a3syn_add_test(a3syn_gltf_reader_tests
   LIBS a3syn_asset)
 a3syn_add_test(a3syn_gltf_writer_tests
   SOURCES gltf_writer_test.cpp gltf_roundtrip_test.cpp assimp_test.cpp
-  LIBS a3syn_asset assimp::assimp)
+  LIBS a3syn_asset a3syn_examples assimp::assimp)
 a3syn_add_test(a3syn_examples_tests
   SOURCES examples_test.cpp rig_checks_test.cpp
-  LIBS a3syn_asset)
+  LIBS a3syn_asset a3syn_examples)

@@ -9,9 +9,9 @@
 #include <numbers>
 #include <set>
 
-#include "a3syn/asset/example_quadruped.h"
-#include "a3syn/asset/example_scene.h"
-#include "a3syn/asset/rig_checks.h"
+#include "a3syn/examples/example_quadruped.h"
+#include "a3syn/examples/example_scene.h"
+#include "a3syn/rig/rig_checks.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/rig/clip_sampling.h"
 #include "a3syn/rig/forward_kinematics.h"

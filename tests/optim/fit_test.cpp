@@ -9,7 +9,7 @@
 #include "a3syn/core/errors.h"
 #include "a3syn/optim/convergence_plot.h"
 #include "a3syn/optim/fit.h"
-#include "a3syn/optim/synthetic_targets.h"
+#include "a3syn/bench/synthetic_targets.h"
 #include "a3syn/optim/targets_io.h"
 #include "test_rig.h"
 

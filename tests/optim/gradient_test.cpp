@@ -5,7 +5,7 @@
 #include "a3syn/optim/losses.h"
 #include "a3syn/optim/objective.h"
 #include "a3syn/optim/rotation_gradient.h"
-#include "a3syn/optim/synthetic_targets.h"
+#include "a3syn/bench/synthetic_targets.h"
 #include "a3syn/rig/lbs.h"
 #include "test_rig.h"
 

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "a3syn/core/file_io.h"
-#include "a3syn/render/png_io.h"
+#include "a3syn/core/png_io.h"
 #include "support/run_cli.h"
 #include "support/shared_data.h"
 

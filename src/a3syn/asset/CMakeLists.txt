@@ -6,9 +6,8 @@ add_library(a3syn_asset_model
 )
 target_link_libraries(a3syn_asset_model PUBLIC a3syn_core PRIVATE a3syn_warnings)
 
-# Readers, writer, rig checks and the built-in examples (these use the rig module).
+# Readers and writer (these still use the rig module).
 add_library(a3syn_asset
-  base64.cpp
   image_decode.cpp
   gltf_json.cpp
   gltf_accessor.cpp
@@ -17,10 +16,6 @@ add_library(a3syn_asset
   assimp_textures.cpp
   load.cpp
   gltf_writer.cpp
-  rig_checks.cpp
-  example_quadruped.cpp
-  example_quadruped_clips.cpp
-  example_scene.cpp
 )
 target_link_libraries(a3syn_asset
   PUBLIC a3syn_asset_model a3syn_rig

@@ -8,7 +8,7 @@
 #include <map>
 #include <set>
 
-#include "a3syn/asset/base64.h"
+#include "a3syn/core/base64.h"
 #include "a3syn/asset/gltf_accessor.h"
 #include "a3syn/asset/gltf_json.h"
 #include "a3syn/asset/image_decode.h"

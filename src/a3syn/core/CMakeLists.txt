@@ -3,6 +3,10 @@ add_library(a3syn_core
   file_io.cpp
   parallel.cpp
   png_codec.cpp
+  png_io.cpp
+  image.cpp
+  camera.cpp
+  base64.cpp
   progress.cpp
 )
 target_include_directories(a3syn_core PUBLIC ${PROJECT_SOURCE_DIR}/src)

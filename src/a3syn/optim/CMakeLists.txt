@@ -7,13 +7,10 @@ add_library(a3syn_optim
   objective.cpp
   adam.cpp
   fit.cpp
-  synthetic_targets.cpp
-  recovery.cpp
-  step_benchmark.cpp
   targets_io.cpp
   convergence_plot.cpp
   scene_sdf_field.cpp
 )
 target_link_libraries(a3syn_optim
-  PUBLIC a3syn_rig a3syn_render a3syn_scene a3syn_corr
+  PUBLIC a3syn_rig a3syn_scene a3syn_corr
   PRIVATE a3syn_warnings)

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "a3syn/optim/fit.h"
-#include "a3syn/render/image.h"
+#include "a3syn/core/image.h"
 
 namespace a3syn {
 

@@ -1,7 +1,4 @@
 add_library(a3syn_render
-  camera.cpp
-  image.cpp
-  png_io.cpp
   color.cpp
   rasterizer.cpp
   shading.cpp

@@ -8,7 +8,7 @@
 // Views are ordered elevation-major: view = elevation_index * azimuths + azimuth_index.
 #include <vector>
 
-#include "a3syn/render/camera.h"
+#include "a3syn/core/camera.h"
 
 namespace a3syn {
 

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "a3syn/render/image.h"
+#include "a3syn/core/image.h"
 #include "a3syn/render/rasterizer.h"
 #include "a3syn/render/shading.h"
 

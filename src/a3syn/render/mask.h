@@ -1,7 +1,7 @@
 #pragma once
 // Repaint masks: one channel, white (255) = repaint. The paper dilates the object's mask
 // generously so the inpainter has room for a new pose.
-#include "a3syn/render/image.h"
+#include "a3syn/core/image.h"
 
 namespace a3syn {
 

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "a3syn/render/image.h"
+#include "a3syn/core/image.h"
 #include "a3syn/render/rasterizer.h"
 
 namespace a3syn {

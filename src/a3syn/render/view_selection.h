@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "a3syn/asset/triangle_mesh.h"
-#include "a3syn/render/camera.h"
+#include "a3syn/core/camera.h"
 #include "a3syn/render/rasterizer.h"
 
 namespace a3syn {

@@ -4,5 +4,6 @@ add_library(a3syn_rig
   lbs.cpp
   clip_sampling.cpp
   posed_asset.cpp
+  rig_checks.cpp
 )
 target_link_libraries(a3syn_rig PUBLIC a3syn_asset_model PRIVATE a3syn_warnings)

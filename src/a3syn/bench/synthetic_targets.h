@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "a3syn/corr/bone_correspondence.h"
-#include "a3syn/render/camera.h"
+#include "a3syn/core/camera.h"
 
 namespace a3syn {
 

@@ -1,4 +1,4 @@
-#include "a3syn/asset/base64.h"
+#include "a3syn/core/base64.h"
 
 #include <array>
 

@@ -1,11 +1,11 @@
-#include "a3syn/optim/recovery.h"
+#include "a3syn/bench/recovery.h"
 
 #include <cmath>
 #include <numbers>
 #include <random>
 
 #include "a3syn/core/errors.h"
-#include "a3syn/optim/synthetic_targets.h"
+#include "a3syn/bench/synthetic_targets.h"
 #include "a3syn/render/rasterizer.h"
 #include "a3syn/rig/clip_sampling.h"
 #include "a3syn/rig/forward_kinematics.h"

@@ -1,4 +1,4 @@
-#include "a3syn/asset/rig_checks.h"
+#include "a3syn/rig/rig_checks.h"
 
 #include <algorithm>
 #include <cmath>

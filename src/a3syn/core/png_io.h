@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "a3syn/render/image.h"
+#include "a3syn/core/image.h"
 
 namespace a3syn {
 

@@ -1,10 +1,10 @@
-#include "a3syn/optim/step_benchmark.h"
+#include "a3syn/bench/step_benchmark.h"
 
 #include <cmath>
 #include <random>
 
 #include "a3syn/core/errors.h"
-#include "a3syn/optim/synthetic_targets.h"
+#include "a3syn/bench/synthetic_targets.h"
 
 namespace a3syn {
 

@@ -1,4 +1,4 @@
-#include "a3syn/render/camera.h"
+#include "a3syn/core/camera.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "a3syn/optim/synthetic_targets.h"
+#include "a3syn/bench/synthetic_targets.h"
 
 #include <cmath>
 #include <numbers>

@@ -8,7 +8,7 @@
 #include <functional>
 #include <numbers>
 
-#include "a3syn/asset/example_quadruped_skeleton.h"
+#include "a3syn/examples/example_quadruped_skeleton.h"
 
 namespace a3syn::quadruped {
 

@@ -1,4 +1,4 @@
-#include "a3syn/render/png_io.h"
+#include "a3syn/core/png_io.h"
 
 #include "a3syn/core/file_io.h"
 #include "a3syn/core/png_codec.h"

@@ -1,11 +1,11 @@
-#include "a3syn/asset/example_quadruped.h"
+#include "a3syn/examples/example_quadruped.h"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
 
-#include "a3syn/asset/example_quadruped_skeleton.h"
+#include "a3syn/examples/example_quadruped_skeleton.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/rig/forward_kinematics.h"
 

@@ -1,4 +1,4 @@
-#include "a3syn/asset/example_scene.h"
+#include "a3syn/examples/example_scene.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "a3syn/render/image.h"
+#include "a3syn/core/image.h"
 
 #include <algorithm>
 #include <string>
