@@ -1,5 +1,6 @@
 #include "cli_util.h"
 
+#include <cmath>
 #include <system_error>
 
 #include "a3syn/core/errors.h"
@@ -18,6 +19,24 @@ void check_output_differs(const std::filesystem::path& out, const std::filesyste
   std::error_code ec;
   if (std::filesystem::exists(out, ec) && std::filesystem::equivalent(out, in, ec))
     throw InvalidInput(out.string() + ": output would overwrite the input; choose another -o path");
+}
+
+CLI::Validator finite_in(double min, double max) {
+  return CLI::Validator(
+      [min, max](std::string& text) -> std::string {
+        double v = 0;
+        try {
+          std::size_t used = 0;
+          v = std::stod(text, &used);
+          if (used != text.size()) return "'" + text + "' is not a number";
+        } catch (const std::exception&) {
+          return "'" + text + "' is not a number";
+        }
+        if (!std::isfinite(v) || v < min || v > max)
+          return "'" + text + "' is outside " + CLI::detail::to_string(min) + " to " + CLI::detail::to_string(max);
+        return {};
+      },
+      "FINITE in [" + CLI::detail::to_string(min) + ", " + CLI::detail::to_string(max) + "]");
 }
 
 }  // namespace a3syn::cli

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "commands.h"
 
 namespace a3syn::cli {
@@ -14,5 +16,9 @@ void info(const std::string& line);
 void detail(const std::string& line);
 //! Refuses to write an output over one of the inputs (InvalidInput).
 void check_output_differs(const std::filesystem::path& out, const std::filesystem::path& in);
+
+//! CLI11 check for a finite number in [min, max]: CLI::Range lets NaN through (every
+//! comparison with NaN is false), and inf or 1e308 reach computations that overflow.
+CLI::Validator finite_in(double min, double max);
 
 }  // namespace a3syn::cli

@@ -1,6 +1,7 @@
 // a3syn inspect ASSET [--json]: what is in a file, at a glance.
 #include <algorithm>
 #include <iostream>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "a3syn/asset/load.h"
@@ -10,13 +11,23 @@ namespace a3syn::cli {
 
 namespace {
 
-int tree_depth(const RiggedAsset& a, int node) {
-  int d = 0;
-  for (int c : a.nodes[node].children) d = std::max(d, tree_depth(a, c));
-  return d + 1;
+// Depth of every node below the roots, breadth first: no recursion, so a file's node chain
+// cannot overflow the stack, and linear in the node count.
+std::vector<int> node_depths(const RiggedAsset& a) {
+  std::vector<int> depth(a.nodes.size(), 0);
+  std::vector<int> queue(a.roots.begin(), a.roots.end());
+  for (int r : a.roots) depth[r] = 1;
+  for (std::size_t k = 0; k < queue.size(); ++k)
+    for (int c : a.nodes[queue[k]].children)
+      if (depth[c] == 0) {
+        depth[c] = depth[queue[k]] + 1;
+        queue.push_back(c);
+      }
+  return depth;
 }
 
 nlohmann::json describe(const RiggedAsset& a) {
+  const std::vector<int> node_depth = node_depths(a);
   nlohmann::json meshes = nlohmann::json::array();
   std::size_t total_v = 0, total_f = 0;
   for (std::size_t m = 0; m < a.meshes.size(); ++m) {
@@ -33,13 +44,19 @@ nlohmann::json describe(const RiggedAsset& a) {
   }
   nlohmann::json skins = nlohmann::json::array();
   for (std::size_t s = 0; s < a.skins.size(); ++s) {
+    // Depth of the joint tree: the most joints on one chain of parents. Joints are visited
+    // parents first (by node depth), so each joint's count is its joint parent's plus one.
+    std::vector<char> is_joint(a.nodes.size(), 0);
+    for (int j : a.skins[s].joints) is_joint[j] = 1;
+    std::vector<int> joints(a.skins[s].joints.begin(), a.skins[s].joints.end());
+    std::sort(joints.begin(), joints.end(), [&](int x, int y) { return node_depth[x] < node_depth[y]; });
+    std::vector<int> chain(a.nodes.size(), 0);
     int depth = 0;
-    for (int j : a.skins[s].joints) {
-      // Depth of the joint tree: longest chain of joints below the skin's top joints.
-      int d = 0;
-      for (int p = j; p >= 0; p = a.nodes[p].parent)
-        if (std::find(a.skins[s].joints.begin(), a.skins[s].joints.end(), p) != a.skins[s].joints.end()) ++d;
-      depth = std::max(depth, d);
+    for (int j : joints) {
+      int p = a.nodes[j].parent;
+      while (p >= 0 && !is_joint[p]) p = a.nodes[p].parent;
+      chain[j] = (p >= 0 ? chain[p] : 0) + 1;
+      depth = std::max(depth, chain[j]);
     }
     skins.push_back({{"index", s}, {"name", a.skins[s].name}, {"joints", a.skins[s].joints.size()}, {"depth", depth}});
   }
@@ -49,8 +66,7 @@ nlohmann::json describe(const RiggedAsset& a) {
   nlohmann::json textures = nlohmann::json::array();
   for (const Texture& t : a.textures)
     textures.push_back({{"name", t.name}, {"width", t.width}, {"height", t.height}, {"mime_type", t.mime_type}});
-  int depth = 0;
-  for (int r : a.roots) depth = std::max(depth, tree_depth(a, r));
+  const int depth = node_depth.empty() ? 0 : *std::max_element(node_depth.begin(), node_depth.end());
   return {{"file", a.source.string()},
           {"nodes", a.nodes.size()},
           {"node_tree_depth", depth},

@@ -1,5 +1,6 @@
 // a3syn render: one view (RGB, masks, depth, vertex visibility) or the camera ring (contact
 // sheet + visibility per camera) of an object, alone or placed in a scene.
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 #include "a3syn/render/mask.h"
 #include "a3syn/core/png_io.h"
 #include "a3syn/render/view_selection.h"
+#include "cli_util.h"
 #include "commands.h"
 #include "render_inputs.h"
 
@@ -44,7 +46,8 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t n, const 
     try {
       std::size_t used = 0;
       v.push_back(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
+      // NaN and inf would reach 8-bit colours and camera angles as undefined values.
+      if (used != item.size() || !std::isfinite(v.back())) throw std::invalid_argument(item);
     } catch (const std::exception&) {
       throw InvalidInput(flag + " '" + text + "': expected " + std::to_string(n) +
                          " comma-separated numbers");
@@ -57,7 +60,9 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t n, const 
 }
 
 void run_render(const RenderArgs& a) {
-  if (a.size <= 0) throw InvalidInput("--size must be positive, got " + std::to_string(a.size));
+  // 8192 px is 4x the paper's largest images; beyond it one view needs gigabytes.
+  if (a.size <= 0 || a.size > 8192)
+    throw InvalidInput("--size must be 1 to 8192 pixels, got " + std::to_string(a.size));
   if (a.thumb <= 0) throw InvalidInput("--thumb must be positive, got " + std::to_string(a.thumb));
   std::filesystem::path object_path = a.object, scene_path = a.scene;
   ObjectPlacement placement;
@@ -152,6 +157,8 @@ void run_render(const RenderArgs& a) {
   }
 
   const std::vector<double> view = parse_numbers(a.view, 2, "--view");
+  if (std::abs(view[1]) > 90)
+    throw InvalidInput("--view '" + a.view + "': elevation must be within -90..90 degrees");
   const Camera cam = orbit_camera(sphere, view[0], view[1], fitting_distance(sphere, ring), ring);
   layer.vertex_visibility = !a.vertex_json.empty();
   const ObjectLayers l = render_layers(object, scene.get(), cam, layer);
@@ -187,7 +194,7 @@ void register_render(CLI::App& app) {
   cmd->add_option("--object", args->object, "rigged object (glTF/GLB, FBX, ...)");
   cmd->add_option("--clip", args->clip,
                   "animation clip to pose the object with (default: rest pose)");
-  cmd->add_option("--time", args->time, "clip time in seconds");
+  cmd->add_option("--time", args->time, "clip time in seconds")->check(finite_in(0.0, 1e6));
   cmd->add_option("--scene", args->scene, "scene mesh file");
   cmd->add_option("--case", args->cases, "benchmark cases file (a3syn-cases/1)");
   cmd->add_option(

@@ -13,6 +13,7 @@
 #include "a3syn/scene/sdf_io.h"
 #include "a3syn/scene/slice_png.h"
 #include "commands.h"
+#include "cli_util.h"
 
 namespace a3syn::cli {
 
@@ -133,17 +134,21 @@ void register_sdf(CLI::App& app) {
       ->required();
   cmd->add_option("--resolution", args->resolution, "samples along the longest side")
       ->capture_default_str();
-  cmd->add_option("--voxel", args->voxel, "voxel size in scene units (instead of --resolution)");
+  cmd->add_option("--voxel", args->voxel, "voxel size in scene units (instead of --resolution)")
+      ->check(finite_in(1e-9, 1e9));
   cmd->add_option("--around", args->around, "grid around this point: x,y,z")
+      ->check(finite_in(-1e9, 1e9))
       ->delimiter(',')
       ->expected(3);
   cmd->add_option("--radius", args->radius, "half-size of the grid around --around")
+      ->check(finite_in(1e-9, 1e9))
       ->capture_default_str();
   cmd->add_option("-o,--output", args->output, "grid file to write, or OUT.json with --query");
   cmd->add_option("--query", args->query, "POINTS.json {\"points\": [[x,y,z],...]} to sample");
   cmd->add_option("--slice-png", args->slice_png, "write a PNG of one slice");
   cmd->add_option("--axis", args->axis, "slice axis: x, y or z")->capture_default_str();
   cmd->add_option("--at", args->at, "slice coordinate (default: the grid's middle)")
+      ->check(finite_in(-1e9, 1e9))
       ->each([args](const std::string&) { args->at_given = true; });
   cmd->callback([args]() { run_sdf(*args); });
 }

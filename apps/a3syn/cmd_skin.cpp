@@ -20,7 +20,8 @@ void register_skin(CLI::App& app) {
   static double time = 0.0;
   cmd->add_option("ASSET", path, "glTF/GLB, FBX or COLLADA file")->required();
   cmd->add_option("--clip", clip, "animation clip name (default: the rest pose)");
-  cmd->add_option("--time", time, "time in seconds within the clip")->needs("--clip");
+  cmd->add_option("--time", time, "time in seconds within the clip")
+      ->check(finite_in(0.0, 1e6))->needs("--clip");
   cmd->add_option("-o,--output", out, "output JSON file")->required();
   cmd->callback([] {
     check_output_differs(out, path);

@@ -1,6 +1,7 @@
 // a3syn command line. Exit codes: 0 success, 2 bad input, 3 unusable rig, 1 anything else.
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "a3syn/core/errors.h"
 #include "commands.h"
@@ -11,6 +12,32 @@ CommonFlags& common_flags() {
   return flags;
 }
 }  // namespace a3syn::cli
+
+namespace {
+
+// Every error is one line: a name from a file may hold a newline, and CLI11's own messages
+// span several.
+void print_error(const char* kind, const std::string& what) {
+  std::string line;
+  for (char c : what) line += c == '\n' ? std::string(" ") : c == '\r' ? std::string() : std::string(1, c);
+  std::fprintf(stderr, "a3syn: %s: %s\n", kind, line.c_str());
+}
+
+//! "a3syn frobnicate": name the unknown subcommand instead of "A subcommand is required".
+std::string unknown_subcommand(const CLI::App& app, int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (!arg.empty() && arg[0] == '-') continue;
+    for (const CLI::App* sub : app.get_subcommands({}))
+      if (sub->get_name() == arg) return {};
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + sub->get_name();
+    return "unknown subcommand '" + arg + "' (subcommands: " + names + "; see a3syn --help)";
+  }
+  return {};
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace a3syn;
@@ -39,19 +66,20 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    const std::string unknown = unknown_subcommand(app, argc, argv);
+    print_error("error", unknown.empty() ? std::string(e.what()) + " (see --help)" : unknown);
     return 2;
   } catch (const InvalidInput& e) {
-    std::fprintf(stderr, "a3syn: error: %s\n", e.what());
+    print_error("error", e.what());
     return 2;
   } catch (const IoError& e) {
-    std::fprintf(stderr, "a3syn: error: %s\n", e.what());
+    print_error("error", e.what());
     return 2;
   } catch (const UnusableRig& e) {
-    std::fprintf(stderr, "a3syn: unusable rig: %s\n", e.what());
+    print_error("unusable rig", e.what());
     return 3;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "a3syn: error: %s\n", e.what());
+    print_error("error", e.what());
     return 1;
   }
   return 0;

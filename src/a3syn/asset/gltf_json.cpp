@@ -1,5 +1,7 @@
 #include "a3syn/asset/gltf_json.h"
 
+#include <cmath>
+
 #include "a3syn/core/errors.h"
 
 namespace a3syn::gltf {
@@ -29,13 +31,21 @@ std::int64_t int_member(const Context& ctx, const json& obj, const char* key, st
                         const std::string& where) {
   const json* v = find(obj, key);
   if (!v) return dflt;
-  if (v->is_number_integer()) return v->get<std::int64_t>();
-  // Some exporters write integral values as 3.0.
-  if (v->is_number_float()) {
+  // Integers beyond int64 (stored unsigned by the parser) and floats beyond 2^53 are not
+  // indices or counts of any real file; converting them would be undefined behaviour.
+  constexpr double kLimit = 9007199254740992.0;  // 2^53
+  if (v->is_number_unsigned()) {
+    if (v->get<std::uint64_t>() <= static_cast<std::uint64_t>(kLimit))
+      return static_cast<std::int64_t>(v->get<std::uint64_t>());
+  } else if (v->is_number_integer()) {
+    const std::int64_t i = v->get<std::int64_t>();
+    if (i >= -static_cast<std::int64_t>(kLimit) && i <= static_cast<std::int64_t>(kLimit)) return i;
+  } else if (v->is_number_float()) {
+    // Some exporters write integral values as 3.0.
     const double d = v->get<double>();
-    if (d == static_cast<double>(static_cast<std::int64_t>(d))) return static_cast<std::int64_t>(d);
+    if (std::abs(d) <= kLimit && d == std::floor(d)) return static_cast<std::int64_t>(d);
   }
-  ctx.fail(where + "." + key + " is not an integer (" + v->dump() + ")");
+  ctx.fail(where + "." + key + " is not an integer of at most 2^53 (" + v->dump() + ")");
 }
 
 int index_member(const Context& ctx, const json& obj, const char* key, std::size_t size,

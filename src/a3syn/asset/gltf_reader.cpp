@@ -54,10 +54,11 @@ json parse_json(const Context& ctx, const char* begin, const char* end, bool in_
   if (end - begin >= 3 && std::memcmp(begin, "\xEF\xBB\xBF", 3) == 0) begin += 3;
   try {
     return json::parse(begin, end);
-  } catch (const json::parse_error& e) {
-    // nlohmann's message already says where ("at line 3, column 7").
+  } catch (const json::exception& e) {
+    // Parse errors and numbers beyond double range (out_of_range 406); nlohmann's message
+    // already says where ("at line 3, column 7").
     std::string what = e.what();
-    if (const auto p = what.find("parse error"); p != std::string::npos) what = what.substr(p);
+    if (const auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
     ctx.fail(std::string(in_glb ? "GLB JSON chunk is not valid JSON: " : "invalid JSON: ") + what);
   }
 }

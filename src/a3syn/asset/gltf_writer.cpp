@@ -160,6 +160,7 @@ json matrix_json(const Mat4& m) {
 //! TRS of a matrix without shear (polar decomposition); false when it has shear.
 bool decompose_trs(const Mat4& m, Vec3& t, Quat& q, Vec3& s) {
   t = m.topRightCorner<3, 1>();
+  q = Quat::Identity();
   Mat3 A = m.topLeftCorner<3, 3>();
   for (int c = 0; c < 3; ++c) s[c] = A.col(c).norm();
   if (s.minCoeff() <= 0.0) return false;
@@ -522,7 +523,13 @@ class Writer {
         Vec3 t, s;
         Quat q;
         // Animated nodes must be TRS in glTF; a shear-free matrix is written as TRS too.
-        if (decompose_trs(M, t, q, s) || animated_[i])
+        const bool trs = decompose_trs(M, t, q, s);
+        if (!trs && animated_[i])
+          // A singular or sheared matrix has no TRS: writing one would be made up.
+          throw InvalidInput(path_.string() + ": node " + std::to_string(i) +
+                             (node.name.empty() ? "" : " (" + node.name + ")") +
+                             " is animated but its matrix has no TRS decomposition (zero scale or shear)");
+        if (trs)
           set_trs(j, t, q, s);
         else if (!M.isIdentity(0.0))
           j["matrix"] = matrix_json(M);

@@ -38,6 +38,9 @@ RiggedAsset load_asset(const std::filesystem::path& path, const LoadOptions& opt
   if (!std::filesystem::exists(path, ec)) throw IoError(path.string() + ": file not found");
   if (std::filesystem::is_directory(path, ec))
     throw InvalidInput(path.string() + ": not a model (it is a directory)");
+  // Reading a FIFO or a device would block or never end.
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InvalidInput(path.string() + ": not a regular file (a pipe, socket or device)");
   const std::string head = head_bytes(path, 64);
   const std::string ext = lower_extension(path);
   if (head.size() >= 4 && std::memcmp(head.data(), "glTF", 4) == 0) return read_gltf(path, gltf);

@@ -14,16 +14,20 @@ namespace fs = std::filesystem;
 
 std::vector<std::uint8_t> read_file_bytes(const fs::path& path) {
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw IoError(path.string() + ": file not found");
-  if (fs::is_directory(path, ec)) throw IoError(path.string() + ": is a directory, not a file");
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st)) throw IoError(path.string() + ": file not found");
+  if (fs::is_directory(st)) throw IoError(path.string() + ": is a directory, not a file");
+  // A FIFO or a device would block or never end: inputs must be regular files.
+  if (!fs::is_regular_file(st))
+    throw InvalidInput(path.string() + ": not a regular file (a pipe, socket or device)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path.string() + ": cannot open for reading");
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  in.seekg(0, std::ios::beg);
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
-  if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size))
-    throw IoError(path.string() + ": read failed");
+  // Read in chunks rather than trusting the reported size (proc files report 0).
+  std::vector<std::uint8_t> bytes;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof(chunk)) || in.gcount() > 0)
+    bytes.insert(bytes.end(), chunk, chunk + in.gcount());
+  if (in.bad()) throw IoError(path.string() + ": read failed");
   return bytes;
 }
 
@@ -36,7 +40,8 @@ nlohmann::json read_json_file(const fs::path& path) {
   const std::string text = read_file_text(path);
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // Parse errors and numbers beyond double range (out_of_range 406) alike: bad input.
     throw InvalidInput(path.string() + ": invalid JSON: " + e.what());
   }
 }

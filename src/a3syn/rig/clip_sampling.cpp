@@ -20,6 +20,8 @@ void normalize_quat(double* q) {
 std::vector<double> sample_sampler(const AnimationSampler& s, double t, bool is_rotation) {
   const int c = s.components;
   const std::size_t keys = s.input.size();
+  // NaN compares false with every key and would index past the last one.
+  if (!std::isfinite(t)) throw InvalidInput("animation time " + std::to_string(t) + " is not finite");
   std::vector<double> out(c, 0.0);
   if (keys == 0 || c == 0) return out;
   const bool cubic = s.interpolation == Interpolation::CubicSpline;

@@ -72,20 +72,27 @@ bool check_hierarchy(const RiggedAsset& a, Findings& f) {
               (fails.size() > 1 ? " (" + std::to_string(fails.size()) + " problems)" : ""));
     return false;
   }
-  // Parent links: walking up from any node must end at a root.
+  // Parent links: walking up from any node must end at a root. Each walk stops at the first
+  // node whose depth is known, so the whole pass is linear in the node count.
+  std::vector<int> node_depth(n, 0);  // 0 unknown, -1 on the current walk
+  std::vector<int> walk;
   int depth = 0;
   for (int i = 0; i < n; ++i) {
-    int v = i, steps = 0;
-    while (v >= 0 && steps <= n) {
+    walk.clear();
+    int v = i;
+    while (v >= 0 && node_depth[v] == 0) {
+      node_depth[v] = -1;
+      walk.push_back(v);
       v = a.nodes[v].parent;
-      ++steps;
     }
-    if (v >= 0) {
+    if (v >= 0 && node_depth[v] < 0) {
       f.add("hierarchy", CheckStatus::Fail,
-            "cycle in parent links: " + node_label(a, i) + " is its own ancestor");
+            "cycle in parent links: " + node_label(a, v) + " is its own ancestor");
       return false;
     }
-    depth = std::max(depth, steps);
+    int d = v >= 0 ? node_depth[v] : 0;
+    for (auto w = walk.rbegin(); w != walk.rend(); ++w) node_depth[*w] = ++d;
+    depth = std::max(depth, d);
   }
   // Children lists: depth-first search for a node reachable from itself.
   std::vector<int> mark(n, 0);  // 0 new, 1 on stack, 2 done

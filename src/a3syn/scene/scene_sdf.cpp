@@ -83,6 +83,10 @@ SdfGrid sdf_grid_for(const TriangleMesh& mesh, const SdfOptions& options) {
   }
   const Vec3 size = hi - lo;
   const double longest = size.maxCoeff();
+  // A radius like 1e308 makes the box infinite, and every count below NaN.
+  if (!size.allFinite())
+    throw InvalidInput("sdf: the grid box is not finite (radius " + std::to_string(options.radius) +
+                       "); give a smaller --radius");
   SdfGrid grid;
   if (options.voxel > 0) {
     if (!std::isfinite(options.voxel)) throw InvalidInput("sdf: voxel size is not finite");
@@ -105,7 +109,7 @@ SdfGrid sdf_grid_for(const TriangleMesh& mesh, const SdfOptions& options) {
   const double points = count[0] * count[1] * count[2];
   const double bytes = points * static_cast<double>(sdf_bytes_per_point());
   const std::uint64_t limit = options.max_bytes > 0 ? options.max_bytes : default_max_bytes();
-  if (count[0] > 2e9 || count[1] > 2e9 || count[2] > 2e9 || bytes > static_cast<double>(limit)) {
+  if (!(count[0] <= 2e9 && count[1] <= 2e9 && count[2] <= 2e9 && bytes <= static_cast<double>(limit))) {
     std::ostringstream s;
     s.precision(0);
     s << std::fixed << "sdf: grid " << count[0] << " x " << count[1] << " x " << count[2]

@@ -71,7 +71,14 @@ SceneSdf load_scene_sdf(const std::filesystem::path& path) {
     if (header.at("dtype").get<std::string>() != "float32")
       throw InvalidInput(name + ": unsupported SDF dtype " + header.at("dtype").dump());
     for (int a = 0; a < 3; ++a) {
-      g.dims[a] = header.at("dims").at(static_cast<std::size_t>(a)).get<int>();
+      // get<int> would truncate 2.5 to 2 and wrap 1e12; a side beyond 65536 points is no
+      // grid this program writes, and the product stays far inside 64 bits.
+      const nlohmann::json& d = header.at("dims").at(static_cast<std::size_t>(a));
+      const double side = d.is_number() ? d.get<double>() : -1.0;
+      if (!(side >= 1 && side <= 65536) || side != std::floor(side))
+        throw InvalidInput(name + ": SDF grid header dims[" + std::to_string(a) + "] = " + d.dump() +
+                           " is not a whole number from 1 to 65536");
+      g.dims[a] = static_cast<int>(side);
       g.origin[a] = header.at("origin").at(static_cast<std::size_t>(a)).get<double>();
     }
     g.voxel = header.at("voxel").get<double>();
@@ -81,6 +88,10 @@ SceneSdf load_scene_sdf(const std::filesystem::path& path) {
   if (g.dims.minCoeff() < 1 || !(g.voxel > 0) || !std::isfinite(g.voxel) || !g.origin.allFinite())
     throw InvalidInput(name + ": SDF grid header has bad dims, origin or voxel");
   const std::size_t count = g.point_count();
+  constexpr std::size_t kMaxPoints = std::size_t{1} << 32;
+  if (count > kMaxPoints)
+    throw InvalidInput(name + ": SDF grid header claims " + std::to_string(count) +
+                       " points, more than the limit of 2^32");
   const std::size_t data = bytes.size() - head - length;
   if (data != count * sizeof(float))
     throw InvalidInput(name + ": SDF grid holds " + std::to_string(data) + " data bytes, " +
