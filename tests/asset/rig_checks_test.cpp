@@ -246,5 +246,14 @@ TEST(RigChecks, SharedRigsHaveNoFailure) {
   EXPECT_EQ(rigs, 13);
 }
 
+TEST(RigChecks, FileWithoutSkinnedMeshFails) {
+  RiggedAsset a = make_two_bone_cylinder();
+  for (Node& n : a.nodes) n.skin = -1;
+  const auto rs = check_rig(a);
+  EXPECT_EQ(find(rs, "skinned-mesh").status, CheckStatus::Fail);
+  EXPECT_NE(find(rs, "skinned-mesh").message.find("nothing to pose"), std::string::npos);
+  EXPECT_EQ(find(check_rig(make_two_bone_cylinder()), "skinned-mesh").status, CheckStatus::Pass);
+}
+
 }  // namespace
 }  // namespace a3syn

@@ -520,8 +520,21 @@ void check_scale(const RiggedAsset& a, Findings& f) {
 
 }  // namespace
 
+//! A file without a skinned mesh has nothing to pose (a scene or a static model): every
+//! command that fits would call it unusable, so check says so too.
+void check_skinned_mesh(const RiggedAsset& a, Findings& f) {
+  int skinned = 0;
+  for (const Node& node : a.nodes) skinned += node.mesh >= 0 && node.skin >= 0;
+  if (skinned == 0)
+    f.add("skinned-mesh", CheckStatus::Fail,
+          "no mesh node uses a skin: nothing to pose (a scene or a static model?)");
+  else
+    f.add("skinned-mesh", CheckStatus::Pass, std::to_string(skinned) + " skinned mesh node(s)");
+}
+
 std::vector<CheckResult> check_rig(const RiggedAsset& asset, const RigCheckOptions& options) {
   Findings f;
+  check_skinned_mesh(asset, f);
   const bool tree_ok = check_hierarchy(asset, f);
   const bool refs_ok = check_references(asset, f);
   bool skin_ok = false;
