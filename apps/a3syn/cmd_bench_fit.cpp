@@ -7,6 +7,7 @@
 #include <ctime>
 #include <filesystem>
 #include <numeric>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "a3syn/core/file_io.h"
 #include "a3syn/bench/recovery.h"
 #include "a3syn/bench/step_benchmark.h"
+#include "a3syn/optim/presets.h"
 #include "commands.h"
 
 namespace a3syn::cli {
@@ -91,12 +93,12 @@ struct RecoveryArgs {
   double outliers = 0.0;
   int mirrored = -1;
   bool no_rp = false;
-  int passes = 2;
-  bool mean_center = false;
+  std::string preset = "paper";
+  // Unset: the preset's value.
+  std::optional<int> passes, min_vertices;
+  std::optional<std::string> center;
   bool median_scale = false;
-  double std_factor = 1.0;
-  double keep_ratio = -1.0;
-  int min_vertices = -1;
+  std::optional<double> std_factor, keep_ratio;
   bool full_clip = false;
   int stage1 = 200, stage2 = 100;
   bool facing = false;
@@ -121,12 +123,16 @@ void run_recovery_report(const RecoveryArgs& a) {
     o.use_rasterizer = !a.facing;
     if (a.no_rp) o.fit.loss.lambda_rp = 0.0;
     o.rotations_only = !a.full_clip;
-    o.correspondence.filter_passes = a.passes;
-    if (a.mean_center) o.correspondence.center = FilterCenter::mean;
+    const Preset preset = preset_from_name(a.preset);
+    o.correspondence = correspondence_options(preset);
+    o.view_filter = view_filter_options(preset);
+    if (a.passes) o.correspondence.filter_passes = *a.passes;
+    if (a.center)
+      o.correspondence.center = *a.center == "median" ? FilterCenter::median : FilterCenter::mean;
     if (a.median_scale) o.correspondence.scale = FilterScale::median;
-    o.correspondence.std_factor = a.std_factor;
-    if (a.min_vertices >= 0) o.correspondence.min_vertices = a.min_vertices;
-    if (a.keep_ratio >= 0.0) o.fit.view_keep_ratio = a.keep_ratio;
+    if (a.std_factor) o.correspondence.std_factor = *a.std_factor;
+    if (a.min_vertices) o.correspondence.min_vertices = *a.min_vertices;
+    if (a.keep_ratio) o.view_filter.keep_ratio = *a.keep_ratio;
     o.stage1_steps = a.stage1;
     o.stage2_steps = a.stage2;
     const RecoveryResult r = run_recovery(asset, o);
@@ -168,11 +174,12 @@ void run_recovery_report(const RecoveryArgs& a) {
       views += buf;
     }
     const std::string name = std::filesystem::path(path).stem().string();
-    std::printf("%-16s %6zu %6d %6d %8.3f %8.3f %8.3f %8.3f %8.2f %8.2f %s%s\n", name.c_str(),
+    std::printf("%-16s %6zu %6d %6d %8.3f %8.3f %8.3f %8.3f %8.2f %8.2f %s%s%s\n", name.c_str(),
                 r.final_angle_deg.size(), r.translated_bones, r.visible_vertices,
                 100 * r.oracle_error, 100 * r.initial_error, 100 * r.stage1_error,
                 100 * r.final_error, leaf, leaf_target, views.c_str(),
-                r.stage2.diverged ? "  DIVERGED" : "");
+                r.stage2.diverged ? "  DIVERGED" : "",
+                r.view_filter.status == ViewFilterStatus::none_passed ? "  NO VIEW PASSED" : "");
     std::fflush(stdout);
     report.push_back({{"asset", name},
                       {"bones", r.final_angle_deg.size()},
@@ -234,18 +241,24 @@ void register_bench_speed_fit(CLI::App& speed) {
   rcmd->add_flag(
       "--full-clip", rec->full_clip,
       "keep the clip's joint translations and scales in the target (not expressible by A)");
-  rcmd->add_option("--filter-passes", rec->passes, "standard-deviation filter passes")
+  rcmd->add_option("--preset", rec->preset,
+                   "paper (the paper's filters) or robust (our measured departures, "
+                   "docs/presets.md); the flags below override single values")
+      ->check(CLI::IsMember({"paper", "robust"}))
       ->capture_default_str();
-  rcmd->add_flag("--mean-center", rec->mean_center,
-                 "centre the standard-deviation filter on the mean (default: the median)");
+  rcmd->add_option("--filter-passes", rec->passes,
+                   "standard-deviation filter passes [paper 1, robust 2]");
+  rcmd->add_option("--center", rec->center,
+                   "centre of the standard-deviation filter [paper mean, robust median]")
+      ->check(CLI::IsMember({"mean", "median"}));
   rcmd->add_flag("--median-scale", rec->median_scale,
                  "filter scale: median distance to the centre (default: root mean square)");
-  rcmd->add_option("--std-factor", rec->std_factor, "filter radius in deviations")
-      ->capture_default_str();
+  rcmd->add_option("--std-factor", rec->std_factor, "filter radius in deviations [1]");
   rcmd->add_option("--view-keep-ratio", rec->keep_ratio,
-                   "view filter guard: keep views below this multiple of the best (0 off)");
+                   "view filter rescue rule: when epsilon keeps at most one of 3+ views, keep "
+                   "those below this multiple of epsilon too (0 off) [paper 0, robust 3]");
   rcmd->add_option("--min-vertices", rec->min_vertices,
-                   "bones with fewer surviving matches are left out");
+                   "bones with fewer surviving matches are left out [paper 1, robust 2]");
   rcmd->add_flag("--no-rp", rec->no_rp, "drop the rotation penalty (lambda_RP = 0)");
   rcmd->add_flag("--facing", rec->facing, "visibility by normals instead of the z-buffer");
   rcmd->add_option("--json", rec->json, "write the numbers to this file");

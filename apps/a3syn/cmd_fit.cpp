@@ -7,12 +7,14 @@
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "a3syn/examples/example_quadruped.h"
 #include "a3syn/asset/load.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
 #include "a3syn/optim/convergence_plot.h"
+#include "a3syn/optim/presets.h"
 #include "a3syn/optim/scene_sdf_field.h"
 #include "a3syn/optim/targets_io.h"
 #include "a3syn/core/png_io.h"
@@ -41,8 +43,10 @@ struct FitArgs {
   double lambda_rp = 100.0, lambda_bc = 1.0, lambda_pen = 1000.0, lambda_contact = 1000.0,
          alpha = 1.2;
   double lr = 1e-2, lr_scale = 1e-5;
-  double epsilon = 1000.0, tau = 0.5;
-  int filter_passes = 2;
+  std::string preset = "paper";
+  // Unset: the preset's value.
+  std::optional<double> epsilon, tau, keep_ratio;
+  std::optional<int> filter_passes;
   bool no_view_filter = false;
 };
 
@@ -57,9 +61,13 @@ void run_fit(const FitArgs& a) {
   const std::vector<TargetView> targets =
       parse_targets(read_json_file(a.targets), model, a.targets);
 
-  BoneCorrespondenceOptions co;
-  co.tau = a.tau;
-  co.filter_passes = a.filter_passes;
+  const Preset preset = preset_from_name(a.preset);
+  BoneCorrespondenceOptions co = correspondence_options(preset);
+  if (a.tau) co.tau = *a.tau;
+  if (a.filter_passes) co.filter_passes = *a.filter_passes;
+  ViewFilterOptions vo = view_filter_options(preset);
+  if (a.epsilon) vo.epsilon = *a.epsilon;
+  if (a.keep_ratio) vo.keep_ratio = *a.keep_ratio;
   std::vector<FitView> views;
   nlohmann::json corr = nlohmann::json::array();
   for (std::size_t c = 0; c < targets.size(); ++c) {
@@ -110,16 +118,25 @@ void run_fit(const FitArgs& a) {
   o.loss.alpha = a.alpha;
   o.loss.sdf.lambda_penetration = a.lambda_pen;
   o.loss.sdf.lambda_contact = a.lambda_contact;
-  o.view_threshold = a.epsilon;
-  o.filter_views = !a.no_view_filter;
+  // Stage 2's epsilon filter: a single view (stage 1) is never filtered.
+  const std::vector<double> losses = view_losses(model, views, initial, o.loss);
+  std::optional<ViewFilterResult> filter;
+  if (views.size() > 1 && !a.no_view_filter) {
+    filter = filter_views(losses, vo);
+    if (filter->status == ViewFilterStatus::none_passed)
+      throw SolverError(a.targets + ": " + filter->note);
+  }
+  if (!quiet && views.size() > 1) {
+    for (std::size_t c = 0; c < losses.size(); ++c)
+      std::printf("view %zu: L_BC %.3f at the start%s\n", c, losses[c],
+                  !filter || filter->kept[c] ? "" : " >= epsilon, dropped");
+    if (filter && !filter->note.empty()) std::printf("%s\n", filter->note.c_str());
+  }
   // Joint limits: the asset model carries none yet, so FitOptions::max_bone_angle stays empty.
-  const FitResult r = fit(model, views, field.get(), initial, o);
+  const FitResult r =
+      fit(model, filter ? kept_views(views, filter->kept) : views, field.get(), initial, o);
 
   if (!quiet) {
-    for (std::size_t c = 0; c < r.view_loss.size() && views.size() > 1; ++c)
-      std::printf("view %zu: L_BC %.3f at the start%s\n", c, r.view_loss[c],
-                  r.view_kept[c] ? "" : " >= epsilon, dropped");
-    if (!r.view_note.empty()) std::printf("%s\n", r.view_note.c_str());
     const int every = verbose > 0 ? 1 : std::max(1, o.steps / 10);
     for (const StepRecord& s : r.log)
       if (s.step % every == 0 || s.step == r.log.back().step)
@@ -127,6 +144,8 @@ void run_fit(const FitArgs& a) {
                     s.terms.bc, s.terms.rp, s.terms.sdf);
   }
   nlohmann::json out = fit_result_to_json(r, model);
+  out["views"] = view_filter_to_json(losses, filter ? &*filter : nullptr);
+  if (filter && !filter->note.empty()) out["view_note"] = filter->note;
   out["object"] = a.object;
   out["correspondence"] = corr;
   write_json_file(a.output, out);
@@ -172,15 +191,20 @@ void register_fit(CLI::App& app) {
   cmd->add_option("--lambda-pen", a->lambda_pen, "SDF push-out weight")->capture_default_str();
   cmd->add_option("--lambda-contact", a->lambda_contact, "SDF pull-to-contact weight")
       ->capture_default_str();
+  cmd->add_option("--preset", a->preset,
+                  "paper (the paper's filters) or robust (our measured departures, "
+                  "docs/presets.md); the flags below override single values")
+      ->check(CLI::IsMember({"paper", "robust"}))
+      ->capture_default_str();
   cmd->add_option("--epsilon", a->epsilon,
-                  "views with L_BC >= epsilon (pixels^2) at the start are dropped")
-      ->capture_default_str();
+                  "views with L_BC >= epsilon (pixels^2) at the start are dropped [1000]");
+  cmd->add_option("--view-keep-ratio", a->keep_ratio,
+                  "rescue rule: when epsilon keeps at most one of 3+ views, keep those below "
+                  "this multiple of epsilon too (0 off) [paper 0, robust 3]");
   cmd->add_flag("--no-view-filter", a->no_view_filter, "keep every view whatever its loss");
-  cmd->add_option("--tau", a->tau, "matches with a score below tau are dropped")
-      ->capture_default_str();
+  cmd->add_option("--tau", a->tau, "matches with a score below tau are dropped [0.5]");
   cmd->add_option("--filter-passes", a->filter_passes,
-                  "passes of the one-standard-deviation filter")
-      ->capture_default_str();
+                  "passes of the one-standard-deviation filter [paper 1, robust 2]");
   cmd->callback([a] { run_fit(*a); });
 }
 

@@ -45,15 +45,20 @@ TEST(BoneCorrespondence, OneStandardDeviationDropsFarMatches) {
   std::vector<VertexMatch> m;
   for (int v = 0; v < 50; ++v) m.push_back({v, Vec2(100 + n(rng), 100 + n(rng)), 1.0, -1});
   for (int v = 50; v < 60; ++v) m.push_back({v, Vec2(400 + 5 * v, 20), 1.0, -1});
-  BoneCorrespondenceOptions one;
+  // The paper's filter (mean centre, one pass) already drops the far ones.
+  const BoneCorrespondence c0 = bone_correspondence(vb, 1, m);
+  ASSERT_EQ(c0.clusters.size(), 1u);
+  for (int v : c0.clusters[0].vertices) EXPECT_LT(v, 50) << "far match " << v << " kept";
+  EXPECT_LT((c0.clusters[0].target - Vec2(100, 100)).norm(), 2.0);
+  BoneCorrespondenceOptions one = robust_correspondence_options();
   one.filter_passes = 1;
   const BoneCorrespondence c1 = bone_correspondence(vb, 1, m, one);
   ASSERT_EQ(c1.clusters.size(), 1u);
   for (int v : c1.clusters[0].vertices) EXPECT_LT(v, 50) << "far match " << v << " kept";
   EXPECT_GE(c1.dropped_outlier, 10);
   EXPECT_LT((c1.clusters[0].target - Vec2(100, 100)).norm(), 2.0);
-  // The second pass drops more of the spread but keeps the centre.
-  const BoneCorrespondence c2 = bone_correspondence(vb, 1, m);
+  // The robust preset's second pass drops more of the spread but keeps the centre.
+  const BoneCorrespondence c2 = bone_correspondence(vb, 1, m, robust_correspondence_options());
   EXPECT_GT(c2.dropped_outlier, c1.dropped_outlier);
   EXPECT_LT((c2.clusters[0].target - Vec2(100, 100)).norm(), 2.0);
 }
@@ -86,8 +91,8 @@ TEST(BoneCorrespondence, MedianCentreResistsRandomPixels) {
   const double eb = (b.clusters[0].target - Vec2(60, 60)).norm();
   EXPECT_LT(eb, ea) << "mean-centred error " << ea;
   EXPECT_LT(outliers_kept(b.clusters[0]), outliers_kept(a.clusters[0]));
-  // The default (median, two passes) ends on the bone.
-  const BoneCorrespondence d = bone_correspondence(vb, 1, m);
+  // The robust preset (median, two passes) ends on the bone.
+  const BoneCorrespondence d = bone_correspondence(vb, 1, m, robust_correspondence_options());
   EXPECT_LT((d.clusters[0].target - Vec2(60, 60)).norm(), 3.0);
 }
 
@@ -97,15 +102,15 @@ TEST(BoneCorrespondence, MedianScaleAndMinimumCount) {
   std::vector<VertexMatch> m;
   for (int v = 0; v < 5; ++v) m.push_back({v, Vec2(10.0 * v, 0), 1.0, -1});
   m.push_back({5, Vec2(7, 7), 1.0, -1});  // bone 1: a single match
-  BoneCorrespondenceOptions o;
+  BoneCorrespondenceOptions o = robust_correspondence_options();
   o.scale = FilterScale::median;
   o.filter_passes = 1;
   const BoneCorrespondence c = bone_correspondence(vb, 2, m, o);
   // Centre 20, distances 20 10 0 10 20, median 10: the two ends go.
-  ASSERT_EQ(c.clusters.size(), 1u) << "the one-match bone is left out by default";
+  ASSERT_EQ(c.clusters.size(), 1u) << "the robust preset leaves the one-match bone out";
   EXPECT_EQ(c.clusters[0].vertices, (std::vector<int>{1, 2, 3}));
   EXPECT_EQ(c.dropped_small, 1);
-  o.min_vertices = 1;
+  o.min_vertices = 1;  // the paper's value
   EXPECT_EQ(bone_correspondence(vb, 2, m, o).clusters.size(), 2u);
 }
 

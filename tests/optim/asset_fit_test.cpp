@@ -112,6 +112,8 @@ TEST(AssetRecovery, ShibaInuOutliersAndMirroredView) {
   const RiggedAsset asset = shiba();
   RecoveryOptions o;
   o.outlier_fraction = 0.3;
+  o.correspondence = robust_correspondence_options();
+  o.view_filter = robust_view_filter_options();
   const RecoveryResult noisy = run_recovery(asset, o);
   EXPECT_LE(noisy.final_error, 0.05) << "single view " << noisy.stage1_error;
   RecoveryOptions m;
@@ -123,9 +125,8 @@ TEST(AssetRecovery, ShibaInuOutliersAndMirroredView) {
   EXPECT_LE(mirrored.final_error, 0.02);
 }
 
-// 30% of the matches at random pixels: the cases that failed with the mean-centred filter,
-// single-match bones and no view guard (KhronosFox seed 1 at 111% of the body length, the
-// procedural quadruped seed 3 at 70%), and one where the guard keeps views epsilon drops
+// 30% of the matches at random pixels, robust preset: the cases that fail with the paper's
+// filters (docs/presets.md), and one where the rescue rule keeps views epsilon drops
 // (RobotExpressive seed 6). `a3syn bench fit --outliers 0.3` runs all assets and seeds.
 TEST(AssetRecovery, OutliersOnFormerFailures) {
   A3SYN_REQUIRE_SHARED();
@@ -143,11 +144,13 @@ TEST(AssetRecovery, OutliersOnFormerFailures) {
     RecoveryOptions o;
     o.outlier_fraction = 0.3;
     o.seed = c.seed;
+    o.correspondence = robust_correspondence_options();
+    o.view_filter = robust_view_filter_options();
     const RecoveryResult r = run_recovery(c.asset, o);
     const std::string name = c.asset.source.stem().string() + " seed " + std::to_string(c.seed);
     EXPECT_LE(r.final_error, 0.05) << name << ", single view " << r.stage1_error;
     if (c.guard) {
-      EXPECT_FALSE(r.stage2.view_note.empty()) << name;
+      EXPECT_FALSE(r.view_filter.note.empty()) << name;
     }
     int kept = 0;
     for (bool k : r.view_kept) kept += k ? 1 : 0;

@@ -11,6 +11,7 @@
 #include "a3syn/optim/fit.h"
 #include "a3syn/bench/synthetic_targets.h"
 #include "a3syn/optim/targets_io.h"
+#include "a3syn/optim/view_filter.h"
 #include "test_rig.h"
 
 namespace a3syn {
@@ -79,23 +80,64 @@ TEST_F(Creature, RecoversTheTargetFromExactTargets) {
   EXPECT_EQ(s1.log.back().bone_angle_deg.size(), static_cast<std::size_t>(model.bone_count()));
   EXPECT_LT(s1.log.back().terms.total, 0.1 * s1.log.front().terms.total);
   EXPECT_NEAR(s1.log.back().terms.total, s1.terms.total, 1e-12);
-  for (bool kept : s2.view_kept) EXPECT_TRUE(kept);
+  const ViewFilterResult f = filter_views(view_losses(model, views, s1.parameters));
+  EXPECT_EQ(f.status, ViewFilterStatus::ok);
+  for (bool kept : f.kept) EXPECT_TRUE(kept);
 }
 
-TEST_F(Creature, EpsilonDropsAViewAndNoneLeftIsAnError) {
-  // A view whose targets are shifted by 60 pixels has L_BC = 3600 >= 1000.
+TEST_F(Creature, EpsilonDropsAViewAndNoneLeftIsAStatus) {
+  // At the target pose exact targets give L_BC = 0; every cluster of a view shifted by
+  // (dx, 0) gives exactly dx^2. 60 px: 3600 >= 1000; 31 px: 961 < 1000.
   std::vector<FitView> v = views;
+  for (BoneCluster& c : v[1].clusters) c.target += Vec2(31, 0);
   for (BoneCluster& c : v[2].clusters) c.target += Vec2(60, 0);
-  FitParameters p = target;
+  const std::vector<double> losses = view_losses(model, v, target);
+  ASSERT_EQ(losses.size(), 4u);
+  EXPECT_NEAR(losses[0], 0.0, 1e-9);
+  EXPECT_NEAR(losses[1], 961.0, 1e-6);
+  EXPECT_NEAR(losses[2], 3600.0, 1e-6);
+  const ViewFilterResult r = filter_views(losses);
+  EXPECT_EQ(r.status, ViewFilterStatus::ok);
+  EXPECT_EQ(r.kept, (std::vector<bool>{true, true, false, true}));
+  EXPECT_TRUE(r.note.empty()) << r.note;
+  // fit() optimises over exactly the views it is given.
   FitOptions o;
-  o.steps = 5;
-  const FitResult r = fit(model, v, nullptr, p, o);
-  EXPECT_TRUE(r.view_kept[0] && r.view_kept[1] && r.view_kept[3]);
-  EXPECT_FALSE(r.view_kept[2]);
-  EXPECT_NEAR(r.view_loss[2], 3600.0, 1e-6);
+  o.steps = 0;
+  const FitResult kept = fit(model, kept_views(v, r.kept), nullptr, target, o);
+  EXPECT_NEAR(kept.terms.bc, 961.0 / 3.0, 1e-6);
+  const FitResult all = fit(model, v, nullptr, target, o);
+  EXPECT_NEAR(all.terms.bc, (961.0 + 3600.0) / 4.0, 1e-6);
+  // Every view shifted: nothing passes, reported as a status.
   for (FitView& fv : v)
     for (BoneCluster& c : fv.clusters) c.target += Vec2(60, 0);
-  EXPECT_THROW(fit(model, v, nullptr, p, o), SolverError);
+  const ViewFilterResult none = filter_views(view_losses(model, v, target));
+  EXPECT_EQ(none.status, ViewFilterStatus::none_passed);
+  EXPECT_EQ(none.kept, std::vector<bool>(4, false));
+  EXPECT_NE(none.note.find("no view"), std::string::npos) << none.note;
+}
+
+TEST(ViewFilter, EpsilonIsStrictAndTheRescueRuleIsOffByDefault) {
+  // Losses at, just below and far above epsilon; a non-finite loss never passes.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const ViewFilterResult r = filter_views({999.0, 1000.0, 2500.0, nan});
+  EXPECT_EQ(r.kept, (std::vector<bool>{true, false, false, false}));
+  EXPECT_EQ(r.status, ViewFilterStatus::ok);
+  EXPECT_TRUE(r.note.empty());
+  // The robust preset's rescue rule: one of four kept, so views below 3 * epsilon join.
+  const ViewFilterResult rescued =
+      filter_views({999.0, 1000.0, 2500.0, nan}, robust_view_filter_options());
+  EXPECT_EQ(rescued.kept, (std::vector<bool>{true, true, true, false}));
+  EXPECT_NE(rescued.note.find("view 1 2"), std::string::npos) << rescued.note;
+  // It does not fire while two views pass, nor for two views in all.
+  ViewFilterOptions o = robust_view_filter_options();
+  EXPECT_EQ(filter_views({10.0, 20.0, 2500.0}, o).kept, (std::vector<bool>{true, true, false}));
+  EXPECT_EQ(filter_views({10.0, 2500.0}, o).kept, (std::vector<bool>{true, false}));
+  // Nothing passes (or nothing given): a status, never an exception.
+  EXPECT_EQ(filter_views({1500.0, 4000.0}).status, ViewFilterStatus::none_passed);
+  EXPECT_EQ(filter_views({}).status, ViewFilterStatus::none_passed);
+  o.epsilon = 5000.0;
+  EXPECT_EQ(filter_views({1500.0, 4000.0}, o).status, ViewFilterStatus::ok);
+  EXPECT_THROW(kept_views({}, {true}), InvalidInput);
 }
 
 TEST_F(Creature, DivergingFitStopsAndKeepsTheLastGoodParameters) {

@@ -189,9 +189,18 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
   res.stage1_error = joint_error(res.stage1.parameters);
   FitOptions f2 = o.fit;
   f2.steps = o.stage2_steps;
-  res.stage2 = fit(model, views, nullptr, res.stage1.parameters, f2);
-  res.view_loss = res.stage2.view_loss;
-  res.view_kept = res.stage2.view_kept;
+  res.view_loss = view_losses(model, views, res.stage1.parameters, f2.loss);
+  res.view_filter.kept.assign(views.size(), true);
+  if (views.size() > 1) res.view_filter = filter_views(res.view_loss, o.view_filter);
+  res.view_kept = res.view_filter.kept;
+  if (res.view_filter.status == ViewFilterStatus::none_passed) {
+    res.stage2 = res.stage1;
+    res.stage2.log.clear();
+    res.stage2.steps_done = 0;
+    res.stage2.message = res.view_filter.note;
+  } else {
+    res.stage2 = fit(model, kept_views(views, res.view_kept), nullptr, res.stage1.parameters, f2);
+  }
   res.final_error = joint_error(res.stage2.parameters);
   for (int b = 0; b < B; ++b)
     res.final_angle_deg.push_back(res.stage2.parameters.A[b].norm() * 180.0 / std::numbers::pi);

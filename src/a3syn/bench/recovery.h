@@ -8,6 +8,7 @@
 
 #include "a3syn/optim/fit.h"
 #include "a3syn/optim/targets_io.h"
+#include "a3syn/optim/view_filter.h"
 
 namespace a3syn {
 
@@ -27,6 +28,7 @@ struct RecoveryOptions {
   bool use_rasterizer = true;     //!< z-buffer visibility (else normal facing)
   FitOptions fit;                 //!< steps are taken from the stage counts above
   BoneCorrespondenceOptions correspondence;
+  ViewFilterOptions view_filter;  //!< stage 2's epsilon filter
   int image_size = 512;
 };
 
@@ -41,6 +43,8 @@ struct RecoveryResult {
   int translated_bones = 0;       //!< bones whose clip translation or scale differs from rest
   std::vector<double> view_loss;  //!< stage-2 L_BC per view at its start
   std::vector<bool> view_kept;
+  //! Stage 2's filter; when no view passed, stage 2 did not run (stage2 = stage 1's end).
+  ViewFilterResult view_filter;
   std::vector<double> final_angle_deg;   //!< #B |a_b| of the result
   std::vector<double> target_angle_deg;  //!< #B angle of the clip's rotation relative to rest
   std::vector<int> bone_level;

@@ -120,4 +120,12 @@ BoneCorrespondence bone_correspondence(const std::vector<int>& vertex_bone, int 
   return out;
 }
 
+BoneCorrespondenceOptions robust_correspondence_options() {
+  BoneCorrespondenceOptions o;
+  o.center = FilterCenter::median;
+  o.filter_passes = 2;
+  o.min_vertices = 2;
+  return o;
+}
+
 }  // namespace a3syn

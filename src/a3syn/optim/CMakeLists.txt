@@ -7,6 +7,8 @@ add_library(a3syn_optim
   objective.cpp
   adam.cpp
   fit.cpp
+  view_filter.cpp
+  presets.cpp
   targets_io.cpp
   convergence_plot.cpp
   scene_sdf_field.cpp

@@ -49,38 +49,6 @@ FitResult fit(const Articulation& model, const std::vector<FitView>& views, cons
   FitObjective objective(model, views, sdf, o.loss);
   VecX x = pack(initial);
   FitResult res;
-  res.view_loss = objective.view_losses(x);
-  res.view_kept.assign(views.size(), true);
-  if (views.size() > 1 && o.filter_views) {
-    int kept = 0;
-    for (std::size_t c = 0; c < views.size(); ++c) {
-      res.view_kept[c] = res.view_loss[c] < o.view_threshold;
-      kept += res.view_kept[c] ? 1 : 0;
-    }
-    if (kept <= 1 && views.size() > 2 && o.view_keep_ratio > 0.0) {
-      const double relaxed = o.view_keep_ratio * o.view_threshold;
-      std::ostringstream s;
-      s << "epsilon = " << o.view_threshold << " pixels^2 kept " << kept << " of "
-        << views.size() << " views; also kept, with L_BC below " << relaxed << ", view";
-      int added = 0;
-      for (std::size_t c = 0; c < views.size(); ++c)
-        if (!res.view_kept[c] && res.view_loss[c] < relaxed) {
-          res.view_kept[c] = true;
-          ++kept;
-          ++added;
-          s << ' ' << c;
-        }
-      if (added > 0) res.view_note = s.str();
-    }
-    if (kept == 0) {
-      std::ostringstream s;
-      s << "no view has L_BC below epsilon = " << o.view_threshold << " pixels^2 (view losses:";
-      for (double l : res.view_loss) s << ' ' << l;
-      s << ")";
-      throw SolverError(s.str());
-    }
-    objective.set_active_views(res.view_kept);
-  }
   Adam adam(static_cast<int>(x.size()), parameter_groups(B, o.learning_rates), o.adam);
   VecX grad(x.size());
   VecX good = x;

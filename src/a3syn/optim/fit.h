@@ -1,8 +1,8 @@
 #pragma once
 // The optimisation loop of DESIGN.md 5: Adam with per-group learning rates over the flat
-// parameters, 200 steps for stage 1 (one view, L_BC) and 100 per round for stage 2 (views
-// with L_BC >= epsilon at the start dropped, L_MVBC over the rest). Every step is logged;
-// a diverging fit stops and returns its last good parameters.
+// parameters, 200 steps for stage 1 (one view, L_BC) and 100 per round for stage 2 (L_MVBC
+// over the views it is given: the caller drops views with optim/view_filter.h first). Every
+// step is logged; a diverging fit stops and returns its last good parameters.
 #include <string>
 #include <vector>
 
@@ -16,18 +16,6 @@ struct FitOptions {
   LearningRates learning_rates;
   AdamOptions adam;
   LossOptions loss;
-  //! epsilon (pixels^2): with more than one view, views whose L_BC at the start is >= this
-  //! are left out. SolverError when none passes (the pipeline re-proposes).
-  double view_threshold = 1000.0;
-  bool filter_views = true;
-  //! Guard of the view filter (not in the paper): when epsilon leaves at most one view of
-  //! three or more, the views whose L_BC is below view_keep_ratio * epsilon are kept as well
-  //! (FitResult::view_note says which). With 30% outlier matches the single-view start can be
-  //! a little off in depth, so that every other view fails epsilon together (L_BC 1000-2400,
-  //! bench fit --outliers 0.3, e.g. RobotExpressive seed 6), and dropping them all throws
-  //! away the depth they would restore. A head-to-tail mirrored view stays far above (L_BC
-  //! >= 6800 over the 14 bench assets, seeds 1-3, --mirror-view 2). <= 0 turns it off.
-  double view_keep_ratio = 3.0;
   //! A step whose loss is not finite, or above divergence_factor * max(initial loss, 1),
   //! stops the fit.
   double divergence_factor = 1e6;
@@ -50,9 +38,6 @@ struct FitResult {
   FitParameters parameters;  //!< the last good parameters
   LossTerms terms;           //!< at `parameters`
   std::vector<StepRecord> log;
-  std::vector<double> view_loss;  //!< L_BC of each view at the start
-  std::vector<bool> view_kept;
-  std::string view_note;  //!< set when the view_keep_ratio guard kept views epsilon dropped
   int steps_done = 0;
   bool diverged = false;
   std::string message;  //!< why it stopped early, empty when it ran all steps

@@ -212,9 +212,6 @@ json fit_result_to_json(const FitResult& r, const Articulation& m) {
                      {"level", m.bone_level()[b]},
                      {"rotation", vec_json(r.parameters.A[b])},
                      {"angle_deg", r.parameters.A[b].norm() * 180.0 / std::numbers::pi}});
-  json views = json::array();
-  for (std::size_t c = 0; c < r.view_loss.size(); ++c)
-    views.push_back({{"initial_bc", r.view_loss[c]}, {"kept", bool(r.view_kept[c])}});
   json log = json::array();
   for (const StepRecord& s : r.log)
     log.push_back({{"step", s.step},
@@ -237,8 +234,15 @@ json fit_result_to_json(const FitResult& r, const Articulation& m) {
       {"bones", bones},
       {"terms",
        {{"total", r.terms.total}, {"bc", r.terms.bc}, {"rp", r.terms.rp}, {"sdf", r.terms.sdf}}},
-      {"views", views},
       {"log", log}};
+}
+
+json view_filter_to_json(const std::vector<double>& losses, const ViewFilterResult* filter) {
+  json views = json::array();
+  for (std::size_t c = 0; c < losses.size(); ++c)
+    views.push_back(
+        {{"initial_bc", losses[c]}, {"kept", filter ? bool(filter->kept.at(c)) : true}});
+  return views;
 }
 
 }  // namespace a3syn

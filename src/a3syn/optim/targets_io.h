@@ -8,6 +8,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "a3syn/optim/fit.h"
+#include "a3syn/optim/view_filter.h"
 
 namespace a3syn {
 
@@ -36,7 +37,12 @@ nlohmann::json targets_to_json(const std::vector<TargetView>& views, const Artic
 FitParameters parse_placement(const nlohmann::json& j, const Articulation& model,
                               const std::string& what);
 
-//! RESULT.json of a fit.
+//! RESULT.json of a fit (without "views", which the caller's view filter knows).
 nlohmann::json fit_result_to_json(const FitResult& r, const Articulation& model);
+
+//! RESULT.json's "views": per view {initial_bc, kept}; one per loss, all kept when filter is
+//! null (no filter ran).
+nlohmann::json view_filter_to_json(const std::vector<double>& losses,
+                                   const ViewFilterResult* filter);
 
 }  // namespace a3syn

@@ -1,0 +1,19 @@
+#pragma once
+// Named sets of options: `paper` is every options struct's default (the paper's reading),
+// `robust` our measured departures from it (docs/presets.md gives each one's evidence).
+#include <string_view>
+
+#include "a3syn/corr/bone_correspondence.h"
+#include "a3syn/optim/view_filter.h"
+
+namespace a3syn {
+
+enum class Preset { paper, robust };
+
+//! "paper" or "robust"; InvalidInput naming the word otherwise.
+Preset preset_from_name(std::string_view name);
+
+BoneCorrespondenceOptions correspondence_options(Preset preset);
+ViewFilterOptions view_filter_options(Preset preset);
+
+}  // namespace a3syn
