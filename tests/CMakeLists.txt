@@ -28,3 +28,15 @@ add_subdirectory(render)
 add_subdirectory(corr)
 add_subdirectory(optim)
 add_subdirectory(cli)
+
+# Module dependencies point down DESIGN.md section 3's order (tools/check_deps.py), and the
+# check itself fails on an arrow that points up.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME check_deps COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_deps.py
+    ${PROJECT_SOURCE_DIR})
+  add_test(NAME check_deps_selftest
+    COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_deps_test.py)
+else()
+  message(STATUS "python3 not found: the module dependency check is not a test")
+endif()

@@ -14,6 +14,7 @@ add_executable(a3syn
   cmd_bench_raster.cpp
   cmd_bench_fit.cpp
   render_inputs.cpp
+  terminal_progress.cpp
 )
 target_link_libraries(a3syn PRIVATE
   a3syn_asset a3syn_rig a3syn_scene a3syn_render a3syn_optim a3syn_examples a3syn_bench_harness

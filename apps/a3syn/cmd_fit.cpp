@@ -21,6 +21,7 @@
 #include "a3syn/scene/scene_mesh.h"
 #include "a3syn/scene/sdf_io.h"
 #include "commands.h"
+#include "terminal_progress.h"
 
 namespace a3syn::cli {
 

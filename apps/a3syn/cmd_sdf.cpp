@@ -13,6 +13,7 @@
 #include "a3syn/scene/sdf_io.h"
 #include "a3syn/scene/slice_png.h"
 #include "commands.h"
+#include "terminal_progress.h"
 
 namespace a3syn::cli {
 

@@ -1,13 +1,10 @@
-# The plain data model, below the rig module (which reads it).
-add_library(a3syn_asset_model
+# The asset model, its readers and writer: one library, below the rig module.
+add_library(a3syn_asset
   asset.cpp
   asset_edit.cpp
   triangle_mesh.cpp
-)
-target_link_libraries(a3syn_asset_model PUBLIC a3syn_core PRIVATE a3syn_warnings)
-
-# Readers and writer (these still use the rig module).
-add_library(a3syn_asset
+  node_order.cpp
+  mesh_instances.cpp
   image_decode.cpp
   gltf_json.cpp
   gltf_accessor.cpp
@@ -18,7 +15,7 @@ add_library(a3syn_asset
   gltf_writer.cpp
 )
 target_link_libraries(a3syn_asset
-  PUBLIC a3syn_asset_model a3syn_rig
+  PUBLIC a3syn_core
   PRIVATE assimp::assimp a3syn_warnings)
 # stb_image's implementation is compiled in one of our sources (image decoding for textures).
 target_include_directories(a3syn_asset SYSTEM PRIVATE /usr/include/stb)

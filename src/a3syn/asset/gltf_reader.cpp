@@ -14,7 +14,7 @@
 #include "a3syn/asset/image_decode.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
-#include "a3syn/rig/forward_kinematics.h"
+#include "a3syn/asset/node_order.h"
 
 namespace a3syn {
 

@@ -11,7 +11,7 @@
 #include "a3syn/core/png_codec.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
-#include "a3syn/rig/lbs.h"
+#include "a3syn/asset/mesh_instances.h"
 
 namespace a3syn {
 
@@ -684,12 +684,13 @@ class Writer {
 
   void write_baked() {
     if (options_.baked_vertices.empty()) return;
-    const SkinningData data = prepare_skinning(asset_);
-    if (options_.baked_vertices.size() != data.vertex_count())
+    const std::vector<MeshInstance> instances = mesh_instances(asset_);
+    const std::size_t vertex_count =
+        instances.empty() ? 0 : instances.back().first_vertex + instances.back().vertex_count;
+    if (options_.baked_vertices.size() != vertex_count)
       throw InvalidInput(path_.string() + ": " + std::to_string(options_.baked_vertices.size()) +
-                         " baked vertices for an asset with " +
-                         std::to_string(data.vertex_count()));
-    for (const auto& inst : data.instances) {
+                         " baked vertices for an asset with " + std::to_string(vertex_count));
+    for (const MeshInstance& inst : instances) {
       const Mesh& mesh = asset_.meshes[inst.mesh];
       json prims = json::array();
       std::size_t offset = inst.first_vertex;

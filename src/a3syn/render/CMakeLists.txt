@@ -8,4 +8,4 @@ add_library(a3syn_render
   mask.cpp
   grid.cpp
 )
-target_link_libraries(a3syn_render PUBLIC a3syn_asset_model PRIVATE a3syn_warnings)
+target_link_libraries(a3syn_render PUBLIC a3syn_asset PRIVATE a3syn_warnings)

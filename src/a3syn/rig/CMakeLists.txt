@@ -6,4 +6,4 @@ add_library(a3syn_rig
   posed_asset.cpp
   rig_checks.cpp
 )
-target_link_libraries(a3syn_rig PUBLIC a3syn_asset_model PRIVATE a3syn_warnings)
+target_link_libraries(a3syn_rig PUBLIC a3syn_asset PRIVATE a3syn_warnings)

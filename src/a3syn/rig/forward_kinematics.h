@@ -1,13 +1,10 @@
 #pragma once
 #include <vector>
 
+#include "a3syn/asset/node_order.h"
 #include "a3syn/rig/pose.h"
 
 namespace a3syn {
-
-//! Node indices ordered parents before children (roots first). InvalidInput when the
-//! hierarchy has a cycle or a parent index out of range.
-std::vector<int> topological_order(const RiggedAsset& asset);
 
 //! World matrices of every node (#nodes), before the pose's global similarity.
 //! \param order from topological_order(asset)

@@ -1,12 +1,12 @@
-#include "a3syn/core/progress.h"
+#include "terminal_progress.h"
 
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 #include <memory>
+#include <string>
 
-namespace a3syn {
+namespace a3syn::cli {
 
 ProgressFn terminal_progress(bool quiet, bool force) {
   if (quiet || (!force && !isatty(STDERR_FILENO))) return {};
@@ -29,4 +29,4 @@ ProgressFn terminal_progress(bool quiet, bool force) {
   };
 }
 
-}  // namespace a3syn
+}  // namespace a3syn::cli
