@@ -15,7 +15,7 @@
 #include "a3syn/core/file_io.h"
 #include "a3syn/optim/convergence_plot.h"
 #include "a3syn/optim/presets.h"
-#include "a3syn/optim/scene_sdf_field.h"
+#include "a3syn/scene/scene_sdf_field.h"
 #include "a3syn/optim/targets_io.h"
 #include "a3syn/core/png_io.h"
 #include "a3syn/scene/scene_mesh.h"

@@ -2,7 +2,6 @@ add_library(a3syn_optim
   parameters.cpp
   rotation_gradient.cpp
   articulation.cpp
-  sdf_field.cpp
   losses.cpp
   objective.cpp
   adam.cpp
@@ -11,7 +10,6 @@ add_library(a3syn_optim
   presets.cpp
   targets_io.cpp
   convergence_plot.cpp
-  scene_sdf_field.cpp
 )
 target_link_libraries(a3syn_optim
   PUBLIC a3syn_rig a3syn_scene a3syn_corr

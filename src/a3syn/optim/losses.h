@@ -10,7 +10,7 @@
 
 #include "a3syn/corr/bone_correspondence.h"
 #include "a3syn/optim/articulation.h"
-#include "a3syn/optim/sdf_field.h"
+#include "a3syn/scene/sdf_field.h"
 #include "a3syn/core/camera.h"
 
 namespace a3syn {

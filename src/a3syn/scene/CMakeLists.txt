@@ -4,6 +4,8 @@ add_library(a3syn_scene
   boundary_edges.cpp
   scene_mesh.cpp
   scene_sdf.cpp
+  sdf_field.cpp
+  scene_sdf_field.cpp
   sdf_io.cpp
   metrics.cpp
   slice_png.cpp

@@ -127,60 +127,35 @@ SceneSdf::SceneSdf(const SdfGrid& grid, std::vector<float> values)
                        std::to_string(grid_.point_count()) + " points");
 }
 
+TrilinearGrid<float> SceneSdf::sampler() const {
+  TrilinearGrid<float> g;
+  g.values = values_.data();
+  for (int a = 0; a < 3; ++a) {
+    g.dims[a] = grid_.dims[a];
+    g.inv_cell[a] = grid_.dims[a] > 1 ? 1.0 / grid_.voxel : 0.0;
+  }
+  g.lo = grid_.origin;
+  g.hi = grid_.max_corner();
+  return g;
+}
+
 double SceneSdf::sample(const Vec3& p) const {
-  Vec3 g;
-  return sample(p, g);
+  if (values_.empty()) return std::numeric_limits<double>::infinity();
+  return trilinear_sample(sampler(), p, nullptr);
 }
 
 double SceneSdf::sample(const Vec3& p, Vec3& gradient) const {
   gradient.setZero();
   if (values_.empty()) return std::numeric_limits<double>::infinity();
-  // Clamp into the box; outside, the distance to the box is added (gradient along it).
-  const Vec3 hi = grid_.max_corner();
-  const Vec3 q = p.cwiseMax(grid_.origin).cwiseMin(hi);
-  const Vec3 out = p - q;
-  const double out_len = out.norm();
-  Vec3 u = (q - grid_.origin) / grid_.voxel;
-  int base[3];
-  double f[3];
-  for (int a = 0; a < 3; ++a) {
-    const int n = grid_.dims[a];
-    if (n == 1) {
-      base[a] = 0;
-      f[a] = 0;
-      continue;
-    }
-    int i = static_cast<int>(std::floor(u[a]));
-    i = std::clamp(i, 0, n - 2);
-    base[a] = i;
-    f[a] = u[a] - i;
+  return trilinear_sample(sampler(), p, &gradient);
+}
+
+void SceneSdf::values(std::span<const Vec3> points, std::span<double> values) const {
+  if (values_.empty()) {
+    std::fill(values.begin(), values.end(), std::numeric_limits<double>::infinity());
+    return;
   }
-  const int nx = grid_.dims[0], ny = grid_.dims[1], nz = grid_.dims[2];
-  auto v = [&](int di, int dj, int dk) {
-    const int i = std::min(base[0] + di, nx - 1), j = std::min(base[1] + dj, ny - 1),
-              k = std::min(base[2] + dk, nz - 1);
-    return static_cast<double>(values_[grid_.index(i, j, k)]);
-  };
-  const double c000 = v(0, 0, 0), c100 = v(1, 0, 0), c010 = v(0, 1, 0), c110 = v(1, 1, 0);
-  const double c001 = v(0, 0, 1), c101 = v(1, 0, 1), c011 = v(0, 1, 1), c111 = v(1, 1, 1);
-  const double fx = f[0], fy = f[1], fz = f[2];
-  const double c00 = c000 + fx * (c100 - c000), c10 = c010 + fx * (c110 - c010);
-  const double c01 = c001 + fx * (c101 - c001), c11 = c011 + fx * (c111 - c011);
-  const double c0 = c00 + fy * (c10 - c00), c1 = c01 + fy * (c11 - c01);
-  const double value = c0 + fz * (c1 - c0);
-  // d/dfx etc. of the trilinear form, then chain rule through u = (q - origin) / voxel.
-  const double dx = (1 - fz) * ((1 - fy) * (c100 - c000) + fy * (c110 - c010)) +
-                    fz * ((1 - fy) * (c101 - c001) + fy * (c111 - c011));
-  const double dy = (1 - fz) * (c10 - c00) + fz * (c11 - c01);
-  const double dz = c1 - c0;
-  Vec3 g(dx, dy, dz);
-  g /= grid_.voxel;
-  // Clamped axes (and the flat axes of a one-sample dimension) do not vary with p.
-  for (int a = 0; a < 3; ++a)
-    if (out[a] != 0 || grid_.dims[a] == 1) g[a] = 0;
-  if (out_len > 0) g += out / out_len;
-  gradient = g;
-  return value + out_len;
+  trilinear_values(sampler(), points, values);
 }
 
 namespace {

@@ -23,14 +23,16 @@
 // For open meshes psi jumps where the sign flips away from the surface; trilinear values in
 // cells across such a jump are not within a voxel of the exact field.
 // Trilinear sampling with its analytic gradient; outside the grid the value is the border
-// value at the clamped point plus the distance to the grid box.
+// value at the clamped point plus the distance to the grid box (trilinear_grid.h).
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "a3syn/asset/triangle_mesh.h"
 #include "a3syn/core/progress.h"
+#include "a3syn/scene/trilinear_grid.h"
 
 namespace a3syn {
 
@@ -96,6 +98,10 @@ class SceneSdf {
   double sample(const Vec3& p) const;
   //! psi and its gradient (the exact gradient of the function sample() evaluates).
   double sample(const Vec3& p, Vec3& gradient) const;
+  //! sample(p) at every point (values.size() == points.size()).
+  void values(std::span<const Vec3> points, std::span<double> values) const;
+  //! The grid as trilinear_grid.h samples it (valid while this SceneSdf lives unchanged).
+  TrilinearGrid<float> sampler() const;
 
  private:
   SdfGrid grid_;
