@@ -72,21 +72,17 @@ Vec2 project(const Camera& c, const Vec3& x, double* depth) {
   const Vec3 p = c.to_camera(x);
   const double z = -p.z();
   if (depth) *depth = z;
-  // v grows downwards while camera +Y is up.
-  return Vec2(c.cx + c.fx * p.x() / z, c.cy - c.fy * p.y() / z);
+  return image_point(c, p.x() / z, p.y() / z);
 }
 
 Vec3 pixel_ray(const Camera& c, double u, double v) {
-  const Vec3 d_cam((u - c.cx) / c.fx, -(v - c.cy) / c.fy, -1.0);
-  return c.R.transpose() * d_cam;
+  return c.R.transpose() * camera_ray(c, u, v);
 }
 
 Eigen::Matrix<double, 2, 3> project_jacobian(const Camera& c, const Vec3& x) {
-  const Vec3 p = c.to_camera(x);
-  const double z = -p.z();
-  Eigen::Matrix<double, 2, 3> dp;  // d(u,v)/d(p)
-  dp << c.fx / z, 0, c.fx * p.x() / (z * z), 0, -c.fy / z, -c.fy * p.y() / (z * z);
-  return dp * c.R;
+  Eigen::Matrix<double, 2, 3> J;
+  project_point(c, x, &J);
+  return J;
 }
 
 }  // namespace a3syn

@@ -32,8 +32,36 @@ Camera scaled_camera(const Camera& camera, int factor);
 //! Sets the extrinsics so the camera at eye looks at target with the given up direction.
 void look_at(Camera& camera, const Vec3& eye, const Vec3& target, const Vec3& up = Vec3::UnitY());
 
+// The pinhole model lives in the two inline maps below; everything that projects or casts
+// rays (the fit's hot loop and the rasterizer included) goes through them.
+
+//! Pixel of a camera-space point given its normalised coordinates (x / depth, y / depth);
+//! v grows downwards while camera +Y is up.
+inline Vec2 image_point(const Camera& c, double x_over_depth, double y_over_depth) {
+  return Vec2(c.cx + c.fx * x_over_depth, c.cy - c.fy * y_over_depth);
+}
+
+//! Camera-space direction of the ray through pixel point (u, v), scaled so that the ray
+//! parameter equals depth (the inverse of image_point).
+inline Vec3 camera_ray(const Camera& c, double u, double v) {
+  return Vec3((u - c.cx) / c.fx, -(v - c.cy) / c.fy, -1.0);
+}
+
 //! Pixel (u, v) of world point x; also its depth (distance along -Z, positive in front).
 Vec2 project(const Camera& camera, const Vec3& x, double* depth = nullptr);
+
+//! project() and, when J is given, its 2x3 Jacobian d(u,v)/dx in one pass.
+inline Vec2 project_point(const Camera& c, const Vec3& x,
+                          Eigen::Matrix<double, 2, 3>* J = nullptr) {
+  const Vec3 p = c.to_camera(x);
+  const double iz = -1.0 / p.z();
+  if (J) {
+    Eigen::Matrix<double, 2, 3> dp;
+    dp << c.fx * iz, 0, c.fx * p.x() * iz * iz, 0, -c.fy * iz, -c.fy * p.y() * iz * iz;
+    *J = dp * c.R;
+  }
+  return image_point(c, p.x() * iz, p.y() * iz);
+}
 
 //! World-space direction of the ray through pixel point (u, v) (pixel centres at half
 //! integers), scaled so that the ray parameter equals depth: eye + depth * d.

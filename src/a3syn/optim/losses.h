@@ -21,21 +21,6 @@ struct FitView {
   std::vector<BoneCluster> clusters;
 };
 
-//! Pixel of x in camera c and, when J is given, d pixel / d x (2x3) — project() and
-//! project_jacobian() in one pass.
-inline Vec2 project_point(const Camera& c, const Vec3& x,
-                          Eigen::Matrix<double, 2, 3>* J = nullptr) {
-  const Vec3 p = c.R * x + c.t;
-  const double iz = -1.0 / p.z();
-  const Vec2 u(c.cx + c.fx * p.x() * iz, c.cy - c.fy * p.y() * iz);
-  if (J) {
-    Eigen::Matrix<double, 2, 3> dp;
-    dp << c.fx * iz, 0, c.fx * p.x() * iz * iz, 0, -c.fy * iz, -c.fy * p.y() * iz * iz;
-    *J = dp * c.R;
-  }
-  return u;
-}
-
 //! L_BC of one view. When slot_bar is given, adds weight * dL_BC/dS to it.
 //! Uses state.y when it holds the posed vertices, else poses the cluster vertices here.
 double bc_loss(const Articulation& model, const ChainState& state, const FitView& view,

@@ -120,8 +120,7 @@ double FitObjective::bc_term(std::size_t c, double weight, std::vector<Mat34>* s
       sb += bb;
     }
     const double inv_n = 1.0 / (e1 - e0);
-    const Vec2 r(cam.cx + cam.fx * sa * inv_n - f.target[b].x(),
-                 cam.cy - cam.fy * sb * inv_n - f.target[b].y());
+    const Vec2 r = image_point(cam, sa * inv_n, sb * inv_n) - f.target[b];
     loss += r.squaredNorm();
     if (!slot_bar) continue;
     // d/du_v of weight |mean - target|^2 / nc is g = 2 weight r / (nc n_b); in camera space

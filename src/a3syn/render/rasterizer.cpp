@@ -97,8 +97,9 @@ ScreenVertex to_screen(const Camera& cam, const Vec3& p) {
   ScreenVertex s;
   if (d > cam.near) {
     s.w = 1.0 / d;
-    s.x = cam.cx + cam.fx * p.x() * s.w;
-    s.y = cam.cy - cam.fy * p.y() * s.w;
+    const Vec2 u = image_point(cam, p.x() * s.w, p.y() * s.w);
+    s.x = u.x();
+    s.y = u.y();
   }
   return s;
 }
@@ -122,7 +123,8 @@ void setup_clipped(const Camera& cam, const Vec3 (&p)[3], const std::uint64_t (&
       Vec3 q = a + t * (b - a);
       q.z() = -cam.near;
       const double w = 1.0 / cam.near;
-      poly[n++] = {cam.cx + cam.fx * q.x() * w, cam.cy - cam.fy * q.y() * w, w, fresh_key + i};
+      const Vec2 u = image_point(cam, q.x() * w, q.y() * w);
+      poly[n++] = {u.x(), u.y(), w, fresh_key + i};
     }
   }
   for (int k = 1; k + 1 < n; ++k) {
@@ -167,7 +169,7 @@ bool ray_barycentrics(const TriangleMesh& mesh, int tri, const Camera& camera, d
                       Vec3& bary, double* depth) {
   const Vec3i& f = mesh.triangles[tri];
   // In camera space the ray is o = 0, d = (x, y, -1): its parameter is the depth.
-  const Vec3 d((u - camera.cx) / camera.fx, -(v - camera.cy) / camera.fy, -1.0);
+  const Vec3 d = camera_ray(camera, u, v);
   const Vec3 a = camera.to_camera(mesh.vertices[f[0]]);
   const Vec3 e1 = camera.to_camera(mesh.vertices[f[1]]) - a;
   const Vec3 e2 = camera.to_camera(mesh.vertices[f[2]]) - a;
@@ -184,6 +186,8 @@ bool ray_barycentrics(const TriangleMesh& mesh, int tri, const Camera& camera, d
   return true;
 }
 
+// Over 80 lines on purpose: the hot loop (triangle setup, binning into row bands, the
+// per-band depth test) reads clearer whole than split across helpers sharing its buffers.
 RasterBuffers rasterize(const std::vector<const TriangleMesh*>& meshes, const Camera& camera,
                         const RasterOptions& options) {
   validate(meshes, camera);

@@ -95,8 +95,7 @@ std::vector<Vec3f> shade_linear(const RasterBuffers& buffers,
             const Vec3& a = cam_vertices[m][f[0]];
             const Vec3 e1 = cam_vertices[m][f[1]] - a, e2 = cam_vertices[m][f[2]] - a;
             // Camera ray through the pixel centre (depth = ray parameter) against the triangle.
-            const Vec3 d((x + 0.5 - camera.cx) / camera.fx, -(y + 0.5 - camera.cy) / camera.fy,
-                         -1.0);
+            const Vec3 d = camera_ray(camera, x + 0.5, y + 0.5);
             Vec3 b = Vec3::Constant(1.0 / 3);
             const Vec3 pv = d.cross(e2);
             const double det = e1.dot(pv);
