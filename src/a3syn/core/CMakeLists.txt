@@ -7,6 +7,7 @@ add_library(a3syn_core
   image.cpp
   camera.cpp
   base64.cpp
+  solid_angle.cpp
 )
 target_include_directories(a3syn_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(a3syn_core

@@ -8,6 +8,7 @@
 
 #include "a3syn/core/errors.h"
 #include "a3syn/core/parallel.h"
+#include "a3syn/core/solid_angle.h"
 
 namespace a3syn {
 
@@ -62,15 +63,8 @@ Image depth_preview(const RasterBuffers& buffers) {
 
 double winding_number(const TriangleMesh& mesh, const Vec3& p) {
   double total = 0;
-  for (const Vec3i& f : mesh.triangles) {
-    const Vec3 a = mesh.vertices[f[0]] - p, b = mesh.vertices[f[1]] - p,
-               c = mesh.vertices[f[2]] - p;
-    const double la = a.norm(), lb = b.norm(), lc = c.norm();
-    // Van Oosterom and Strackee: solid angle of the triangle seen from p.
-    const double num = a.dot(b.cross(c));
-    const double den = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
-    total += 2.0 * std::atan2(num, den);
-  }
+  for (const Vec3i& f : mesh.triangles)
+    total += triangle_solid_angle(p, mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]);
   return std::abs(total) / (4.0 * std::numbers::pi);
 }
 

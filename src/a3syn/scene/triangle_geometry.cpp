@@ -63,45 +63,6 @@ double closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, co
   return (q - p).squaredNorm();
 }
 
-double triangle_solid_angle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 x = a - p, y = b - p, z = c - p;
-  const double lx = x.norm(), ly = y.norm(), lz = z.norm();
-  const double num = x.dot(y.cross(z));
-  const double scale = lx * ly * lz;
-  // In the triangle's plane (inside it too): the principal value 0, not atan2(0, -)'s 2pi.
-  if (!(std::abs(num) > 1e-14 * scale)) return 0.0;
-  const double den = scale + x.dot(y) * lz + x.dot(z) * ly + y.dot(z) * lx;
-  // num < 0 when p is on the front side, so the front gets a negative angle.
-  return 2.0 * std::atan2(num, den);
-}
-
-namespace {
-
-// atan2 from a minimax cubic in a^2 for atan on [0, 1] (max error about 1e-5 rad).
-inline double fast_atan2(double y, double x) {
-  const double ax = std::abs(x), ay = std::abs(y);
-  const double mx = std::max(ax, ay), mn = std::min(ax, ay);
-  if (!(mx > 0)) return 0.0;
-  const double a = mn / mx;
-  const double s = a * a;
-  double r = ((-0.0464964749 * s + 0.15931422) * s - 0.327622764) * s * a + a;
-  if (ay > ax) r = 1.57079632679489661923 - r;
-  if (x < 0) r = 3.14159265358979323846 - r;
-  return y < 0 ? -r : r;
-}
-
-}  // namespace
-
-double triangle_solid_angle_fast(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 x = a - p, y = b - p, z = c - p;
-  const double lx = x.norm(), ly = y.norm(), lz = z.norm();
-  const double num = x.dot(y.cross(z));
-  const double scale = lx * ly * lz;
-  if (!(std::abs(num) > 1e-14 * scale)) return 0.0;
-  const double den = scale + x.dot(y) * lz + x.dot(z) * ly + y.dot(z) * lx;
-  return 2.0 * fast_atan2(num, den);
-}
-
 double ray_triangle(const Vec3& origin, const Vec3& dir, const Vec3& a, const Vec3& b,
                     const Vec3& c, double t_min, double t_max) {
   const Vec3 e1 = b - a, e2 = c - a;
