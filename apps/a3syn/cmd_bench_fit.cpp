@@ -20,6 +20,7 @@
 #include "a3syn/bench/recovery.h"
 #include "a3syn/bench/step_benchmark.h"
 #include "a3syn/optim/presets.h"
+#include "a3syn/rig/placement_json.h"
 #include "commands.h"
 
 namespace a3syn::cli {
@@ -141,11 +142,7 @@ void run_recovery_report(const RecoveryArgs& a) {
       const Articulation m(asset, rest_state(asset));
       const std::filesystem::path dir = a.write_targets;
       write_json_file(dir / "TARGETS.json", targets_to_json(r.targets, m), -1);
-      const Similarity& T = r.initial.T;
-      write_json_file(dir / "PLACEMENT.json",
-                      {{"translation", {T.translation.x(), T.translation.y(), T.translation.z()}},
-                       {"rotation", {T.rotation.x(), T.rotation.y(), T.rotation.z()}},
-                       {"log_scale", T.log_scale}});
+      write_json_file(dir / "PLACEMENT.json", similarity_to_json(r.initial.T));
     }
     // Leaf bones: no bone child. Their mean final angle shows what the penalty does.
     std::vector<bool> has_child(r.bone_level.size(), false);

@@ -8,6 +8,7 @@
 
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "a3syn/core/json_values.h"
 #include "a3syn/scene/scene_mesh.h"
 #include "a3syn/scene/scene_sdf.h"
 #include "a3syn/scene/sdf_io.h"
@@ -46,11 +47,8 @@ std::vector<Vec3> read_query_points(const std::filesystem::path& path) {
     throw InvalidInput(path.string() + ": expected {\"points\": [[x, y, z], ...]}");
   std::vector<Vec3> points;
   for (std::size_t i = 0; i < j["points"].size(); ++i) {
-    const nlohmann::json& p = j["points"][i];
-    if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
-        !p[2].is_number())
-      throw InvalidInput(path.string() + ": points[" + std::to_string(i) + "] is not [x, y, z]");
-    points.emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+    points.push_back(
+        json_vec3(j["points"][i], path.string() + ": points[" + std::to_string(i) + "]"));
   }
   return points;
 }

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "a3syn/core/bounding_box.h"
 #include "a3syn/asset/assimp_reader.h"
 #include "a3syn/asset/gltf_reader.h"
 #include "a3syn/asset/gltf_writer.h"

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <set>
 
+#include "a3syn/core/bounding_box.h"
 #include "a3syn/examples/example_quadruped.h"
 #include "a3syn/examples/example_scene.h"
 #include "a3syn/rig/rig_checks.h"

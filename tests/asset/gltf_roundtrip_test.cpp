@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "a3syn/core/bounding_box.h"
 #include "a3syn/examples/example_quadruped.h"
 #include "a3syn/asset/gltf_reader.h"
 #include "a3syn/asset/gltf_writer.h"

@@ -2,6 +2,7 @@
 
 #include <numbers>
 
+#include "a3syn/core/bounding_box.h"
 #include "a3syn/core/math.h"
 
 using namespace a3syn;
@@ -28,4 +29,16 @@ TEST(Math, ComposeTrsAppliesScaleThenRotationThenTranslation) {
 TEST(Math, BboxDiagonal) {
   EXPECT_DOUBLE_EQ(bbox_diagonal({Vec3(0, 0, 0), Vec3(3, 4, 0), Vec3(1, 1, 0)}), 5.0);
   EXPECT_DOUBLE_EQ(bbox_diagonal({Vec3(1, 1, 1)}), 0.0);
+  EXPECT_DOUBLE_EQ(bbox_diagonal({}), 0.0);
+}
+
+TEST(Math, BoundingBox) {
+  const std::vector<Vec3> p = {Vec3(1, -2, 0), Vec3(-1, 4, 2), Vec3(0, 0, 1)};
+  const BoundingBox b = bounding_box(p);
+  EXPECT_FALSE(b.empty());
+  EXPECT_EQ(b.lo, Vec3(-1, -2, 0));
+  EXPECT_EQ(b.hi, Vec3(1, 4, 2));
+  EXPECT_EQ(b.center(), Vec3(0, 1, 1));
+  EXPECT_EQ(b.size(), Vec3(2, 6, 2));
+  EXPECT_TRUE(bounding_box(std::vector<Vec3>{}).empty());
 }

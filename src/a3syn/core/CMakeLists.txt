@@ -7,7 +7,9 @@ add_library(a3syn_core
   image.cpp
   camera.cpp
   base64.cpp
+  bounding_box.cpp
   solid_angle.cpp
+  json_values.cpp
 )
 target_include_directories(a3syn_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(a3syn_core

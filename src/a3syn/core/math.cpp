@@ -27,14 +27,4 @@ Mat4 compose_trs(const Vec3& t, const Quat& r, const Vec3& s) {
   return M;
 }
 
-double bbox_diagonal(const std::vector<Vec3>& points) {
-  if (points.size() < 2) return 0.0;
-  Vec3 lo = points[0], hi = points[0];
-  for (const Vec3& p : points) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  return (hi - lo).norm();
-}
-
 }  // namespace a3syn

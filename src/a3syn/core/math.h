@@ -31,7 +31,4 @@ Vec3 axis_angle_from_rotation(const Mat3& R);
 //! 4x4 matrix T * R * S from translation, unit quaternion and per-axis scale.
 Mat4 compose_trs(const Vec3& t, const Quat& r, const Vec3& s);
 
-//! Axis-aligned bounding box diagonal length of a point set (0 for fewer than two points).
-double bbox_diagonal(const std::vector<Vec3>& points);
-
 }  // namespace a3syn

@@ -5,6 +5,8 @@
 #include <numbers>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/core/json_values.h"
+#include "a3syn/rig/placement_json.h"
 
 namespace a3syn {
 
@@ -15,27 +17,6 @@ using nlohmann::json;
 [[noreturn]] void fail(const std::string& what, const std::string& msg) {
   throw InvalidInput(what + ": " + msg);
 }
-
-double number(const json& j, const std::string& key, const std::string& what) {
-  if (!j.contains(key)) fail(what, "missing \"" + key + "\"");
-  if (!j[key].is_number()) fail(what, "\"" + key + "\" must be a number");
-  const double v = j[key].get<double>();
-  if (!std::isfinite(v)) fail(what, "\"" + key + "\" is not finite");
-  return v;
-}
-
-Vec3 vec3(const json& j, const std::string& what) {
-  if (!j.is_array() || j.size() != 3) fail(what, "expected an array of 3 numbers");
-  Vec3 v;
-  for (int k = 0; k < 3; ++k) {
-    if (!j[k].is_number()) fail(what, "expected numbers");
-    v[k] = j[k].get<double>();
-    if (!std::isfinite(v[k])) fail(what, "value is not finite");
-  }
-  return v;
-}
-
-json vec_json(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
 
 int bone_by_name_or_index(const json& b, const Articulation& m, const std::string& what) {
   if (b.is_number_integer()) {
@@ -59,42 +40,42 @@ int bone_by_name_or_index(const json& b, const Articulation& m, const std::strin
 
 Camera camera_from_json(const json& j, const std::string& what) {
   if (!j.is_object()) fail(what, "camera must be an object");
-  const int w = static_cast<int>(number(j, "width", what)),
-            h = static_cast<int>(number(j, "height", what));
+  const int w = static_cast<int>(json_number(j, "width", what)),
+            h = static_cast<int>(json_number(j, "height", what));
   if (j.contains("fov_y_deg")) {
-    Camera c = camera_from_fov(w, h, number(j, "fov_y_deg", what));
+    Camera c = camera_from_fov(w, h, json_number(j, "fov_y_deg", what));
     if (!j.contains("eye") || !j.contains("target"))
       fail(what, "a fov camera needs \"eye\" and \"target\"");
-    const Vec3 up = j.contains("up") ? vec3(j["up"], what + " up") : Vec3::UnitY();
-    look_at(c, vec3(j["eye"], what + " eye"), vec3(j["target"], what + " target"), up);
+    const Vec3 up = j.contains("up") ? json_vec3(j["up"], what + " up") : Vec3::UnitY();
+    look_at(c, json_vec3(j["eye"], what + " eye"), json_vec3(j["target"], what + " target"), up);
     return c;
   }
   if (w <= 0 || h <= 0) fail(what, "camera size must be positive");
   Camera c;
   c.width = w;
   c.height = h;
-  c.fx = number(j, "fx", what);
-  c.fy = number(j, "fy", what);
-  c.cx = number(j, "cx", what);
-  c.cy = number(j, "cy", what);
+  c.fx = json_number(j, "fx", what);
+  c.fy = json_number(j, "fy", what);
+  c.cx = json_number(j, "cx", what);
+  c.cy = json_number(j, "cy", what);
   if (!(c.fx > 0 && c.fy > 0)) fail(what, "focal lengths must be positive");
   if (!j.contains("R") || !j["R"].is_array() || j["R"].size() != 3)
     fail(what, "\"R\" must be 3 rows of 3 numbers");
-  for (int r = 0; r < 3; ++r) c.R.row(r) = vec3(j["R"][r], what + " R").transpose();
+  for (int r = 0; r < 3; ++r) c.R.row(r) = json_vec3(j["R"][r], what + " R").transpose();
   if ((c.R * c.R.transpose() - Mat3::Identity()).norm() > 1e-6 || c.R.determinant() < 0)
     fail(what, "\"R\" is not a rotation");
   if (!j.contains("t")) fail(what, "missing \"t\"");
-  c.t = vec3(j["t"], what + " t");
-  if (j.contains("near")) c.near = number(j, "near", what);
+  c.t = json_vec3(j["t"], what + " t");
+  if (j.contains("near")) c.near = json_number(j, "near", what);
   return c;
 }
 
 json camera_to_json(const Camera& c) {
   json R = json::array();
-  for (int r = 0; r < 3; ++r) R.push_back(vec_json(c.R.row(r).transpose()));
+  for (int r = 0; r < 3; ++r) R.push_back(vec3_json(c.R.row(r).transpose()));
   return {{"width", c.width}, {"height", c.height}, {"fx", c.fx},
           {"fy", c.fy},       {"cx", c.cx},         {"cy", c.cy},
-          {"R", R},           {"t", vec_json(c.t)}, {"near", c.near}};
+          {"R", R},           {"t", vec3_json(c.t)}, {"near", c.near}};
 }
 
 std::vector<TargetView> parse_targets(const json& j, const Articulation& m,
@@ -182,23 +163,12 @@ json targets_to_json(const std::vector<TargetView>& views, const Articulation& m
 
 FitParameters parse_placement(const json& j, const Articulation& m, const std::string& what) {
   if (!j.is_object()) fail(what, "placement must be a JSON object");
-  FitParameters p = rest_parameters(m.bone_count(), Similarity{});
-  if (!j.contains("translation")) fail(what, "missing \"translation\"");
-  const Vec3 t = vec3(j["translation"], what + " translation");
-  if (j.contains("scale") || j.contains("yaw_deg")) {
-    const double s = number(j, "scale", what);
-    if (!(s > 0)) fail(what, "\"scale\" must be positive");
-    p.T = Similarity::from_yaw(s, j.contains("yaw_deg") ? number(j, "yaw_deg", what) : 0.0, t);
-  } else {
-    p.T.translation = t;
-    if (j.contains("rotation")) p.T.rotation = vec3(j["rotation"], what + " rotation");
-    if (j.contains("log_scale")) p.T.log_scale = number(j, "log_scale", what);
-  }
+  FitParameters p = rest_parameters(m.bone_count(), similarity_from_json(j, what));
   if (j.contains("bones")) {
     if (!j["bones"].is_object()) fail(what, "\"bones\" must map bone names to axis-angle vectors");
     for (auto it = j["bones"].begin(); it != j["bones"].end(); ++it) {
       const int b = bone_by_name_or_index(json(it.key()), m, what);
-      p.A[b] = vec3(it.value(), what + " bone " + it.key());
+      p.A[b] = json_vec3(it.value(), what + " bone " + it.key());
     }
   }
   return p;
@@ -210,7 +180,7 @@ json fit_result_to_json(const FitResult& r, const Articulation& m) {
     bones.push_back({{"name", m.bone_name()[b]},
                      {"node", m.bone_node()[b]},
                      {"level", m.bone_level()[b]},
-                     {"rotation", vec_json(r.parameters.A[b])},
+                     {"rotation", vec3_json(r.parameters.A[b])},
                      {"angle_deg", r.parameters.A[b].norm() * 180.0 / std::numbers::pi}});
   json log = json::array();
   for (const StepRecord& s : r.log)
@@ -227,8 +197,8 @@ json fit_result_to_json(const FitResult& r, const Articulation& m) {
       {"message", r.message},
       {"steps", r.steps_done},
       {"global",
-       {{"translation", vec_json(T.translation)},
-        {"rotation", vec_json(T.rotation)},
+       {{"translation", vec3_json(T.translation)},
+        {"rotation", vec3_json(T.rotation)},
         {"log_scale", T.log_scale},
         {"scale", T.scale()}}},
       {"bones", bones},

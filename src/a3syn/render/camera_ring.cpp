@@ -5,6 +5,7 @@
 #include <numbers>
 #include <string>
 
+#include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
 
 namespace a3syn {
@@ -15,14 +16,10 @@ double rad(double deg) { return deg * std::numbers::pi / 180.0; }
 BoundingSphere bounding_sphere(const std::vector<Vec3>& points) {
   if (points.empty())
     throw InvalidInput("bounding sphere of an empty point set (the mesh has no vertices)");
-  Vec3 lo = points[0], hi = points[0];
-  for (const Vec3& p : points) {
+  for (const Vec3& p : points)
     if (!p.allFinite()) throw InvalidInput("bounding sphere: a vertex is not finite");
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
   BoundingSphere s;
-  s.center = 0.5 * (lo + hi);
+  s.center = bounding_box(points).center();
   for (const Vec3& p : points) s.radius = std::max(s.radius, (p - s.center).norm());
   return s;
 }

@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "a3syn/core/bounding_box.h"
 #include "a3syn/rig/forward_kinematics.h"
 #include "a3syn/rig/lbs.h"
 
