@@ -4,6 +4,8 @@ project(a3syn VERSION 0.1.0 LANGUAGES CXX)
 option(A3SYN_WERROR "Treat compiler warnings as errors" OFF)
 option(A3SYN_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(A3SYN_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+# compile_commands.json for scripts/tidy.sh.
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -16,6 +18,13 @@ find_package(assimp REQUIRED)
 find_package(PNG REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Threads REQUIRED)
+# stb (libstb-dev) is header-only for us: image_decode.cpp compiles stb_image itself, so only
+# the include directory is taken from stb.pc, not its -lstb.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB stb)
+if(NOT STB_FOUND)
+  message(FATAL_ERROR "stb not found through pkg-config (stb.pc): install libstb-dev")
+endif()
 
 # Warnings are a target property so every a3syn target opts in explicitly.
 add_library(a3syn_warnings INTERFACE)

@@ -18,4 +18,4 @@ target_link_libraries(a3syn_asset
   PUBLIC a3syn_core
   PRIVATE assimp::assimp a3syn_warnings)
 # stb_image's implementation is compiled in one of our sources (image decoding for textures).
-target_include_directories(a3syn_asset SYSTEM PRIVATE /usr/include/stb)
+target_include_directories(a3syn_asset SYSTEM PRIVATE ${STB_INCLUDE_DIRS})

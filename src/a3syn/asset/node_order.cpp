@@ -20,11 +20,14 @@ std::vector<int> topological_order(const RiggedAsset& asset) {
       mark[v] = 1;
       chain.push_back(v);
       const int p = asset.nodes[v].parent;
-      if (p >= n) throw InvalidInput("node " + std::to_string(v) + " has parent " + std::to_string(p) + " out of range");
+      if (p >= n)
+        throw InvalidInput("node " + std::to_string(v) + " has parent " + std::to_string(p) +
+                           " out of range");
       v = p;
     }
     if (v >= 0 && mark[v] == 1)
-      throw InvalidInput("node hierarchy has a cycle through node " + std::to_string(v) + " (" + asset.nodes[v].name + ")");
+      throw InvalidInput("node hierarchy has a cycle through node " + std::to_string(v) + " (" +
+                         asset.nodes[v].name + ")");
     for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
       mark[*it] = 2;
       order.push_back(*it);
