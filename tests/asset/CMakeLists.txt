@@ -7,3 +7,8 @@ a3syn_add_test(a3syn_gltf_writer_tests
 a3syn_add_test(a3syn_examples_tests
   SOURCES examples_test.cpp rig_checks_test.cpp
   LIBS a3syn_asset a3syn_examples)
+# The Khronos validator's verdict on written files (skips, naming why, without node or the
+# validator; the writer tests above never need it).
+a3syn_add_test(a3syn_gltf_validator_tests
+  SOURCES gltf_validator_test.cpp
+  LIBS a3syn_asset a3syn_examples)

@@ -1,5 +1,6 @@
-// glTF writer round trips through the reader: every shared rig written as GLB passes the
-// Khronos validator and reloads to the same skinned vertices, at rest, in a clip, and posed.
+// glTF writer round trips through the reader: every shared rig written as GLB reloads to the
+// same skinned vertices, at rest, in a clip, and posed (the validator's verdict on the same
+// kind of files is gltf_validator_test.cpp).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -101,8 +102,8 @@ TEST(GltfRoundTrip, FixtureReloadsToTheSameVertices) {
   EXPECT_EQ(back.materials[0].double_sided, true);
 }
 
-// The built-in example rig (what `a3syn demo` writes) validates and reloads the same way.
-TEST(GltfRoundTrip, ExampleQuadrupedValidatesAndReloads) {
+// The built-in example rig (what `a3syn demo` writes) reloads the same way.
+TEST(GltfRoundTrip, ExampleQuadrupedReloads) {
   const RiggedAsset src = make_example_quadruped();
   const RoundTrip r = round_trip(src, "example_quadruped");
   EXPECT_LT(r.rest, 1e-5);
@@ -110,24 +111,9 @@ TEST(GltfRoundTrip, ExampleQuadrupedValidatesAndReloads) {
   EXPECT_LT(r.posed, 1e-5);
   std::cout << "[ example ] rest " << r.rest << ", clip '" << r.clip_name << "' " << r.clip
             << ", posed " << r.posed << "\n";
-  const std::vector<fs::path> files = {out_dir() / "example_quadruped.glb",
-                                       out_dir() / "example_quadruped_posed.glb"};
-  const test::ValidatorResult v = test::run_gltf_validator(files);
-  if (!v.available) GTEST_SKIP() << v.reason << " (vertex round trips were checked)";
-  EXPECT_EQ(v.exit_code, 0) << v.output;
-  std::istringstream out(v.output);
-  std::string line;
-  int files_seen = 0;
-  while (std::getline(out, line)) {
-    const auto j = nlohmann::json::parse(line, nullptr, false);
-    ASSERT_FALSE(j.is_discarded()) << v.output;
-    EXPECT_EQ(j["errors"], 0) << line;
-    ++files_seen;
-  }
-  EXPECT_EQ(files_seen, 2) << v.output;
 }
 
-TEST(GltfRoundTrip, SharedRigsValidateAndReloadToTheSameVertices) {
+TEST(GltfRoundTrip, SharedRigsReloadToTheSameVertices) {
   A3SYN_REQUIRE_SHARED();
   const fs::path dir = test::shared_dir() / "assets" / "rigs";
   std::vector<fs::path> rigs;
@@ -135,8 +121,6 @@ TEST(GltfRoundTrip, SharedRigsValidateAndReloadToTheSameVertices) {
     if (e.path().extension() == ".glb") rigs.push_back(e.path());
   std::sort(rigs.begin(), rigs.end());
   EXPECT_EQ(rigs.size(), 13u);
-  std::vector<fs::path> written;
-  std::vector<std::string> lines;
   for (const fs::path& rig : rigs) {
     SCOPED_TRACE(rig.filename().string());
     const RiggedAsset src = read_gltf(rig);
@@ -144,33 +128,10 @@ TEST(GltfRoundTrip, SharedRigsValidateAndReloadToTheSameVertices) {
     EXPECT_LT(r.rest, 1e-5);
     EXPECT_LT(r.clip, 1e-5);
     EXPECT_LT(r.posed, 1e-5);
-    written.push_back(out_dir() / (rig.stem().string() + ".glb"));
-    written.push_back(out_dir() / (rig.stem().string() + "_posed.glb"));
-    std::ostringstream line;
-    line << rig.filename().string() << ": rest " << r.rest << ", clip '" << r.clip_name << "' "
-         << r.clip << ", posed " << r.posed << " (x bbox diagonal)";
-    lines.push_back(line.str());
+    std::cout << "[ rig ] " << rig.filename().string() << ": rest " << r.rest << ", clip '"
+              << r.clip_name << "' " << r.clip << ", posed " << r.posed
+              << " (x bbox diagonal)\n";
   }
-  // One validator process for all files (node's start-up dominates otherwise).
-  const test::ValidatorResult v = test::run_gltf_validator(written);
-  std::istringstream out(v.output);
-  std::string json_line;
-  std::size_t i = 0;
-  while (v.available && std::getline(out, json_line)) {
-    const auto j = nlohmann::json::parse(json_line, nullptr, false);
-    ASSERT_FALSE(j.is_discarded()) << v.output;
-    ASSERT_LT(i, written.size());
-    EXPECT_EQ(j["file"], written[i].string());
-    EXPECT_EQ(j["errors"], 0) << json_line;
-    lines[i / 2] += (i % 2 ? ", posed file: " : "; validator: ") +
-                    std::to_string(j["errors"].get<int>()) + " errors, " +
-                    std::to_string(j["warnings"].get<int>()) + " warnings";
-    ++i;
-  }
-  for (const std::string& l : lines) std::cout << "[ rig ] " << l << "\n";
-  if (!v.available) GTEST_SKIP() << v.reason << " (vertex round trips were checked)";
-  EXPECT_EQ(i, written.size()) << v.output;
-  EXPECT_EQ(v.exit_code, 0) << v.output;
 }
 
 }  // namespace

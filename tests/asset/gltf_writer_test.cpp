@@ -1,5 +1,5 @@
-// glTF writer: structure of the files it writes and the Khronos validator's verdict on them.
-// Round trips through the reader are in gltf_roundtrip_test.cpp.
+// glTF writer: structure of the files it writes. Round trips through the reader are in
+// gltf_roundtrip_test.cpp, the Khronos validator's verdict in gltf_validator_test.cpp.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -69,16 +69,7 @@ std::vector<T> accessor_data(const Glb& g, int accessor) {
   return out;
 }
 
-void expect_valid(const fs::path& file) {
-  const test::ValidatorResult r = test::run_gltf_validator(file);
-  if (!r.available) GTEST_SKIP() << r.reason;
-  EXPECT_EQ(r.exit_code, 0) << file << ": " << r.output;
-  const auto summary = nlohmann::json::parse(r.output, nullptr, false);
-  ASSERT_FALSE(summary.is_discarded()) << r.output;
-  EXPECT_EQ(summary["errors"], 0) << r.output;
-}
-
-TEST(GltfWriter, FixtureGlbHasAlignedChunksAndPassesValidator) {
+TEST(GltfWriter, FixtureGlbHasAlignedChunks) {
   const RiggedAsset a = test::two_bone_fixture();
   const fs::path file = out_dir() / "fixture.glb";
   write_gltf(a, file);
@@ -88,17 +79,15 @@ TEST(GltfWriter, FixtureGlbHasAlignedChunksAndPassesValidator) {
   EXPECT_EQ(g.doc["skins"][0]["joints"], nlohmann::json({1, 2}));
   EXPECT_EQ(g.doc["animations"][0]["channels"].size(), 4u);
   EXPECT_EQ(g.doc["images"][0]["mimeType"], "image/png");  // encoded from RGBA
-  expect_valid(file);
 }
 
-TEST(GltfWriter, GltfWithDataUriPassesValidator) {
+TEST(GltfWriter, GltfEmbedsTheBufferAsADataUri) {
   const RiggedAsset a = test::two_bone_fixture();
   const fs::path file = out_dir() / "fixture.gltf";
   write_gltf(a, file);
   const nlohmann::json doc = read_json_file(file);
   const std::string uri = doc["buffers"][0]["uri"];
   EXPECT_EQ(uri.rfind("data:application/octet-stream;base64,", 0), 0u);
-  expect_valid(file);
 }
 
 TEST(GltfWriter, WeightsAreRenormalisedUnsignedShortSetsOfFour) {
@@ -127,7 +116,6 @@ TEST(GltfWriter, WeightsAreRenormalisedUnsignedShortSetsOfFour) {
     EXPECT_LE(zero_count, 1);
   }
   EXPECT_LT(worst, 2e-7);
-  expect_valid(file);
 }
 
 TEST(GltfWriter, PoseComposesAfterRestRotationAndGlobalIsANewRoot) {
@@ -152,7 +140,6 @@ TEST(GltfWriter, PoseComposesAfterRestRotationAndGlobalIsANewRoot) {
   ASSERT_EQ(g.doc["nodes"].size(), a.nodes.size() + 1);
   EXPECT_EQ(g.doc["scenes"][0]["nodes"], nlohmann::json({static_cast<int>(a.nodes.size())}));
   EXPECT_NEAR(g.doc["nodes"].back()["scale"][0].get<double>(), 1.5, 1e-12);
-  expect_valid(file);
 }
 
 TEST(GltfWriter, BakedVerticesBecomeStaticMeshNodes) {
@@ -174,7 +161,6 @@ TEST(GltfWriter, BakedVerticesBecomeStaticMeshNodes) {
   ASSERT_EQ(p.size(), data.instances[0].vertex_count * 3);
   for (std::size_t v = 0; v < data.instances[0].vertex_count; ++v)
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[v * 3 + c], opt.baked_vertices[v][c], 1e-6);
-  expect_valid(file);
 }
 
 TEST(GltfWriter, BadRequestsThrowAndWriteNothing) {
@@ -199,36 +185,6 @@ TEST(GltfWriter, BadRequestsThrowAndWriteNothing) {
   EXPECT_FALSE(fs::exists(short_pose));
 }
 
-}  // namespace
-}  // namespace a3syn
-
-namespace a3syn {
-namespace {
-
-// The zero-error verdicts above mean something only if the validator sees broken weights.
-TEST(GltfWriter, ValidatorRejectsADenormalisedWeight) {
-  const fs::path file = out_dir() / "corrupt.glb";
-  write_gltf(test::two_bone_fixture(), file);
-  const Glb g = split_glb(file);
-  const int acc = g.doc["meshes"][0]["primitives"][0]["attributes"]["WEIGHTS_0"];
-  const auto& view = g.doc["bufferViews"][g.doc["accessors"][acc]["bufferView"].get<int>()];
-  std::vector<std::uint8_t> bytes = read_file_bytes(file);
-  const std::size_t bin_start = 20 + u32(bytes, 12) + 8;
-  const float bad = 0.25f;
-  std::memcpy(bytes.data() + bin_start + view["byteOffset"].get<std::size_t>(), &bad, 4);
-  write_file_atomic(file, bytes.data(), bytes.size());
-  const test::ValidatorResult r = test::run_gltf_validator(file);
-  if (!r.available) GTEST_SKIP() << r.reason;
-  EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find("ACCESSOR_WEIGHTS_NON_NORMALIZED"), std::string::npos) << r.output;
-}
-
-}  // namespace
-}  // namespace a3syn
-
-namespace a3syn {
-namespace {
-
 // A node kept as a raw matrix (shear) is written as `matrix`; one without shear as TRS.
 TEST(GltfWriter, MatrixNodesAreWrittenAsTrsWhenTheyCanBe) {
   RiggedAsset a = test::two_bone_fixture();
@@ -246,7 +202,6 @@ TEST(GltfWriter, MatrixNodesAreWrittenAsTrsWhenTheyCanBe) {
   EXPECT_TRUE(g.doc["nodes"][3].contains("matrix"));
   EXPECT_FALSE(g.doc["nodes"][0].contains("matrix"));
   EXPECT_NEAR(g.doc["nodes"][0]["scale"][1].get<double>(), 2.0, 1e-12);
-  expect_valid(file);
 }
 
 }  // namespace
