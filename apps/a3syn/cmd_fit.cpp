@@ -9,16 +9,16 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "a3syn/examples/example_quadruped.h"
 #include "a3syn/asset/load.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "a3syn/core/png_io.h"
+#include "a3syn/examples/example_quadruped.h"
 #include "a3syn/optim/convergence_plot.h"
 #include "a3syn/optim/presets.h"
-#include "a3syn/scene/scene_sdf_field.h"
 #include "a3syn/optim/targets_io.h"
-#include "a3syn/core/png_io.h"
 #include "a3syn/scene/scene_mesh.h"
+#include "a3syn/scene/scene_sdf_field.h"
 #include "a3syn/scene/sdf_io.h"
 #include "commands.h"
 #include "terminal_progress.h"
@@ -51,6 +51,55 @@ struct FitArgs {
   bool no_view_filter = false;
 };
 
+//! The views' bone targets (corr/bone_correspondence.h); per view a summary into corr.
+std::vector<FitView> correspondence_views(const Articulation& model,
+                                          const std::vector<TargetView>& targets,
+                                          const BoneCorrespondenceOptions& co,
+                                          const std::string& where, nlohmann::json& corr) {
+  std::vector<FitView> views;
+  for (std::size_t c = 0; c < targets.size(); ++c) {
+    const BoneCorrespondence bc =
+        bone_correspondence(model.vertex_bone(), model.bone_count(), targets[c].matches, co);
+    if (bc.clusters.empty())
+      throw InvalidInput(
+          where + ": view " + std::to_string(c) + ": no bone keeps a match after the filters (" +
+          std::to_string(bc.dropped_score) + " below tau, " + std::to_string(bc.dropped_outlier) +
+          " outliers, " + std::to_string(bc.unassigned) + " on no bone)");
+    if (!common_flags().quiet)
+      std::printf(
+          "view %zu: %d matches -> %zu bones (%d below tau, %d beyond one standard deviation, %d "
+          "on no bone)\n",
+          c, bc.matches, bc.clusters.size(), bc.dropped_score, bc.dropped_outlier, bc.unassigned);
+    corr.push_back({{"matches", bc.matches},
+                    {"bones", bc.clusters.size()},
+                    {"dropped_score", bc.dropped_score},
+                    {"dropped_outlier", bc.dropped_outlier},
+                    {"unassigned", bc.unassigned}});
+    views.push_back({targets[c].camera, bc.clusters});
+  }
+  return views;
+}
+
+//! --scene (a mesh or an .sdf grid, kept in storage) or --floor as the SDF field; null for
+//! neither.
+std::unique_ptr<SdfField> scene_field(const FitArgs& a, SceneSdf& storage) {
+  if (!a.scene.empty() && a.floor_given)
+    throw InvalidInput("fit: give --scene or --floor, not both");
+  if (!a.scene.empty()) {
+    if (is_grid_file(a.scene)) {
+      storage = load_scene_sdf(a.scene);
+    } else {
+      SdfOptions so;
+      so.resolution = a.sdf_resolution;
+      storage =
+          build_scene_sdf(load_scene_mesh(a.scene), so, terminal_progress(common_flags().quiet));
+    }
+    return std::make_unique<SceneSdfField>(storage);
+  }
+  if (a.floor_given) return std::make_unique<PlaneSdf>(Vec3::UnitY(), a.floor);
+  return nullptr;
+}
+
 void run_fit(const FitArgs& a) {
   const bool quiet = common_flags().quiet;
   const int verbose = common_flags().verbose;
@@ -69,46 +118,10 @@ void run_fit(const FitArgs& a) {
   ViewFilterOptions vo = view_filter_options(preset);
   if (a.epsilon) vo.epsilon = *a.epsilon;
   if (a.keep_ratio) vo.keep_ratio = *a.keep_ratio;
-  std::vector<FitView> views;
   nlohmann::json corr = nlohmann::json::array();
-  for (std::size_t c = 0; c < targets.size(); ++c) {
-    const BoneCorrespondence bc =
-        bone_correspondence(model.vertex_bone(), model.bone_count(), targets[c].matches, co);
-    if (bc.clusters.empty())
-      throw InvalidInput(a.targets + ": view " + std::to_string(c) +
-                         ": no bone keeps a match after the filters (" +
-                         std::to_string(bc.dropped_score) + " below tau, " +
-                         std::to_string(bc.dropped_outlier) + " outliers, " +
-                         std::to_string(bc.unassigned) + " on no bone)");
-    if (!quiet)
-      std::printf(
-          "view %zu: %d matches -> %zu bones (%d below tau, %d beyond one standard deviation, %d "
-          "on no bone)\n",
-          c, bc.matches, bc.clusters.size(), bc.dropped_score, bc.dropped_outlier, bc.unassigned);
-    corr.push_back({{"matches", bc.matches},
-                    {"bones", bc.clusters.size()},
-                    {"dropped_score", bc.dropped_score},
-                    {"dropped_outlier", bc.dropped_outlier},
-                    {"unassigned", bc.unassigned}});
-    views.push_back({targets[c].camera, bc.clusters});
-  }
-
-  std::unique_ptr<SdfField> field;
+  const std::vector<FitView> views = correspondence_views(model, targets, co, a.targets, corr);
   SceneSdf scene_sdf;
-  if (!a.scene.empty() && a.floor_given)
-    throw InvalidInput("fit: give --scene or --floor, not both");
-  if (!a.scene.empty()) {
-    if (is_grid_file(a.scene)) {
-      scene_sdf = load_scene_sdf(a.scene);
-    } else {
-      SdfOptions so;
-      so.resolution = a.sdf_resolution;
-      scene_sdf = build_scene_sdf(load_scene_mesh(a.scene), so, terminal_progress(quiet));
-    }
-    field = std::make_unique<SceneSdfField>(scene_sdf);
-  } else if (a.floor_given) {
-    field = std::make_unique<PlaneSdf>(Vec3::UnitY(), a.floor);
-  }
+  const std::unique_ptr<SdfField> field = scene_field(a, scene_sdf);
 
   FitOptions o;
   o.steps = a.steps >= 0 ? a.steps : (views.size() > 1 ? 100 : 200);

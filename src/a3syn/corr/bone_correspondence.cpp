@@ -30,6 +30,51 @@ Vec2 median_pixel(const std::vector<const VertexMatch*>& list) {
   return Vec2(median(x), median(y));
 }
 
+//! One bone's matches through the deviation filter (counting what it drops in out); the
+//! cluster's target is the sum of the survivors' pixels (the caller divides).
+BoneCluster filter_bone(int bone, const std::vector<const VertexMatch*>& list,
+                        const BoneCorrespondenceOptions& o, BoneCorrespondence& out) {
+  std::vector<const VertexMatch*> keep = list;
+  for (int pass = 0; pass < std::max(o.filter_passes, 1) && !keep.empty(); ++pass) {
+    Vec2 centre = Vec2::Zero();
+    if (o.center == FilterCenter::median) {
+      centre = median_pixel(keep);
+    } else {
+      for (const VertexMatch* m : keep) centre += m->pixel;
+      centre /= static_cast<double>(keep.size());
+    }
+    double sigma = 0.0;
+    if (o.scale == FilterScale::median) {
+      std::vector<double> d;
+      d.reserve(keep.size());
+      for (const VertexMatch* m : keep) d.push_back((m->pixel - centre).norm());
+      std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+      sigma = d[d.size() / 2];
+    } else {
+      double var = 0.0;
+      for (const VertexMatch* m : keep) var += (m->pixel - centre).squaredNorm();
+      // Standard deviation of the 2D points: root mean squared distance to the centre.
+      sigma = std::sqrt(var / static_cast<double>(keep.size()));
+    }
+    std::vector<const VertexMatch*> next;
+    for (const VertexMatch* m : keep) {
+      if ((m->pixel - centre).norm() > o.std_factor * sigma) {
+        ++out.dropped_outlier;
+        continue;
+      }
+      next.push_back(m);
+    }
+    keep.swap(next);
+  }
+  BoneCluster c;
+  c.bone = bone;
+  for (const VertexMatch* m : keep) {
+    c.vertices.push_back(m->vertex);
+    c.target += m->pixel;
+  }
+  return c;
+}
+
 }  // namespace
 
 BoneCorrespondence bone_correspondence(const std::vector<int>& vertex_bone, int bone_count,
@@ -72,44 +117,7 @@ BoneCorrespondence bone_correspondence(const std::vector<int>& vertex_bone, int 
     per_bone[b].push_back(&m);
   }
   for (auto& [bone, list] : per_bone) {
-    std::vector<const VertexMatch*> keep = list;
-    for (int pass = 0; pass < std::max(o.filter_passes, 1) && !keep.empty(); ++pass) {
-      Vec2 centre = Vec2::Zero();
-      if (o.center == FilterCenter::median) {
-        centre = median_pixel(keep);
-      } else {
-        for (const VertexMatch* m : keep) centre += m->pixel;
-        centre /= static_cast<double>(keep.size());
-      }
-      double sigma = 0.0;
-      if (o.scale == FilterScale::median) {
-        std::vector<double> d;
-        d.reserve(keep.size());
-        for (const VertexMatch* m : keep) d.push_back((m->pixel - centre).norm());
-        std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
-        sigma = d[d.size() / 2];
-      } else {
-        double var = 0.0;
-        for (const VertexMatch* m : keep) var += (m->pixel - centre).squaredNorm();
-        // Standard deviation of the 2D points: root mean squared distance to the centre.
-        sigma = std::sqrt(var / static_cast<double>(keep.size()));
-      }
-      std::vector<const VertexMatch*> next;
-      for (const VertexMatch* m : keep) {
-        if ((m->pixel - centre).norm() > o.std_factor * sigma) {
-          ++out.dropped_outlier;
-          continue;
-        }
-        next.push_back(m);
-      }
-      keep.swap(next);
-    }
-    BoneCluster c;
-    c.bone = bone;
-    for (const VertexMatch* m : keep) {
-      c.vertices.push_back(m->vertex);
-      c.target += m->pixel;
-    }
+    BoneCluster c = filter_bone(bone, list, o, out);
     if (static_cast<int>(c.vertices.size()) < std::max(o.min_vertices, 1)) {
       out.dropped_small += static_cast<int>(c.vertices.size());
       continue;

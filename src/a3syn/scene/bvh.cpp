@@ -90,6 +90,8 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3>& V, const std::vector<Vec3i>& F
   }
 }
 
+// Over 80 lines on purpose: the binned-SAH split is one hot recursive loop over the same
+// bins and centroid ranges, clearer whole.
 int TriangleBvh::build(int first, int count, int leaf_size, std::vector<Vec3>& centroids,
                        int depth) {
   const int index = static_cast<int>(nodes_.size());
