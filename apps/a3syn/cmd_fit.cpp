@@ -7,18 +7,21 @@
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
-#include "a3syn/examples/example_quadruped.h"
 #include "a3syn/asset/load.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
-#include "a3syn/optim/convergence_plot.h"
-#include "a3syn/optim/scene_sdf_field.h"
-#include "a3syn/optim/targets_io.h"
 #include "a3syn/core/png_io.h"
+#include "a3syn/examples/example_quadruped.h"
+#include "a3syn/optim/convergence_plot.h"
+#include "a3syn/optim/presets.h"
+#include "a3syn/optim/targets_io.h"
 #include "a3syn/scene/scene_mesh.h"
+#include "a3syn/scene/scene_sdf_field.h"
 #include "a3syn/scene/sdf_io.h"
 #include "commands.h"
+#include "terminal_progress.h"
 
 namespace a3syn::cli {
 
@@ -41,10 +44,61 @@ struct FitArgs {
   double lambda_rp = 100.0, lambda_bc = 1.0, lambda_pen = 1000.0, lambda_contact = 1000.0,
          alpha = 1.2;
   double lr = 1e-2, lr_scale = 1e-5;
-  double epsilon = 1000.0, tau = 0.5;
-  int filter_passes = 2;
+  std::string preset = "paper";
+  // Unset: the preset's value.
+  std::optional<double> epsilon, tau, keep_ratio;
+  std::optional<int> filter_passes;
   bool no_view_filter = false;
 };
+
+//! The views' bone targets (corr/bone_correspondence.h); per view a summary into corr.
+std::vector<FitView> correspondence_views(const Articulation& model,
+                                          const std::vector<TargetView>& targets,
+                                          const BoneCorrespondenceOptions& co,
+                                          const std::string& where, nlohmann::json& corr) {
+  std::vector<FitView> views;
+  for (std::size_t c = 0; c < targets.size(); ++c) {
+    const BoneCorrespondence bc =
+        bone_correspondence(model.vertex_bone(), model.bone_count(), targets[c].matches, co);
+    if (bc.clusters.empty())
+      throw InvalidInput(
+          where + ": view " + std::to_string(c) + ": no bone keeps a match after the filters (" +
+          std::to_string(bc.dropped_score) + " below tau, " + std::to_string(bc.dropped_outlier) +
+          " outliers, " + std::to_string(bc.unassigned) + " on no bone)");
+    if (!common_flags().quiet)
+      std::printf(
+          "view %zu: %d matches -> %zu bones (%d below tau, %d beyond one standard deviation, %d "
+          "on no bone)\n",
+          c, bc.matches, bc.clusters.size(), bc.dropped_score, bc.dropped_outlier, bc.unassigned);
+    corr.push_back({{"matches", bc.matches},
+                    {"bones", bc.clusters.size()},
+                    {"dropped_score", bc.dropped_score},
+                    {"dropped_outlier", bc.dropped_outlier},
+                    {"unassigned", bc.unassigned}});
+    views.push_back({targets[c].camera, bc.clusters});
+  }
+  return views;
+}
+
+//! --scene (a mesh or an .sdf grid, kept in storage) or --floor as the SDF field; null for
+//! neither.
+std::unique_ptr<SdfField> scene_field(const FitArgs& a, SceneSdf& storage) {
+  if (!a.scene.empty() && a.floor_given)
+    throw InvalidInput("fit: give --scene or --floor, not both");
+  if (!a.scene.empty()) {
+    if (is_grid_file(a.scene)) {
+      storage = load_scene_sdf(a.scene);
+    } else {
+      SdfOptions so;
+      so.resolution = a.sdf_resolution;
+      storage =
+          build_scene_sdf(load_scene_mesh(a.scene), so, terminal_progress(common_flags().quiet));
+    }
+    return std::make_unique<SceneSdfField>(storage);
+  }
+  if (a.floor_given) return std::make_unique<PlaneSdf>(Vec3::UnitY(), a.floor);
+  return nullptr;
+}
 
 void run_fit(const FitArgs& a) {
   const bool quiet = common_flags().quiet;
@@ -57,49 +111,17 @@ void run_fit(const FitArgs& a) {
   const std::vector<TargetView> targets =
       parse_targets(read_json_file(a.targets), model, a.targets);
 
-  BoneCorrespondenceOptions co;
-  co.tau = a.tau;
-  co.filter_passes = a.filter_passes;
-  std::vector<FitView> views;
+  const Preset preset = preset_from_name(a.preset);
+  BoneCorrespondenceOptions co = correspondence_options(preset);
+  if (a.tau) co.tau = *a.tau;
+  if (a.filter_passes) co.filter_passes = *a.filter_passes;
+  ViewFilterOptions vo = view_filter_options(preset);
+  if (a.epsilon) vo.epsilon = *a.epsilon;
+  if (a.keep_ratio) vo.keep_ratio = *a.keep_ratio;
   nlohmann::json corr = nlohmann::json::array();
-  for (std::size_t c = 0; c < targets.size(); ++c) {
-    const BoneCorrespondence bc =
-        bone_correspondence(model.vertex_bone(), model.bone_count(), targets[c].matches, co);
-    if (bc.clusters.empty())
-      throw InvalidInput(a.targets + ": view " + std::to_string(c) +
-                         ": no bone keeps a match after the filters (" +
-                         std::to_string(bc.dropped_score) + " below tau, " +
-                         std::to_string(bc.dropped_outlier) + " outliers, " +
-                         std::to_string(bc.unassigned) + " on no bone)");
-    if (!quiet)
-      std::printf(
-          "view %zu: %d matches -> %zu bones (%d below tau, %d beyond one standard deviation, %d "
-          "on no bone)\n",
-          c, bc.matches, bc.clusters.size(), bc.dropped_score, bc.dropped_outlier, bc.unassigned);
-    corr.push_back({{"matches", bc.matches},
-                    {"bones", bc.clusters.size()},
-                    {"dropped_score", bc.dropped_score},
-                    {"dropped_outlier", bc.dropped_outlier},
-                    {"unassigned", bc.unassigned}});
-    views.push_back({targets[c].camera, bc.clusters});
-  }
-
-  std::unique_ptr<SdfField> field;
+  const std::vector<FitView> views = correspondence_views(model, targets, co, a.targets, corr);
   SceneSdf scene_sdf;
-  if (!a.scene.empty() && a.floor_given)
-    throw InvalidInput("fit: give --scene or --floor, not both");
-  if (!a.scene.empty()) {
-    if (is_grid_file(a.scene)) {
-      scene_sdf = load_scene_sdf(a.scene);
-    } else {
-      SdfOptions so;
-      so.resolution = a.sdf_resolution;
-      scene_sdf = build_scene_sdf(load_scene_mesh(a.scene), so, terminal_progress(quiet));
-    }
-    field = std::make_unique<SceneSdfField>(scene_sdf);
-  } else if (a.floor_given) {
-    field = std::make_unique<PlaneSdf>(Vec3::UnitY(), a.floor);
-  }
+  const std::unique_ptr<SdfField> field = scene_field(a, scene_sdf);
 
   FitOptions o;
   o.steps = a.steps >= 0 ? a.steps : (views.size() > 1 ? 100 : 200);
@@ -110,16 +132,25 @@ void run_fit(const FitArgs& a) {
   o.loss.alpha = a.alpha;
   o.loss.sdf.lambda_penetration = a.lambda_pen;
   o.loss.sdf.lambda_contact = a.lambda_contact;
-  o.view_threshold = a.epsilon;
-  o.filter_views = !a.no_view_filter;
+  // Stage 2's epsilon filter: a single view (stage 1) is never filtered.
+  const std::vector<double> losses = view_losses(model, views, initial, o.loss);
+  std::optional<ViewFilterResult> filter;
+  if (views.size() > 1 && !a.no_view_filter) {
+    filter = filter_views(losses, vo);
+    if (filter->status == ViewFilterStatus::none_passed)
+      throw SolverError(a.targets + ": " + filter->note);
+  }
+  if (!quiet && views.size() > 1) {
+    for (std::size_t c = 0; c < losses.size(); ++c)
+      std::printf("view %zu: L_BC %.3f at the start%s\n", c, losses[c],
+                  !filter || filter->kept[c] ? "" : " >= epsilon, dropped");
+    if (filter && !filter->note.empty()) std::printf("%s\n", filter->note.c_str());
+  }
   // Joint limits: the asset model carries none yet, so FitOptions::max_bone_angle stays empty.
-  const FitResult r = fit(model, views, field.get(), initial, o);
+  const FitResult r =
+      fit(model, filter ? kept_views(views, filter->kept) : views, field.get(), initial, o);
 
   if (!quiet) {
-    for (std::size_t c = 0; c < r.view_loss.size() && views.size() > 1; ++c)
-      std::printf("view %zu: L_BC %.3f at the start%s\n", c, r.view_loss[c],
-                  r.view_kept[c] ? "" : " >= epsilon, dropped");
-    if (!r.view_note.empty()) std::printf("%s\n", r.view_note.c_str());
     const int every = verbose > 0 ? 1 : std::max(1, o.steps / 10);
     for (const StepRecord& s : r.log)
       if (s.step % every == 0 || s.step == r.log.back().step)
@@ -127,6 +158,8 @@ void run_fit(const FitArgs& a) {
                     s.terms.bc, s.terms.rp, s.terms.sdf);
   }
   nlohmann::json out = fit_result_to_json(r, model);
+  out["views"] = view_filter_to_json(losses, filter ? &*filter : nullptr);
+  if (filter && !filter->note.empty()) out["view_note"] = filter->note;
   out["object"] = a.object;
   out["correspondence"] = corr;
   write_json_file(a.output, out);
@@ -172,15 +205,20 @@ void register_fit(CLI::App& app) {
   cmd->add_option("--lambda-pen", a->lambda_pen, "SDF push-out weight")->capture_default_str();
   cmd->add_option("--lambda-contact", a->lambda_contact, "SDF pull-to-contact weight")
       ->capture_default_str();
+  cmd->add_option("--preset", a->preset,
+                  "paper (the paper's filters) or robust (our measured departures, "
+                  "docs/presets.md); the flags below override single values")
+      ->check(CLI::IsMember({"paper", "robust"}))
+      ->capture_default_str();
   cmd->add_option("--epsilon", a->epsilon,
-                  "views with L_BC >= epsilon (pixels^2) at the start are dropped")
-      ->capture_default_str();
+                  "views with L_BC >= epsilon (pixels^2) at the start are dropped [1000]");
+  cmd->add_option("--view-keep-ratio", a->keep_ratio,
+                  "rescue rule: when epsilon keeps at most one of 3+ views, keep those below "
+                  "this multiple of epsilon too (0 off) [paper 0, robust 3]");
   cmd->add_flag("--no-view-filter", a->no_view_filter, "keep every view whatever its loss");
-  cmd->add_option("--tau", a->tau, "matches with a score below tau are dropped")
-      ->capture_default_str();
+  cmd->add_option("--tau", a->tau, "matches with a score below tau are dropped [0.5]");
   cmd->add_option("--filter-passes", a->filter_passes,
-                  "passes of the one-standard-deviation filter")
-      ->capture_default_str();
+                  "passes of the one-standard-deviation filter [paper 1, robust 2]");
   cmd->callback([a] { run_fit(*a); });
 }
 

@@ -10,7 +10,7 @@
 
 #include "a3syn/corr/bone_correspondence.h"
 #include "a3syn/optim/articulation.h"
-#include "a3syn/optim/sdf_field.h"
+#include "a3syn/scene/sdf_field.h"
 #include "a3syn/core/camera.h"
 
 namespace a3syn {
@@ -20,21 +20,6 @@ struct FitView {
   Camera camera;
   std::vector<BoneCluster> clusters;
 };
-
-//! Pixel of x in camera c and, when J is given, d pixel / d x (2x3) — project() and
-//! project_jacobian() in one pass.
-inline Vec2 project_point(const Camera& c, const Vec3& x,
-                          Eigen::Matrix<double, 2, 3>* J = nullptr) {
-  const Vec3 p = c.R * x + c.t;
-  const double iz = -1.0 / p.z();
-  const Vec2 u(c.cx + c.fx * p.x() * iz, c.cy - c.fy * p.y() * iz);
-  if (J) {
-    Eigen::Matrix<double, 2, 3> dp;
-    dp << c.fx * iz, 0, c.fx * p.x() * iz * iz, 0, -c.fy * iz, -c.fy * p.y() * iz * iz;
-    *J = dp * c.R;
-  }
-  return u;
-}
 
 //! L_BC of one view. When slot_bar is given, adds weight * dL_BC/dS to it.
 //! Uses state.y when it holds the posed vertices, else poses the cluster vertices here.

@@ -1,13 +1,15 @@
 #pragma once
-// What the fit needs from a scene: a signed distance psi (positive outside, metres) and its
-// gradient at points. The scene module's SceneSdf plugs in through a small adapter; tests use
-// the analytic fields below, the speed bench the dense grid.
+// The one interface to a signed distance field psi (positive outside, metres) and its gradient
+// at points, as the fit's SDF loss reads it. The scene's SceneSdf plugs in through
+// SceneSdfField (scene_sdf_field.h); tests use the analytic fields below, the speed bench the
+// dense grid.
 #include <functional>
 #include <limits>
 #include <span>
 #include <vector>
 
 #include "a3syn/core/math.h"
+#include "a3syn/scene/trilinear_grid.h"
 
 namespace a3syn {
 
@@ -54,9 +56,8 @@ class PlaneSdf : public SdfField {
   double d_;
 };
 
-//! Dense n^3 grid of samples over a box, trilinear between them; outside the box the value is
-//! clamped to the nearest boundary sample plus the distance to the box (gradient of the
-//! clamped interpolant plus the outward direction).
+//! Dense n^3 grid of samples over a box, sampled by trilinear_grid.h (trilinear inside, the
+//! border value plus the distance to the box outside).
 class GridSdf : public SdfField {
  public:
   //! Samples `field` at the n^3 grid nodes spanning [lo, hi]; InvalidInput for n < 2 or an
@@ -69,7 +70,7 @@ class GridSdf : public SdfField {
   int resolution() const { return n_; }
 
  private:
-  double eval(const Vec3& x, Vec3* gradient) const;
+  TrilinearGrid<double> grid() const;
   Vec3 lo_, hi_, inv_cell_;
   int n_;
   double lipschitz_ = 0.0;

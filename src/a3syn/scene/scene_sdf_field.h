@@ -1,7 +1,7 @@
 #pragma once
-// The scene module's SceneSdf as the fit's SdfField.
-#include "a3syn/optim/sdf_field.h"
+// SceneSdf as an SdfField.
 #include "a3syn/scene/scene_sdf.h"
+#include "a3syn/scene/sdf_field.h"
 
 namespace a3syn {
 
