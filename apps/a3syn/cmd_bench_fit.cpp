@@ -99,7 +99,6 @@ struct RecoveryArgs {
   int min_vertices = -1;
   bool full_clip = false;
   int stage1 = 200, stage2 = 100;
-  bool facing = false;
   std::string json;
   std::string write_targets;
 };
@@ -118,7 +117,6 @@ void run_recovery_report(const RecoveryArgs& a) {
     o.views = a.views;
     o.outlier_fraction = a.outliers;
     o.mirrored_view = a.mirrored;
-    o.use_rasterizer = !a.facing;
     if (a.no_rp) o.fit.loss.lambda_rp = 0.0;
     o.rotations_only = !a.full_clip;
     o.correspondence.filter_passes = a.passes;
@@ -141,26 +139,7 @@ void run_recovery_report(const RecoveryArgs& a) {
                        {"rotation", {T.rotation.x(), T.rotation.y(), T.rotation.z()}},
                        {"log_scale", T.log_scale}});
     }
-    // Leaf bones: no bone child. Their mean final angle shows what the penalty does.
-    std::vector<bool> has_child(r.bone_level.size(), false);
-    const RigState rest = rest_state(asset);
-    const Articulation model(asset, rest);
-    for (int b = 0; b < model.bone_count(); ++b)
-      for (int p = asset.nodes[model.bone_node()[b]].parent; p >= 0; p = asset.nodes[p].parent)
-        if (model.node_bone()[p] >= 0) {
-          has_child[model.node_bone()[p]] = true;
-          break;
-        }
-    double leaf = 0.0, leaf_target = 0.0;
-    int leaves = 0;
-    for (std::size_t b = 0; b < has_child.size(); ++b)
-      if (!has_child[b]) {
-        leaf += r.final_angle_deg[b];
-        leaf_target += r.target_angle_deg[b];
-        ++leaves;
-      }
-    leaf = leaves ? leaf / leaves : 0.0;
-    leaf_target = leaves ? leaf_target / leaves : 0.0;
+    const double leaf = r.mean_leaf_angle_deg, leaf_target = r.mean_leaf_target_angle_deg;
     std::string views;
     for (std::size_t c = 0; c < r.view_loss.size(); ++c) {
       char buf[64];
@@ -247,7 +226,6 @@ void register_bench_speed_fit(CLI::App& speed) {
   rcmd->add_option("--min-vertices", rec->min_vertices,
                    "bones with fewer surviving matches are left out");
   rcmd->add_flag("--no-rp", rec->no_rp, "drop the rotation penalty (lambda_RP = 0)");
-  rcmd->add_flag("--facing", rec->facing, "visibility by normals instead of the z-buffer");
   rcmd->add_option("--json", rec->json, "write the numbers to this file");
   rcmd->add_option("--write-targets", rec->write_targets,
                    "write TARGETS.json and PLACEMENT.json of the case into this folder");

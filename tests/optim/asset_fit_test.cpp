@@ -50,7 +50,7 @@ void check_all_gradients(const RiggedAsset& asset) {
     v.clusters = bone_correspondence(
                      model.vertex_bone(), B,
                      exact_matches(v.camera, st.y,
-                                   facing_vertices(v.camera, st.y, model.skinning().triangles)))
+                                   visible_vertices(v.camera, st.y, model.skinning().triangles)))
                      .clusters;
     ASSERT_GT(v.clusters.size(), 5u);
     views.push_back(v);
@@ -89,7 +89,6 @@ TEST(AssetRecovery, ProceduralQuadrupedExactTargets) {
   const RiggedAsset asset = make_example_quadruped();
   ASSERT_FALSE(asset.clips.empty());
   RecoveryOptions o;
-  o.use_rasterizer = true;
   const RecoveryResult r = run_recovery(asset, o);
   EXPECT_GT(r.initial_error, 0.03);
   EXPECT_LE(r.final_error, 0.02) << "single view " << r.stage1_error;

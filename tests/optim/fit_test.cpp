@@ -43,7 +43,7 @@ struct Creature : ::testing::Test {
       TargetView tv;
       tv.camera = orbit_camera(0.5 * (lo + hi), 2.5 * (hi - lo).norm(), az, 25.0);
       tv.matches = exact_matches(tv.camera, st.y,
-                                 facing_vertices(tv.camera, st.y, model.skinning().triangles));
+                                 visible_vertices(tv.camera, st.y, model.skinning().triangles));
       target_views.push_back(tv);
       views.push_back(
           {tv.camera,

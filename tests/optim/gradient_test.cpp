@@ -4,7 +4,7 @@
 #include "a3syn/optim/adam.h"
 #include "a3syn/optim/losses.h"
 #include "a3syn/optim/objective.h"
-#include "a3syn/optim/rotation_gradient.h"
+#include "a3syn/rig/rotation_gradient.h"
 #include "a3syn/bench/synthetic_targets.h"
 #include "a3syn/rig/lbs.h"
 #include "test_rig.h"
@@ -132,7 +132,7 @@ struct LossFixture : ::testing::Test {
     for (double az : {20.0, 140.0}) {
       FitView v;
       v.camera = orbit_camera(Vec3(0, 1, 0.3), 4.0, az, 25);
-      const auto vis = facing_vertices(v.camera, st.y, tris);
+      const auto vis = visible_vertices(v.camera, st.y, tris);
       v.clusters = bone_correspondence(model.vertex_bone(), model.bone_count(),
                                        exact_matches(v.camera, st.y, vis))
                        .clusters;
@@ -156,6 +156,31 @@ TEST_F(LossFixture, BoneCorrespondenceLoss) {
   VecX g = VecX::Zero(x.size());
   slot_vjp(model, p, st, sb, g);
   EXPECT_LT(relative_error(g, central_differences(f, x)), kTol);
+}
+
+// The fit's own objective, one term at a time: L_BC of each view alone (lambda_RP = 0, no
+// scene), then L_MVBC over both, against central differences of evaluate().
+TEST_F(LossFixture, ProductionBcTermPerViewAndMultiView) {
+  LossOptions lo;
+  lo.lambda_rp = 0.0;
+  FitObjective obj(model, views, nullptr, lo);
+  const VecX x = pack(p);
+  for (int active = 0; active <= 2; ++active) {
+    std::vector<bool> mask(views.size(), active == 2);
+    if (active < 2) mask[active] = true;
+    obj.set_active_views(mask);
+    VecX g;
+    const LossTerms t = obj.evaluate(x, &g);
+    EXPECT_GT(t.bc, 1.0);
+    EXPECT_EQ(t.rp, 0.0);
+    const VecX fd = central_differences([&](const VecX& y) { return obj.evaluate(y, nullptr).total; }, x);
+    EXPECT_LT(relative_error(g, fd), kTol) << "views mask " << active;
+    if (active < 2) {
+      ChainState st;
+      chain_forward_matrices(model, p, st);
+      EXPECT_NEAR(t.bc, bc_loss(model, st, views[active], 1.0, nullptr), 1e-9 * t.bc);
+    }
+  }
 }
 
 TEST_F(LossFixture, RotationPenalty) {

@@ -6,40 +6,10 @@
 
 #include "a3syn/core/errors.h"
 #include "a3syn/bench/synthetic_targets.h"
-#include "a3syn/render/rasterizer.h"
 #include "a3syn/rig/clip_sampling.h"
 #include "a3syn/rig/forward_kinematics.h"
 
 namespace a3syn {
-
-std::vector<int> visible_vertices(const Camera& camera, const std::vector<Vec3>& vertices,
-                                  const std::vector<Vec3i>& triangles, double tolerance) {
-  TriangleMesh mesh;
-  mesh.vertices = vertices;
-  mesh.triangles = triangles;
-  mesh.triangle_material.assign(triangles.size(), -1);
-  const RasterBuffers rb = rasterize({&mesh}, camera);
-  std::vector<int> out;
-  for (std::size_t v = 0; v < vertices.size(); ++v) {
-    double depth = 0.0;
-    const Vec2 u = project(camera, vertices[v], &depth);
-    if (!(depth > camera.near)) continue;
-    const int x = static_cast<int>(std::floor(u.x())), y = static_cast<int>(std::floor(u.y()));
-    if (x < 0 || y < 0 || x >= camera.width || y >= camera.height) continue;
-    // The nearest surface over the pixel's neighbourhood: a vertex sits on triangle corners,
-    // where the pixel centre may fall just beside its own triangles.
-    float nearest = rb.depth[rb.index(x, y)];
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int xx = x + dx, yy = y + dy;
-        if (xx < 0 || yy < 0 || xx >= camera.width || yy >= camera.height) continue;
-        const float d = rb.depth[rb.index(xx, yy)];
-        if (std::isfinite(d)) nearest = std::isfinite(nearest) ? std::min(nearest, d) : d;
-      }
-    if (std::isfinite(nearest) && depth <= nearest + tolerance) out.push_back(static_cast<int>(v));
-  }
-  return out;
-}
 
 namespace {
 
@@ -49,7 +19,27 @@ double mean_joint_error(const std::vector<Vec3>& a, const std::vector<Vec3>& b) 
   return a.empty() ? 0.0 : s / static_cast<double>(a.size());
 }
 
+double mean_over(const std::vector<int>& ids, const std::vector<double>& values) {
+  double s = 0.0;
+  for (int i : ids) s += values[i];
+  return ids.empty() ? 0.0 : s / static_cast<double>(ids.size());
+}
+
 }  // namespace
+
+std::vector<int> leaf_bones(const Articulation& model) {
+  std::vector<bool> has_child(model.bone_count(), false);
+  for (int b = 0; b < model.bone_count(); ++b)
+    for (int p = model.parent()[model.bone_node()[b]]; p >= 0; p = model.parent()[p])
+      if (model.node_bone()[p] >= 0) {
+        has_child[model.node_bone()[p]] = true;
+        break;
+      }
+  std::vector<int> out;
+  for (int b = 0; b < model.bone_count(); ++b)
+    if (!has_child[b]) out.push_back(b);
+  return out;
+}
 
 RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) {
   if (asset.skins.empty())
@@ -131,9 +121,7 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
     FitView view;
     view.camera = orbit_camera(center, distance, ring0 + 360.0 * c / o.views, 25.0, o.image_size,
                                o.image_size, fov);
-    const std::vector<int> vis =
-        o.use_rasterizer ? visible_vertices(view.camera, tst.y, tris, 0.01 * res.body_length)
-                         : facing_vertices(view.camera, tst.y, tris);
+    const std::vector<int> vis = visible_vertices(view.camera, tst.y, tris);
     if (c == 0) res.visible_vertices = static_cast<int>(vis.size());
     std::vector<VertexMatch> matches = exact_matches(view.camera, tst.y, vis);
     if (c == o.mirrored_view) {
@@ -195,6 +183,9 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
   res.final_error = joint_error(res.stage2.parameters);
   for (int b = 0; b < B; ++b)
     res.final_angle_deg.push_back(res.stage2.parameters.A[b].norm() * 180.0 / std::numbers::pi);
+  const std::vector<int> leaves = leaf_bones(model);
+  res.mean_leaf_angle_deg = mean_over(leaves, res.final_angle_deg);
+  res.mean_leaf_target_angle_deg = mean_over(leaves, res.target_angle_deg);
   return res;
 }
 

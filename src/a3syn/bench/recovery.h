@@ -24,7 +24,6 @@ struct RecoveryOptions {
   int stage2_steps = 100;
   double outlier_fraction = 0.0;  //!< matches moved to random pixels in every view
   int mirrored_view = -1;         //!< this view's targets mirrored head-to-tail (-1 none)
-  bool use_rasterizer = true;     //!< z-buffer visibility (else normal facing)
   FitOptions fit;                 //!< steps are taken from the stage counts above
   BoneCorrespondenceOptions correspondence;
   int image_size = 512;
@@ -44,18 +43,20 @@ struct RecoveryResult {
   std::vector<double> final_angle_deg;   //!< #B |a_b| of the result
   std::vector<double> target_angle_deg;  //!< #B angle of the clip's rotation relative to rest
   std::vector<int> bone_level;
+  //! Mean |a_b| over the leaf bones (no bone child), result and target: what the penalty does
+  //! where nothing below a bone constrains it.
+  double mean_leaf_angle_deg = 0.0;
+  double mean_leaf_target_angle_deg = 0.0;
   int visible_vertices = 0;  //!< in view 0
   FitResult stage1, stage2;
   std::vector<TargetView> targets;  //!< the views' matches as a TARGETS.json would hold them
   FitParameters initial;            //!< the start (rest pose, yaw error)
 };
 
+//! Bones without a bone child (#leaves, ascending).
+std::vector<int> leaf_bones(const Articulation& model);
+
 //! \param asset must have skins and at least one clip (InvalidInput otherwise)
 RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& options);
-
-//! Vertices of `mesh` (vertices, triangles) that the camera sees: in the image and not
-//! hidden, by a z-buffer of the mesh itself (depth within tolerance of the nearest surface).
-std::vector<int> visible_vertices(const Camera& camera, const std::vector<Vec3>& vertices,
-                                  const std::vector<Vec3i>& triangles, double tolerance);
 
 }  // namespace a3syn

@@ -5,29 +5,18 @@
 
 namespace a3syn {
 
-std::vector<Vec3> vertex_normals(const std::vector<Vec3>& vertices,
-                                 const std::vector<Vec3i>& triangles) {
-  std::vector<Vec3> n(vertices.size(), Vec3::Zero());
-  for (const Vec3i& t : triangles) {
-    const Vec3 fn = (vertices[t[1]] - vertices[t[0]]).cross(vertices[t[2]] - vertices[t[0]]);
-    for (int k = 0; k < 3; ++k) n[t[k]] += fn;
-  }
-  return n;
-}
-
-std::vector<int> facing_vertices(const Camera& camera, const std::vector<Vec3>& vertices,
-                                 const std::vector<Vec3i>& triangles) {
-  const std::vector<Vec3> n = vertex_normals(vertices, triangles);
-  const Vec3 eye = camera.position();
+std::vector<int> visible_vertices(const Camera& camera, const std::vector<Vec3>& vertices,
+                                  const std::vector<Vec3i>& triangles,
+                                  const VisibilityOptions& options) {
+  TriangleMesh mesh;
+  mesh.vertices = vertices;
+  mesh.triangles = triangles;
+  mesh.triangle_material.assign(triangles.size(), -1);
+  const std::vector<std::uint8_t> seen =
+      vertex_visibility(vertices, rasterize({&mesh}, camera), camera, options);
   std::vector<int> out;
-  for (std::size_t v = 0; v < vertices.size(); ++v) {
-    if (n[v].squaredNorm() > 0.0 && n[v].dot(eye - vertices[v]) <= 0.0) continue;
-    double depth = 0.0;
-    const Vec2 u = project(camera, vertices[v], &depth);
-    if (!(depth > camera.near)) continue;
-    if (u.x() < 0 || u.y() < 0 || u.x() >= camera.width || u.y() >= camera.height) continue;
-    out.push_back(static_cast<int>(v));
-  }
+  for (std::size_t v = 0; v < seen.size(); ++v)
+    if (seen[v]) out.push_back(static_cast<int>(v));
   return out;
 }
 

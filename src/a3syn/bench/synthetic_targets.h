@@ -1,23 +1,19 @@
 #pragma once
 // Exact targets made from a known pose, for tests, benches and the recovery report: which
-// vertices a camera sees and where they project. Visibility here is the simple test that a
-// vertex's normal faces the camera and it projects inside the image (no occlusion between
-// parts; the rasterizer of the render module gives exact visibility).
+// vertices a camera sees and where they project.
 #include <vector>
 
 #include "a3syn/corr/bone_correspondence.h"
 #include "a3syn/core/camera.h"
+#include "a3syn/render/layers.h"
 
 namespace a3syn {
 
-//! Area-weighted vertex normals (#V) of a triangle set.
-std::vector<Vec3> vertex_normals(const std::vector<Vec3>& vertices,
-                                 const std::vector<Vec3i>& triangles);
-
-//! Vertices whose normal faces the camera and whose projection lies inside the image, in
-//! front of the near plane. Vertices without triangles count as facing.
-std::vector<int> facing_vertices(const Camera& camera, const std::vector<Vec3>& vertices,
-                                 const std::vector<Vec3i>& triangles);
+//! Vertices of a mesh (vertices, triangles) that the camera sees, by render's one visibility
+//! definition (render/layers.h vertex_visibility over a z-buffer of the mesh itself).
+std::vector<int> visible_vertices(const Camera& camera, const std::vector<Vec3>& vertices,
+                                  const std::vector<Vec3i>& triangles,
+                                  const VisibilityOptions& options = {});
 
 //! Matches (score 1) at the exact projections of the listed vertices.
 std::vector<VertexMatch> exact_matches(const Camera& camera, const std::vector<Vec3>& vertices,

@@ -1,6 +1,5 @@
 add_library(a3syn_optim
   parameters.cpp
-  rotation_gradient.cpp
   articulation.cpp
   sdf_field.cpp
   losses.cpp

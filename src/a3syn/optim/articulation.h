@@ -2,6 +2,8 @@
 // The differentiable forward chain of a fit: FK -> LBS -> similarity, each with its
 // vector-Jacobian product, written out by hand (no autodiff framework: the chain is four
 // fixed stages and the hand-written adjoints keep one step in the tens of microseconds).
+// The FK and LBS kernels are rig's (rig/forward_kinematics.h, rig/lbs.h); this file maps
+// the fit's parameters onto them and adds the similarity.
 //
 // The similarity G = [e^s R(r) | t] is folded into the per-slot skinning matrices,
 // S_s = G * world(node_s) * inverseBind_s, so a posed vertex is y_v = sum_k S_{s_vk} q_vk
@@ -16,8 +18,6 @@
 
 namespace a3syn {
 
-using Mat34 = Eigen::Matrix<double, 3, 4>;
-
 //! Everything about an asset that stays fixed during a fit. Bones are the skin joint nodes
 //! (rig/posed_asset.h skin_joint_nodes order).
 class Articulation {
@@ -26,8 +26,8 @@ class Articulation {
   Articulation(const RiggedAsset& asset, const RigState& state);
 
   int bone_count() const { return static_cast<int>(bone_node_.size()); }
-  std::size_t vertex_count() const { return influence_begin_.size() - 1; }
-  std::size_t node_count() const { return parent_.size(); }
+  std::size_t vertex_count() const { return influences_.vertex_count(); }
+  std::size_t node_count() const { return tree_.node_count(); }
 
   const std::vector<int>& bone_node() const { return bone_node_; }  //!< #B node index
   const std::vector<int>& bone_level() const {
@@ -39,31 +39,29 @@ class Articulation {
   //! (a mesh riding a plain node) or the vertex has no influence.
   const std::vector<int>& vertex_bone() const { return vertex_bone_; }
   const SkinningData& skinning() const { return skinning_; }
-  const std::vector<Vec3>& positions() const { return positions_; }  //!< #V morphed bind positions
+  const SkinInfluences& influences() const { return influences_; }
+  const KinematicTree& tree() const { return tree_; }
+  const std::vector<Vec3>& positions() const {
+    return influences_.positions;
+  }  //!< #V morphed bind positions
 
   // Read by the chain functions below.
-  const std::vector<int>& order() const { return order_; }
-  const std::vector<int>& parent() const { return parent_; }
-  const std::vector<Mat34>& local_fixed_left() const { return left_; }   //!< #nodes [T*R | t] part
-  const std::vector<Mat3>& local_fixed_right() const { return right_; }  //!< #nodes S part
+  const std::vector<int>& order() const { return tree_.order; }
+  const std::vector<int>& parent() const { return tree_.parent; }
+  const std::vector<Mat34>& local_fixed_left() const { return tree_.left; }   //!< #nodes [T*R | t] part
+  const std::vector<Mat3>& local_fixed_right() const { return tree_.right; }  //!< #nodes S part
   const std::vector<int>& slot_node() const { return skinning_.slot_node; }
   const std::vector<Mat4>& slot_inverse_bind() const { return skinning_.slot_inverse_bind; }
-  const std::vector<int>& influence_begin() const { return influence_begin_; }  //!< #V+1 (CSR)
-  const std::vector<int>& influence_slot() const { return influence_slot_; }
-  const std::vector<Vec4>& influence_q() const { return influence_q_; }  //!< w_vk [p_v; 1]
+  const std::vector<int>& influence_begin() const { return influences_.begin; }  //!< #V+1 (CSR)
+  const std::vector<int>& influence_slot() const { return influences_.slot; }
+  const std::vector<Vec4>& influence_q() const { return influences_.q; }  //!< w_vk [p_v; 1]
 
  private:
   SkinningData skinning_;
-  std::vector<Vec3> positions_;
-  std::vector<int> order_, parent_;
-  // local(a) = left * [exp([a]) * right, 0; 0 1]: left = [M | t] with M = R (TRS) or the
-  // linear part of a raw matrix, right = diag(S) (identity for raw matrices).
-  std::vector<Mat34> left_;
-  std::vector<Mat3> right_;
+  SkinInfluences influences_;
+  KinematicTree tree_;
   std::vector<int> bone_node_, bone_level_, node_bone_, vertex_bone_;
   std::vector<std::string> bone_name_;
-  std::vector<int> influence_begin_, influence_slot_;
-  std::vector<Vec4> influence_q_;
 };
 
 //! Intermediate values of one forward pass, kept for the backward pass.
@@ -83,21 +81,9 @@ void chain_forward_matrices(const Articulation& model, const FitParameters& p, C
 //! Posed vertices y (#V) from the slot matrices; the LBS of every vertex.
 void chain_forward_vertices(const Articulation& model, ChainState& state);
 
-//! y_v for one vertex (inline: the step poses the visible vertices one by one).
+//! y_v for one vertex (the step poses the visible vertices one by one).
 inline Vec3 posed_vertex(const Articulation& m, const ChainState& st, int v) {
-  const int b = m.influence_begin()[v], e = m.influence_begin()[v + 1];
-  if (b == e) return m.positions()[v];
-  const int* slot = m.influence_slot().data();
-  const double* q = m.influence_q().data()->data();
-  double y0 = 0, y1 = 0, y2 = 0;
-  for (int k = b; k < e; ++k) {
-    const double* M = st.slot[slot[k]].data();  // column-major 3x4
-    const double* qk = q + 4 * k;
-    y0 += M[0] * qk[0] + M[3] * qk[1] + M[6] * qk[2] + M[9] * qk[3];
-    y1 += M[1] * qk[0] + M[4] * qk[1] + M[7] * qk[2] + M[10] * qk[3];
-    y2 += M[2] * qk[0] + M[5] * qk[1] + M[8] * qk[2] + M[11] * qk[3];
-  }
-  return Vec3(y0, y1, y2);
+  return lbs_vertex(m.influences(), st.slot.data(), v);
 }
 
 //! LBS adjoint: slot_bar[s] += sum_k ybar * q_vk^T over the given vertices.

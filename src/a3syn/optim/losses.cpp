@@ -1,5 +1,6 @@
 #include "a3syn/optim/losses.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -22,28 +23,64 @@ inline Vec2 cluster_mean(const Articulation& m, const ChainState& st, const Came
 }  // namespace
 
 double bc_loss(const Articulation& m, const ChainState& st, const FitView& view, double weight,
-               std::vector<Mat34>* slot_bar) {
-  if (view.clusters.empty()) return 0.0;
-  const double nb = static_cast<double>(view.clusters.size());
+               std::vector<Mat34>* slot_bar, BcWorkspace* workspace) {
+  const std::size_t nc = view.clusters.size();
+  if (nc == 0) return 0.0;
+  BcWorkspace local;
+  BcWorkspace& ws = workspace ? *workspace : local;
   const Camera& cam = view.camera;
+  const bool posed = !st.y.empty();
+  const Mat3 R = cam.R;
+  const Vec3 t = cam.t;
   double loss = 0.0;
-  for (const BoneCluster& c : view.clusters) {
-    const Vec2 r = cluster_mean(m, st, cam, c) - c.target;
+  // The adjoint is gathered in camera space and turned to world once per slot.
+  if (slot_bar) ws.slot_bar_camera.assign(st.slot.size(), Mat34::Zero());
+  const SkinInfluences& in = m.influences();
+  const int* slot = in.slot.data();
+  const Vec4* q = in.q.data();
+  const int* ib = in.begin.data();
+  for (const BoneCluster& cl : view.clusters) {
+    const std::size_t n = cl.vertices.size();
+    ws.projected.resize(std::max(ws.projected.size(), n));
+    double sa = 0.0, sb = 0.0;
+    for (std::size_t e = 0; e < n; ++e) {
+      const int v = cl.vertices[e];
+      const Vec3 y = posed ? st.y[v] : lbs_vertex(in, st.slot.data(), v);
+      const Vec3 p = R * y + t;
+      const double iz = -1.0 / p.z();
+      const double a = p.x() * iz, bb = p.y() * iz;
+      ws.projected[e] = Vec3(a, bb, iz);
+      sa += a;
+      sb += bb;
+    }
+    const double inv_n = 1.0 / static_cast<double>(n);
+    const Vec2 r(cam.cx + cam.fx * sa * inv_n - cl.target.x(),
+                 cam.cy - cam.fy * sb * inv_n - cl.target.y());
     loss += r.squaredNorm();
     if (!slot_bar) continue;
-    // d/du_v of weight * |mean - target|^2 / nb = weight * 2 r / (nb * n_b).
-    const Vec2 g = (2.0 * weight / (nb * static_cast<double>(c.vertices.size()))) * r;
-    for (int v : c.vertices) {
-      const Vec3 y = vertex_of(m, st, v);
-      const Vec3 p = cam.R * y + cam.t;
-      const double iz = -1.0 / p.z();
-      // J^T g with J = dp * R, dp the pinhole derivative in camera space.
-      const Vec3 gp(cam.fx * iz * g.x(), -cam.fy * iz * g.y(),
-                    (cam.fx * p.x() * g.x() - cam.fy * p.y() * g.y()) * iz * iz);
-      lbs_vjp_vertex(m, v, cam.R.transpose() * gp, *slot_bar);
+    // d/du_v of weight |mean - target|^2 / nc is g = 2 weight r / (nc n_b); in camera space
+    // the pinhole adjoint is iz (fx g0, -fy g1, fx a g0 - fy b g1).
+    const double s = 2.0 * weight * inv_n / static_cast<double>(nc);
+    const double G0 = cam.fx * s * r.x(), G1 = cam.fy * s * r.y();
+    for (std::size_t e = 0; e < n; ++e) {
+      const Vec3& pr = ws.projected[e];
+      const Vec3 gp = pr.z() * Vec3(G0, -G1, G0 * pr.x() - G1 * pr.y());
+      const int v = cl.vertices[e];
+      for (int k = ib[v]; k < ib[v + 1]; ++k) {
+        double* M = ws.slot_bar_camera[slot[k]].data();  // column-major 3x4 += gp q^T
+        const double* qk = q[k].data();
+        for (int c = 0; c < 4; ++c) {
+          M[3 * c] += gp.x() * qk[c];
+          M[3 * c + 1] += gp.y() * qk[c];
+          M[3 * c + 2] += gp.z() * qk[c];
+        }
+      }
     }
   }
-  return loss / nb;
+  if (slot_bar)
+    for (std::size_t sidx = 0; sidx < ws.slot_bar_camera.size(); ++sidx)
+      (*slot_bar)[sidx].noalias() += R.transpose() * ws.slot_bar_camera[sidx];
+  return loss / static_cast<double>(nc);
 }
 
 std::vector<Vec2> bc_residuals(const Articulation& m, const ChainState& st, const FitView& view) {

@@ -36,10 +36,17 @@ inline Vec2 project_point(const Camera& c, const Vec3& x,
   return u;
 }
 
-//! L_BC of one view. When slot_bar is given, adds weight * dL_BC/dS to it.
-//! Uses state.y when it holds the posed vertices, else poses the cluster vertices here.
+//! Scratch of bc_loss, kept by a caller that evaluates it every step.
+struct BcWorkspace {
+  std::vector<Vec3> projected;  //!< per cluster vertex (x/z', y/z', 1/z'), z' = -z
+  std::vector<Mat34> slot_bar_camera;
+};
+
+//! L_BC of one view; the one implementation the fit objective and the tests use. When
+//! slot_bar is given, adds weight * dL_BC/dS to it. Uses state.y when it holds the posed
+//! vertices, else poses the cluster vertices here.
 double bc_loss(const Articulation& model, const ChainState& state, const FitView& view,
-               double weight, std::vector<Mat34>* slot_bar);
+               double weight, std::vector<Mat34>* slot_bar, BcWorkspace* workspace = nullptr);
 
 //! Bone residuals u_b - u*_b of one view (one per cluster), for reports.
 std::vector<Vec2> bc_residuals(const Articulation& model, const ChainState& state,

@@ -26,16 +26,6 @@ FitObjective::FitObjective(const Articulation& model, std::vector<FitView> views
           throw InvalidInput("view " + std::to_string(c) + ": vertex " + std::to_string(v) +
                              " out of range");
     }
-  for (const FitView& v : views_) {
-    FlatView f;
-    f.cluster_begin.push_back(0);
-    for (const BoneCluster& cl : v.clusters) {
-      f.vertex.insert(f.vertex.end(), cl.vertices.begin(), cl.vertices.end());
-      f.cluster_begin.push_back(static_cast<int>(f.vertex.size()));
-      f.target.push_back(cl.target);
-    }
-    flat_.push_back(std::move(f));
-  }
   culling_ = sdf_ && std::isfinite(sdf_->lipschitz());
   for (const Vec4& q : model.influence_q()) q_norm_.push_back(q.norm());
 }
@@ -93,60 +83,7 @@ SdfLossValue FitObjective::sdf_term(std::vector<Mat34>* slot_bar) {
 }
 
 double FitObjective::bc_term(std::size_t c, double weight, std::vector<Mat34>* slot_bar) {
-  const FlatView& f = flat_[c];
-  const Camera& cam = views_[c].camera;
-  const std::size_t nc = f.target.size();
-  if (nc == 0) return 0.0;
-  projected_.resize(f.vertex.size());
-  const bool posed = !state_.y.empty();
-  const Mat3 R = cam.R;
-  const Vec3 t = cam.t;
-  double loss = 0.0;
-  if (slot_bar) slot_bar_camera_.assign(state_.slot.size(), Mat34::Zero());
-  const int* slot = model_.influence_slot().data();
-  const Vec4* q = model_.influence_q().data();
-  const int* ib = model_.influence_begin().data();
-  for (std::size_t b = 0; b < nc; ++b) {
-    const int e0 = f.cluster_begin[b], e1 = f.cluster_begin[b + 1];
-    double sa = 0.0, sb = 0.0;
-    for (int e = e0; e < e1; ++e) {
-      const int v = f.vertex[e];
-      const Vec3 y = posed ? state_.y[v] : posed_vertex(model_, state_, v);
-      const Vec3 p = R * y + t;
-      const double iz = -1.0 / p.z();
-      const double a = p.x() * iz, bb = p.y() * iz;
-      projected_[e] = Vec3(a, bb, iz);
-      sa += a;
-      sb += bb;
-    }
-    const double inv_n = 1.0 / (e1 - e0);
-    const Vec2 r(cam.cx + cam.fx * sa * inv_n - f.target[b].x(),
-                 cam.cy - cam.fy * sb * inv_n - f.target[b].y());
-    loss += r.squaredNorm();
-    if (!slot_bar) continue;
-    // d/du_v of weight |mean - target|^2 / nc is g = 2 weight r / (nc n_b); in camera space
-    // the pinhole adjoint is iz (fx g0, -fy g1, fx a g0 - fy b g1).
-    const double s = 2.0 * weight * inv_n / static_cast<double>(nc);
-    const double G0 = cam.fx * s * r.x(), G1 = cam.fy * s * r.y();
-    for (int e = e0; e < e1; ++e) {
-      const Vec3& pr = projected_[e];
-      const Vec3 gp = pr.z() * Vec3(G0, -G1, G0 * pr.x() - G1 * pr.y());
-      const int v = f.vertex[e];
-      for (int k = ib[v]; k < ib[v + 1]; ++k) {
-        double* M = slot_bar_camera_[slot[k]].data();  // column-major 3x4 += gp q^T
-        const double* qk = q[k].data();
-        for (int c = 0; c < 4; ++c) {
-          M[3 * c] += gp.x() * qk[c];
-          M[3 * c + 1] += gp.y() * qk[c];
-          M[3 * c + 2] += gp.z() * qk[c];
-        }
-      }
-    }
-  }
-  if (slot_bar)
-    for (std::size_t sidx = 0; sidx < slot_bar_camera_.size(); ++sidx)
-      (*slot_bar)[sidx].noalias() += R.transpose() * slot_bar_camera_[sidx];
-  return loss / static_cast<double>(nc);
+  return bc_loss(model_, state_, views_[c], weight, slot_bar, &bc_workspace_);
 }
 
 void FitObjective::set_active_views(const std::vector<bool>& active) {

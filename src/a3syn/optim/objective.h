@@ -51,19 +51,12 @@ class FitObjective {
   std::vector<bool> active_;
   const SdfField* sdf_;
   LossOptions options_;
-  // Flattened clusters per view for the step: vertices concatenated, cluster offsets.
-  struct FlatView {
-    std::vector<int> vertex;
-    std::vector<int> cluster_begin;  //!< #clusters + 1
-    std::vector<Vec2> target;
-  };
   //! L_BC of view c; with slot_bar, adds weight * gradient.
   double bc_term(std::size_t c, double weight, std::vector<Mat34>* slot_bar);
 
-  std::vector<FlatView> flat_;
   ChainState state_;
-  std::vector<Mat34> slot_bar_, slot_bar_camera_;
-  std::vector<Vec3> projected_;  //!< per cluster vertex: (x/z', y/z', 1/z') with z' = -z
+  std::vector<Mat34> slot_bar_;
+  BcWorkspace bc_workspace_;
   std::vector<double> psi_;
 
   //! L_SDF with the Lipschitz bound of the field: against a reference (slot matrices and

@@ -1,5 +1,6 @@
 add_library(a3syn_rig
   pose.cpp
+  rotation_gradient.cpp
   forward_kinematics.cpp
   lbs.cpp
   clip_sampling.cpp

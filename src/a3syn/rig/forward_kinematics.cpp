@@ -3,6 +3,7 @@
 #include <string>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/rig/rotation_gradient.h"
 
 namespace a3syn {
 
@@ -33,22 +34,109 @@ std::vector<int> topological_order(const RiggedAsset& asset) {
   return order;
 }
 
+KinematicTree kinematic_tree(const RiggedAsset& asset, const RigState& state) {
+  const std::size_t n = asset.nodes.size();
+  if (state.locals.size() != n)
+    throw InvalidInput("rig state has " + std::to_string(state.locals.size()) +
+                       " local transforms for " + std::to_string(n) + " nodes");
+  KinematicTree k;
+  k.order = topological_order(asset);
+  k.parent.resize(n);
+  k.left.resize(n);
+  k.right.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    k.parent[i] = asset.nodes[i].parent;
+    const LocalTransform& l = state.locals[i];
+    if (l.use_matrix) {
+      k.left[i] = l.matrix.topRows<3>();
+      k.right[i].setIdentity();
+    } else {
+      k.left[i].leftCols<3>() = l.rotation.normalized().toRotationMatrix();
+      k.left[i].col(3) = l.translation;
+      k.right[i] = l.scale.asDiagonal();
+    }
+  }
+  return k;
+}
+
+namespace {
+
+inline int index_of(std::span<const int> index, int i) {
+  return index.empty() ? -1 : index[i];
+}
+
+}  // namespace
+
+void forward_kinematics(const KinematicTree& k, const NodeArticulation& art,
+                        std::vector<Mat34>& local, std::vector<Mat34>& world) {
+  const std::size_t n = k.node_count();
+  local.resize(n);
+  world.resize(n);
+  for (int i : k.order) {
+    const Mat34& left = k.left[i];
+    Mat34& L = local[i];
+    const int r = index_of(art.rotation_index, i);
+    if (r >= 0 && art.rotations[r].squaredNorm() > 0.0)
+      L.leftCols<3>().noalias() =
+          left.leftCols<3>() * rotation_from_axis_angle(art.rotations[r]) * k.right[i];
+    else
+      L.leftCols<3>().noalias() = left.leftCols<3>() * k.right[i];
+    L.col(3) = left.col(3);
+    const int d = index_of(art.translation_index, i);
+    if (d >= 0) L.col(3) += art.translations[d];
+    const int par = k.parent[i];
+    world[i] = par >= 0 ? affine_mul(world[par], L) : L;
+  }
+}
+
+void forward_kinematics_vjp(const KinematicTree& k, const NodeArticulation& art,
+                            const std::vector<Mat34>& local, const std::vector<Mat34>& world,
+                            std::vector<Mat34>& world_bar, std::span<double> rotation_bar,
+                            std::span<double> translation_bar) {
+  // Children before parents: W_i = W_p L_i.
+  for (auto it = k.order.rbegin(); it != k.order.rend(); ++it) {
+    const int i = *it;
+    const Mat34& Wbar = world_bar[i];
+    const int par = k.parent[i];
+    const int r = index_of(art.rotation_index, i);
+    const int d = index_of(art.translation_index, i);
+    if (r >= 0) {
+      // L_lin = M E(a) S: dE = M^T Lbar_lin S^T, Lbar_lin = Wp_lin^T Wbar_lin.
+      const Mat3 Lbar = par >= 0 ? Mat3(world[par].leftCols<3>().transpose() * Wbar.leftCols<3>())
+                                 : Mat3(Wbar.leftCols<3>());
+      const Mat3 Ebar = k.left[i].leftCols<3>().transpose() * Lbar * k.right[i].transpose();
+      Eigen::Map<Vec3>(rotation_bar.data() + 3 * r) += rotation_vjp(art.rotations[r], Ebar);
+    }
+    if (d >= 0) {
+      // L_t = t + d: dbar = Wp_lin^T Wbar_t.
+      const Vec3 tbar = par >= 0 ? Vec3(world[par].leftCols<3>().transpose() * Wbar.col(3))
+                                 : Vec3(Wbar.col(3));
+      Eigen::Map<Vec3>(translation_bar.data() + 3 * d) += tbar;
+    }
+    if (par >= 0) affine_mul_vjp_left(Wbar, local[i], world_bar[par]);
+  }
+}
+
 std::vector<Mat4> forward_kinematics(const RiggedAsset& asset, const std::vector<int>& order,
                                      const RigState& state, const std::vector<Vec3>& rotations) {
-  std::vector<Mat4> world(asset.nodes.size(), Mat4::Identity());
   if (!rotations.empty() && rotations.size() != asset.nodes.size())
     throw InvalidInput("pose has " + std::to_string(rotations.size()) + " rotations for " +
                        std::to_string(asset.nodes.size()) + " nodes");
-  if (state.locals.size() != asset.nodes.size())
-    throw InvalidInput("rig state has " + std::to_string(state.locals.size()) + " local transforms for " +
-                       std::to_string(asset.nodes.size()) + " nodes");
-  for (int i : order) {
-    const Vec3 a = rotations.empty() ? Vec3::Zero() : rotations[i];
-    const Mat4 L = local_matrix(state.locals[i], a);
-    const int p = asset.nodes[i].parent;
-    world[i] = p >= 0 ? Mat4(world[p] * L) : L;
+  KinematicTree k = kinematic_tree(asset, state);
+  k.order = order;
+  std::vector<int> index;
+  if (!rotations.empty()) {
+    index.resize(rotations.size());
+    for (std::size_t i = 0; i < index.size(); ++i) index[i] = static_cast<int>(i);
   }
-  return world;
+  NodeArticulation art;
+  art.rotation_index = index;
+  art.rotations = rotations;
+  std::vector<Mat34> local, world;
+  forward_kinematics(k, art, local, world);
+  std::vector<Mat4> out(world.size(), Mat4::Identity());
+  for (std::size_t i = 0; i < world.size(); ++i) out[i].topRows<3>() = world[i];
+  return out;
 }
 
 }  // namespace a3syn

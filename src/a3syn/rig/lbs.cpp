@@ -130,6 +130,53 @@ std::vector<Vec3> morphed_positions(const RiggedAsset& asset, const SkinningData
   return out;
 }
 
+SkinInfluences skin_influences(const SkinningData& data, const std::vector<Vec3>& positions) {
+  const std::size_t nv = data.vertex_count();
+  if (positions.size() != nv)
+    throw InvalidInput("skinning: " + std::to_string(positions.size()) + " positions for " +
+                       std::to_string(nv) + " vertices");
+  const int K = data.influences;
+  SkinInfluences in;
+  in.positions = positions;
+  in.begin.assign(nv + 1, 0);
+  for (std::size_t v = 0; v < nv; ++v) {
+    const Vec4 p(positions[v].x(), positions[v].y(), positions[v].z(), 1.0);
+    for (int k = 0; k < K; ++k) {
+      const int s = data.slot[v * K + k];
+      const double w = data.weight[v * K + k];
+      if (s < 0 || !(w > 0.0)) continue;
+      in.slot.push_back(s);
+      in.q.push_back(w * p);
+    }
+    in.begin[v + 1] = static_cast<int>(in.slot.size());
+  }
+  return in;
+}
+
+void lbs(const SkinInfluences& in, const std::vector<Mat34>& slots, std::vector<Vec3>& out) {
+  const std::size_t nv = in.vertex_count();
+  out.resize(nv);
+  for (std::size_t v = 0; v < nv; ++v) out[v] = lbs_vertex(in, slots.data(), static_cast<int>(v));
+}
+
+void slot_matrices(const SkinningData& data, const std::vector<Mat34>& world, const Mat34* G,
+                   std::vector<Mat34>& slots) {
+  const auto& sn = data.slot_node;
+  const auto& ib = data.slot_inverse_bind;
+  slots.resize(sn.size());
+  for (std::size_t s = 0; s < sn.size(); ++s)
+    slots[s].noalias() = (G ? affine_mul(*G, world[sn[s]]) : world[sn[s]]) * ib[s];
+}
+
+void slot_matrices_vjp(const SkinningData& data, const std::vector<Mat34>& slot_bar,
+                       std::vector<Mat34>& world_bar) {
+  // S_s = W_n * IB_s with W's top three rows (IB a full 4x4): W_bar_n += S_bar_s * IB_s^T.
+  const auto& sn = data.slot_node;
+  const auto& ib = data.slot_inverse_bind;
+  for (std::size_t s = 0; s < sn.size(); ++s)
+    world_bar[sn[s]].noalias() += slot_bar[s] * ib[s].transpose();
+}
+
 std::vector<Mat4> slot_matrices(const SkinningData& data, const std::vector<Mat4>& world) {
   std::vector<Mat4> m(data.slot_node.size());
   for (std::size_t s = 0; s < m.size(); ++s) m[s] = world[data.slot_node[s]] * data.slot_inverse_bind[s];
@@ -138,54 +185,42 @@ std::vector<Mat4> slot_matrices(const SkinningData& data, const std::vector<Mat4
 
 void lbs(const SkinningData& data, const std::vector<Mat4>& slots, const std::vector<Vec3>& positions,
          std::vector<Vec3>& out) {
-  const std::size_t nv = positions.size();
-  const int K = data.influences;
-  out.resize(nv);
-  // Row-major 3x4 copies of the slot matrices and plain loops over raw doubles: a third
-  // faster than blending Eigen 3x4 blocks (bench/skinning_bench.cpp, BM_LbsShibaInu).
-  std::vector<double> m(slots.size() * 12);
-  for (std::size_t s = 0; s < slots.size(); ++s)
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 4; ++c) m[s * 12 + r * 4 + c] = slots[s](r, c);
-  const int* slot = data.slot.data();
-  const double* weight = data.weight.data();
-  for (std::size_t v = 0; v < nv; ++v) {
-    const int* sv = slot + v * K;
-    const double* wv = weight + v * K;
-    const Vec3& p = positions[v];
-    if (sv[0] < 0) {
-      out[v] = p;
-      continue;
-    }
-    // Influences are packed: the first slot of -1 ends the row.
-    double B[12];
-    const double* M0 = &m[static_cast<std::size_t>(sv[0]) * 12];
-    for (int i = 0; i < 12; ++i) B[i] = wv[0] * M0[i];
-    for (int k = 1; k < K && sv[k] >= 0; ++k) {
-      const double* M = &m[static_cast<std::size_t>(sv[k]) * 12];
-      const double w = wv[k];
-      for (int i = 0; i < 12; ++i) B[i] += w * M[i];
-    }
-    const double x = p.x(), y = p.y(), z = p.z();
-    out[v] = Vec3(B[0] * x + B[1] * y + B[2] * z + B[3], B[4] * x + B[5] * y + B[6] * z + B[7],
-                  B[8] * x + B[9] * y + B[10] * z + B[11]);
-  }
+  std::vector<Mat34> s(slots.size());
+  for (std::size_t i = 0; i < slots.size(); ++i) s[i] = slots[i].topRows<3>();
+  lbs(skin_influences(data, positions), s, out);
 }
 
 std::vector<Vec3> skin_asset(const RiggedAsset& asset, const SkinningData& data,
                              const std::vector<int>& order, const RigState& state, const Pose& pose) {
-  const std::vector<Mat4> world = forward_kinematics(asset, order, state, pose.rotations);
-  std::vector<Vec3> out;
-  // Without morph targets the bind positions are skinned in place of a copy of them.
+  if (!pose.rotations.empty() && pose.rotations.size() != asset.nodes.size())
+    throw InvalidInput("pose has " + std::to_string(pose.rotations.size()) + " rotations for " +
+                       std::to_string(asset.nodes.size()) + " nodes");
+  KinematicTree tree = kinematic_tree(asset, state);
+  tree.order = order;
+  std::vector<int> index;
+  if (!pose.rotations.empty()) {
+    index.resize(pose.rotations.size());
+    for (std::size_t i = 0; i < index.size(); ++i) index[i] = static_cast<int>(i);
+  }
+  NodeArticulation art;
+  art.rotation_index = index;
+  art.rotations = pose.rotations;
+  std::vector<Mat34> local, world, slots;
+  forward_kinematics(tree, art, local, world);
+  const Mat4 G4 = pose.global.matrix();
+  const bool placed = !G4.isIdentity(0.0);
+  const Mat34 G = G4.topRows<3>();
+  slot_matrices(data, world, placed ? &G : nullptr, slots);
   const bool morphs = std::any_of(data.instances.begin(), data.instances.end(),
                                   [](const SkinningData::Instance& i) { return !i.morph_deltas.empty(); });
-  if (morphs)
-    lbs(data, slot_matrices(data, world), morphed_positions(asset, data, state), out);
-  else
-    lbs(data, slot_matrices(data, world), data.bind_positions, out);
-  const Mat4 G = pose.global.matrix();
-  if (!G.isIdentity(0.0))
-    for (Vec3& v : out) v = G.topLeftCorner<3, 3>() * v + G.topRightCorner<3, 1>();
+  const SkinInfluences in =
+      skin_influences(data, morphs ? morphed_positions(asset, data, state) : data.bind_positions);
+  std::vector<Vec3> out;
+  lbs(in, slots, out);
+  // Vertices without influence keep their bind position, which the placement still moves.
+  if (placed)
+    for (std::size_t v = 0; v < out.size(); ++v)
+      if (in.begin[v] == in.begin[v + 1]) out[v] = G.leftCols<3>() * out[v] + G.col(3);
   return out;
 }
 

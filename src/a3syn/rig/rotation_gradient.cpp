@@ -1,4 +1,4 @@
-#include "a3syn/optim/rotation_gradient.h"
+#include "a3syn/rig/rotation_gradient.h"
 
 namespace a3syn {
 
