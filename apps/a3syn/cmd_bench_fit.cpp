@@ -13,12 +13,14 @@
 #include <nlohmann/json.hpp>
 
 #include "a3syn/examples/example_quadruped.h"
+#include "a3syn/asset/gltf_writer.h"
 #include "a3syn/asset/load.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
 #include "a3syn/bench/recovery.h"
 #include "a3syn/bench/step_benchmark.h"
 #include "commands.h"
+#include "dof_flags.h"
 
 namespace a3syn::cli {
 
@@ -35,6 +37,7 @@ struct SpeedArgs {
   int iterations = 1000;
   double visible_fraction = 0.5;
   int sdf_resolution = 64;
+  DegreesOfFreedomOptions dof;
 };
 
 // "example" = the built-in procedural quadruped.
@@ -45,13 +48,14 @@ RiggedAsset load_object(const std::string& path) {
 void run_speed(const SpeedArgs& a) {
   if (a.iterations < 1) throw InvalidInput("--iterations must be at least 1");
   const RiggedAsset asset = load_object(a.object);
-  StepBenchmark bench(asset, a.visible_fraction, a.sdf_resolution);
+  StepBenchmark bench(asset, a.visible_fraction, a.sdf_resolution, a.dof);
   const bool quiet = common_flags().quiet;
   if (!quiet)
     std::printf(
-        "object %s: %d vertices, %d bones, %d visible vertices in %d bone clusters, %d below the "
-        "floor, SDF %d^3\n",
-        a.object.c_str(), bench.vertex_count(), bench.bone_count(), bench.visible_count(),
+        "object %s: %d vertices, %d bones (%d translated), %d visible vertices in %d bone "
+        "clusters, %d below the floor, SDF %d^3\n",
+        a.object.c_str(), bench.vertex_count(), bench.bone_count(), bench.translated_count(),
+        bench.visible_count(),
         bench.cluster_count(), bench.penetrating(), a.sdf_resolution);
   for (int i = 0; i < std::min(a.iterations, 20); ++i) bench.step();  // warm caches
   // Ten batches; the machine is shared, so the best batch is the step's cost and the median
@@ -97,17 +101,20 @@ struct RecoveryArgs {
   double std_factor = 1.0;
   double keep_ratio = -1.0;
   int min_vertices = -1;
-  bool full_clip = false;
+  bool rotations_only = false;
+  DegreesOfFreedomOptions dof;
+  double lambda_tp = -1.0, lambda_seam = -1.0;
   int stage1 = 200, stage2 = 100;
   std::string json;
   std::string write_targets;
+  std::string write_posed;
 };
 
 void run_recovery_report(const RecoveryArgs& a) {
   nlohmann::json report = nlohmann::json::array();
-  std::printf("%-16s %6s %6s %6s %8s %8s %8s %8s %8s %8s  %s\n", "asset", "bones", "moved", "vis0",
-              "floor%", "init%", "1view%", "final%", "leaf_deg", "leaf_tgt",
-              "view L_BC at stage-2 start (kept?)");
+  std::printf("%-16s %6s %6s %5s %6s %8s %8s %8s %8s %8s %8s %8s  %s\n", "asset", "bones", "moved",
+              "dofT", "vis0", "floor%", "init%", "1view%", "final%", "seam%", "leaf_deg",
+              "leaf_tgt", "view L_BC at stage-2 start (kept?)");
   for (const std::string& path : a.objects) {
     const RiggedAsset asset = load_object(path);
     RecoveryOptions o;
@@ -118,7 +125,11 @@ void run_recovery_report(const RecoveryArgs& a) {
     o.outlier_fraction = a.outliers;
     o.mirrored_view = a.mirrored;
     if (a.no_rp) o.fit.loss.lambda_rp = 0.0;
-    o.rotations_only = !a.full_clip;
+    o.rotations_only = a.rotations_only;
+    o.dof = a.dof;
+    if (a.rotations_only) o.dof.translate = false;
+    if (a.lambda_tp >= 0.0) o.fit.loss.lambda_tp = a.lambda_tp;
+    if (a.lambda_seam >= 0.0) o.fit.loss.lambda_seam = a.lambda_seam;
     o.correspondence.filter_passes = a.passes;
     if (a.mean_center) o.correspondence.center = FilterCenter::mean;
     if (a.median_scale) o.correspondence.scale = FilterScale::median;
@@ -139,6 +150,14 @@ void run_recovery_report(const RecoveryArgs& a) {
                        {"rotation", {T.rotation.x(), T.rotation.y(), T.rotation.z()}},
                        {"log_scale", T.log_scale}});
     }
+    if (!a.write_posed.empty()) {
+      // The fitted pose (the last object's when several are given), for `a3syn render`.
+      const Articulation m(asset, rest_state(asset), degrees_of_freedom(asset, o.dof));
+      GltfWriteOptions w;
+      w.global = r.stage2.parameters.T.matrix();
+      w.write_animations = false;
+      write_gltf(fitted_asset(asset, m, r.stage2.parameters), a.write_posed, w);
+    }
     const double leaf = r.mean_leaf_angle_deg, leaf_target = r.mean_leaf_target_angle_deg;
     std::string views;
     for (std::size_t c = 0; c < r.view_loss.size(); ++c) {
@@ -147,10 +166,11 @@ void run_recovery_report(const RecoveryArgs& a) {
       views += buf;
     }
     const std::string name = std::filesystem::path(path).stem().string();
-    std::printf("%-16s %6zu %6d %6d %8.3f %8.3f %8.3f %8.3f %8.2f %8.2f %s%s\n", name.c_str(),
-                r.final_angle_deg.size(), r.translated_bones, r.visible_vertices,
-                100 * r.oracle_error, 100 * r.initial_error, 100 * r.stage1_error,
-                100 * r.final_error, leaf, leaf_target, views.c_str(),
+    std::printf("%-16s %6zu %6d %5d %6d %8.3f %8.3f %8.3f %8.3f %8.3f %8.2f %8.2f %s%s\n",
+                name.c_str(), r.final_angle_deg.size(), r.translated_bones, r.translation_dofs,
+                r.visible_vertices, 100 * r.oracle_error, 100 * r.initial_error,
+                100 * r.stage1_error, 100 * r.final_error, 100 * r.seam_gap, leaf, leaf_target,
+                views.c_str(),
                 r.stage2.diverged ? "  DIVERGED" : "");
     std::fflush(stdout);
     report.push_back({{"asset", name},
@@ -159,6 +179,10 @@ void run_recovery_report(const RecoveryArgs& a) {
                       {"initial_error", r.initial_error},
                       {"representable_floor_error", r.oracle_error},
                       {"translated_bones", r.translated_bones},
+                      {"translation_dofs", r.translation_dofs},
+                      {"counted_joints", r.counted_joints},
+                      {"max_seam_gap", r.seam_gap},
+                      {"representable_floor_seam_gap", r.oracle_seam_gap},
                       {"single_view_error", r.stage1_error},
                       {"final_error", r.final_error},
                       {"mean_leaf_angle_deg", leaf},
@@ -188,6 +212,7 @@ void register_bench_speed_fit(CLI::App& speed) {
       ->capture_default_str();
   cmd->add_option("--sdf-resolution", args->sdf_resolution, "SDF grid size per axis")
       ->capture_default_str();
+  add_dof_flags(cmd, args->dof);
   cmd->callback([args] { run_speed(*args); });
 
   // `a3syn bench fit` beside `a3syn bench speed`.
@@ -210,9 +235,12 @@ void register_bench_speed_fit(CLI::App& speed) {
   rcmd->add_option("--mirror-view", rec->mirrored, "mirror this view's targets head-to-tail");
   rcmd->add_option("--stage1-steps", rec->stage1, "single-view steps")->capture_default_str();
   rcmd->add_option("--stage2-steps", rec->stage2, "multi-view steps")->capture_default_str();
-  rcmd->add_flag(
-      "--full-clip", rec->full_clip,
-      "keep the clip's joint translations and scales in the target (not expressible by A)");
+  rcmd->add_flag("--rotations-only", rec->rotations_only,
+                 "target: the clip's joint rotations only (rest translations and scales); fit: "
+                 "rotations only (the behaviour before bone translations)");
+  add_dof_flags(rcmd, rec->dof);
+  rcmd->add_option("--lambda-tp", rec->lambda_tp, "weight of the bone-translation penalty");
+  rcmd->add_option("--lambda-seam", rec->lambda_seam, "weight of the seam term");
   rcmd->add_option("--filter-passes", rec->passes, "standard-deviation filter passes")
       ->capture_default_str();
   rcmd->add_flag("--mean-center", rec->mean_center,
@@ -229,6 +257,8 @@ void register_bench_speed_fit(CLI::App& speed) {
   rcmd->add_option("--json", rec->json, "write the numbers to this file");
   rcmd->add_option("--write-targets", rec->write_targets,
                    "write TARGETS.json and PLACEMENT.json of the case into this folder");
+  rcmd->add_option("--write-posed", rec->write_posed,
+                   "write the fitted pose as a GLB (render it with `a3syn render`)");
   rcmd->callback([rec] { run_recovery_report(*rec); });
 }
 

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "a3syn/asset/load.h"
+#include "a3syn/rig/degrees_of_freedom.h"
 #include "a3syn/rig/rig_checks.h"
 #include "a3syn/core/errors.h"
 #include "cli_util.h"
@@ -18,14 +19,18 @@ void register_check(CLI::App& app) {
   cmd->callback([] {
     const RiggedAsset a = load_asset(path);
     const std::vector<CheckResult> results = check_rig(a);
+    std::vector<std::string> dof;
+    if (!any_failed(results)) dof = describe(a, degrees_of_freedom(a));
     if (json) {
       nlohmann::json j = to_json(results);
       j["file"] = path.string();
+      j["degrees_of_freedom"] = dof;
       std::cout << j.dump(1) << "\n";
     } else {
       std::cout << path.string() << "\n";
       for (const CheckResult& r : results)
         std::cout << "  " << to_string(r.status) << "  " << r.name << ": " << r.message << "\n";
+      for (const std::string& line : dof) std::cout << "  DOF   " << line << "\n";
     }
     if (any_failed(results)) {
       int fails = 0;

@@ -19,6 +19,7 @@
 #include "a3syn/scene/scene_mesh.h"
 #include "a3syn/scene/sdf_io.h"
 #include "commands.h"
+#include "dof_flags.h"
 
 namespace a3syn::cli {
 
@@ -44,6 +45,7 @@ struct FitArgs {
   double epsilon = 1000.0, tau = 0.5;
   int filter_passes = 2;
   bool no_view_filter = false;
+  DegreesOfFreedomOptions dof;
 };
 
 void run_fit(const FitArgs& a) {
@@ -52,7 +54,7 @@ void run_fit(const FitArgs& a) {
   const RiggedAsset asset = a.object == "example" ? make_example_quadruped() : load_asset(a.object);
   if (asset.skins.empty())
     throw UnusableRig(a.object + ": the asset has no skin, nothing to articulate");
-  const Articulation model(asset, rest_state(asset));
+  const Articulation model(asset, rest_state(asset), degrees_of_freedom(asset, a.dof));
   const FitParameters initial = parse_placement(read_json_file(a.initial), model, a.initial);
   const std::vector<TargetView> targets =
       parse_targets(read_json_file(a.targets), model, a.targets);
@@ -122,9 +124,14 @@ void run_fit(const FitArgs& a) {
     if (!r.view_note.empty()) std::printf("%s\n", r.view_note.c_str());
     const int every = verbose > 0 ? 1 : std::max(1, o.steps / 10);
     for (const StepRecord& s : r.log)
-      if (s.step % every == 0 || s.step == r.log.back().step)
-        std::printf("step %4d  total %.6g  bc %.6g  rp %.6g  sdf %.6g\n", s.step, s.terms.total,
-                    s.terms.bc, s.terms.rp, s.terms.sdf);
+      if (s.step % every == 0 || s.step == r.log.back().step) {
+        char extra[96] = "";
+        if (model.translated_count() > 0)
+          std::snprintf(extra, sizeof extra, "  tp %.6g  seam gap %.3f%%", s.terms.tp,
+                        100 * s.terms.seam_gap);
+        std::printf("step %4d  total %.6g  bc %.6g  rp %.6g  sdf %.6g%s\n", s.step,
+                    s.terms.total, s.terms.bc, s.terms.rp, s.terms.sdf, extra);
+      }
   }
   nlohmann::json out = fit_result_to_json(r, model);
   out["object"] = a.object;
@@ -181,6 +188,7 @@ void register_fit(CLI::App& app) {
   cmd->add_option("--filter-passes", a->filter_passes,
                   "passes of the one-standard-deviation filter")
       ->capture_default_str();
+  add_dof_flags(cmd, a->dof);
   cmd->callback([a] { run_fit(*a); });
 }
 

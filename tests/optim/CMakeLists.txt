@@ -1,5 +1,5 @@
 a3syn_add_test(a3syn_optim_tests
-  SOURCES gradient_test.cpp fit_test.cpp asset_fit_test.cpp
+  SOURCES gradient_test.cpp fit_test.cpp asset_fit_test.cpp translation_test.cpp
   LIBS a3syn_optim a3syn_asset a3syn_examples a3syn_bench_harness)
 
 # End-to-end runs of the a3syn binary (fit, bench speed fit).

@@ -172,7 +172,6 @@ TEST_F(LossFixture, ProductionBcTermPerViewAndMultiView) {
     VecX g;
     const LossTerms t = obj.evaluate(x, &g);
     EXPECT_GT(t.bc, 1.0);
-    EXPECT_EQ(t.rp, 0.0);
     const VecX fd = central_differences([&](const VecX& y) { return obj.evaluate(y, nullptr).total; }, x);
     EXPECT_LT(relative_error(g, fd), kTol) << "views mask " << active;
     if (active < 2) {

@@ -13,10 +13,25 @@ namespace a3syn {
 
 namespace {
 
-double mean_joint_error(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+double mean_joint_error(const std::vector<Vec3>& a, const std::vector<Vec3>& b,
+                        const std::vector<int>& bones) {
   double s = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) s += (a[i] - b[i]).norm();
-  return a.empty() ? 0.0 : s / static_cast<double>(a.size());
+  for (int i : bones) s += (a[i] - b[i]).norm();
+  return bones.empty() ? 0.0 : s / static_cast<double>(bones.size());
+}
+
+// Bones whose own node carries skin weight (bones with none cannot be seen in any view).
+std::vector<int> weighted_bones(const Articulation& m) {
+  std::vector<bool> w(m.bone_count(), false);
+  const auto& in = m.influences();
+  for (std::size_t k = 0; k < in.slot.size(); ++k) {
+    const int b = m.node_bone()[m.slot_node()[in.slot[k]]];
+    if (b >= 0 && in.q[k][3] > 0.0) w[b] = true;
+  }
+  std::vector<int> out;
+  for (int b = 0; b < m.bone_count(); ++b)
+    if (w[b]) out.push_back(b);
+  return out;
 }
 
 double mean_over(const std::vector<int>& ids, const std::vector<double>& values) {
@@ -26,6 +41,27 @@ double mean_over(const std::vector<int>& ids, const std::vector<double>& values)
 }
 
 }  // namespace
+
+RiggedAsset fitted_asset(const RiggedAsset& asset, const Articulation& m, const FitParameters& p) {
+  RiggedAsset out = asset;
+  for (int b = 0; b < m.bone_count(); ++b) {
+    Node& n = out.nodes[m.bone_node()[b]];
+    const Mat3 E = rotation_from_axis_angle(p.A[b]);
+    if (n.has_matrix)
+      n.matrix.topLeftCorner<3, 3>() = n.matrix.topLeftCorner<3, 3>() * E;
+    else
+      n.rotation = (n.rotation.normalized() * Quat(E)).normalized();
+  }
+  for (int k = 0; k < m.translated_count() && k < static_cast<int>(p.D.size()); ++k) {
+    Node& n = out.nodes[m.bone_node()[m.translated_bone()[k]]];
+    const Vec3 d = m.translation_unit()[k] * p.D[k];
+    if (n.has_matrix)
+      n.matrix.topRightCorner<3, 1>() += d;
+    else
+      n.translation += d;
+  }
+  return out;
+}
 
 std::vector<int> leaf_bones(const Articulation& model) {
   std::vector<bool> has_child(model.bone_count(), false);
@@ -62,14 +98,15 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
       target_state.locals[n] = rest.locals[n];
       if (!rest.locals[n].use_matrix) target_state.locals[n].rotation = r;
     }
-  const Articulation model(asset, rest);
+  const DegreesOfFreedom dof = degrees_of_freedom(asset, o.dof);
+  const Articulation model(asset, rest, dof);
   const Articulation target_model(asset, target_state);
   const int B = model.bone_count();
   const auto& tris = model.skinning().triangles;
 
   // Native size of the rest pose; the target similarity scales it to about one metre.
   ChainState st;
-  chain_forward_matrices(model, rest_parameters(B, Similarity{}), st);
+  chain_forward_matrices(model, rest_parameters(model, Similarity{}), st);
   chain_forward_vertices(model, st);
   Vec3 lo = st.y[0], hi = st.y[0];
   for (const Vec3& y : st.y) {
@@ -87,6 +124,9 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
   RecoveryResult res;
   res.body_length = native * scale;
   res.bone_level = model.bone_level();
+  res.translation_dofs = model.translated_count();
+  const std::vector<int> counted = weighted_bones(model);
+  res.counted_joints = static_cast<int>(counted.size());
   // Target: clip state, no extra articulation, under target_T.
   ChainState tst;
   chain_forward_matrices(target_model, rest_parameters(B, target_T), tst);
@@ -121,7 +161,7 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
     FitView view;
     view.camera = orbit_camera(center, distance, ring0 + 360.0 * c / o.views, 25.0, o.image_size,
                                o.image_size, fov);
-    const std::vector<int> vis = visible_vertices(view.camera, tst.y, tris);
+    const std::vector<int> vis = visible_vertices(view.camera, tst.y, tris, o.visibility);
     if (c == 0) res.visible_vertices = static_cast<int>(vis.size());
     std::vector<VertexMatch> matches = exact_matches(view.camera, tst.y, vis);
     if (c == o.mirrored_view) {
@@ -141,18 +181,18 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
   }
 
   const FitParameters initial =
-      rest_parameters(B, Similarity::from_yaw(scale, yaw + o.yaw_error_deg, trans));
+      rest_parameters(model, Similarity::from_yaw(scale, yaw + o.yaw_error_deg, trans));
   auto joint_error = [&](const FitParameters& p) {
     ChainState s;
     chain_forward_matrices(model, p, s);
-    return mean_joint_error(bone_positions(model, s), target_joints) / res.body_length;
+    return mean_joint_error(bone_positions(model, s), target_joints, counted) / res.body_length;
   };
   res.initial_error = joint_error(initial);
   res.initial = initial;
   {
     // The clip's own rotations as articulation under the target similarity: what the
     // parameters can express at best (clips also move and scale joints, which A cannot).
-    FitParameters oracle = rest_parameters(B, target_T);
+    FitParameters oracle = rest_parameters(model, target_T);
     for (int b = 0; b < B; ++b) {
       const int n = model.bone_node()[b];
       const Quat rel = rest.locals[n].rotation.normalized().conjugate() *
@@ -160,7 +200,33 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
       const Eigen::AngleAxisd aa(rel);
       oracle.A[b] = aa.axis() * aa.angle();
     }
+    // The main root's clip translation is carried by the similarity (rig/degrees_of_freedom.h);
+    // translated bones outside its subtree do not move with it and take it back.
+    const std::vector<Mat4> rest_world =
+        forward_kinematics(asset, topological_order(asset), rest, {});
+    auto parent_linear = [&](int n) {
+      const int par = asset.nodes[n].parent;
+      return par >= 0 ? Mat3(rest_world[par].topLeftCorner<3, 3>()) : Mat3(Mat3::Identity());
+    };
+    Vec3 shift = Vec3::Zero();
+    const int main_root = dof.main_root;
+    if (o.dof.translate && o.dof.translate_bones.empty() && main_root >= 0) {
+      shift = parent_linear(main_root) * (target_state.locals[main_root].translation -
+                                          rest.locals[main_root].translation);
+      oracle.T.translation += scale * rotation_from_axis_angle(target_T.rotation) * shift;
+    }
+    for (int k = 0; k < model.translated_count(); ++k) {
+      const int n = model.bone_node()[model.translated_bone()[k]];
+      Vec3 d = target_state.locals[n].translation - rest.locals[n].translation;
+      bool under_main = false;
+      for (int q = n; q >= 0 && !under_main; q = asset.nodes[q].parent) under_main = q == main_root;
+      if (!under_main) d -= parent_linear(n).inverse() * shift;
+      oracle.D[k] = d / model.translation_unit()[k];
+    }
     res.oracle_error = joint_error(oracle);
+    ChainState os;
+    chain_forward_matrices(model, oracle, os);
+    res.oracle_seam_gap = seam_loss(model, os, 0.0, nullptr).max_gap;
     int moved = 0;
     for (int b = 0; b < B; ++b) {
       const int n = model.bone_node()[b];
@@ -181,6 +247,7 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
   res.view_loss = res.stage2.view_loss;
   res.view_kept = res.stage2.view_kept;
   res.final_error = joint_error(res.stage2.parameters);
+  res.seam_gap = res.stage2.terms.seam_gap;
   for (int b = 0; b < B; ++b)
     res.final_angle_deg.push_back(res.stage2.parameters.A[b].norm() * 180.0 / std::numbers::pi);
   const std::vector<int> leaves = leaf_bones(model);

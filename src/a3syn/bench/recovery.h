@@ -8,6 +8,7 @@
 
 #include "a3syn/optim/fit.h"
 #include "a3syn/optim/targets_io.h"
+#include "a3syn/render/layers.h"
 
 namespace a3syn {
 
@@ -15,8 +16,10 @@ struct RecoveryOptions {
   std::string clip;    //!< clip name; empty = the first clip
   double time = -1.0;  //!< clip time; < 0 = 40% of the clip
   //! Take only the clip's joint rotations (rest translations and scales), so the target is
-  //! exactly expressible by A and T; false keeps the clip's translations and scales too.
-  bool rotations_only = true;
+  //! exactly expressible by A and T; false (the default) is the full clip pose.
+  bool rotations_only = false;
+  //! Degrees of freedom of the fitted articulation (translations detected from the rig).
+  DegreesOfFreedomOptions dof;
   unsigned seed = 1;  //!< target similarity and camera ring offset
   double yaw_error_deg = 20.0;
   int views = 4;  //!< stage-2 views; stage 1 uses the first
@@ -26,17 +29,25 @@ struct RecoveryOptions {
   int mirrored_view = -1;         //!< this view's targets mirrored head-to-tail (-1 none)
   FitOptions fit;                 //!< steps are taken from the stage counts above
   BoneCorrespondenceOptions correspondence;
+  //! Which vertices get targets (render's definition). A one-pixel window lets vertices
+  //! behind a silhouette through: window 0 keeps only those the z-buffer shows.
+  VisibilityOptions visibility{0.01, 0};
   int image_size = 512;
 };
 
 struct RecoveryResult {
   double body_length = 0.0;    //!< largest extent of the rest-pose box, target scale
+  //! Joint errors are means over the bones that carry skin weight themselves.
   double stage1_error = 0.0;   //!< mean joint error / body length after stage 1 (one view)
   double final_error = 0.0;    //!< after stage 2
   double initial_error = 0.0;  //!< at the start
-  //! The clip's rotations as A under the target similarity: the floor of what A and T can
-  //! express (clips may also translate or scale joints).
+  //! The clip's rotations as A (and its translations as D for bones that have them) under the
+  //! target similarity: the floor of what the parameters can express (clips may also scale).
   double oracle_error = 0.0;
+  double oracle_seam_gap = 0.0;  //!< largest seam gap of that pose, body lengths
+  double seam_gap = 0.0;         //!< largest seam gap of the result, body lengths
+  int translation_dofs = 0;      //!< bones the fit may translate
+  int counted_joints = 0;        //!< bones in the joint error
   int translated_bones = 0;       //!< bones whose clip translation or scale differs from rest
   std::vector<double> view_loss;  //!< stage-2 L_BC per view at its start
   std::vector<bool> view_kept;
@@ -52,6 +63,11 @@ struct RecoveryResult {
   std::vector<TargetView> targets;  //!< the views' matches as a TARGETS.json would hold them
   FitParameters initial;            //!< the start (rest pose, yaw error)
 };
+
+//! The asset with a fit's articulation frozen into its nodes' rest transforms (rotation
+//! R exp([a]), translation t + unit * D), so writers and renderers show the fitted pose.
+RiggedAsset fitted_asset(const RiggedAsset& asset, const Articulation& model,
+                         const FitParameters& p);
 
 //! Bones without a bone child (#leaves, ascending).
 std::vector<int> leaf_bones(const Articulation& model);

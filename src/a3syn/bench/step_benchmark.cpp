@@ -9,15 +9,15 @@
 namespace a3syn {
 
 StepBenchmark::StepBenchmark(const RiggedAsset& asset, double visible_fraction,
-                             int sdf_resolution) {
+                             int sdf_resolution, const DegreesOfFreedomOptions& dof) {
   if (!(visible_fraction > 0.0 && visible_fraction <= 1.0))
     throw InvalidInput("visible fraction must be in (0, 1]");
-  model_ = std::make_unique<Articulation>(asset, rest_state(asset));
+  model_ = std::make_unique<Articulation>(asset, rest_state(asset), degrees_of_freedom(asset, dof));
   const int B = model_->bone_count();
   if (B == 0) throw InvalidInput(asset.source.string() + ": the asset has no skin joints to fit");
   // Rest pose scaled to about a metre.
   ChainState st;
-  chain_forward_matrices(*model_, rest_parameters(B, Similarity{}), st);
+  chain_forward_matrices(*model_, rest_parameters(*model_, Similarity{}), st);
   chain_forward_vertices(*model_, st);
   Vec3 lo = st.y[0], hi = st.y[0];
   for (const Vec3& y : st.y) {
@@ -29,8 +29,9 @@ StepBenchmark::StepBenchmark(const RiggedAsset& asset, double visible_fraction,
   // Targets: a perturbed pose's exact projections, so every term has a gradient.
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-0.2, 0.2);
-  FitParameters target = rest_parameters(B, T);
+  FitParameters target = rest_parameters(*model_, T);
   for (Vec3& a : target.A) a = Vec3(u(rng), u(rng), u(rng));
+  for (Vec3& d : target.D) d = 0.1 * Vec3(u(rng), u(rng), u(rng));
   chain_forward_matrices(*model_, target, st);
   chain_forward_vertices(*model_, st);
   lo = hi = st.y[0];
@@ -57,9 +58,9 @@ StepBenchmark::StepBenchmark(const RiggedAsset& asset, double visible_fraction,
   const Vec3 pad = Vec3::Constant(0.25 * (hi - lo).norm());
   sdf_ = std::make_unique<GridSdf>(plane, lo - pad, hi + pad, sdf_resolution);
   objective_ = std::make_unique<FitObjective>(*model_, std::vector<FitView>{view}, sdf_.get());
-  x_ = pack(rest_parameters(B, T));
+  x_ = pack(rest_parameters(*model_, T));
   grad_.resize(x_.size());
-  adam_ = std::make_unique<Adam>(static_cast<int>(x_.size()), parameter_groups(B));
+  adam_ = std::make_unique<Adam>(static_cast<int>(x_.size()), parameter_groups(*model_));
   std::vector<double> psi(st.y.size());
   sdf_->values(st.y, psi);
   for (double p : psi) penetrating_ += p < 0 ? 1 : 0;

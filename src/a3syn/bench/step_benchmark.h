@@ -12,13 +12,16 @@ namespace a3syn {
 class StepBenchmark {
  public:
   //! \param visible_fraction share of the vertices given targets (every k-th vertex)
-  StepBenchmark(const RiggedAsset& asset, double visible_fraction = 0.5, int sdf_resolution = 64);
+  //! \param dof degrees of freedom (default: the translations the rig's clips use)
+  StepBenchmark(const RiggedAsset& asset, double visible_fraction = 0.5, int sdf_resolution = 64,
+                const DegreesOfFreedomOptions& dof = {});
   //! One full step; returns the loss before the update.
   double step();
 
   int vertex_count() const { return static_cast<int>(model_->vertex_count()); }
   int visible_count() const { return visible_; }
   int bone_count() const { return model_->bone_count(); }
+  int translated_count() const { return model_->translated_count(); }
   int cluster_count() const { return clusters_; }
   int penetrating() const { return penetrating_; }
 

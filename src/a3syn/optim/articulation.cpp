@@ -1,5 +1,9 @@
 #include "a3syn/optim/articulation.h"
 
+#include <algorithm>
+#include <cmath>
+#include <map>
+
 #include "a3syn/core/errors.h"
 #include "a3syn/rig/rotation_gradient.h"
 #include "a3syn/rig/forward_kinematics.h"
@@ -40,12 +44,97 @@ Articulation::Articulation(const RiggedAsset& asset, const RigState& state)
   }
 }
 
+Articulation::Articulation(const RiggedAsset& asset, const RigState& state,
+                           const DegreesOfFreedom& dof)
+    : Articulation(asset, state) {
+  setup_translations(dof);
+}
+
+void Articulation::setup_translations(const DegreesOfFreedom& dof) {
+  const std::size_t n = node_count();
+  node_translation_.assign(n, -1);
+  for (int node : dof.translated_nodes())
+    if (node >= 0 && node < static_cast<int>(n) && node_bone_[node] >= 0)
+      translated_bone_.push_back(node_bone_[node]);
+  std::sort(translated_bone_.begin(), translated_bone_.end());
+  translated_bone_.erase(std::unique(translated_bone_.begin(), translated_bone_.end()),
+                         translated_bone_.end());
+  if (translated_bone_.empty()) return;
+  // Zero articulation: world matrices and the body length.
+  std::vector<Mat34> local, world, slots;
+  forward_kinematics(tree_, NodeArticulation{}, local, world);
+  slot_matrices(skinning_, world, nullptr, slots);
+  std::vector<Vec3> y;
+  lbs(influences_, slots, y);
+  if (!y.empty()) {
+    Vec3 lo = y[0], hi = y[0];
+    for (const Vec3& v : y) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+    if ((hi - lo).maxCoeff() > 0.0) body_length_ = (hi - lo).maxCoeff();
+  }
+  for (std::size_t m = 0; m < translated_bone_.size(); ++m) {
+    const int node = bone_node_[translated_bone_[m]];
+    node_translation_[node] = static_cast<int>(m);
+    const int par = tree_.parent[node];
+    const double s =
+        par >= 0 ? std::cbrt(std::abs(world[par].leftCols<3>().determinant())) : 1.0;
+    translation_unit_.push_back(s > 0.0 ? body_length_ / s : body_length_);
+  }
+  // Per node: the nearest translated node at or above it, and its top bone (its skeleton
+  // root). Two bones of different skeletons moved by different translations can come apart.
+  std::vector<int> moved_by(n, -1), top_bone(n, -1);
+  for (int i : tree_.order) {
+    const int par = tree_.parent[i];
+    moved_by[i] = node_translation_[i] >= 0 ? i : (par >= 0 ? moved_by[par] : -1);
+    top_bone[i] = par >= 0 && top_bone[par] >= 0 ? top_bone[par] : (node_bone_[i] >= 0 ? i : -1);
+  }
+  // One seam per shared vertex and bone pair: the blend drags the vertex from where either
+  // bone alone would put it by min(w_a, w_b) times the difference of the two; that drag
+  // should stay what it was at zero articulation.
+  const auto& sn = skinning_.slot_node;
+  const auto& ib = skinning_.slot_inverse_bind;
+  for (std::size_t v = 0; v < vertex_count(); ++v)
+    for (int k1 = influences_.begin[v]; k1 < influences_.begin[v + 1]; ++k1)
+      for (int k2 = k1 + 1; k2 < influences_.begin[v + 1]; ++k2) {
+        const int s1 = influences_.slot[k1], s2 = influences_.slot[k2];
+        const int a = sn[s1], b = sn[s2];
+        if (top_bone[a] == top_bone[b] || moved_by[a] == moved_by[b]) continue;
+        const double beta = std::min(influences_.q[k1][3], influences_.q[k2][3]);
+        const Vec3& p = influences_.positions[v];
+        const Vec4 p4(p.x(), p.y(), p.z(), 1.0);
+        Seam seam;
+        seam.node_a = a;
+        seam.node_b = b;
+        seam.e_a = beta * (ib[s1] * p4);
+        seam.e_b = beta * (ib[s2] * p4);
+        seam.rest_offset = world[a] * seam.e_a - world[b] * seam.e_b;
+        seams_.push_back(seam);
+      }
+  for (Seam& seam : seams_) seam.weight = 1.0 / static_cast<double>(seams_.size());
+}
+
+FitParameters unpack(const VecX& x, const Articulation& m) {
+  return unpack(x, m.bone_count(), m.translated_count());
+}
+
+FitParameters rest_parameters(const Articulation& m, const Similarity& T) {
+  return rest_parameters(m.bone_count(), T, m.translated_count());
+}
+
+std::vector<ParameterGroup> parameter_groups(const Articulation& m, const LearningRates& rates) {
+  return parameter_groups(m.bone_count(), rates, m.translated_count());
+}
+
 namespace {
 
-NodeArticulation node_articulation(const Articulation& m, const FitParameters& p) {
+NodeArticulation node_articulation(const Articulation& m, const FitParameters& p,
+                                   const ChainState& st) {
   NodeArticulation art;
   art.rotation_index = m.node_bone();
   art.rotations = p.A;
+  if (m.translated_count() > 0) {
+    art.translation_index = m.node_translation();
+    art.translations = st.offset;
+  }
   return art;
 }
 
@@ -55,7 +144,13 @@ void chain_forward_matrices(const Articulation& m, const FitParameters& p, Chain
   if (static_cast<int>(p.A.size()) != m.bone_count())
     throw InvalidInput("parameters have " + std::to_string(p.A.size()) +
                        " bone rotations, the rig has " + std::to_string(m.bone_count()) + " bones");
-  forward_kinematics(m.tree(), node_articulation(m, p), st.local, st.world);
+  const int M = m.translated_count();
+  if (static_cast<int>(p.D.size()) != M)
+    throw InvalidInput("parameters have " + std::to_string(p.D.size()) +
+                       " bone translations, the articulation has " + std::to_string(M));
+  st.offset.resize(M);
+  for (int k = 0; k < M; ++k) st.offset[k] = m.translation_unit()[k] * p.D[k];
+  forward_kinematics(m.tree(), node_articulation(m, p, st), st.local, st.world);
   st.global_rotation = rotation_from_axis_angle(p.T.rotation);
   st.global_scale = std::exp(p.T.log_scale);
   Mat34& G = st.global;
@@ -79,7 +174,7 @@ void lbs_vjp(const Articulation& m, std::span<const int> vertices, std::span<con
 }
 
 void world_vjp(const Articulation& m, const FitParameters& p, const ChainState& st,
-               std::vector<Mat34>& wg_bar, VecX& grad) {
+               std::vector<Mat34>& wg_bar, VecX& grad, const std::vector<Mat34>* world_bar) {
   const int B = m.bone_count();
   // Wg_n = G * W_n: Gbar += Wg_bar_n [W_n; 0001]^T and W_bar_n = Gl^T Wg_bar_n.
   Mat34 Gbar = Mat34::Zero();
@@ -90,8 +185,14 @@ void world_vjp(const Articulation& m, const FitParameters& p, const ChainState& 
     affine_mul_vjp_left(wg_bar[i], st.world[i], Gbar);
     wg_bar[i] = (Gl.transpose() * wg_bar[i]).eval();
   }
-  forward_kinematics_vjp(m.tree(), node_articulation(m, p), st.local, st.world, wg_bar,
-                         std::span<double>(grad.data(), 3 * B), {});
+  if (world_bar)
+    for (std::size_t i = 0; i < n; ++i) wg_bar[i] += (*world_bar)[i];
+  const int M = m.translated_count();
+  // The offsets are unit * D: their adjoint is gathered in local units, then scaled.
+  std::vector<double> dbar(3 * M, 0.0);
+  forward_kinematics_vjp(m.tree(), node_articulation(m, p, st), st.local, st.world, wg_bar,
+                         std::span<double>(grad.data(), 3 * B), dbar);
+  for (int k = 0; k < 3 * M; ++k) grad[3 * B + 7 + k] += m.translation_unit()[k / 3] * dbar[k];
   // Similarity: G = [e^s R(r) | t].
   grad.segment<3>(3 * B) += Gbar.col(3);
   const Mat3 Glbar = Gbar.leftCols<3>();
@@ -100,10 +201,11 @@ void world_vjp(const Articulation& m, const FitParameters& p, const ChainState& 
 }
 
 void slot_vjp(const Articulation& m, const FitParameters& p, const ChainState& st,
-              const std::vector<Mat34>& slot_bar, VecX& grad) {
+              const std::vector<Mat34>& slot_bar, VecX& grad,
+              const std::vector<Mat34>* world_bar) {
   std::vector<Mat34> wg_bar(m.node_count(), Mat34::Zero());
   slot_matrices_vjp(m.skinning(), slot_bar, wg_bar);
-  world_vjp(m, p, st, wg_bar, grad);
+  world_vjp(m, p, st, wg_bar, grad, world_bar);
 }
 
 std::vector<Vec3> bone_positions(const Articulation& m, const ChainState& st) {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "a3syn/optim/parameters.h"
+#include "a3syn/rig/degrees_of_freedom.h"
 #include "a3syn/rig/lbs.h"
 
 namespace a3syn {
@@ -22,8 +23,36 @@ namespace a3syn {
 //! (rig/posed_asset.h skin_joint_nodes order).
 class Articulation {
  public:
+  //! Rotations only (the paper's degrees of freedom).
   //! \param state rest state or a clip state the articulation sits on
   Articulation(const RiggedAsset& asset, const RigState& state);
+  //! Rotations for every bone and translations for dof.translated.
+  Articulation(const RiggedAsset& asset, const RigState& state, const DegreesOfFreedom& dof);
+
+  //! Bones with a translation (#M, ascending bone index) and, per node, its index or -1.
+  int translated_count() const { return static_cast<int>(translated_bone_.size()); }
+  const std::vector<int>& translated_bone() const { return translated_bone_; }
+  const std::vector<int>& node_translation() const { return node_translation_; }
+  //! #M local units (parent's frame) of one rest body length: d_local = unit * D.
+  const std::vector<double>& translation_unit() const { return translation_unit_; }
+  //! Largest extent of the posed vertices at zero articulation, no similarity.
+  double body_length() const { return body_length_; }
+  //! Length of the flat parameter vector.
+  int parameter_count() const { return packed_size(bone_count(), translated_count()); }
+
+  //! Seams (ours, for translated parts): per vertex shared by two bones of different
+  //! skeletons (top bones) that different translated bones move, the drag of the blend,
+  //! min(w_a, w_b) (y_a - y_b) with y_a the vertex under bone a alone, against its value at
+  //! zero articulation. LBS hides a detached part only while that drag stays small, so its
+  //! largest value is the seam gap. e_a, e_b: min(w) IB [p; 1] per node, so the gap is
+  //! W_a e_a - W_b e_b - rest_offset; weight 1 / #seams.
+  struct Seam {
+    int node_a = -1, node_b = -1;
+    Vec4 e_a, e_b;
+    Vec3 rest_offset = Vec3::Zero();
+    double weight = 0.0;
+  };
+  const std::vector<Seam>& seams() const { return seams_; }
 
   int bone_count() const { return static_cast<int>(bone_node_.size()); }
   std::size_t vertex_count() const { return influences_.vertex_count(); }
@@ -62,13 +91,25 @@ class Articulation {
   KinematicTree tree_;
   std::vector<int> bone_node_, bone_level_, node_bone_, vertex_bone_;
   std::vector<std::string> bone_name_;
+  std::vector<int> translated_bone_, node_translation_;
+  std::vector<double> translation_unit_;
+  double body_length_ = 1.0;
+  std::vector<Seam> seams_;
+  void setup_translations(const DegreesOfFreedom& dof);
 };
+
+//! unpack / rest_parameters / parameter_groups with the model's bone and translation counts.
+FitParameters unpack(const VecX& x, const Articulation& model);
+FitParameters rest_parameters(const Articulation& model, const Similarity& T);
+std::vector<ParameterGroup> parameter_groups(const Articulation& model,
+                                             const LearningRates& rates = {});
 
 //! Intermediate values of one forward pass, kept for the backward pass.
 struct ChainState {
   std::vector<Mat34> local;          //!< #nodes local matrices with the articulation
   std::vector<Mat34> world;          //!< #nodes world matrices (top three rows), no similarity
   std::vector<Mat34> slot;           //!< #S similarity * world(node) * inverse bind
+  std::vector<Vec3> offset;          //!< #M bone translations in local units
   Mat34 global = Mat34::Identity();  //!< [e^s R(r) | t]
   Mat3 global_rotation = Mat3::Identity();  //!< R(r)
   double global_scale = 1.0;                //!< e^s
@@ -98,13 +139,16 @@ void lbs_vjp_vertex(const Articulation& model, int v, const Vec3& ybar,
 //! Adjoint of the node world matrices (with the similarity applied) into the flat gradient:
 //! grad += d/dx of sum_n <world_bar_n, G * world_n> where world_bar_n is 3x4.
 //! Used for slot adjoints (via slot_vjp) and for joint-position losses.
+//! \param world_bar optional adjoints of state.world (no similarity), #nodes
 void world_vjp(const Articulation& model, const FitParameters& p, const ChainState& state,
-               std::vector<Mat34>& world_bar_with_global, VecX& grad);
+               std::vector<Mat34>& world_bar_with_global, VecX& grad,
+               const std::vector<Mat34>* world_bar = nullptr);
 
 //! Slot adjoints -> flat gradient (FK and similarity VJPs), grad has packed_size entries
 //! and is added to.
 void slot_vjp(const Articulation& model, const FitParameters& p, const ChainState& state,
-              const std::vector<Mat34>& slot_bar, VecX& grad);
+              const std::vector<Mat34>& slot_bar, VecX& grad,
+              const std::vector<Mat34>* world_bar = nullptr);
 
 //! World positions (similarity applied) of every bone's joint, #B.
 std::vector<Vec3> bone_positions(const Articulation& model, const ChainState& state);

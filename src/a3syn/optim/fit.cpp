@@ -81,7 +81,7 @@ FitResult fit(const Articulation& model, const std::vector<FitView>& views, cons
     }
     objective.set_active_views(res.view_kept);
   }
-  Adam adam(static_cast<int>(x.size()), parameter_groups(B, o.learning_rates), o.adam);
+  Adam adam(static_cast<int>(x.size()), parameter_groups(model, o.learning_rates), o.adam);
   VecX grad(x.size());
   VecX good = x;
   LossTerms good_terms;
@@ -112,12 +112,12 @@ FitResult fit(const Articulation& model, const std::vector<FitView>& views, cons
     if (last) break;
     adam.step(x, grad);
     if (!o.max_bone_angle.empty()) {
-      FitParameters p = unpack(x, B);
+      FitParameters p = unpack(x, model);
       clamp_joint_limits(p.A, o.max_bone_angle);
       x = pack(p);
     }
   }
-  res.parameters = unpack(good, B);
+  res.parameters = unpack(good, model);
   res.terms = good_terms;
   return res;
 }

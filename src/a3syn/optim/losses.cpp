@@ -103,6 +103,34 @@ double rp_loss(const Articulation& m, const FitParameters& p, double alpha, doub
   return loss / B;
 }
 
+double tp_loss(const Articulation& m, const FitParameters& p, double weight, VecX* grad) {
+  const int M = m.translated_count();
+  if (M == 0) return 0.0;
+  const int base = 3 * m.bone_count() + 7;
+  double loss = 0.0;
+  for (int k = 0; k < M; ++k) {
+    loss += p.D[k].squaredNorm();
+    if (grad) grad->segment<3>(base + 3 * k) += (2.0 * weight / M) * p.D[k];
+  }
+  return loss / M;
+}
+
+SeamValue seam_loss(const Articulation& m, const ChainState& st, double weight,
+                    std::vector<Mat34>* world_bar) {
+  SeamValue out;
+  const double inv_l2 = 1.0 / (m.body_length() * m.body_length());
+  for (const Articulation::Seam& s : m.seams()) {
+    const Vec3 g = st.world[s.node_a] * s.e_a - st.world[s.node_b] * s.e_b - s.rest_offset;
+    out.value += s.weight * g.squaredNorm() * inv_l2;
+    out.max_gap = std::max(out.max_gap, g.norm() / m.body_length());
+    if (!world_bar) continue;
+    const Vec3 gb = (2.0 * weight * s.weight * inv_l2) * g;
+    (*world_bar)[s.node_a].noalias() += gb * s.e_a.transpose();
+    (*world_bar)[s.node_b].noalias() -= gb * s.e_b.transpose();
+  }
+  return out;
+}
+
 SdfLossValue sdf_loss_from_values(const Articulation& m, const SdfField& sdf,
                                   const SdfLossOptions& o, const std::vector<Vec3>& y,
                                   const std::vector<double>& psi, const std::vector<int>* ids,

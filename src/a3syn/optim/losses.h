@@ -5,6 +5,11 @@
 //   L_RP  = mean_b alpha^level(b) |a_b|^2
 //   L_SDF = min_v psi(y_v) when every psi > 0 (pull to contact), else sum_v |min(psi(y_v), 0)|
 //           (push out); weighted by lambda_no-contact resp. lambda_pen.
+// Ours, for bones with a translation:
+//   L_TP   = mean_m |d_m|^2, d in rest body lengths
+//   L_seam = mean_seams |g_s|^2 / l^2, g_s a seam's gap (Articulation::Seam) without the
+//            similarity, l the rest body length: blended vertices between two skeletons stay
+//            as close to each bone as they were at zero articulation.
 // Adjoints go to per-slot 3x4 sums (BC, SDF) or straight into the flat gradient (RP).
 #include <vector>
 
@@ -55,6 +60,18 @@ std::vector<Vec2> bc_residuals(const Articulation& model, const ChainState& stat
 //! L_RP; when grad is given adds weight * dL_RP/dA to its articulation block.
 double rp_loss(const Articulation& model, const FitParameters& p, double alpha, double weight,
                VecX* grad);
+
+//! L_TP; when grad is given adds weight * dL_TP/dD to its bone-translation block.
+double tp_loss(const Articulation& model, const FitParameters& p, double weight, VecX* grad);
+
+struct SeamValue {
+  double value = 0.0;    //!< L_seam
+  double max_gap = 0.0;  //!< largest |g_s| / l
+};
+
+//! L_seam at state; when world_bar (#nodes) is given adds weight * dL_seam/dworld to it.
+SeamValue seam_loss(const Articulation& model, const ChainState& state, double weight,
+                    std::vector<Mat34>* world_bar);
 
 struct SdfLossOptions {
   double lambda_penetration = 1000.0;  //!< push-out weight

@@ -94,7 +94,7 @@ void FitObjective::set_active_views(const std::vector<bool>& active) {
 }
 
 LossTerms FitObjective::evaluate(const VecX& x, VecX* grad) {
-  const FitParameters p = unpack(x, model_.bone_count());
+  const FitParameters p = unpack(x, model_);
   chain_forward_matrices(model_, p, state_);
   if (sdf_ && !culling_)
     chain_forward_vertices(model_, state_);
@@ -125,13 +125,25 @@ LossTerms FitObjective::evaluate(const VecX& x, VecX* grad) {
     t.sdf_pulling = s.pulling;
     sdf_weighted = s.weighted;
   }
-  t.total = options_.lambda_bc * t.bc + options_.lambda_rp * t.rp + sdf_weighted;
-  if (grad) slot_vjp(model_, p, state_, slot_bar_, *grad);
+  std::vector<Mat34>* wb = nullptr;
+  if (model_.translated_count() > 0) {
+    t.tp = tp_loss(model_, p, options_.lambda_tp, grad);
+    if (grad) {
+      world_bar_.assign(model_.node_count(), Mat34::Zero());
+      wb = &world_bar_;
+    }
+    const SeamValue sv = seam_loss(model_, state_, options_.lambda_seam, wb);
+    t.seam = sv.value;
+    t.seam_gap = sv.max_gap;
+  }
+  t.total = options_.lambda_bc * t.bc + options_.lambda_rp * t.rp + sdf_weighted +
+            options_.lambda_tp * t.tp + options_.lambda_seam * t.seam;
+  if (grad) slot_vjp(model_, p, state_, slot_bar_, *grad, wb);
   return t;
 }
 
 std::vector<double> FitObjective::view_losses(const VecX& x) {
-  const FitParameters p = unpack(x, model_.bone_count());
+  const FitParameters p = unpack(x, model_);
   chain_forward_matrices(model_, p, state_);
   state_.y.clear();
   std::vector<double> out;

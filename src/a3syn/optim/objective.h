@@ -1,6 +1,8 @@
 #pragma once
-// The whole objective of one fit step, L = lambda_BC L_(MV)BC + lambda_RP L_RP + L_SDF, and
-// its gradient in the flat parameter vector. Owns the buffers so a step allocates nothing.
+// The whole objective of one fit step,
+//   L = lambda_BC L_(MV)BC + lambda_RP L_RP + L_SDF + lambda_TP L_TP + lambda_seam L_seam,
+// and its gradient in the flat parameter vector; the last two exist only for bones with a
+// translation (losses.h). Owns the buffers so a step allocates little.
 #include <cmath>
 #include <vector>
 
@@ -14,6 +16,10 @@ struct LossOptions {
   double lambda_rp = 100.0;
   double alpha = 1.2;  //!< rotation penalty base, alpha^level(b)
   SdfLossOptions sdf;
+  //! Translation penalty on D (body lengths^2), ours: see docs/degrees_of_freedom.md.
+  double lambda_tp = 10.0;
+  //! Seam term (body lengths^2), ours: keeps translated parts attached.
+  double lambda_seam = 1e6;
 };
 
 struct LossTerms {
@@ -22,6 +28,9 @@ struct LossTerms {
   double rp = 0.0;     //!< L_RP, radians^2
   double sdf = 0.0;    //!< L_SDF unweighted, metres
   bool sdf_pulling = false;
+  double tp = 0.0;        //!< L_TP, body lengths^2 (0 without translated bones)
+  double seam = 0.0;      //!< L_seam, body lengths^2
+  double seam_gap = 0.0;  //!< largest seam gap, body lengths
 };
 
 class FitObjective {
@@ -55,7 +64,7 @@ class FitObjective {
   double bc_term(std::size_t c, double weight, std::vector<Mat34>* slot_bar);
 
   ChainState state_;
-  std::vector<Mat34> slot_bar_;
+  std::vector<Mat34> slot_bar_, world_bar_;
   BcWorkspace bc_workspace_;
   std::vector<double> psi_;
 

@@ -182,7 +182,7 @@ json targets_to_json(const std::vector<TargetView>& views, const Articulation& m
 
 FitParameters parse_placement(const json& j, const Articulation& m, const std::string& what) {
   if (!j.is_object()) fail(what, "placement must be a JSON object");
-  FitParameters p = rest_parameters(m.bone_count(), Similarity{});
+  FitParameters p = rest_parameters(m, Similarity{});
   if (!j.contains("translation")) fail(what, "missing \"translation\"");
   const Vec3 t = vec3(j["translation"], what + " translation");
   if (j.contains("scale") || j.contains("yaw_deg")) {
@@ -212,6 +212,14 @@ json fit_result_to_json(const FitResult& r, const Articulation& m) {
                      {"level", m.bone_level()[b]},
                      {"rotation", vec_json(r.parameters.A[b])},
                      {"angle_deg", r.parameters.A[b].norm() * 180.0 / std::numbers::pi}});
+  json translations = json::array();
+  for (int k = 0; k < m.translated_count() && k < static_cast<int>(r.parameters.D.size()); ++k) {
+    const int b = m.translated_bone()[k];
+    translations.push_back({{"name", m.bone_name()[b]},
+                            {"node", m.bone_node()[b]},
+                            {"body_lengths", vec_json(r.parameters.D[k])},
+                            {"local", vec_json(m.translation_unit()[k] * r.parameters.D[k])}});
+  }
   json views = json::array();
   for (std::size_t c = 0; c < r.view_loss.size(); ++c)
     views.push_back({{"initial_bc", r.view_loss[c]}, {"kept", bool(r.view_kept[c])}});
@@ -235,8 +243,15 @@ json fit_result_to_json(const FitResult& r, const Articulation& m) {
         {"log_scale", T.log_scale},
         {"scale", T.scale()}}},
       {"bones", bones},
+      {"bone_translations", translations},
       {"terms",
-       {{"total", r.terms.total}, {"bc", r.terms.bc}, {"rp", r.terms.rp}, {"sdf", r.terms.sdf}}},
+       {{"total", r.terms.total},
+        {"bc", r.terms.bc},
+        {"rp", r.terms.rp},
+        {"sdf", r.terms.sdf},
+        {"tp", r.terms.tp},
+        {"seam", r.terms.seam}}},
+      {"max_seam_gap_percent", 100.0 * r.terms.seam_gap},
       {"views", views},
       {"log", log}};
 }

@@ -3,6 +3,7 @@ add_library(a3syn_rig
   rotation_gradient.cpp
   forward_kinematics.cpp
   lbs.cpp
+  degrees_of_freedom.cpp
   clip_sampling.cpp
   posed_asset.cpp
   rig_checks.cpp
