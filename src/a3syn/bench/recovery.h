@@ -9,6 +9,7 @@
 #include "a3syn/optim/fit.h"
 #include "a3syn/optim/targets_io.h"
 #include "a3syn/optim/view_filter.h"
+#include "a3syn/render/layers.h"
 
 namespace a3syn {
 
@@ -16,8 +17,10 @@ struct RecoveryOptions {
   std::string clip;    //!< clip name; empty = the first clip
   double time = -1.0;  //!< clip time; < 0 = 40% of the clip
   //! Take only the clip's joint rotations (rest translations and scales), so the target is
-  //! exactly expressible by A and T; false keeps the clip's translations and scales too.
-  bool rotations_only = true;
+  //! exactly expressible by A and T; false (the default) is the full clip pose.
+  bool rotations_only = false;
+  //! Degrees of freedom of the fitted articulation (translations detected from the rig).
+  DegreesOfFreedomOptions dof;
   unsigned seed = 1;  //!< target similarity and camera ring offset
   double yaw_error_deg = 20.0;
   int views = 4;  //!< stage-2 views; stage 1 uses the first
@@ -25,21 +28,28 @@ struct RecoveryOptions {
   int stage2_steps = 100;
   double outlier_fraction = 0.0;  //!< matches moved to random pixels in every view
   int mirrored_view = -1;         //!< this view's targets mirrored head-to-tail (-1 none)
-  bool use_rasterizer = true;     //!< z-buffer visibility (else normal facing)
   FitOptions fit;                 //!< steps are taken from the stage counts above
   BoneCorrespondenceOptions correspondence;
   ViewFilterOptions view_filter;  //!< stage 2's epsilon filter
+  //! Which vertices get targets (render's definition). A one-pixel window lets vertices
+  //! behind a silhouette through: window 0 keeps only those the z-buffer shows.
+  VisibilityOptions visibility{0.01, 0};
   int image_size = 512;
 };
 
 struct RecoveryResult {
   double body_length = 0.0;    //!< largest extent of the rest-pose box, target scale
+  //! Joint errors are means over the bones that carry skin weight themselves.
   double stage1_error = 0.0;   //!< mean joint error / body length after stage 1 (one view)
   double final_error = 0.0;    //!< after stage 2
   double initial_error = 0.0;  //!< at the start
-  //! The clip's rotations as A under the target similarity: the floor of what A and T can
-  //! express (clips may also translate or scale joints).
+  //! The clip's rotations as A (and its translations as D for bones that have them) under the
+  //! target similarity: the floor of what the parameters can express (clips may also scale).
   double oracle_error = 0.0;
+  double oracle_seam_gap = 0.0;  //!< largest seam gap of that pose, body lengths
+  double seam_gap = 0.0;         //!< largest seam gap of the result, body lengths
+  int translation_dofs = 0;      //!< bones the fit may translate
+  int counted_joints = 0;        //!< bones in the joint error
   int translated_bones = 0;       //!< bones whose clip translation or scale differs from rest
   std::vector<double> view_loss;  //!< stage-2 L_BC per view at its start
   std::vector<bool> view_kept;
@@ -48,18 +58,25 @@ struct RecoveryResult {
   std::vector<double> final_angle_deg;   //!< #B |a_b| of the result
   std::vector<double> target_angle_deg;  //!< #B angle of the clip's rotation relative to rest
   std::vector<int> bone_level;
+  //! Mean |a_b| over the leaf bones (no bone child), result and target: what the penalty does
+  //! where nothing below a bone constrains it.
+  double mean_leaf_angle_deg = 0.0;
+  double mean_leaf_target_angle_deg = 0.0;
   int visible_vertices = 0;  //!< in view 0
   FitResult stage1, stage2;
   std::vector<TargetView> targets;  //!< the views' matches as a TARGETS.json would hold them
   FitParameters initial;            //!< the start (rest pose, yaw error)
 };
 
+//! The asset with a fit's articulation frozen into its nodes' rest transforms (rotation
+//! R exp([a]), translation t + unit * D), so writers and renderers show the fitted pose.
+RiggedAsset fitted_asset(const RiggedAsset& asset, const Articulation& model,
+                         const FitParameters& p);
+
+//! Bones without a bone child (#leaves, ascending).
+std::vector<int> leaf_bones(const Articulation& model);
+
 //! \param asset must have skins and at least one clip (InvalidInput otherwise)
 RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& options);
-
-//! Vertices of `mesh` (vertices, triangles) that the camera sees: in the image and not
-//! hidden, by a z-buffer of the mesh itself (depth within tolerance of the nearest surface).
-std::vector<int> visible_vertices(const Camera& camera, const std::vector<Vec3>& vertices,
-                                  const std::vector<Vec3i>& triangles, double tolerance);
 
 }  // namespace a3syn

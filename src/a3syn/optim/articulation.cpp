@@ -1,55 +1,21 @@
 #include "a3syn/optim/articulation.h"
 
+#include <algorithm>
+#include <cmath>
+#include <map>
+
 #include "a3syn/core/errors.h"
-#include "a3syn/optim/rotation_gradient.h"
+#include "a3syn/rig/rotation_gradient.h"
 #include "a3syn/rig/forward_kinematics.h"
 #include "a3syn/rig/posed_asset.h"
 
 namespace a3syn {
 
-namespace {
-
-// a (3x4 affine) * b (3x4 affine), both with an implicit last row 0 0 0 1.
-inline Mat34 affine_mul(const Mat34& a, const Mat34& b) {
-  Mat34 r;
-  r.leftCols<3>().noalias() = a.leftCols<3>() * b.leftCols<3>();
-  r.col(3).noalias() = a.leftCols<3>() * b.col(3);
-  r.col(3) += a.col(3);
-  return r;
-}
-
-// Adjoint through c = a * b (affine): given cbar, abar += cbar * [b; 0 0 0 1]^T.
-inline void affine_mul_vjp_left(const Mat34& cbar, const Mat34& b, Mat34& abar) {
-  abar.leftCols<3>().noalias() += cbar.leftCols<3>() * b.leftCols<3>().transpose();
-  abar.leftCols<3>().noalias() += cbar.col(3) * b.col(3).transpose();
-  abar.col(3) += cbar.col(3);
-}
-
-}  // namespace
-
 Articulation::Articulation(const RiggedAsset& asset, const RigState& state)
     : skinning_(prepare_skinning(asset)),
-      positions_(morphed_positions(asset, skinning_, state)),
-      order_(topological_order(asset)) {
+      influences_(skin_influences(skinning_, morphed_positions(asset, skinning_, state))),
+      tree_(kinematic_tree(asset, state)) {
   const std::size_t n = asset.nodes.size();
-  if (state.locals.size() != n)
-    throw InvalidInput("rig state has " + std::to_string(state.locals.size()) +
-                       " node transforms, asset has " + std::to_string(n) + " nodes");
-  parent_.resize(n);
-  left_.resize(n);
-  right_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    parent_[i] = asset.nodes[i].parent;
-    const LocalTransform& l = state.locals[i];
-    if (l.use_matrix) {
-      left_[i] = l.matrix.topRows<3>();
-      right_[i].setIdentity();
-    } else {
-      left_[i].leftCols<3>() = l.rotation.normalized().toRotationMatrix();
-      left_[i].col(3) = l.translation;
-      right_[i] = l.scale.asDiagonal();
-    }
-  }
   bone_node_ = skin_joint_nodes(asset);
   node_bone_.assign(n, -1);
   for (std::size_t b = 0; b < bone_node_.size(); ++b)
@@ -58,111 +24,157 @@ Articulation::Articulation(const RiggedAsset& asset, const RigState& state)
   bone_name_.resize(bone_node_.size());
   for (std::size_t b = 0; b < bone_node_.size(); ++b) {
     int level = 0;
-    for (int p = parent_[bone_node_[b]]; p >= 0; p = parent_[p])
+    for (int p = tree_.parent[bone_node_[b]]; p >= 0; p = tree_.parent[p])
       if (node_bone_[p] >= 0) ++level;
     bone_level_[b] = level;
     bone_name_[b] = asset.nodes[bone_node_[b]].name;
   }
-  // Compact influences (zero weights dropped) with q = w [p; 1].
-  const std::size_t nv = skinning_.vertex_count();
-  const int K = skinning_.influences;
-  influence_begin_.assign(nv + 1, 0);
+  // The bone of each vertex's largest weight (the first of equal ones).
+  const std::size_t nv = influences_.vertex_count();
   vertex_bone_.assign(nv, -1);
   for (std::size_t v = 0; v < nv; ++v) {
     double best = 0.0;
-    for (int k = 0; k < K; ++k) {
-      const int s = skinning_.slot[v * K + k];
-      const double w = skinning_.weight[v * K + k];
-      if (s < 0 || !(w > 0.0)) continue;
-      influence_slot_.push_back(s);
-      influence_q_.push_back(w *
-                             Vec4(positions_[v].x(), positions_[v].y(), positions_[v].z(), 1.0));
+    for (int k = influences_.begin[v]; k < influences_.begin[v + 1]; ++k) {
+      const double w = influences_.q[k][3];
       if (w > best) {
         best = w;
-        vertex_bone_[v] = node_bone_[skinning_.slot_node[s]];
+        vertex_bone_[v] = node_bone_[skinning_.slot_node[influences_.slot[k]]];
       }
     }
-    influence_begin_[v + 1] = static_cast<int>(influence_slot_.size());
   }
 }
 
+Articulation::Articulation(const RiggedAsset& asset, const RigState& state,
+                           const DegreesOfFreedom& dof)
+    : Articulation(asset, state) {
+  setup_translations(dof);
+}
+
+void Articulation::setup_translations(const DegreesOfFreedom& dof) {
+  const std::size_t n = node_count();
+  node_translation_.assign(n, -1);
+  for (int node : dof.translated_nodes())
+    if (node >= 0 && node < static_cast<int>(n) && node_bone_[node] >= 0)
+      translated_bone_.push_back(node_bone_[node]);
+  std::sort(translated_bone_.begin(), translated_bone_.end());
+  translated_bone_.erase(std::unique(translated_bone_.begin(), translated_bone_.end()),
+                         translated_bone_.end());
+  if (translated_bone_.empty()) return;
+  // Zero articulation: world matrices and the body length.
+  std::vector<Mat34> local, world, slots;
+  forward_kinematics(tree_, NodeArticulation{}, local, world);
+  slot_matrices(skinning_, world, nullptr, slots);
+  std::vector<Vec3> y;
+  lbs(influences_, slots, y);
+  if (!y.empty()) {
+    Vec3 lo = y[0], hi = y[0];
+    for (const Vec3& v : y) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+    if ((hi - lo).maxCoeff() > 0.0) body_length_ = (hi - lo).maxCoeff();
+  }
+  for (std::size_t m = 0; m < translated_bone_.size(); ++m) {
+    const int node = bone_node_[translated_bone_[m]];
+    node_translation_[node] = static_cast<int>(m);
+    const int par = tree_.parent[node];
+    const double s =
+        par >= 0 ? std::cbrt(std::abs(world[par].leftCols<3>().determinant())) : 1.0;
+    translation_unit_.push_back(s > 0.0 ? body_length_ / s : body_length_);
+  }
+  // Per node: the nearest translated node at or above it, and its top bone (its skeleton
+  // root). Two bones of different skeletons moved by different translations can come apart.
+  std::vector<int> moved_by(n, -1), top_bone(n, -1);
+  for (int i : tree_.order) {
+    const int par = tree_.parent[i];
+    moved_by[i] = node_translation_[i] >= 0 ? i : (par >= 0 ? moved_by[par] : -1);
+    top_bone[i] = par >= 0 && top_bone[par] >= 0 ? top_bone[par] : (node_bone_[i] >= 0 ? i : -1);
+  }
+  // One seam per shared vertex and bone pair: the blend drags the vertex from where either
+  // bone alone would put it by min(w_a, w_b) times the difference of the two; that drag
+  // should stay what it was at zero articulation.
+  const auto& sn = skinning_.slot_node;
+  const auto& ib = skinning_.slot_inverse_bind;
+  for (std::size_t v = 0; v < vertex_count(); ++v)
+    for (int k1 = influences_.begin[v]; k1 < influences_.begin[v + 1]; ++k1)
+      for (int k2 = k1 + 1; k2 < influences_.begin[v + 1]; ++k2) {
+        const int s1 = influences_.slot[k1], s2 = influences_.slot[k2];
+        const int a = sn[s1], b = sn[s2];
+        if (top_bone[a] == top_bone[b] || moved_by[a] == moved_by[b]) continue;
+        const double beta = std::min(influences_.q[k1][3], influences_.q[k2][3]);
+        const Vec3& p = influences_.positions[v];
+        const Vec4 p4(p.x(), p.y(), p.z(), 1.0);
+        Seam seam;
+        seam.node_a = a;
+        seam.node_b = b;
+        seam.e_a = beta * (ib[s1] * p4);
+        seam.e_b = beta * (ib[s2] * p4);
+        seam.rest_offset = world[a] * seam.e_a - world[b] * seam.e_b;
+        seams_.push_back(seam);
+      }
+  for (Seam& seam : seams_) seam.weight = 1.0 / static_cast<double>(seams_.size());
+}
+
+FitParameters unpack(const VecX& x, const Articulation& m) {
+  return unpack(x, m.bone_count(), m.translated_count());
+}
+
+FitParameters rest_parameters(const Articulation& m, const Similarity& T) {
+  return rest_parameters(m.bone_count(), T, m.translated_count());
+}
+
+std::vector<ParameterGroup> parameter_groups(const Articulation& m, const LearningRates& rates) {
+  return parameter_groups(m.bone_count(), rates, m.translated_count());
+}
+
+namespace {
+
+NodeArticulation node_articulation(const Articulation& m, const FitParameters& p,
+                                   const ChainState& st) {
+  NodeArticulation art;
+  art.rotation_index = m.node_bone();
+  art.rotations = p.A;
+  if (m.translated_count() > 0) {
+    art.translation_index = m.node_translation();
+    art.translations = st.offset;
+  }
+  return art;
+}
+
+}  // namespace
+
 void chain_forward_matrices(const Articulation& m, const FitParameters& p, ChainState& st) {
-  const std::size_t n = m.node_count();
   if (static_cast<int>(p.A.size()) != m.bone_count())
     throw InvalidInput("parameters have " + std::to_string(p.A.size()) +
                        " bone rotations, the rig has " + std::to_string(m.bone_count()) + " bones");
-  st.local.resize(n);
-  st.world.resize(n);
-  const auto& nb = m.node_bone();
-  for (int i : m.order()) {
-    const Mat34& left = m.local_fixed_left()[i];
-    Mat34& L = st.local[i];
-    const int b = nb[i];
-    if (b >= 0 && p.A[b].squaredNorm() > 0.0)
-      L.leftCols<3>().noalias() =
-          left.leftCols<3>() * rotation_from_axis_angle(p.A[b]) * m.local_fixed_right()[i];
-    else
-      L.leftCols<3>().noalias() = left.leftCols<3>() * m.local_fixed_right()[i];
-    L.col(3) = left.col(3);
-    const int par = m.parent()[i];
-    st.world[i] = par >= 0 ? affine_mul(st.world[par], L) : L;
-  }
+  const int M = m.translated_count();
+  if (static_cast<int>(p.D.size()) != M)
+    throw InvalidInput("parameters have " + std::to_string(p.D.size()) +
+                       " bone translations, the articulation has " + std::to_string(M));
+  st.offset.resize(M);
+  for (int k = 0; k < M; ++k) st.offset[k] = m.translation_unit()[k] * p.D[k];
+  forward_kinematics(m.tree(), node_articulation(m, p, st), st.local, st.world);
   st.global_rotation = rotation_from_axis_angle(p.T.rotation);
   st.global_scale = std::exp(p.T.log_scale);
   Mat34& G = st.global;
   G.leftCols<3>() = st.global_scale * st.global_rotation;
   G.col(3) = p.T.translation;
-  const auto& sn = m.slot_node();
-  const auto& ib = m.slot_inverse_bind();
-  st.slot.resize(sn.size());
-  for (std::size_t s = 0; s < sn.size(); ++s)
-    st.slot[s].noalias() = affine_mul(G, st.world[sn[s]]) * ib[s];
+  slot_matrices(m.skinning(), st.world, &G, st.slot);
 }
 
 void chain_forward_vertices(const Articulation& m, ChainState& st) {
-  const std::size_t nv = m.vertex_count();
-  st.y.resize(nv);
-  const int* begin = m.influence_begin().data();
-  const int* slot = m.influence_slot().data();
-  const double* q = m.influence_q().data()->data();
-  const Mat34* S = st.slot.data();
-  const Vec3* rest = m.positions().data();
-  Vec3* y = st.y.data();
-  for (std::size_t v = 0; v < nv; ++v) {
-    const int b = begin[v], e = begin[v + 1];
-    if (b == e) {
-      y[v] = rest[v];
-      continue;
-    }
-    // Plain scalar sums over the column-major 3x4 slot matrices: the compiler keeps the three
-    // accumulators in registers across the influences.
-    double y0 = 0, y1 = 0, y2 = 0;
-    for (int k = b; k < e; ++k) {
-      const double* M = S[slot[k]].data();
-      const double* qk = q + 4 * k;
-      y0 += M[0] * qk[0] + M[3] * qk[1] + M[6] * qk[2] + M[9] * qk[3];
-      y1 += M[1] * qk[0] + M[4] * qk[1] + M[7] * qk[2] + M[10] * qk[3];
-      y2 += M[2] * qk[0] + M[5] * qk[1] + M[8] * qk[2] + M[11] * qk[3];
-    }
-    y[v] = Vec3(y0, y1, y2);
-  }
+  lbs(m.influences(), st.slot, st.y);
 }
 
 void lbs_vjp_vertex(const Articulation& m, int v, const Vec3& ybar, std::vector<Mat34>& slot_bar) {
-  const int b = m.influence_begin()[v], e = m.influence_begin()[v + 1];
-  const int* slot = m.influence_slot().data();
-  const Vec4* q = m.influence_q().data();
-  for (int k = b; k < e; ++k) slot_bar[slot[k]].noalias() += ybar * q[k].transpose();
+  lbs_vertex_vjp(m.influences(), v, ybar, slot_bar.data());
 }
 
 void lbs_vjp(const Articulation& m, std::span<const int> vertices, std::span<const Vec3> ybar,
              std::vector<Mat34>& slot_bar) {
   for (std::size_t i = 0; i < vertices.size(); ++i)
-    lbs_vjp_vertex(m, vertices[i], ybar[i], slot_bar);
+    lbs_vertex_vjp(m.influences(), vertices[i], ybar[i], slot_bar.data());
 }
 
 void world_vjp(const Articulation& m, const FitParameters& p, const ChainState& st,
-               std::vector<Mat34>& wg_bar, VecX& grad) {
+               std::vector<Mat34>& wg_bar, VecX& grad, const std::vector<Mat34>* world_bar) {
   const int B = m.bone_count();
   // Wg_n = G * W_n: Gbar += Wg_bar_n [W_n; 0001]^T and W_bar_n = Gl^T Wg_bar_n.
   Mat34 Gbar = Mat34::Zero();
@@ -173,24 +185,14 @@ void world_vjp(const Articulation& m, const FitParameters& p, const ChainState& 
     affine_mul_vjp_left(wg_bar[i], st.world[i], Gbar);
     wg_bar[i] = (Gl.transpose() * wg_bar[i]).eval();
   }
-  // FK, children before parents: W_i = W_p L_i.
-  const auto& order = m.order();
-  const auto& nb = m.node_bone();
-  for (auto it = order.rbegin(); it != order.rend(); ++it) {
-    const int i = *it;
-    const Mat34& Wbar = wg_bar[i];
-    const int par = m.parent()[i];
-    const int b = nb[i];
-    if (b >= 0) {
-      // L_lin = M E(a) S: dE = M^T Lbar_lin S^T, Lbar_lin = Wp_lin^T Wbar_lin.
-      Mat3 Lbar = par >= 0 ? Mat3(st.world[par].leftCols<3>().transpose() * Wbar.leftCols<3>())
-                           : Mat3(Wbar.leftCols<3>());
-      const Mat3 Ebar = m.local_fixed_left()[i].leftCols<3>().transpose() * Lbar *
-                        m.local_fixed_right()[i].transpose();
-      grad.segment<3>(3 * b) += rotation_vjp(p.A[b], Ebar);
-    }
-    if (par >= 0) affine_mul_vjp_left(Wbar, st.local[i], wg_bar[par]);
-  }
+  if (world_bar)
+    for (std::size_t i = 0; i < n; ++i) wg_bar[i] += (*world_bar)[i];
+  const int M = m.translated_count();
+  // The offsets are unit * D: their adjoint is gathered in local units, then scaled.
+  std::vector<double> dbar(3 * M, 0.0);
+  forward_kinematics_vjp(m.tree(), node_articulation(m, p, st), st.local, st.world, wg_bar,
+                         std::span<double>(grad.data(), 3 * B), dbar);
+  for (int k = 0; k < 3 * M; ++k) grad[3 * B + 7 + k] += m.translation_unit()[k / 3] * dbar[k];
   // Similarity: G = [e^s R(r) | t].
   grad.segment<3>(3 * B) += Gbar.col(3);
   const Mat3 Glbar = Gbar.leftCols<3>();
@@ -199,14 +201,11 @@ void world_vjp(const Articulation& m, const FitParameters& p, const ChainState& 
 }
 
 void slot_vjp(const Articulation& m, const FitParameters& p, const ChainState& st,
-              const std::vector<Mat34>& slot_bar, VecX& grad) {
+              const std::vector<Mat34>& slot_bar, VecX& grad,
+              const std::vector<Mat34>* world_bar) {
   std::vector<Mat34> wg_bar(m.node_count(), Mat34::Zero());
-  const auto& sn = m.slot_node();
-  const auto& ib = m.slot_inverse_bind();
-  // S_s = Wg_n * IB_s with Wg's top three rows (IB a full 4x4): Wg_bar_n += S_bar_s * IB_s^T.
-  for (std::size_t s = 0; s < sn.size(); ++s)
-    wg_bar[sn[s]].noalias() += slot_bar[s] * ib[s].transpose();
-  world_vjp(m, p, st, wg_bar, grad);
+  slot_matrices_vjp(m.skinning(), slot_bar, wg_bar);
+  world_vjp(m, p, st, wg_bar, grad, world_bar);
 }
 
 std::vector<Vec3> bone_positions(const Articulation& m, const ChainState& st) {

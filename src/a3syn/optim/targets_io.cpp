@@ -163,7 +163,7 @@ json targets_to_json(const std::vector<TargetView>& views, const Articulation& m
 
 FitParameters parse_placement(const json& j, const Articulation& m, const std::string& what) {
   if (!j.is_object()) fail(what, "placement must be a JSON object");
-  FitParameters p = rest_parameters(m.bone_count(), similarity_from_json(j, what));
+  FitParameters p = rest_parameters(m, similarity_from_json(j, what));
   if (j.contains("bones")) {
     if (!j["bones"].is_object()) fail(what, "\"bones\" must map bone names to axis-angle vectors");
     for (auto it = j["bones"].begin(); it != j["bones"].end(); ++it) {
@@ -182,6 +182,14 @@ json fit_result_to_json(const FitResult& r, const Articulation& m) {
                      {"level", m.bone_level()[b]},
                      {"rotation", vec3_json(r.parameters.A[b])},
                      {"angle_deg", r.parameters.A[b].norm() * 180.0 / std::numbers::pi}});
+  json translations = json::array();
+  for (int k = 0; k < m.translated_count() && k < static_cast<int>(r.parameters.D.size()); ++k) {
+    const int b = m.translated_bone()[k];
+    translations.push_back({{"name", m.bone_name()[b]},
+                            {"node", m.bone_node()[b]},
+                            {"body_lengths", vec3_json(r.parameters.D[k])},
+                            {"local", vec3_json(m.translation_unit()[k] * r.parameters.D[k])}});
+  }
   json log = json::array();
   for (const StepRecord& s : r.log)
     log.push_back({{"step", s.step},
@@ -202,8 +210,15 @@ json fit_result_to_json(const FitResult& r, const Articulation& m) {
         {"log_scale", T.log_scale},
         {"scale", T.scale()}}},
       {"bones", bones},
+      {"bone_translations", translations},
       {"terms",
-       {{"total", r.terms.total}, {"bc", r.terms.bc}, {"rp", r.terms.rp}, {"sdf", r.terms.sdf}}},
+       {{"total", r.terms.total},
+        {"bc", r.terms.bc},
+        {"rp", r.terms.rp},
+        {"sdf", r.terms.sdf},
+        {"tp", r.terms.tp},
+        {"seam", r.terms.seam}}},
+      {"max_seam_gap_percent", 100.0 * r.terms.seam_gap},
       {"log", log}};
 }
 

@@ -1,8 +1,10 @@
 add_library(a3syn_rig
   pose.cpp
   placement_json.cpp
+  rotation_gradient.cpp
   forward_kinematics.cpp
   lbs.cpp
+  degrees_of_freedom.cpp
   clip_sampling.cpp
   posed_asset.cpp
   rig_checks.cpp
