@@ -80,11 +80,12 @@ TEST(GltfValidator, FixtureInEveryWriterModeHasNoErrors) {
       skin_asset(a, prepare_skinning(a), topological_order(a), rest_state(a), pose);
   files.push_back(out_dir() / "baked.glb");
   write_gltf(a, files.back(), baked);
-  RiggedAsset matrices = a;  // a sheared raw matrix kept, a TRS one decomposed
-  Mat4 shear = Mat4::Identity();
-  shear(0, 1) = 0.3;
-  matrices.nodes[3].has_matrix = true;
-  matrices.nodes[3].matrix = shear;
+  // A raw matrix the writer decomposes into TRS. (A sheared one it keeps as `matrix`, which
+  // the validator rejects as NODE_MATRIX_NON_TRS: glTF has no shear.)
+  RiggedAsset matrices = a;
+  matrices.nodes[0].has_matrix = true;
+  matrices.nodes[0].matrix =
+      compose_trs(Vec3(1, 2, 3), Quat(Eigen::AngleAxisd(0.4, Vec3::UnitY())), Vec3(2, 2, 2));
   files.push_back(out_dir() / "matrix_nodes.glb");
   write_gltf(matrices, files.back());
   expect_no_errors(files);

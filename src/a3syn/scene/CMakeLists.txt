@@ -11,5 +11,5 @@ add_library(a3syn_scene
   slice_png.cpp
 )
 target_link_libraries(a3syn_scene
-  PUBLIC a3syn_asset
+  PUBLIC a3syn_rig
   PRIVATE a3syn_warnings)
