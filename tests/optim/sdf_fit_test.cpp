@@ -4,6 +4,8 @@
 // the scene kit's, through the scene SDF the pipeline builds.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "a3syn/bench/synthetic_targets.h"
 #include "a3syn/core/bounding_box.h"
 #include "a3syn/examples/example_quadruped.h"
@@ -73,6 +75,8 @@ TEST_F(GroundFit, SunkStartEndsOutOfTheGroundAndTouching) {
   const FitResult r = run(-0.1);
   ASSERT_FALSE(r.diverged) << r.message;
   const PhysicalMetrics after = metrics(r.parameters);
+  std::printf("[ numbers  ] sunk start: non-collision %.4f -> %.4f, contact %.0f -> %.0f\n",
+              before.non_collision, after.non_collision, before.contact, after.contact);
   EXPECT_GE(after.non_collision, 0.99);
   EXPECT_EQ(after.contact, 1.0);
 }
@@ -84,6 +88,8 @@ TEST_F(GroundFit, FloatingStartEndsTouching) {
   ASSERT_FALSE(r.diverged) << r.message;
   EXPECT_TRUE(r.log.front().terms.sdf_pulling);
   const PhysicalMetrics after = metrics(r.parameters);
+  std::printf("[ numbers  ] floating start: non-collision %.4f -> %.4f, contact %.0f -> %.0f\n",
+              before.non_collision, after.non_collision, before.contact, after.contact);
   EXPECT_EQ(after.contact, 1.0);
   EXPECT_GE(after.non_collision, 0.99);
 }
