@@ -104,6 +104,8 @@ struct RecoveryArgs {
   bool rotations_only = false;
   DegreesOfFreedomOptions dof;
   double lambda_tp = -1.0, lambda_seam = -1.0;
+  int visibility_window = -1;
+  bool stage1_translations = false;
   int stage1 = 200, stage2 = 100;
   std::string json;
   std::string write_targets;
@@ -129,6 +131,8 @@ void run_recovery_report(const RecoveryArgs& a) {
     o.dof = a.dof;
     if (a.rotations_only) o.dof.translate = false;
     if (a.lambda_tp >= 0.0) o.fit.loss.lambda_tp = a.lambda_tp;
+    if (a.visibility_window >= 0) o.visibility.window = a.visibility_window;
+    o.stage1_translations = a.stage1_translations;
     if (a.lambda_seam >= 0.0) o.fit.loss.lambda_seam = a.lambda_seam;
     o.correspondence.filter_passes = a.passes;
     if (a.mean_center) o.correspondence.center = FilterCenter::mean;
@@ -241,6 +245,10 @@ void register_bench_speed_fit(CLI::App& speed) {
   add_dof_flags(rcmd, rec->dof);
   rcmd->add_option("--lambda-tp", rec->lambda_tp, "weight of the bone-translation penalty");
   rcmd->add_option("--lambda-seam", rec->lambda_seam, "weight of the seam term");
+  rcmd->add_flag("--stage1-translations", rec->stage1_translations,
+                 "learn bone translations in the single-view stage too");
+  rcmd->add_option("--visibility-window", rec->visibility_window,
+                   "visibility: depth-buffer neighbourhood radius in pixels (render's option)");
   rcmd->add_option("--filter-passes", rec->passes, "standard-deviation filter passes")
       ->capture_default_str();
   rcmd->add_flag("--mean-center", rec->mean_center,

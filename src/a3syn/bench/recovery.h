@@ -25,13 +25,16 @@ struct RecoveryOptions {
   int views = 4;  //!< stage-2 views; stage 1 uses the first
   int stage1_steps = 200;
   int stage2_steps = 100;
+  //! Learn bone translations in the single view of stage 1 too. Off: one view does not see
+  //! depth, and with outlier matches a translated part slides along the view rays there
+  //! (docs/degrees_of_freedom.md); stage 2 learns them from all views.
+  bool stage1_translations = false;
   double outlier_fraction = 0.0;  //!< matches moved to random pixels in every view
   int mirrored_view = -1;         //!< this view's targets mirrored head-to-tail (-1 none)
   FitOptions fit;                 //!< steps are taken from the stage counts above
   BoneCorrespondenceOptions correspondence;
-  //! Which vertices get targets (render's definition). A one-pixel window lets vertices
-  //! behind a silhouette through: window 0 keeps only those the z-buffer shows.
-  VisibilityOptions visibility{0.01, 0};
+  //! Which vertices get targets: render's definition, as the pipeline's views use it.
+  VisibilityOptions visibility;
   int image_size = 512;
 };
 

@@ -17,7 +17,7 @@ struct LossOptions {
   double alpha = 1.2;  //!< rotation penalty base, alpha^level(b)
   SdfLossOptions sdf;
   //! Translation penalty on D (body lengths^2), ours: see docs/degrees_of_freedom.md.
-  double lambda_tp = 10.0;
+  double lambda_tp = 100.0;
   //! Seam term (body lengths^2), ours: keeps translated parts attached.
   double lambda_seam = 1e6;
 };
