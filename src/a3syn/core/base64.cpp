@@ -1,17 +1,20 @@
 #include "a3syn/core/base64.h"
 
+#include <algorithm>
 #include <array>
 
 namespace a3syn {
 
 namespace {
 
+constexpr const char* kAlphabet =
+    "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
 constexpr std::array<std::int8_t, 256> make_table() {
   std::array<std::int8_t, 256> t{};
   for (auto& v : t) v = -1;
-  const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   for (int i = 0; i < 64; ++i)
-    t[static_cast<unsigned char>(alphabet[i])] = static_cast<std::int8_t>(i);
+    t[static_cast<unsigned char>(kAlphabet[i])] = static_cast<std::int8_t>(i);
   return t;
 }
 
@@ -46,6 +49,20 @@ bool decode_base64(std::string_view text, std::vector<std::uint8_t>& out) {
   }
   // A group of one symbol carries only 6 bits: not a valid encoding.
   return symbols % 4 != 1;
+}
+
+std::string encode_base64(const std::uint8_t* data, std::size_t size) {
+  std::string out;
+  out.reserve((size + 2) / 3 * 4);
+  for (std::size_t i = 0; i < size; i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, size - i);
+    std::uint32_t group = static_cast<std::uint32_t>(data[i]) << 16;
+    if (n > 1) group |= static_cast<std::uint32_t>(data[i + 1]) << 8;
+    if (n > 2) group |= data[i + 2];
+    for (std::size_t k = 0; k < 4; ++k)
+      out.push_back(k <= n ? kAlphabet[(group >> (18 - 6 * k)) & 63] : '=');
+  }
+  return out;
 }
 
 }  // namespace a3syn
