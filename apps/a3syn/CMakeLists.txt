@@ -13,8 +13,10 @@ add_executable(a3syn
   cmd_bench_sdf.cpp
   cmd_bench_raster.cpp
   cmd_bench_fit.cpp
+  cmd_backends.cpp
+  backend_options.cpp
   render_inputs.cpp
 )
 target_link_libraries(a3syn PRIVATE
-  a3syn_asset a3syn_rig a3syn_scene a3syn_render a3syn_optim a3syn_examples a3syn_bench_harness
+  a3syn_asset a3syn_rig a3syn_scene a3syn_render a3syn_optim a3syn_examples a3syn_bench_harness a3syn_backends
   CLI11::CLI11 a3syn_warnings)

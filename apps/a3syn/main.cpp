@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   cli::register_render(app);
   cli::register_fit(app);
   cli::register_bench(app);
+  cli::register_backends(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

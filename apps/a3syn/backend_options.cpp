@@ -1,0 +1,59 @@
+#include "backend_options.h"
+
+#include <string>
+
+namespace a3syn::cli {
+
+namespace {
+
+template <typename T, typename Set>
+void option(CLI::App& command, const std::string& name, const std::string& help, Set&& set) {
+  command.add_option_function<T>(name, std::forward<Set>(set), help)->group("Model backends");
+}
+
+}  // namespace
+
+void add_backend_options(CLI::App& command, BackendConfig& config) {
+  BackendConfig* c = &config;
+  // Read while parsing, before the other options' values are stored, so they override it.
+  command
+      .add_option_function<std::string>(
+          "--config", [c](const std::string& file) { *c = read_backend_config(file, *c); },
+          "JSON file of backend settings (docs/backends.md); flags override it")
+      ->trigger_on_parse()
+      ->group("Model backends");
+  option<std::string>(command, "--comfyui-url", "ComfyUI server, e.g. http://127.0.0.1:8188",
+                      [c](const std::string& v) { c->comfyui_url = v; });
+  option<std::string>(command, "--comfyui-graph-stage1",
+                      "API-format graph with placeholders for stage 1 (default: built-in Flux "
+                      "ControlNet inpainting)",
+                      [c](const std::string& v) { c->comfyui_graph_stage1 = v; });
+  option<std::string>(command, "--comfyui-graph-stage2",
+                      "API-format graph for stage 2's partial denoising (default: built-in)",
+                      [c](const std::string& v) { c->comfyui_graph_stage2 = v; });
+  option<std::string>(command, "--sdapi-url",
+                      "AUTOMATIC1111 / Forge / stable-diffusion.cpp server, e.g. http://127.0.0.1:7860",
+                      [c](const std::string& v) { c->sdapi_url = v; });
+  option<std::string>(command, "--verifier-url",
+                      "OpenAI-compatible chat server (base URL or full .../chat/completions)",
+                      [c](const std::string& v) { c->verifier_url = v; });
+  option<std::string>(command, "--verifier-model", "model name for the openai verifier (default gpt-4o)",
+                      [c](const std::string& v) { c->verifier_model = v; });
+  option<std::string>(command, "--verifier-key-env",
+                      "environment variable holding the API key (default OPENAI_API_KEY)",
+                      [c](const std::string& v) { c->verifier_key_env = v; });
+  option<double>(command, "--backend-timeout", "seconds to wait for each request and image (default 300)",
+                 [c](double v) {
+                   if (!(v > 0)) throw CLI::ValidationError("--backend-timeout", "must be positive");
+                   c->timeout_s = v;
+                 });
+  option<int>(command, "--backend-retries", "extra tries on connection errors (default 2)",
+              [c](int v) {
+                if (v < 0) throw CLI::ValidationError("--backend-retries", "must be 0 or more");
+                c->retries = v;
+              });
+  option<std::string>(command, "--cache", "record/replay directory for backend answers",
+                      [c](const std::string& v) { c->cache_dir = v; });
+}
+
+}  // namespace a3syn::cli

@@ -1,0 +1,11 @@
+# Model backends against loopback HTTP servers started inside the tests (127.0.0.1 only).
+a3syn_add_test(a3syn_backends_tests
+  SOURCES comfyui_test.cpp sdapi_test.cpp openai_test.cpp cache_test.cpp config_test.cpp
+  LIBS a3syn_backends PkgConfig::CPP_HTTPLIB)
+
+# `a3syn backends` as a user runs it.
+a3syn_add_test(a3syn_backends_cli_tests
+  SOURCES backends_cli_test.cpp
+  LIBS a3syn_core PkgConfig::CPP_HTTPLIB)
+target_compile_definitions(a3syn_backends_cli_tests PRIVATE A3SYN_CLI_PATH="$<TARGET_FILE:a3syn>")
+add_dependencies(a3syn_backends_cli_tests a3syn)
