@@ -88,8 +88,9 @@ TEST(BackendFactory, UnknownNamesAndMissingSettingsSayWhatToSet) {
   bad.comfyui_url = "127.0.0.1:8188";  // no scheme
   EXPECT_NE(invalid_input_of([&] { make_inpainter("comfyui", bad); }).find("not an http"), std::string::npos);
   // ctest's standard input is not a terminal.
-  if (!::isatty(STDIN_FILENO))
+  if (!::isatty(STDIN_FILENO)) {
     EXPECT_NE(invalid_input_of([&] { make_verifier("ask", none); }).find("terminal"), std::string::npos);
+  }
   const Verdict v = make_verifier("none", none)->verify(Image(2, 2, 3), "p");
   EXPECT_TRUE(v.valid);
 }
@@ -122,7 +123,7 @@ TEST(HttpClient, RetriesConnectionErrorsUntilTheServerIsUp) {
     FAIL();
   } catch (const BackendError& e) {
     EXPECT_EQ(e.status(), 0);
-    EXPECT_NE(std::string(e.what()).find("1 tries"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("after 1 attempt)"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("--test-url"), std::string::npos);
   }
 }

@@ -129,7 +129,8 @@ class FakeComfyUi {
       if (execution_error) {
         entry = {{"outputs", nlohmann::json::object()},
                  {"status", {{"status_str", "error"}, {"completed", false},
-                             {"messages", {{"execution_error", {{"node_type", "KSampler"}, {"exception_message", "CUDA out of memory"}}}}}}}};
+                             {"messages", nlohmann::json::array({nlohmann::json::array(
+                                            {"execution_error", {{"node_type", "KSampler"}, {"exception_message", "CUDA out of memory"}}})})}}}};
       } else {
         results_[id + ".png"] = run_graph(graphs_.at(id));
         entry = {{"outputs", {{"9", {{"images", {{{"filename", id + ".png"}, {"subfolder", ""}, {"type", "output"}}}}}}}},
@@ -219,7 +220,7 @@ class FakeSdApi {
       nlohmann::json images = nlohmann::json::array();
       const int n = body.at("batch_size").get<int>() - missing_images + extra_images;
       for (int i = 0; i < n; ++i) {
-        const Image out = painted(image, mask, body.at("seed").get<std::uint64_t>() + i, body.at("denoise_strength").get<double>());
+        const Image out = painted(image, mask, body.at("seed").get<std::uint64_t>() + i, body.at("denoising_strength").get<double>());
         const std::vector<std::uint8_t> png = encode_png(out);
         images.push_back(encode_base64(png.data(), png.size()));
       }

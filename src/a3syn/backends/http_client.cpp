@@ -117,8 +117,11 @@ HttpResponse HttpClient::send(const std::string& path, Send&& send_once) {
     }
     std::string what;
     if (no_connection)
-      what = "cannot connect (" + httplib::to_string(e) + ", " + std::to_string(attempt + 1) +
-             " tries); is the server running there? Check " + what_;
+      what = std::string("cannot connect (") +
+             (e == httplib::Error::Connection ? "connection refused or host unreachable"
+                                              : "connect time-out") +
+             ", after " + std::to_string(attempt + 1) + (attempt ? " attempts" : " attempt") +
+             "); is the server running there? Check " + what_;
     else if (e == httplib::Error::Read)
       what = "no answer within " + seconds_text(options_.timeout_s) +
              " (time-out, or the server closed the connection); raise --backend-timeout or "
