@@ -15,11 +15,8 @@ using test::FakeComfyUi;
 using test::make_request;
 
 BackendConfig comfy_config(const std::string& url) {
-  BackendConfig c;
+  BackendConfig c = test::quick_config();
   c.comfyui_url = url;
-  c.timeout_s = 2;
-  c.connect_timeout_s = 1;
-  c.retries = 0;
   return c;
 }
 
@@ -163,27 +160,19 @@ TEST(ComfyUi, ServerErrorIsBackendErrorWithStatus) {
   FakeComfyUi server;
   server.prompt_fails_500 = true;
   auto inpainter = make_inpainter("comfyui", comfy_config(server.url()));
-  try {
-    inpainter->inpaint(make_request());
-    FAIL();
-  } catch (const BackendError& e) {
-    EXPECT_EQ(e.status(), 500);
-    EXPECT_NE(e.endpoint().find("/prompt"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("CUDA out of memory"), std::string::npos);
-  }
+  const auto e = test::backend_error_of([&] { inpainter->inpaint(make_request()); });
+  EXPECT_EQ(e.status, 500);
+  EXPECT_NE(e.endpoint.find("/prompt"), std::string::npos);
+  EXPECT_TRUE(e.says("CUDA out of memory")) << e.what;
 }
 
 TEST(ComfyUi, MalformedJsonIsBackendError) {
   FakeComfyUi server;
   server.upload_malformed = true;
   auto inpainter = make_inpainter("comfyui", comfy_config(server.url()));
-  try {
-    inpainter->inpaint(make_request());
-    FAIL();
-  } catch (const BackendError& e) {
-    EXPECT_EQ(e.status(), 200);
-    EXPECT_NE(std::string(e.what()).find("malformed JSON"), std::string::npos);
-  }
+  const auto e = test::backend_error_of([&] { inpainter->inpaint(make_request()); });
+  EXPECT_EQ(e.status, 200);
+  EXPECT_TRUE(e.says("malformed JSON")) << e.what;
 }
 
 TEST(ComfyUi, HistoryThatNeverFinishesTimesOut) {
@@ -193,13 +182,8 @@ TEST(ComfyUi, HistoryThatNeverFinishesTimesOut) {
   c.timeout_s = 0.3;
   auto inpainter = make_inpainter("comfyui", c);
   const auto start = std::chrono::steady_clock::now();
-  try {
-    inpainter->inpaint(make_request());
-    FAIL();
-  } catch (const BackendError& e) {
-    EXPECT_NE(std::string(e.what()).find("no image within"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("--backend-timeout"), std::string::npos);
-  }
+  const auto e = test::backend_error_of([&] { inpainter->inpaint(make_request()); });
+  EXPECT_TRUE(e.says("no image within") && e.says("--backend-timeout")) << e.what;
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(3));
 }
 
@@ -208,22 +192,14 @@ TEST(ComfyUi, ExecutionErrorAndWrongSizeAreBackendErrors) {
     FakeComfyUi server;
     server.execution_error = true;
     auto inpainter = make_inpainter("comfyui", comfy_config(server.url()));
-    try {
-      inpainter->inpaint(make_request());
-      FAIL();
-    } catch (const BackendError& e) {
-      EXPECT_NE(std::string(e.what()).find("KSampler: CUDA out of memory"), std::string::npos);
-    }
+    const auto e = test::backend_error_of([&] { inpainter->inpaint(make_request()); });
+    EXPECT_TRUE(e.says("KSampler: CUDA out of memory")) << e.what;
   }
   FakeComfyUi server;
   server.answer_size_offset = 8;
   auto inpainter = make_inpainter("comfyui", comfy_config(server.url()));
-  try {
-    inpainter->inpaint(make_request(24, 16));
-    FAIL();
-  } catch (const BackendError& e) {
-    EXPECT_NE(std::string(e.what()).find("32x16 image for a 24x16"), std::string::npos);
-  }
+  const auto e = test::backend_error_of([&] { inpainter->inpaint(make_request(24, 16)); });
+  EXPECT_TRUE(e.says("32x16 image for a 24x16")) << e.what;
 }
 
 }  // namespace

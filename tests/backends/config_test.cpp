@@ -118,14 +118,9 @@ TEST(HttpClient, RetriesConnectionErrorsUntilTheServerIsUp) {
   EXPECT_EQ(r.body, "pong");
 
   HttpClient no_retry("http://127.0.0.1:" + std::to_string(test::closed_port()), "--test-url", {2, 0.5, 0, 0});
-  try {
-    no_retry.get("/ping");
-    FAIL();
-  } catch (const BackendError& e) {
-    EXPECT_EQ(e.status(), 0);
-    EXPECT_NE(std::string(e.what()).find("after 1 attempt)"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("--test-url"), std::string::npos);
-  }
+  const auto e = test::backend_error_of([&] { no_retry.get("/ping"); });
+  EXPECT_EQ(e.status, 0);
+  EXPECT_TRUE(e.says("after 1 attempt)") && e.says("--test-url")) << e.what;
 }
 
 TEST(AskVerifier, ReadsYesAndNoAsksAgainOtherwiseAndFailsAtTheEnd) {

@@ -7,9 +7,12 @@
 #include <condition_variable>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <functional>
 #include <string>
 
+#include "a3syn/backends/backend_config.h"
 #include "a3syn/core/base64.h"
+#include "a3syn/core/errors.h"
 #include "a3syn/core/image.h"
 #include "a3syn/core/png_io.h"
 #include "a3syn/pipeline/model_backends.h"
@@ -48,6 +51,32 @@ inline InpaintRequest make_request(int width = 24, int height = 16, int stage = 
   r.seed = seed;
   r.count = count;
   return r;
+}
+
+//! Short time-outs and no retries, so failure tests end quickly.
+inline BackendConfig quick_config() {
+  BackendConfig c;
+  c.timeout_s = 2;
+  c.connect_timeout_s = 1;
+  c.retries = 0;
+  return c;
+}
+
+//! The BackendError f throws (thrown false when it throws none).
+struct CaughtError {
+  bool thrown = false;
+  int status = -1;
+  std::string endpoint;
+  std::string what;
+  bool says(const std::string& text) const { return what.find(text) != std::string::npos; }
+};
+inline CaughtError backend_error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const BackendError& e) {
+    return {true, e.status(), e.endpoint(), e.what()};
+  }
+  return {};
 }
 
 inline std::vector<std::uint8_t> bytes_of(const std::string& s) { return {s.begin(), s.end()}; }

@@ -80,15 +80,10 @@ TEST(OpenAiVerifier, UnauthorisedNamesTheVariableAndHidesTheKey) {
   server.echoed_key = "sk-wrong-key-999";
   ::setenv("A3SYN_TEST_VERIFIER_KEY", "sk-wrong-key-999", 1);
   auto verifier = make_verifier("openai", chat_config(server.url()));
-  try {
-    verifier->verify(test::make_request().image, "p");
-    FAIL();
-  } catch (const BackendError& e) {
-    EXPECT_EQ(e.status(), 401);
-    EXPECT_NE(std::string(e.what()).find("A3SYN_TEST_VERIFIER_KEY"), std::string::npos);
-    EXPECT_EQ(std::string(e.what()).find("sk-wrong-key-999"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("***"), std::string::npos);
-  }
+  const auto e = test::backend_error_of([&] { verifier->verify(test::make_request().image, "p"); });
+  EXPECT_EQ(e.status, 401);
+  EXPECT_TRUE(e.says("A3SYN_TEST_VERIFIER_KEY") && e.says("***")) << e.what;
+  EXPECT_FALSE(e.says("sk-wrong-key-999"));
   ::unsetenv("A3SYN_TEST_VERIFIER_KEY");
 }
 

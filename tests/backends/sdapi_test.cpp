@@ -13,22 +13,13 @@ using test::FakeSdApi;
 using test::make_request;
 
 BackendConfig sd_config(const std::string& url) {
-  BackendConfig c;
+  BackendConfig c = test::quick_config();
   c.sdapi_url = url;
-  c.timeout_s = 2;
-  c.connect_timeout_s = 1;
-  c.retries = 0;
   return c;
 }
 
-std::string error_of(Inpainter& inpainter, const InpaintRequest& r, int* status = nullptr) {
-  try {
-    inpainter.inpaint(r);
-  } catch (const BackendError& e) {
-    if (status) *status = e.status();
-    return e.what();
-  }
-  return "";
+test::CaughtError error_of(Inpainter& inpainter, const InpaintRequest& r) {
+  return test::backend_error_of([&] { inpainter.inpaint(r); });
 }
 
 TEST(SdApi, SendsTheDocumentedFieldsAndDecodesTheBatch) {
@@ -71,36 +62,31 @@ TEST(SdApi, ExtraImagesAfterTheBatchAreIgnoredMissingOnesAreAnError) {
   EXPECT_EQ(inpainter->inpaint(make_request(16, 16, 1, 1.0, 1, 2)).size(), 2u);
   server.extra_images = 0;
   server.missing_images = 1;
-  EXPECT_NE(error_of(*inpainter, make_request(16, 16, 1, 1.0, 1, 2)).find("asked for 2 images, got 1"),
-            std::string::npos);
+  EXPECT_TRUE(error_of(*inpainter, make_request(16, 16, 1, 1.0, 1, 2)).says("asked for 2 images, got 1"));
 }
 
 TEST(SdApi, ConnectionRefusedSaysToStartTheServer) {
   auto inpainter =
       make_inpainter("sdapi", sd_config("http://127.0.0.1:" + std::to_string(test::closed_port())));
-  int status = -1;
-  const std::string what = error_of(*inpainter, make_request(), &status);
-  EXPECT_EQ(status, 0);
-  EXPECT_NE(what.find("cannot connect"), std::string::npos);
-  EXPECT_NE(what.find("--sdapi-url"), std::string::npos);
+  const auto e = error_of(*inpainter, make_request());
+  EXPECT_EQ(e.status, 0);
+  EXPECT_TRUE(e.says("cannot connect") && e.says("--sdapi-url")) << e.what;
 }
 
 TEST(SdApi, Http500IsBackendErrorWithTheStatus) {
   FakeSdApi server;
   server.status = 500;
   auto inpainter = make_inpainter("sdapi", sd_config(server.url()));
-  int status = 0;
-  const std::string what = error_of(*inpainter, make_request(), &status);
-  EXPECT_EQ(status, 500);
-  EXPECT_NE(what.find("model failed"), std::string::npos);
-  EXPECT_NE(what.find("/sdapi/v1/img2img"), std::string::npos);
+  const auto e = error_of(*inpainter, make_request());
+  EXPECT_EQ(e.status, 500);
+  EXPECT_TRUE(e.says("model failed") && e.says("/sdapi/v1/img2img")) << e.what;
 }
 
 TEST(SdApi, MalformedJsonIsBackendError) {
   FakeSdApi server;
   server.malformed = true;
   auto inpainter = make_inpainter("sdapi", sd_config(server.url()));
-  EXPECT_NE(error_of(*inpainter, make_request()).find("malformed JSON"), std::string::npos);
+  EXPECT_TRUE(error_of(*inpainter, make_request()).says("malformed JSON"));
 }
 
 TEST(SdApi, ATimeOutIsBackendErrorWithinTheTimeout) {
@@ -110,12 +96,11 @@ TEST(SdApi, ATimeOutIsBackendErrorWithinTheTimeout) {
   c.timeout_s = 0.2;
   auto inpainter = make_inpainter("sdapi", c);
   const auto start = std::chrono::steady_clock::now();
-  int status = -1;
-  const std::string what = error_of(*inpainter, make_request(), &status);
+  const auto e = error_of(*inpainter, make_request());
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
   server.gate.release();
-  EXPECT_EQ(status, 0);
-  EXPECT_NE(what.find("no answer within 0.2 s"), std::string::npos);
+  EXPECT_EQ(e.status, 0);
+  EXPECT_TRUE(e.says("no answer within 0.2 s")) << e.what;
 }
 
 TEST(SdApi, BadRequestsAreInvalidInputBeforeAnyTraffic) {

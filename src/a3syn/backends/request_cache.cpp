@@ -4,7 +4,6 @@
 #include <nlohmann/json.hpp>
 
 #include "a3syn/backends/content_hash.h"
-#include "a3syn/backends/wire_images.h"
 #include "a3syn/core/base64.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
