@@ -70,7 +70,16 @@ TEST(BackendsCli, ConfigFileThenFlagsAndBadFilesExitTwo) {
 
   r = test::run_cli("backends --backend-retries -1");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(test::run_cli("backends --help").exit_code, 0);
+  const auto help = test::run_cli("backends --help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("--comfyui-graph-stage1"), std::string::npos);
+  EXPECT_NE(help.out.find("--verifier-key-env"), std::string::npos);
+  EXPECT_EQ(test::run_cli("backends -q").exit_code, 0);
+  const auto verbose = test::run_cli("backends -v --comfyui-url http://127.0.0.1:" +
+                                     std::to_string(test::closed_port()) + " --probe-timeout 0.5");
+  EXPECT_EQ(verbose.exit_code, 0);
+  EXPECT_NE(verbose.err.find("probing"), std::string::npos);
+  EXPECT_NE(verbose.out.find("cannot connect"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 

@@ -123,6 +123,20 @@ TEST(HttpClient, RetriesConnectionErrorsUntilTheServerIsUp) {
   EXPECT_TRUE(e.says("after 1 attempt)") && e.says("--test-url")) << e.what;
 }
 
+TEST(WireFormats, Base64EncodesTheRfc4648VectorsAndRoundTrips) {
+  const std::pair<const char*, const char*> vectors[] = {
+      {"", ""}, {"f", "Zg=="}, {"fo", "Zm8="}, {"foo", "Zm9v"}, {"foob", "Zm9vYg=="},
+      {"fooba", "Zm9vYmE="}, {"foobar", "Zm9vYmFy"}};
+  for (const auto& [plain, encoded] : vectors) {
+    const std::string p = plain;
+    EXPECT_EQ(encode_base64(reinterpret_cast<const std::uint8_t*>(p.data()), p.size()), encoded);
+  }
+  std::vector<std::uint8_t> all(256), back;
+  for (int i = 0; i < 256; ++i) all[i] = static_cast<std::uint8_t>(255 - i);
+  ASSERT_TRUE(decode_base64(encode_base64(all.data(), all.size()), back));
+  EXPECT_EQ(back, all);
+}
+
 TEST(AskVerifier, ReadsYesAndNoAsksAgainOtherwiseAndFailsAtTheEnd) {
   const fs::path dir = fs::temp_directory_path() / ("a3syn_ask_test_" + std::to_string(::getpid()));
   std::istringstream in("maybe\ny\nNO\n");
