@@ -31,20 +31,23 @@ void add_backend_options(CLI::App& command, BackendConfig& config) {
   option<std::string>(command, "--comfyui-graph-stage2",
                       "API-format graph for stage 2's partial denoising (default: built-in)",
                       [c](const std::string& v) { c->comfyui_graph_stage2 = v; });
-  option<std::string>(command, "--sdapi-url",
-                      "AUTOMATIC1111 / Forge / stable-diffusion.cpp server, e.g. http://127.0.0.1:7860",
-                      [c](const std::string& v) { c->sdapi_url = v; });
+  option<std::string>(
+      command, "--sdapi-url",
+      "AUTOMATIC1111 / Forge / stable-diffusion.cpp server, e.g. http://127.0.0.1:7860",
+      [c](const std::string& v) { c->sdapi_url = v; });
   option<std::string>(command, "--verifier-url",
                       "OpenAI-compatible chat server (base URL or full .../chat/completions)",
                       [c](const std::string& v) { c->verifier_url = v; });
-  option<std::string>(command, "--verifier-model", "model name for the openai verifier (default gpt-4o)",
+  option<std::string>(command, "--verifier-model",
+                      "model name for the openai verifier (default gpt-4o)",
                       [c](const std::string& v) { c->verifier_model = v; });
   option<std::string>(command, "--verifier-key-env",
                       "environment variable holding the API key (default OPENAI_API_KEY)",
                       [c](const std::string& v) { c->verifier_key_env = v; });
-  option<double>(command, "--backend-timeout", "seconds to wait for each request and image (default 300)",
-                 [c](double v) {
-                   if (!(v > 0)) throw CLI::ValidationError("--backend-timeout", "must be positive");
+  option<double>(command, "--backend-timeout",
+                 "seconds to wait for each request and image (default 300)", [c](double v) {
+                   if (!(v > 0))
+                     throw CLI::ValidationError("--backend-timeout", "must be positive");
                    c->timeout_s = v;
                  });
   option<int>(command, "--backend-retries", "extra tries on connection errors (default 2)",

@@ -21,7 +21,8 @@ std::string pad(std::string s, std::size_t width) {
 }  // namespace
 
 void register_backends(CLI::App& app) {
-  auto* cmd = app.add_subcommand("backends", "list the model backends: built in, configured, reachable");
+  auto* cmd =
+      app.add_subcommand("backends", "list the model backends: built in, configured, reachable");
   static BackendConfig config;
   static bool json = false;
   static double probe_timeout = 2;

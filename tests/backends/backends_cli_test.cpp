@@ -24,9 +24,9 @@ TEST(BackendsCli, ListsEveryBackendWithReachability) {
   });
   comfy.start();
   const int dead = test::closed_port();
-  const auto r = test::run_cli("backends --json --comfyui-url " + comfy.url() +
-                               " --sdapi-url http://127.0.0.1:" + std::to_string(dead) +
-                               " --probe-timeout 1");
+  const auto r =
+      test::run_cli("backends --json --comfyui-url " + comfy.url() +
+                    " --sdapi-url http://127.0.0.1:" + std::to_string(dead) + " --probe-timeout 1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json list = nlohmann::json::parse(r.out);
   for (const char* name : {"comfyui", "sdapi", "clip", "oracle", "openai", "ask", "none", "ids"}) {
@@ -49,15 +49,18 @@ TEST(BackendsCli, ListsEveryBackendWithReachability) {
 }
 
 TEST(BackendsCli, ConfigFileThenFlagsAndBadFilesExitTwo) {
-  const auto dir = std::filesystem::temp_directory_path() / ("a3syn_backends_cli_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("a3syn_backends_cli_" + std::to_string(::getpid()));
   write_file_atomic(dir / "ok.json", std::string(R"({"sdapi": {"url": "http://127.0.0.1:1"},
                                                       "verifier": {"url": "http://127.0.0.1:2", "model": "m"}})"));
-  auto r = test::run_cli("backends --json --probe-timeout 0.5 --sdapi-url http://127.0.0.1:3 --config '" +
-                         (dir / "ok.json").string() + "'");
+  auto r = test::run_cli(
+      "backends --json --probe-timeout 0.5 --sdapi-url http://127.0.0.1:3 --config '" +
+      (dir / "ok.json").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   nlohmann::json list = nlohmann::json::parse(r.out);
   EXPECT_EQ(by_name(list, "sdapi")["settings"], "http://127.0.0.1:3");  // the flag wins
-  EXPECT_NE(by_name(list, "openai")["settings"].get<std::string>().find("127.0.0.1:2"), std::string::npos);
+  EXPECT_NE(by_name(list, "openai")["settings"].get<std::string>().find("127.0.0.1:2"),
+            std::string::npos);
 
   write_file_atomic(dir / "typo.json", std::string(R"({"verifier": {"modle": "m"}})"));
   r = test::run_cli("backends --config '" + (dir / "typo.json").string() + "'");

@@ -111,7 +111,8 @@ TEST(RequestCache, ReplayWithTheServersStoppedIsByteIdentical) {
     EXPECT_EQ(second.verdicts[i].reason, first.verdicts[i].reason);
   }
   // Without the cache the stopped servers are really gone.
-  EXPECT_THROW(make_inpainter("comfyui", c)->inpaint(test::make_request(24, 16, 1, 1.0, 7, 2)), BackendError);
+  EXPECT_THROW(make_inpainter("comfyui", c)->inpaint(test::make_request(24, 16, 1, 1.0, 7, 2)),
+               BackendError);
   EXPECT_EQ(all_text(cache.path).find("sk-never-stored-42"), std::string::npos);
   ::unsetenv("A3SYN_TEST_CACHE_KEY");
 }
@@ -141,9 +142,12 @@ TEST(RequestCache, AServerThatDiesMidRunLeavesTheAnsweredRequestsToReplay) {
   EXPECT_EQ(inpainter->inpaint(request(0)).at(0).data, answered[0].data);
   EXPECT_EQ(inpainter->inpaint(request(1)).at(0).data, answered[1].data);
   const InpaintRequest last = request(2);
-  EXPECT_EQ(inpainter->inpaint(last).at(0).data, test::painted(last.image, last.mask, 52, 0.6).data);
+  EXPECT_EQ(inpainter->inpaint(last).at(0).data,
+            test::painted(last.image, last.mask, 52, 0.6).data);
   ASSERT_EQ(server->http.requests_to("/prompt").size(), 1u);
-  EXPECT_DOUBLE_EQ(test::FakeComfyUi::node(server->graph(0), "KSampler")["inputs"]["denoise"].get<double>(), 0.6);
+  EXPECT_DOUBLE_EQ(
+      test::FakeComfyUi::node(server->graph(0), "KSampler")["inputs"]["denoise"].get<double>(),
+      0.6);
 }
 
 TEST(RequestCache, KeysChangeWithEveryFieldThatChangesTheAnswer) {
@@ -168,13 +172,15 @@ TEST(RequestCache, KeysChangeWithEveryFieldThatChangesTheAnswer) {
 
 TEST(RequestCache, FailuresAreNotStoredAndCorruptEntriesSayWhichFile) {
   TempDir cache;
-  const BackendConfig c = config_for("http://127.0.0.1:" + std::to_string(test::closed_port()), "", "");
+  const BackendConfig c =
+      config_for("http://127.0.0.1:" + std::to_string(test::closed_port()), "", "");
   auto inpainter = with_cache(make_inpainter("comfyui", c), cache.path);
   EXPECT_THROW(inpainter->inpaint(test::make_request()), BackendError);
   EXPECT_FALSE(fs::exists(cache.path / "inpaint") && !fs::is_empty(cache.path / "inpaint"));
 
   const InpaintRequest r = test::make_request();
-  const fs::path entry = cache.path / "inpaint" / (inpaint_cache_key(inpainter->describe(), r) + ".json");
+  const fs::path entry =
+      cache.path / "inpaint" / (inpaint_cache_key(inpainter->describe(), r) + ".json");
   fs::create_directories(entry.parent_path());
   std::ofstream(entry) << "{\"format\": \"a3syn-backend-cache/1\", \"images\": [\"!!\"]}";
   try {

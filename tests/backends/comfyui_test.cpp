@@ -91,7 +91,8 @@ TEST(ComfyUi, StageTwoUsesThePartialDenoiseGraphWithEachRoundsDenoise) {
   }
   for (int round = 0; round < 3; ++round) {
     const nlohmann::json g = server.graph(round);
-    EXPECT_DOUBLE_EQ(FakeComfyUi::node(g, "KSampler")["inputs"]["denoise"].get<double>(), gammas[round]);
+    EXPECT_DOUBLE_EQ(FakeComfyUi::node(g, "KSampler")["inputs"]["denoise"].get<double>(),
+                     gammas[round]);
     EXPECT_EQ(FakeComfyUi::node(g, "KSampler")["inputs"]["seed"], 100 + round);
     EXPECT_NO_THROW(FakeComfyUi::node(g, "VAEEncode"));
     EXPECT_NO_THROW(FakeComfyUi::node(g, "SetLatentNoiseMask"));
@@ -101,7 +102,8 @@ TEST(ComfyUi, StageTwoUsesThePartialDenoiseGraphWithEachRoundsDenoise) {
 
 TEST(ComfyUi, UserGraphPlaceholdersAreFilledTypedOrAsText) {
   FakeComfyUi server;
-  const auto dir = std::filesystem::temp_directory_path() / ("a3syn_graph_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("a3syn_graph_" + std::to_string(::getpid()));
   const auto file = dir / "mine.json";
   write_file_atomic(file, std::string(R"({
     "1": {"class_type": "LoadImage", "inputs": {"image": "{{image}}"}},
@@ -126,8 +128,10 @@ TEST(ComfyUi, UserGraphPlaceholdersAreFilledTypedOrAsText) {
 }
 
 TEST(ComfyUi, BadGraphTemplatesAreInvalidInputNamingTheFile) {
-  EXPECT_THROW(parse_graph_template(R"({"1": {"class_type": "LoadImage", "inputs": {"image": "{{picture}}"}}})", "g.json"),
-               InvalidInput);
+  EXPECT_THROW(
+      parse_graph_template(
+          R"({"1": {"class_type": "LoadImage", "inputs": {"image": "{{picture}}"}}})", "g.json"),
+      InvalidInput);
   try {
     parse_graph_template(R"({"nodes": [], "links": []})", "ui.json");
     FAIL();
@@ -135,8 +139,10 @@ TEST(ComfyUi, BadGraphTemplatesAreInvalidInputNamingTheFile) {
     EXPECT_NE(std::string(e.what()).find("API Format"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("ui.json"), std::string::npos);
   }
-  EXPECT_THROW(parse_graph_template(R"({"1": {"class_type": "KSampler", "inputs": {"seed": "{{seed}}"}}})", "g.json"),
-               InvalidInput);  // no {{image}}
+  EXPECT_THROW(
+      parse_graph_template(R"({"1": {"class_type": "KSampler", "inputs": {"seed": "{{seed}}"}}})",
+                           "g.json"),
+      InvalidInput);  // no {{image}}
   BackendConfig c = comfy_config("http://127.0.0.1:1");
   c.comfyui_graph_stage2 = "/nonexistent/graph.json";
   EXPECT_ANY_THROW(make_inpainter("comfyui", c));
@@ -150,7 +156,9 @@ TEST(ComfyUi, BuiltInGraphsAreTheDocumentedOnes) {
   const nlohmann::json g2 = fill_graph(s2, v);
   EXPECT_EQ(FakeComfyUi::node(g1, "KSampler")["inputs"]["steps"], 28);
   EXPECT_DOUBLE_EQ(FakeComfyUi::node(g1, "FluxGuidance")["inputs"]["guidance"].get<double>(), 3.5);
-  EXPECT_DOUBLE_EQ(FakeComfyUi::node(g1, "ControlNetInpaintingAliMamaApply")["inputs"]["strength"].get<double>(), 0.9);
+  EXPECT_DOUBLE_EQ(
+      FakeComfyUi::node(g1, "ControlNetInpaintingAliMamaApply")["inputs"]["strength"].get<double>(),
+      0.9);
   EXPECT_DOUBLE_EQ(FakeComfyUi::node(g2, "KSampler")["inputs"]["denoise"].get<double>(), 0.7);
   EXPECT_EQ(FakeComfyUi::node(g2, "LoadImageMask")["inputs"]["image"], "mask.png");
   EXPECT_NE(s1.digest, s2.digest);

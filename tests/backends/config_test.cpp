@@ -19,7 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp_file(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / ("a3syn_config_test_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("a3syn_config_test_" + std::to_string(::getpid()));
   write_file_atomic(dir / name, text);
   return dir / name;
 }
@@ -71,25 +72,34 @@ TEST(BackendConfigFile, BadFilesNameTheFileAndTheKey) {
   what = invalid_input_of([&] { read_backend_config(type); });
   EXPECT_NE(what.find("'retries': expected an integer"), std::string::npos);
   const fs::path range = temp_file("range.json", R"({"timeout_s": -1})");
-  EXPECT_NE(invalid_input_of([&] { read_backend_config(range); }).find("timeout_s"), std::string::npos);
+  EXPECT_NE(invalid_input_of([&] { read_backend_config(range); }).find("timeout_s"),
+            std::string::npos);
   const fs::path broken = temp_file("broken.json", R"({"sdapi": )");
-  EXPECT_NE(invalid_input_of([&] { read_backend_config(broken); }).find(broken.string()), std::string::npos);
+  EXPECT_NE(invalid_input_of([&] { read_backend_config(broken); }).find(broken.string()),
+            std::string::npos);
   EXPECT_THROW(read_backend_config("/nonexistent/a3syn.json"), IoError);
 }
 
 TEST(BackendFactory, UnknownNamesAndMissingSettingsSayWhatToSet) {
   const BackendConfig none;
-  EXPECT_NE(invalid_input_of([&] { make_inpainter("dalle", none); }).find("comfyui, sdapi"), std::string::npos);
-  EXPECT_NE(invalid_input_of([&] { make_verifier("gpt", none); }).find("openai, ask, none"), std::string::npos);
-  EXPECT_NE(invalid_input_of([&] { make_inpainter("comfyui", none); }).find("--comfyui-url"), std::string::npos);
-  EXPECT_NE(invalid_input_of([&] { make_inpainter("sdapi", none); }).find("sdapi.url"), std::string::npos);
-  EXPECT_NE(invalid_input_of([&] { make_verifier("openai", none); }).find("--verifier-url"), std::string::npos);
+  EXPECT_NE(invalid_input_of([&] { make_inpainter("dalle", none); }).find("comfyui, sdapi"),
+            std::string::npos);
+  EXPECT_NE(invalid_input_of([&] { make_verifier("gpt", none); }).find("openai, ask, none"),
+            std::string::npos);
+  EXPECT_NE(invalid_input_of([&] { make_inpainter("comfyui", none); }).find("--comfyui-url"),
+            std::string::npos);
+  EXPECT_NE(invalid_input_of([&] { make_inpainter("sdapi", none); }).find("sdapi.url"),
+            std::string::npos);
+  EXPECT_NE(invalid_input_of([&] { make_verifier("openai", none); }).find("--verifier-url"),
+            std::string::npos);
   BackendConfig bad;
   bad.comfyui_url = "127.0.0.1:8188";  // no scheme
-  EXPECT_NE(invalid_input_of([&] { make_inpainter("comfyui", bad); }).find("not an http"), std::string::npos);
+  EXPECT_NE(invalid_input_of([&] { make_inpainter("comfyui", bad); }).find("not an http"),
+            std::string::npos);
   // ctest's standard input is not a terminal.
   if (!::isatty(STDIN_FILENO)) {
-    EXPECT_NE(invalid_input_of([&] { make_verifier("ask", none); }).find("terminal"), std::string::npos);
+    EXPECT_NE(invalid_input_of([&] { make_verifier("ask", none); }).find("terminal"),
+              std::string::npos);
   }
   const Verdict v = make_verifier("none", none)->verify(Image(2, 2, 3), "p");
   EXPECT_TRUE(v.valid);
@@ -106,7 +116,9 @@ TEST(HttpClient, ParsesUrlsWithPrefixes) {
 TEST(HttpClient, RetriesConnectionErrorsUntilTheServerIsUp) {
   const int port = test::closed_port();
   test::LoopbackServer late;
-  late.get("/ping", [](const httplib::Request&, httplib::Response& res) { res.set_content("pong", "text/plain"); });
+  late.get("/ping", [](const httplib::Request&, httplib::Response& res) {
+    res.set_content("pong", "text/plain");
+  });
   std::thread starter([&] {
     std::this_thread::sleep_for(std::chrono::milliseconds(150));
     late.start(port);
@@ -117,16 +129,21 @@ TEST(HttpClient, RetriesConnectionErrorsUntilTheServerIsUp) {
   EXPECT_EQ(r.status, 200);
   EXPECT_EQ(r.body, "pong");
 
-  HttpClient no_retry("http://127.0.0.1:" + std::to_string(test::closed_port()), "--test-url", {2, 0.5, 0, 0});
+  HttpClient no_retry("http://127.0.0.1:" + std::to_string(test::closed_port()), "--test-url",
+                      {2, 0.5, 0, 0});
   const auto e = test::backend_error_of([&] { no_retry.get("/ping"); });
   EXPECT_EQ(e.status, 0);
   EXPECT_TRUE(e.says("after 1 attempt)") && e.says("--test-url")) << e.what;
 }
 
 TEST(WireFormats, Base64EncodesTheRfc4648VectorsAndRoundTrips) {
-  const std::pair<const char*, const char*> vectors[] = {
-      {"", ""}, {"f", "Zg=="}, {"fo", "Zm8="}, {"foo", "Zm9v"}, {"foob", "Zm9vYg=="},
-      {"fooba", "Zm9vYmE="}, {"foobar", "Zm9vYmFy"}};
+  const std::pair<const char*, const char*> vectors[] = {{"", ""},
+                                                         {"f", "Zg=="},
+                                                         {"fo", "Zm8="},
+                                                         {"foo", "Zm9v"},
+                                                         {"foob", "Zm9vYg=="},
+                                                         {"fooba", "Zm9vYmE="},
+                                                         {"foobar", "Zm9vYmFy"}};
   for (const auto& [plain, encoded] : vectors) {
     const std::string p = plain;
     EXPECT_EQ(encode_base64(reinterpret_cast<const std::uint8_t*>(p.data()), p.size()), encoded);

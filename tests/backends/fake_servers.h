@@ -5,9 +5,9 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <functional>
 #include <string>
 
 #include "a3syn/backends/backend_config.h"
@@ -44,7 +44,8 @@ inline InpaintRequest make_request(int width = 24, int height = 16, int stage = 
       r.image.at(x, y, 0) = static_cast<std::uint8_t>(10 * x);
       r.image.at(x, y, 1) = static_cast<std::uint8_t>(10 * y);
       r.image.at(x, y, 2) = 200;
-      r.mask.at(x, y) = (x >= width / 4 && x < 3 * width / 4 && y >= height / 4 && y < 3 * height / 4) ? 255 : 0;
+      r.mask.at(x, y) =
+          (x >= width / 4 && x < 3 * width / 4 && y >= height / 4 && y < 3 * height / 4) ? 255 : 0;
     }
   r.prompt = "a shiba inu climbing the stairs";
   r.denoise = denoise;
@@ -118,12 +119,12 @@ class Gate {
 class FakeComfyUi {
  public:
   LoopbackServer http;
-  int pending_polls = 1;          //!< polls that see an empty history before the result
+  int pending_polls = 1;  //!< polls that see an empty history before the result
   bool prompt_fails_500 = false;
   bool upload_malformed = false;
   bool never_finishes = false;
   bool execution_error = false;
-  int answer_size_offset = 0;     //!< the "model" answers (w + offset) x h
+  int answer_size_offset = 0;  //!< the "model" answers (w + offset) x h
   std::atomic<int> prompts{0};
 
   explicit FakeComfyUi(int port = 0) {
@@ -134,8 +135,9 @@ class FakeComfyUi {
         std::lock_guard<std::mutex> lock(m_);
         uploads_[file.filename] = decode_png(bytes_of(file.content));
       }
-      res.set_content(nlohmann::json{{"name", file.filename}, {"subfolder", ""}, {"type", "input"}}.dump(),
-                      "application/json");
+      res.set_content(
+          nlohmann::json{{"name", file.filename}, {"subfolder", ""}, {"type", "input"}}.dump(),
+          "application/json");
     });
     http.post("/prompt", [this](const httplib::Request& req, httplib::Response& res) {
       if (prompt_fails_500) {
@@ -147,23 +149,37 @@ class FakeComfyUi {
       std::lock_guard<std::mutex> lock(m_);
       graphs_[id] = body.at("prompt");
       polls_[id] = 0;
-      res.set_content(nlohmann::json{{"prompt_id", id}, {"number", prompts.load()}, {"node_errors", nlohmann::json::object()}}.dump(),
+      res.set_content(nlohmann::json{{"prompt_id", id},
+                                     {"number", prompts.load()},
+                                     {"node_errors", nlohmann::json::object()}}
+                          .dump(),
                       "application/json");
     });
     http.get(R"(/history/(.+))", [this](const httplib::Request& req, httplib::Response& res) {
       const std::string id = req.matches[1];
       std::lock_guard<std::mutex> lock(m_);
-      if (never_finishes || polls_[id]++ < pending_polls) return res.set_content("{}", "application/json");
+      if (never_finishes || polls_[id]++ < pending_polls)
+        return res.set_content("{}", "application/json");
       nlohmann::json entry;
       if (execution_error) {
         entry = {{"outputs", nlohmann::json::object()},
-                 {"status", {{"status_str", "error"}, {"completed", false},
-                             {"messages", nlohmann::json::array({nlohmann::json::array(
-                                            {"execution_error", {{"node_type", "KSampler"}, {"exception_message", "CUDA out of memory"}}})})}}}};
+                 {"status",
+                  {{"status_str", "error"},
+                   {"completed", false},
+                   {"messages", nlohmann::json::array({nlohmann::json::array(
+                                    {"execution_error",
+                                     {{"node_type", "KSampler"},
+                                      {"exception_message", "CUDA out of memory"}}})})}}}};
       } else {
         results_[id + ".png"] = run_graph(graphs_.at(id));
-        entry = {{"outputs", {{"9", {{"images", {{{"filename", id + ".png"}, {"subfolder", ""}, {"type", "output"}}}}}}}},
-                 {"status", {{"status_str", "success"}, {"completed", true}, {"messages", nlohmann::json::array()}}}};
+        entry = {{"outputs",
+                  {{"9",
+                    {{"images",
+                      {{{"filename", id + ".png"}, {"subfolder", ""}, {"type", "output"}}}}}}}},
+                 {"status",
+                  {{"status_str", "success"},
+                   {"completed", true},
+                   {"messages", nlohmann::json::array()}}}};
       }
       res.set_content(nlohmann::json{{id, entry}}.dump(), "application/json");
     });
@@ -209,7 +225,8 @@ class FakeComfyUi {
     for (int y = 0; y < mask.height; ++y)
       for (int x = 0; x < mask.width; ++x) mask.at(x, y) = mask_rgb.at(x, y, 0);  // channel red
     const nlohmann::json sampler = node(graph, "KSampler")["inputs"];
-    Image out = painted(image, mask, sampler.at("seed").get<std::uint64_t>(), sampler.at("denoise").get<double>());
+    Image out = painted(image, mask, sampler.at("seed").get<std::uint64_t>(),
+                        sampler.at("denoise").get<double>());
     if (answer_size_offset != 0) out = Image(out.width + answer_size_offset, out.height, 3, 9);
     return out;
   }
@@ -228,7 +245,7 @@ class FakeSdApi {
   int status = 200;
   bool malformed = false;
   bool hang = false;
-  int extra_images = 0;   //!< appended after the batch, as ControlNet's maps are
+  int extra_images = 0;  //!< appended after the batch, as ControlNet's maps are
   int missing_images = 0;
   Gate gate;
 
@@ -249,11 +266,15 @@ class FakeSdApi {
       nlohmann::json images = nlohmann::json::array();
       const int n = body.at("batch_size").get<int>() - missing_images + extra_images;
       for (int i = 0; i < n; ++i) {
-        const Image out = painted(image, mask, body.at("seed").get<std::uint64_t>() + i, body.at("denoising_strength").get<double>());
+        const Image out = painted(image, mask, body.at("seed").get<std::uint64_t>() + i,
+                                  body.at("denoising_strength").get<double>());
         const std::vector<std::uint8_t> png = encode_png(out);
         images.push_back(encode_base64(png.data(), png.size()));
       }
-      res.set_content(nlohmann::json{{"images", images}, {"parameters", nlohmann::json::object()}, {"info", "{\"all_seeds\": []}"}}.dump(),
+      res.set_content(nlohmann::json{{"images", images},
+                                     {"parameters", nlohmann::json::object()},
+                                     {"info", "{\"all_seeds\": []}"}}
+                          .dump(),
                       "application/json");
     });
     http.start(port);
@@ -276,11 +297,16 @@ class FakeChat {
     http.post(path, [this](const httplib::Request&, httplib::Response& res) {
       if (status != 200) {
         res.status = status;
-        return res.set_content("{\"error\": {\"message\": \"Incorrect API key provided: " + echoed_key + "\"}}",
-                               "application/json");
+        return res.set_content(
+            "{\"error\": {\"message\": \"Incorrect API key provided: " + echoed_key + "\"}}",
+            "application/json");
       }
-      res.set_content(nlohmann::json{{"choices", {{{"index", 0}, {"message", {{"role", "assistant"}, {"content", content}}}}}}}.dump(),
-                      "application/json");
+      res.set_content(
+          nlohmann::json{
+              {"choices",
+               {{{"index", 0}, {"message", {{"role", "assistant"}, {"content", content}}}}}}}
+              .dump(),
+          "application/json");
     });
     http.start();
   }

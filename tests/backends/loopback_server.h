@@ -36,14 +36,15 @@ class LoopbackServer {
 
   void start(int port = 0) {
     // A handler that throws is a broken fake: answer 599 with the reason, so the test shows it.
-    server.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
-      res.status = 599;
-      try {
-        std::rethrow_exception(ep);
-      } catch (const std::exception& e) {
-        res.set_content(std::string("fake server threw: ") + e.what(), "text/plain");
-      }
-    });
+    server.set_exception_handler(
+        [](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
+          res.status = 599;
+          try {
+            std::rethrow_exception(ep);
+          } catch (const std::exception& e) {
+            res.set_content(std::string("fake server threw: ") + e.what(), "text/plain");
+          }
+        });
     port_ = port == 0 ? server.bind_to_any_port("127.0.0.1") : port;
     if (port != 0 && !server.bind_to_port("127.0.0.1", port))
       throw std::runtime_error("cannot bind 127.0.0.1:" + std::to_string(port));

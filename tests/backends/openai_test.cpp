@@ -63,7 +63,8 @@ TEST(OpenAiVerifier, NoKeyMeansNoAuthorizationHeaderAndFullUrlsWork) {
 
 TEST(OpenAiVerifier, AVerifierThatRejectsEverythingSaysRejectedEachTime) {
   FakeChat server;
-  server.content = "```json\n{\"is_valid\": false, \"reason\": \"the dog floats above the stairs\"}\n```";
+  server.content =
+      "```json\n{\"is_valid\": false, \"reason\": \"the dog floats above the stairs\"}\n```";
   auto verifier = make_verifier("openai", chat_config(server.url()));
   for (int i = 0; i < 3; ++i) {
     InpaintRequest r = test::make_request(16, 16, 1, 1.0, i);
@@ -108,12 +109,13 @@ TEST(VerdictParse, ReadsTheWaysModelsAnswer) {
   EXPECT_TRUE(parse_verdict(R"({"is_valid": true})").valid);
   EXPECT_FALSE(parse_verdict(R"({"is_valid": false})").valid);
   EXPECT_TRUE(parse_verdict("```json\n{\"is_valid\": true}\n```").valid);
-  EXPECT_TRUE(parse_verdict("Sure! Here is my answer: {\"is_valid\": \"True\"} Hope it helps.").valid);
+  EXPECT_TRUE(
+      parse_verdict("Sure! Here is my answer: {\"is_valid\": \"True\"} Hope it helps.").valid);
   EXPECT_FALSE(parse_verdict(R"({"is_valid": "no", "reason": "it sits"})").valid);
   EXPECT_EQ(parse_verdict(R"({"is_valid": "no", "reason": "it sits"})").reason, "it sits");
   EXPECT_TRUE(parse_verdict(R"({"is_valid": "yes"})").valid);
   EXPECT_TRUE(parse_verdict(R"({"is_valid": 1})").valid);
-  EXPECT_TRUE(parse_verdict("{'is_valid': True}").valid);   // Python style
+  EXPECT_TRUE(parse_verdict("{'is_valid': True}").valid);  // Python style
   EXPECT_FALSE(parse_verdict("{'is_valid': False}").valid);
   EXPECT_TRUE(parse_verdict(R"({"valid": true})").valid);
   EXPECT_TRUE(parse_verdict("Yes.").valid);

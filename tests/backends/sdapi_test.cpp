@@ -62,7 +62,8 @@ TEST(SdApi, ExtraImagesAfterTheBatchAreIgnoredMissingOnesAreAnError) {
   EXPECT_EQ(inpainter->inpaint(make_request(16, 16, 1, 1.0, 1, 2)).size(), 2u);
   server.extra_images = 0;
   server.missing_images = 1;
-  EXPECT_TRUE(error_of(*inpainter, make_request(16, 16, 1, 1.0, 1, 2)).says("asked for 2 images, got 1"));
+  EXPECT_TRUE(
+      error_of(*inpainter, make_request(16, 16, 1, 1.0, 1, 2)).says("asked for 2 images, got 1"));
 }
 
 TEST(SdApi, ConnectionRefusedSaysToStartTheServer) {

@@ -28,8 +28,9 @@ Verdict AskVerifier::verify(const Image& image, const std::string& prompt) {
          << "with the scene match \"" << prompt << "\"? [y/n] " << std::flush;
     std::string line;
     if (!std::getline(in_, line))
-      throw BackendError("ask", 0, "no answer (end of input); run in a terminal or choose "
-                                   "--verifier none or openai");
+      throw BackendError("ask", 0,
+                         "no answer (end of input); run in a terminal or choose "
+                         "--verifier none or openai");
     std::transform(line.begin(), line.end(), line.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     line.erase(0, line.find_first_not_of(" \t\r"));

@@ -70,7 +70,8 @@ const std::map<std::string, std::map<std::string, Setter>>& sections() {
 
 const std::map<std::string, Setter>& top_level() {
   static const std::map<std::string, Setter> s = {
-      {"timeout_s", [](auto& r, auto& v, auto& k, auto& c) { c.timeout_s = r.number(v, k, 0.001); }},
+      {"timeout_s",
+       [](auto& r, auto& v, auto& k, auto& c) { c.timeout_s = r.number(v, k, 0.001); }},
       {"connect_timeout_s",
        [](auto& r, auto& v, auto& k, auto& c) { c.connect_timeout_s = r.number(v, k, 0.001); }},
       {"retries", [](auto& r, auto& v, auto& k, auto& c) { c.retries = r.integer(v, k, 0); }},

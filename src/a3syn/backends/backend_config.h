@@ -11,27 +11,27 @@ namespace a3syn {
 //! these fields (apps/a3syn/backend_options.h); the config file keys are in docs/backends.md.
 struct BackendConfig {
   // ComfyUI (DESIGN.md 6): server URL, e.g. http://127.0.0.1:8188; graphs empty = built-in.
-  std::string comfyui_url;                        //!< --comfyui-url, comfyui.url
-  std::filesystem::path comfyui_graph_stage1;     //!< --comfyui-graph-stage1, comfyui.graph_stage1
-  std::filesystem::path comfyui_graph_stage2;     //!< --comfyui-graph-stage2, comfyui.graph_stage2
+  std::string comfyui_url;                     //!< --comfyui-url, comfyui.url
+  std::filesystem::path comfyui_graph_stage1;  //!< --comfyui-graph-stage1, comfyui.graph_stage1
+  std::filesystem::path comfyui_graph_stage2;  //!< --comfyui-graph-stage2, comfyui.graph_stage2
 
   // AUTOMATIC1111 / Forge / stable-diffusion.cpp server, e.g. http://127.0.0.1:7860.
-  std::string sdapi_url;       //!< --sdapi-url, sdapi.url
-  int sdapi_steps = 28;        //!< sdapi.steps: the paper's 28 sampling steps
+  std::string sdapi_url;         //!< --sdapi-url, sdapi.url
+  int sdapi_steps = 28;          //!< sdapi.steps: the paper's 28 sampling steps
   double sdapi_cfg_scale = 3.5;  //!< sdapi.cfg_scale: the paper's guidance 3.5
-  std::string sdapi_model;     //!< sdapi.model: checkpoint to switch to; empty = the loaded one
+  std::string sdapi_model;       //!< sdapi.model: checkpoint to switch to; empty = the loaded one
 
   // OpenAI-compatible chat endpoint: a base URL (…/v1/chat/completions is appended) or the
   // full …/chat/completions URL. The API key is read from the named environment variable at
   // request time and never stored.
-  std::string verifier_url;                      //!< --verifier-url, verifier.url
-  std::string verifier_model = "gpt-4o";         //!< --verifier-model, verifier.model
+  std::string verifier_url;                         //!< --verifier-url, verifier.url
+  std::string verifier_model = "gpt-4o";            //!< --verifier-model, verifier.model
   std::string verifier_key_env = "OPENAI_API_KEY";  //!< --verifier-key-env, verifier.key_env
 
-  double timeout_s = 300;         //!< --backend-timeout, timeout_s: per request and per image
-  double connect_timeout_s = 5;   //!< connect_timeout_s: to open a connection
-  int retries = 2;                //!< --backend-retries, retries: extra tries on connection errors
-  double retry_delay_s = 1;       //!< retry_delay_s: first pause between tries, doubled each time
+  double timeout_s = 300;        //!< --backend-timeout, timeout_s: per request and per image
+  double connect_timeout_s = 5;  //!< connect_timeout_s: to open a connection
+  int retries = 2;               //!< --backend-retries, retries: extra tries on connection errors
+  double retry_delay_s = 1;      //!< retry_delay_s: first pause between tries, doubled each time
 
   //! --cache, cache: record/replay directory; empty = the pipeline's default (inside -o DIR).
   std::filesystem::path cache_dir;

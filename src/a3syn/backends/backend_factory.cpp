@@ -74,8 +74,8 @@ std::unique_ptr<Inpainter> make_inpainter(const std::string& name, const Backend
     o.http = http_options(config);
     return std::make_unique<SdApiInpainter>(std::move(o));
   }
-  throw InvalidInput("unknown inpainter '" + name + "' (model backends: " +
-                     joined(inpainter_names()) + ")");
+  throw InvalidInput("unknown inpainter '" + name +
+                     "' (model backends: " + joined(inpainter_names()) + ")");
 }
 
 std::unique_ptr<Verifier> make_verifier(const std::string& name, const BackendConfig& config) {
@@ -83,7 +83,8 @@ std::unique_ptr<Verifier> make_verifier(const std::string& name, const BackendCo
     require(config.verifier_url, "the openai verifier", "--verifier-url", "verifier.url",
             "https://api.openai.com or http://127.0.0.1:8080 (llama.cpp)");
     if (config.verifier_model.empty())
-      throw InvalidInput("the openai verifier needs a model: set --verifier-model (verifier.model)");
+      throw InvalidInput(
+          "the openai verifier needs a model: set --verifier-model (verifier.model)");
     OpenAiVerifierOptions o;
     o.url = config.verifier_url;
     o.model = config.verifier_model;
@@ -93,15 +94,17 @@ std::unique_ptr<Verifier> make_verifier(const std::string& name, const BackendCo
   }
   if (name == "ask") {
     if (!::isatty(STDIN_FILENO))
-      throw InvalidInput("--verifier ask needs a terminal on standard input; choose "
-                         "--verifier none or openai");
+      throw InvalidInput(
+          "--verifier ask needs a terminal on standard input; choose "
+          "--verifier none or openai");
     const std::filesystem::path dir = config.cache_dir.empty()
                                           ? std::filesystem::temp_directory_path() / "a3syn-ask"
                                           : config.cache_dir / "ask";
     return std::make_unique<AskVerifier>(std::cin, std::cerr, true, dir);
   }
   if (name == "none") return std::make_unique<NoneVerifier>();
-  throw InvalidInput("unknown verifier '" + name + "' (verifiers: " + joined(verifier_names()) + ")");
+  throw InvalidInput("unknown verifier '" + name + "' (verifiers: " + joined(verifier_names()) +
+                     ")");
 }
 
 std::unique_ptr<Inpainter> with_cache(std::unique_ptr<Inpainter> inner,

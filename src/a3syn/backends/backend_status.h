@@ -10,13 +10,13 @@
 namespace a3syn {
 
 struct BackendStatus {
-  std::string name;        //!< what --proposals / --verifier / --correspondences take
-  std::string role;        //!< "proposals", "verifier", "correspondences"
+  std::string name;  //!< what --proposals / --verifier / --correspondences take
+  std::string role;  //!< "proposals", "verifier", "correspondences"
   bool built_in = true;
   bool configured = false;
-  std::string settings;    //!< URL and model, or what is missing (never a key)
+  std::string settings;           //!< URL and model, or what is missing (never a key)
   std::optional<bool> reachable;  //!< empty when there is nothing to reach
-  std::string detail;      //!< probe answer or failure
+  std::string detail;             //!< probe answer or failure
 };
 
 //! Probes each configured server with a GET of probe_timeout_s (no retries).

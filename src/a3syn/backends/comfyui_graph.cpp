@@ -33,8 +33,9 @@ std::string text_value(const std::string& name, const GraphValues& v) {
 }
 
 //! Calls visit(name, start, length) for every {{name}} in s.
-void each_placeholder(const std::string& s,
-                      const std::function<void(const std::string&, std::size_t, std::size_t)>& visit) {
+void each_placeholder(
+    const std::string& s,
+    const std::function<void(const std::string&, std::size_t, std::size_t)>& visit) {
   for (std::size_t at = s.find("{{"); at != std::string::npos; at = s.find("{{", at + 2)) {
     const std::size_t end = s.find("}}", at + 2);
     if (end == std::string::npos) return;
@@ -95,28 +96,30 @@ GraphTemplate parse_graph_template(const std::string& text, const std::string& s
   for (const auto& [id, node] : t.graph.items()) {
     if (!node.is_object() || !node.contains("class_type") || !node["class_type"].is_string() ||
         !node.contains("inputs") || !node["inputs"].is_object())
-      throw InvalidInput(source + ": node '" + id + "' is not {\"class_type\": ..., \"inputs\": {...}}");
+      throw InvalidInput(source + ": node '" + id +
+                         "' is not {\"class_type\": ..., \"inputs\": {...}}");
     for (const auto& [input, value] : node["inputs"].items()) {
       if (!value.is_string()) continue;
-      each_placeholder(value.get<std::string>(), [&](const std::string& name, std::size_t,
-                                                     std::size_t) {
-        if (!known(name))
-          throw InvalidInput(source + ": node '" + id + "' input '" + input +
-                             "': unknown placeholder {{" + name +
-                             "}} (known: image, mask, prompt, seed, denoise, width, height)");
-        has_image = has_image || name == "image";
-      });
+      each_placeholder(
+          value.get<std::string>(), [&](const std::string& name, std::size_t, std::size_t) {
+            if (!known(name))
+              throw InvalidInput(source + ": node '" + id + "' input '" + input +
+                                 "': unknown placeholder {{" + name +
+                                 "}} (known: image, mask, prompt, seed, denoise, width, height)");
+            has_image = has_image || name == "image";
+          });
     }
   }
   if (!has_image)
-    throw InvalidInput(source + ": no {{image}} placeholder; a LoadImage node needs \"image\": \"{{image}}\"");
+    throw InvalidInput(
+        source + ": no {{image}} placeholder; a LoadImage node needs \"image\": \"{{image}}\"");
   return t;
 }
 
 GraphTemplate builtin_graph(int stage) {
-  return parse_graph_template(builtin_graph_text(stage),
-                              stage == 1 ? "built-in:flux-controlnet-inpaint"
-                                         : "built-in:flux-partial-denoise");
+  return parse_graph_template(builtin_graph_text(stage), stage == 1
+                                                             ? "built-in:flux-controlnet-inpaint"
+                                                             : "built-in:flux-partial-denoise");
 }
 
 GraphTemplate read_graph_template(const std::filesystem::path& file) {

@@ -69,11 +69,12 @@ std::string ComfyUiInpainter::describe() const {
          options_.stage2.digest.substr(0, 12);
 }
 
-std::string ComfyUiInpainter::upload(const std::vector<std::uint8_t>& png, const std::string& name) {
+std::string ComfyUiInpainter::upload(const std::vector<std::uint8_t>& png,
+                                     const std::string& name) {
   const std::string content(png.begin(), png.end());
-  const HttpResponse r = http_->post_form(
-      "/upload/image",
-      {{"image", content, name, "image/png"}, {"type", "input", "", ""}, {"overwrite", "true", "", ""}});
+  const HttpResponse r = http_->post_form("/upload/image", {{"image", content, name, "image/png"},
+                                                            {"type", "input", "", ""},
+                                                            {"overwrite", "true", "", ""}});
   const json answer = http_->parse_json("/upload/image", r);
   const std::string stored = string_field(answer, "name");
   if (stored.empty())
@@ -90,7 +91,8 @@ std::string ComfyUiInpainter::queue(const json& graph) {
     if (e.status() != 400) throw;
     throw BackendError(e.endpoint(), e.status(),
                        std::string("ComfyUI refused the graph; check its model file names and "
-                                   "nodes against the server (docs/backends.md). ") + e.what());
+                                   "nodes against the server (docs/backends.md). ") +
+                           e.what());
   }
   const std::string id = string_field(answer, "prompt_id");
   if (id.empty())
@@ -112,16 +114,17 @@ Image ComfyUiInpainter::wait_and_download(const std::string& prompt_id, int widt
                            "the graph failed on the server: " + execution_error(status));
       const json outputs = entry.value("outputs", json::object());
       if (const json* image = first_image(outputs)) {
-        const std::string view = "/view?filename=" + percent_encode(string_field(*image, "filename")) +
-                                 "&subfolder=" + percent_encode(string_field(*image, "subfolder")) +
-                                 "&type=" + percent_encode(string_field(*image, "type"));
+        const std::string view =
+            "/view?filename=" + percent_encode(string_field(*image, "filename")) +
+            "&subfolder=" + percent_encode(string_field(*image, "subfolder")) +
+            "&type=" + percent_encode(string_field(*image, "type"));
         const HttpResponse r = http_->get(view);
         return answer_image(std::vector<std::uint8_t>(r.body.begin(), r.body.end()), width, height,
                             http_->endpoint(view), r.status);
       }
       // ComfyUI writes the history entry when the prompt has finished.
       throw BackendError(http_->endpoint(path), 200,
-                           "the graph finished without an image; it needs a SaveImage node");
+                         "the graph finished without an image; it needs a SaveImage node");
     }
     if (Clock::now() + std::chrono::duration<double>(pause) > deadline)
       throw BackendError(http_->endpoint(path), 0,
@@ -139,10 +142,16 @@ std::vector<Image> ComfyUiInpainter::inpaint(const InpaintRequest& request) {
   const std::vector<std::uint8_t> mask = mask_png(request.mask);
   // Content-addressed names: a rerun overwrites the same files instead of piling up new ones.
   GraphValues values;
-  values.image = upload(image, "a3syn_" + sha256_hex({reinterpret_cast<const char*>(image.data()),
-                                                      image.size()}).substr(0, 16) + ".png");
-  values.mask = upload(mask, "a3syn_mask_" + sha256_hex({reinterpret_cast<const char*>(mask.data()),
-                                                         mask.size()}).substr(0, 16) + ".png");
+  values.image = upload(
+      image,
+      "a3syn_" +
+          sha256_hex({reinterpret_cast<const char*>(image.data()), image.size()}).substr(0, 16) +
+          ".png");
+  values.mask = upload(
+      mask,
+      "a3syn_mask_" +
+          sha256_hex({reinterpret_cast<const char*>(mask.data()), mask.size()}).substr(0, 16) +
+          ".png");
   values.prompt = request.prompt;
   values.denoise = request.denoise;
   values.width = request.image.width;

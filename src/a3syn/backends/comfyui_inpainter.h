@@ -11,10 +11,10 @@
 namespace a3syn {
 
 struct ComfyUiOptions {
-  std::string url;          //!< server, e.g. http://127.0.0.1:8188
-  GraphTemplate stage1;     //!< inpainting graph (request.stage == 1)
-  GraphTemplate stage2;     //!< partial-denoise graph (request.stage == 2)
-  HttpOptions http;         //!< timeout_s also bounds the wait for each image
+  std::string url;             //!< server, e.g. http://127.0.0.1:8188
+  GraphTemplate stage1;        //!< inpainting graph (request.stage == 1)
+  GraphTemplate stage2;        //!< partial-denoise graph (request.stage == 2)
+  HttpOptions http;            //!< timeout_s also bounds the wait for each image
   double first_poll_s = 0.05;  //!< history poll interval, doubled up to max_poll_s
   double max_poll_s = 1.0;
 };

@@ -45,10 +45,12 @@ std::string status_advice(int status) {
 }  // namespace
 
 ParsedUrl parse_url(const std::string& url, const std::string& what) {
-  static const std::regex re(R"(^(https?)://([^/:?#\s]+|\[[0-9a-fA-F:.]+\])(:([0-9]{1,5}))?(/[^?#\s]*)?$)");
+  static const std::regex re(
+      R"(^(https?)://([^/:?#\s]+|\[[0-9a-fA-F:.]+\])(:([0-9]{1,5}))?(/[^?#\s]*)?$)");
   std::smatch m;
   if (!std::regex_match(url, m, re))
-    throw InvalidInput(what + ": '" + url + "' is not an http:// or https:// URL (http://host:port)");
+    throw InvalidInput(what + ": '" + url +
+                       "' is not an http:// or https:// URL (http://host:port)");
   ParsedUrl p;
   const std::string scheme = m[1];
   const std::string port = m[4].matched ? std::string(m[4]) : (scheme == "https" ? "443" : "80");
@@ -66,8 +68,10 @@ HttpClient::HttpClient(const std::string& url, const std::string& what, HttpOpti
   if (!client_->is_valid()) throw InvalidInput(what + ": '" + url + "' cannot be used as a URL");
   set_timeout(options_.connect_timeout_s,
               [this](time_t s, time_t us) { client_->set_connection_timeout(s, us); });
-  set_timeout(options_.timeout_s, [this](time_t s, time_t us) { client_->set_read_timeout(s, us); });
-  set_timeout(options_.timeout_s, [this](time_t s, time_t us) { client_->set_write_timeout(s, us); });
+  set_timeout(options_.timeout_s,
+              [this](time_t s, time_t us) { client_->set_read_timeout(s, us); });
+  set_timeout(options_.timeout_s,
+              [this](time_t s, time_t us) { client_->set_write_timeout(s, us); });
 }
 
 HttpClient::~HttpClient() = default;
@@ -101,10 +105,10 @@ HttpResponse HttpClient::send(const std::string& path, Send&& send_once) {
     if (r) {
       HttpResponse response{r->status, r->body, r->get_header_value("Content-Type")};
       if (response.status >= 400)
-        throw BackendError(endpoint(path), response.status,
-                           scrub("HTTP " + std::to_string(response.status) + ": " +
-                                 status_advice(response.status) + " (answer: " +
-                                 excerpt(response.body) + ")"));
+        throw BackendError(
+            endpoint(path), response.status,
+            scrub("HTTP " + std::to_string(response.status) + ": " +
+                  status_advice(response.status) + " (answer: " + excerpt(response.body) + ")"));
       return response;
     }
     const httplib::Error e = r.error();
@@ -139,9 +143,8 @@ HttpResponse HttpClient::send(const std::string& path, Send&& send_once) {
 }
 
 HttpResponse HttpClient::get(const std::string& path) {
-  return send(path, [this](const std::string& p, const httplib::Headers& h) {
-    return client_->Get(p, h);
-  });
+  return send(
+      path, [this](const std::string& p, const httplib::Headers& h) { return client_->Get(p, h); });
 }
 
 HttpResponse HttpClient::post(const std::string& path, const std::string& body,
@@ -177,8 +180,6 @@ nlohmann::json HttpClient::post_json(const std::string& path, const nlohmann::js
   return parse_json(path, post(path, text, "application/json"));
 }
 
-nlohmann::json HttpClient::get_json(const std::string& path) {
-  return parse_json(path, get(path));
-}
+nlohmann::json HttpClient::get_json(const std::string& path) { return parse_json(path, get(path)); }
 
 }  // namespace a3syn

@@ -31,7 +31,9 @@ std::string message_text(const nlohmann::json& content) {
 
 std::string verifier_question(const std::string& prompt) {
   return "The image shows a 3D object that was posed inside a 3D scene. The intended "
-         "description is: \"" + prompt + "\".\n"
+         "description is: \"" +
+         prompt +
+         "\".\n"
          "Judge two things: does the object's posture match the description, and does the way "
          "it touches and rests on the scene (contact, support, nothing passing through walls "
          "or floors) match it too? Answer with JSON only, in this form: "

@@ -11,7 +11,7 @@
 namespace a3syn {
 
 struct OpenAiVerifierOptions {
-  std::string url;    //!< base URL (…/v1/chat/completions appended) or the full endpoint
+  std::string url;  //!< base URL (…/v1/chat/completions appended) or the full endpoint
   std::string model = "gpt-4o";
   std::string key_env = "OPENAI_API_KEY";  //!< unset or empty = no Authorization header
   HttpOptions http;

@@ -132,11 +132,12 @@ Verdict CachedVerifier::verify(const Image& image, const std::string& prompt) {
     return {entry["valid"].get<bool>(), entry["reason"].get<std::string>()};
   }
   const Verdict verdict = inner_->verify(image, prompt);
-  const json entry = {{"format", kFormat},
-                      {"backend", backend},
-                      {"request", {{"prompt", prompt}, {"width", image.width}, {"height", image.height}}},
-                      {"valid", verdict.valid},
-                      {"reason", verdict.reason}};
+  const json entry = {
+      {"format", kFormat},
+      {"backend", backend},
+      {"request", {{"prompt", prompt}, {"width", image.width}, {"height", image.height}}},
+      {"valid", verdict.valid},
+      {"reason", verdict.reason}};
   write_file_atomic(file, entry.dump(1, ' ', false, json::error_handler_t::replace));
   return verdict;
 }

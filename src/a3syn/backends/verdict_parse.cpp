@@ -56,8 +56,10 @@ std::vector<std::string> brace_blocks(const std::string& text) {
     for (std::size_t i = start; i < text.size(); ++i) {
       const char c = text[i];
       if (in_string) {
-        if (c == '\\') ++i;
-        else if (c == '"') in_string = false;
+        if (c == '\\')
+          ++i;
+        else if (c == '"')
+          in_string = false;
       } else if (c == '"') {
         in_string = true;
       } else if (c == '{') {
@@ -87,7 +89,8 @@ std::optional<Verdict> from_json(const std::string& block) {
     const std::optional<bool> v = json_value(j[key]);
     if (!v) return std::nullopt;
     Verdict verdict{*v, ""};
-    if (j.contains("reason") && j["reason"].is_string()) verdict.reason = j["reason"].get<std::string>();
+    if (j.contains("reason") && j["reason"].is_string())
+      verdict.reason = j["reason"].get<std::string>();
     return verdict;
   }
   return std::nullopt;

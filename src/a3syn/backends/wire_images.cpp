@@ -40,7 +40,8 @@ Image answer_image(const std::vector<std::uint8_t>& png, int width, int height,
   try {
     image = to_rgb(decode_png(png, "image from " + endpoint));
   } catch (const InvalidInput& e) {
-    throw BackendError(endpoint, status, std::string("the answer is not a usable PNG: ") + e.what());
+    throw BackendError(endpoint, status,
+                       std::string("the answer is not a usable PNG: ") + e.what());
   }
   if (image.width != width || image.height != height)
     throw BackendError(endpoint, status,
