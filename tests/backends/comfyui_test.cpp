@@ -127,6 +127,26 @@ TEST(ComfyUi, UserGraphPlaceholdersAreFilledTypedOrAsText) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(ComfyUi, DescribeHoldsWhatChangesTheAnswerOnly) {
+  // describe() keys the cache: time-outs and retries must not change it, the graph must.
+  BackendConfig a = comfy_config("http://127.0.0.1:8188");
+  BackendConfig b = a;
+  b.timeout_s = 900;
+  b.retries = 7;
+  EXPECT_EQ(make_inpainter("comfyui", a)->describe(), make_inpainter("comfyui", b)->describe());
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("a3syn_describe_" + std::to_string(::getpid()));
+  const std::string graph =
+      R"({"1": {"class_type": "LoadImage", "inputs": {"image": "{{image}}"}}})";
+  write_file_atomic(dir / "g.json", graph);
+  b.comfyui_graph_stage2 = dir / "g.json";
+  const std::string before = make_inpainter("comfyui", b)->describe();
+  EXPECT_NE(before, make_inpainter("comfyui", a)->describe());
+  write_file_atomic(dir / "g.json", graph + " ");
+  EXPECT_NE(make_inpainter("comfyui", b)->describe(), before);  // same path, new content
+  std::filesystem::remove_all(dir);
+}
+
 TEST(ComfyUi, BadGraphTemplatesAreInvalidInputNamingTheFile) {
   EXPECT_THROW(
       parse_graph_template(
