@@ -1,5 +1,6 @@
 #include "cli_util.h"
 
+#include <sstream>
 #include <system_error>
 
 #include "a3syn/core/errors.h"
@@ -12,6 +13,27 @@ void info(const std::string& line) {
 
 void detail(const std::string& line) {
   if (common_flags().verbose > 0 && !common_flags().quiet) std::fprintf(stderr, "%s\n", line.c_str());
+}
+
+std::vector<double> parse_numbers(const std::string& text, std::size_t n, const std::string& flag) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  const auto bad = [&] {
+    return InvalidInput(flag + " '" + text + "': expected " + std::to_string(n) +
+                        " comma-separated numbers");
+  };
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t used = 0;
+      v.push_back(std::stod(item, &used));
+      if (used != item.size()) throw bad();
+    } catch (const std::exception&) {
+      throw bad();
+    }
+  }
+  if (v.size() != n) throw bad();
+  return v;
 }
 
 void check_output_differs(const std::filesystem::path& out, const std::filesystem::path& in) {

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "commands.h"
 
@@ -12,6 +13,8 @@ namespace a3syn::cli {
 void info(const std::string& line);
 //! Detail line on stderr with -v.
 void detail(const std::string& line);
+//! "a,b,c" as exactly n numbers; InvalidInput naming the flag otherwise.
+std::vector<double> parse_numbers(const std::string& text, std::size_t n, const std::string& flag);
 //! Refuses to write an output over one of the inputs (InvalidInput).
 void check_output_differs(const std::filesystem::path& out, const std::filesystem::path& in);
 

@@ -13,7 +13,8 @@
 #include "a3syn/render/layers.h"
 #include "a3syn/render/mask.h"
 #include "a3syn/core/png_io.h"
-#include "a3syn/render/view_selection.h"
+#include "a3syn/render/ring_choice.h"
+#include "cli_util.h"
 #include "commands.h"
 #include "render_inputs.h"
 
@@ -35,26 +36,6 @@ struct RenderArgs {
   std::uint64_t seed = 0;
   std::string background = "255,255,255";
 };
-
-std::vector<double> parse_numbers(const std::string& text, std::size_t n, const std::string& flag) {
-  std::vector<double> v;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      std::size_t used = 0;
-      v.push_back(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw InvalidInput(flag + " '" + text + "': expected " + std::to_string(n) +
-                         " comma-separated numbers");
-    }
-  }
-  if (v.size() != n)
-    throw InvalidInput(flag + " '" + text + "': expected " + std::to_string(n) +
-                       " comma-separated numbers");
-  return v;
-}
 
 void run_render(const RenderArgs& a) {
   if (a.size <= 0) throw InvalidInput("--size must be positive, got " + std::to_string(a.size));
@@ -97,10 +78,9 @@ void run_render(const RenderArgs& a) {
   const bool quiet = common_flags().quiet;
 
   if (a.ring) {
-    const std::vector<RingView> views = camera_ring(sphere, ring);
-    std::vector<Camera> cams;
-    for (const RingView& v : views) cams.push_back(v.camera);
-    const std::vector<ViewStats> stats = view_stats(object, scene.get(), cams);
+    const RingChoice choice = choose_ring_views(object, scene.get(), ring, {}, 4, a.seed);
+    const std::vector<RingView>& views = choice.views;
+    const std::vector<ViewStats>& stats = choice.stats;
     // Thumbnails rendered at their own size (supersampled), not shrunk from full renders.
     std::vector<Image> thumbs(views.size());
     std::vector<const TriangleMesh*> meshes{&object};
@@ -113,8 +93,8 @@ void run_render(const RenderArgs& a) {
         thumbs[i] = render_rgb(meshes, small_views[i].camera, layer.shade, a.supersample);
     });
     write_png(a.out, contact_sheet(thumbs, ring.azimuths));
-    const int k0 = choose_stage1_view(stats);
-    const std::vector<int> k2 = choose_stage2_views(stats, 4, a.seed);
+    const int k0 = choice.stage1;
+    const std::vector<int>& k2 = choice.stage2;
     nlohmann::json jv = nlohmann::json::array();
     for (std::size_t i = 0; i < views.size(); ++i)
       jv.push_back({{"index", i},

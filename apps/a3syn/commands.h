@@ -20,6 +20,7 @@ void register_demo(CLI::App& app);
 void register_sdf(CLI::App& app);
 void register_render(CLI::App& app);
 void register_fit(CLI::App& app);
+void register_pose(CLI::App& app);
 //! `bench` and its `speed` group; the per-topic benches register under `speed`.
 void register_bench(CLI::App& app);
 void register_bench_speed_sdf(CLI::App& speed);

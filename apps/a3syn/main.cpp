@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   cli::register_sdf(app);
   cli::register_render(app);
   cli::register_fit(app);
+  cli::register_pose(app);
   cli::register_bench(app);
   try {
     app.parse(argc, argv);

@@ -10,6 +10,8 @@ add_library(a3syn_optim
   targets_io.cpp
   convergence_plot.cpp
   scene_sdf_field.cpp
+  view_filter.cpp
+  fit_pose.cpp
 )
 target_link_libraries(a3syn_optim
   PUBLIC a3syn_rig a3syn_scene a3syn_corr

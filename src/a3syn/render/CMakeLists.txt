@@ -7,5 +7,6 @@ add_library(a3syn_render
   view_selection.cpp
   mask.cpp
   grid.cpp
+  ring_choice.cpp
 )
 target_link_libraries(a3syn_render PUBLIC a3syn_asset_model PRIVATE a3syn_warnings)

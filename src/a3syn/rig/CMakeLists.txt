@@ -5,5 +5,7 @@ add_library(a3syn_rig
   clip_sampling.cpp
   posed_asset.cpp
   rig_checks.cpp
+  freeze_pose.cpp
+  posed_mesh.cpp
 )
 target_link_libraries(a3syn_rig PUBLIC a3syn_asset_model PRIVATE a3syn_warnings)

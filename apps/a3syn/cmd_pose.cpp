@@ -1,0 +1,154 @@
+// a3syn pose: the whole method on a rigged object in a scene, from a prompt (DESIGN.md 2).
+//   a3syn pose --object ASSET --scene SCENE --prompt TEXT --at X,Y,Z [--size M] [--yaw DEG] -o DIR
+//   a3syn pose --case cases.json --root ../shared --id ID -o DIR
+#include <memory>
+
+#include "a3syn/asset/load.h"
+#include "a3syn/core/errors.h"
+#include "a3syn/pipeline/job.h"
+#include "a3syn/pipeline/placement.h"
+#include "a3syn/rig/posed_mesh.h"
+#include "a3syn/rig/rig_checks.h"
+#include "a3syn/scene/scene_mesh.h"
+#include "cli_util.h"
+#include "pose_backends.h"
+#include "pose_options.h"
+
+namespace a3syn::cli {
+namespace {
+
+struct PoseArgs {
+  std::string object, scene, prompt, at, cases, root, id;
+  std::optional<double> size;
+  double yaw = 0;
+  std::filesystem::path out;
+  BackendChoice backends;
+  PipelineOptions options;
+};
+
+//! Object, scene, prompt and placement from the flags or the cases file (never its target).
+struct Inputs {
+  std::filesystem::path object, scene;
+  std::string prompt, case_id;
+  Vec3 location = Vec3::Zero();
+  std::optional<Similarity> initial;  //!< the case's drop
+  std::optional<CaseTarget> target;   //!< only for --proposals oracle
+};
+
+Inputs gather(const PoseArgs& a) {
+  Inputs in;
+  if (!a.cases.empty()) {
+    if (a.id.empty()) throw InvalidInput("--case needs --id");
+    if (a.root.empty()) throw InvalidInput("--case needs --root (the folder its paths are relative to)");
+    const CaseInputs c = read_case(a.cases, a.root, a.id);
+    in.object = c.object;
+    in.scene = c.scene;
+    in.prompt = c.prompt;
+    in.location = c.location;
+    in.initial = c.initial;
+    in.case_id = c.id;
+    if (a.backends.proposals == "oracle") in.target = read_case_target(a.cases, a.id);
+  }
+  if (!a.object.empty()) in.object = a.object;
+  if (!a.scene.empty()) in.scene = a.scene;
+  if (!a.prompt.empty()) in.prompt = a.prompt;
+  if (!a.at.empty()) {
+    const std::vector<double> p = parse_numbers(a.at, 3, "--at");
+    in.location = Vec3(p[0], p[1], p[2]);
+    in.initial.reset();
+  }
+  if (in.object.empty()) throw InvalidInput("pose needs --object ASSET (or --case FILE --root DIR --id ID)");
+  if (in.scene.empty()) throw InvalidInput("pose needs --scene SCENE");
+  if (in.prompt.empty()) throw InvalidInput("pose needs --prompt TEXT");
+  return in;
+}
+
+void run_pose(const PoseArgs& a) {
+  Inputs in = gather(a);
+  if (a.cases.empty() && a.at.empty())
+    throw InvalidInput("pose needs --at X,Y,Z (where the object stands in the scene)");
+  info("loading " + in.object.string() + " and " + in.scene.string());
+  const RiggedAsset asset = load_asset(in.object);
+  if (asset.skins.empty()) throw UnusableRig(in.object.string() + ": the asset has no skin, nothing to pose");
+  if (any_failed(check_rig(asset))) throw UnusableRig(in.object.string() + ": rig checks failed (see a3syn check)");
+  std::vector<std::string> warnings;
+  const TriangleMesh scene = load_scene_mesh(in.scene, &warnings);
+  const TriangleMesh rest = posed_mesh(asset, rest_state(asset));
+  Similarity placement;
+  nlohmann::json pj;
+  if (in.initial && !a.size && a.yaw == 0) {
+    placement = *in.initial;
+    pj = {{"from", "case"}, {"location", {in.location.x(), in.location.y(), in.location.z()}}};
+  } else {
+    PlacementOptions po;
+    po.location = in.location;
+    po.size = a.size;
+    po.yaw_deg = a.yaw;
+    placement = place_object(rest.vertices, po);
+    pj = {{"from", "flags"}, {"location", {in.location.x(), in.location.y(), in.location.z()}},
+          {"size", a.size ? nlohmann::json(*a.size) : nlohmann::json()}, {"yaw_deg", a.yaw}};
+  }
+  pj["translation"] = {placement.translation.x(), placement.translation.y(), placement.translation.z()};
+  pj["rotation"] = {placement.rotation.x(), placement.rotation.y(), placement.rotation.z()};
+  pj["scale"] = placement.scale();
+  std::vector<Vec3> placed;
+  for (const Vec3& v : rest.vertices) placed.push_back(placement.apply(v));
+  const PlacementCheck pc = check_placement(placed, scene, in.location, a.cases.empty() ? "--at" : "the case's location");
+  for (const std::string& w : pc.warnings) {
+    info("a3syn: warning: " + w);
+    warnings.push_back(w);
+  }
+  JobRequest req;
+  req.asset = &asset;
+  req.scene = &scene;
+  req.placement = placement;
+  req.out = a.out;
+  req.key = file_hash(in.object) + file_hash(in.scene);
+  req.description.object = in.object.string();
+  req.description.scene = in.scene.string();
+  req.description.prompt = in.prompt;
+  req.description.case_id = in.case_id;
+  req.description.placement = pj;
+  req.description.warnings = warnings;
+  req.description.backends = {{"proposals", a.backends.proposals}, {"verifier", a.backends.verifier},
+                              {"correspondence", a.backends.correspondence}};
+  PoseServices services;
+  const JobOutcome out = run_job(
+      req, a.options,
+      [&](const PreparedScene& job, const std::filesystem::path& cache) {
+        BackendChoice c = a.backends;
+        if (c.cache.empty()) c.cache = cache;
+        services = make_pose_services(c, job, in.prompt, in.target, a.options.supersample);
+        return PipelineServices{services.source.get(), services.correspondence.get(),
+                                services.verifier.get(), nullptr, {}};
+      },
+      [](int level, const std::string& line) { (level == 0 ? info : detail)(line); });
+  const PhysicalMetrics& m = out.result.metrics;
+  info("non-collision " + std::to_string(m.non_collision) + ", contact " + std::to_string(m.contact));
+  if (!common_flags().quiet) std::printf("%s\n", out.report.string().c_str());
+}
+
+}  // namespace
+
+void register_pose(CLI::App& app) {
+  auto a = std::make_shared<PoseArgs>();
+  CLI::App* cmd = app.add_subcommand("pose", "pose a rigged object in a scene from a text prompt (the whole method)");
+  cmd->add_option("--object", a->object, "rigged object (glTF/GLB, FBX, ...)");
+  cmd->add_option("--scene", a->scene, "scene mesh file");
+  cmd->add_option("--prompt", a->prompt, "what the object should be doing");
+  cmd->add_option("--at", a->at, "X,Y,Z where the object stands in the scene (bottom centre)");
+  cmd->add_option("--size", a->size, "the object's longest side in metres (default: its own size)");
+  cmd->add_option("--yaw", a->yaw, "turn about +Y in degrees")->capture_default_str();
+  cmd->add_option("--case", a->cases, "benchmark cases file (a3syn-cases/1): object, scene, prompt, placement");
+  cmd->add_option("--root", a->root, "folder the case paths are relative to");
+  cmd->add_option("--id", a->id, "case id");
+  cmd->add_option("-o,--output", a->out, "output directory")->required();
+  cmd->add_option("--proposals", a->backends.proposals, "proposal source: clip, oracle (needs --case) or a model backend")->capture_default_str();
+  cmd->add_option("--verifier", a->backends.verifier, "proposal verifier: none or a model backend")->capture_default_str();
+  cmd->add_option("--correspondence", a->backends.correspondence, "correspondence: ids")->capture_default_str();
+  cmd->add_option("--cache", a->backends.cache, "record/replay cache of model backends (default: in the output directory)");
+  add_pipeline_options(*cmd, a->options);
+  cmd->callback([a] { run_pose(*a); });
+}
+
+}  // namespace a3syn::cli

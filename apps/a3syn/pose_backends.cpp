@@ -1,0 +1,62 @@
+#include "pose_backends.h"
+
+#include "a3syn/core/errors.h"
+#include "a3syn/pipeline/clip_source.h"
+#include "a3syn/pipeline/inpainter_source.h"
+#include "a3syn/pipeline/oracle_source.h"
+
+namespace a3syn::cli {
+namespace {
+
+// Seam for the backends module: make_inpainter(name, config) / with_cache(...) and
+// make_verifier(name, config) of src/a3syn/backends/backend_factory.h plug in here.
+std::unique_ptr<Inpainter> make_model_inpainter(const std::string& name,
+                                                const std::filesystem::path& cache) {
+  (void)cache;
+  throw InvalidInput("--proposals " + name +
+                     ": unknown proposal source (built in: clip, oracle; model backends such as "
+                     "comfyui and sdapi come with the backends module)");
+}
+
+std::unique_ptr<Verifier> make_model_verifier(const std::string& name,
+                                              const std::filesystem::path& cache) {
+  (void)cache;
+  if (name == "none") return nullptr;
+  throw InvalidInput("--verifier " + name +
+                     ": unknown verifier (built in: none; openai and ask come with the backends "
+                     "module)");
+}
+
+}  // namespace
+
+PoseServices make_pose_services(const BackendChoice& c, const PreparedScene& job,
+                                const std::string& prompt, const std::optional<CaseTarget>& target,
+                                int supersample) {
+  PoseServices s;
+  if (c.proposals == "clip") {
+    ClipSourceOptions o;
+    o.supersample = supersample;
+    s.source = std::make_unique<ClipProposalSource>(*job.asset, *job.scene, job.sdf, job.placement,
+                                                    prompt, o);
+  } else if (c.proposals == "oracle") {
+    if (!target)
+      throw InvalidInput("--proposals oracle renders a case's target: it needs --case, --root and --id");
+    s.source = std::make_unique<OracleProposalSource>(*job.asset, *job.scene, *target, supersample);
+  } else {
+    s.inpainter = make_model_inpainter(c.proposals, c.cache);
+    s.source = std::make_unique<InpainterProposalSource>(*s.inpainter);
+  }
+  s.verifier = make_model_verifier(c.verifier, c.cache);
+  if (c.correspondence != "ids")
+    throw InvalidInput("--correspondence " + c.correspondence +
+                       ": unknown (built in: ids; learned feature extractors plug in later)");
+  s.correspondence = std::make_unique<IdsCorrespondence>();
+  s.description = {{"proposals", {{"name", c.proposals}, {"settings", s.source->settings()}}},
+                   {"verifier", {{"name", c.verifier},
+                                 {"settings", s.verifier ? s.verifier->describe() : "accepts every proposal"}}},
+                   {"correspondence", {{"name", c.correspondence}}},
+                   {"cache", c.cache.string()}};
+  return s;
+}
+
+}  // namespace a3syn::cli

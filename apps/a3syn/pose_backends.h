@@ -1,0 +1,36 @@
+#pragma once
+// The services `pose` and `demo` hand to the pipeline, made from the command line's names.
+// Offline sources (clip, oracle) are built here; model backends (comfyui, sdapi; openai, ask
+// verifiers) come from src/a3syn/backends/backend_factory.h once that module is in: the seam is
+// make_model_inpainter / make_model_verifier in pose_backends.cpp.
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "a3syn/pipeline/cases.h"
+#include "a3syn/pipeline/pipeline.h"
+
+namespace a3syn::cli {
+
+struct BackendChoice {
+  std::string proposals = "clip";        //!< clip, oracle, or a model backend
+  std::string verifier = "none";
+  std::string correspondence = "ids";
+  std::filesystem::path cache;           //!< record/replay cache of model backends
+};
+
+struct PoseServices {
+  std::unique_ptr<Inpainter> inpainter;
+  std::unique_ptr<ProposalSource> source;
+  std::unique_ptr<Verifier> verifier;
+  std::unique_ptr<Correspondence> correspondence;
+  nlohmann::json description;  //!< for result.json
+};
+
+//! \param target the case's target, needed by (and only read for) `oracle`
+PoseServices make_pose_services(const BackendChoice& choice, const PreparedScene& job,
+                                const std::string& prompt, const std::optional<CaseTarget>& target,
+                                int supersample);
+
+}  // namespace a3syn::cli

@@ -1,0 +1,42 @@
+#pragma once
+// Dense correspondence between our render of the current pose and a proposal image, as
+// vertex -> pixel matches for the bone correspondence (corr/bone_correspondence.h). `ids` is
+// exact and needs a proposal that knows its vertices (clip, oracle); a learned feature
+// extractor plugs in behind the same interface.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "a3syn/corr/bone_correspondence.h"
+#include "a3syn/pipeline/proposal_source.h"
+
+namespace a3syn {
+
+//! One view as the correspondence sees it.
+struct CorrespondenceInput {
+  const Camera* camera = nullptr;
+  const Image* render = nullptr;    //!< our render of the current pose
+  const Image* proposal = nullptr;  //!< the proposal image of this view
+  const std::vector<Vec2>* render_pixels = nullptr;           //!< #V current pose projections
+  const std::vector<std::uint8_t>* render_visible = nullptr;  //!< #V visible in our render
+  const VertexPixels* proposal_vertices = nullptr;  //!< from a rendering source, or null
+};
+
+class Correspondence {
+ public:
+  virtual ~Correspondence() = default;
+  virtual std::string name() const = 0;
+  //! Matches of the vertices visible in our render. InvalidInput when the input lacks what
+  //! this method needs.
+  virtual std::vector<VertexMatch> match(const CorrespondenceInput& input) = 0;
+};
+
+//! Exact: every vertex visible both in our render and in the proposal, matched to its pixel
+//! in the proposal, score 1. Needs input.proposal_vertices.
+class IdsCorrespondence : public Correspondence {
+ public:
+  std::string name() const override { return "ids"; }
+  std::vector<VertexMatch> match(const CorrespondenceInput& input) override;
+};
+
+}  // namespace a3syn

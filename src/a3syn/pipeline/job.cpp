@@ -1,0 +1,42 @@
+#include "a3syn/pipeline/job.h"
+
+#include <chrono>
+
+#include "a3syn/core/errors.h"
+
+namespace a3syn {
+
+JobOutcome run_job(const JobRequest& req, const PipelineOptions& o,
+                   const ServicesFactory& make_services,
+                   const std::function<void(int, const std::string&)>& log) {
+  if (!req.asset || !req.scene) throw InvalidInput("run_job needs an asset and a scene");
+  const std::string key =
+      stable_hash(req.key + "\n" + req.description.prompt + "\n" + options_json(o).dump() + "\n" +
+                  req.description.placement.dump() + "\n" + req.description.backends.dump());
+  RunDirectory dir(req.out, key);
+  if (log && dir.resumable() > 0)
+    log(0, "resuming: " + std::to_string(dir.resumable()) + " finished stage(s) in " +
+               dir.work().string());
+  const auto t0 = std::chrono::steady_clock::now();
+  const PreparedScene job = prepare_scene(*req.asset, *req.scene, req.placement, o);
+  if (log) log(0, "scene SDF around the object: " + std::to_string(job.sdf.grid().dims.x()) + "^3 points, " +
+                  std::to_string(job.seconds).substr(0, 5) + " s");
+  PipelineServices svc = make_services(job, dir.cache_dir());
+  svc.store = &dir;
+  if (!svc.log) svc.log = log;
+  JobOutcome out;
+  out.resumed_stages = dir.resumable();
+  out.result = run_pipeline(job, req.description.prompt, svc, o);
+  JobDescription d = req.description;
+  d.seconds["sdf"] = job.seconds;
+  d.seconds["geometry_and_proposals"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  d.options = options_json(o);
+  write_outputs(dir.work(), out.result, job, d, o);
+  dir.commit();
+  out.out = req.out;
+  out.report = req.out / "report.html";
+  return out;
+}
+
+}  // namespace a3syn

@@ -1,0 +1,40 @@
+#pragma once
+// What a run leaves in its output directory (issue 10 item 4): posed.glb (the input asset on
+// the solved pose, rig intact, the scene beside it), result.json, views/ (written by the
+// stages, plus the initial and final pose here), convergence.png and report.html, one static
+// page that shows it all in the paper's order with images by relative path.
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "a3syn/pipeline/pipeline.h"
+
+namespace a3syn {
+
+//! What the run was asked to do, for result.json and the report.
+struct JobDescription {
+  std::string object;  //!< paths as given
+  std::string scene;
+  std::string prompt;
+  std::string case_id;  //!< empty unless from a cases file
+  nlohmann::json placement;  //!< how the object was dropped (location, size, yaw or the case's)
+  nlohmann::json backends;   //!< proposals, correspondence, verifier and their settings
+  nlohmann::json options;    //!< options_json
+  std::vector<std::string> warnings;
+  std::map<std::string, double> seconds;  //!< extra wall times (load, sdf, ...)
+};
+
+//! result.json's content.
+nlohmann::json result_json(const PipelineResult& result, const PreparedScene& job,
+                           const JobDescription& description);
+
+//! Writes posed.glb, result.json, views/initial.png, views/final.png, convergence.png and
+//! report.html into dir (the run's work folder).
+void write_outputs(const std::filesystem::path& dir, const PipelineResult& result,
+                   const PreparedScene& job, const JobDescription& description,
+                   const PipelineOptions& options);
+
+//! The report page for a result.json (image paths relative to the page).
+std::string report_html(const nlohmann::json& result);
+
+}  // namespace a3syn

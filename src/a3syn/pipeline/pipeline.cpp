@@ -1,0 +1,402 @@
+#include "a3syn/pipeline/pipeline.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "a3syn/core/errors.h"
+#include "a3syn/optim/scene_sdf_field.h"
+#include "a3syn/optim/view_filter.h"
+#include "a3syn/pipeline/overlay.h"
+#include "a3syn/pipeline/records.h"
+#include "a3syn/pipeline/view_render.h"
+#include "a3syn/render/mask.h"
+#include "a3syn/render/ring_choice.h"
+#include "a3syn/rig/forward_kinematics.h"
+#include "a3syn/rig/posed_asset.h"
+
+namespace a3syn {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0) {
+  char s[256];
+  std::snprintf(s, sizeof s, f, a, b, c, d);
+  return s;
+}
+
+//! Everything one run shares: the model, the scene field, the current parameters.
+struct Run {
+  const PreparedScene& job;
+  const std::string& prompt;
+  const PipelineServices& svc;
+  const PipelineOptions& o;
+  Articulation model;
+  SceneSdfField field;
+  TriangleMesh object;  //!< template: triangles, uvs, materials; vertices replaced per pose
+  RingOptions ring;
+  FitParameters params;
+  PipelineResult result;
+  int step_offset = 0;
+
+  Run(const PreparedScene& j, const std::string& p, const PipelineServices& s,
+      const PipelineOptions& opt)
+      : job(j), prompt(p), svc(s), o(opt), model(*j.asset, rest_state(*j.asset)), field(j.sdf) {
+    object = posed_triangle_mesh(*j.asset, model.skinning(), model.positions());
+    ring = o.ring;
+    ring.width = ring.height = o.image_size;
+    params = rest_parameters(model.bone_count(), j.placement);
+  }
+
+  void log(int level, const std::string& line) const {
+    if (svc.log) svc.log(level, line);
+  }
+  void image(const std::string& rel, const Image& img) const {
+    if (svc.store) svc.store->write_image(rel, img);
+  }
+  const TriangleMesh& posed(const FitParameters& p) {
+    ChainState st;
+    chain_forward_matrices(model, p, st);
+    chain_forward_vertices(model, st);
+    object.vertices = std::move(st.y);
+    return object;
+  }
+  FitResult optimise(const std::vector<FitView>& views, int steps) {
+    FitOptions f = o.fit;
+    f.steps = steps;
+    f.filter_views = false;
+    return fit(model, views, &field, params, f);
+  }
+  void take(const FitResult& r, nlohmann::json& record) {
+    params = r.parameters;
+    result.terms = r.terms;
+    for (StepRecord s : r.log) {
+      s.step += step_offset;
+      result.log.push_back(std::move(s));
+    }
+    step_offset += r.steps_done;
+    record["parameters"] = to_json(r.parameters);
+    record["terms"] = to_json(r.terms);
+    record["log"] = to_json(r.log);
+    record["steps_done"] = r.steps_done;
+    if (!r.message.empty()) record["fit_message"] = r.message;
+  }
+  //! Restores a saved stage; false when there is none.
+  bool resume(const std::string& name) {
+    if (!svc.store) return false;
+    const std::optional<nlohmann::json> rec = svc.store->load(name);
+    if (!rec) return false;
+    FitResult r;
+    r.parameters = parameters_from_json(rec->at("parameters"), name);
+    r.terms = terms_from_json(rec->at("terms"));
+    r.log = log_from_json(rec->at("log"), name);
+    r.steps_done = rec->value("steps_done", 0);
+    nlohmann::json copy = *rec;
+    take(r, copy);
+    copy["resumed"] = true;
+    result.stages.push_back(copy);
+    log(0, name + ": resumed from the saved stage result");
+    return true;
+  }
+  void finish(const std::string& name, nlohmann::json& record) {
+    record["name"] = name;
+    if (svc.store) svc.store->save(name, record);
+    result.stages.push_back(record);
+  }
+  //! Correspondence of one view -> its bone clusters (empty when nothing matched).
+  std::vector<BoneCluster> clusters(const ProposalView& view, const ViewRender& ours,
+                                    const Image& proposal, const VertexPixels* exact,
+                                    nlohmann::json& info) {
+    CorrespondenceInput in;
+    in.camera = &view.camera;
+    in.render = &view.render;
+    in.proposal = &proposal;
+    in.render_pixels = &ours.pixels;
+    in.render_visible = &ours.layers.vertex_visible;
+    in.proposal_vertices = exact;
+    const std::vector<VertexMatch> m = svc.correspondence->match(in);
+    info["matches"] = m.size();
+    if (m.empty()) return {};
+    const BoneCorrespondence bc =
+        bone_correspondence(model.vertex_bone(), model.bone_count(), m, o.correspondence);
+    info["bones"] = bc.clusters.size();
+    info["dropped_outlier"] = bc.dropped_outlier;
+    return bc.clusters;
+  }
+
+  void stage1();
+  void stage2_round(int round);
+};
+
+void Run::stage1() {
+  const auto t0 = Clock::now();
+  double propose_s = 0;
+  const Stage1Config& c = o.stage1;
+  const RingChoice choice = choose_ring_views(posed(params), job.scene, ring, c.view, 0, o.seed);
+  const RingView& rv = choice.views[choice.stage1];
+  const ViewRender ours = render_view(object, job.scene, rv.camera, o.supersample);
+  ProposalView view{rv.camera, ours.layers.rgb,
+                    dilate_mask(ours.layers.object_mask,
+                                default_dilation_radius(o.image_size, o.image_size, c.dilation))};
+  image("views/stage1_render.png", view.render);
+  image("views/stage1_mask.png", view.mask);
+  log(0, "stage 1: view " + std::to_string(choice.stage1) +
+             fmt(" (azimuth %.0f, elevation %.0f, occlusion %.3f)", rv.azimuth_deg,
+                 rv.elevation_deg, choice.stats[choice.stage1].occlusion));
+  nlohmann::json record = {{"view",
+                            {{"index", choice.stage1},
+                             {"azimuth_deg", rv.azimuth_deg},
+                             {"elevation_deg", rv.elevation_deg},
+                             {"occlusion", choice.stats[choice.stage1].occlusion},
+                             {"camera", to_json(rv.camera)}}}};
+  nlohmann::json tried = nlohmann::json::array();
+  std::vector<BoneCluster> kept;
+  for (int attempt = 0; attempt < c.max_attempts && kept.empty(); ++attempt) {
+    ProposalRequest req{1, 0, attempt, {view}, prompt, 1.0, {}};
+    for (int i = 0; i < c.proposals; ++i)
+      req.seeds.push_back(o.seed + static_cast<std::uint64_t>(attempt * c.proposals + i));
+    const auto tp = Clock::now();
+    std::vector<Proposal> props = svc.source->propose(req);
+    propose_s += since(tp);
+    for (std::size_t i = 0; i < props.size() && kept.empty(); ++i) {
+      const Proposal& p = props[i];
+      const std::string file = "views/stage1_proposal_a" + std::to_string(attempt) + "_s" +
+                               std::to_string(p.seed) + ".png";
+      image(file, p.images.at(0));
+      nlohmann::json t = {{"attempt", attempt}, {"seed", p.seed}, {"image", file}, {"note", p.note}};
+      const Verdict v = svc.verifier ? svc.verifier->verify(p.images[0], prompt)
+                                     : Verdict{true, "no verifier: accepted"};
+      t["valid"] = v.valid;
+      t["reason"] = v.reason;
+      log(1, "stage 1: proposal seed " + std::to_string(p.seed) + (v.valid ? " accepted" : " rejected") +
+                 (v.reason.empty() ? "" : " (" + v.reason + ")") + "; " + p.note);
+      if (v.valid) {
+        const VertexPixels* exact = p.vertices.empty() ? nullptr : &p.vertices[0];
+        kept = clusters(view, ours, p.images[0], exact, t);
+        if (kept.empty()) t["reason"] = v.reason + "; no bone correspondences, not used";
+        if (!kept.empty()) {
+          svc.source->accept(p.info);
+          result.proposal = p.info;
+          record["proposal"] = t;
+          record["proposal_info"] = p.info;
+          image("views/stage1_overlay.png", correspondence_overlay(view.render, p.images[0], kept, ours.pixels));
+        }
+      }
+      tried.push_back(t);
+    }
+  }
+  record["proposals"] = tried;
+  if (kept.empty())
+    throw SolverError("stage 1: no usable proposal in " + std::to_string(tried.size()) +
+                      " proposals over " + std::to_string(c.max_attempts) +
+                      " attempts (the verifier rejected them or nothing matched); raise "
+                      "--max-attempts or change the prompt");
+  const FitResult r = optimise({FitView{rv.camera, kept}}, c.steps);
+  take(r, record);
+  record["seconds"] = since(t0);
+  record["seconds_proposals"] = propose_s;
+  log(0, "stage 1: " + std::to_string(kept.size()) + " bones matched, " +
+             std::to_string(r.steps_done) + " steps" +
+             fmt(", L_BC %.1f px^2, L_SDF %.4f, %.2f s", r.terms.bc, r.terms.sdf, since(t0)));
+  finish("stage1", record);
+}
+
+void Run::stage2_round(int round) {
+  const auto t0 = Clock::now();
+  double propose_s = 0;
+  const Stage2Config& c = o.stage2;
+  const double gamma = round_gamma(c, round);
+  const double eps = scaled_epsilon(c, o.image_size);
+  const RingChoice choice = choose_ring_views(posed(params), job.scene, ring, o.stage1.view,
+                                              c.views, o.seed + 1 + round);
+  std::vector<ProposalView> views;
+  std::vector<ViewRender> ours;
+  nlohmann::json vj = nlohmann::json::array();
+  const std::string tag = "views/stage2_r" + std::to_string(round + 1);
+  for (std::size_t k = 0; k < choice.stage2.size(); ++k) {
+    const RingView& rv = choice.views[choice.stage2[k]];
+    ours.push_back(render_view(object, job.scene, rv.camera, o.supersample));
+    const Image mask = dilate_mask(ours.back().layers.object_mask,
+                                   default_dilation_radius(o.image_size, o.image_size, c.dilation));
+    views.push_back({rv.camera, ours.back().layers.rgb, mask});
+    image(tag + "_v" + std::to_string(k) + "_render.png", views.back().render);
+    vj.push_back({{"index", choice.stage2[k]}, {"azimuth_deg", rv.azimuth_deg},
+                  {"elevation_deg", rv.elevation_deg}, {"camera", to_json(rv.camera)}});
+  }
+  nlohmann::json record = {{"round", round + 1}, {"gamma", gamma}, {"epsilon", eps}, {"views", vj}};
+  log(0, "stage 2 round " + std::to_string(round + 1) + fmt(": gamma %.2f, %d views, epsilon %.0f px^2",
+                                                          gamma, static_cast<double>(views.size()), eps));
+  std::vector<FitView> kept_views;
+  nlohmann::json attempts = nlohmann::json::array();
+  for (int attempt = 0; attempt < c.max_attempts && kept_views.empty() && !views.empty(); ++attempt) {
+    ProposalRequest req{2, round, attempt, views, prompt, gamma,
+                        {o.seed + 1000 * static_cast<std::uint64_t>(round + 1) + attempt}};
+    const auto tp = Clock::now();
+    const std::vector<Proposal> props = svc.source->propose(req);
+    propose_s += since(tp);
+    const Proposal& p = props.at(0);
+    std::vector<FitView> fv;
+    std::vector<int> fv_index;
+    nlohmann::json per = nlohmann::json::array();
+    for (std::size_t k = 0; k < views.size(); ++k) {
+      image(tag + "_v" + std::to_string(k) + "_proposal.png", p.images.at(k));
+      nlohmann::json info = {{"view", k}};
+      const VertexPixels* exact = p.vertices.empty() ? nullptr : &p.vertices[k];
+      std::vector<BoneCluster> cl = clusters(views[k], ours[k], p.images[k], exact, info);
+      if (!cl.empty()) {
+        image(tag + "_v" + std::to_string(k) + "_overlay.png",
+              correspondence_overlay(views[k].render, p.images[k], cl, ours[k].pixels));
+        fv.push_back({views[k].camera, std::move(cl)});
+        fv_index.push_back(static_cast<int>(k));
+      }
+      per.push_back(info);
+    }
+    ViewFilterResult filt;
+    filt.status = ViewFilterStatus::none_passed;
+    if (!fv.empty()) {
+      const std::vector<double> losses = view_losses(model, fv, params, o.fit.loss);
+      filt = filter_views(losses, {eps, c.keep_ratio});
+      for (std::size_t i = 0; i < fv.size(); ++i) {
+        per[fv_index[i]]["loss"] = losses[i];
+        per[fv_index[i]]["kept"] = static_cast<bool>(filt.kept[i]);
+        if (filt.kept[i]) kept_views.push_back(fv[i]);
+      }
+    }
+    attempts.push_back({{"attempt", attempt}, {"seed", p.seed}, {"views", per},
+                        {"status", filt.status == ViewFilterStatus::ok ? "ok" : "none_passed"},
+                        {"note", filt.note}});
+    log(1, "stage 2 round " + std::to_string(round + 1) + ": attempt " + std::to_string(attempt) +
+               ", " + (filt.note.empty() ? "no view matched" : filt.note));
+  }
+  record["attempts"] = attempts;
+  if (kept_views.empty()) {
+    record["status"] = "skipped";
+    record["note"] = "no view passed epsilon in " + std::to_string(c.max_attempts) +
+                     " proposals; the pose is kept as it was";
+    FitResult same;
+    same.parameters = params;
+    same.terms = result.terms;
+    take(same, record);
+    log(0, "stage 2 round " + std::to_string(round + 1) + ": " + record["note"].get<std::string>());
+  } else {
+    record["status"] = "ok";
+    const FitResult r = optimise(kept_views, c.steps);
+    take(r, record);
+    log(0, "stage 2 round " + std::to_string(round + 1) + ": " + std::to_string(kept_views.size()) +
+               " views kept" + fmt(", L_MVBC %.1f px^2, L_SDF %.4f, %.2f s", r.terms.bc,
+                                   r.terms.sdf, since(t0)));
+  }
+  record["seconds"] = since(t0);
+  record["seconds_proposals"] = propose_s;
+  finish("stage2_round" + std::to_string(round + 1), record);
+}
+
+void check(const PipelineOptions& o) {
+  const auto need = [](bool ok, const std::string& what) {
+    if (!ok) throw InvalidInput(what);
+  };
+  need(o.image_size >= 16, "image size must be at least 16 pixels");
+  need(o.supersample >= 1 && o.supersample <= 8, "supersample must be 1..8");
+  need(o.stage1.proposals >= 1, "stage 1 needs at least one proposal per attempt");
+  need(o.stage1.max_attempts >= 1 && o.stage2.max_attempts >= 1, "attempt limits must be >= 1");
+  need(o.stage1.steps >= 0 && o.stage2.steps >= 0, "step counts must not be negative");
+  need(o.stage2.rounds >= 0, "stage-2 rounds must not be negative");
+  need(o.stage2.views >= 1, "stage 2 needs at least one view");
+  need(o.stage2.epsilon > 0 && o.stage2.epsilon_image_size > 0, "epsilon must be positive");
+  need(o.sdf_extent > 0, "the SDF extent must be positive");
+}
+
+}  // namespace
+
+double scaled_epsilon(const Stage2Config& c, int image_size) {
+  const double f = static_cast<double>(image_size) / c.epsilon_image_size;
+  return c.epsilon * f * f;
+}
+
+double round_gamma(const Stage2Config& c, int round) {
+  if (c.rounds <= 1) return c.gamma_start;
+  return c.gamma_start + (c.gamma_end - c.gamma_start) * round / (c.rounds - 1);
+}
+
+PreparedScene prepare_scene(const RiggedAsset& asset, const TriangleMesh& scene,
+                            const Similarity& placement, const PipelineOptions& o) {
+  check(o);
+  const auto t0 = Clock::now();
+  PreparedScene job;
+  job.asset = &asset;
+  job.scene = &scene;
+  job.placement = placement;
+  Pose pose;
+  pose.global = placement;
+  const SkinningData data = prepare_skinning(asset);
+  job.rest = posed_triangle_mesh(asset, data, skin_asset(asset, data, topological_order(asset),
+                                                         rest_state(asset), pose));
+  if (job.rest.triangles.empty()) throw InvalidInput("the object has no triangles");
+  const BoundingSphere s = bounding_sphere(job.rest.vertices);
+  SdfOptions sdf = o.sdf;
+  sdf.around = s.center;
+  sdf.radius = o.sdf_extent * s.radius;
+  job.sdf = build_scene_sdf(scene, sdf);
+  job.seconds = since(t0);
+  return job;
+}
+
+PipelineResult run_pipeline(const PreparedScene& job, const std::string& prompt,
+                            const PipelineServices& svc, const PipelineOptions& o) {
+  check(o);
+  if (!svc.source || !svc.correspondence)
+    throw InvalidInput("the pipeline needs a proposal source and a correspondence");
+  const auto t0 = Clock::now();
+  Run run(job, prompt, svc, o);
+  if (!run.resume("stage1")) {
+    run.stage1();
+  } else if (run.result.stages.back().contains("proposal_info")) {
+    run.result.proposal = run.result.stages.back()["proposal_info"];
+    svc.source->accept(run.result.proposal);
+  }
+  for (int r = 0; r < o.stage2.rounds; ++r)
+    if (!run.resume("stage2_round" + std::to_string(r + 1))) run.stage2_round(r);
+  PipelineResult res = std::move(run.result);
+  res.parameters = run.params;
+  res.metrics = physical_metrics(job.sdf, run.posed(run.params).vertices, o.metrics);
+  res.seconds_total = since(t0);
+  return res;
+}
+
+nlohmann::json options_json(const PipelineOptions& o) {
+  const Stage1Config& a = o.stage1;
+  const Stage2Config& b = o.stage2;
+  return {{"image_size", o.image_size},
+          {"supersample", o.supersample},
+          {"ring", {{"elevations_deg", o.ring.elevations_deg}, {"azimuths", o.ring.azimuths},
+                    {"fov_y_deg", o.ring.fov_y_deg}, {"margin", o.ring.margin}}},
+          {"sdf", {{"resolution", o.sdf.resolution}, {"extent_radii", o.sdf_extent}}},
+          {"stage1", {{"proposals", a.proposals}, {"max_attempts", a.max_attempts},
+                      {"steps", a.steps}, {"dilation", a.dilation},
+                      {"occlusion_tolerance", a.view.occlusion_tolerance}}},
+          {"stage2", {{"rounds", b.rounds}, {"views", b.views}, {"gamma_start", b.gamma_start},
+                      {"gamma_end", b.gamma_end}, {"steps", b.steps}, {"epsilon", b.epsilon},
+                      {"epsilon_image_size", b.epsilon_image_size},
+                      {"epsilon_scaled", scaled_epsilon(b, o.image_size)},
+                      {"keep_ratio", b.keep_ratio}, {"max_attempts", b.max_attempts},
+                      {"dilation", b.dilation}}},
+          {"loss", {{"lambda_bc", o.fit.loss.lambda_bc}, {"lambda_rp", o.fit.loss.lambda_rp},
+                    {"alpha", o.fit.loss.alpha},
+                    {"lambda_penetration", o.fit.loss.sdf.lambda_penetration},
+                    {"lambda_contact", o.fit.loss.sdf.lambda_contact}}},
+          {"learning_rates", {{"articulation", o.fit.learning_rates.articulation},
+                              {"translation", o.fit.learning_rates.translation},
+                              {"rotation", o.fit.learning_rates.rotation},
+                              {"log_scale", o.fit.learning_rates.log_scale}}},
+          {"correspondence", {{"tau", o.correspondence.tau},
+                              {"std_factor", o.correspondence.std_factor},
+                              {"filter_passes", o.correspondence.filter_passes},
+                              {"min_vertices", o.correspondence.min_vertices}}},
+          {"seed", o.seed}};
+}
+
+}  // namespace a3syn

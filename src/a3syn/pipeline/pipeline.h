@@ -1,0 +1,124 @@
+#pragma once
+// The method end to end (DESIGN.md 2): the rest-pose object placed in the scene, the scene SDF
+// around it, stage 1 (one view: view choice, dilated mask, N proposals, verification with a
+// retry limit, correspondence, 200 Adam steps) and stage 2 (3 rounds of 4 views tiled 2x2,
+// partial denoising gamma 0.8 -> 0.6, per-view correspondence, the epsilon view filter, 100
+// steps per round). Every number is an option whose default is the paper's (DESIGN.md 5).
+// Model calls go through a ProposalSource, a Correspondence and an optional Verifier; stage
+// results go to a StageStore so an interrupted run resumes from its last finished stage.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "a3syn/corr/bone_correspondence.h"
+#include "a3syn/optim/fit.h"
+#include "a3syn/pipeline/correspondence.h"
+#include "a3syn/pipeline/model_backends.h"
+#include "a3syn/pipeline/proposal_source.h"
+#include "a3syn/render/camera_ring.h"
+#include "a3syn/render/view_selection.h"
+#include "a3syn/scene/metrics.h"
+#include "a3syn/scene/scene_sdf.h"
+
+namespace a3syn {
+
+struct Stage1Config {
+  //! Proposals per attempt, seeds seed + attempt * N + i. DESIGN.md names "N seeds" without
+  //! a number; 4 is what one batch of a diffusion server returns cheaply.
+  int proposals = 4;
+  int max_attempts = 3;   //!< rounds of N proposals before the verifier's "no" is final
+  int steps = 200;
+  double dilation = 0.15;  //!< repaint mask dilation radius, fraction of the image side
+  Stage1Options view;
+};
+
+struct Stage2Config {
+  int rounds = 3;
+  int views = 4;  //!< tiled 2x2
+  double gamma_start = 0.8;
+  double gamma_end = 0.6;
+  int steps = 100;
+  //! epsilon in pixels^2 for views of epsilon_image_size pixels (the paper's 2x2 tile of a
+  //! 1024 px image); scaled with the square of the size actually used.
+  double epsilon = 1000.0;
+  int epsilon_image_size = 512;
+  double keep_ratio = 0.0;  //!< optim/view_filter.h; 0 = the paper's rule
+  int max_attempts = 3;     //!< proposals per round while no view passes epsilon
+  double dilation = 0.15;
+};
+
+struct PipelineOptions {
+  int image_size = 512;  //!< side of every view
+  int supersample = 2;   //!< RGB renders
+  RingOptions ring;      //!< elevations, azimuths, field of view (size set from image_size)
+  SdfOptions sdf;        //!< resolution; the grid is a cube around the object
+  double sdf_extent = 2.0;  //!< the SDF cube's half side in object bounding radii
+  Stage1Config stage1;
+  Stage2Config stage2;
+  FitOptions fit;  //!< learning rates and loss weights (steps come from the stages)
+  BoneCorrespondenceOptions correspondence;
+  MetricOptions metrics;
+  std::uint64_t seed = 0;
+};
+
+//! Stage 2's epsilon for views of image_size pixels.
+double scaled_epsilon(const Stage2Config& stage2, int image_size);
+
+//! Denoise strength of stage-2 round r (linear from gamma_start to gamma_end).
+double round_gamma(const Stage2Config& stage2, int round);
+
+//! The object placed at rest in the scene with the scene's SDF around it.
+struct PreparedScene {
+  const RiggedAsset* asset = nullptr;
+  const TriangleMesh* scene = nullptr;
+  Similarity placement;
+  TriangleMesh rest;  //!< the placed rest-pose object
+  SceneSdf sdf;
+  double seconds = 0;  //!< wall time of the SDF
+};
+
+//! Keeps pointers: asset and scene must outlive the result.
+PreparedScene prepare_scene(const RiggedAsset& asset, const TriangleMesh& scene,
+                            const Similarity& placement, const PipelineOptions& options = {});
+
+//! Where stage results and images go; an implementation keeps them across interrupted runs.
+class StageStore {
+ public:
+  virtual ~StageStore() = default;
+  //! The record saved under name, when there is one for the same inputs.
+  virtual std::optional<nlohmann::json> load(const std::string& name) = 0;
+  virtual void save(const std::string& name, const nlohmann::json& record) = 0;
+  //! Writes an image at a path relative to the output (views/...).
+  virtual void write_image(const std::string& relative, const Image& image) = 0;
+};
+
+struct PipelineServices {
+  ProposalSource* source = nullptr;          //!< required
+  Correspondence* correspondence = nullptr;  //!< required
+  Verifier* verifier = nullptr;              //!< null: every proposal is accepted
+  StageStore* store = nullptr;               //!< null: nothing saved or resumed
+  //! level 0: one line per stage and round; 1: details.
+  std::function<void(int level, const std::string& line)> log;
+};
+
+struct PipelineResult {
+  FitParameters parameters;
+  LossTerms terms;               //!< final losses of the last fit
+  std::vector<StepRecord> log;   //!< every step, stage 2 rounds after stage 1 (steps continue)
+  PhysicalMetrics metrics;
+  std::vector<nlohmann::json> stages;  //!< the stage records (stage1, stage2_round1, ...)
+  nlohmann::json proposal;              //!< info of the accepted stage-1 proposal
+  std::vector<std::string> warnings;
+  double seconds_total = 0;
+};
+
+//! InvalidInput for options out of range; SolverError when the verifier rejected every
+//! proposal up to the limit; BackendError from the services.
+PipelineResult run_pipeline(const PreparedScene& job, const std::string& prompt,
+                            const PipelineServices& services, const PipelineOptions& options = {});
+
+//! Options as JSON for result.json and the resume key.
+nlohmann::json options_json(const PipelineOptions& options);
+
+}  // namespace a3syn

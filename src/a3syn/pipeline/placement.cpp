@@ -1,0 +1,75 @@
+#include "a3syn/pipeline/placement.h"
+
+#include <cstdio>
+#include <limits>
+
+#include "a3syn/core/errors.h"
+
+namespace a3syn {
+namespace {
+
+struct Box {
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi = -Vec3::Constant(std::numeric_limits<double>::infinity());
+  void add(const Vec3& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  double longest() const { return (hi - lo).maxCoeff(); }
+};
+
+Box box_of(const std::vector<Vec3>& v) {
+  Box b;
+  for (const Vec3& p : v) b.add(p);
+  return b;
+}
+
+std::string xyz(const Vec3& v) {
+  char s[96];
+  std::snprintf(s, sizeof s, "%.3g,%.3g,%.3g", v.x(), v.y(), v.z());
+  return s;
+}
+
+}  // namespace
+
+Similarity place_object(const std::vector<Vec3>& rest, const PlacementOptions& o) {
+  if (rest.empty()) throw InvalidInput("placement: the object has no vertices");
+  const Box own = box_of(rest);
+  double scale = 1.0;
+  if (o.size) {
+    if (!(*o.size > 0)) throw InvalidInput("--size must be positive (metres, longest side)");
+    if (!(own.longest() > 0)) throw InvalidInput("placement: the object has no extent");
+    scale = *o.size / own.longest();
+  }
+  Similarity T = Similarity::from_yaw(scale, o.yaw_deg, Vec3::Zero());
+  Box turned;
+  for (const Vec3& p : rest) turned.add(T.apply(p));
+  const Vec3 bottom((turned.lo.x() + turned.hi.x()) / 2, turned.lo.y(),
+                    (turned.lo.z() + turned.hi.z()) / 2);
+  T.translation = o.location - bottom;
+  return T;
+}
+
+PlacementCheck check_placement(const std::vector<Vec3>& placed, const TriangleMesh& scene,
+                               const Vec3& location, const std::string& flag, double ratio,
+                               double margin) {
+  PlacementCheck out;
+  const Box s = box_of(scene.vertices), obj = box_of(placed);
+  const double slack = margin * s.longest();
+  for (int k = 0; k < 3; ++k)
+    if (location[k] < s.lo[k] - slack || location[k] > s.hi[k] + slack)
+      throw InvalidInput(flag + " " + xyz(location) + " is outside the scene (its bounds are " +
+                         xyz(s.lo) + " to " + xyz(s.hi) + ")");
+  const double a = obj.longest(), b = s.longest();
+  if (a >= ratio * b || b >= ratio * a) {
+    char w[256];
+    std::snprintf(w, sizeof w,
+                  "the object (longest side %.3g) and the scene (%.3g) differ in size by %.0fx; "
+                  "check the units or set --size METRES",
+                  a, b, a > b ? a / b : b / a);
+    out.warnings.push_back(w);
+  }
+  return out;
+}
+
+}  // namespace a3syn

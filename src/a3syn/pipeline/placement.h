@@ -1,0 +1,35 @@
+#pragma once
+// Dropping the rest-pose object into the scene: its bounding box's bottom centre at the
+// location p, turned by a yaw about +Y, scaled so its longest side is `size` metres (or kept at
+// its own size), i.e. placement = translation + R_y(yaw) * scale * x (DESIGN.md 7).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "a3syn/asset/triangle_mesh.h"
+#include "a3syn/rig/pose.h"
+
+namespace a3syn {
+
+struct PlacementOptions {
+  Vec3 location = Vec3::Zero();
+  std::optional<double> size;  //!< longest side in metres; none = the asset's own size
+  double yaw_deg = 0.0;
+};
+
+//! \param rest #V rest-pose world vertices of the asset. InvalidInput for no vertices or a
+//! size that is not positive.
+Similarity place_object(const std::vector<Vec3>& rest, const PlacementOptions& options);
+
+struct PlacementCheck {
+  std::vector<std::string> warnings;
+};
+
+//! Sanity of an object placed in a scene: InvalidInput when the location lies outside the
+//! scene's bounding box (more than `margin` times the scene's longest side away in any axis;
+//! `flag` names what set it); a warning when object and scene sizes differ by ratio or more.
+PlacementCheck check_placement(const std::vector<Vec3>& placed, const TriangleMesh& scene,
+                               const Vec3& location, const std::string& flag,
+                               double ratio = 10.0, double margin = 0.05);
+
+}  // namespace a3syn

@@ -1,0 +1,109 @@
+#include "a3syn/pipeline/run_directory.h"
+
+#include <cstdio>
+
+#include "a3syn/core/errors.h"
+#include "a3syn/core/file_io.h"
+#include "a3syn/core/png_io.h"
+
+namespace a3syn {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::uint64_t fnv(const void* data, std::size_t n, std::uint64_t h = 1469598103934665603ull) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  return h;
+}
+
+std::string hex(std::uint64_t h) {
+  char s[17];
+  std::snprintf(s, sizeof s, "%016llx", static_cast<unsigned long long>(h));
+  return s;
+}
+
+bool is_a3syn_output(const fs::path& dir) {
+  return fs::exists(dir / "result.json") || fs::exists(dir / "a3syn-run.json");
+}
+
+}  // namespace
+
+std::string stable_hash(const std::string& text) { return hex(fnv(text.data(), text.size())); }
+
+std::string file_hash(const fs::path& path) {
+  const std::vector<std::uint8_t> b = read_file_bytes(path);
+  return hex(fnv(b.data(), b.size()));
+}
+
+RunDirectory::RunDirectory(const fs::path& out, const std::string& key) : out_(out), key_(key) {
+  if (out_.empty()) throw InvalidInput("-o: the output directory must not be empty");
+  std::error_code ec;
+  if (fs::exists(out_, ec)) {
+    if (!fs::is_directory(out_))
+      throw InvalidInput("-o " + out_.string() + ": exists and is not a directory");
+    if (!fs::is_empty(out_, ec) && !is_a3syn_output(out_))
+      throw InvalidInput("-o " + out_.string() +
+                         ": exists and is not an a3syn output directory (no result.json); "
+                         "choose another path");
+  }
+  fs::path clean = out_;
+  if (clean.filename().empty()) clean = clean.parent_path();
+  work_ = clean.string() + ".partial";
+  const fs::path marker = work_ / "a3syn-run.json";
+  if (fs::exists(work_, ec)) {
+    bool same = false;
+    try {
+      same = fs::exists(marker) && read_json_file(marker).value("key", "") == key_;
+    } catch (const std::exception&) {
+      same = false;
+    }
+    if (!same) fs::remove_all(work_, ec);
+  }
+  fs::create_directories(work_ / "stages", ec);
+  if (ec || !fs::is_directory(work_ / "stages"))
+    throw IoError("-o " + out_.string() + ": cannot create the work folder " + work_.string() +
+                  (ec ? " (" + ec.message() + ")" : std::string()));
+  write_json_file(marker, {{"format", "a3syn-run/1"}, {"key", key_}});
+  for (const auto& e : fs::directory_iterator(work_ / "stages"))
+    if (e.path().extension() == ".json") ++resumable_;
+}
+
+std::optional<nlohmann::json> RunDirectory::load(const std::string& name) {
+  const fs::path p = work_ / "stages" / (name + ".json");
+  if (!fs::exists(p)) return std::nullopt;
+  try {
+    nlohmann::json j = read_json_file(p);
+    if (j.value("key", "") != key_) return std::nullopt;
+    return j["record"];
+  } catch (const InvalidInput&) {
+    return std::nullopt;  // a damaged record is redone, not trusted
+  }
+}
+
+void RunDirectory::save(const std::string& name, const nlohmann::json& record) {
+  write_json_file(work_ / "stages" / (name + ".json"), {{"key", key_}, {"record", record}});
+}
+
+void RunDirectory::write_image(const std::string& relative, const Image& image) {
+  write_png(work_ / relative, image);
+}
+
+void RunDirectory::commit() {
+  std::error_code ec;
+  fs::path old;
+  if (fs::exists(out_)) {
+    old = work_.string() + ".old";
+    fs::remove_all(old, ec);
+    fs::rename(out_, old, ec);
+    if (ec) throw IoError("cannot move the earlier output " + out_.string() + " aside: " + ec.message());
+  }
+  fs::rename(work_, out_, ec);
+  if (ec) {
+    if (!old.empty()) fs::rename(old, out_, ec);
+    throw IoError("cannot rename " + work_.string() + " to " + out_.string() + ": " + ec.message());
+  }
+  if (!old.empty()) fs::remove_all(old, ec);
+}
+
+}  // namespace a3syn

@@ -1,0 +1,47 @@
+#pragma once
+// The output directory, all or nothing (issue 10 item 3). A run works in "<out>.partial"
+// beside <out>: stage results (stages/*.json), views and the backends' cache land there as
+// they finish, so an interrupted run leaves <out> untouched and a rerun with the same inputs
+// resumes from its last finished stage. commit() renames the work folder to <out>, replacing
+// an earlier a3syn output there.
+#include <filesystem>
+#include <string>
+
+#include "a3syn/pipeline/pipeline.h"
+
+namespace a3syn {
+
+class RunDirectory : public StageStore {
+ public:
+  //! \param key identifies the inputs; saved stages of another key are discarded.
+  //! InvalidInput when out exists and is not an a3syn output (a file, or a folder without
+  //! result.json); IoError when the work folder cannot be created.
+  RunDirectory(const std::filesystem::path& out, const std::string& key);
+
+  const std::filesystem::path& out() const { return out_; }
+  const std::filesystem::path& work() const { return work_; }
+  //! Where backends keep their record/replay cache unless --cache names another.
+  std::filesystem::path cache_dir() const { return work_ / "cache"; }
+  //! Stages found from an earlier, interrupted run with the same key.
+  int resumable() const { return resumable_; }
+
+  std::optional<nlohmann::json> load(const std::string& name) override;
+  void save(const std::string& name, const nlohmann::json& record) override;
+  void write_image(const std::string& relative, const Image& image) override;
+
+  //! Renames the work folder to out. IoError when that fails.
+  void commit();
+
+ private:
+  std::filesystem::path out_, work_;
+  std::string key_;
+  int resumable_ = 0;
+};
+
+//! A short stable hash (FNV-1a 64, hex) of text, for run keys.
+std::string stable_hash(const std::string& text);
+
+//! Hash of a file's bytes (IoError when it cannot be read).
+std::string file_hash(const std::filesystem::path& path);
+
+}  // namespace a3syn

@@ -1,0 +1,174 @@
+// The whole pipeline on the built-in quadruped with small images: clip proposals and exact
+// correspondences reach contact without collision, a verifier that rejects everything stops
+// at the limit, an interrupted run resumes from its last finished stage to the same result.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "a3syn/core/errors.h"
+#include "a3syn/examples/example_quadruped.h"
+#include "a3syn/examples/example_scene.h"
+#include "a3syn/pipeline/clip_source.h"
+#include "a3syn/pipeline/inpainter_source.h"
+#include "a3syn/pipeline/placement.h"
+#include "a3syn/rig/posed_mesh.h"
+
+using namespace a3syn;
+
+namespace {
+
+PipelineOptions small() {
+  PipelineOptions o;
+  o.image_size = 128;
+  o.supersample = 1;
+  o.sdf.resolution = 48;
+  return o;
+}
+
+struct Fixture {
+  RiggedAsset rig = make_example_quadruped();
+  TriangleMesh scene = make_example_scene("meadow");
+  PipelineOptions options = small();
+  PreparedScene job;
+  Fixture() {
+    PlacementOptions p;
+    p.yaw_deg = 30;
+    job = prepare_scene(rig, scene, place_object(posed_mesh(rig, rest_state(rig)).vertices, p), options);
+  }
+};
+
+class MemoryStore : public StageStore {
+ public:
+  std::map<std::string, nlohmann::json> saved;
+  int images = 0;
+  std::optional<nlohmann::json> load(const std::string& name) override {
+    const auto it = saved.find(name);
+    if (it == saved.end()) return std::nullopt;
+    return it->second;
+  }
+  void save(const std::string& name, const nlohmann::json& r) override { saved[name] = r; }
+  void write_image(const std::string&, const Image&) override { ++images; }
+};
+
+class RejectAll : public Verifier {
+ public:
+  int calls = 0;
+  std::string describe() const override { return "reject-all"; }
+  Verdict verify(const Image&, const std::string&) override {
+    ++calls;
+    return {false, "never"};
+  }
+};
+
+//! Fails from the n-th stage-2 call on, like a server that dies mid-run.
+class DyingSource : public ProposalSource {
+ public:
+  DyingSource(ProposalSource& inner, int stage2_calls) : inner_(inner), left_(stage2_calls) {}
+  std::string name() const override { return inner_.name(); }
+  nlohmann::json settings() const override { return inner_.settings(); }
+  std::vector<Proposal> propose(const ProposalRequest& r) override {
+    if (r.stage == 2 && left_-- <= 0) throw BackendError("http://loopback", 500, "server died");
+    return inner_.propose(r);
+  }
+  void accept(const nlohmann::json& info) override { inner_.accept(info); }
+
+ private:
+  ProposalSource& inner_;
+  int left_;
+};
+
+}  // namespace
+
+TEST(PipelineRun, ClipProposalsReachContactWithoutCollision) {
+  Fixture f;
+  const std::string prompt = "a dog lowering its head to graze";
+  ClipProposalSource clip(f.rig, f.scene, f.job.sdf, f.job.placement, prompt);
+  IdsCorrespondence ids;
+  MemoryStore store;
+  std::vector<std::string> lines;
+  PipelineServices svc{&clip, &ids, nullptr, &store,
+                       [&](int, const std::string& l) { lines.push_back(l); }};
+  const PipelineResult r = run_pipeline(f.job, prompt, svc, f.options);
+  EXPECT_EQ(r.proposal.value("clip", ""), "graze");
+  ASSERT_EQ(r.stages.size(), 4u);
+  EXPECT_EQ(store.saved.size(), 4u);
+  EXPECT_GT(store.images, 10);
+  EXPECT_GE(r.metrics.non_collision, 0.99);
+  EXPECT_EQ(r.metrics.contact, 1.0);
+  // Stage 1 pulls the bones onto the proposal: the fit lowers L_BC a lot.
+  const nlohmann::json& log1 = r.stages[0]["log"];
+  EXPECT_LT(log1.back()["terms"]["bc"].get<double>(), 0.2 * log1.front()["terms"]["bc"].get<double>());
+  // One progress line per stage and round at least.
+  int stage_lines = 0;
+  for (const std::string& l : lines) stage_lines += l.rfind("stage", 0) == 0;
+  EXPECT_GE(stage_lines, 4);
+  // The log continues across stages.
+  for (std::size_t i = 1; i < r.log.size(); ++i) EXPECT_GE(r.log[i].step, r.log[i - 1].step);
+}
+
+TEST(PipelineRun, VerifierThatRejectsEverythingStopsAtTheLimit) {
+  Fixture f;
+  f.options.stage1.max_attempts = 2;
+  f.options.stage1.proposals = 3;
+  ClipProposalSource clip(f.rig, f.scene, f.job.sdf, f.job.placement, "a dog walking");
+  IdsCorrespondence ids;
+  RejectAll no;
+  PipelineServices svc{&clip, &ids, &no, nullptr, {}};
+  try {
+    run_pipeline(f.job, "a dog walking", svc, f.options);
+    FAIL() << "no error";
+  } catch (const SolverError& e) {
+    EXPECT_NE(std::string(e.what()).find("6 proposals over 2 attempts"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(no.calls, 6);
+}
+
+TEST(PipelineRun, InterruptedRunResumesToTheSameResult) {
+  Fixture f;
+  f.options.stage2.rounds = 2;
+  const std::string prompt = "a dog walking";
+  IdsCorrespondence ids;
+  ClipProposalSource clean(f.rig, f.scene, f.job.sdf, f.job.placement, prompt);
+  const PipelineResult whole =
+      run_pipeline(f.job, prompt, {&clean, &ids, nullptr, nullptr, {}}, f.options);
+
+  ClipProposalSource clip(f.rig, f.scene, f.job.sdf, f.job.placement, prompt);
+  DyingSource dying(clip, 1);
+  MemoryStore store;
+  EXPECT_THROW(run_pipeline(f.job, prompt, {&dying, &ids, nullptr, &store, {}}, f.options), BackendError);
+  EXPECT_EQ(store.saved.count("stage1"), 1u);
+  EXPECT_EQ(store.saved.count("stage2_round1"), 1u);
+  EXPECT_EQ(store.saved.count("stage2_round2"), 0u);
+
+  ClipProposalSource fresh(f.rig, f.scene, f.job.sdf, f.job.placement, prompt);
+  std::vector<std::string> lines;
+  const PipelineResult resumed = run_pipeline(
+      f.job, prompt, {&fresh, &ids, nullptr, &store, [&](int, const std::string& l) { lines.push_back(l); }},
+      f.options);
+  int resumed_lines = 0;
+  for (const std::string& l : lines) resumed_lines += l.find("resumed") != std::string::npos;
+  EXPECT_EQ(resumed_lines, 2);
+  ASSERT_EQ(resumed.parameters.A.size(), whole.parameters.A.size());
+  for (std::size_t b = 0; b < whole.parameters.A.size(); ++b)
+    EXPECT_LT((resumed.parameters.A[b] - whole.parameters.A[b]).norm(), 1e-6) << "bone " << b;
+  EXPECT_LT((resumed.parameters.T.translation - whole.parameters.T.translation).norm(), 1e-6);
+}
+
+TEST(PipelineRun, IdsNeedsARenderingSource) {
+  Fixture f;
+  class Grey : public Inpainter {
+   public:
+    std::string describe() const override { return "grey"; }
+    std::vector<Image> inpaint(const InpaintRequest& r) override {
+      return {Image(r.image.width, r.image.height, 3, 128)};
+    }
+  } grey;
+  InpainterProposalSource src(grey);
+  IdsCorrespondence ids;
+  try {
+    run_pipeline(f.job, "a dog", {&src, &ids, nullptr, nullptr, {}}, f.options);
+    FAIL() << "no error";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("renders the object itself"), std::string::npos) << e.what();
+  }
+}
