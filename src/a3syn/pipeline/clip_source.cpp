@@ -44,6 +44,7 @@ ClipProposalSource::ClipProposalSource(const RiggedAsset& asset, const TriangleM
     hi = hi.cwiseMax(p);
   }
   pivot_ = Vec3((lo.x() + hi.x()) / 2, lo.y(), (lo.z() + hi.z()) / 2);
+  const double diagonal = (hi - lo).norm();
 
   const double duration = pick_.clip >= 0 ? asset.clips[pick_.clip].duration : 0.0;
   const int nt = duration > 0 ? o.time_samples : 1;
@@ -51,6 +52,12 @@ ClipProposalSource::ClipProposalSource(const RiggedAsset& asset, const TriangleM
   for (int i = 0; i < nt; ++i) {
     const double t = nt > 1 ? duration * i / (nt - 1) : 0.0;
     const RigState state = state_at(asset, pick_.clip, t);
+    double action = 0;
+    {
+      const std::vector<Vec3> v = skin_asset(asset, data_, order_, state, pose);
+      for (std::size_t i = 0; i < v.size(); ++i) action += (v[i] - rest[i]).norm();
+      action = v.empty() || !(diagonal > 0) ? 0.0 : action / (v.size() * diagonal);
+    }
     for (int k = 0; k < o.yaw_samples; ++k) {
       ClipCandidate c;
       c.time = t;
@@ -67,11 +74,20 @@ ClipProposalSource::ClipProposalSource(const RiggedAsset& asset, const TriangleM
       c.min_psi = lowest;
       c.mean_penetration = v.empty() ? 0.0 : pen / v.size();
       c.score = o.penetration_weight * c.mean_penetration + std::abs(lowest);
+      c.action = action;
       candidates_.push_back(c);
     }
   }
+  double best = std::numeric_limits<double>::infinity();
+  for (const ClipCandidate& c : candidates_) best = std::min(best, c.score);
+  const double fits = best + o.scene_tolerance * diagonal;
   std::stable_sort(candidates_.begin(), candidates_.end(),
-                   [](const ClipCandidate& a, const ClipCandidate& b) { return a.score < b.score; });
+                   [&](const ClipCandidate& a, const ClipCandidate& b) {
+                     const bool fa = a.score <= fits, fb = b.score <= fits;
+                     if (fa != fb) return fa;
+                     if (fa && a.action != b.action) return a.action > b.action;
+                     return a.score < b.score;
+                   });
   for (std::size_t r = 0; r < candidates_.size(); ++r) candidates_[r].rank = static_cast<int>(r);
 }
 
@@ -97,19 +113,20 @@ nlohmann::json ClipProposalSource::describe(const ClipCandidate& c) const {
   char why[256];
   std::snprintf(why, sizeof why,
                 "rank %d of %zu: time %.3f s, yaw %+.0f deg; lowest psi %.4f m, mean "
-                "penetration %.5f m, score %.4f",
+                "penetration %.5f m, scene score %.4f, away from rest %.3f",
                 c.rank + 1, candidates_.size(), c.time, c.yaw_offset_deg, c.min_psi,
-                c.mean_penetration, c.score);
+                c.mean_penetration, c.score, c.action);
   return {{"clip", clip},          {"rule", pick_.rule},     {"fallback", pick_.fallback},
           {"clip_reason", pick_.reason}, {"time", c.time},  {"yaw_offset_deg", c.yaw_offset_deg},
           {"rank", c.rank},         {"score", c.score},       {"min_psi", c.min_psi},
-          {"mean_penetration", c.mean_penetration},          {"reason", why}};
+          {"mean_penetration", c.mean_penetration}, {"action", c.action},          {"reason", why}};
 }
 
 nlohmann::json ClipProposalSource::settings() const {
   return {{"time_samples", options_.time_samples},
           {"yaw_samples", options_.yaw_samples},
           {"penetration_weight", options_.penetration_weight},
+          {"scene_tolerance", options_.scene_tolerance},
           {"clip", pick_.clip >= 0 ? asset_.clips[pick_.clip].name : std::string()},
           {"clip_reason", pick_.reason}};
 }

@@ -3,8 +3,11 @@
 // (clip_choice.h), then the time in it and the yaw about the object's vertical axis that fit
 // the scene best, rendered into whatever views the pipeline asks for. Scene fit, lower is
 // better: penetration_weight * mean_v max(0, -psi_v) + |min_v psi_v| (metres), i.e. no
-// penetration first, then touching. Candidates are ranked by it; a stage-1 attempt k with N
-// seeds proposes ranks k N ... k N + N - 1, and stage 2 renders the accepted one.
+// penetration first, then touching. Many clips start and end near the rest pose, which
+// fits any floor, so among the candidates whose scene fit is within scene_tolerance (times
+// the object's bounding diagonal) of the best, the one farthest from the rest pose (mean
+// vertex distance) ranks first: the clip's action where the scene allows it. A stage-1
+// attempt k with N seeds proposes ranks k N ... k N + N - 1; stage 2 renders the accepted one.
 #include <map>
 
 #include "a3syn/pipeline/clip_choice.h"
@@ -18,6 +21,7 @@ struct ClipSourceOptions {
   int time_samples = 24;  //!< times over the clip, both ends included
   int yaw_samples = 12;   //!< yaw offsets over a full turn, 0 first
   double penetration_weight = 10.0;
+  double scene_tolerance = 0.02;
   int supersample = 2;
 };
 
@@ -28,6 +32,7 @@ struct ClipCandidate {
   double score = 0;
   double min_psi = 0;
   double mean_penetration = 0;
+  double action = 0;  //!< mean vertex distance from the rest pose / bounding diagonal
 };
 
 class ClipProposalSource : public ProposalSource {

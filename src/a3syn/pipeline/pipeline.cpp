@@ -38,7 +38,7 @@ struct Run {
   Articulation model;
   SceneSdfField field;
   TriangleMesh object;  //!< template: triangles, uvs, materials; vertices replaced per pose
-  RingOptions ring;
+  RingOptions ring, stats_ring;
   FitParameters params;
   PipelineResult result;
   int step_offset = 0;
@@ -49,6 +49,8 @@ struct Run {
     object = posed_triangle_mesh(*j.asset, model.skinning(), model.positions());
     ring = o.ring;
     ring.width = ring.height = o.image_size;
+    stats_ring = ring;
+    stats_ring.width = stats_ring.height = std::min(o.stats_size, o.image_size);
     params = rest_parameters(model.bone_count(), j.placement);
   }
 
@@ -128,6 +130,16 @@ struct Run {
     return bc.clusters;
   }
 
+  //! Ring choice on small images; the chosen views' cameras at full size.
+  RingChoice choose(int stage2_count, std::uint64_t seed) {
+    RingChoice c = choose_ring_views(posed(params), job.scene, stats_ring, o.stage1.view,
+                                     stage2_count, seed);
+    const double d = fitting_distance(c.sphere, ring);
+    for (RingView& v : c.views)
+      v.camera = orbit_camera(c.sphere, v.azimuth_deg, v.elevation_deg, d, ring);
+    return c;
+  }
+
   void stage1();
   void stage2_round(int round);
 };
@@ -136,7 +148,7 @@ void Run::stage1() {
   const auto t0 = Clock::now();
   double propose_s = 0;
   const Stage1Config& c = o.stage1;
-  const RingChoice choice = choose_ring_views(posed(params), job.scene, ring, c.view, 0, o.seed);
+  const RingChoice choice = choose(0, o.seed);
   const RingView& rv = choice.views[choice.stage1];
   const ViewRender ours = render_view(object, job.scene, rv.camera, o.supersample);
   ProposalView view{rv.camera, ours.layers.rgb,
@@ -211,8 +223,7 @@ void Run::stage2_round(int round) {
   const Stage2Config& c = o.stage2;
   const double gamma = round_gamma(c, round);
   const double eps = scaled_epsilon(c, o.image_size);
-  const RingChoice choice = choose_ring_views(posed(params), job.scene, ring, o.stage1.view,
-                                              c.views, o.seed + 1 + round);
+  const RingChoice choice = choose(c.views, o.seed + 1 + round);
   std::vector<ProposalView> views;
   std::vector<ViewRender> ours;
   nlohmann::json vj = nlohmann::json::array();
@@ -228,7 +239,7 @@ void Run::stage2_round(int round) {
                   {"elevation_deg", rv.elevation_deg}, {"camera", to_json(rv.camera)}});
   }
   nlohmann::json record = {{"round", round + 1}, {"gamma", gamma}, {"epsilon", eps}, {"views", vj}};
-  log(0, "stage 2 round " + std::to_string(round + 1) + fmt(": gamma %.2f, %d views, epsilon %.0f px^2",
+  log(0, "stage 2 round " + std::to_string(round + 1) + fmt(": gamma %.2f, %.0f views, epsilon %.0f px^2",
                                                           gamma, static_cast<double>(views.size()), eps));
   std::vector<FitView> kept_views;
   nlohmann::json attempts = nlohmann::json::array();
@@ -300,6 +311,7 @@ void check(const PipelineOptions& o) {
     if (!ok) throw InvalidInput(what);
   };
   need(o.image_size >= 16, "image size must be at least 16 pixels");
+  need(o.stats_size >= 16, "the ring statistics size must be at least 16 pixels");
   need(o.supersample >= 1 && o.supersample <= 8, "supersample must be 1..8");
   need(o.stage1.proposals >= 1, "stage 1 needs at least one proposal per attempt");
   need(o.stage1.max_attempts >= 1 && o.stage2.max_attempts >= 1, "attempt limits must be >= 1");
@@ -371,6 +383,7 @@ nlohmann::json options_json(const PipelineOptions& o) {
   const Stage1Config& a = o.stage1;
   const Stage2Config& b = o.stage2;
   return {{"image_size", o.image_size},
+          {"stats_size", o.stats_size},
           {"supersample", o.supersample},
           {"ring", {{"elevations_deg", o.ring.elevations_deg}, {"azimuths", o.ring.azimuths},
                     {"fov_y_deg", o.ring.fov_y_deg}, {"margin", o.ring.margin}}},

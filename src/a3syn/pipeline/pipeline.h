@@ -52,6 +52,9 @@ struct PipelineOptions {
   int image_size = 512;  //!< side of every view
   int supersample = 2;   //!< RGB renders
   RingOptions ring;      //!< elevations, azimuths, field of view (size set from image_size)
+  //! The ring's visibility statistics are counted at this side: the view choice compares
+  //! pixel fractions, which a small image measures as well as a large one.
+  int stats_size = 128;
   SdfOptions sdf;        //!< resolution; the grid is a cube around the object
   double sdf_extent = 2.0;  //!< the SDF cube's half side in object bounding radii
   Stage1Config stage1;
