@@ -21,6 +21,7 @@ void add_pipeline_options(CLI::App& cmd, PipelineOptions& o) {
   cmd.add_option("--epsilon", o.stage2.epsilon, "stage 2: view loss threshold, pixels^2 at --epsilon-size")->capture_default_str()->check(pos);
   cmd.add_option("--epsilon-size", o.stage2.epsilon_image_size, "image side epsilon is stated for (scaled by the square)")->capture_default_str()->check(pos);
   cmd.add_option("--stage2-attempts", o.stage2.max_attempts, "stage 2: proposals per round while no view passes epsilon")->capture_default_str()->check(pos);
+  cmd.add_flag("!--no-settle", o.settle_contact, "keep the optimiser's last pose even when it hovers above contact (the paper's output)");
   cmd.add_option("--lambda-rp", o.fit.loss.lambda_rp, "rotation penalty weight")->capture_default_str()->check(nonneg);
   cmd.add_option("--lambda-pen", o.fit.loss.sdf.lambda_penetration, "penetration weight")->capture_default_str()->check(nonneg);
   cmd.add_option("--lambda-contact", o.fit.loss.sdf.lambda_contact, "contact weight")->capture_default_str()->check(nonneg);

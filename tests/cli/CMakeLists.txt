@@ -4,3 +4,9 @@ a3syn_add_test(a3syn_cli_tests
   LIBS a3syn_asset)
 target_compile_definitions(a3syn_cli_tests PRIVATE A3SYN_CLI_PATH="$<TARGET_FILE:a3syn>")
 add_dependencies(a3syn_cli_tests a3syn)
+
+a3syn_add_test(a3syn_pose_cli_tests
+  SOURCES pose_cli_test.cpp
+  LIBS a3syn_asset a3syn_examples)
+target_compile_definitions(a3syn_pose_cli_tests PRIVATE A3SYN_CLI_PATH="$<TARGET_FILE:a3syn>")
+add_dependencies(a3syn_pose_cli_tests a3syn)

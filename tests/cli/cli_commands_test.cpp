@@ -45,7 +45,7 @@ double max_vertex_error(const nlohmann::json& a, const nlohmann::json& b, double
 }  // namespace
 
 TEST(CliCommands, HelpOnEverySubcommand) {
-  for (const std::string sub : {"", "inspect", "check", "skin", "convert", "demo", "bench"}) {
+  for (const std::string sub : {"", "inspect", "check", "skin", "convert", "demo", "pose", "bench"}) {
     const auto r = run_cli(sub + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub << ": " << r.err;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
@@ -54,17 +54,16 @@ TEST(CliCommands, HelpOnEverySubcommand) {
 
 TEST(CliCommands, DemoWritesAnAssetThatInspectsAndChecks) {
   const fs::path d = temp_dir("a3syn_cli_demo");
-  const auto r = run_cli("demo -o '" + d.string() + "'");
+  const auto r = run_cli("demo -q --image-size 96 --supersample 1 --sdf-resolution 40 -o '" + d.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  ASSERT_TRUE(fs::exists(d / "demo.glb"));
-  ASSERT_TRUE(fs::exists(d / "quadruped_rest.glb"));
-  const auto inspect = run_cli("inspect --json '" + (d / "demo.glb").string() + "'");
+  ASSERT_TRUE(fs::exists(d / "posed.glb"));
+  const auto inspect = run_cli("inspect --json '" + (d / "posed.glb").string() + "'");
   ASSERT_EQ(inspect.exit_code, 0) << inspect.err;
   const auto j = nlohmann::json::parse(inspect.out);
   EXPECT_EQ(j["skins"].size(), 1u);
   EXPECT_GE(j["skins"][0]["joints"].get<int>(), 15);
-  EXPECT_GE(j["clips"].size(), 4u);
-  const auto check = run_cli("check '" + (d / "quadruped_rest.glb").string() + "'");
+  ASSERT_EQ(j["clips"].size(), 1u);  // the pose action only
+  const auto check = run_cli("check '" + (d / "posed.glb").string() + "'");
   EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
   EXPECT_EQ(check.out.find("FAIL"), std::string::npos) << check.out;
   fs::remove_all(d);

@@ -27,6 +27,7 @@ const std::vector<std::string> kAnimal{"Attack", "Death",   "Eating",   "Gallop"
 
 TEST(ClipChoice, KeywordMapPicksTheDocumentedClips) {
   EXPECT_EQ(kAnimal[pick_clip(kAnimal, "A shiba inu grazing on fresh grass").clip], "Eating");
+  EXPECT_EQ(kAnimal[pick_clip(kAnimal, "lowering its head to graze").clip], "Eating");  // not "Death"
   EXPECT_EQ(kAnimal[pick_clip(kAnimal, "a horse galloping across a field").clip], "Gallop");
   EXPECT_EQ(kAnimal[pick_clip(kAnimal, "a fox running").clip], "Gallop");
   // Shortest name containing "jump", file order on ties.
@@ -83,6 +84,8 @@ TEST(Placement, OutsideTheSceneIsAnErrorAndSizeMismatchAWarning) {
     EXPECT_NE(std::string(e.what()).find("--at"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("outside the scene"), std::string::npos) << e.what();
   }
+  const std::vector<Vec3> dog{{0, 0, 0}, {0.7, 0.5, 0.2}};  // 14x smaller than the meadow: fine
+  EXPECT_TRUE(check_placement(dog, scene, Vec3::Zero(), "--at").warnings.empty());
   const std::vector<Vec3> huge{{-60, 0, -60}, {60, 50, 60}};
   const PlacementCheck c = check_placement(huge, scene, Vec3::Zero(), "--at");
   ASSERT_EQ(c.warnings.size(), 1u);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "a3syn/asset/load.h"
 #include "a3syn/examples/example_quadruped.h"

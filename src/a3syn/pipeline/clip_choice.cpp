@@ -44,11 +44,34 @@ std::set<std::string> words_of(const std::string& prompt) {
   return out;
 }
 
+//! Lower-case words of a clip name, split at non-letters and camelCase ("WalkJump" -> walk, jump).
+std::vector<std::string> name_words(const std::string& name) {
+  std::vector<std::string> out;
+  std::string w;
+  for (std::size_t i = 0; i <= name.size(); ++i) {
+    const unsigned char c = i < name.size() ? static_cast<unsigned char>(name[i]) : ' ';
+    const bool boundary = !std::isalpha(c) || (std::isupper(c) && i > 0 &&
+                                               std::islower(static_cast<unsigned char>(name[i - 1])));
+    if (boundary && !w.empty()) {
+      out.push_back(w);
+      w.clear();
+    }
+    if (std::isalpha(c)) w += static_cast<char>(std::tolower(c));
+  }
+  return out;
+}
+
+bool matches(const std::string& name, const std::string& fragment) {
+  for (const std::string& w : name_words(name))
+    if (w.rfind(fragment, 0) == 0) return true;
+  return false;
+}
+
 int find_clip(const std::vector<std::string>& names, const std::vector<std::string>& fragments) {
   for (const std::string& f : fragments) {
     int best = -1;
     for (std::size_t i = 0; i < names.size(); ++i)
-      if (lower(names[i]).find(f) != std::string::npos &&
+      if (matches(names[i], f) &&
           (best < 0 || names[i].size() < names[best].size()))
         best = static_cast<int>(i);
     if (best >= 0) return best;

@@ -1,7 +1,8 @@
 #pragma once
 // Which of the asset's own clips fits a prompt, by a fixed keyword map (first rule whose
-// keyword is a word of the prompt wins; a clip matches a rule when its lower-case name
-// contains one of the rule's fragments, the shortest such name first, file order on ties):
+// keyword is a word of the prompt wins; a clip matches a rule when a word of its name (split
+// at '_', digits and camelCase) starts with one of the rule's fragments, tried in order, the
+// shortest such name first, file order on ties; "Death" is no "eat"):
 //   graze, grazing, eat, eating, feed, feeding          -> eat, graze
 //   run, running, gallop, galloping                     -> gallop, run
 //   jump, jumping, leap, leaping, hop                   -> jump

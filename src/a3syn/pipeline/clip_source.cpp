@@ -135,7 +135,7 @@ std::vector<Proposal> ClipProposalSource::propose(const ProposalRequest& r) {
   std::vector<Proposal> out;
   for (std::size_t i = 0; i < r.seeds.size(); ++i) {
     const int rank = r.stage == 1
-                         ? static_cast<int>((r.attempt * r.seeds.size() + i) % candidates_.size())
+                         ? static_cast<int>((r.proposal + i) % candidates_.size())
                          : accepted_;
     const ClipCandidate& c = candidates_[rank];
     Proposal p = render_proposal(candidate_mesh(c), &scene_, r.views, r.seeds[i],

@@ -6,8 +6,8 @@
 // penetration first, then touching. Many clips start and end near the rest pose, which
 // fits any floor, so among the candidates whose scene fit is within scene_tolerance (times
 // the object's bounding diagonal) of the best, the one farthest from the rest pose (mean
-// vertex distance) ranks first: the clip's action where the scene allows it. A stage-1
-// attempt k with N seeds proposes ranks k N ... k N + N - 1; stage 2 renders the accepted one.
+// vertex distance) ranks first: the clip's action where the scene allows it. Stage 1's
+// proposal number n (ProposalRequest::proposal) is rank n; stage 2 renders the accepted one.
 #include <map>
 
 #include "a3syn/pipeline/clip_choice.h"

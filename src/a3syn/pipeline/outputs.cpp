@@ -103,6 +103,7 @@ json result_json(const PipelineResult& r, const PreparedScene& job, const JobDes
           {"seeds", seeds},
           {"views", views},
           {"clip_choice", r.proposal},
+          {"settle", r.settle},
           {"options", d.options},
           {"warnings", warnings},
           {"stages", r.stages}};

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "a3syn/core/errors.h"
 #include "a3syn/optim/scene_sdf_field.h"
@@ -142,7 +143,39 @@ struct Run {
 
   void stage1();
   void stage2_round(int round);
+  void settle();
 };
+
+void Run::settle() {
+  const std::vector<Vec3> v = posed(params).vertices;
+  const BoundingSphere s = bounding_sphere(v);
+  double lowest = std::numeric_limits<double>::infinity();
+  int at = -1;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double p = job.sdf.sample(v[i]);
+    if (p < lowest) lowest = p, at = static_cast<int>(i);
+  }
+  result.settle = {{"min_psi_before", lowest}};
+  if (at < 0 || !(lowest > 0) || lowest > o.settle_limit * s.radius) {
+    result.settle["moved"] = false;
+    return;
+  }
+  Vec3 g;
+  job.sdf.sample(v[at], g);
+  if (!(g.norm() > 0)) return;
+  const Vec3 shift = -g.normalized() * (lowest + o.settle_depth * s.radius);
+  FitParameters moved = params;
+  moved.T.translation += shift;
+  std::vector<Vec3> w = posed(moved).vertices;
+  const PhysicalMetrics m = physical_metrics(job.sdf, w, o.metrics);
+  result.settle["shift"] = {shift.x(), shift.y(), shift.z()};
+  result.settle["non_collision_after"] = m.non_collision;
+  const bool keep = m.contact > 0 && m.non_collision >= 0.99;
+  result.settle["moved"] = keep;
+  if (keep) params = moved;
+  log(1, fmt("settle: lowest vertex %.4f m above the scene, moved %.4f m%s", lowest, shift.norm()) +
+             (keep ? "" : " (reverted: it would penetrate)"));
+}
 
 void Run::stage1() {
   const auto t0 = Clock::now();
@@ -168,14 +201,16 @@ void Run::stage1() {
   nlohmann::json tried = nlohmann::json::array();
   std::vector<BoneCluster> kept;
   for (int attempt = 0; attempt < c.max_attempts && kept.empty(); ++attempt) {
-    ProposalRequest req{1, 0, attempt, {view}, prompt, 1.0, {}};
-    for (int i = 0; i < c.proposals; ++i)
-      req.seeds.push_back(o.seed + static_cast<std::uint64_t>(attempt * c.proposals + i));
-    const auto tp = Clock::now();
-    std::vector<Proposal> props = svc.source->propose(req);
-    propose_s += since(tp);
-    for (std::size_t i = 0; i < props.size() && kept.empty(); ++i) {
-      const Proposal& p = props[i];
+    // One seed per request: the verifier stops at the first good proposal, so the rest of
+    // the N are never made (a server answers each seed the same either way).
+    for (int i = 0; i < c.proposals && kept.empty(); ++i) {
+      ProposalRequest req{1, 0, attempt, {view}, prompt, 1.0,
+                          {o.seed + static_cast<std::uint64_t>(attempt * c.proposals + i)}};
+      req.proposal = attempt * c.proposals + i;
+      const auto tp = Clock::now();
+      std::vector<Proposal> props = svc.source->propose(req);
+      propose_s += since(tp);
+      const Proposal& p = props.at(0);
       const std::string file = "views/stage1_proposal_a" + std::to_string(attempt) + "_s" +
                                std::to_string(p.seed) + ".png";
       image(file, p.images.at(0));
@@ -372,6 +407,7 @@ PipelineResult run_pipeline(const PreparedScene& job, const std::string& prompt,
   }
   for (int r = 0; r < o.stage2.rounds; ++r)
     if (!run.resume("stage2_round" + std::to_string(r + 1))) run.stage2_round(r);
+  if (o.settle_contact) run.settle();
   PipelineResult res = std::move(run.result);
   res.parameters = run.params;
   res.metrics = physical_metrics(job.sdf, run.posed(run.params).vertices, o.metrics);
@@ -409,7 +445,9 @@ nlohmann::json options_json(const PipelineOptions& o) {
                               {"std_factor", o.correspondence.std_factor},
                               {"filter_passes", o.correspondence.filter_passes},
                               {"min_vertices", o.correspondence.min_vertices}}},
-          {"seed", o.seed}};
+          {"seed", o.seed},
+          {"settle_contact", {{"on", o.settle_contact}, {"limit_radii", o.settle_limit},
+                              {"depth_radii", o.settle_depth}}}};
 }
 
 }  // namespace a3syn

@@ -50,7 +50,7 @@ struct Stage2Config {
 
 struct PipelineOptions {
   int image_size = 512;  //!< side of every view
-  int supersample = 2;   //!< RGB renders
+  int supersample = 1;   //!< RGB renders (2 looks smoother and costs 4x the shading)
   RingOptions ring;      //!< elevations, azimuths, field of view (size set from image_size)
   //! The ring's visibility statistics are counted at this side: the view choice compares
   //! pixel fractions, which a small image measures as well as a large one.
@@ -63,6 +63,14 @@ struct PipelineOptions {
   BoneCorrespondenceOptions correspondence;
   MetricOptions metrics;
   std::uint64_t seed = 0;
+  //! Not in the paper: Adam's last steps leave an object pulled to contact hovering a little
+  //! above it (min psi of a few millimetres, so contact reads 0). When every vertex is
+  //! outside and the gap is below settle_limit bounding radii, the object is moved along the
+  //! SDF gradient at its lowest vertex by the gap (plus settle_depth radii), and kept there
+  //! only if no more vertices penetrate than settle_depth allows. false = the paper's output.
+  bool settle_contact = true;
+  double settle_limit = 0.05;
+  double settle_depth = 1e-3;
 };
 
 //! Stage 2's epsilon for views of image_size pixels.
@@ -112,6 +120,7 @@ struct PipelineResult {
   PhysicalMetrics metrics;
   std::vector<nlohmann::json> stages;  //!< the stage records (stage1, stage2_round1, ...)
   nlohmann::json proposal;              //!< info of the accepted stage-1 proposal
+  nlohmann::json settle;                //!< what settle_contact did
   std::vector<std::string> warnings;
   double seconds_total = 0;
 };

@@ -61,7 +61,7 @@ PlacementCheck check_placement(const std::vector<Vec3>& placed, const TriangleMe
       throw InvalidInput(flag + " " + xyz(location) + " is outside the scene (its bounds are " +
                          xyz(s.lo) + " to " + xyz(s.hi) + ")");
   const double a = obj.longest(), b = s.longest();
-  if (a >= ratio * b || b >= ratio * a) {
+  if (a >= ratio * b || b >= ratio * ratio * a) {
     char w[256];
     std::snprintf(w, sizeof w,
                   "the object (longest side %.3g) and the scene (%.3g) differ in size by %.0fx; "

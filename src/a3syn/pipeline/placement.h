@@ -27,7 +27,9 @@ struct PlacementCheck {
 
 //! Sanity of an object placed in a scene: InvalidInput when the location lies outside the
 //! scene's bounding box (more than `margin` times the scene's longest side away in any axis;
-//! `flag` names what set it); a warning when object and scene sizes differ by ratio or more.
+//! `flag` names what set it); a warning when the object is `ratio` times larger than the
+//! scene or more (wrong units: centimetres read as metres), or ratio^2 times smaller (a scene
+//! is naturally ten or twenty times its objects' size).
 PlacementCheck check_placement(const std::vector<Vec3>& placed, const TriangleMesh& scene,
                                const Vec3& location, const std::string& flag,
                                double ratio = 10.0, double margin = 0.05);

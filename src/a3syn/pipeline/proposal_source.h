@@ -29,6 +29,8 @@ struct ProposalRequest {
   std::string prompt;
   double strength = 1.0;             //!< 1 in stage 1, gamma in stage 2
   std::vector<std::uint64_t> seeds;  //!< one proposal per seed
+  //! Running number of the first seed's proposal in this stage (stage 1: attempt * N + i).
+  int proposal = 0;
 };
 
 //! Where the vertices of the proposed object are in one view: pixel and whether the proposal
