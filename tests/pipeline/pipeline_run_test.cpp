@@ -10,6 +10,7 @@
 #include "a3syn/examples/example_scene.h"
 #include "a3syn/pipeline/clip_source.h"
 #include "a3syn/pipeline/inpainter_source.h"
+#include "a3syn/pipeline/pipeline.h"
 #include "a3syn/pipeline/placement.h"
 #include "a3syn/rig/posed_mesh.h"
 

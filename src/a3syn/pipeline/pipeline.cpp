@@ -173,7 +173,7 @@ void Run::settle() {
   const bool keep = m.contact > 0 && m.non_collision >= 0.99;
   result.settle["moved"] = keep;
   if (keep) params = moved;
-  log(1, fmt("settle: lowest vertex %.4f m above the scene, moved %.4f m%s", lowest, shift.norm()) +
+  log(1, fmt("settle: lowest vertex %.4f m above the scene, moved %.4f m", lowest, shift.norm()) +
              (keep ? "" : " (reverted: it would penetrate)"));
 }
 
