@@ -135,7 +135,7 @@ TEST(PoseCli, SharedCasesRunWithClipProposals) {
   for (const char* id : {"shiba_meadow_graze", "fox_tree_rest", "husky_room_table"}) {
     const fs::path out = d / id;
     const auto r = run_cli("pose -q --case '" + (root / "benchmark" / "cases.json").string() + "' --root '" +
-                           root.string() + "' --id " + id + " --proposals clip" + kSmall + "-o '" +
+                           root.string() + "' --id " + id + " --proposals clip --image-size 128 --sdf-resolution 96 -o '" +
                            out.string() + "'");
     ASSERT_EQ(r.exit_code, 0) << id << ": " << r.err;
     const auto j = nlohmann::json::parse(slurp(out / "result.json"));

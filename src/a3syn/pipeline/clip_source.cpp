@@ -9,7 +9,7 @@
 #include "a3syn/pipeline/view_render.h"
 #include "a3syn/rig/clip_sampling.h"
 #include "a3syn/rig/forward_kinematics.h"
-#include "a3syn/rig/posed_asset.h"
+#include "a3syn/rig/posed_mesh.h"
 
 namespace a3syn {
 namespace {
@@ -105,7 +105,7 @@ TriangleMesh ClipProposalSource::candidate_mesh(const ClipCandidate& c) const {
   Pose p;
   p.global = turned(c.yaw_offset_deg);
   const RigState state = state_at(asset_, pick_.clip, c.time);
-  return posed_triangle_mesh(asset_, data_, skin_asset(asset_, data_, order_, state, p));
+  return posed_mesh(asset_, data_, order_, state, p);
 }
 
 nlohmann::json ClipProposalSource::describe(const ClipCandidate& c) const {

@@ -6,6 +6,12 @@
 
 namespace a3syn {
 
+namespace {
+JobOutcome run_in(RunDirectory& dir, const JobRequest& req, const PipelineOptions& o,
+                  const ServicesFactory& make_services,
+                  const std::function<void(int, const std::string&)>& log);
+}  // namespace
+
 JobOutcome run_job(const JobRequest& req, const PipelineOptions& o,
                    const ServicesFactory& make_services,
                    const std::function<void(int, const std::string&)>& log) {
@@ -17,6 +23,19 @@ JobOutcome run_job(const JobRequest& req, const PipelineOptions& o,
   if (log && dir.resumable() > 0)
     log(0, "resuming: " + std::to_string(dir.resumable()) + " finished stage(s) in " +
                dir.work().string());
+  try {
+    return run_in(dir, req, o, make_services, log);
+  } catch (...) {
+    dir.discard_if_empty();
+    throw;
+  }
+}
+
+namespace {
+
+JobOutcome run_in(RunDirectory& dir, const JobRequest& req, const PipelineOptions& o,
+                  const ServicesFactory& make_services,
+                  const std::function<void(int, const std::string&)>& log) {
   const auto t0 = std::chrono::steady_clock::now();
   const PreparedScene job = prepare_scene(*req.asset, *req.scene, req.placement, o);
   if (log) log(0, "scene SDF around the object: " + std::to_string(job.sdf.grid().dims.x()) + "^3 points, " +
@@ -38,5 +57,7 @@ JobOutcome run_job(const JobRequest& req, const PipelineOptions& o,
   out.report = req.out / "report.html";
   return out;
 }
+
+}  // namespace
 
 }  // namespace a3syn

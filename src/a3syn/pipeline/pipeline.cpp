@@ -13,7 +13,7 @@
 #include "a3syn/pipeline/view_render.h"
 #include "a3syn/render/mask.h"
 #include "a3syn/render/ring_choice.h"
-#include "a3syn/rig/forward_kinematics.h"
+#include "a3syn/rig/posed_mesh.h"
 #include "a3syn/rig/posed_asset.h"
 
 namespace a3syn {
@@ -149,31 +149,34 @@ struct Run {
 void Run::settle() {
   const std::vector<Vec3> v = posed(params).vertices;
   const BoundingSphere s = bounding_sphere(v);
-  double lowest = std::numeric_limits<double>::infinity();
-  int at = -1;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const double p = job.sdf.sample(v[i]);
-    if (p < lowest) lowest = p, at = static_cast<int>(i);
+  const auto lowest = [&](const Vec3& shift) {
+    double m = std::numeric_limits<double>::infinity();
+    for (const Vec3& x : v) m = std::min(m, job.sdf.sample(x + shift));
+    return m;
+  };
+  const double before = lowest(Vec3::Zero());
+  result.settle = {{"min_psi_before", before}, {"moved", false}};
+  if (!(before > 0) || before > o.settle_limit * s.radius) return;
+  // Drop along -Y (gravity) until the lowest vertex touches: psi falls about as fast as the
+  // drop over a floor, less over slopes, so a few steps close the gap.
+  Vec3 shift = Vec3::Zero();
+  for (int i = 0; i < 8; ++i) {
+    const double gap = lowest(shift);
+    if (gap <= 0) break;
+    shift.y() -= gap + o.settle_depth * s.radius;
+    if (-shift.y() > o.settle_limit * s.radius) return;
   }
-  result.settle = {{"min_psi_before", lowest}};
-  if (at < 0 || !(lowest > 0) || lowest > o.settle_limit * s.radius) {
-    result.settle["moved"] = false;
-    return;
-  }
-  Vec3 g;
-  job.sdf.sample(v[at], g);
-  if (!(g.norm() > 0)) return;
-  const Vec3 shift = -g.normalized() * (lowest + o.settle_depth * s.radius);
   FitParameters moved = params;
   moved.T.translation += shift;
-  std::vector<Vec3> w = posed(moved).vertices;
+  std::vector<Vec3> w = v;
+  for (Vec3& x : w) x += shift;
   const PhysicalMetrics m = physical_metrics(job.sdf, w, o.metrics);
-  result.settle["shift"] = {shift.x(), shift.y(), shift.z()};
+  result.settle["drop"] = -shift.y();
   result.settle["non_collision_after"] = m.non_collision;
   const bool keep = m.contact > 0 && m.non_collision >= 0.99;
   result.settle["moved"] = keep;
   if (keep) params = moved;
-  log(1, fmt("settle: lowest vertex %.4f m above the scene, moved %.4f m", lowest, shift.norm()) +
+  log(1, fmt("settle: lowest vertex %.4f m above the scene, dropped %.4f m", before, -shift.y()) +
              (keep ? "" : " (reverted: it would penetrate)"));
 }
 
@@ -379,9 +382,7 @@ PreparedScene prepare_scene(const RiggedAsset& asset, const TriangleMesh& scene,
   job.placement = placement;
   Pose pose;
   pose.global = placement;
-  const SkinningData data = prepare_skinning(asset);
-  job.rest = posed_triangle_mesh(asset, data, skin_asset(asset, data, topological_order(asset),
-                                                         rest_state(asset), pose));
+  job.rest = posed_mesh(asset, rest_state(asset), pose);
   if (job.rest.triangles.empty()) throw InvalidInput("the object has no triangles");
   const BoundingSphere s = bounding_sphere(job.rest.vertices);
   SdfOptions sdf = o.sdf;

@@ -65,9 +65,9 @@ struct PipelineOptions {
   std::uint64_t seed = 0;
   //! Not in the paper: Adam's last steps leave an object pulled to contact hovering a little
   //! above it (min psi of a few millimetres, so contact reads 0). When every vertex is
-  //! outside and the gap is below settle_limit bounding radii, the object is moved along the
-  //! SDF gradient at its lowest vertex by the gap (plus settle_depth radii), and kept there
-  //! only if no more vertices penetrate than settle_depth allows. false = the paper's output.
+  //! outside and the gap is below settle_limit bounding radii, the object is dropped along -Y
+  //! until its lowest vertex touches (settle_depth radii deep), and kept there only while
+  //! non-collision stays >= 0.99. false = the paper's output.
   bool settle_contact = true;
   double settle_limit = 0.05;
   double settle_depth = 1e-3;

@@ -89,6 +89,14 @@ void RunDirectory::write_image(const std::string& relative, const Image& image) 
   write_png(work_ / relative, image);
 }
 
+void RunDirectory::discard_if_empty() {
+  std::error_code ec;
+  bool any = false;
+  for (const auto& e : fs::directory_iterator(work_ / "stages", ec))
+    any = any || e.path().extension() == ".json";
+  if (!any) fs::remove_all(work_, ec);
+}
+
 void RunDirectory::commit() {
   std::error_code ec;
   fs::path old;

@@ -29,6 +29,10 @@ class RunDirectory : public StageStore {
   void save(const std::string& name, const nlohmann::json& record) override;
   void write_image(const std::string& relative, const Image& image) override;
 
+  //! Removes the work folder when no stage has finished in it (a run that failed early
+  //! leaves nothing behind; one with finished stages keeps them for the resume).
+  void discard_if_empty();
+
   //! Renames the work folder to out. IoError when that fails.
   void commit();
 

@@ -4,16 +4,12 @@
 
 #include "a3syn/asset/load.h"
 #include "a3syn/core/errors.h"
-#include "a3syn/rig/forward_kinematics.h"
-#include "a3syn/rig/posed_asset.h"
+#include "a3syn/rig/posed_mesh.h"
 
 namespace a3syn {
 
 TriangleMesh scene_mesh_from_asset(const RiggedAsset& asset) {
-  const SkinningData data = prepare_skinning(asset);
-  const std::vector<int> order = topological_order(asset);
-  const std::vector<Vec3> vertices = skin_asset(asset, data, order, rest_state(asset), Pose{});
-  return posed_triangle_mesh(asset, data, vertices);
+  return posed_mesh(asset, rest_state(asset));
 }
 
 std::size_t clean_scene_mesh(TriangleMesh& mesh, const std::string& what) {
