@@ -44,18 +44,7 @@ void run_demo(const DemoArgs& a) {
   req.description.prompt = a.prompt;
   req.description.placement = {{"from", "flags"}, {"location", p}, {"yaw_deg", a.yaw}};
   req.description.backends = {{"proposals", "clip"}, {"verifier", "none"}, {"correspondence", "ids"}};
-  PoseServices services;
-  const JobOutcome out = run_job(
-      req, a.options,
-      [&](const PreparedScene& job, const std::filesystem::path&) {
-        services = make_pose_services({}, job, a.prompt, std::nullopt, a.options.supersample);
-        return PipelineServices{services.source.get(), services.correspondence.get(),
-                                services.verifier.get(), nullptr, {}};
-      },
-      [](int level, const std::string& line) { (level == 0 ? info : detail)(line); });
-  const PhysicalMetrics& m = out.result.metrics;
-  info("non-collision " + std::to_string(m.non_collision) + ", contact " + std::to_string(m.contact));
-  if (!common_flags().quiet) std::printf("%s\n", out.report.string().c_str());
+  run_and_report(req, a.options, {}, std::nullopt);
 }
 
 }  // namespace

@@ -112,20 +112,7 @@ void run_pose(const PoseArgs& a) {
   req.description.warnings = warnings;
   req.description.backends = {{"proposals", a.backends.proposals}, {"verifier", a.backends.verifier},
                               {"correspondence", a.backends.correspondence}};
-  PoseServices services;
-  const JobOutcome out = run_job(
-      req, a.options,
-      [&](const PreparedScene& job, const std::filesystem::path& cache) {
-        BackendChoice c = a.backends;
-        if (c.cache.empty()) c.cache = cache;
-        services = make_pose_services(c, job, in.prompt, in.target, a.options.supersample);
-        return PipelineServices{services.source.get(), services.correspondence.get(),
-                                services.verifier.get(), nullptr, {}};
-      },
-      [](int level, const std::string& line) { (level == 0 ? info : detail)(line); });
-  const PhysicalMetrics& m = out.result.metrics;
-  info("non-collision " + std::to_string(m.non_collision) + ", contact " + std::to_string(m.contact));
-  if (!common_flags().quiet) std::printf("%s\n", out.report.string().c_str());
+  run_and_report(req, a.options, a.backends, in.target);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include "a3syn/pipeline/clip_source.h"
 #include "a3syn/pipeline/inpainter_source.h"
 #include "a3syn/pipeline/oracle_source.h"
+#include "cli_util.h"
 
 namespace a3syn::cli {
 namespace {
@@ -57,6 +58,24 @@ PoseServices make_pose_services(const BackendChoice& c, const PreparedScene& job
                    {"correspondence", {{"name", c.correspondence}}},
                    {"cache", c.cache.string()}};
   return s;
+}
+
+void run_and_report(const JobRequest& req, const PipelineOptions& options,
+                    const BackendChoice& choice, const std::optional<CaseTarget>& target) {
+  PoseServices services;
+  const JobOutcome out = run_job(
+      req, options,
+      [&](const PreparedScene& job, const std::filesystem::path& cache) {
+        BackendChoice c = choice;
+        if (c.cache.empty()) c.cache = cache;
+        services = make_pose_services(c, job, req.description.prompt, target, options.supersample);
+        return PipelineServices{services.source.get(), services.correspondence.get(),
+                                services.verifier.get(), nullptr, {}, services.description};
+      },
+      [](int level, const std::string& line) { (level == 0 ? info : detail)(line); });
+  const PhysicalMetrics& m = out.result.metrics;
+  info("non-collision " + std::to_string(m.non_collision) + ", contact " + std::to_string(m.contact));
+  if (!common_flags().quiet) std::printf("%s\n", out.report.string().c_str());
 }
 
 }  // namespace a3syn::cli

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "a3syn/pipeline/cases.h"
+#include "a3syn/pipeline/job.h"
 #include "a3syn/pipeline/pipeline.h"
 
 namespace a3syn::cli {
@@ -32,5 +33,10 @@ struct PoseServices {
 PoseServices make_pose_services(const BackendChoice& choice, const PreparedScene& job,
                                 const std::string& prompt, const std::optional<CaseTarget>& target,
                                 int supersample);
+
+//! Runs the job with these services, prints progress per stage (honouring -q/-v), the
+//! metrics and, last on stdout, the path of report.html.
+void run_and_report(const JobRequest& request, const PipelineOptions& options,
+                    const BackendChoice& choice, const std::optional<CaseTarget>& target);
 
 }  // namespace a3syn::cli

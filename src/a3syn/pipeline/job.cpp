@@ -47,6 +47,7 @@ JobOutcome run_in(RunDirectory& dir, const JobRequest& req, const PipelineOption
   out.resumed_stages = dir.resumable();
   out.result = run_pipeline(job, req.description.prompt, svc, o);
   JobDescription d = req.description;
+  if (!svc.description.is_null()) d.backends = svc.description;
   d.seconds["sdf"] = job.seconds;
   d.seconds["geometry_and_proposals"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

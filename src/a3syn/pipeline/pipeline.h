@@ -111,6 +111,7 @@ struct PipelineServices {
   StageStore* store = nullptr;               //!< null: nothing saved or resumed
   //! level 0: one line per stage and round; 1: details.
   std::function<void(int level, const std::string& line)> log;
+  nlohmann::json description;  //!< the services and their settings, for result.json
 };
 
 struct PipelineResult {

@@ -13,7 +13,9 @@ Clip pose_action(const RiggedAsset& posed, const std::string& name) {
   clip.name = name;
   for (std::size_t i = 0; i < posed.nodes.size(); ++i) {
     const Node& n = posed.nodes[i];
-    if (n.has_matrix) continue;
+    // Matrix nodes cannot be animated; a skinned mesh's own node does not move it (and the
+    // validator warns about animating one).
+    if (n.has_matrix || (n.mesh >= 0 && n.skin >= 0)) continue;
     const auto add = [&](ChannelPath path, std::vector<double> value) {
       AnimationSampler s;
       s.input = {0.0};
