@@ -27,6 +27,7 @@ add_subdirectory(scene)
 add_subdirectory(render)
 add_subdirectory(corr)
 add_subdirectory(optim)
+add_subdirectory(pipeline)
 add_subdirectory(cli)
 add_subdirectory(hardening)
 

@@ -9,6 +9,7 @@ add_library(a3syn_optim
   presets.cpp
   targets_io.cpp
   convergence_plot.cpp
+  fit_pose.cpp
 )
 target_link_libraries(a3syn_optim
   PUBLIC a3syn_rig a3syn_scene a3syn_corr
