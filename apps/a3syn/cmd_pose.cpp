@@ -11,6 +11,7 @@
 #include "a3syn/rig/rig_checks.h"
 #include "a3syn/scene/scene_mesh.h"
 #include "cli_util.h"
+#include "backend_options.h"
 #include "pose_backends.h"
 #include "pose_options.h"
 
@@ -133,7 +134,8 @@ void register_pose(CLI::App& app) {
   cmd->add_option("--proposals", a->backends.proposals, "proposal source: clip, oracle (needs --case) or a model backend")->capture_default_str();
   cmd->add_option("--verifier", a->backends.verifier, "proposal verifier: none or a model backend")->capture_default_str();
   cmd->add_option("--correspondence", a->backends.correspondence, "correspondence: ids")->capture_default_str();
-  cmd->add_option("--cache", a->backends.cache, "record/replay cache of model backends (default: in the output directory)");
+  // Endpoints, --config, --cache (default: in the output directory) and the rest.
+  add_backend_options(*cmd, a->backends.config);
   add_pipeline_options(*cmd, a->options);
   cmd->callback([a] { run_pose(*a); });
 }

@@ -1,5 +1,6 @@
 #include "pose_backends.h"
 
+#include "a3syn/backends/backend_factory.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/pipeline/clip_source.h"
 #include "a3syn/pipeline/inpainter_source.h"
@@ -9,23 +10,16 @@
 namespace a3syn::cli {
 namespace {
 
-// Seam for the backends module: make_inpainter(name, config) / with_cache(...) and
-// make_verifier(name, config) of src/a3syn/backends/backend_factory.h plug in here.
-std::unique_ptr<Inpainter> make_model_inpainter(const std::string& name,
+// Model backends answer through the record/replay cache, so a rerun replays without a server.
+std::unique_ptr<Inpainter> make_model_inpainter(const std::string& name, const BackendConfig& config,
                                                 const std::filesystem::path& cache) {
-  (void)cache;
-  throw InvalidInput("--proposals " + name +
-                     ": unknown proposal source (built in: clip, oracle; model backends such as "
-                     "comfyui and sdapi come with the backends module)");
+  return with_cache(make_inpainter(name, config), cache);
 }
 
-std::unique_ptr<Verifier> make_model_verifier(const std::string& name,
+std::unique_ptr<Verifier> make_model_verifier(const std::string& name, const BackendConfig& config,
                                               const std::filesystem::path& cache) {
-  (void)cache;
   if (name == "none") return nullptr;
-  throw InvalidInput("--verifier " + name +
-                     ": unknown verifier (built in: none; openai and ask come with the backends "
-                     "module)");
+  return with_cache(make_verifier(name, config), cache);
 }
 
 }  // namespace
@@ -44,10 +38,10 @@ PoseServices make_pose_services(const BackendChoice& c, const PreparedScene& job
       throw InvalidInput("--proposals oracle renders a case's target: it needs --case, --root and --id");
     s.source = std::make_unique<OracleProposalSource>(*job.asset, *job.scene, *target, supersample);
   } else {
-    s.inpainter = make_model_inpainter(c.proposals, c.cache);
+    s.inpainter = make_model_inpainter(c.proposals, c.config, c.config.cache_dir);
     s.source = std::make_unique<InpainterProposalSource>(*s.inpainter);
   }
-  s.verifier = make_model_verifier(c.verifier, c.cache);
+  s.verifier = make_model_verifier(c.verifier, c.config, c.config.cache_dir);
   if (c.correspondence != "ids")
     throw InvalidInput("--correspondence " + c.correspondence +
                        ": unknown (built in: ids; learned feature extractors plug in later)");
@@ -56,7 +50,7 @@ PoseServices make_pose_services(const BackendChoice& c, const PreparedScene& job
                    {"verifier", {{"name", c.verifier},
                                  {"settings", s.verifier ? s.verifier->describe() : "accepts every proposal"}}},
                    {"correspondence", {{"name", c.correspondence}}},
-                   {"cache", c.cache.string()}};
+                   {"cache", c.config.cache_dir.string()}};
   return s;
 }
 
@@ -67,7 +61,7 @@ void run_and_report(const JobRequest& req, const PipelineOptions& options,
       req, options,
       [&](const PreparedScene& job, const std::filesystem::path& cache) {
         BackendChoice c = choice;
-        if (c.cache.empty()) c.cache = cache;
+        if (c.config.cache_dir.empty()) c.config.cache_dir = cache;
         services = make_pose_services(c, job, req.description.prompt, target, options.supersample);
         return PipelineServices{services.source.get(), services.correspondence.get(),
                                 services.verifier.get(), nullptr, {}, services.description};

@@ -1,13 +1,14 @@
 #pragma once
 // The services `pose` and `demo` hand to the pipeline, made from the command line's names.
-// Offline sources (clip, oracle) are built here; model backends (comfyui, sdapi; openai, ask
-// verifiers) come from src/a3syn/backends/backend_factory.h once that module is in: the seam is
-// make_model_inpainter / make_model_verifier in pose_backends.cpp.
+// Offline sources (clip, oracle) are built here; model backends (comfyui, sdapi inpainters;
+// openai, ask verifiers) come from src/a3syn/backends/backend_factory.h, wrapped in its
+// record/replay cache.
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
 
+#include "a3syn/backends/backend_config.h"
 #include "a3syn/pipeline/cases.h"
 #include "a3syn/pipeline/job.h"
 #include "a3syn/pipeline/pipeline.h"
@@ -18,7 +19,9 @@ struct BackendChoice {
   std::string proposals = "clip";        //!< clip, oracle, or a model backend
   std::string verifier = "none";
   std::string correspondence = "ids";
-  std::filesystem::path cache;           //!< record/replay cache of model backends
+  //! Endpoints, time-outs and the record/replay directory (--cache; empty = inside the run
+  //! directory), filled by add_backend_options.
+  BackendConfig config;
 };
 
 struct PoseServices {

@@ -198,7 +198,6 @@ TEST_F(TranslationFixture, SeamGapIsZeroAtRestAndGrowsWhenTheControllerMoves) {
 TEST_F(TranslationFixture, FitRecoversTranslatedTargetsAndKeepsTheFootOn) {
   FitOptions o;
   o.steps = 300;
-  o.filter_views = false;
   FitParameters start = rest_parameters(model, Similarity{});
   const FitResult r = fit(model, views, nullptr, start, o);
   EXPECT_FALSE(r.diverged);

@@ -71,7 +71,6 @@ struct Run {
   FitResult optimise(const std::vector<FitView>& views, int steps) {
     FitOptions f = o.fit;
     f.steps = steps;
-    f.filter_views = false;
     return fit(model, views, &field, params, f);
   }
   void take(const FitResult& r, nlohmann::json& record) {
