@@ -13,7 +13,8 @@ void info(const std::string& line) {
 }
 
 void detail(const std::string& line) {
-  if (common_flags().verbose > 0 && !common_flags().quiet) std::fprintf(stderr, "%s\n", line.c_str());
+  if (common_flags().verbose > 0 && !common_flags().quiet)
+    std::fprintf(stderr, "%s\n", line.c_str());
 }
 
 std::vector<double> parse_numbers(const std::string& text, std::size_t n, const std::string& flag) {
@@ -56,7 +57,8 @@ CLI::Validator finite_in(double min, double max) {
           return "'" + text + "' is not a number";
         }
         if (!std::isfinite(v) || v < min || v > max)
-          return "'" + text + "' is outside " + CLI::detail::to_string(min) + " to " + CLI::detail::to_string(max);
+          return "'" + text + "' is outside " + CLI::detail::to_string(min) + " to " +
+                 CLI::detail::to_string(max);
         return {};
       },
       "FINITE in [" + CLI::detail::to_string(min) + ", " + CLI::detail::to_string(max) + "]");

@@ -13,13 +13,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "a3syn/examples/example_quadruped.h"
 #include "a3syn/asset/gltf_writer.h"
 #include "a3syn/asset/load.h"
-#include "a3syn/core/errors.h"
-#include "a3syn/core/file_io.h"
 #include "a3syn/bench/recovery.h"
 #include "a3syn/bench/step_benchmark.h"
+#include "a3syn/core/errors.h"
+#include "a3syn/core/file_io.h"
+#include "a3syn/examples/example_quadruped.h"
 #include "a3syn/optim/presets.h"
 #include "a3syn/rig/placement_json.h"
 #include "commands.h"
@@ -58,8 +58,7 @@ void run_speed(const SpeedArgs& a) {
         "object %s: %d vertices, %d bones (%d translated), %d visible vertices in %d bone "
         "clusters, %d below the floor, SDF %d^3\n",
         a.object.c_str(), bench.vertex_count(), bench.bone_count(), bench.translated_count(),
-        bench.visible_count(),
-        bench.cluster_count(), bench.penetrating(), a.sdf_resolution);
+        bench.visible_count(), bench.cluster_count(), bench.penetrating(), a.sdf_resolution);
   for (int i = 0; i < std::min(a.iterations, 20); ++i) bench.step();  // warm caches
   // Ten batches; the machine is shared, so the best batch is the step's cost and the median
   // shows how much the neighbours took.

@@ -3,15 +3,16 @@
 #include <nlohmann/json.hpp>
 
 #include "a3syn/asset/load.h"
+#include "a3syn/core/errors.h"
 #include "a3syn/rig/degrees_of_freedom.h"
 #include "a3syn/rig/rig_checks.h"
-#include "a3syn/core/errors.h"
 #include "cli_util.h"
 
 namespace a3syn::cli {
 
 void register_check(CLI::App& app) {
-  auto* cmd = app.add_subcommand("check", "verify a rig: weights, joints, hierarchy, bind pose (exit 3 on FAIL)");
+  auto* cmd = app.add_subcommand(
+      "check", "verify a rig: weights, joints, hierarchy, bind pose (exit 3 on FAIL)");
   static std::filesystem::path path;
   static bool json = false;
   cmd->add_option("ASSET", path, "glTF/GLB, FBX or COLLADA file")->required();

@@ -7,7 +7,8 @@
 namespace a3syn::cli {
 
 void register_convert(CLI::App& app) {
-  auto* cmd = app.add_subcommand("convert", "convert glTF/GLB, FBX or COLLADA to a clean GLB (or .gltf)");
+  auto* cmd =
+      app.add_subcommand("convert", "convert glTF/GLB, FBX or COLLADA to a clean GLB (or .gltf)");
   static std::filesystem::path in, out;
   cmd->add_option("IN", in, "input asset")->required();
   cmd->add_option("-o,--output", out, "output .glb or .gltf")->required();

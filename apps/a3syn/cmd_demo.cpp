@@ -43,7 +43,8 @@ void run_demo(const DemoArgs& a) {
   req.description.scene = "built-in scene '" + a.scene + "'";
   req.description.prompt = a.prompt;
   req.description.placement = {{"from", "flags"}, {"location", p}, {"yaw_deg", a.yaw}};
-  req.description.backends = {{"proposals", "clip"}, {"verifier", "none"}, {"correspondence", "ids"}};
+  req.description.backends = {
+      {"proposals", "clip"}, {"verifier", "none"}, {"correspondence", "ids"}};
   run_and_report(req, a.options, {}, std::nullopt);
 }
 
@@ -51,10 +52,13 @@ void run_demo(const DemoArgs& a) {
 
 void register_demo(CLI::App& app) {
   auto a = std::make_shared<DemoArgs>();
-  auto* cmd = app.add_subcommand("demo", "run the whole method offline on the built-in quadruped in a built-in scene");
+  auto* cmd = app.add_subcommand(
+      "demo", "run the whole method offline on the built-in quadruped in a built-in scene");
   cmd->add_option("-o,--output", a->out, "output directory")->capture_default_str();
-  cmd->add_option("--scene", a->scene, "built-in scene: meadow, stairs, box, chair, fence, tree")->capture_default_str();
-  cmd->add_option("--prompt", a->prompt, "what the quadruped should be doing")->capture_default_str();
+  cmd->add_option("--scene", a->scene, "built-in scene: meadow, stairs, box, chair, fence, tree")
+      ->capture_default_str();
+  cmd->add_option("--prompt", a->prompt, "what the quadruped should be doing")
+      ->capture_default_str();
   cmd->add_option("--at", a->at, "X,Y,Z where it stands")->capture_default_str();
   cmd->add_option("--yaw", a->yaw, "turn about +Y in degrees")->capture_default_str();
   add_pipeline_options(*cmd, a->options);

@@ -21,8 +21,8 @@
 #include "a3syn/scene/scene_sdf_field.h"
 #include "a3syn/scene/sdf_io.h"
 #include "commands.h"
-#include "terminal_progress.h"
 #include "dof_flags.h"
+#include "terminal_progress.h"
 
 namespace a3syn::cli {
 
@@ -160,8 +160,8 @@ void run_fit(const FitArgs& a) {
         if (model.translated_count() > 0)
           std::snprintf(extra, sizeof extra, "  tp %.6g  seam gap %.3f%%", s.terms.tp,
                         100 * s.terms.seam_gap);
-        std::printf("step %4d  total %.6g  bc %.6g  rp %.6g  sdf %.6g%s\n", s.step,
-                    s.terms.total, s.terms.bc, s.terms.rp, s.terms.sdf, extra);
+        std::printf("step %4d  total %.6g  bc %.6g  rp %.6g  sdf %.6g%s\n", s.step, s.terms.total,
+                    s.terms.bc, s.terms.rp, s.terms.sdf, extra);
       }
   }
   nlohmann::json out = fit_result_to_json(r, model);

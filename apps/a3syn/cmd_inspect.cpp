@@ -1,8 +1,8 @@
 // a3syn inspect ASSET [--json]: what is in a file, at a glance.
 #include <algorithm>
 #include <iostream>
-#include <vector>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "a3syn/asset/load.h"
 #include "cli_util.h"
@@ -39,8 +39,12 @@ nlohmann::json describe(const RiggedAsset& a) {
     }
     total_v += v;
     total_f += f;
-    meshes.push_back({{"index", m}, {"name", a.meshes[m].name}, {"primitives", a.meshes[m].primitives.size()},
-                      {"vertices", v}, {"triangles", f}, {"morph_targets", targets}});
+    meshes.push_back({{"index", m},
+                      {"name", a.meshes[m].name},
+                      {"primitives", a.meshes[m].primitives.size()},
+                      {"vertices", v},
+                      {"triangles", f},
+                      {"morph_targets", targets}});
   }
   nlohmann::json skins = nlohmann::json::array();
   for (std::size_t s = 0; s < a.skins.size(); ++s) {
@@ -49,7 +53,8 @@ nlohmann::json describe(const RiggedAsset& a) {
     std::vector<char> is_joint(a.nodes.size(), 0);
     for (int j : a.skins[s].joints) is_joint[j] = 1;
     std::vector<int> joints(a.skins[s].joints.begin(), a.skins[s].joints.end());
-    std::sort(joints.begin(), joints.end(), [&](int x, int y) { return node_depth[x] < node_depth[y]; });
+    std::sort(joints.begin(), joints.end(),
+              [&](int x, int y) { return node_depth[x] < node_depth[y]; });
     std::vector<int> chain(a.nodes.size(), 0);
     int depth = 0;
     for (int j : joints) {
@@ -58,15 +63,20 @@ nlohmann::json describe(const RiggedAsset& a) {
       chain[j] = (p >= 0 ? chain[p] : 0) + 1;
       depth = std::max(depth, chain[j]);
     }
-    skins.push_back({{"index", s}, {"name", a.skins[s].name}, {"joints", a.skins[s].joints.size()}, {"depth", depth}});
+    skins.push_back({{"index", s},
+                     {"name", a.skins[s].name},
+                     {"joints", a.skins[s].joints.size()},
+                     {"depth", depth}});
   }
   nlohmann::json clips = nlohmann::json::array();
   for (const Clip& c : a.clips)
     clips.push_back({{"name", c.name}, {"duration", c.duration}, {"channels", c.channels.size()}});
   nlohmann::json textures = nlohmann::json::array();
   for (const Texture& t : a.textures)
-    textures.push_back({{"name", t.name}, {"width", t.width}, {"height", t.height}, {"mime_type", t.mime_type}});
-  const int depth = node_depth.empty() ? 0 : *std::max_element(node_depth.begin(), node_depth.end());
+    textures.push_back(
+        {{"name", t.name}, {"width", t.width}, {"height", t.height}, {"mime_type", t.mime_type}});
+  const int depth =
+      node_depth.empty() ? 0 : *std::max_element(node_depth.begin(), node_depth.end());
   return {{"file", a.source.string()},
           {"nodes", a.nodes.size()},
           {"node_tree_depth", depth},
@@ -83,7 +93,8 @@ nlohmann::json describe(const RiggedAsset& a) {
 }  // namespace
 
 void register_inspect(CLI::App& app) {
-  auto* cmd = app.add_subcommand("inspect", "list meshes, skins, joints, clips and textures of an asset");
+  auto* cmd =
+      app.add_subcommand("inspect", "list meshes, skins, joints, clips and textures of an asset");
   static std::filesystem::path path;
   static bool json = false;
   cmd->add_option("ASSET", path, "glTF/GLB, FBX or COLLADA file")->required();
@@ -97,17 +108,20 @@ void register_inspect(CLI::App& app) {
     }
     std::cout << path.string() << "\n";
     std::cout << "  nodes      " << d["nodes"] << " (tree depth " << d["node_tree_depth"] << ")\n";
-    std::cout << "  meshes     " << a.meshes.size() << ": " << d["vertices"] << " vertices, " << d["triangles"]
-              << " triangles\n";
+    std::cout << "  meshes     " << a.meshes.size() << ": " << d["vertices"] << " vertices, "
+              << d["triangles"] << " triangles\n";
     for (const auto& m : d["meshes"])
-      std::cout << "    [" << m["index"] << "] " << m["name"].get<std::string>() << ": " << m["vertices"]
-                << " vertices, " << m["triangles"] << " triangles, " << m["primitives"] << " primitives"
-                << (m["morph_targets"].get<int>() ? ", " + m["morph_targets"].dump() + " morph targets" : "")
+      std::cout << "    [" << m["index"] << "] " << m["name"].get<std::string>() << ": "
+                << m["vertices"] << " vertices, " << m["triangles"] << " triangles, "
+                << m["primitives"] << " primitives"
+                << (m["morph_targets"].get<int>()
+                        ? ", " + m["morph_targets"].dump() + " morph targets"
+                        : "")
                 << "\n";
     std::cout << "  skins      " << a.skins.size() << "\n";
     for (const auto& s : d["skins"])
-      std::cout << "    [" << s["index"] << "] " << s["name"].get<std::string>() << ": " << s["joints"]
-                << " joints, depth " << s["depth"] << "\n";
+      std::cout << "    [" << s["index"] << "] " << s["name"].get<std::string>() << ": "
+                << s["joints"] << " joints, depth " << s["depth"] << "\n";
     std::cout << "  clips      " << a.clips.size() << "\n";
     for (const auto& c : d["clips"]) {
       char buf[64];
@@ -117,8 +131,8 @@ void register_inspect(CLI::App& app) {
     std::cout << "  materials  " << a.materials.size() << "\n";
     std::cout << "  textures   " << a.textures.size() << "\n";
     for (const auto& t : d["textures"])
-      std::cout << "    " << t["name"].get<std::string>() << " " << t["width"] << "x" << t["height"] << " "
-                << t["mime_type"].get<std::string>() << "\n";
+      std::cout << "    " << t["name"].get<std::string>() << " " << t["width"] << "x" << t["height"]
+                << " " << t["mime_type"].get<std::string>() << "\n";
     std::cout << "  warnings   " << a.warnings.size() << "\n";
     for (const auto& w : a.warnings) std::cout << "    " << w << "\n";
   });

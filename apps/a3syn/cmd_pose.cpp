@@ -10,8 +10,8 @@
 #include "a3syn/rig/posed_mesh.h"
 #include "a3syn/rig/rig_checks.h"
 #include "a3syn/scene/scene_mesh.h"
-#include "cli_util.h"
 #include "backend_options.h"
+#include "cli_util.h"
 #include "pose_backends.h"
 #include "pose_options.h"
 
@@ -40,7 +40,8 @@ Inputs gather(const PoseArgs& a) {
   Inputs in;
   if (!a.cases.empty()) {
     if (a.id.empty()) throw InvalidInput("--case needs --id");
-    if (a.root.empty()) throw InvalidInput("--case needs --root (the folder its paths are relative to)");
+    if (a.root.empty())
+      throw InvalidInput("--case needs --root (the folder its paths are relative to)");
     const CaseInputs c = read_case(a.cases, a.root, a.id);
     in.object = c.object;
     in.scene = c.scene;
@@ -58,7 +59,8 @@ Inputs gather(const PoseArgs& a) {
     in.location = Vec3(p[0], p[1], p[2]);
     in.initial.reset();
   }
-  if (in.object.empty()) throw InvalidInput("pose needs --object ASSET (or --case FILE --root DIR --id ID)");
+  if (in.object.empty())
+    throw InvalidInput("pose needs --object ASSET (or --case FILE --root DIR --id ID)");
   if (in.scene.empty()) throw InvalidInput("pose needs --scene SCENE");
   if (in.prompt.empty()) throw InvalidInput("pose needs --prompt TEXT");
   return in;
@@ -70,8 +72,10 @@ void run_pose(const PoseArgs& a) {
     throw InvalidInput("pose needs --at X,Y,Z (where the object stands in the scene)");
   info("loading " + in.object.string() + " and " + in.scene.string());
   const RiggedAsset asset = load_asset(in.object);
-  if (asset.skins.empty()) throw UnusableRig(in.object.string() + ": the asset has no skin, nothing to pose");
-  if (any_failed(check_rig(asset))) throw UnusableRig(in.object.string() + ": rig checks failed (see a3syn check)");
+  if (asset.skins.empty())
+    throw UnusableRig(in.object.string() + ": the asset has no skin, nothing to pose");
+  if (any_failed(check_rig(asset)))
+    throw UnusableRig(in.object.string() + ": rig checks failed (see a3syn check)");
   std::vector<std::string> warnings;
   const TriangleMesh scene = load_scene_mesh(in.scene, &warnings);
   const TriangleMesh rest = posed_mesh(asset, rest_state(asset));
@@ -86,15 +90,19 @@ void run_pose(const PoseArgs& a) {
     po.size = a.size;
     po.yaw_deg = a.yaw;
     placement = place_object(rest.vertices, po);
-    pj = {{"from", "flags"}, {"location", {in.location.x(), in.location.y(), in.location.z()}},
-          {"size", a.size ? nlohmann::json(*a.size) : nlohmann::json()}, {"yaw_deg", a.yaw}};
+    pj = {{"from", "flags"},
+          {"location", {in.location.x(), in.location.y(), in.location.z()}},
+          {"size", a.size ? nlohmann::json(*a.size) : nlohmann::json()},
+          {"yaw_deg", a.yaw}};
   }
-  pj["translation"] = {placement.translation.x(), placement.translation.y(), placement.translation.z()};
+  pj["translation"] = {placement.translation.x(), placement.translation.y(),
+                       placement.translation.z()};
   pj["rotation"] = {placement.rotation.x(), placement.rotation.y(), placement.rotation.z()};
   pj["scale"] = placement.scale();
   std::vector<Vec3> placed;
   for (const Vec3& v : rest.vertices) placed.push_back(placement.apply(v));
-  const PlacementCheck pc = check_placement(placed, scene, in.location, a.cases.empty() ? "--at" : "the case's location");
+  const PlacementCheck pc =
+      check_placement(placed, scene, in.location, a.cases.empty() ? "--at" : "the case's location");
   for (const std::string& w : pc.warnings) {
     info("a3syn: warning: " + w);
     warnings.push_back(w);
@@ -111,7 +119,8 @@ void run_pose(const PoseArgs& a) {
   req.description.case_id = in.case_id;
   req.description.placement = pj;
   req.description.warnings = warnings;
-  req.description.backends = {{"proposals", a.backends.proposals}, {"verifier", a.backends.verifier},
+  req.description.backends = {{"proposals", a.backends.proposals},
+                              {"verifier", a.backends.verifier},
                               {"correspondence", a.backends.correspondence}};
   run_and_report(req, a.options, a.backends, in.target);
 }
@@ -120,20 +129,26 @@ void run_pose(const PoseArgs& a) {
 
 void register_pose(CLI::App& app) {
   auto a = std::make_shared<PoseArgs>();
-  CLI::App* cmd = app.add_subcommand("pose", "pose a rigged object in a scene from a text prompt (the whole method)");
+  CLI::App* cmd = app.add_subcommand(
+      "pose", "pose a rigged object in a scene from a text prompt (the whole method)");
   cmd->add_option("--object", a->object, "rigged object (glTF/GLB, FBX, ...)");
   cmd->add_option("--scene", a->scene, "scene mesh file");
   cmd->add_option("--prompt", a->prompt, "what the object should be doing");
   cmd->add_option("--at", a->at, "X,Y,Z where the object stands in the scene (bottom centre)");
   cmd->add_option("--size", a->size, "the object's longest side in metres (default: its own size)");
   cmd->add_option("--yaw", a->yaw, "turn about +Y in degrees")->capture_default_str();
-  cmd->add_option("--case", a->cases, "benchmark cases file (a3syn-cases/1): object, scene, prompt, placement");
+  cmd->add_option("--case", a->cases,
+                  "benchmark cases file (a3syn-cases/1): object, scene, prompt, placement");
   cmd->add_option("--root", a->root, "folder the case paths are relative to");
   cmd->add_option("--id", a->id, "case id");
   cmd->add_option("-o,--output", a->out, "output directory")->required();
-  cmd->add_option("--proposals", a->backends.proposals, "proposal source: clip, oracle (needs --case) or a model backend")->capture_default_str();
-  cmd->add_option("--verifier", a->backends.verifier, "proposal verifier: none or a model backend")->capture_default_str();
-  cmd->add_option("--correspondence", a->backends.correspondence, "correspondence: ids")->capture_default_str();
+  cmd->add_option("--proposals", a->backends.proposals,
+                  "proposal source: clip, oracle (needs --case) or a model backend")
+      ->capture_default_str();
+  cmd->add_option("--verifier", a->backends.verifier, "proposal verifier: none or a model backend")
+      ->capture_default_str();
+  cmd->add_option("--correspondence", a->backends.correspondence, "correspondence: ids")
+      ->capture_default_str();
   // Endpoints, --config, --cache (default: in the output directory) and the rest.
   add_backend_options(*cmd, a->backends.config);
   add_pipeline_options(*cmd, a->options);

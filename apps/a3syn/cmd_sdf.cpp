@@ -13,8 +13,8 @@
 #include "a3syn/scene/scene_sdf.h"
 #include "a3syn/scene/sdf_io.h"
 #include "a3syn/scene/slice_png.h"
-#include "commands.h"
 #include "cli_util.h"
+#include "commands.h"
 #include "terminal_progress.h"
 
 namespace a3syn::cli {

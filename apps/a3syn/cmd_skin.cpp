@@ -14,14 +14,16 @@
 namespace a3syn::cli {
 
 void register_skin(CLI::App& app) {
-  auto* cmd = app.add_subcommand("skin", "write world-space vertices and joint positions at a clip time (JSON)");
+  auto* cmd = app.add_subcommand(
+      "skin", "write world-space vertices and joint positions at a clip time (JSON)");
   static std::filesystem::path path, out;
   static std::string clip;
   static double time = 0.0;
   cmd->add_option("ASSET", path, "glTF/GLB, FBX or COLLADA file")->required();
   cmd->add_option("--clip", clip, "animation clip name (default: the rest pose)");
   cmd->add_option("--time", time, "time in seconds within the clip")
-      ->check(finite_in(0.0, 1e6))->needs("--clip");
+      ->check(finite_in(0.0, 1e6))
+      ->needs("--clip");
   cmd->add_option("-o,--output", out, "output JSON file")->required();
   cmd->callback([] {
     check_output_differs(out, path);
@@ -36,8 +38,9 @@ void register_skin(CLI::App& app) {
     j["asset"] = path.filename().string();
     j["clip"] = clip.empty() ? nlohmann::json(nullptr) : nlohmann::json(clip);
     j["time"] = time;
-    j["note"] = "world space, glTF Y-up; vertices in accessor order, primitives concatenated in order; "
-                "joints = world translation of each skin joint node";
+    j["note"] =
+        "world space, glTF Y-up; vertices in accessor order, primitives concatenated in order; "
+        "joints = world translation of each skin joint node";
     write_json_file(out, j, -1);
     info("wrote " + out.string() + " (" + std::to_string(vertices.size()) + " vertices)");
   });

@@ -19,7 +19,8 @@ namespace {
 // span several.
 void print_error(const char* kind, const std::string& what) {
   std::string line;
-  for (char c : what) line += c == '\n' ? std::string(" ") : c == '\r' ? std::string() : std::string(1, c);
+  for (char c : what)
+    line += c == '\n' ? std::string(" ") : c == '\r' ? std::string() : std::string(1, c);
   std::fprintf(stderr, "a3syn: %s: %s\n", kind, line.c_str());
 }
 
@@ -31,7 +32,8 @@ std::string unknown_subcommand(const CLI::App& app, int argc, char** argv) {
     for (const CLI::App* sub : app.get_subcommands({}))
       if (sub->get_name() == arg) return {};
     std::string names;
-    for (const CLI::App* sub : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + sub->get_name();
+    for (const CLI::App* sub : app.get_subcommands({}))
+      names += (names.empty() ? "" : ", ") + sub->get_name();
     return "unknown subcommand '" + arg + "' (subcommands: " + names + "; see a3syn --help)";
   }
   return {};

@@ -11,7 +11,8 @@ namespace a3syn::cli {
 namespace {
 
 // Model backends answer through the record/replay cache, so a rerun replays without a server.
-std::unique_ptr<Inpainter> make_model_inpainter(const std::string& name, const BackendConfig& config,
+std::unique_ptr<Inpainter> make_model_inpainter(const std::string& name,
+                                                const BackendConfig& config,
                                                 const std::filesystem::path& cache) {
   return with_cache(make_inpainter(name, config), cache);
 }
@@ -35,7 +36,8 @@ PoseServices make_pose_services(const BackendChoice& c, const PreparedScene& job
                                                     prompt, o);
   } else if (c.proposals == "oracle") {
     if (!target)
-      throw InvalidInput("--proposals oracle renders a case's target: it needs --case, --root and --id");
+      throw InvalidInput(
+          "--proposals oracle renders a case's target: it needs --case, --root and --id");
     s.source = std::make_unique<OracleProposalSource>(*job.asset, *job.scene, *target, supersample);
   } else {
     s.inpainter = make_model_inpainter(c.proposals, c.config, c.config.cache_dir);
@@ -47,8 +49,9 @@ PoseServices make_pose_services(const BackendChoice& c, const PreparedScene& job
                        ": unknown (built in: ids; learned feature extractors plug in later)");
   s.correspondence = std::make_unique<IdsCorrespondence>();
   s.description = {{"proposals", {{"name", c.proposals}, {"settings", s.source->settings()}}},
-                   {"verifier", {{"name", c.verifier},
-                                 {"settings", s.verifier ? s.verifier->describe() : "accepts every proposal"}}},
+                   {"verifier",
+                    {{"name", c.verifier},
+                     {"settings", s.verifier ? s.verifier->describe() : "accepts every proposal"}}},
                    {"correspondence", {{"name", c.correspondence}}},
                    {"cache", c.config.cache_dir.string()}};
   return s;
@@ -63,12 +66,17 @@ void run_and_report(const JobRequest& req, const PipelineOptions& options,
         BackendChoice c = choice;
         if (c.config.cache_dir.empty()) c.config.cache_dir = cache;
         services = make_pose_services(c, job, req.description.prompt, target, options.supersample);
-        return PipelineServices{services.source.get(), services.correspondence.get(),
-                                services.verifier.get(), nullptr, {}, services.description};
+        return PipelineServices{services.source.get(),
+                                services.correspondence.get(),
+                                services.verifier.get(),
+                                nullptr,
+                                {},
+                                services.description};
       },
       [](int level, const std::string& line) { (level == 0 ? info : detail)(line); });
   const PhysicalMetrics& m = out.result.metrics;
-  info("non-collision " + std::to_string(m.non_collision) + ", contact " + std::to_string(m.contact));
+  info("non-collision " + std::to_string(m.non_collision) + ", contact " +
+       std::to_string(m.contact));
   if (!common_flags().quiet) std::printf("%s\n", out.report.string().c_str());
 }
 

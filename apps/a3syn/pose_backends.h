@@ -16,7 +16,7 @@
 namespace a3syn::cli {
 
 struct BackendChoice {
-  std::string proposals = "clip";        //!< clip, oracle, or a model backend
+  std::string proposals = "clip";  //!< clip, oracle, or a model backend
   std::string verifier = "none";
   std::string correspondence = "ids";
   //! Endpoints, time-outs and the record/replay directory (--cache; empty = inside the run

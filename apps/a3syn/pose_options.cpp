@@ -5,26 +5,71 @@ namespace a3syn::cli {
 void add_pipeline_options(CLI::App& cmd, PipelineOptions& o) {
   const auto pos = CLI::PositiveNumber;
   const auto nonneg = CLI::NonNegativeNumber;
-  cmd.add_option("--image-size", o.image_size, "side of every view in pixels")->capture_default_str()->check(CLI::Range(16, 4096));
-  cmd.add_option("--supersample", o.supersample, "RGB supersampling (1-8)")->capture_default_str()->check(CLI::Range(1, 8));
-  cmd.add_option("--seed", o.seed, "base seed of proposals and stage-2 view draws")->capture_default_str();
-  cmd.add_option("--sdf-resolution", o.sdf.resolution, "scene SDF samples along the grid's side")->capture_default_str()->check(CLI::Range(8, 1024));
-  cmd.add_option("--proposals-per-attempt", o.stage1.proposals, "stage 1: proposals (seeds) per attempt")->capture_default_str()->check(pos);
-  cmd.add_option("--max-attempts", o.stage1.max_attempts, "stage 1: proposal attempts before the verifier's no is final")->capture_default_str()->check(pos);
-  cmd.add_option("--stage1-steps", o.stage1.steps, "stage 1: Adam steps")->capture_default_str()->check(nonneg);
-  cmd.add_option("--dilate", o.stage1.dilation, "repaint mask dilation, fraction of the image side")->capture_default_str()->check(nonneg);
-  cmd.add_option("--rounds", o.stage2.rounds, "stage 2: rounds")->capture_default_str()->check(nonneg);
-  cmd.add_option("--stage2-views", o.stage2.views, "stage 2: views per round (4 tile 2x2)")->capture_default_str()->check(pos);
-  cmd.add_option("--stage2-steps", o.stage2.steps, "stage 2: Adam steps per round")->capture_default_str()->check(nonneg);
-  cmd.add_option("--gamma-start", o.stage2.gamma_start, "stage 2: denoise strength of the first round")->capture_default_str()->check(CLI::Range(0.0, 1.0));
-  cmd.add_option("--gamma-end", o.stage2.gamma_end, "stage 2: denoise strength of the last round")->capture_default_str()->check(CLI::Range(0.0, 1.0));
-  cmd.add_option("--epsilon", o.stage2.epsilon, "stage 2: view loss threshold, pixels^2 at --epsilon-size")->capture_default_str()->check(pos);
-  cmd.add_option("--epsilon-size", o.stage2.epsilon_image_size, "image side epsilon is stated for (scaled by the square)")->capture_default_str()->check(pos);
-  cmd.add_option("--stage2-attempts", o.stage2.max_attempts, "stage 2: proposals per round while no view passes epsilon")->capture_default_str()->check(pos);
-  cmd.add_flag("!--no-settle", o.settle_contact, "keep the optimiser's last pose even when it hovers above contact (the paper's output)");
-  cmd.add_option("--lambda-rp", o.fit.loss.lambda_rp, "rotation penalty weight")->capture_default_str()->check(nonneg);
-  cmd.add_option("--lambda-pen", o.fit.loss.sdf.lambda_penetration, "penetration weight")->capture_default_str()->check(nonneg);
-  cmd.add_option("--lambda-contact", o.fit.loss.sdf.lambda_contact, "contact weight")->capture_default_str()->check(nonneg);
+  cmd.add_option("--image-size", o.image_size, "side of every view in pixels")
+      ->capture_default_str()
+      ->check(CLI::Range(16, 4096));
+  cmd.add_option("--supersample", o.supersample, "RGB supersampling (1-8)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 8));
+  cmd.add_option("--seed", o.seed, "base seed of proposals and stage-2 view draws")
+      ->capture_default_str();
+  cmd.add_option("--sdf-resolution", o.sdf.resolution, "scene SDF samples along the grid's side")
+      ->capture_default_str()
+      ->check(CLI::Range(8, 1024));
+  cmd.add_option("--proposals-per-attempt", o.stage1.proposals,
+                 "stage 1: proposals (seeds) per attempt")
+      ->capture_default_str()
+      ->check(pos);
+  cmd.add_option("--max-attempts", o.stage1.max_attempts,
+                 "stage 1: proposal attempts before the verifier's no is final")
+      ->capture_default_str()
+      ->check(pos);
+  cmd.add_option("--stage1-steps", o.stage1.steps, "stage 1: Adam steps")
+      ->capture_default_str()
+      ->check(nonneg);
+  cmd.add_option("--dilate", o.stage1.dilation, "repaint mask dilation, fraction of the image side")
+      ->capture_default_str()
+      ->check(nonneg);
+  cmd.add_option("--rounds", o.stage2.rounds, "stage 2: rounds")
+      ->capture_default_str()
+      ->check(nonneg);
+  cmd.add_option("--stage2-views", o.stage2.views, "stage 2: views per round (4 tile 2x2)")
+      ->capture_default_str()
+      ->check(pos);
+  cmd.add_option("--stage2-steps", o.stage2.steps, "stage 2: Adam steps per round")
+      ->capture_default_str()
+      ->check(nonneg);
+  cmd.add_option("--gamma-start", o.stage2.gamma_start,
+                 "stage 2: denoise strength of the first round")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd.add_option("--gamma-end", o.stage2.gamma_end, "stage 2: denoise strength of the last round")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd.add_option("--epsilon", o.stage2.epsilon,
+                 "stage 2: view loss threshold, pixels^2 at --epsilon-size")
+      ->capture_default_str()
+      ->check(pos);
+  cmd.add_option("--epsilon-size", o.stage2.epsilon_image_size,
+                 "image side epsilon is stated for (scaled by the square)")
+      ->capture_default_str()
+      ->check(pos);
+  cmd.add_option("--stage2-attempts", o.stage2.max_attempts,
+                 "stage 2: proposals per round while no view passes epsilon")
+      ->capture_default_str()
+      ->check(pos);
+  cmd.add_flag(
+      "!--no-settle", o.settle_contact,
+      "keep the optimiser's last pose even when it hovers above contact (the paper's output)");
+  cmd.add_option("--lambda-rp", o.fit.loss.lambda_rp, "rotation penalty weight")
+      ->capture_default_str()
+      ->check(nonneg);
+  cmd.add_option("--lambda-pen", o.fit.loss.sdf.lambda_penetration, "penetration weight")
+      ->capture_default_str()
+      ->check(nonneg);
+  cmd.add_option("--lambda-contact", o.fit.loss.sdf.lambda_contact, "contact weight")
+      ->capture_default_str()
+      ->check(nonneg);
 }
 
 }  // namespace a3syn::cli

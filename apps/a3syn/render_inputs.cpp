@@ -9,8 +9,7 @@
 
 namespace a3syn::cli {
 
-TriangleMesh posed_object_mesh(const std::filesystem::path& path,
-                               const ObjectPlacement& p) {
+TriangleMesh posed_object_mesh(const std::filesystem::path& path, const ObjectPlacement& p) {
   const RiggedAsset asset = load_asset(path);
   const RigState state = p.clip.empty() ? rest_state(asset) : sample_clip(asset, p.clip, p.time);
   Pose pose;

@@ -10,10 +10,10 @@
 #include <filesystem>
 #include <iostream>
 
-#include "a3syn/core/bounding_box.h"
 #include "a3syn/asset/assimp_reader.h"
 #include "a3syn/asset/gltf_reader.h"
 #include "a3syn/asset/gltf_writer.h"
+#include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
 #include "a3syn/rig/clip_sampling.h"

@@ -10,13 +10,13 @@
 #include <set>
 
 #include "a3syn/core/bounding_box.h"
+#include "a3syn/core/errors.h"
 #include "a3syn/examples/example_quadruped.h"
 #include "a3syn/examples/example_scene.h"
-#include "a3syn/rig/rig_checks.h"
-#include "a3syn/core/errors.h"
 #include "a3syn/rig/clip_sampling.h"
 #include "a3syn/rig/forward_kinematics.h"
 #include "a3syn/rig/lbs.h"
+#include "a3syn/rig/rig_checks.h"
 
 namespace a3syn {
 namespace {

@@ -8,10 +8,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "a3syn/core/bounding_box.h"
-#include "a3syn/examples/example_quadruped.h"
 #include "a3syn/asset/gltf_reader.h"
 #include "a3syn/asset/gltf_writer.h"
+#include "a3syn/core/bounding_box.h"
+#include "a3syn/examples/example_quadruped.h"
 #include "a3syn/rig/clip_sampling.h"
 #include "a3syn/rig/forward_kinematics.h"
 #include "a3syn/rig/lbs.h"
@@ -129,8 +129,7 @@ TEST(GltfRoundTrip, SharedRigsReloadToTheSameVertices) {
     EXPECT_LT(r.clip, 1e-5);
     EXPECT_LT(r.posed, 1e-5);
     std::cout << "[ rig ] " << rig.filename().string() << ": rest " << r.rest << ", clip '"
-              << r.clip_name << "' " << r.clip << ", posed " << r.posed
-              << " (x bbox diagonal)\n";
+              << r.clip_name << "' " << r.clip << ", posed " << r.posed << " (x bbox diagonal)\n";
   }
 }
 

@@ -7,8 +7,8 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "a3syn/examples/example_quadruped.h"
 #include "a3syn/asset/gltf_reader.h"
+#include "a3syn/examples/example_quadruped.h"
 #include "a3syn/rig/rig_checks.h"
 #include "support/shared_data.h"
 

@@ -45,7 +45,8 @@ double max_vertex_error(const nlohmann::json& a, const nlohmann::json& b, double
 }  // namespace
 
 TEST(CliCommands, HelpOnEverySubcommand) {
-  for (const std::string sub : {"", "inspect", "check", "skin", "convert", "demo", "pose", "bench"}) {
+  for (const std::string sub :
+       {"", "inspect", "check", "skin", "convert", "demo", "pose", "bench"}) {
     const auto r = run_cli(sub + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub << ": " << r.err;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
@@ -54,7 +55,8 @@ TEST(CliCommands, HelpOnEverySubcommand) {
 
 TEST(CliCommands, DemoWritesAnAssetThatInspectsAndChecks) {
   const fs::path d = temp_dir("a3syn_cli_demo");
-  const auto r = run_cli("demo -q --image-size 96 --supersample 1 --sdf-resolution 40 -o '" + d.string() + "'");
+  const auto r = run_cli("demo -q --image-size 96 --supersample 1 --sdf-resolution 40 -o '" +
+                         d.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ASSERT_TRUE(fs::exists(d / "posed.glb"));
   const auto inspect = run_cli("inspect --json '" + (d / "posed.glb").string() + "'");
@@ -74,15 +76,18 @@ TEST(CliCommands, SkinMatchesEverySharedReference) {
   const fs::path d = temp_dir("a3syn_cli_skin");
   for (const auto& e : fs::directory_iterator(a3syn::test::shared_dir() / "reference")) {
     const auto ref = nlohmann::json::parse(a3syn::test::slurp(e.path()));
-    const fs::path asset = a3syn::test::shared_dir() / "assets" / "rigs" / ref["asset"].get<std::string>();
+    const fs::path asset =
+        a3syn::test::shared_dir() / "assets" / "rigs" / ref["asset"].get<std::string>();
     const fs::path out = d / e.path().filename();
-    const auto r = run_cli("skin '" + asset.string() + "' --clip " + ref["clip"].get<std::string>() + " --time " +
-                           std::to_string(ref["time"].get<double>()) + " -o '" + out.string() + "'");
+    const auto r = run_cli(
+        "skin '" + asset.string() + "' --clip " + ref["clip"].get<std::string>() + " --time " +
+        std::to_string(ref["time"].get<double>()) + " -o '" + out.string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto got = nlohmann::json::parse(a3syn::test::slurp(out));
     double diagonal = 0;
     const double err = max_vertex_error(got, ref, &diagonal);
-    EXPECT_LE(err, 1e-4 * diagonal) << e.path().filename() << ": max error " << err << " diagonal " << diagonal;
+    EXPECT_LE(err, 1e-4 * diagonal)
+        << e.path().filename() << ": max error " << err << " diagonal " << diagonal;
     ASSERT_EQ(got["joints"].size(), ref["joints"].size());
   }
   fs::remove_all(d);

@@ -44,12 +44,13 @@ void put(std::vector<unsigned char>& b, T v) {
 std::vector<unsigned char> triangle_buffer(unsigned char joint_index) {
   std::vector<unsigned char> b;
   const float p[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-  for (float f : p) put(b, f);                                       // 0..36
+  for (float f : p) put(b, f);                                            // 0..36
   for (int v = 0; v < 3; ++v) b.insert(b.end(), {joint_index, 0, 0, 0});  // 36..48
-  for (int v = 0; v < 3; ++v) for (float w : {1.f, 0.f, 0.f, 0.f}) put(b, w);  // 48..96
-  for (unsigned short i : {0, 1, 2}) put(b, i);                       // 96..102
-  put(b, static_cast<unsigned short>(0));                             // pad to 104
-  for (int k = 0; k < 16; ++k) put(b, k % 5 == 0 ? 1.f : 0.f);         // 104..168 identity
+  for (int v = 0; v < 3; ++v)
+    for (float w : {1.f, 0.f, 0.f, 0.f}) put(b, w);             // 48..96
+  for (unsigned short i : {0, 1, 2}) put(b, i);                 // 96..102
+  put(b, static_cast<unsigned short>(0));                       // pad to 104
+  for (int k = 0; k < 16; ++k) put(b, k % 5 == 0 ? 1.f : 0.f);  // 104..168 identity
   return b;
 }
 
@@ -61,19 +62,29 @@ nlohmann::json triangle_gltf(const std::string& buffer_uri, int position_count) 
       {"scenes", json::array({{{"nodes", {0, 1}}}})},
       {"nodes", json::array({{{"name", "mesh"}, {"mesh", 0}, {"skin", 0}}, {{"name", "bone"}}})},
       {"skins", json::array({{{"joints", {1}}, {"inverseBindMatrices", 4}}})},
-      {"meshes", json::array({{{"primitives", json::array({{{"attributes", {{"POSITION", 0}, {"JOINTS_0", 1}, {"WEIGHTS_0", 2}}}, {"indices", 3}}})}}})},
+      {"meshes",
+       json::array(
+           {{{"primitives",
+              json::array({{{"attributes", {{"POSITION", 0}, {"JOINTS_0", 1}, {"WEIGHTS_0", 2}}},
+                            {"indices", 3}}})}}})},
       {"buffers", json::array({{{"byteLength", 168}, {"uri", buffer_uri}}})},
       {"bufferViews", json::array({{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 36}},
                                    {{"buffer", 0}, {"byteOffset", 36}, {"byteLength", 12}},
                                    {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 48}},
                                    {{"buffer", 0}, {"byteOffset", 96}, {"byteLength", 6}},
                                    {{"buffer", 0}, {"byteOffset", 104}, {"byteLength", 64}}})},
-      {"accessors", json::array({{{"bufferView", 0}, {"componentType", 5126}, {"count", position_count}, {"type", "VEC3"},
-                                  {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
-                                 {{"bufferView", 1}, {"componentType", 5121}, {"count", 3}, {"type", "VEC4"}},
-                                 {{"bufferView", 2}, {"componentType", 5126}, {"count", 3}, {"type", "VEC4"}},
-                                 {{"bufferView", 3}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}},
-                                 {{"bufferView", 4}, {"componentType", 5126}, {"count", 1}, {"type", "MAT4"}}})}};
+      {"accessors",
+       json::array(
+           {{{"bufferView", 0},
+             {"componentType", 5126},
+             {"count", position_count},
+             {"type", "VEC3"},
+             {"min", {0, 0, 0}},
+             {"max", {1, 1, 0}}},
+            {{"bufferView", 1}, {"componentType", 5121}, {"count", 3}, {"type", "VEC4"}},
+            {{"bufferView", 2}, {"componentType", 5126}, {"count", 3}, {"type", "VEC4"}},
+            {{"bufferView", 3}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}},
+            {{"bufferView", 4}, {"componentType", 5126}, {"count", 1}, {"type", "MAT4"}}})}};
 }
 
 class CliErrors : public ::testing::Test {
@@ -89,22 +100,28 @@ class CliErrors : public ::testing::Test {
     std::ofstream(dir_ / name, std::ios::binary) << bytes;
     return dir_ / name;
   }
-  fs::path write_gltf(const std::string& name, const nlohmann::json& j) { return write(name, j.dump()); }
+  fs::path write_gltf(const std::string& name, const nlohmann::json& j) {
+    return write(name, j.dump());
+  }
 
   std::string data_uri(unsigned char joint = 0) {
     return "data:application/octet-stream;base64," + base64(triangle_buffer(joint));
   }
 
   // Runs `a3syn skin FILE -o OUT` (and convert) and checks the contract for bad input.
-  void expect_bad_input(const fs::path& file, const std::string& must_mention, const std::string& extra = "") {
+  void expect_bad_input(const fs::path& file, const std::string& must_mention,
+                        const std::string& extra = "") {
     for (const std::string cmd : {"skin", "convert"}) {
       const fs::path out = dir_ / (cmd == "skin" ? "out.json" : "out.glb");
-      const auto r = run_cli(cmd + " '" + file.string() + "' " + extra + " -o '" + out.string() + "'");
+      const auto r =
+          run_cli(cmd + " '" + file.string() + "' " + extra + " -o '" + out.string() + "'");
       SCOPED_TRACE(cmd + " stderr: " + r.err);
       EXPECT_EQ(r.exit_code, 2);
       EXPECT_EQ(a3syn::test::line_count(r.err), 1);
-      EXPECT_NE(r.err.find(file.filename().string()), std::string::npos) << "message must name the file";
-      EXPECT_NE(r.err.find(must_mention), std::string::npos) << "message must say: " << must_mention;
+      EXPECT_NE(r.err.find(file.filename().string()), std::string::npos)
+          << "message must name the file";
+      EXPECT_NE(r.err.find(must_mention), std::string::npos)
+          << "message must say: " << must_mention;
       EXPECT_FALSE(fs::exists(out)) << "no output file on error";
       if (!extra.empty()) break;  // --clip only applies to skin
     }
@@ -146,7 +163,9 @@ TEST_F(CliErrors, TruncatedGlb) {
   glb.append(reinterpret_cast<const char*>(bin.data()), bin.size());
   // The whole file is fine; cut it in the middle of the binary chunk.
   const fs::path whole = write("whole.glb", glb);
-  EXPECT_EQ(run_cli("skin '" + whole.string() + "' -o '" + (dir_ / "w.json").string() + "'").exit_code, 0);
+  EXPECT_EQ(
+      run_cli("skin '" + whole.string() + "' -o '" + (dir_ / "w.json").string() + "'").exit_code,
+      0);
   const fs::path f = write("truncated.glb", glb.substr(0, glb.size() - 60));
   expect_bad_input(f, "truncated");
 }

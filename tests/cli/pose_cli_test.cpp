@@ -38,7 +38,8 @@ struct Files {
     rig = dir / "quadruped.glb";
     scene = dir / "stairs.glb";
     a3syn::write_gltf(a3syn::make_example_quadruped(), rig);
-    a3syn::write_gltf(a3syn::asset_from_triangle_mesh(a3syn::make_example_scene("meadow"), "meadow"), scene);
+    a3syn::write_gltf(
+        a3syn::asset_from_triangle_mesh(a3syn::make_example_scene("meadow"), "meadow"), scene);
   }
   ~Files() { fs::remove_all(dir); }
   std::string args(const std::string& prompt) const {
@@ -56,8 +57,8 @@ TEST(PoseCli, DemoWritesEveryOutputAndAReportWhoseImagesExist) {
   const auto r = run_cli("demo" + kSmall + "-o '" + d.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, (d / "report.html").string() + "\n");
-  for (const char* f : {"posed.glb", "result.json", "convergence.png", "report.html", "views/final.png",
-                        "views/stage1_overlay.png", "stages/stage1.json"})
+  for (const char* f : {"posed.glb", "result.json", "convergence.png", "report.html",
+                        "views/final.png", "views/stage1_overlay.png", "stages/stage1.json"})
     EXPECT_TRUE(fs::exists(d / f)) << f;
   EXPECT_FALSE(partial_left(d));
   // Progress: one line per stage and round.
@@ -73,7 +74,8 @@ TEST(PoseCli, DemoWritesEveryOutputAndAReportWhoseImagesExist) {
   const std::string html = slurp(d / "report.html");
   const std::regex src("src=\"([^\"]+)\"");
   int images = 0;
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), src); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), src); it != std::sregex_iterator();
+       ++it) {
     ++images;
     EXPECT_TRUE(fs::exists(d / (*it)[1].str())) << (*it)[1].str();
   }
@@ -95,20 +97,23 @@ TEST(PoseCli, BadInputLeavesNoOutputDirectory) {
   const fs::path out = f.dir / "out";
   const auto outside = run_cli(f.args("a dog walking") + "--at 100,0,0 -o '" + out.string() + "'");
   EXPECT_EQ(outside.exit_code, 2) << outside.err;
-  EXPECT_NE(outside.err.find("a3syn: error: --at 100,0,0 is outside the scene"), std::string::npos) << outside.err;
+  EXPECT_NE(outside.err.find("a3syn: error: --at 100,0,0 is outside the scene"), std::string::npos)
+      << outside.err;
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(partial_left(out));
   const auto bad_at = run_cli(f.args("a dog walking") + "--at 1,2 -o '" + out.string() + "'");
   EXPECT_EQ(bad_at.exit_code, 2);
   EXPECT_NE(bad_at.err.find("--at"), std::string::npos) << bad_at.err;
-  const auto no_prompt = run_cli("pose --object '" + f.rig.string() + "' --scene '" + f.scene.string() +
-                                 "' --at 0,0,0 -o '" + out.string() + "'");
+  const auto no_prompt = run_cli("pose --object '" + f.rig.string() + "' --scene '" +
+                                 f.scene.string() + "' --at 0,0,0 -o '" + out.string() + "'");
   EXPECT_EQ(no_prompt.exit_code, 2);
   EXPECT_NE(no_prompt.err.find("--prompt"), std::string::npos) << no_prompt.err;
   const auto unwritable = run_cli(f.args("a dog walking") + "--at 0,0,0 -o /proc/a3syn_out");
   EXPECT_EQ(unwritable.exit_code, 2) << unwritable.err;
-  EXPECT_NE(unwritable.err.find("a3syn: error: -o /proc/a3syn_out"), std::string::npos) << unwritable.err;
-  const auto oracle = run_cli(f.args("a dog walking") + "--at 0,0,0 --proposals oracle -o '" + out.string() + "'");
+  EXPECT_NE(unwritable.err.find("a3syn: error: -o /proc/a3syn_out"), std::string::npos)
+      << unwritable.err;
+  const auto oracle =
+      run_cli(f.args("a dog walking") + "--at 0,0,0 --proposals oracle -o '" + out.string() + "'");
   EXPECT_EQ(oracle.exit_code, 2);
   EXPECT_NE(oracle.err.find("--case"), std::string::npos) << oracle.err;
   EXPECT_FALSE(fs::exists(out));
@@ -118,12 +123,15 @@ TEST(PoseCli, BadInputLeavesNoOutputDirectory) {
 TEST(PoseCli, HugeObjectWarnsAndUnmatchedPromptFallsBack) {
   const Files f;
   const fs::path out = f.dir / "huge";
-  const auto r = run_cli(f.args("a dog doing a handstand") + "--rounds 1 --at 0,0,0 --size 120 -o '" + out.string() + "'");
+  const auto r = run_cli(f.args("a dog doing a handstand") +
+                         "--rounds 1 --at 0,0,0 --size 120 -o '" + out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("a3syn: warning: the object (longest side 120)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("a3syn: warning: the object (longest side 120)"), std::string::npos)
+      << r.err;
   const auto j = nlohmann::json::parse(slurp(out / "result.json"));
   EXPECT_TRUE(j["clip_choice"]["fallback"].get<bool>());
-  EXPECT_NE(j["clip_choice"]["clip_reason"].get<std::string>().find("first clip 'walk'"), std::string::npos)
+  EXPECT_NE(j["clip_choice"]["clip_reason"].get<std::string>().find("first clip 'walk'"),
+            std::string::npos)
       << j["clip_choice"];
   EXPECT_EQ(j["warnings"].size(), 1u);
 }
@@ -134,9 +142,10 @@ TEST(PoseCli, SharedCasesRunWithClipProposals) {
   const fs::path d = temp_dir("a3syn_pose_shared");
   for (const char* id : {"shiba_meadow_graze", "fox_tree_rest", "husky_room_table"}) {
     const fs::path out = d / id;
-    const auto r = run_cli("pose -q --case '" + (root / "benchmark" / "cases.json").string() + "' --root '" +
-                           root.string() + "' --id " + id + " --proposals clip --image-size 128 --sdf-resolution 96 -o '" +
-                           out.string() + "'");
+    const auto r =
+        run_cli("pose -q --case '" + (root / "benchmark" / "cases.json").string() + "' --root '" +
+                root.string() + "' --id " + id +
+                " --proposals clip --image-size 128 --sdf-resolution 96 -o '" + out.string() + "'");
     ASSERT_EQ(r.exit_code, 0) << id << ": " << r.err;
     const auto j = nlohmann::json::parse(slurp(out / "result.json"));
     EXPECT_GE(j["metrics"]["non_collision"].get<double>(), 0.99) << id;

@@ -21,7 +21,8 @@ TEST(Math, AxisAngleQuarterTurnAboutY) {
 }
 
 TEST(Math, ComposeTrsAppliesScaleThenRotationThenTranslation) {
-  const Mat4 M = compose_trs(Vec3(1, 2, 3), Quat(Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitZ())), Vec3(2, 1, 1));
+  const Mat4 M = compose_trs(
+      Vec3(1, 2, 3), Quat(Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitZ())), Vec3(2, 1, 1));
   const Vec4 p = M * Vec4(1, 0, 0, 1);
   EXPECT_NEAR((p.head<3>() - Vec3(1, 4, 3)).norm(), 0.0, 1e-12);
 }

@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <string>
 
+#include "a3syn/asset/gltf_writer.h"
 #include "a3syn/examples/example_quadruped.h"
 #include "a3syn/examples/example_scene.h"
-#include "a3syn/asset/gltf_writer.h"
 #include "support/run_cli.h"
 
 namespace fs = std::filesystem;

@@ -5,8 +5,8 @@
 #include <sys/stat.h>
 
 #include <cmath>
-#include <filesystem>
 #include <cstring>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -97,7 +97,8 @@ TEST(Hardening, IntegersBeyondRangeAreRejectedNotWrapped) {
     const std::size_t at = text.find(key) + key.size();
     const std::size_t end = text.find_first_of(",}", at);
     text.replace(at, end - at, big);
-    const fs::path path = dir.write(std::string("n") + std::to_string(std::strlen(big)) + ".gltf", text);
+    const fs::path path =
+        dir.write(std::string("n") + std::to_string(std::strlen(big)) + ".gltf", text);
     const std::string what = expect_throw<InvalidInput>([&] { read_gltf(path); });
     EXPECT_NE(what.find(path.string()), std::string::npos) << what;
   }
@@ -151,8 +152,9 @@ TEST(Hardening, SavedGridWhoseDimsOverflowIsBadInput) {
   TempDir dir;
   for (const char* dims : {"[2.5, 2, 2]", "[4294967296, 4294967296, 4294967296]",
                            "[65536, 65536, 65536]", "[1e300, 1, 1]"}) {
-    const std::string header = std::string("{\"format\":\"a3syn-sdf/1\",\"dtype\":\"float32\",\"dims\":") +
-                               dims + ",\"origin\":[0,0,0],\"voxel\":0.1}";
+    const std::string header =
+        std::string("{\"format\":\"a3syn-sdf/1\",\"dtype\":\"float32\",\"dims\":") + dims +
+        ",\"origin\":[0,0,0],\"voxel\":0.1}";
     std::vector<std::uint8_t> bytes = {'A', '3', 'S', 'Y', 'N', 'S', 'D', 'F'};
     const std::uint64_t len = header.size();
     for (int i = 0; i < 8; ++i) bytes.push_back(static_cast<std::uint8_t>(len >> (8 * i)));

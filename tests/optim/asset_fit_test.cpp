@@ -6,11 +6,11 @@
 #include <cstdio>
 #include <numeric>
 
-#include "a3syn/examples/example_quadruped.h"
 #include "a3syn/asset/load.h"
-#include "a3syn/optim/objective.h"
 #include "a3syn/bench/recovery.h"
 #include "a3syn/bench/synthetic_targets.h"
+#include "a3syn/examples/example_quadruped.h"
+#include "a3syn/optim/objective.h"
 #include "support/shared_data.h"
 #include "test_rig.h"
 

@@ -6,10 +6,10 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "a3syn/bench/synthetic_targets.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/optim/convergence_plot.h"
 #include "a3syn/optim/fit.h"
-#include "a3syn/bench/synthetic_targets.h"
 #include "a3syn/optim/targets_io.h"
 #include "a3syn/optim/view_filter.h"
 #include "test_rig.h"

@@ -1,12 +1,12 @@
 // Every gradient of the fit against central finite differences (double precision).
 #include <gtest/gtest.h>
 
+#include "a3syn/bench/synthetic_targets.h"
 #include "a3syn/optim/adam.h"
 #include "a3syn/optim/losses.h"
 #include "a3syn/optim/objective.h"
-#include "a3syn/rig/rotation_gradient.h"
-#include "a3syn/bench/synthetic_targets.h"
 #include "a3syn/rig/lbs.h"
+#include "a3syn/rig/rotation_gradient.h"
 #include "test_rig.h"
 
 namespace a3syn {
@@ -172,7 +172,8 @@ TEST_F(LossFixture, ProductionBcTermPerViewAndMultiView) {
     VecX g;
     const LossTerms t = obj.evaluate(x, &g);
     EXPECT_GT(t.bc, 1.0);
-    const VecX fd = central_differences([&](const VecX& y) { return obj.evaluate(y, nullptr).total; }, x);
+    const VecX fd =
+        central_differences([&](const VecX& y) { return obj.evaluate(y, nullptr).total; }, x);
     EXPECT_LT(relative_error(g, fd), kTol) << "views mask " << active;
     if (active < 2) {
       ChainState st;

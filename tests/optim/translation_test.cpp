@@ -113,12 +113,11 @@ struct TranslationFixture : ::testing::Test {
     for (double az : {20.0, 140.0}) {
       FitView v;
       v.camera = orbit_camera(Vec3(0, 1, 0.3), 4.0, az, 25);
-      v.clusters =
-          bone_correspondence(model.vertex_bone(), model.bone_count(),
-                              exact_matches(v.camera, st.y,
-                                            visible_vertices(v.camera, st.y,
-                                                             model.skinning().triangles)))
-              .clusters;
+      v.clusters = bone_correspondence(
+                       model.vertex_bone(), model.bone_count(),
+                       exact_matches(v.camera, st.y,
+                                     visible_vertices(v.camera, st.y, model.skinning().triangles)))
+                       .clusters;
       views.push_back(v);
     }
   }
@@ -220,10 +219,10 @@ TEST(Translations, RigWithoutTranslationsBehavesExactlyAsRotationsOnly) {
   chain_forward_vertices(plain, st);
   FitView v;
   v.camera = orbit_camera(Vec3(0, 0.5, 0), 4.0, 30, 25);
-  v.clusters = bone_correspondence(plain.vertex_bone(), plain.bone_count(),
-                                   exact_matches(v.camera, st.y,
-                                                 visible_vertices(v.camera, st.y,
-                                                                  plain.skinning().triangles)))
+  v.clusters = bone_correspondence(
+                   plain.vertex_bone(), plain.bone_count(),
+                   exact_matches(v.camera, st.y,
+                                 visible_vertices(v.camera, st.y, plain.skinning().triangles)))
                    .clusters;
   FitOptions o;
   o.steps = 50;

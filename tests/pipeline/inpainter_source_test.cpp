@@ -62,7 +62,8 @@ TEST(InpainterSource, StageOneInpaintsTheViewWithItsMask) {
 TEST(InpainterSource, StageTwoTilesDenoisesWithGammaAndUntiles) {
   FakeInpainter fake;
   InpainterProposalSource src(fake);
-  ProposalRequest r{2, 1, 0, {view(16, 1), view(16, 2), view(16, 3), view(16, 4)}, "a dog", 0.7, {9}};
+  ProposalRequest r{2,       1,   0,  {view(16, 1), view(16, 2), view(16, 3), view(16, 4)},
+                    "a dog", 0.7, {9}};
   const std::vector<Proposal> p = src.propose(r);
   ASSERT_EQ(fake.requests.size(), 1u);
   const InpaintRequest& q = fake.requests[0];

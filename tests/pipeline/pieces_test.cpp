@@ -21,13 +21,14 @@
 using namespace a3syn;
 
 namespace {
-const std::vector<std::string> kAnimal{"Attack", "Death",   "Eating",   "Gallop", "Gallop_Jump",
-                                       "Idle",   "Idle_2",  "Jump_ToIdle", "Walk"};
+const std::vector<std::string> kAnimal{"Attack", "Death",  "Eating",      "Gallop", "Gallop_Jump",
+                                       "Idle",   "Idle_2", "Jump_ToIdle", "Walk"};
 }
 
 TEST(ClipChoice, KeywordMapPicksTheDocumentedClips) {
   EXPECT_EQ(kAnimal[pick_clip(kAnimal, "A shiba inu grazing on fresh grass").clip], "Eating");
-  EXPECT_EQ(kAnimal[pick_clip(kAnimal, "lowering its head to graze").clip], "Eating");  // not "Death"
+  EXPECT_EQ(kAnimal[pick_clip(kAnimal, "lowering its head to graze").clip],
+            "Eating");  // not "Death"
   EXPECT_EQ(kAnimal[pick_clip(kAnimal, "a horse galloping across a field").clip], "Gallop");
   EXPECT_EQ(kAnimal[pick_clip(kAnimal, "a fox running").clip], "Gallop");
   // Shortest name containing "jump", file order on ties.
@@ -111,14 +112,15 @@ TEST(ViewFilter, StatusAndScaledEpsilon) {
 TEST(FitPose, BoneOrderToNodeOrderAndTheSameMesh) {
   const RiggedAsset rig = make_example_quadruped();
   const std::vector<int> bones = skin_joint_nodes(rig);
-  FitParameters p = rest_parameters(static_cast<int>(bones.size()),
-                                    Similarity::from_yaw(2.0, 30, Vec3(1, 2, 3)));
+  FitParameters p =
+      rest_parameters(static_cast<int>(bones.size()), Similarity::from_yaw(2.0, 30, Vec3(1, 2, 3)));
   for (std::size_t b = 0; b < bones.size(); ++b) p.A[b] = Vec3(0.01 * b, -0.02, 0.03 * (b % 3));
   const Pose pose = to_pose(rig, p);
   ASSERT_EQ(pose.rotations.size(), rig.nodes.size());
   for (std::size_t b = 0; b < bones.size(); ++b) EXPECT_EQ(pose.rotations[bones[b]], p.A[b]);
   const SkinningData data = prepare_skinning(rig);
-  const std::vector<Vec3> ref = skin_asset(rig, data, topological_order(rig), rest_state(rig), pose);
+  const std::vector<Vec3> ref =
+      skin_asset(rig, data, topological_order(rig), rest_state(rig), pose);
   const TriangleMesh m = posed_mesh(rig, p);
   ASSERT_EQ(m.vertices.size(), ref.size());
   double err = 0;

@@ -34,7 +34,8 @@ struct Fixture {
   Fixture() {
     PlacementOptions p;
     p.yaw_deg = 30;
-    job = prepare_scene(rig, scene, place_object(posed_mesh(rig, rest_state(rig)).vertices, p), options);
+    job = prepare_scene(rig, scene, place_object(posed_mesh(rig, rest_state(rig)).vertices, p),
+                        options);
   }
 };
 
@@ -98,7 +99,8 @@ TEST(PipelineRun, ClipProposalsReachContactWithoutCollision) {
   EXPECT_EQ(r.metrics.contact, 1.0);
   // Stage 1 pulls the bones onto the proposal: the fit lowers L_BC a lot.
   const nlohmann::json& log1 = r.stages[0]["log"];
-  EXPECT_LT(log1.back()["terms"]["bc"].get<double>(), 0.2 * log1.front()["terms"]["bc"].get<double>());
+  EXPECT_LT(log1.back()["terms"]["bc"].get<double>(),
+            0.2 * log1.front()["terms"]["bc"].get<double>());
   // One progress line per stage and round at least.
   int stage_lines = 0;
   for (const std::string& l : lines) stage_lines += l.rfind("stage", 0) == 0;
@@ -119,7 +121,8 @@ TEST(PipelineRun, VerifierThatRejectsEverythingStopsAtTheLimit) {
     run_pipeline(f.job, "a dog walking", svc, f.options);
     FAIL() << "no error";
   } catch (const SolverError& e) {
-    EXPECT_NE(std::string(e.what()).find("6 proposals over 2 attempts"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("6 proposals over 2 attempts"), std::string::npos)
+        << e.what();
   }
   EXPECT_EQ(no.calls, 6);
 }
@@ -136,7 +139,8 @@ TEST(PipelineRun, InterruptedRunResumesToTheSameResult) {
   ClipProposalSource clip(f.rig, f.scene, f.job.sdf, f.job.placement, prompt);
   DyingSource dying(clip, 1);
   MemoryStore store;
-  EXPECT_THROW(run_pipeline(f.job, prompt, {&dying, &ids, nullptr, &store, {}}, f.options), BackendError);
+  EXPECT_THROW(run_pipeline(f.job, prompt, {&dying, &ids, nullptr, &store, {}}, f.options),
+               BackendError);
   EXPECT_EQ(store.saved.count("stage1"), 1u);
   EXPECT_EQ(store.saved.count("stage2_round1"), 1u);
   EXPECT_EQ(store.saved.count("stage2_round2"), 0u);
@@ -144,7 +148,8 @@ TEST(PipelineRun, InterruptedRunResumesToTheSameResult) {
   ClipProposalSource fresh(f.rig, f.scene, f.job.sdf, f.job.placement, prompt);
   std::vector<std::string> lines;
   const PipelineResult resumed = run_pipeline(
-      f.job, prompt, {&fresh, &ids, nullptr, &store, [&](int, const std::string& l) { lines.push_back(l); }},
+      f.job, prompt,
+      {&fresh, &ids, nullptr, &store, [&](int, const std::string& l) { lines.push_back(l); }},
       f.options);
   int resumed_lines = 0;
   for (const std::string& l : lines) resumed_lines += l.find("resumed") != std::string::npos;
@@ -170,6 +175,7 @@ TEST(PipelineRun, IdsNeedsARenderingSource) {
     run_pipeline(f.job, "a dog", {&src, &ids, nullptr, nullptr, {}}, f.options);
     FAIL() << "no error";
   } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("renders the object itself"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("renders the object itself"), std::string::npos)
+        << e.what();
   }
 }

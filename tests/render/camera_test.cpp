@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "a3syn/core/errors.h"
 #include "a3syn/core/camera.h"
+#include "a3syn/core/errors.h"
 
 namespace a3syn {
 namespace {

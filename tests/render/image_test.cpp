@@ -4,9 +4,9 @@
 #include <filesystem>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/core/png_io.h"
 #include "a3syn/render/grid.h"
 #include "a3syn/render/mask.h"
-#include "a3syn/core/png_io.h"
 #include "support/shared_data.h"
 
 namespace a3syn {

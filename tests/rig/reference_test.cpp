@@ -7,8 +7,8 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "a3syn/core/bounding_box.h"
 #include "a3syn/asset/gltf_reader.h"
+#include "a3syn/core/bounding_box.h"
 #include "a3syn/core/file_io.h"
 #include "a3syn/rig/clip_sampling.h"
 #include "a3syn/rig/forward_kinematics.h"

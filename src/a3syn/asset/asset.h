@@ -16,8 +16,8 @@ struct Texture {
   std::string name;
   int width = 0;
   int height = 0;
-  std::vector<std::uint8_t> rgba;  //!< width * height * 4
-  std::string mime_type;           //!< "image/png" or "image/jpeg" of the source
+  std::vector<std::uint8_t> rgba;     //!< width * height * 4
+  std::string mime_type;              //!< "image/png" or "image/jpeg" of the source
   std::vector<std::uint8_t> encoded;  //!< original bytes when known (the writer reuses them)
 };
 
@@ -73,7 +73,9 @@ struct Node {
   int skin = -1;
   std::vector<double> weights;  //!< node-level morph weights override (may be empty)
 
-  Mat4 local_matrix() const { return has_matrix ? matrix : compose_trs(translation, rotation, scale); }
+  Mat4 local_matrix() const {
+    return has_matrix ? matrix : compose_trs(translation, rotation, scale);
+  }
 };
 
 struct Skin {

@@ -13,7 +13,8 @@ RiggedAsset asset_from_triangle_mesh(const TriangleMesh& mesh, const std::string
   // One primitive per material; vertices are re-indexed per primitive.
   std::map<int, std::vector<int>> by_material;
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
-    by_material[f < mesh.triangle_material.size() ? mesh.triangle_material[f] : -1].push_back(static_cast<int>(f));
+    by_material[f < mesh.triangle_material.size() ? mesh.triangle_material[f] : -1].push_back(
+        static_cast<int>(f));
   for (const auto& [material, faces] : by_material) {
     Primitive p;
     p.material = material;

@@ -8,13 +8,13 @@
 #include <map>
 #include <set>
 
-#include "a3syn/core/base64.h"
 #include "a3syn/asset/gltf_accessor.h"
 #include "a3syn/asset/gltf_json.h"
 #include "a3syn/asset/image_decode.h"
+#include "a3syn/asset/node_order.h"
+#include "a3syn/core/base64.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
-#include "a3syn/asset/node_order.h"
 
 namespace a3syn {
 

@@ -18,7 +18,8 @@ struct GltfReadOptions {
 RiggedAsset read_gltf(const std::filesystem::path& path, const GltfReadOptions& options = {});
 
 //! Same, from bytes in memory; base_dir resolves relative URIs; name is used in messages.
-RiggedAsset read_gltf_bytes(const std::vector<std::uint8_t>& bytes, const std::filesystem::path& base_dir,
-                            const std::string& name, const GltfReadOptions& options = {});
+RiggedAsset read_gltf_bytes(const std::vector<std::uint8_t>& bytes,
+                            const std::filesystem::path& base_dir, const std::string& name,
+                            const GltfReadOptions& options = {});
 
 }  // namespace a3syn

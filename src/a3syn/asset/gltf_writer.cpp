@@ -8,10 +8,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "a3syn/core/png_codec.h"
+#include "a3syn/asset/mesh_instances.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
-#include "a3syn/asset/mesh_instances.h"
+#include "a3syn/core/png_codec.h"
 
 namespace a3syn {
 
@@ -526,9 +526,10 @@ class Writer {
         const bool trs = decompose_trs(M, t, q, s);
         if (!trs && animated_[i])
           // A singular or sheared matrix has no TRS: writing one would be made up.
-          throw InvalidInput(path_.string() + ": node " + std::to_string(i) +
-                             (node.name.empty() ? "" : " (" + node.name + ")") +
-                             " is animated but its matrix has no TRS decomposition (zero scale or shear)");
+          throw InvalidInput(
+              path_.string() + ": node " + std::to_string(i) +
+              (node.name.empty() ? "" : " (" + node.name + ")") +
+              " is animated but its matrix has no TRS decomposition (zero scale or shear)");
         if (trs)
           set_trs(j, t, q, s);
         else if (!M.isIdentity(0.0))

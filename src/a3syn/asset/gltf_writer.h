@@ -21,6 +21,7 @@ struct GltfWriteOptions {
 
 //! Writes .glb (binary) or .gltf (JSON with the buffer embedded as a data URI) by extension.
 //! Written atomically; weights are renormalised on write.
-void write_gltf(const RiggedAsset& asset, const std::filesystem::path& path, const GltfWriteOptions& options = {});
+void write_gltf(const RiggedAsset& asset, const std::filesystem::path& path,
+                const GltfWriteOptions& options = {});
 
 }  // namespace a3syn

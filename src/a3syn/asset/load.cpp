@@ -45,7 +45,8 @@ RiggedAsset load_asset(const std::filesystem::path& path, const LoadOptions& opt
   const std::string ext = lower_extension(path);
   if (head.size() >= 4 && std::memcmp(head.data(), "glTF", 4) == 0) return read_gltf(path, gltf);
   if (ext == ".glb" || ext == ".gltf") return read_gltf(path, gltf);
-  if (ext == ".fbx" || ext == ".dae" || ext == ".obj" || ext == ".ply") return read_with_assimp(path);
+  if (ext == ".fbx" || ext == ".dae" || ext == ".obj" || ext == ".ply")
+    return read_with_assimp(path);
   throw InvalidInput(path.string() + ": not a model (" +
                      (ext.empty() ? std::string("no file extension") : "extension '" + ext + "'") +
                      " is not one of .glb .gltf .fbx .dae .obj .ply and the content is not GLB)");

@@ -11,10 +11,14 @@ void append_mesh(TriangleMesh& a, const TriangleMesh& b) {
   if (!b.uvs.empty() && !a_uvs) a.uvs.resize(a.vertices.size(), Vec2::Zero());
   if (!b.colors.empty() && !a_colors) a.colors.resize(a.vertices.size(), Vec4::Ones());
   a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
-  if (!b.uvs.empty()) a.uvs.insert(a.uvs.end(), b.uvs.begin(), b.uvs.end());
-  else if (!a.uvs.empty()) a.uvs.resize(a.vertices.size(), Vec2::Zero());
-  if (!b.colors.empty()) a.colors.insert(a.colors.end(), b.colors.begin(), b.colors.end());
-  else if (!a.colors.empty()) a.colors.resize(a.vertices.size(), Vec4::Ones());
+  if (!b.uvs.empty())
+    a.uvs.insert(a.uvs.end(), b.uvs.begin(), b.uvs.end());
+  else if (!a.uvs.empty())
+    a.uvs.resize(a.vertices.size(), Vec2::Zero());
+  if (!b.colors.empty())
+    a.colors.insert(a.colors.end(), b.colors.begin(), b.colors.end());
+  else if (!a.colors.empty())
+    a.colors.resize(a.vertices.size(), Vec4::Ones());
   for (const Vec3i& t : b.triangles) a.triangles.push_back(t + Vec3i::Constant(v0));
   for (int m : b.triangle_material) a.triangle_material.push_back(m < 0 ? -1 : m + m0);
   for (Material m : b.materials) {

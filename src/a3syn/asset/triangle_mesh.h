@@ -8,10 +8,10 @@
 namespace a3syn {
 
 struct TriangleMesh {
-  std::vector<Vec3> vertices;       //!< #V world positions
-  std::vector<Vec2> uvs;            //!< #V or empty (TEXCOORD of the material's texture)
-  std::vector<Vec4> colors;         //!< #V linear RGBA vertex colours or empty
-  std::vector<Vec3i> triangles;     //!< #F
+  std::vector<Vec3> vertices;          //!< #V world positions
+  std::vector<Vec2> uvs;               //!< #V or empty (TEXCOORD of the material's texture)
+  std::vector<Vec4> colors;            //!< #V linear RGBA vertex colours or empty
+  std::vector<Vec3i> triangles;        //!< #F
   std::vector<int> triangle_material;  //!< #F, index into materials or -1
   std::vector<Material> materials;
   std::vector<Texture> textures;

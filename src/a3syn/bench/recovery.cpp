@@ -4,8 +4,8 @@
 #include <numbers>
 #include <random>
 
-#include "a3syn/core/errors.h"
 #include "a3syn/bench/synthetic_targets.h"
+#include "a3syn/core/errors.h"
 #include "a3syn/rig/clip_sampling.h"
 #include "a3syn/rig/forward_kinematics.h"
 
@@ -211,8 +211,8 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
     Vec3 shift = Vec3::Zero();
     const int main_root = dof.main_root;
     if (o.dof.translate && o.dof.translate_bones.empty() && main_root >= 0) {
-      shift = parent_linear(main_root) * (target_state.locals[main_root].translation -
-                                          rest.locals[main_root].translation);
+      shift = parent_linear(main_root) *
+              (target_state.locals[main_root].translation - rest.locals[main_root].translation);
       oracle.T.translation += scale * rotation_from_axis_angle(target_T.rotation) * shift;
     }
     for (int k = 0; k < model.translated_count(); ++k) {

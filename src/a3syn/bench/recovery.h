@@ -41,7 +41,7 @@ struct RecoveryOptions {
 };
 
 struct RecoveryResult {
-  double body_length = 0.0;    //!< largest extent of the rest-pose box, target scale
+  double body_length = 0.0;  //!< largest extent of the rest-pose box, target scale
   //! Joint errors are means over the bones that carry skin weight themselves.
   double stage1_error = 0.0;   //!< mean joint error / body length after stage 1 (one view)
   double final_error = 0.0;    //!< after stage 2
@@ -49,10 +49,10 @@ struct RecoveryResult {
   //! The clip's rotations as A (and its translations as D for bones that have them) under the
   //! target similarity: the floor of what the parameters can express (clips may also scale).
   double oracle_error = 0.0;
-  double oracle_seam_gap = 0.0;  //!< largest seam gap of that pose, body lengths
-  double seam_gap = 0.0;         //!< largest seam gap of the result, body lengths
-  int translation_dofs = 0;      //!< bones the fit may translate
-  int counted_joints = 0;        //!< bones in the joint error
+  double oracle_seam_gap = 0.0;   //!< largest seam gap of that pose, body lengths
+  double seam_gap = 0.0;          //!< largest seam gap of the result, body lengths
+  int translation_dofs = 0;       //!< bones the fit may translate
+  int counted_joints = 0;         //!< bones in the joint error
   int translated_bones = 0;       //!< bones whose clip translation or scale differs from rest
   std::vector<double> view_loss;  //!< stage-2 L_BC per view at its start
   std::vector<bool> view_kept;

@@ -3,13 +3,13 @@
 #include <cmath>
 #include <random>
 
-#include "a3syn/core/errors.h"
 #include "a3syn/bench/synthetic_targets.h"
+#include "a3syn/core/errors.h"
 
 namespace a3syn {
 
-StepBenchmark::StepBenchmark(const RiggedAsset& asset, double visible_fraction,
-                             int sdf_resolution, const DegreesOfFreedomOptions& dof) {
+StepBenchmark::StepBenchmark(const RiggedAsset& asset, double visible_fraction, int sdf_resolution,
+                             const DegreesOfFreedomOptions& dof) {
   if (!(visible_fraction > 0.0 && visible_fraction <= 1.0))
     throw InvalidInput("visible fraction must be in (0, 1]");
   model_ = std::make_unique<Articulation>(asset, rest_state(asset), degrees_of_freedom(asset, dof));

@@ -3,8 +3,8 @@
 // vertices a camera sees and where they project.
 #include <vector>
 
-#include "a3syn/corr/bone_correspondence.h"
 #include "a3syn/core/camera.h"
+#include "a3syn/corr/bone_correspondence.h"
 #include "a3syn/render/layers.h"
 
 namespace a3syn {

@@ -10,8 +10,8 @@ namespace a3syn {
 struct PngPixels {
   int width = 0;
   int height = 0;
-  int channels = 0;                 //!< 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA
-  std::vector<std::uint8_t> data;   //!< width * height * channels
+  int channels = 0;                //!< 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA
+  std::vector<std::uint8_t> data;  //!< width * height * channels
 };
 
 //! PNG file bytes of width x height pixels with 1..4 channels. InvalidInput when the sizes do

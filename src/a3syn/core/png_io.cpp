@@ -13,7 +13,8 @@ Image decode_png(const std::vector<std::uint8_t>& bytes, const std::string& what
 }
 
 std::vector<std::uint8_t> encode_png(const Image& image) {
-  return encode_png_bytes(image.width, image.height, image.channels, image.data.data(), image.data.size());
+  return encode_png_bytes(image.width, image.height, image.channels, image.data.data(),
+                          image.data.size());
 }
 
 Image read_png(const std::filesystem::path& path) {

@@ -5,8 +5,8 @@
 #include <functional>
 #include <numbers>
 
-#include "a3syn/examples/example_quadruped_skeleton.h"
 #include "a3syn/core/errors.h"
+#include "a3syn/examples/example_quadruped_skeleton.h"
 #include "a3syn/rig/forward_kinematics.h"
 
 namespace a3syn {

@@ -5,9 +5,9 @@
 #include <map>
 
 #include "a3syn/core/errors.h"
-#include "a3syn/rig/rotation_gradient.h"
 #include "a3syn/rig/forward_kinematics.h"
 #include "a3syn/rig/posed_asset.h"
+#include "a3syn/rig/rotation_gradient.h"
 
 namespace a3syn {
 
@@ -75,8 +75,7 @@ void Articulation::setup_translations(const DegreesOfFreedom& dof) {
     const int node = bone_node_[translated_bone_[m]];
     node_translation_[node] = static_cast<int>(m);
     const int par = tree_.parent[node];
-    const double s =
-        par >= 0 ? std::cbrt(std::abs(world[par].leftCols<3>().determinant())) : 1.0;
+    const double s = par >= 0 ? std::cbrt(std::abs(world[par].leftCols<3>().determinant())) : 1.0;
     translation_unit_.push_back(s > 0.0 ? body_length_ / s : body_length_);
   }
   // Per node: the nearest translated node at or above it, and its top bone (its skeleton
@@ -201,8 +200,7 @@ void world_vjp(const Articulation& m, const FitParameters& p, const ChainState& 
 }
 
 void slot_vjp(const Articulation& m, const FitParameters& p, const ChainState& st,
-              const std::vector<Mat34>& slot_bar, VecX& grad,
-              const std::vector<Mat34>* world_bar) {
+              const std::vector<Mat34>& slot_bar, VecX& grad, const std::vector<Mat34>* world_bar) {
   std::vector<Mat34> wg_bar(m.node_count(), Mat34::Zero());
   slot_matrices_vjp(m.skinning(), slot_bar, wg_bar);
   world_vjp(m, p, st, wg_bar, grad, world_bar);

@@ -77,7 +77,9 @@ class Articulation {
   // Read by the chain functions below.
   const std::vector<int>& order() const { return tree_.order; }
   const std::vector<int>& parent() const { return tree_.parent; }
-  const std::vector<Mat34>& local_fixed_left() const { return tree_.left; }   //!< #nodes [T*R | t] part
+  const std::vector<Mat34>& local_fixed_left() const {
+    return tree_.left;
+  }  //!< #nodes [T*R | t] part
   const std::vector<Mat3>& local_fixed_right() const { return tree_.right; }  //!< #nodes S part
   const std::vector<int>& slot_node() const { return skinning_.slot_node; }
   const std::vector<Mat4>& slot_inverse_bind() const { return skinning_.slot_inverse_bind; }

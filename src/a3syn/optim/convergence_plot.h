@@ -3,8 +3,8 @@
 // coloured line per bone, drawn into an RGB image by a few lines of our own code.
 #include <vector>
 
-#include "a3syn/optim/fit.h"
 #include "a3syn/core/image.h"
+#include "a3syn/optim/fit.h"
 
 namespace a3syn {
 

@@ -13,10 +13,10 @@
 // Adjoints go to per-slot 3x4 sums (BC, SDF) or straight into the flat gradient (RP).
 #include <vector>
 
+#include "a3syn/core/camera.h"
 #include "a3syn/corr/bone_correspondence.h"
 #include "a3syn/optim/articulation.h"
 #include "a3syn/scene/sdf_field.h"
-#include "a3syn/core/camera.h"
 
 namespace a3syn {
 

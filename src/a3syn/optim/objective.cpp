@@ -76,7 +76,8 @@ SdfLossValue FitObjective::sdf_term(std::vector<Mat34>* slot_bar) {
     reference_psi_ = exact_psi_;
     have_reference_ = true;
   }
-  const SdfLossValue out = sdf_loss_from_values(model_, sdf, o, exact_y_, exact_psi_, &exact_, slot_bar);
+  const SdfLossValue out =
+      sdf_loss_from_values(model_, sdf, o, exact_y_, exact_psi_, &exact_, slot_bar);
   // A broken field invalidates the cached reference distances too.
   if (std::isnan(out.value)) have_reference_ = false;
   return out;

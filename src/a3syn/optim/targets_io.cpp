@@ -73,8 +73,8 @@ Camera camera_from_json(const json& j, const std::string& what) {
 json camera_to_json(const Camera& c) {
   json R = json::array();
   for (int r = 0; r < 3; ++r) R.push_back(vec3_json(c.R.row(r).transpose()));
-  return {{"width", c.width}, {"height", c.height}, {"fx", c.fx},
-          {"fy", c.fy},       {"cx", c.cx},         {"cy", c.cy},
+  return {{"width", c.width}, {"height", c.height},  {"fx", c.fx},
+          {"fy", c.fy},       {"cx", c.cx},          {"cy", c.cy},
           {"R", R},           {"t", vec3_json(c.t)}, {"near", c.near}};
 }
 
@@ -199,27 +199,26 @@ json fit_result_to_json(const FitResult& r, const Articulation& m) {
                    {"sdf", s.terms.sdf},
                    {"angle_deg", s.bone_angle_deg}});
   const Similarity& T = r.parameters.T;
-  return {
-      {"format", "a3syn-fit/1"},
-      {"status", r.diverged ? "diverged" : "done"},
-      {"message", r.message},
-      {"steps", r.steps_done},
-      {"global",
-       {{"translation", vec3_json(T.translation)},
-        {"rotation", vec3_json(T.rotation)},
-        {"log_scale", T.log_scale},
-        {"scale", T.scale()}}},
-      {"bones", bones},
-      {"bone_translations", translations},
-      {"terms",
-       {{"total", r.terms.total},
-        {"bc", r.terms.bc},
-        {"rp", r.terms.rp},
-        {"sdf", r.terms.sdf},
-        {"tp", r.terms.tp},
-        {"seam", r.terms.seam}}},
-      {"max_seam_gap_percent", 100.0 * r.terms.seam_gap},
-      {"log", log}};
+  return {{"format", "a3syn-fit/1"},
+          {"status", r.diverged ? "diverged" : "done"},
+          {"message", r.message},
+          {"steps", r.steps_done},
+          {"global",
+           {{"translation", vec3_json(T.translation)},
+            {"rotation", vec3_json(T.rotation)},
+            {"log_scale", T.log_scale},
+            {"scale", T.scale()}}},
+          {"bones", bones},
+          {"bone_translations", translations},
+          {"terms",
+           {{"total", r.terms.total},
+            {"bc", r.terms.bc},
+            {"rp", r.terms.rp},
+            {"sdf", r.terms.sdf},
+            {"tp", r.terms.tp},
+            {"seam", r.terms.seam}}},
+          {"max_seam_gap_percent", 100.0 * r.terms.seam_gap},
+          {"log", log}};
 }
 
 json view_filter_to_json(const std::vector<double>& losses, const ViewFilterResult* filter) {

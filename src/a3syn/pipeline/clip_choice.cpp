@@ -15,7 +15,9 @@ struct Rule {
 
 const std::vector<Rule>& rules() {
   static const std::vector<Rule> r = {
-      {"eat", {"graze", "grazing", "grazes", "eat", "eating", "eats", "feed", "feeding"}, {"eat", "graze"}},
+      {"eat",
+       {"graze", "grazing", "grazes", "eat", "eating", "eats", "feed", "feeding"},
+       {"eat", "graze"}},
       {"gallop", {"run", "running", "runs", "gallop", "galloping", "gallops"}, {"gallop", "run"}},
       {"jump", {"jump", "jumping", "jumps", "leap", "leaping", "hop"}, {"jump"}},
       {"lie", {"lie", "lying", "lies", "sleep", "sleeping", "asleep"}, {"lie", "sleep", "death"}},
@@ -50,8 +52,9 @@ std::vector<std::string> name_words(const std::string& name) {
   std::string w;
   for (std::size_t i = 0; i <= name.size(); ++i) {
     const unsigned char c = i < name.size() ? static_cast<unsigned char>(name[i]) : ' ';
-    const bool boundary = !std::isalpha(c) || (std::isupper(c) && i > 0 &&
-                                               std::islower(static_cast<unsigned char>(name[i - 1])));
+    const bool boundary =
+        !std::isalpha(c) ||
+        (std::isupper(c) && i > 0 && std::islower(static_cast<unsigned char>(name[i - 1])));
     if (boundary && !w.empty()) {
       out.push_back(w);
       w.clear();
@@ -71,8 +74,7 @@ int find_clip(const std::vector<std::string>& names, const std::vector<std::stri
   for (const std::string& f : fragments) {
     int best = -1;
     for (std::size_t i = 0; i < names.size(); ++i)
-      if (matches(names[i], f) &&
-          (best < 0 || names[i].size() < names[best].size()))
+      if (matches(names[i], f) && (best < 0 || names[i].size() < names[best].size()))
         best = static_cast<int>(i);
     if (best >= 0) return best;
   }
@@ -99,8 +101,8 @@ ClipPick pick_clip(const std::vector<std::string>& names, const std::string& pro
     if (c >= 0) {
       p.clip = c;
       p.rule = r.name;
-      p.reason = "the prompt says '" + *hit + "', clip '" + names[c] + "' matches rule '" +
-                 r.name + "'";
+      p.reason =
+          "the prompt says '" + *hit + "', clip '" + names[c] + "' matches rule '" + r.name + "'";
       return p;
     }
     if (unmatched.empty()) unmatched = *hit;

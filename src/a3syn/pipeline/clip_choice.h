@@ -6,9 +6,8 @@
 //   graze, grazing, eat, eating, feed, feeding          -> eat, graze
 //   run, running, gallop, galloping                     -> gallop, run
 //   jump, jumping, leap, leaping, hop                   -> jump
-//   lie, lying, lies, sleep, sleeping, asleep           -> lie, sleep, death (rigs' death clips end lying)
-//   sit, sitting, sits                                  -> sit
-//   walk, walking, walks                                -> walk
+//   lie, lying, lies, sleep, sleeping, asleep           -> lie, sleep, death (rigs' death clips end
+//   lying) sit, sitting, sits                                  -> sit walk, walking, walks -> walk
 //   otherwise                                           -> idle, then the first clip
 // A rule without a matching clip falls through to idle, and the choice says so.
 #include <string>
@@ -17,10 +16,10 @@
 namespace a3syn {
 
 struct ClipPick {
-  int clip = -1;        //!< index into the names, -1 when there are none
-  std::string rule;     //!< the rule that matched ("jump"), or "idle"
+  int clip = -1;          //!< index into the names, -1 when there are none
+  std::string rule;       //!< the rule that matched ("jump"), or "idle"
   bool fallback = false;  //!< no rule matched the prompt, or its clips are missing
-  std::string reason;   //!< one sentence for logs and the report
+  std::string reason;     //!< one sentence for logs and the report
 };
 
 ClipPick pick_clip(const std::vector<std::string>& clip_names, const std::string& prompt);

@@ -116,10 +116,18 @@ nlohmann::json ClipProposalSource::describe(const ClipCandidate& c) const {
                 "penetration %.5f m, scene score %.4f, away from rest %.3f",
                 c.rank + 1, candidates_.size(), c.time, c.yaw_offset_deg, c.min_psi,
                 c.mean_penetration, c.score, c.action);
-  return {{"clip", clip},          {"rule", pick_.rule},     {"fallback", pick_.fallback},
-          {"clip_reason", pick_.reason}, {"time", c.time},  {"yaw_offset_deg", c.yaw_offset_deg},
-          {"rank", c.rank},         {"score", c.score},       {"min_psi", c.min_psi},
-          {"mean_penetration", c.mean_penetration}, {"action", c.action},          {"reason", why}};
+  return {{"clip", clip},
+          {"rule", pick_.rule},
+          {"fallback", pick_.fallback},
+          {"clip_reason", pick_.reason},
+          {"time", c.time},
+          {"yaw_offset_deg", c.yaw_offset_deg},
+          {"rank", c.rank},
+          {"score", c.score},
+          {"min_psi", c.min_psi},
+          {"mean_penetration", c.mean_penetration},
+          {"action", c.action},
+          {"reason", why}};
 }
 
 nlohmann::json ClipProposalSource::settings() const {
@@ -134,12 +142,11 @@ nlohmann::json ClipProposalSource::settings() const {
 std::vector<Proposal> ClipProposalSource::propose(const ProposalRequest& r) {
   std::vector<Proposal> out;
   for (std::size_t i = 0; i < r.seeds.size(); ++i) {
-    const int rank = r.stage == 1
-                         ? static_cast<int>((r.proposal + i) % candidates_.size())
-                         : accepted_;
+    const int rank =
+        r.stage == 1 ? static_cast<int>((r.proposal + i) % candidates_.size()) : accepted_;
     const ClipCandidate& c = candidates_[rank];
-    Proposal p = render_proposal(candidate_mesh(c), &scene_, r.views, r.seeds[i],
-                                 options_.supersample);
+    Proposal p =
+        render_proposal(candidate_mesh(c), &scene_, r.views, r.seeds[i], options_.supersample);
     p.info = describe(c);
     p.note = p.info["clip"].get<std::string>() + " " + p.info["reason"].get<std::string>();
     out.push_back(std::move(p));

@@ -15,11 +15,11 @@ namespace a3syn {
 //! One view as the correspondence sees it.
 struct CorrespondenceInput {
   const Camera* camera = nullptr;
-  const Image* render = nullptr;    //!< our render of the current pose
-  const Image* proposal = nullptr;  //!< the proposal image of this view
+  const Image* render = nullptr;                              //!< our render of the current pose
+  const Image* proposal = nullptr;                            //!< the proposal image of this view
   const std::vector<Vec2>* render_pixels = nullptr;           //!< #V current pose projections
   const std::vector<std::uint8_t>* render_visible = nullptr;  //!< #V visible in our render
-  const VertexPixels* proposal_vertices = nullptr;  //!< from a rendering source, or null
+  const VertexPixels* proposal_vertices = nullptr;            //!< from a rendering source, or null
 };
 
 class Correspondence {

@@ -38,8 +38,9 @@ JobOutcome run_in(RunDirectory& dir, const JobRequest& req, const PipelineOption
                   const std::function<void(int, const std::string&)>& log) {
   const auto t0 = std::chrono::steady_clock::now();
   const PreparedScene job = prepare_scene(*req.asset, *req.scene, req.placement, o);
-  if (log) log(0, "scene SDF around the object: " + std::to_string(job.sdf.grid().dims.x()) + "^3 points, " +
-                  std::to_string(job.seconds).substr(0, 5) + " s");
+  if (log)
+    log(0, "scene SDF around the object: " + std::to_string(job.sdf.grid().dims.x()) +
+               "^3 points, " + std::to_string(job.seconds).substr(0, 5) + " s");
   PipelineServices svc = make_services(job, dir.cache_dir());
   svc.store = &dir;
   if (!svc.log) svc.log = log;

@@ -29,8 +29,8 @@ struct JobOutcome {
 
 //! Builds the services once the scene is prepared (the clip source needs its SDF). The
 //! callee owns what the pointers point to; cache_dir is where backends record and replay.
-using ServicesFactory =
-    std::function<PipelineServices(const PreparedScene& job, const std::filesystem::path& cache_dir)>;
+using ServicesFactory = std::function<PipelineServices(const PreparedScene& job,
+                                                       const std::filesystem::path& cache_dir)>;
 
 JobOutcome run_job(const JobRequest& request, const PipelineOptions& options,
                    const ServicesFactory& make_services,

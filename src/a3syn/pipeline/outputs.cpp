@@ -36,11 +36,16 @@ std::pair<Image, Image> before_after(const TriangleMesh& rest, const TriangleMes
 std::string esc(const std::string& s) {
   std::string o;
   for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else if (c == '"') o += "&quot;";
-    else o += c;
+    if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '&')
+      o += "&amp;";
+    else if (c == '"')
+      o += "&quot;";
+    else
+      o += c;
   }
   return o;
 }
@@ -84,7 +89,8 @@ json result_json(const PipelineResult& r, const PreparedScene& job, const JobDes
   }
   seconds["pipeline"] = r.seconds_total;
   json views = json::object();
-  for (const json& s : r.stages) views[s.value("name", "")] = s.contains("view") ? s["view"] : s.value("views", json());
+  for (const json& s : r.stages)
+    views[s.value("name", "")] = s.contains("view") ? s["view"] : s.value("views", json());
   std::vector<std::string> warnings = d.warnings;
   warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
   return {{"format", "a3syn-result/1"},
@@ -117,7 +123,8 @@ void write_outputs(const std::filesystem::path& dir, const PipelineResult& r,
   glb.scene = job.scene;
   write_posed_glb(asset, rest_state(asset), to_pose(asset, r.parameters), dir / "posed.glb", glb);
   const TriangleMesh solved = posed_mesh(asset, r.parameters);
-  const json view = r.stages.empty() ? json::object() : r.stages.front().value("view", json::object());
+  const json view =
+      r.stages.empty() ? json::object() : r.stages.front().value("view", json::object());
   const auto [before, after] = before_after(job.rest, solved, *job.scene, view, o.image_size);
   write_png(dir / "views" / "initial.png", before);
   write_png(dir / "views" / "final.png", after);
@@ -137,59 +144,73 @@ std::string report_html(const json& res) {
     << "max-width:1200px}figure{display:inline-block;margin:4px;text-align:center}"
     << "figcaption{font-size:12px}table{border-collapse:collapse}td,th{border:1px solid #ccc;"
     << "padding:2px 6px;font-size:13px}</style></head><body>\n";
-  h << "<h1>" << esc(res.value("prompt", "")) << "</h1>\n<p>object <code>" << esc(res.value("object", ""))
-    << "</code> in scene <code>" << esc(res.value("scene", "")) << "</code>"
-    << (res.value("case", "").empty() ? "" : ", case <code>" + esc(res["case"]) + "</code>") << "</p>\n";
+  h << "<h1>" << esc(res.value("prompt", "")) << "</h1>\n<p>object <code>"
+    << esc(res.value("object", "")) << "</code> in scene <code>" << esc(res.value("scene", ""))
+    << "</code>"
+    << (res.value("case", "").empty() ? "" : ", case <code>" + esc(res["case"]) + "</code>")
+    << "</p>\n";
   for (const json& w : res.value("warnings", json::array()))
     h << "<p><b>warning:</b> " << esc(w.get<std::string>()) << "</p>\n";
   h << "<h2>Input and result</h2>\n"
-    << img("views/initial.png", "rest pose as dropped", 384) << img("views/final.png", "solved pose", 384) << "\n";
+    << img("views/initial.png", "rest pose as dropped", 384)
+    << img("views/final.png", "solved pose", 384) << "\n";
   const json& m = res["metrics"];
   h << "<p>non-collision " << num(m, "non_collision") << ", contact " << num(m, "contact")
-    << "; final losses: L_BC " << num(res["losses"], "bc") << " px&sup2;, L_RP " << num(res["losses"], "rp")
-    << ", L_SDF " << num(res["losses"], "sdf") << "</p>\n";
+    << "; final losses: L_BC " << num(res["losses"], "bc") << " px&sup2;, L_RP "
+    << num(res["losses"], "rp") << ", L_SDF " << num(res["losses"], "sdf") << "</p>\n";
   const json& cc = res["clip_choice"];
   if (cc.is_object() && cc.contains("clip"))
-    h << "<p>clip proposal: <b>" << esc(cc.value("clip", "")) << "</b> &mdash; " << esc(cc.value("clip_reason", ""))
-      << "; " << esc(cc.value("reason", "")) << "</p>\n";
+    h << "<p>clip proposal: <b>" << esc(cc.value("clip", "")) << "</b> &mdash; "
+      << esc(cc.value("clip_reason", "")) << "; " << esc(cc.value("reason", "")) << "</p>\n";
   for (const json& s : res["stages"]) {
     const std::string name = s.value("name", "");
     if (name == "stage1") {
       h << "<h2>Stage 1: single view</h2>\n<p>view " << s["view"].value("index", -1) << " (azimuth "
-        << num(s["view"], "azimuth_deg", "%.0f") << ", elevation " << num(s["view"], "elevation_deg", "%.0f")
-        << ", occlusion " << num(s["view"], "occlusion", "%.3f") << "), " << num(s, "seconds", "%.2f") << " s</p>\n"
+        << num(s["view"], "azimuth_deg", "%.0f") << ", elevation "
+        << num(s["view"], "elevation_deg", "%.0f") << ", occlusion "
+        << num(s["view"], "occlusion", "%.3f") << "), " << num(s, "seconds", "%.2f") << " s</p>\n"
         << img("views/stage1_render.png", "render") << img("views/stage1_mask.png", "dilated mask");
       for (const json& p : s.value("proposals", json::array()))
         h << img(p.value("image", ""), "seed " + std::to_string(p.value("seed", 0ull)) +
                                            (p.value("valid", false) ? " accepted" : " rejected"));
-      h << "<br>" << img("views/stage1_overlay.png", "bone correspondences: render (left), proposal (right)", 512) << "\n";
+      h << "<br>"
+        << img("views/stage1_overlay.png", "bone correspondences: render (left), proposal (right)",
+               512)
+        << "\n";
     } else {
-      h << "<h2>Stage 2, round " << s.value("round", 0) << "</h2>\n<p>gamma " << num(s, "gamma", "%.2f")
-        << ", epsilon " << num(s, "epsilon", "%.0f") << " px&sup2;, status " << esc(s.value("status", ""))
+      h << "<h2>Stage 2, round " << s.value("round", 0) << "</h2>\n<p>gamma "
+        << num(s, "gamma", "%.2f") << ", epsilon " << num(s, "epsilon", "%.0f")
+        << " px&sup2;, status " << esc(s.value("status", ""))
         << (s.contains("note") ? " (" + esc(s.value("note", "")) + ")" : std::string()) << ", "
-        << num(s, "seconds", "%.2f") << " s</p>\n<table><tr><th>view</th><th>render</th><th>proposal</th>"
+        << num(s, "seconds", "%.2f")
+        << " s</p>\n<table><tr><th>view</th><th>render</th><th>proposal</th>"
         << "<th>correspondences</th><th>L_BC</th><th>kept</th></tr>\n";
       const json attempts = s.value("attempts", json::array());
-      const json per = attempts.empty() ? json::array() : attempts.back().value("views", json::array());
+      const json per =
+          attempts.empty() ? json::array() : attempts.back().value("views", json::array());
       const std::string tag = "views/stage2_r" + std::to_string(s.value("round", 0)) + "_v";
       for (std::size_t k = 0; k < s.value("views", json::array()).size(); ++k) {
         const json info = k < per.size() ? per[k] : json::object();
         const std::string base = tag + std::to_string(k);
         h << "<tr><td>" << k << "</td><td>" << img(base + "_render.png", "", 160) << "</td><td>"
           << img(base + "_proposal.png", "", 160) << "</td><td>"
-          << (info.contains("loss") ? img(base + "_overlay.png", "", 320) : std::string("no matches"))
+          << (info.contains("loss") ? img(base + "_overlay.png", "", 320)
+                                    : std::string("no matches"))
           << "</td><td>" << num(info, "loss", "%.1f") << "</td><td>"
           << (info.value("kept", false) ? "yes" : "no") << "</td></tr>\n";
       }
       h << "</table>\n";
     }
   }
-  h << "<h2>Convergence</h2>\n" << img("convergence.png", "bone rotation angles against the step", 800) << "\n";
-  h << "<h2>Bone rotations</h2>\n<table><tr><th>bone</th><th>angle (deg)</th><th>axis-angle</th></tr>\n";
+  h << "<h2>Convergence</h2>\n"
+    << img("convergence.png", "bone rotation angles against the step", 800) << "\n";
+  h << "<h2>Bone rotations</h2>\n<table><tr><th>bone</th><th>angle "
+       "(deg)</th><th>axis-angle</th></tr>\n";
   for (const auto& [bone, a] : res["A"].items()) {
     const Vec3 v(a[0].get<double>(), a[1].get<double>(), a[2].get<double>());
     char s[128];
-    std::snprintf(s, sizeof s, "%.1f</td><td>%.3f %.3f %.3f", v.norm() * 180 / std::numbers::pi, v.x(), v.y(), v.z());
+    std::snprintf(s, sizeof s, "%.1f</td><td>%.3f %.3f %.3f", v.norm() * 180 / std::numbers::pi,
+                  v.x(), v.y(), v.z());
     h << "<tr><td>" << esc(bone) << "</td><td>" << s << "</td></tr>\n";
   }
   h << "</table>\n<h2>Run</h2>\n<table>";
@@ -200,7 +221,8 @@ std::string report_html(const json& res) {
   }
   h << "</table>\n<p>backends: <code>" << esc(res["backends"].dump()) << "</code></p>\n"
     << "<p>placement: <code>" << esc(res["placement"].dump()) << "</code></p>\n"
-    << "<p>files: <a href=\"posed.glb\">posed.glb</a>, <a href=\"result.json\">result.json</a></p>\n"
+    << "<p>files: <a href=\"posed.glb\">posed.glb</a>, <a "
+       "href=\"result.json\">result.json</a></p>\n"
     << "</body></html>\n";
   return h.str();
 }

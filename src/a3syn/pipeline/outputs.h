@@ -16,7 +16,7 @@ struct JobDescription {
   std::string object;  //!< paths as given
   std::string scene;
   std::string prompt;
-  std::string case_id;  //!< empty unless from a cases file
+  std::string case_id;       //!< empty unless from a cases file
   nlohmann::json placement;  //!< how the object was dropped (location, size, yaw or the case's)
   nlohmann::json backends;   //!< proposals, correspondence, verifier and their settings
   nlohmann::json options;    //!< options_json

@@ -17,8 +17,10 @@ void put(Image& img, int x, int y, const Rgb& c) {
 }
 
 void disc(Image& img, const Vec2& p, double r, const Rgb& c) {
-  const int x0 = static_cast<int>(std::floor(p.x() - r)), x1 = static_cast<int>(std::ceil(p.x() + r));
-  const int y0 = static_cast<int>(std::floor(p.y() - r)), y1 = static_cast<int>(std::ceil(p.y() + r));
+  const int x0 = static_cast<int>(std::floor(p.x() - r)),
+            x1 = static_cast<int>(std::ceil(p.x() + r));
+  const int y0 = static_cast<int>(std::floor(p.y() - r)),
+            y1 = static_cast<int>(std::ceil(p.y() + r));
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x)
       if ((Vec2(x + 0.5, y + 0.5) - p).squaredNorm() <= r * r) put(img, x, y, c);
@@ -41,12 +43,23 @@ std::array<std::uint8_t, 3> bone_color(int bone) {
   const double f = h - i, p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
   double r = v, g = t, b = p;
   switch (i % 6) {
-    case 1: r = q, g = v, b = p; break;
-    case 2: r = p, g = v, b = t; break;
-    case 3: r = p, g = q, b = v; break;
-    case 4: r = t, g = p, b = v; break;
-    case 5: r = v, g = p, b = q; break;
-    default: break;
+    case 1:
+      r = q, g = v, b = p;
+      break;
+    case 2:
+      r = p, g = v, b = t;
+      break;
+    case 3:
+      r = p, g = q, b = v;
+      break;
+    case 4:
+      r = t, g = p, b = v;
+      break;
+    case 5:
+      r = v, g = p, b = q;
+      break;
+    default:
+      break;
   }
   return {static_cast<std::uint8_t>(255 * r), static_cast<std::uint8_t>(255 * g),
           static_cast<std::uint8_t>(255 * b)};

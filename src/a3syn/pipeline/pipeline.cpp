@@ -13,8 +13,8 @@
 #include "a3syn/pipeline/view_render.h"
 #include "a3syn/render/mask.h"
 #include "a3syn/render/ring_choice.h"
-#include "a3syn/rig/posed_mesh.h"
 #include "a3syn/rig/posed_asset.h"
+#include "a3syn/rig/posed_mesh.h"
 
 namespace a3syn {
 namespace {
@@ -132,8 +132,8 @@ struct Run {
 
   //! Ring choice on small images; the chosen views' cameras at full size.
   RingChoice choose(int stage2_count, std::uint64_t seed) {
-    RingChoice c = choose_ring_views(posed(params), job.scene, stats_ring, o.stage1.view,
-                                     stage2_count, seed);
+    RingChoice c =
+        choose_ring_views(posed(params), job.scene, stats_ring, o.stage1.view, stage2_count, seed);
     const double d = fitting_distance(c.sphere, ring);
     for (RingView& v : c.views)
       v.camera = orbit_camera(c.sphere, v.azimuth_deg, v.elevation_deg, d, ring);
@@ -206,7 +206,12 @@ void Run::stage1() {
     // One seed per request: the verifier stops at the first good proposal, so the rest of
     // the N are never made (a server answers each seed the same either way).
     for (int i = 0; i < c.proposals && kept.empty(); ++i) {
-      ProposalRequest req{1, 0, attempt, {view}, prompt, 1.0,
+      ProposalRequest req{1,
+                          0,
+                          attempt,
+                          {view},
+                          prompt,
+                          1.0,
                           {o.seed + static_cast<std::uint64_t>(attempt * c.proposals + i)}};
       req.proposal = attempt * c.proposals + i;
       const auto tp = Clock::now();
@@ -216,12 +221,14 @@ void Run::stage1() {
       const std::string file = "views/stage1_proposal_a" + std::to_string(attempt) + "_s" +
                                std::to_string(p.seed) + ".png";
       image(file, p.images.at(0));
-      nlohmann::json t = {{"attempt", attempt}, {"seed", p.seed}, {"image", file}, {"note", p.note}};
+      nlohmann::json t = {
+          {"attempt", attempt}, {"seed", p.seed}, {"image", file}, {"note", p.note}};
       const Verdict v = svc.verifier ? svc.verifier->verify(p.images[0], prompt)
                                      : Verdict{true, "no verifier: accepted"};
       t["valid"] = v.valid;
       t["reason"] = v.reason;
-      log(1, "stage 1: proposal seed " + std::to_string(p.seed) + (v.valid ? " accepted" : " rejected") +
+      log(1, "stage 1: proposal seed " + std::to_string(p.seed) +
+                 (v.valid ? " accepted" : " rejected") +
                  (v.reason.empty() ? "" : " (" + v.reason + ")") + "; " + p.note);
       if (v.valid) {
         const VertexPixels* exact = p.vertices.empty() ? nullptr : &p.vertices[0];
@@ -232,7 +239,8 @@ void Run::stage1() {
           result.proposal = p.info;
           record["proposal"] = t;
           record["proposal_info"] = p.info;
-          image("views/stage1_overlay.png", correspondence_overlay(view.render, p.images[0], kept, ours.pixels));
+          image("views/stage1_overlay.png",
+                correspondence_overlay(view.render, p.images[0], kept, ours.pixels));
         }
       }
       tried.push_back(t);
@@ -272,16 +280,25 @@ void Run::stage2_round(int round) {
                                    default_dilation_radius(o.image_size, o.image_size, c.dilation));
     views.push_back({rv.camera, ours.back().layers.rgb, mask});
     image(tag + "_v" + std::to_string(k) + "_render.png", views.back().render);
-    vj.push_back({{"index", choice.stage2[k]}, {"azimuth_deg", rv.azimuth_deg},
-                  {"elevation_deg", rv.elevation_deg}, {"camera", to_json(rv.camera)}});
+    vj.push_back({{"index", choice.stage2[k]},
+                  {"azimuth_deg", rv.azimuth_deg},
+                  {"elevation_deg", rv.elevation_deg},
+                  {"camera", to_json(rv.camera)}});
   }
   nlohmann::json record = {{"round", round + 1}, {"gamma", gamma}, {"epsilon", eps}, {"views", vj}};
-  log(0, "stage 2 round " + std::to_string(round + 1) + fmt(": gamma %.2f, %.0f views, epsilon %.0f px^2",
-                                                          gamma, static_cast<double>(views.size()), eps));
+  log(0, "stage 2 round " + std::to_string(round + 1) +
+             fmt(": gamma %.2f, %.0f views, epsilon %.0f px^2", gamma,
+                 static_cast<double>(views.size()), eps));
   std::vector<FitView> kept_views;
   nlohmann::json attempts = nlohmann::json::array();
-  for (int attempt = 0; attempt < c.max_attempts && kept_views.empty() && !views.empty(); ++attempt) {
-    ProposalRequest req{2, round, attempt, views, prompt, gamma,
+  for (int attempt = 0; attempt < c.max_attempts && kept_views.empty() && !views.empty();
+       ++attempt) {
+    ProposalRequest req{2,
+                        round,
+                        attempt,
+                        views,
+                        prompt,
+                        gamma,
                         {o.seed + 1000 * static_cast<std::uint64_t>(round + 1) + attempt}};
     const auto tp = Clock::now();
     const std::vector<Proposal> props = svc.source->propose(req);
@@ -314,7 +331,9 @@ void Run::stage2_round(int round) {
         if (filt.kept[i]) kept_views.push_back(fv[i]);
       }
     }
-    attempts.push_back({{"attempt", attempt}, {"seed", p.seed}, {"views", per},
+    attempts.push_back({{"attempt", attempt},
+                        {"seed", p.seed},
+                        {"views", per},
                         {"status", filt.status == ViewFilterStatus::ok ? "ok" : "none_passed"},
                         {"note", filt.note}});
     log(1, "stage 2 round " + std::to_string(round + 1) + ": attempt " + std::to_string(attempt) +
@@ -335,8 +354,8 @@ void Run::stage2_round(int round) {
     const FitResult r = optimise(kept_views, c.steps);
     take(r, record);
     log(0, "stage 2 round " + std::to_string(round + 1) + ": " + std::to_string(kept_views.size()) +
-               " views kept" + fmt(", L_MVBC %.1f px^2, L_SDF %.4f, %.2f s", r.terms.bc,
-                                   r.terms.sdf, since(t0)));
+               " views kept" +
+               fmt(", L_MVBC %.1f px^2, L_SDF %.4f, %.2f s", r.terms.bc, r.terms.sdf, since(t0)));
   }
   record["seconds"] = since(t0);
   record["seconds_proposals"] = propose_s;
@@ -421,33 +440,51 @@ nlohmann::json options_json(const PipelineOptions& o) {
   return {{"image_size", o.image_size},
           {"stats_size", o.stats_size},
           {"supersample", o.supersample},
-          {"ring", {{"elevations_deg", o.ring.elevations_deg}, {"azimuths", o.ring.azimuths},
-                    {"fov_y_deg", o.ring.fov_y_deg}, {"margin", o.ring.margin}}},
+          {"ring",
+           {{"elevations_deg", o.ring.elevations_deg},
+            {"azimuths", o.ring.azimuths},
+            {"fov_y_deg", o.ring.fov_y_deg},
+            {"margin", o.ring.margin}}},
           {"sdf", {{"resolution", o.sdf.resolution}, {"extent_radii", o.sdf_extent}}},
-          {"stage1", {{"proposals", a.proposals}, {"max_attempts", a.max_attempts},
-                      {"steps", a.steps}, {"dilation", a.dilation},
-                      {"occlusion_tolerance", a.view.occlusion_tolerance}}},
-          {"stage2", {{"rounds", b.rounds}, {"views", b.views}, {"gamma_start", b.gamma_start},
-                      {"gamma_end", b.gamma_end}, {"steps", b.steps}, {"epsilon", b.epsilon},
-                      {"epsilon_image_size", b.epsilon_image_size},
-                      {"epsilon_scaled", scaled_epsilon(b, o.image_size)},
-                      {"keep_ratio", b.keep_ratio}, {"max_attempts", b.max_attempts},
-                      {"dilation", b.dilation}}},
-          {"loss", {{"lambda_bc", o.fit.loss.lambda_bc}, {"lambda_rp", o.fit.loss.lambda_rp},
-                    {"alpha", o.fit.loss.alpha},
-                    {"lambda_penetration", o.fit.loss.sdf.lambda_penetration},
-                    {"lambda_contact", o.fit.loss.sdf.lambda_contact}}},
-          {"learning_rates", {{"articulation", o.fit.learning_rates.articulation},
-                              {"translation", o.fit.learning_rates.translation},
-                              {"rotation", o.fit.learning_rates.rotation},
-                              {"log_scale", o.fit.learning_rates.log_scale}}},
-          {"correspondence", {{"tau", o.correspondence.tau},
-                              {"std_factor", o.correspondence.std_factor},
-                              {"filter_passes", o.correspondence.filter_passes},
-                              {"min_vertices", o.correspondence.min_vertices}}},
+          {"stage1",
+           {{"proposals", a.proposals},
+            {"max_attempts", a.max_attempts},
+            {"steps", a.steps},
+            {"dilation", a.dilation},
+            {"occlusion_tolerance", a.view.occlusion_tolerance}}},
+          {"stage2",
+           {{"rounds", b.rounds},
+            {"views", b.views},
+            {"gamma_start", b.gamma_start},
+            {"gamma_end", b.gamma_end},
+            {"steps", b.steps},
+            {"epsilon", b.epsilon},
+            {"epsilon_image_size", b.epsilon_image_size},
+            {"epsilon_scaled", scaled_epsilon(b, o.image_size)},
+            {"keep_ratio", b.keep_ratio},
+            {"max_attempts", b.max_attempts},
+            {"dilation", b.dilation}}},
+          {"loss",
+           {{"lambda_bc", o.fit.loss.lambda_bc},
+            {"lambda_rp", o.fit.loss.lambda_rp},
+            {"alpha", o.fit.loss.alpha},
+            {"lambda_penetration", o.fit.loss.sdf.lambda_penetration},
+            {"lambda_contact", o.fit.loss.sdf.lambda_contact}}},
+          {"learning_rates",
+           {{"articulation", o.fit.learning_rates.articulation},
+            {"translation", o.fit.learning_rates.translation},
+            {"rotation", o.fit.learning_rates.rotation},
+            {"log_scale", o.fit.learning_rates.log_scale}}},
+          {"correspondence",
+           {{"tau", o.correspondence.tau},
+            {"std_factor", o.correspondence.std_factor},
+            {"filter_passes", o.correspondence.filter_passes},
+            {"min_vertices", o.correspondence.min_vertices}}},
           {"seed", o.seed},
-          {"settle_contact", {{"on", o.settle_contact}, {"limit_radii", o.settle_limit},
-                              {"depth_radii", o.settle_depth}}}};
+          {"settle_contact",
+           {{"on", o.settle_contact},
+            {"limit_radii", o.settle_limit},
+            {"depth_radii", o.settle_depth}}}};
 }
 
 }  // namespace a3syn

@@ -27,7 +27,7 @@ struct Stage1Config {
   //! Proposals per attempt, seeds seed + attempt * N + i. DESIGN.md names "N seeds" without
   //! a number; 4 is what one batch of a diffusion server returns cheaply.
   int proposals = 4;
-  int max_attempts = 3;   //!< rounds of N proposals before the verifier's "no" is final
+  int max_attempts = 3;  //!< rounds of N proposals before the verifier's "no" is final
   int steps = 200;
   double dilation = 0.15;  //!< repaint mask dilation radius, fraction of the image side
   Stage1Options view;
@@ -55,7 +55,7 @@ struct PipelineOptions {
   //! The ring's visibility statistics are counted at this side: the view choice compares
   //! pixel fractions, which a small image measures as well as a large one.
   int stats_size = 128;
-  SdfOptions sdf;        //!< resolution; the grid is a cube around the object
+  SdfOptions sdf;           //!< resolution; the grid is a cube around the object
   double sdf_extent = 2.0;  //!< the SDF cube's half side in object bounding radii
   Stage1Config stage1;
   Stage2Config stage2;
@@ -116,12 +116,12 @@ struct PipelineServices {
 
 struct PipelineResult {
   FitParameters parameters;
-  LossTerms terms;               //!< final losses of the last fit
-  std::vector<StepRecord> log;   //!< every step, stage 2 rounds after stage 1 (steps continue)
+  LossTerms terms;              //!< final losses of the last fit
+  std::vector<StepRecord> log;  //!< every step, stage 2 rounds after stage 1 (steps continue)
   PhysicalMetrics metrics;
   std::vector<nlohmann::json> stages;  //!< the stage records (stage1, stage2_round1, ...)
-  nlohmann::json proposal;              //!< info of the accepted stage-1 proposal
-  nlohmann::json settle;                //!< what settle_contact did
+  nlohmann::json proposal;             //!< info of the accepted stage-1 proposal
+  nlohmann::json settle;               //!< what settle_contact did
   std::vector<std::string> warnings;
   double seconds_total = 0;
 };

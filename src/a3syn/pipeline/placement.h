@@ -31,7 +31,7 @@ struct PlacementCheck {
 //! scene or more (wrong units: centimetres read as metres), or ratio^2 times smaller (a scene
 //! is naturally ten or twenty times its objects' size).
 PlacementCheck check_placement(const std::vector<Vec3>& placed, const TriangleMesh& scene,
-                               const Vec3& location, const std::string& flag,
-                               double ratio = 10.0, double margin = 0.05);
+                               const Vec3& location, const std::string& flag, double ratio = 10.0,
+                               double margin = 0.05);
 
 }  // namespace a3syn

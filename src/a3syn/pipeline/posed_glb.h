@@ -15,8 +15,8 @@ namespace a3syn {
 struct PosedGlbOptions {
   std::string pose_name = "a3syn_pose";  //!< name of the one-key action
   std::string armature_name = "Armature";
-  bool keep_clips = false;               //!< the asset's own clips after the pose action
-  const TriangleMesh* scene = nullptr;   //!< written as its own root node, or none
+  bool keep_clips = false;              //!< the asset's own clips after the pose action
+  const TriangleMesh* scene = nullptr;  //!< written as its own root node, or none
   std::string scene_name = "scene";
 };
 

@@ -36,13 +36,13 @@ struct ProposalRequest {
 //! Where the vertices of the proposed object are in one view: pixel and whether the proposal
 //! shows it (not hidden by the scene or the object itself).
 struct VertexPixels {
-  std::vector<Vec2> pixel;             //!< #V
+  std::vector<Vec2> pixel;            //!< #V
   std::vector<std::uint8_t> visible;  //!< #V
 };
 
 struct Proposal {
   std::uint64_t seed = 0;
-  std::vector<Image> images;          //!< one RGB image per requested view
+  std::vector<Image> images;           //!< one RGB image per requested view
   std::vector<VertexPixels> vertices;  //!< one per view for rendering sources, else empty
   std::string note;                    //!< what the source did, for logs and the report
   nlohmann::json info;                 //!< source-specific record (saved with the stage)

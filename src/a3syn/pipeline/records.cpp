@@ -39,7 +39,11 @@ FitParameters parameters_from_json(const nlohmann::json& j, const std::string& w
 }
 
 nlohmann::json to_json(const LossTerms& t) {
-  return {{"total", t.total}, {"bc", t.bc}, {"rp", t.rp}, {"sdf", t.sdf}, {"sdf_pulling", t.sdf_pulling}};
+  return {{"total", t.total},
+          {"bc", t.bc},
+          {"rp", t.rp},
+          {"sdf", t.sdf},
+          {"sdf_pulling", t.sdf_pulling}};
 }
 
 LossTerms terms_from_json(const nlohmann::json& j) {
@@ -77,7 +81,7 @@ std::vector<StepRecord> log_from_json(const nlohmann::json& j, const std::string
 
 nlohmann::json to_json(const Camera& c) {
   const Vec3 eye = c.position();
-  return {{"width", c.width}, {"height", c.height}, {"fx", c.fx}, {"fy", c.fy},
+  return {{"width", c.width}, {"height", c.height}, {"fx", c.fx},         {"fy", c.fy},
           {"cx", c.cx},       {"cy", c.cy},         {"position", v3(eye)}};
 }
 

@@ -104,7 +104,8 @@ void RunDirectory::commit() {
     old = work_.string() + ".old";
     fs::remove_all(old, ec);
     fs::rename(out_, old, ec);
-    if (ec) throw IoError("cannot move the earlier output " + out_.string() + " aside: " + ec.message());
+    if (ec)
+      throw IoError("cannot move the earlier output " + out_.string() + " aside: " + ec.message());
   }
   fs::rename(work_, out_, ec);
   if (ec) {

@@ -27,7 +27,7 @@ struct ScreenVertex {
 struct Setup {
   double ea[3], eb[3], ec[3];
   double inv_ea[3];  // 1 / ea (0 where ea is 0), for the span of a row
-  bool tie[3];  // whether E_i == 0 counts as inside
+  bool tie[3];       // whether E_i == 0 counts as inside
   double wa, wb, wc;
   int x0, x1, y0, y1;  // inclusive pixel box
   std::uint32_t id;    // triangle index over all meshes

@@ -3,8 +3,8 @@
 namespace a3syn {
 
 RingChoice choose_ring_views(const TriangleMesh& object, const TriangleMesh* scene,
-                             const RingOptions& ring, const Stage1Options& stage1,
-                             int stage2_count, std::uint64_t seed) {
+                             const RingOptions& ring, const Stage1Options& stage1, int stage2_count,
+                             std::uint64_t seed) {
   RingChoice c;
   c.sphere = bounding_sphere(object.vertices);
   c.views = camera_ring(c.sphere, ring);

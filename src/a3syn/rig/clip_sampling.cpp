@@ -21,7 +21,8 @@ std::vector<double> sample_sampler(const AnimationSampler& s, double t, bool is_
   const int c = s.components;
   const std::size_t keys = s.input.size();
   // NaN compares false with every key and would index past the last one.
-  if (!std::isfinite(t)) throw InvalidInput("animation time " + std::to_string(t) + " is not finite");
+  if (!std::isfinite(t))
+    throw InvalidInput("animation time " + std::to_string(t) + " is not finite");
   std::vector<double> out(c, 0.0);
   if (keys == 0 || c == 0) return out;
   const bool cubic = s.interpolation == Interpolation::CubicSpline;
@@ -32,7 +33,8 @@ std::vector<double> sample_sampler(const AnimationSampler& s, double t, bool is_
   } else if (t >= s.input.back()) {
     std::copy(value(keys - 1), value(keys - 1) + c, out.begin());
   } else {
-    const std::size_t k1 = static_cast<std::size_t>(std::upper_bound(s.input.begin(), s.input.end(), t) - s.input.begin());
+    const std::size_t k1 = static_cast<std::size_t>(
+        std::upper_bound(s.input.begin(), s.input.end(), t) - s.input.begin());
     const std::size_t k0 = k1 - 1;
     const double dt = s.input[k1] - s.input[k0];
     const double u = dt > 0 ? (t - s.input[k0]) / dt : 0.0;
@@ -44,7 +46,8 @@ std::vector<double> sample_sampler(const AnimationSampler& s, double t, bool is_
       const double* out_tangent = s.output.data() + (3 * k0 + 2) * c;
       const double* in_tangent = s.output.data() + (3 * k1 + 0) * c;
       const double u2 = u * u, u3 = u2 * u;
-      const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
+      const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2,
+                   h11 = u3 - u2;
       for (int i = 0; i < c; ++i)
         out[i] = h00 * a[i] + h10 * dt * out_tangent[i] + h01 * b[i] + h11 * dt * in_tangent[i];
     } else if (is_rotation && c == 4) {
@@ -95,7 +98,8 @@ RigState sample_clip(const RiggedAsset& asset, const std::string& clip_name, dou
     std::string names;
     for (const Clip& clip : asset.clips) names += (names.empty() ? "" : ", ") + clip.name;
     throw InvalidInput((asset.source.empty() ? std::string("asset") : asset.source.string()) +
-                       ": no clip named '" + clip_name + "' (clips: " + (names.empty() ? "none" : names) + ")");
+                       ": no clip named '" + clip_name +
+                       "' (clips: " + (names.empty() ? "none" : names) + ")");
   }
   return sample_clip(asset, asset.clips[c], t);
 }

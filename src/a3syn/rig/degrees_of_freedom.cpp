@@ -112,8 +112,7 @@ DegreesOfFreedom degrees_of_freedom(const RiggedAsset& asset, const DegreesOfFre
       dof.main_root_clips = clips[b];
       continue;
     }
-    const bool root =
-        b != main_root && std::find(roots.begin(), roots.end(), b) != roots.end();
+    const bool root = b != main_root && std::find(roots.begin(), roots.end(), b) != roots.end();
     const bool weighted = subtree[b] > 0.0;
     TranslatedBone t{b, TranslationReason::Clips, clips[b], root, weighted};
     if (clips[b] > 0 && !weighted)
@@ -158,8 +157,8 @@ std::vector<std::string> describe(const RiggedAsset& asset, const DegreesOfFreed
   for (const auto& [key, g] : groups) {
     const std::string kind = key.substr(0, key.find('|'));
     std::string what = key.substr(key.find('|') + 1);
-    const std::string clips = " in " + std::to_string(g.clips) + " of " +
-                              std::to_string(dof.clips) + " clips";
+    const std::string clips =
+        " in " + std::to_string(g.clips) + " of " + std::to_string(dof.clips) + " clips";
     if (const auto at = what.find(" in the clips"); at != std::string::npos)
       what.replace(at, 13, clips);
     std::string line = std::to_string(g.count) + " " + kind + (g.count == 1 ? " is " : "s are ") +
@@ -169,8 +168,8 @@ std::vector<std::string> describe(const RiggedAsset& asset, const DegreesOfFreed
   }
   if (dof.main_root >= 0 && dof.main_root_clips > 0)
     lines.push_back("the main skeleton root " + asset.nodes[dof.main_root].name +
-                    " is moved by translation in " + std::to_string(dof.main_root_clips) +
-                    " of " + std::to_string(dof.clips) +
+                    " is moved by translation in " + std::to_string(dof.main_root_clips) + " of " +
+                    std::to_string(dof.clips) +
                     " clips (root motion): the global translation carries it");
   if (!dof.unweighted_moved.empty()) {
     std::string line = std::to_string(dof.unweighted_moved.size()) +

@@ -26,9 +26,9 @@ enum class TranslationReason { Clips, DetachedRoot, Requested };
 struct TranslatedBone {
   int node = -1;
   TranslationReason reason = TranslationReason::Clips;
-  int clips = 0;            //!< clips that translate it beyond the tolerance
-  bool root = false;        //!< a skeleton root other than the main one (no skin joint above)
-  bool weighted = false;    //!< its subtree carries skin weight
+  int clips = 0;          //!< clips that translate it beyond the tolerance
+  bool root = false;      //!< a skeleton root other than the main one (no skin joint above)
+  bool weighted = false;  //!< its subtree carries skin weight
 };
 
 struct DegreesOfFreedom {
@@ -38,8 +38,8 @@ struct DegreesOfFreedom {
   //! Bones the clips translate whose subtree carries no skin weight (pole targets): moving
   //! them changes no vertex, so they only rotate.
   std::vector<int> unweighted_moved;
-  int main_root = -1;          //!< the root whose subtree carries the most skin weight
-  int main_root_clips = 0;     //!< clips that translate it (carried by the similarity)
+  int main_root = -1;       //!< the root whose subtree carries the most skin weight
+  int main_root_clips = 0;  //!< clips that translate it (carried by the similarity)
   //! Node indices of `translated`.
   std::vector<int> translated_nodes() const;
 };

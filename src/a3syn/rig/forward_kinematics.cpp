@@ -34,9 +34,7 @@ KinematicTree kinematic_tree(const RiggedAsset& asset, const RigState& state) {
 
 namespace {
 
-inline int index_of(std::span<const int> index, int i) {
-  return index.empty() ? -1 : index[i];
-}
+inline int index_of(std::span<const int> index, int i) { return index.empty() ? -1 : index[i]; }
 
 }  // namespace
 
@@ -82,8 +80,8 @@ void forward_kinematics_vjp(const KinematicTree& k, const NodeArticulation& art,
     }
     if (d >= 0) {
       // L_t = t + d: dbar = Wp_lin^T Wbar_t.
-      const Vec3 tbar = par >= 0 ? Vec3(world[par].leftCols<3>().transpose() * Wbar.col(3))
-                                 : Vec3(Wbar.col(3));
+      const Vec3 tbar =
+          par >= 0 ? Vec3(world[par].leftCols<3>().transpose() * Wbar.col(3)) : Vec3(Wbar.col(3));
       Eigen::Map<Vec3>(translation_bar.data() + 3 * d) += tbar;
     }
     if (par >= 0) affine_mul_vjp_left(Wbar, local[i], world_bar[par]);

@@ -27,7 +27,8 @@ RiggedAsset freeze_pose(const RiggedAsset& a, const RigState& state,
       node.has_matrix = false;
       node.translation = l.translation;
       node.rotation = l.rotation.normalized();
-      if (r.squaredNorm() > 0) node.rotation = node.rotation * Quat(Eigen::AngleAxisd(r.norm(), r.normalized()));
+      if (r.squaredNorm() > 0)
+        node.rotation = node.rotation * Quat(Eigen::AngleAxisd(r.norm(), r.normalized()));
       node.scale = l.scale;
     }
     if (!state.morph_weights[i].empty()) node.weights = state.morph_weights[i];

@@ -16,14 +16,16 @@ SkinningData prepare_skinning(const RiggedAsset& asset) {
   int K = 1;
   for (const Node& n : asset.nodes) {
     if (n.mesh < 0 || n.skin < 0) continue;
-    for (const Primitive& p : asset.meshes[n.mesh].primitives) K = std::max(K, p.influences_per_vertex);
+    for (const Primitive& p : asset.meshes[n.mesh].primitives)
+      K = std::max(K, p.influences_per_vertex);
   }
   d.influences = K;
   for (std::size_t ni = 0; ni < asset.nodes.size(); ++ni) {
     const Node& node = asset.nodes[ni];
     if (node.mesh < 0) continue;
     if (node.mesh >= static_cast<int>(asset.meshes.size()))
-      throw InvalidInput("node " + std::to_string(ni) + " names mesh " + std::to_string(node.mesh) + " that does not exist");
+      throw InvalidInput("node " + std::to_string(ni) + " names mesh " + std::to_string(node.mesh) +
+                         " that does not exist");
     const Mesh& mesh = asset.meshes[node.mesh];
     SkinningData::Instance inst;
     inst.node = static_cast<int>(ni);
@@ -33,7 +35,8 @@ SkinningData prepare_skinning(const RiggedAsset& asset) {
     d.triangle_offset.push_back(static_cast<int>(d.triangles.size()));
     const Skin* skin = node.skin >= 0 ? &asset.skins.at(node.skin) : nullptr;
     std::size_t target_count = 0;
-    for (const Primitive& p : mesh.primitives) target_count = std::max(target_count, p.targets.size());
+    for (const Primitive& p : mesh.primitives)
+      target_count = std::max(target_count, p.targets.size());
     inst.morph_deltas.assign(target_count, {});
     for (const Primitive& p : mesh.primitives) {
       const std::size_t base = d.bind_positions.size();
@@ -47,7 +50,8 @@ SkinningData prepare_skinning(const RiggedAsset& asset) {
                          : 0;
       for (std::size_t v = 0; v < nv; ++v) {
         d.bind_positions.push_back(p.positions[v]);
-        d.uvs.push_back(tc < static_cast<int>(p.texcoords.size()) ? p.texcoords[tc][v] : Vec2::Zero());
+        d.uvs.push_back(tc < static_cast<int>(p.texcoords.size()) ? p.texcoords[tc][v]
+                                                                  : Vec2::Zero());
       }
       for (std::size_t t = 0; t < target_count; ++t) {
         auto& deltas = inst.morph_deltas[t];
@@ -67,10 +71,12 @@ SkinningData prepare_skinning(const RiggedAsset& asset) {
             if (!(w > 0.0)) continue;
             const int j = p.joints[v * p.influences_per_vertex + k];
             if (j < 0 || j >= static_cast<int>(skin->joints.size()))
-              throw InvalidInput("mesh " + std::to_string(node.mesh) + " (" + mesh.name + ") vertex " +
-                                 std::to_string(v) + " names joint " + std::to_string(j) + " but skin " +
-                                 std::to_string(node.skin) + " has " + std::to_string(skin->joints.size()) + " joints");
-            auto [it, fresh] = skin_slot.try_emplace({node.skin, j}, static_cast<int>(d.slot_node.size()));
+              throw InvalidInput("mesh " + std::to_string(node.mesh) + " (" + mesh.name +
+                                 ") vertex " + std::to_string(v) + " names joint " +
+                                 std::to_string(j) + " but skin " + std::to_string(node.skin) +
+                                 " has " + std::to_string(skin->joints.size()) + " joints");
+            auto [it, fresh] =
+                skin_slot.try_emplace({node.skin, j}, static_cast<int>(d.slot_node.size()));
             if (fresh) {
               d.slot_node.push_back(skin->joints[j]);
               d.slot_inverse_bind.push_back(skin->inverse_bind[j]);
@@ -114,7 +120,8 @@ std::vector<Vec3> morphed_positions(const RiggedAsset& asset, const SkinningData
   for (const auto& inst : data.instances) {
     if (inst.morph_deltas.empty()) continue;
     const std::vector<double>* w = nullptr;
-    if (inst.node < static_cast<int>(state.morph_weights.size()) && !state.morph_weights[inst.node].empty())
+    if (inst.node < static_cast<int>(state.morph_weights.size()) &&
+        !state.morph_weights[inst.node].empty())
       w = &state.morph_weights[inst.node];
     else if (!asset.nodes[inst.node].weights.empty())
       w = &asset.nodes[inst.node].weights;
@@ -124,7 +131,8 @@ std::vector<Vec3> morphed_positions(const RiggedAsset& asset, const SkinningData
       const double wt = (*w)[t];
       if (wt == 0.0) continue;
       const auto& deltas = inst.morph_deltas[t];
-      for (std::size_t v = 0; v < inst.vertex_count; ++v) out[inst.first_vertex + v] += wt * deltas[v];
+      for (std::size_t v = 0; v < inst.vertex_count; ++v)
+        out[inst.first_vertex + v] += wt * deltas[v];
     }
   }
   return out;
@@ -179,19 +187,21 @@ void slot_matrices_vjp(const SkinningData& data, const std::vector<Mat34>& slot_
 
 std::vector<Mat4> slot_matrices(const SkinningData& data, const std::vector<Mat4>& world) {
   std::vector<Mat4> m(data.slot_node.size());
-  for (std::size_t s = 0; s < m.size(); ++s) m[s] = world[data.slot_node[s]] * data.slot_inverse_bind[s];
+  for (std::size_t s = 0; s < m.size(); ++s)
+    m[s] = world[data.slot_node[s]] * data.slot_inverse_bind[s];
   return m;
 }
 
-void lbs(const SkinningData& data, const std::vector<Mat4>& slots, const std::vector<Vec3>& positions,
-         std::vector<Vec3>& out) {
+void lbs(const SkinningData& data, const std::vector<Mat4>& slots,
+         const std::vector<Vec3>& positions, std::vector<Vec3>& out) {
   std::vector<Mat34> s(slots.size());
   for (std::size_t i = 0; i < slots.size(); ++i) s[i] = slots[i].topRows<3>();
   lbs(skin_influences(data, positions), s, out);
 }
 
 std::vector<Vec3> skin_asset(const RiggedAsset& asset, const SkinningData& data,
-                             const std::vector<int>& order, const RigState& state, const Pose& pose) {
+                             const std::vector<int>& order, const RigState& state,
+                             const Pose& pose) {
   if (!pose.rotations.empty() && pose.rotations.size() != asset.nodes.size())
     throw InvalidInput("pose has " + std::to_string(pose.rotations.size()) + " rotations for " +
                        std::to_string(asset.nodes.size()) + " nodes");
@@ -211,8 +221,9 @@ std::vector<Vec3> skin_asset(const RiggedAsset& asset, const SkinningData& data,
   const bool placed = !G4.isIdentity(0.0);
   const Mat34 G = G4.topRows<3>();
   slot_matrices(data, world, placed ? &G : nullptr, slots);
-  const bool morphs = std::any_of(data.instances.begin(), data.instances.end(),
-                                  [](const SkinningData::Instance& i) { return !i.morph_deltas.empty(); });
+  const bool morphs =
+      std::any_of(data.instances.begin(), data.instances.end(),
+                  [](const SkinningData::Instance& i) { return !i.morph_deltas.empty(); });
   const SkinInfluences in =
       skin_influences(data, morphs ? morphed_positions(asset, data, state) : data.bind_positions);
   std::vector<Vec3> out;

@@ -26,16 +26,16 @@ struct SkinningData {
     std::vector<std::vector<Vec3>> morph_deltas;
   };
   std::vector<Instance> instances;
-  std::vector<int> slot_node;          //!< #S node whose world matrix drives the slot
-  std::vector<Mat4> slot_inverse_bind; //!< #S
-  int influences = 0;                  //!< K per vertex (padded with zero weights)
-  std::vector<int> slot;               //!< #V by K; valid slots first, -1 pads the row
-  std::vector<double> weight;          //!< #V by K, rows normalised to sum 1
-  std::vector<Vec3> bind_positions;    //!< #V mesh-space positions without morphs
-  std::vector<int> triangle_offset;    //!< per instance, first triangle in `triangles`
-  std::vector<Vec3i> triangles;        //!< all instances' triangles, global vertex indices
-  std::vector<int> triangle_material;  //!< per triangle material or -1
-  std::vector<Vec2> uvs;               //!< #V base-colour texcoords (zero where none)
+  std::vector<int> slot_node;           //!< #S node whose world matrix drives the slot
+  std::vector<Mat4> slot_inverse_bind;  //!< #S
+  int influences = 0;                   //!< K per vertex (padded with zero weights)
+  std::vector<int> slot;                //!< #V by K; valid slots first, -1 pads the row
+  std::vector<double> weight;           //!< #V by K, rows normalised to sum 1
+  std::vector<Vec3> bind_positions;     //!< #V mesh-space positions without morphs
+  std::vector<int> triangle_offset;     //!< per instance, first triangle in `triangles`
+  std::vector<Vec3i> triangles;         //!< all instances' triangles, global vertex indices
+  std::vector<int> triangle_material;   //!< per triangle material or -1
+  std::vector<Vec2> uvs;                //!< #V base-colour texcoords (zero where none)
 
   std::size_t vertex_count() const { return bind_positions.size(); }
 };
@@ -51,9 +51,9 @@ std::vector<Vec3> morphed_positions(const RiggedAsset& asset, const SkinningData
 
 //! Compact influences (zero weights dropped) in CSR form with q = w [p; 1].
 struct SkinInfluences {
-  std::vector<int> begin;  //!< #V + 1
-  std::vector<int> slot;   //!< per influence
-  std::vector<Vec4> q;     //!< per influence, w_vk [p_v; 1]
+  std::vector<int> begin;       //!< #V + 1
+  std::vector<int> slot;        //!< per influence
+  std::vector<Vec4> q;          //!< per influence, w_vk [p_v; 1]
   std::vector<Vec3> positions;  //!< #V the positions p_v (kept for vertices without influence)
   std::size_t vertex_count() const { return positions.size(); }
 };

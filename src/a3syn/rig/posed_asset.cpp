@@ -15,7 +15,8 @@ std::vector<int> skin_joint_nodes(const RiggedAsset& asset) {
 }
 
 nlohmann::json posed_reference_json(const RiggedAsset& asset, const SkinningData& data,
-                                    const std::vector<Vec3>& vertices, const std::vector<Mat4>& world) {
+                                    const std::vector<Vec3>& vertices,
+                                    const std::vector<Mat4>& world) {
   nlohmann::json meshes = nlohmann::json::array();
   for (const auto& inst : data.instances) {
     nlohmann::json verts = nlohmann::json::array();
@@ -31,7 +32,8 @@ nlohmann::json posed_reference_json(const RiggedAsset& asset, const SkinningData
   nlohmann::json joints = nlohmann::json::array();
   for (int j : skin_joint_nodes(asset)) {
     const Vec3 p = world[j].topRightCorner<3, 1>();
-    joints.push_back({{"node", j}, {"name", asset.nodes[j].name}, {"position", {p.x(), p.y(), p.z()}}});
+    joints.push_back(
+        {{"node", j}, {"name", asset.nodes[j].name}, {"position", {p.x(), p.y(), p.z()}}});
   }
   return {{"meshes", std::move(meshes)}, {"joints", std::move(joints)}};
 }

@@ -16,7 +16,8 @@ std::vector<int> skin_joint_nodes(const RiggedAsset& asset);
 //! {"meshes": [{"node", "name", "count", "vertices"}], "joints": [{"node", "name", "position"}]}
 //! \param vertices #V from skin_asset; \param world node world matrices (same pose, global applied)
 nlohmann::json posed_reference_json(const RiggedAsset& asset, const SkinningData& data,
-                                    const std::vector<Vec3>& vertices, const std::vector<Mat4>& world);
+                                    const std::vector<Vec3>& vertices,
+                                    const std::vector<Mat4>& world);
 
 //! Posed vertices with the asset's triangles, uvs and materials (textures copied).
 TriangleMesh posed_triangle_mesh(const RiggedAsset& asset, const SkinningData& data,

@@ -13,7 +13,7 @@ namespace a3syn {
 enum class CheckStatus { Pass, Warn, Fail };
 
 struct CheckResult {
-  std::string name;     //!< "weights-normalised", "inverse-bind-consistent", ...
+  std::string name;  //!< "weights-normalised", "inverse-bind-consistent", ...
   CheckStatus status = CheckStatus::Pass;
   std::string message;  //!< one line with the numbers ("worst row sums to 0.93 (mesh 0 vertex 12)")
 };

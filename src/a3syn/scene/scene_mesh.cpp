@@ -50,8 +50,8 @@ std::size_t clean_scene_mesh(TriangleMesh& mesh, const std::string& what) {
   return removed;
 }
 
-TriangleMesh load_scene_mesh(const std::filesystem::path& path,
-                             std::vector<std::string>* warnings, const LoadOptions& options) {
+TriangleMesh load_scene_mesh(const std::filesystem::path& path, std::vector<std::string>* warnings,
+                             const LoadOptions& options) {
   RiggedAsset asset = load_asset(path, options);
   // Decoded textures are large: move them instead of letting the conversion copy them.
   std::vector<Texture> textures = std::move(asset.textures);

@@ -109,7 +109,8 @@ SdfGrid sdf_grid_for(const TriangleMesh& mesh, const SdfOptions& options) {
   const double points = count[0] * count[1] * count[2];
   const double bytes = points * static_cast<double>(sdf_bytes_per_point());
   const std::uint64_t limit = options.max_bytes > 0 ? options.max_bytes : default_max_bytes();
-  if (!(count[0] <= 2e9 && count[1] <= 2e9 && count[2] <= 2e9 && bytes <= static_cast<double>(limit))) {
+  if (!(count[0] <= 2e9 && count[1] <= 2e9 && count[2] <= 2e9 &&
+        bytes <= static_cast<double>(limit))) {
     std::ostringstream s;
     s.precision(0);
     s << std::fixed << "sdf: grid " << count[0] << " x " << count[1] << " x " << count[2]
@@ -241,9 +242,9 @@ void sign_small_block(const SignContext& c, const Block& b) {
           // Distances are stored as float: a relative slack well above float rounding.
           if (!(sources[s].d + dq > len * (1 + 1e-5))) continue;
           if (gradient < 0)
-            gradient = c.edges.gradient_bound(Eigen::AlignedBox3d(
-                c.grid.point(b.lo[0], b.lo[1], b.lo[2]),
-                c.grid.point(b.hi[0] - 1, b.hi[1] - 1, b.hi[2] - 1)));
+            gradient = c.edges.gradient_bound(
+                Eigen::AlignedBox3d(c.grid.point(b.lo[0], b.lo[1], b.lo[2]),
+                                    c.grid.point(b.hi[0] - 1, b.hi[1] - 1, b.hi[2] - 1)));
           const double margin = gradient * len + kWindingMargin;
           if (c.decided(sources[s].w, margin, at)) {
             inherit = true;

@@ -76,8 +76,8 @@ SceneSdf load_scene_sdf(const std::filesystem::path& path) {
       const nlohmann::json& d = header.at("dims").at(static_cast<std::size_t>(a));
       const double side = d.is_number() ? d.get<double>() : -1.0;
       if (!(side >= 1 && side <= 65536) || side != std::floor(side))
-        throw InvalidInput(name + ": SDF grid header dims[" + std::to_string(a) + "] = " + d.dump() +
-                           " is not a whole number from 1 to 65536");
+        throw InvalidInput(name + ": SDF grid header dims[" + std::to_string(a) +
+                           "] = " + d.dump() + " is not a whole number from 1 to 65536");
       g.dims[a] = static_cast<int>(side);
       g.origin[a] = header.at("origin").at(static_cast<std::size_t>(a)).get<double>();
     }

@@ -45,7 +45,8 @@ SliceImage sdf_slice_image(const SceneSdf& sdf, int axis, double at, int scale) 
 }
 
 void write_slice_png(const std::filesystem::path& path, const SliceImage& image) {
-  const std::vector<std::uint8_t> png = encode_png_bytes(image.width, image.height, 3, image.rgb.data(), image.rgb.size());
+  const std::vector<std::uint8_t> png =
+      encode_png_bytes(image.width, image.height, 3, image.rgb.data(), image.rgb.size());
   write_file_atomic(path, png.data(), png.size());
 }
 
