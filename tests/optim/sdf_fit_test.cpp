@@ -41,7 +41,7 @@ struct GroundFit : ::testing::Test {
     v.clusters = bone_correspondence(
                      model.vertex_bone(), B,
                      exact_matches(v.camera, st.y,
-                                   facing_vertices(v.camera, st.y, model.skinning().triangles)))
+                                   visible_vertices(v.camera, st.y, model.skinning().triangles)))
                      .clusters;
     views.push_back(v);
   }

@@ -88,8 +88,8 @@ TEST(PipelineRun, ClipProposalsReachContactWithoutCollision) {
   IdsCorrespondence ids;
   MemoryStore store;
   std::vector<std::string> lines;
-  PipelineServices svc{&clip, &ids, nullptr, &store,
-                       [&](int, const std::string& l) { lines.push_back(l); }};
+  PipelineServices svc{
+      &clip, &ids, nullptr, &store, [&](int, const std::string& l) { lines.push_back(l); }, {}};
   const PipelineResult r = run_pipeline(f.job, prompt, svc, f.options);
   EXPECT_EQ(r.proposal.value("clip", ""), "graze");
   ASSERT_EQ(r.stages.size(), 4u);
@@ -116,7 +116,7 @@ TEST(PipelineRun, VerifierThatRejectsEverythingStopsAtTheLimit) {
   ClipProposalSource clip(f.rig, f.scene, f.job.sdf, f.job.placement, "a dog walking");
   IdsCorrespondence ids;
   RejectAll no;
-  PipelineServices svc{&clip, &ids, &no, nullptr, {}};
+  PipelineServices svc{&clip, &ids, &no, nullptr, {}, {}};
   try {
     run_pipeline(f.job, "a dog walking", svc, f.options);
     FAIL() << "no error";
@@ -134,12 +134,12 @@ TEST(PipelineRun, InterruptedRunResumesToTheSameResult) {
   IdsCorrespondence ids;
   ClipProposalSource clean(f.rig, f.scene, f.job.sdf, f.job.placement, prompt);
   const PipelineResult whole =
-      run_pipeline(f.job, prompt, {&clean, &ids, nullptr, nullptr, {}}, f.options);
+      run_pipeline(f.job, prompt, {&clean, &ids, nullptr, nullptr, {}, {}}, f.options);
 
   ClipProposalSource clip(f.rig, f.scene, f.job.sdf, f.job.placement, prompt);
   DyingSource dying(clip, 1);
   MemoryStore store;
-  EXPECT_THROW(run_pipeline(f.job, prompt, {&dying, &ids, nullptr, &store, {}}, f.options),
+  EXPECT_THROW(run_pipeline(f.job, prompt, {&dying, &ids, nullptr, &store, {}, {}}, f.options),
                BackendError);
   EXPECT_EQ(store.saved.count("stage1"), 1u);
   EXPECT_EQ(store.saved.count("stage2_round1"), 1u);
@@ -149,7 +149,7 @@ TEST(PipelineRun, InterruptedRunResumesToTheSameResult) {
   std::vector<std::string> lines;
   const PipelineResult resumed = run_pipeline(
       f.job, prompt,
-      {&fresh, &ids, nullptr, &store, [&](int, const std::string& l) { lines.push_back(l); }},
+      {&fresh, &ids, nullptr, &store, [&](int, const std::string& l) { lines.push_back(l); }, {}},
       f.options);
   int resumed_lines = 0;
   for (const std::string& l : lines) resumed_lines += l.find("resumed") != std::string::npos;
@@ -172,7 +172,7 @@ TEST(PipelineRun, IdsNeedsARenderingSource) {
   InpainterProposalSource src(grey);
   IdsCorrespondence ids;
   try {
-    run_pipeline(f.job, "a dog", {&src, &ids, nullptr, nullptr, {}}, f.options);
+    run_pipeline(f.job, "a dog", {&src, &ids, nullptr, nullptr, {}, {}}, f.options);
     FAIL() << "no error";
   } catch (const InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("renders the object itself"), std::string::npos)

@@ -6,7 +6,6 @@
 #include <limits>
 
 #include "a3syn/core/errors.h"
-#include "a3syn/optim/scene_sdf_field.h"
 #include "a3syn/optim/view_filter.h"
 #include "a3syn/pipeline/overlay.h"
 #include "a3syn/pipeline/records.h"
@@ -15,6 +14,7 @@
 #include "a3syn/render/ring_choice.h"
 #include "a3syn/rig/posed_asset.h"
 #include "a3syn/rig/posed_mesh.h"
+#include "a3syn/scene/scene_sdf_field.h"
 
 namespace a3syn {
 namespace {
