@@ -166,5 +166,19 @@ TEST(Hardening, SavedGridWhoseDimsOverflowIsBadInput) {
   }
 }
 
+TEST(Hardening, MillionNodeChainIsBadInputNamingTheLimit) {
+  TempDir dir;
+  std::string text = "{\"asset\":{\"version\":\"2.0\"},\"nodes\":[";
+  const int n = 1000000;
+  for (int i = 0; i < n; ++i) {
+    text += i + 1 < n ? "{\"children\":[" + std::to_string(i + 1) + "]}," : std::string("{}");
+  }
+  text += "]}";
+  const fs::path path = dir.write("chain.gltf", text);
+  const std::string what = expect_throw<InvalidInput>([&] { read_gltf(path); });
+  EXPECT_NE(what.find("limit of 200000"), std::string::npos) << what;
+  EXPECT_NE(what.find(path.string()), std::string::npos) << what;
+}
+
 }  // namespace
 }  // namespace a3syn

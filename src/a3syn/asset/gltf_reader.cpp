@@ -228,6 +228,12 @@ void read_nodes(const Context& ctx, const json& doc, RiggedAsset& asset) {
   const json& nodes = gltf::array_member(ctx, doc, "nodes", "document");
   const std::size_t meshes = gltf::array_member(ctx, doc, "meshes", "document").size();
   const std::size_t skins = gltf::array_member(ctx, doc, "skins", "document").size();
+  // Real rigs and scenes have thousands of nodes at most; every later pass (hierarchy checks,
+  // skins, forward kinematics) is linear, but a file must not make them run for minutes.
+  constexpr std::size_t kMaxNodes = 200000;
+  if (nodes.size() > kMaxNodes)
+    ctx.fail("the file has " + std::to_string(nodes.size()) + " nodes, more than the limit of " +
+             std::to_string(kMaxNodes));
   asset.nodes.resize(nodes.size());
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const json& n = nodes[i];
