@@ -6,8 +6,10 @@
 
 #include "a3syn/bench/synthetic_targets.h"
 #include "a3syn/core/errors.h"
+#include "a3syn/optim/fit_pose.h"
 #include "a3syn/rig/clip_sampling.h"
 #include "a3syn/rig/forward_kinematics.h"
+#include "a3syn/rig/freeze_pose.h"
 
 namespace a3syn {
 
@@ -43,24 +45,18 @@ double mean_over(const std::vector<int>& ids, const std::vector<double>& values)
 }  // namespace
 
 RiggedAsset fitted_asset(const RiggedAsset& asset, const Articulation& m, const FitParameters& p) {
-  RiggedAsset out = asset;
-  for (int b = 0; b < m.bone_count(); ++b) {
-    Node& n = out.nodes[m.bone_node()[b]];
-    const Mat3 E = rotation_from_axis_angle(p.A[b]);
-    if (n.has_matrix)
-      n.matrix.topLeftCorner<3, 3>() = n.matrix.topLeftCorner<3, 3>() * E;
-    else
-      n.rotation = (n.rotation.normalized() * Quat(E)).normalized();
-  }
+  // A bone translation d adds to the local translation (local = [M exp([a]) S | t + d]), so it
+  // goes into the rig state; the rotations are to_pose's, frozen into the nodes.
+  RigState state = rest_state(asset);
   for (int k = 0; k < m.translated_count() && k < static_cast<int>(p.D.size()); ++k) {
-    Node& n = out.nodes[m.bone_node()[m.translated_bone()[k]]];
+    LocalTransform& l = state.locals[m.bone_node()[m.translated_bone()[k]]];
     const Vec3 d = m.translation_unit()[k] * p.D[k];
-    if (n.has_matrix)
-      n.matrix.topRightCorner<3, 1>() += d;
+    if (l.use_matrix)
+      l.matrix.topRightCorner<3, 1>() += d;
     else
-      n.translation += d;
+      l.translation += d;
   }
-  return out;
+  return freeze_pose(asset, state, to_pose(asset, p).rotations);
 }
 
 std::vector<int> leaf_bones(const Articulation& model) {

@@ -54,8 +54,8 @@ double bc_loss(const Articulation& m, const ChainState& st, const FitView& view,
       sb += bb;
     }
     const double inv_n = 1.0 / static_cast<double>(n);
-    const Vec2 r(cam.cx + cam.fx * sa * inv_n - cl.target.x(),
-                 cam.cy - cam.fy * sb * inv_n - cl.target.y());
+    // The mean of the normalised coordinates maps to the pixel of the mean projection.
+    const Vec2 r = image_point(cam, sa * inv_n, sb * inv_n) - cl.target;
     loss += r.squaredNorm();
     if (!slot_bar) continue;
     // d/du_v of weight |mean - target|^2 / nc is g = 2 weight r / (nc n_b); in camera space
