@@ -218,85 +218,92 @@ void append_part(Built& out, const Part& part, const Skeleton& s) {
   }
 }
 
-Built build_mesh(const Skeleton& s, int segments) {
-  Built out;
-  auto fixed = [](int m) { return [m](double) { return m; }; };
-  {
-    // Body: an elongated superellipsoid along the spine, centre a little below the spine line;
-    // the lower band of each ring is the belly colour.
-    Part body;
-    body.bones = {kHips, kSpine1, kSpine2, kSpine3};
-    const double z0 = -0.46, z1 = 0.34;
-    auto spine_y = [&](double z) {
-      const double u = (z - s.head[kHips].z()) / (s.head[kSpine3].z() - s.head[kHips].z());
-      return s.head[kHips].y() + u * (s.head[kSpine3].y() - s.head[kHips].y());
-    };
-    const int rings = 18;
-    std::vector<Section> sec;
-    for (int i = 1; i <= rings; ++i) {
-      const double u = 0.5 - 0.5 * std::cos(std::numbers::pi * i / (rings + 1));
-      const double z = z0 + u * (z1 - z0);
-      const double f = std::pow(1.0 - std::pow(std::abs(2 * u - 1), 2.5), 0.4);
-      sec.push_back(
-          {Vec3(0, spine_y(z) - 0.05, z), (0.095 + 0.02 * u) * f, (0.12 + 0.025 * u) * f});
-    }
-    add_tube(body, Vec3(0, spine_y(z0) - 0.05, z0), sec, Vec3(0, spine_y(z1) - 0.05, z1),
-             Vec3::UnitY(), segments,
-             [](double a) { return std::sin(a) < -0.55 ? kBellyLegs : kBody; });
-    append_part(out, body, s);
+// A material that does not depend on the ring angle.
+std::function<int(double)> fixed(int m) {
+  return [m](double) { return m; };
+}
+
+void add_body(Built& out, const Skeleton& s, int segments) {
+  // Body: an elongated superellipsoid along the spine, centre a little below the spine line;
+  // the lower band of each ring is the belly colour.
+  Part body;
+  body.bones = {kHips, kSpine1, kSpine2, kSpine3};
+  const double z0 = -0.46, z1 = 0.34;
+  auto spine_y = [&](double z) {
+    const double u = (z - s.head[kHips].z()) / (s.head[kSpine3].z() - s.head[kHips].z());
+    return s.head[kHips].y() + u * (s.head[kSpine3].y() - s.head[kHips].y());
+  };
+  const int rings = 18;
+  std::vector<Section> sec;
+  for (int i = 1; i <= rings; ++i) {
+    const double u = 0.5 - 0.5 * std::cos(std::numbers::pi * i / (rings + 1));
+    const double z = z0 + u * (z1 - z0);
+    const double f = std::pow(1.0 - std::pow(std::abs(2 * u - 1), 2.5), 0.4);
+    sec.push_back({Vec3(0, spine_y(z) - 0.05, z), (0.095 + 0.02 * u) * f, (0.12 + 0.025 * u) * f});
   }
-  {
-    Part neck;
-    neck.bones = {kSpine3, kNeck, kHead};
-    add_tube(neck, Vec3(0, 0.50, 0.19),
-             along({{Vec3(0, 0.53, 0.23), 0.07},
-                    {Vec3(0, 0.60, 0.28), 0.068},
-                    {Vec3(0, 0.67, 0.33), 0.062},
-                    {Vec3(0, 0.72, 0.36), 0.058}},
-                   2),
-             Vec3(0, 0.77, 0.39), Vec3::UnitY(), segments, fixed(kBody));
-    append_part(out, neck, s);
+  add_tube(body, Vec3(0, spine_y(z0) - 0.05, z0), sec, Vec3(0, spine_y(z1) - 0.05, z1),
+           Vec3::UnitY(), segments,
+           [](double a) { return std::sin(a) < -0.55 ? kBellyLegs : kBody; });
+  append_part(out, body, s);
+}
+
+void add_neck(Built& out, const Skeleton& s, int segments) {
+  Part neck;
+  neck.bones = {kSpine3, kNeck, kHead};
+  add_tube(neck, Vec3(0, 0.50, 0.19),
+           along({{Vec3(0, 0.53, 0.23), 0.07},
+                  {Vec3(0, 0.60, 0.28), 0.068},
+                  {Vec3(0, 0.67, 0.33), 0.062},
+                  {Vec3(0, 0.72, 0.36), 0.058}},
+                 2),
+           Vec3(0, 0.77, 0.39), Vec3::UnitY(), segments, fixed(kBody));
+  append_part(out, neck, s);
+}
+
+void add_head(Built& out, const Skeleton& s, int segments) {
+  Part head;
+  head.bones = {kNeck, kHead};
+  add_tube(head, Vec3(0, 0.79, 0.31),
+           {{Vec3(0, 0.785, 0.34), 0.06, 0.055},
+            {Vec3(0, 0.77, 0.39), 0.085, 0.08},
+            {Vec3(0, 0.745, 0.45), 0.08, 0.075},
+            {Vec3(0, 0.71, 0.51), 0.055, 0.05},
+            {Vec3(0, 0.685, 0.57), 0.042, 0.038},
+            {Vec3(0, 0.67, 0.60), 0.03, 0.028}},
+           Vec3(0, 0.662, 0.622), Vec3::UnitY(), segments, fixed(kBody));
+  append_part(out, head, s);
+}
+
+void add_face(Built& out, const Skeleton& s, int segments) {
+  Part face;
+  face.bones = {kHead};
+  for (int side : {-1, 1}) {
+    add_sphere(face, Vec3(side * 0.052, 0.78, 0.47), 0.016, segments, kEyesNose);
+    // Ears: short cones standing on the skull.
+    add_tube(
+        face, Vec3(side * 0.045, 0.79, 0.40),
+        along({{Vec3(side * 0.047, 0.82, 0.395), 0.03}, {Vec3(side * 0.053, 0.88, 0.385), 0.015}},
+              2),
+        Vec3(side * 0.056, 0.92, 0.38), Vec3::UnitZ(), segments, fixed(kBody));
   }
-  {
-    Part head;
-    head.bones = {kNeck, kHead};
-    add_tube(head, Vec3(0, 0.79, 0.31),
-             {{Vec3(0, 0.785, 0.34), 0.06, 0.055},
-              {Vec3(0, 0.77, 0.39), 0.085, 0.08},
-              {Vec3(0, 0.745, 0.45), 0.08, 0.075},
-              {Vec3(0, 0.71, 0.51), 0.055, 0.05},
-              {Vec3(0, 0.685, 0.57), 0.042, 0.038},
-              {Vec3(0, 0.67, 0.60), 0.03, 0.028}},
-             Vec3(0, 0.662, 0.622), Vec3::UnitY(), segments, fixed(kBody));
-    append_part(out, head, s);
-  }
-  {
-    Part face;
-    face.bones = {kHead};
-    for (int side : {-1, 1}) {
-      add_sphere(face, Vec3(side * 0.052, 0.78, 0.47), 0.016, segments, kEyesNose);
-      // Ears: short cones standing on the skull.
-      add_tube(
-          face, Vec3(side * 0.045, 0.79, 0.40),
-          along({{Vec3(side * 0.047, 0.82, 0.395), 0.03}, {Vec3(side * 0.053, 0.88, 0.385), 0.015}},
-                2),
-          Vec3(side * 0.056, 0.92, 0.38), Vec3::UnitZ(), segments, fixed(kBody));
-    }
-    add_sphere(face, Vec3(0, 0.668, 0.612), 0.02, segments, kEyesNose);
-    append_part(out, face, s);
-  }
-  {
-    Part tail;
-    tail.bones = {kHips, kTail1, kTail2, kTail3};
-    add_tube(tail, Vec3(0, 0.53, -0.33),
-             along({{s.head[kTail1], 0.035},
-                    {s.head[kTail2], 0.03},
-                    {s.head[kTail3], 0.022},
-                    {Vec3(0, 0.36, -0.69), 0.014}},
-                   3),
-             s.tail[kTail3], Vec3::UnitY(), segments, fixed(kBody));
-    append_part(out, tail, s);
-  }
+  add_sphere(face, Vec3(0, 0.668, 0.612), 0.02, segments, kEyesNose);
+  append_part(out, face, s);
+}
+
+void add_tail(Built& out, const Skeleton& s, int segments) {
+  Part tail;
+  tail.bones = {kHips, kTail1, kTail2, kTail3};
+  add_tube(tail, Vec3(0, 0.53, -0.33),
+           along({{s.head[kTail1], 0.035},
+                  {s.head[kTail2], 0.03},
+                  {s.head[kTail3], 0.022},
+                  {Vec3(0, 0.36, -0.69), 0.014}},
+                 3),
+           s.tail[kTail3], Vec3::UnitY(), segments, fixed(kBody));
+  append_part(out, tail, s);
+}
+
+void add_legs(Built& out, const Skeleton& s, int segments) {
   for (int leg = 0; leg < 4; ++leg) {
     Part part;
     const int u = kLegUpper[leg], l = u + 1, f = u + 2;
@@ -313,56 +320,32 @@ Built build_mesh(const Skeleton& s, int segments) {
              s.tail[f] + 0.03 * foot_dir, Vec3::UnitZ(), segments, fixed(kBellyLegs));
     append_part(out, part, s);
   }
+}
+
+Built build_mesh(const Skeleton& s, int segments) {
+  Built out;
+  add_body(out, s, segments);
+  add_neck(out, s, segments);
+  add_head(out, s, segments);
+  add_face(out, s, segments);
+  add_tail(out, s, segments);
+  add_legs(out, s, segments);
   return out;
 }
 
-}  // namespace
+std::vector<Material> quadruped_materials() {
+  std::vector<Material> m(3);
+  m[kBody].name = "body";
+  m[kBody].base_color_factor = Vec4(0.80, 0.46, 0.20, 1.0);
+  m[kBellyLegs].name = "belly_legs";
+  m[kBellyLegs].base_color_factor = Vec4(0.93, 0.85, 0.70, 1.0);
+  m[kEyesNose].name = "eyes_nose";
+  m[kEyesNose].base_color_factor = Vec4(0.04, 0.03, 0.03, 1.0);
+  return m;
+}
 
-RiggedAsset make_example_quadruped(const QuadrupedOptions& options) {
-  if (!(options.body_length > 0) || !std::isfinite(options.body_length))
-    throw InvalidInput("example quadruped: body_length must be a positive number of metres");
-  if (options.ring_segments < 3)
-    throw InvalidInput("example quadruped: ring_segments must be at least 3");
-  const Skeleton design = design_skeleton();
-  Built mesh = build_mesh(design, options.ring_segments);
-
-  // Scale so that nose tip to tail base is body_length, then drop the feet onto y = 0.
-  double min_y = mesh.positions[0].y(), nose_z = mesh.positions[0].z();
-  for (const Vec3& p : mesh.positions) {
-    min_y = std::min(min_y, p.y());
-    nose_z = std::max(nose_z, p.z());
-  }
-  const double scale = options.body_length / (nose_z - design.head[kTail1].z());
-  const double dy = -scale * min_y;
-  const Skeleton skel = transformed(design, scale, dy);
-
-  RiggedAsset asset;
-  for (int j = 0; j < N; ++j) {
-    Node n;
-    n.name = skel.name[j];
-    n.parent = skel.parent[j];
-    n.translation = skel.local_offset[j];
-    n.rotation = Quat(rot_x(skel.local_pitch[j]));
-    asset.nodes.push_back(n);
-  }
-  for (int j = 0; j < N; ++j)
-    if (skel.parent[j] >= 0) asset.nodes[skel.parent[j]].children.push_back(j);
-  Node mesh_node;
-  mesh_node.name = "quadruped";
-  mesh_node.mesh = 0;
-  mesh_node.skin = 0;
-  asset.nodes.push_back(mesh_node);
-  asset.roots = {kHips, N};
-
-  asset.materials.resize(3);
-  asset.materials[kBody].name = "body";
-  asset.materials[kBody].base_color_factor = Vec4(0.80, 0.46, 0.20, 1.0);
-  asset.materials[kBellyLegs].name = "belly_legs";
-  asset.materials[kBellyLegs].base_color_factor = Vec4(0.93, 0.85, 0.70, 1.0);
-  asset.materials[kEyesNose].name = "eyes_nose";
-  asset.materials[kEyesNose].base_color_factor = Vec4(0.04, 0.03, 0.03, 1.0);
-
-  // One primitive per material; vertices on a colour seam are duplicated.
+// One primitive per material; vertices on a colour seam are duplicated.
+Mesh split_by_material(const Built& mesh, double scale, double dy) {
   Mesh out_mesh;
   out_mesh.name = "quadruped";
   for (int m = 0; m < 3; ++m) {
@@ -390,8 +373,32 @@ RiggedAsset make_example_quadruped(const QuadrupedOptions& options) {
     }
     out_mesh.primitives.push_back(std::move(prim));
   }
-  asset.meshes.push_back(std::move(out_mesh));
+  return out_mesh;
+}
 
+// The skeleton's joints (nodes 0..N-1) and the skinned mesh's node after them.
+std::vector<Node> quadruped_nodes(const Skeleton& skel) {
+  std::vector<Node> nodes;
+  for (int j = 0; j < N; ++j) {
+    Node n;
+    n.name = skel.name[j];
+    n.parent = skel.parent[j];
+    n.translation = skel.local_offset[j];
+    n.rotation = Quat(rot_x(skel.local_pitch[j]));
+    nodes.push_back(n);
+  }
+  for (int j = 0; j < N; ++j)
+    if (skel.parent[j] >= 0) nodes[skel.parent[j]].children.push_back(j);
+  Node mesh_node;
+  mesh_node.name = "quadruped";
+  mesh_node.mesh = 0;
+  mesh_node.skin = 0;
+  nodes.push_back(mesh_node);
+  return nodes;
+}
+
+// Inverse bind matrices from the rest pose of the skeleton nodes 0..N-1.
+Skin bind_skin(const RiggedAsset& asset) {
   Skin skin;
   skin.name = "quadruped_skin";
   skin.skeleton = kHips;
@@ -401,27 +408,11 @@ RiggedAsset make_example_quadruped(const QuadrupedOptions& options) {
     skin.joints.push_back(j);
     skin.inverse_bind.push_back(world[j].inverse());
   }
-  asset.skins.push_back(std::move(skin));
-  asset.clips = make_clips(design, scale, dy);
-  return asset;
+  return skin;
 }
 
-RiggedAsset make_two_bone_cylinder(double length, double radius) {
-  if (!(length > 0) || !(radius > 0))
-    throw InvalidInput("two-bone cylinder: length and radius must be positive");
-  RiggedAsset asset;
-  Node b0, b1, m;
-  b0.name = "bone0";
-  b0.children = {1};
-  b1.name = "bone1";
-  b1.parent = 0;
-  b1.translation = Vec3(0, length / 2, 0);
-  m.name = "cylinder";
-  m.mesh = 0;
-  m.skin = 0;
-  asset.nodes = {b0, b1, m};
-  asset.roots = {0, 2};
-
+// Rings of a closed cylinder along +y, weights blending from bone0 to bone1 at the joint.
+Primitive cylinder_primitive(double length, double radius) {
   Primitive p;
   p.influences_per_vertex = kInfluences;
   const int segments = 12, rings = 9;
@@ -465,6 +456,74 @@ RiggedAsset make_two_bone_cylinder(double length, double radius) {
   }
   for (Vec3& n : normals) n.normalize();
   p.normals = normals;
+  return p;
+}
+
+// "bend": bone1 turns 90 degrees about +z over one second.
+Clip bend_clip() {
+  Clip clip;
+  clip.name = "bend";
+  AnimationSampler s;
+  s.components = 4;
+  for (int k = 0; k <= 2; ++k) {
+    const Quat q(Eigen::AngleAxisd(std::numbers::pi / 4 * k, Vec3::UnitZ()));
+    s.input.push_back(0.5 * k);
+    s.output.insert(s.output.end(), {q.x(), q.y(), q.z(), q.w()});
+  }
+  clip.samplers.push_back(s);
+  clip.channels.push_back({1, ChannelPath::Rotation, 0});
+  clip.duration = 1.0;
+  return clip;
+}
+
+}  // namespace
+
+RiggedAsset make_example_quadruped(const QuadrupedOptions& options) {
+  if (!(options.body_length > 0) || !std::isfinite(options.body_length))
+    throw InvalidInput("example quadruped: body_length must be a positive number of metres");
+  if (options.ring_segments < 3)
+    throw InvalidInput("example quadruped: ring_segments must be at least 3");
+  const Skeleton design = design_skeleton();
+  Built mesh = build_mesh(design, options.ring_segments);
+
+  // Scale so that nose tip to tail base is body_length, then drop the feet onto y = 0.
+  double min_y = mesh.positions[0].y(), nose_z = mesh.positions[0].z();
+  for (const Vec3& p : mesh.positions) {
+    min_y = std::min(min_y, p.y());
+    nose_z = std::max(nose_z, p.z());
+  }
+  const double scale = options.body_length / (nose_z - design.head[kTail1].z());
+  const double dy = -scale * min_y;
+  const Skeleton skel = transformed(design, scale, dy);
+
+  RiggedAsset asset;
+  asset.nodes = quadruped_nodes(skel);
+  asset.roots = {kHips, N};
+
+  asset.materials = quadruped_materials();
+  asset.meshes.push_back(split_by_material(mesh, scale, dy));
+  asset.skins.push_back(bind_skin(asset));
+  asset.clips = make_clips(design, scale, dy);
+  return asset;
+}
+
+RiggedAsset make_two_bone_cylinder(double length, double radius) {
+  if (!(length > 0) || !(radius > 0))
+    throw InvalidInput("two-bone cylinder: length and radius must be positive");
+  RiggedAsset asset;
+  Node b0, b1, m;
+  b0.name = "bone0";
+  b0.children = {1};
+  b1.name = "bone1";
+  b1.parent = 0;
+  b1.translation = Vec3(0, length / 2, 0);
+  m.name = "cylinder";
+  m.mesh = 0;
+  m.skin = 0;
+  asset.nodes = {b0, b1, m};
+  asset.roots = {0, 2};
+
+  Primitive p = cylinder_primitive(length, radius);
   p.material = 0;
   Material mat;
   mat.name = "cylinder";
@@ -483,20 +542,7 @@ RiggedAsset make_two_bone_cylinder(double length, double radius) {
                        compose_trs(Vec3(0, -length / 2, 0), Quat::Identity(), Vec3::Ones())};
   asset.skins.push_back(skin);
 
-  // "bend": bone1 turns 90 degrees about +z over one second.
-  Clip clip;
-  clip.name = "bend";
-  AnimationSampler s;
-  s.components = 4;
-  for (int k = 0; k <= 2; ++k) {
-    const Quat q(Eigen::AngleAxisd(std::numbers::pi / 4 * k, Vec3::UnitZ()));
-    s.input.push_back(0.5 * k);
-    s.output.insert(s.output.end(), {q.x(), q.y(), q.z(), q.w()});
-  }
-  clip.samplers.push_back(s);
-  clip.channels.push_back({1, ChannelPath::Rotation, 0});
-  clip.duration = 1.0;
-  asset.clips.push_back(clip);
+  asset.clips.push_back(bend_clip());
   return asset;
 }
 
