@@ -9,10 +9,112 @@
 
 namespace a3syn {
 
-SkinningData prepare_skinning(const RiggedAsset& asset) {
-  SkinningData d;
+namespace {
+
+//! Slots are shared across instances: one per (skin, joint index) and one per rigid mesh node.
+struct SlotTable {
+  SkinningData& d;
   std::map<std::pair<int, int>, int> skin_slot;  // (skin, joint index) -> slot
   std::map<int, int> node_slot;                  // rigid node -> slot
+
+  int skin_joint(const Skin& skin, int skin_index, int j) {
+    auto [it, fresh] = skin_slot.try_emplace({skin_index, j}, static_cast<int>(d.slot_node.size()));
+    if (fresh) {
+      d.slot_node.push_back(skin.joints[j]);
+      d.slot_inverse_bind.push_back(skin.inverse_bind[j]);
+    }
+    return it->second;
+  }
+  int rigid(int node) {
+    auto [it, fresh] = node_slot.try_emplace(node, static_cast<int>(d.slot_node.size()));
+    if (fresh) {
+      d.slot_node.push_back(node);
+      d.slot_inverse_bind.push_back(Mat4::Identity());
+    }
+    return it->second;
+  }
+};
+
+//! Triangles (global indices), their materials, bind positions and base-colour texcoords.
+void append_geometry(SkinningData& d, const RiggedAsset& asset, const Primitive& p) {
+  const std::size_t base = d.bind_positions.size();
+  for (const Vec3i& t : p.triangles) {
+    d.triangles.push_back(t + Vec3i::Constant(static_cast<int>(base)));
+    d.triangle_material.push_back(p.material);
+  }
+  const int tc = p.material >= 0 && p.material < static_cast<int>(asset.materials.size())
+                     ? asset.materials[p.material].base_color_texcoord
+                     : 0;
+  for (std::size_t v = 0; v < p.positions.size(); ++v) {
+    d.bind_positions.push_back(p.positions[v]);
+    d.uvs.push_back(tc < static_cast<int>(p.texcoords.size()) ? p.texcoords[tc][v] : Vec2::Zero());
+  }
+}
+
+//! The primitive's morph deltas appended to each of the instance's targets (zero where the
+//! primitive has fewer targets than its mesh).
+void append_morphs(SkinningData::Instance& inst, const Primitive& p) {
+  const std::size_t nv = p.positions.size();
+  for (std::size_t t = 0; t < inst.morph_deltas.size(); ++t) {
+    auto& deltas = inst.morph_deltas[t];
+    if (t < p.targets.size() && !p.targets[t].positions.empty())
+      deltas.insert(deltas.end(), p.targets[t].positions.begin(), p.targets[t].positions.end());
+    else
+      deltas.resize(deltas.size() + nv, Vec3::Zero());
+  }
+}
+
+//! One row of K slots and normalised weights per vertex of the primitive.
+void append_weights(SlotTable& slots, const RiggedAsset& asset, const SkinningData::Instance& inst,
+                    const Primitive& p) {
+  SkinningData& d = slots.d;
+  const int K = d.influences;
+  const Skin* skin = inst.skin >= 0 ? &asset.skins.at(inst.skin) : nullptr;
+  for (std::size_t v = 0; v < p.positions.size(); ++v) {
+    int row[64];
+    double ws[64];
+    int count = 0;
+    double sum = 0.0;
+    if (skin && p.influences_per_vertex > 0) {
+      for (int k = 0; k < p.influences_per_vertex; ++k) {
+        const double w = p.weights[v * p.influences_per_vertex + k];
+        if (!(w > 0.0)) continue;
+        const int j = p.joints[v * p.influences_per_vertex + k];
+        if (j < 0 || j >= static_cast<int>(skin->joints.size()))
+          throw InvalidInput("mesh " + std::to_string(inst.mesh) + " (" +
+                             asset.meshes[inst.mesh].name + ") vertex " + std::to_string(v) +
+                             " names joint " + std::to_string(j) + " but skin " +
+                             std::to_string(inst.skin) + " has " +
+                             std::to_string(skin->joints.size()) + " joints");
+        const int slot = slots.skin_joint(*skin, inst.skin, j);
+        if (count < 64) {
+          row[count] = slot;
+          ws[count++] = w;
+          sum += w;
+        }
+      }
+    }
+    if (!skin) {
+      row[0] = slots.rigid(inst.node);
+      ws[0] = 1.0;
+      count = 1;
+      sum = 1.0;
+    } else if (count == 0 || !(sum > 0.0)) {
+      // No influence: keep the bind position (slot -1 = identity).
+      count = 0;
+    }
+    for (int k = 0; k < K; ++k) {
+      d.slot.push_back(k < count ? row[k] : -1);
+      d.weight.push_back(k < count ? ws[k] / sum : 0.0);
+    }
+  }
+}
+
+}  // namespace
+
+SkinningData prepare_skinning(const RiggedAsset& asset) {
+  SkinningData d;
+  SlotTable slots{d, {}, {}};
   int K = 1;
   for (const Node& n : asset.nodes) {
     if (n.mesh < 0 || n.skin < 0) continue;
@@ -33,80 +135,14 @@ SkinningData prepare_skinning(const RiggedAsset& asset) {
     inst.skin = node.skin;
     inst.first_vertex = d.bind_positions.size();
     d.triangle_offset.push_back(static_cast<int>(d.triangles.size()));
-    const Skin* skin = node.skin >= 0 ? &asset.skins.at(node.skin) : nullptr;
     std::size_t target_count = 0;
     for (const Primitive& p : mesh.primitives)
       target_count = std::max(target_count, p.targets.size());
     inst.morph_deltas.assign(target_count, {});
     for (const Primitive& p : mesh.primitives) {
-      const std::size_t base = d.bind_positions.size();
-      const std::size_t nv = p.positions.size();
-      for (const Vec3i& t : p.triangles) {
-        d.triangles.push_back(t + Vec3i::Constant(static_cast<int>(base)));
-        d.triangle_material.push_back(p.material);
-      }
-      const int tc = p.material >= 0 && p.material < static_cast<int>(asset.materials.size())
-                         ? asset.materials[p.material].base_color_texcoord
-                         : 0;
-      for (std::size_t v = 0; v < nv; ++v) {
-        d.bind_positions.push_back(p.positions[v]);
-        d.uvs.push_back(tc < static_cast<int>(p.texcoords.size()) ? p.texcoords[tc][v]
-                                                                  : Vec2::Zero());
-      }
-      for (std::size_t t = 0; t < target_count; ++t) {
-        auto& deltas = inst.morph_deltas[t];
-        if (t < p.targets.size() && !p.targets[t].positions.empty())
-          deltas.insert(deltas.end(), p.targets[t].positions.begin(), p.targets[t].positions.end());
-        else
-          deltas.resize(deltas.size() + nv, Vec3::Zero());
-      }
-      for (std::size_t v = 0; v < nv; ++v) {
-        int slots[64];
-        double ws[64];
-        int count = 0;
-        double sum = 0.0;
-        if (skin && p.influences_per_vertex > 0) {
-          for (int k = 0; k < p.influences_per_vertex; ++k) {
-            const double w = p.weights[v * p.influences_per_vertex + k];
-            if (!(w > 0.0)) continue;
-            const int j = p.joints[v * p.influences_per_vertex + k];
-            if (j < 0 || j >= static_cast<int>(skin->joints.size()))
-              throw InvalidInput("mesh " + std::to_string(node.mesh) + " (" + mesh.name +
-                                 ") vertex " + std::to_string(v) + " names joint " +
-                                 std::to_string(j) + " but skin " + std::to_string(node.skin) +
-                                 " has " + std::to_string(skin->joints.size()) + " joints");
-            auto [it, fresh] =
-                skin_slot.try_emplace({node.skin, j}, static_cast<int>(d.slot_node.size()));
-            if (fresh) {
-              d.slot_node.push_back(skin->joints[j]);
-              d.slot_inverse_bind.push_back(skin->inverse_bind[j]);
-            }
-            if (count < 64) {
-              slots[count] = it->second;
-              ws[count++] = w;
-              sum += w;
-            }
-          }
-        }
-        if (!skin) {
-          auto [it, fresh] = node_slot.try_emplace(inst.node, static_cast<int>(d.slot_node.size()));
-          if (fresh) {
-            d.slot_node.push_back(inst.node);
-            d.slot_inverse_bind.push_back(Mat4::Identity());
-          }
-          slots[0] = it->second;
-          ws[0] = 1.0;
-          count = 1;
-          sum = 1.0;
-        } else if (count == 0 || !(sum > 0.0)) {
-          // No influence: keep the bind position (slot -1 = identity).
-          count = 0;
-        }
-        for (int k = 0; k < K; ++k) {
-          d.slot.push_back(k < count ? slots[k] : -1);
-          d.weight.push_back(k < count ? ws[k] / sum : 0.0);
-        }
-      }
+      append_weights(slots, asset, inst, p);
+      append_morphs(inst, p);
+      append_geometry(d, asset, p);
     }
     inst.vertex_count = d.bind_positions.size() - inst.first_vertex;
     d.instances.push_back(std::move(inst));

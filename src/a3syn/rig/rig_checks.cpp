@@ -50,11 +50,10 @@ struct Findings {
   }
 };
 
-//! Parents in range, no cycles along parent links or children lists, the two consistent.
-//! Returns false when forward kinematics cannot run.
-bool check_hierarchy(const RiggedAsset& a, Findings& f) {
+//! Parents and children in range, finite transforms: one line per problem.
+std::vector<std::string> node_problems(const RiggedAsset& a) {
   const int n = static_cast<int>(a.nodes.size());
-  std::vector<std::string> fails, warns;
+  std::vector<std::string> fails;
   for (int i = 0; i < n; ++i) {
     const Node& node = a.nodes[i];
     if (node.parent < -1 || node.parent >= n || node.parent == i)
@@ -67,14 +66,14 @@ bool check_hierarchy(const RiggedAsset& a, Findings& f) {
     if (!(node.has_matrix ? node.matrix.allFinite() : trs_ok))
       fails.push_back(node_label(a, i) + " has a non-finite transform");
   }
-  if (!fails.empty()) {
-    f.add("hierarchy", CheckStatus::Fail,
-          fails.front() +
-              (fails.size() > 1 ? " (" + std::to_string(fails.size()) + " problems)" : ""));
-    return false;
-  }
-  // Parent links: walking up from any node must end at a root. Each walk stops at the first
-  // node whose depth is known, so the whole pass is linear in the node count.
+  return fails;
+}
+
+//! Walking up from any node must end at a root: the tree depth, or -1 - v when node v is its
+//! own ancestor. Each walk stops at the first node whose depth is known, so the whole pass is
+//! linear in the node count.
+int parent_depth(const RiggedAsset& a) {
+  const int n = static_cast<int>(a.nodes.size());
   std::vector<int> node_depth(n, 0);  // 0 unknown, -1 on the current walk
   std::vector<int> walk;
   int depth = 0;
@@ -86,16 +85,17 @@ bool check_hierarchy(const RiggedAsset& a, Findings& f) {
       walk.push_back(v);
       v = a.nodes[v].parent;
     }
-    if (v >= 0 && node_depth[v] < 0) {
-      f.add("hierarchy", CheckStatus::Fail,
-            "cycle in parent links: " + node_label(a, v) + " is its own ancestor");
-      return false;
-    }
+    if (v >= 0 && node_depth[v] < 0) return -1 - v;
     int d = v >= 0 ? node_depth[v] : 0;
     for (auto w = walk.rbegin(); w != walk.rend(); ++w) node_depth[*w] = ++d;
     depth = std::max(depth, d);
   }
-  // Children lists: depth-first search for a node reachable from itself.
+  return depth;
+}
+
+//! Depth-first search along children lists: a node reachable from itself, or -1.
+int children_cycle(const RiggedAsset& a) {
+  const int n = static_cast<int>(a.nodes.size());
   std::vector<int> mark(n, 0);  // 0 new, 1 on stack, 2 done
   std::vector<std::pair<int, std::size_t>> stack;
   for (int s = 0; s < n; ++s) {
@@ -106,11 +106,7 @@ bool check_hierarchy(const RiggedAsset& a, Findings& f) {
       auto& [v, k] = stack.back();
       if (k < a.nodes[v].children.size()) {
         const int c = a.nodes[v].children[k++];
-        if (mark[c] == 1) {
-          f.add("hierarchy", CheckStatus::Fail,
-                "cycle in children lists: " + node_label(a, c) + " is reachable from itself");
-          return false;
-        }
+        if (mark[c] == 1) return c;
         if (mark[c] == 0) {
           mark[c] = 1;
           stack.push_back({c, 0});
@@ -121,6 +117,13 @@ bool check_hierarchy(const RiggedAsset& a, Findings& f) {
       }
     }
   }
+  return -1;
+}
+
+//! Where children lists, parent links and scene roots disagree: one line per finding.
+std::vector<std::string> link_disagreements(const RiggedAsset& a) {
+  const int n = static_cast<int>(a.nodes.size());
+  std::vector<std::string> warns;
   std::vector<int> listed_parent(n, -1);
   for (int i = 0; i < n; ++i)
     for (int c : a.nodes[i].children) {
@@ -135,6 +138,31 @@ bool check_hierarchy(const RiggedAsset& a, Findings& f) {
   for (int r : a.roots)
     if (r < 0 || r >= n || a.nodes[r].parent >= 0)
       warns.push_back("scene root " + std::to_string(r) + " is not a root node");
+  return warns;
+}
+
+//! Parents in range, no cycles along parent links or children lists, the two consistent.
+//! Returns false when forward kinematics cannot run.
+bool check_hierarchy(const RiggedAsset& a, Findings& f) {
+  const std::vector<std::string> fails = node_problems(a);
+  if (!fails.empty()) {
+    f.add("hierarchy", CheckStatus::Fail,
+          fails.front() +
+              (fails.size() > 1 ? " (" + std::to_string(fails.size()) + " problems)" : ""));
+    return false;
+  }
+  const int depth = parent_depth(a);
+  if (depth < 0) {
+    f.add("hierarchy", CheckStatus::Fail,
+          "cycle in parent links: " + node_label(a, -1 - depth) + " is its own ancestor");
+    return false;
+  }
+  if (const int c = children_cycle(a); c >= 0) {
+    f.add("hierarchy", CheckStatus::Fail,
+          "cycle in children lists: " + node_label(a, c) + " is reachable from itself");
+    return false;
+  }
+  const std::vector<std::string> warns = link_disagreements(a);
   if (!warns.empty()) {
     f.add("hierarchy", CheckStatus::Warn,
           "parent links and children lists disagree: " + warns.front() +
@@ -142,7 +170,7 @@ bool check_hierarchy(const RiggedAsset& a, Findings& f) {
               "; parent links are used");
   } else {
     f.add("hierarchy", CheckStatus::Pass,
-          std::to_string(n) + " nodes, acyclic, depth " + std::to_string(depth) +
+          std::to_string(a.nodes.size()) + " nodes, acyclic, depth " + std::to_string(depth) +
               ", parent links and children lists agree");
   }
   return true;
