@@ -44,34 +44,28 @@ double linear_scale(const Mat4& m) {
   return std::cbrt(std::abs(m.topLeftCorner<3, 3>().determinant()));
 }
 
-}  // namespace
-
-DegreesOfFreedom degrees_of_freedom(const RiggedAsset& asset, const DegreesOfFreedomOptions& o) {
-  DegreesOfFreedom dof;
-  const std::vector<int> bones = skin_joint_nodes(asset);
-  dof.bones = static_cast<int>(bones.size());
-  dof.clips = static_cast<int>(asset.clips.size());
-  if (!o.translate || bones.empty()) return dof;
-  const std::size_t n = asset.nodes.size();
-  std::vector<bool> is_bone(n, false);
-  for (int b : bones) is_bone[b] = true;
-  if (!o.translate_bones.empty()) {
-    std::set<int> chosen;
-    for (const std::string& name : o.translate_bones) {
-      int found = -1;
-      for (int b : bones)
-        if (asset.nodes[b].name == name) found = b;
-      if (found < 0) throw InvalidInput("--translate: no skin joint named " + name);
-      chosen.insert(found);
-    }
-    for (int b : chosen) dof.translated.push_back({b, TranslationReason::Requested});
-    return dof;
+// The skin joints named by --translate, as requested translations.
+std::vector<TranslatedBone> requested_bones(const RiggedAsset& asset, const std::vector<int>& bones,
+                                            const std::vector<std::string>& names) {
+  std::set<int> chosen;
+  for (const std::string& name : names) {
+    int found = -1;
+    for (int b : bones)
+      if (asset.nodes[b].name == name) found = b;
+    if (found < 0) throw InvalidInput("--translate: no skin joint named " + name);
+    chosen.insert(found);
   }
-  const SkinningData data = prepare_skinning(asset);
-  const double body = rest_body_length(asset, data);
+  std::vector<TranslatedBone> out;
+  for (int b : chosen) out.push_back({b, TranslationReason::Requested});
+  return out;
+}
+
+// Per node, the clips that translate it beyond the tolerance (in world units of the rest pose).
+std::vector<int> translating_clips(const RiggedAsset& asset, const std::vector<bool>& is_bone,
+                                   double tolerance) {
+  const std::size_t n = asset.nodes.size();
   const std::vector<Mat4> world =
       forward_kinematics(asset, topological_order(asset), rest_state(asset), {});
-  // Clips that translate each bone beyond the tolerance (in world units of the rest pose).
   std::vector<int> clips(n, 0);
   for (const Clip& c : asset.clips) {
     std::set<int> moved;
@@ -81,20 +75,28 @@ DegreesOfFreedom degrees_of_freedom(const RiggedAsset& asset, const DegreesOfFre
         continue;
       const Node& node = asset.nodes[ch.node];
       const double unit = node.parent >= 0 ? linear_scale(world[node.parent]) : 1.0;
-      if (unit * channel_deviation(c.samplers[ch.sampler], node.translation) >
-          o.clip_translation_tolerance * body)
+      if (unit * channel_deviation(c.samplers[ch.sampler], node.translation) > tolerance)
         moved.insert(ch.node);
     }
     for (int b : moved) ++clips[b];
   }
-  // Skin weight per node, then per bone subtree; roots are bones without a bone above.
-  std::vector<double> weight(n, 0.0);
+  return clips;
+}
+
+// Skin weight carried by each node's subtree.
+std::vector<double> subtree_weights(const RiggedAsset& asset, const SkinningData& data) {
+  std::vector<double> subtree(asset.nodes.size(), 0.0);
   for (std::size_t i = 0; i < data.slot.size(); ++i)
-    if (data.slot[i] >= 0) weight[data.slot_node[data.slot[i]]] += data.weight[i];
-  std::vector<double> subtree = weight;
+    if (data.slot[i] >= 0) subtree[data.slot_node[data.slot[i]]] += data.weight[i];
   const std::vector<int> order = topological_order(asset);
   for (auto it = order.rbegin(); it != order.rend(); ++it)
     if (asset.nodes[*it].parent >= 0) subtree[asset.nodes[*it].parent] += subtree[*it];
+  return subtree;
+}
+
+// Bones without a bone above them.
+std::vector<int> skeleton_roots(const RiggedAsset& asset, const std::vector<int>& bones,
+                                const std::vector<bool>& is_bone) {
   std::vector<int> roots;
   for (int b : bones) {
     bool root = true;
@@ -102,6 +104,28 @@ DegreesOfFreedom degrees_of_freedom(const RiggedAsset& asset, const DegreesOfFre
       root = !is_bone[p];
     if (root) roots.push_back(b);
   }
+  return roots;
+}
+
+}  // namespace
+
+DegreesOfFreedom degrees_of_freedom(const RiggedAsset& asset, const DegreesOfFreedomOptions& o) {
+  DegreesOfFreedom dof;
+  const std::vector<int> bones = skin_joint_nodes(asset);
+  dof.bones = static_cast<int>(bones.size());
+  dof.clips = static_cast<int>(asset.clips.size());
+  if (!o.translate || bones.empty()) return dof;
+  if (!o.translate_bones.empty()) {
+    dof.translated = requested_bones(asset, bones, o.translate_bones);
+    return dof;
+  }
+  std::vector<bool> is_bone(asset.nodes.size(), false);
+  for (int b : bones) is_bone[b] = true;
+  const SkinningData data = prepare_skinning(asset);
+  const std::vector<int> clips = translating_clips(
+      asset, is_bone, o.clip_translation_tolerance * rest_body_length(asset, data));
+  const std::vector<double> subtree = subtree_weights(asset, data);
+  const std::vector<int> roots = skeleton_roots(asset, bones, is_bone);
   // The main skeleton is the root whose subtree carries the most weight.
   int main_root = -1;
   for (int r : roots)
@@ -112,7 +136,7 @@ DegreesOfFreedom degrees_of_freedom(const RiggedAsset& asset, const DegreesOfFre
       dof.main_root_clips = clips[b];
       continue;
     }
-    const bool root = b != main_root && std::find(roots.begin(), roots.end(), b) != roots.end();
+    const bool root = std::find(roots.begin(), roots.end(), b) != roots.end();
     const bool weighted = subtree[b] > 0.0;
     TranslatedBone t{b, TranslationReason::Clips, clips[b], root, weighted};
     if (clips[b] > 0 && !weighted)
