@@ -4,6 +4,8 @@ project(a3syn VERSION 0.1.0 LANGUAGES CXX)
 option(A3SYN_WERROR "Treat compiler warnings as errors" OFF)
 option(A3SYN_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(A3SYN_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+option(A3SYN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer (CI's second build)" OFF)
+option(A3SYN_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; scripts/fuzz.sh)" OFF)
 # compile_commands.json for scripts/tidy.sh.
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
@@ -33,6 +35,21 @@ add_library(a3syn_warnings INTERFACE)
 target_compile_options(a3syn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-restrict
   -Wno-maybe-uninitialized $<$<BOOL:${A3SYN_WERROR}>:-Werror>)
 target_compile_features(a3syn_warnings INTERFACE cxx_std_20)
+# Every a3syn target links a3syn_warnings, so the sanitizers ride on it too: our code is
+# instrumented, system libraries are not. UB is fatal (no recovery) so a finding fails the test
+# that hit it; frame pointers and line tables make the reports readable.
+if(A3SYN_SANITIZE OR A3SYN_FUZZ)
+  set(a3syn_sanitizers address,undefined)
+  target_compile_options(a3syn_warnings INTERFACE -fsanitize=${a3syn_sanitizers}
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g1
+    # -O1 (after the build type's -O3, so it wins): ASan's usual level, a much cheaper compile.
+    -O1)
+  target_link_options(a3syn_warnings INTERFACE -fsanitize=${a3syn_sanitizers})
+endif()
+if(A3SYN_FUZZ)
+  # Coverage for libFuzzer in every a3syn library; the fuzz targets link the fuzzer itself.
+  target_compile_options(a3syn_warnings INTERFACE -fsanitize=fuzzer-no-link)
+endif()
 
 add_subdirectory(src/a3syn)
 add_subdirectory(apps/a3syn)
@@ -45,4 +62,7 @@ endif()
 if(A3SYN_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+if(A3SYN_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -9,5 +9,9 @@ if [ ! -f "$build_dir/build.ninja" ]; then
   command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" "$@" >/dev/null
 fi
-cmake --build "$build_dir" -- -j"$(nproc)" | grep -vE '^(\[[0-9]+/[0-9]+\] |ninja: no work to do)' || true
-test "${PIPESTATUS[0]}" -eq 0
+# The filter may print nothing; the build's own status is the pipeline's (pipefail). (Testing
+# PIPESTATUS after `|| true` read true's status, so a failed build used to pass.)
+status=0
+cmake --build "$build_dir" -- -j"$(nproc)" |
+  { grep -vE '^(\[[0-9]+/[0-9]+\] |ninja: no work to do)' || true; } || status=$?
+exit "$status"
