@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# clang-format over every C++ file git tracks (src, apps, tests, bench) with .clang-format.
+# clang-format over every C++ file git tracks (src, apps, tests, bench, fuzz) with .clang-format.
 #   scripts/format.sh          reformat in place
 #   scripts/format.sh --check  change nothing; list the files that differ, exit 1 if any
 #   scripts/format.sh [--check] FILE...   only these files
@@ -16,7 +16,7 @@ if (($#)); then
   files=("$@")
 else
   mapfile -t files < <(git ls-files -- 'src/*.h' 'src/*.cpp' 'apps/*.h' 'apps/*.cpp' \
-    'tests/*.h' 'tests/*.cpp' 'bench/*.h' 'bench/*.cpp')
+    'tests/*.h' 'tests/*.cpp' 'bench/*.h' 'bench/*.cpp' 'fuzz/*.h' 'fuzz/*.cpp')
 fi
 if ((check == 0)); then
   "$clang_format" -i --style=file "${files[@]}"

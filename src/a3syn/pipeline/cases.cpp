@@ -64,7 +64,15 @@ Similarity placement(const json& c, const char* which, const std::string& where)
 
 CaseInputs read_case(const std::filesystem::path& file, const std::filesystem::path& root,
                      const std::string& id) {
-  const json j = read_json_file(file);
+  return case_from_json(read_json_file(file), file, root, id);
+}
+
+CaseTarget read_case_target(const std::filesystem::path& file, const std::string& id) {
+  return case_target_from_json(read_json_file(file), file, id);
+}
+
+CaseInputs case_from_json(const json& j, const std::filesystem::path& file,
+                          const std::filesystem::path& root, const std::string& id) {
   const json& c = find_case(j, file, id);
   const std::string where = file.string() + ": case '" + id + "'";
   CaseInputs out;
@@ -77,8 +85,8 @@ CaseInputs read_case(const std::filesystem::path& file, const std::filesystem::p
   return out;
 }
 
-CaseTarget read_case_target(const std::filesystem::path& file, const std::string& id) {
-  const json j = read_json_file(file);
+CaseTarget case_target_from_json(const json& j, const std::filesystem::path& file,
+                                 const std::string& id) {
   const json& c = find_case(j, file, id);
   const std::string where = file.string() + ": case '" + id + "' target";
   CaseTarget out;

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "a3syn/rig/pose.h"
 
 namespace a3syn {
@@ -31,5 +33,11 @@ CaseInputs read_case(const std::filesystem::path& cases_file, const std::filesys
 
 //! The case's target pose (clip, time, placement). Only reference renderers read this.
 CaseTarget read_case_target(const std::filesystem::path& cases_file, const std::string& id);
+
+//! The same from a cases file's parsed JSON (cases_file only names it in messages).
+CaseInputs case_from_json(const nlohmann::json& cases, const std::filesystem::path& cases_file,
+                          const std::filesystem::path& root, const std::string& id);
+CaseTarget case_target_from_json(const nlohmann::json& cases,
+                                 const std::filesystem::path& cases_file, const std::string& id);
 
 }  // namespace a3syn

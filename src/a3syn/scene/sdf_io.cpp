@@ -46,8 +46,10 @@ void save_scene_sdf(const std::filesystem::path& path, const SceneSdf& sdf,
 }
 
 SceneSdf load_scene_sdf(const std::filesystem::path& path) {
-  const std::vector<std::uint8_t> bytes = read_file_bytes(path);
-  const std::string name = path.string();
+  return parse_scene_sdf(read_file_bytes(path), path.string());
+}
+
+SceneSdf parse_scene_sdf(const std::vector<std::uint8_t>& bytes, const std::string& name) {
   std::uint64_t length = 0;
   if (bytes.size() < sizeof(kMagic) + sizeof(length) ||
       std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0)

@@ -3,8 +3,10 @@
 // uint64 header length, a JSON header {"format": "a3syn-sdf/1", "dims": [nx, ny, nz],
 // "origin": [x, y, z], "voxel": h, "dtype": "float32", "order": "x fastest, then y, then z",
 // "source": ...}, then nx*ny*nz little-endian float32 values.
+#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "a3syn/scene/scene_sdf.h"
 
@@ -17,5 +19,8 @@ void save_scene_sdf(const std::filesystem::path& path, const SceneSdf& sdf,
 //! Reads a grid; IoError/InvalidInput naming the file for a missing, foreign, truncated or
 //! inconsistent file.
 SceneSdf load_scene_sdf(const std::filesystem::path& path);
+
+//! The same from the bytes of a grid file; name is used in messages.
+SceneSdf parse_scene_sdf(const std::vector<std::uint8_t>& bytes, const std::string& name);
 
 }  // namespace a3syn

@@ -1,0 +1,21 @@
+# libFuzzer targets (clang only: configure with CXX=clang++ -DA3SYN_FUZZ=ON; scripts/fuzz.sh
+# does). The libraries get -fsanitize=fuzzer-no-link (coverage) with ASan + UBSan from the top
+# CMakeLists; each target links the fuzzer's main.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "A3SYN_FUZZ needs clang (libFuzzer): CXX=clang++ scripts/fuzz.sh")
+endif()
+
+function(a3syn_add_fuzzer name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} a3syn_warnings)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+a3syn_add_fuzzer(fuzz_gltf a3syn_asset a3syn_rig)
+a3syn_add_fuzzer(fuzz_targets a3syn_optim a3syn_examples)
+a3syn_add_fuzzer(fuzz_sdf a3syn_scene)
+a3syn_add_fuzzer(fuzz_cases a3syn_pipeline)
+
+add_executable(fuzz_seeds fuzz_seeds.cpp)
+target_link_libraries(fuzz_seeds PRIVATE a3syn_asset a3syn_scene a3syn_optim a3syn_examples
+  a3syn_warnings)
