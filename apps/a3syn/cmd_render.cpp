@@ -8,6 +8,7 @@
 
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "a3syn/core/output_batch.h"
 #include "a3syn/core/parallel.h"
 #include "a3syn/core/png_io.h"
 #include "a3syn/render/camera_ring.h"
@@ -214,7 +215,12 @@ void register_render(CLI::App& app) {
   cmd->add_option("--thumb", args->thumb, "contact sheet cell size in pixels")
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed of the stage-2 view draw")->capture_default_str();
-  cmd->callback([args] { run_render(*args); });
+  // All outputs (image, masks, depth, JSON) or none: a bad --mask path leaves no -o image.
+  cmd->callback([args] {
+    OutputBatch outputs;
+    run_render(*args);
+    outputs.commit();
+  });
 }
 
 }  // namespace a3syn::cli

@@ -9,6 +9,7 @@
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
 #include "a3syn/core/json_values.h"
+#include "a3syn/core/output_batch.h"
 #include "a3syn/scene/scene_mesh.h"
 #include "a3syn/scene/scene_sdf.h"
 #include "a3syn/scene/sdf_io.h"
@@ -149,7 +150,12 @@ void register_sdf(CLI::App& app) {
   cmd->add_option("--at", args->at, "slice coordinate (default: the grid's middle)")
       ->check(finite_in(-1e9, 1e9))
       ->each([args](const std::string&) { args->at_given = true; });
-  cmd->callback([args]() { run_sdf(*args); });
+  // The grid (or query JSON) and the slice PNG, all or none.
+  cmd->callback([args]() {
+    OutputBatch outputs;
+    run_sdf(*args);
+    outputs.commit();
+  });
 }
 
 }  // namespace a3syn::cli

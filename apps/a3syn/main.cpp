@@ -4,6 +4,7 @@
 #include <string>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/core/temp_cleanup.h"
 #include "commands.h"
 
 namespace a3syn::cli {
@@ -61,6 +62,8 @@ int main(int argc, char** argv) {
   cli::register_pose(app);
   cli::register_bench(app);
   cli::register_backends(app);
+  // A killed command leaves no hidden temporary files (all outputs go through them).
+  remove_temp_files_on_signals();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

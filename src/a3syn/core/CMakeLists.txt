@@ -1,6 +1,7 @@
 add_library(a3syn_core
   math.cpp
   file_io.cpp
+  temp_cleanup.cpp
   parallel.cpp
   png_codec.cpp
   png_io.cpp

@@ -7,6 +7,9 @@
 #include <system_error>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/core/json_text.h"
+#include "a3syn/core/output_batch.h"
+#include "a3syn/core/temp_cleanup.h"
 
 namespace a3syn {
 
@@ -37,14 +40,38 @@ std::string read_file_text(const fs::path& path) {
 }
 
 nlohmann::json read_json_file(const fs::path& path) {
-  const std::string text = read_file_text(path);
+  return parse_json_text(read_file_text(path), path.string());
+}
+
+nlohmann::json parse_json_text(const std::string& text, const std::string& name) {
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     // Parse errors and numbers beyond double range (out_of_range 406) alike: bad input.
-    throw InvalidInput(path.string() + ": invalid JSON: " + e.what());
+    throw InvalidInput(name + ": invalid JSON: " + e.what());
   }
 }
+
+namespace {
+
+thread_local OutputBatch* t_active_batch = nullptr;
+
+void remove_quietly(const fs::path& p) {
+  std::error_code ec;
+  fs::remove(p, ec);
+}
+
+//! Moves tmp over path; on failure removes tmp and throws IoError naming path.
+void move_into_place(const fs::path& tmp, const fs::path& path) {
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    remove_quietly(tmp);
+    throw IoError(path.string() + ": cannot move output into place: " + ec.message());
+  }
+}
+
+}  // namespace
 
 void write_file_atomic(const fs::path& path, const void* data, std::size_t size) {
   std::error_code ec;
@@ -53,22 +80,71 @@ void write_file_atomic(const fs::path& path, const void* data, std::size_t size)
   if (ec) throw IoError(parent.string() + ": cannot create directory: " + ec.message());
   std::random_device rd;
   const fs::path tmp = parent / ("." + path.filename().string() + ".tmp" + std::to_string(rd()));
+  // Registered before it exists, so a signal at any moment finds it (unlinking a path not yet
+  // created is harmless).
+  const int slot = register_temp_file(tmp);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError(path.string() + ": cannot open for writing");
+    if (!out) {
+      unregister_temp_file(slot);
+      throw IoError(path.string() + ": cannot open for writing");
+    }
     out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
     out.flush();
     if (!out) {
       out.close();
-      fs::remove(tmp, ec);
+      remove_quietly(tmp);
+      unregister_temp_file(slot);
       throw IoError(path.string() + ": write failed (disk full?)");
     }
   }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ec2;
-    fs::remove(tmp, ec2);
-    throw IoError(path.string() + ": cannot move output into place: " + ec.message());
+  if (OutputBatch* batch = OutputBatch::active()) {
+    batch->stage(tmp, slot, path);
+    return;
+  }
+  try {
+    move_into_place(tmp, path);
+  } catch (...) {
+    unregister_temp_file(slot);
+    throw;
+  }
+  unregister_temp_file(slot);
+}
+
+OutputBatch::OutputBatch() : previous_(t_active_batch) { t_active_batch = this; }
+
+OutputBatch::~OutputBatch() {
+  for (const Staged& s : staged_) {
+    remove_quietly(s.tmp);
+    unregister_temp_file(s.slot);
+  }
+  t_active_batch = previous_;
+}
+
+OutputBatch* OutputBatch::active() { return t_active_batch; }
+
+void OutputBatch::stage(const fs::path& tmp, int slot, const fs::path& path) {
+  staged_.push_back({tmp, path, slot});
+}
+
+void OutputBatch::commit() {
+  // No more staging once committing: later writes on this thread go straight to their files.
+  t_active_batch = previous_;
+  for (const Staged& s : staged_) {
+    std::error_code ec;
+    if (fs::is_directory(s.path, ec))
+      throw IoError(s.path.string() + ": is a directory, cannot write the output there");
+  }
+  while (!staged_.empty()) {
+    const Staged s = staged_.front();
+    staged_.erase(staged_.begin());
+    try {
+      move_into_place(s.tmp, s.path);
+    } catch (...) {
+      unregister_temp_file(s.slot);
+      throw;
+    }
+    unregister_temp_file(s.slot);
   }
 }
 
