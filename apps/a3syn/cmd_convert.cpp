@@ -2,6 +2,7 @@
 #include "a3syn/asset/gltf_writer.h"
 #include "a3syn/asset/load.h"
 #include "a3syn/core/errors.h"
+#include "a3syn/rig/rig_checks.h"
 #include "cli_util.h"
 
 namespace a3syn::cli {
@@ -19,6 +20,12 @@ void register_convert(CLI::App& app) {
     check_output_differs(out, in);
     const RiggedAsset a = load_asset(in);
     for (const std::string& w : a.warnings) detail("warning: " + w);
+    // The writer keeps only finite positive weights; a rig that `check` FAILs for NaN or
+    // infinite weights must not come out looking repaired without a word.
+    for (const CheckResult& r : check_rig(a))
+      if (r.name == "weights-finite" && r.status == CheckStatus::Fail)
+        info("warning: " + in.string() + ": " + r.message +
+             "; the output drops them (a3syn check FAILs the input)");
     write_gltf(a, out);
     info("wrote " + out.string());
   });

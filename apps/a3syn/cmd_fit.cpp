@@ -188,6 +188,7 @@ void register_fit(CLI::App& app) {
   cmd->add_option("--scene", a->scene, "scene mesh or .sdf grid for the SDF loss (optional)");
   cmd->add_option("--floor", a->floor,
                   "instead of a scene: a floor plane y = FLOOR for the SDF loss")
+      ->check(finite_in(-1e9, 1e9))
       ->each([a](const std::string&) { a->floor_given = true; });
   cmd->add_option("--sdf-resolution", a->sdf_resolution,
                   "SDF grid samples along the scene's longest side")
@@ -200,17 +201,30 @@ void register_fit(CLI::App& app) {
       ->required();
   cmd->add_option("-o,--output", a->output, "RESULT.json")->required();
   cmd->add_option("--plot", a->plot, "PNG of each bone's angle against the step");
-  cmd->add_option("--steps", a->steps, "Adam steps (default 200 for one view, 100 for several)");
+  // Caps: a count or weight far beyond any useful value is a typo, not a request to run for
+  // hours or to overflow; NaN and inf are never a setting.
+  cmd->add_option("--steps", a->steps, "Adam steps (default 200 for one view, 100 for several)")
+      ->check(CLI::Range(0, 20000));
   cmd->add_option("--lr", a->lr, "learning rate of A, translation and rotation")
+      ->check(finite_in(0.0, 10.0))
       ->capture_default_str();
   cmd->add_option("--lr-scale", a->lr_scale, "learning rate of the log-scale")
+      ->check(finite_in(0.0, 10.0))
       ->capture_default_str();
-  cmd->add_option("--lambda-bc", a->lambda_bc, "weight of L_BC / L_MVBC")->capture_default_str();
+  cmd->add_option("--lambda-bc", a->lambda_bc, "weight of L_BC / L_MVBC")
+      ->check(finite_in(0.0, 1e9))
+      ->capture_default_str();
   cmd->add_option("--lambda-rp", a->lambda_rp, "weight of the rotation penalty L_RP")
+      ->check(finite_in(0.0, 1e9))
       ->capture_default_str();
-  cmd->add_option("--alpha", a->alpha, "rotation penalty base, alpha^level")->capture_default_str();
-  cmd->add_option("--lambda-pen", a->lambda_pen, "SDF push-out weight")->capture_default_str();
+  cmd->add_option("--alpha", a->alpha, "rotation penalty base, alpha^level")
+      ->check(finite_in(0.0, 100.0))
+      ->capture_default_str();
+  cmd->add_option("--lambda-pen", a->lambda_pen, "SDF push-out weight")
+      ->check(finite_in(0.0, 1e9))
+      ->capture_default_str();
   cmd->add_option("--lambda-contact", a->lambda_contact, "SDF pull-to-contact weight")
+      ->check(finite_in(0.0, 1e9))
       ->capture_default_str();
   cmd->add_option("--preset", a->preset,
                   "paper (the paper's filters) or robust (our measured departures, "
@@ -218,14 +232,18 @@ void register_fit(CLI::App& app) {
       ->check(CLI::IsMember({"paper", "robust"}))
       ->capture_default_str();
   cmd->add_option("--epsilon", a->epsilon,
-                  "views with L_BC >= epsilon (pixels^2) at the start are dropped [1000]");
+                  "views with L_BC >= epsilon (pixels^2) at the start are dropped [1000]")
+      ->check(finite_in(0.0, 1e12));
   cmd->add_option("--view-keep-ratio", a->keep_ratio,
                   "rescue rule: when epsilon keeps at most one of 3+ views, keep those below "
-                  "this multiple of epsilon too (0 off) [paper 0, robust 3]");
+                  "this multiple of epsilon too (0 off) [paper 0, robust 3]")
+      ->check(finite_in(0.0, 1e6));
   cmd->add_flag("--no-view-filter", a->no_view_filter, "keep every view whatever its loss");
-  cmd->add_option("--tau", a->tau, "matches with a score below tau are dropped [0.5]");
+  cmd->add_option("--tau", a->tau, "matches with a score below tau are dropped [0.5]")
+      ->check(finite_in(-1e6, 1e6));
   cmd->add_option("--filter-passes", a->filter_passes,
-                  "passes of the one-standard-deviation filter [paper 1, robust 2]");
+                  "passes of the one-standard-deviation filter [paper 1, robust 2]")
+      ->check(CLI::Range(0, 100));
   add_dof_flags(cmd, a->dof);
   cmd->callback([a] { run_fit(*a); });
 }

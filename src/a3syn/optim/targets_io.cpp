@@ -1,6 +1,8 @@
 #include "a3syn/optim/targets_io.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <numbers>
 
@@ -18,9 +20,26 @@ using nlohmann::json;
   throw InvalidInput(what + ": " + msg);
 }
 
+//! An integer JSON value as a 64-bit number: get<int> would wrap 4294967296 to 0.
+std::int64_t integer(const json& v) {
+  return v.is_number_unsigned()
+             ? static_cast<std::int64_t>(std::min<std::uint64_t>(v.get<std::uint64_t>(), INT64_MAX))
+             : v.get<std::int64_t>();
+}
+
+//! An image side: a whole number of pixels, at most 65536 (no camera this program renders or
+//! matches is larger; static_cast<int> of 1e10 was undefined).
+int image_side(const json& j, const char* key, const std::string& what) {
+  const double v = json_number(j, key, what);
+  if (!(v >= 1 && v <= 65536) || v != std::floor(v))
+    fail(what, std::string("camera \"") + key + "\" must be a whole number from 1 to 65536, not " +
+                   j[key].dump());
+  return static_cast<int>(v);
+}
+
 int bone_by_name_or_index(const json& b, const Articulation& m, const std::string& what) {
   if (b.is_number_integer()) {
-    const int i = b.get<int>();
+    const std::int64_t i = integer(b);
     if (i < 0 || i >= m.bone_count())
       fail(what, "bone " + std::to_string(i) + " does not exist (the rig has " +
                      std::to_string(m.bone_count()) + " bones)");
@@ -40,17 +59,17 @@ int bone_by_name_or_index(const json& b, const Articulation& m, const std::strin
 
 Camera camera_from_json(const json& j, const std::string& what) {
   if (!j.is_object()) fail(what, "camera must be an object");
-  const int w = static_cast<int>(json_number(j, "width", what)),
-            h = static_cast<int>(json_number(j, "height", what));
+  const int w = image_side(j, "width", what), h = image_side(j, "height", what);
   if (j.contains("fov_y_deg")) {
-    Camera c = camera_from_fov(w, h, json_number(j, "fov_y_deg", what));
+    const double fov = json_number(j, "fov_y_deg", what);
+    if (!(fov > 0 && fov < 180)) fail(what, "\"fov_y_deg\" must be between 0 and 180");
+    Camera c = camera_from_fov(w, h, fov);
     if (!j.contains("eye") || !j.contains("target"))
       fail(what, "a fov camera needs \"eye\" and \"target\"");
     const Vec3 up = j.contains("up") ? json_vec3(j["up"], what + " up") : Vec3::UnitY();
     look_at(c, json_vec3(j["eye"], what + " eye"), json_vec3(j["target"], what + " target"), up);
     return c;
   }
-  if (w <= 0 || h <= 0) fail(what, "camera size must be positive");
   Camera c;
   c.width = w;
   c.height = h;
@@ -66,7 +85,11 @@ Camera camera_from_json(const json& j, const std::string& what) {
     fail(what, "\"R\" is not a rotation");
   if (!j.contains("t")) fail(what, "missing \"t\"");
   c.t = json_vec3(j["t"], what + " t");
-  if (j.contains("near")) c.near = json_number(j, "near", what);
+  if (j.contains("near")) {
+    // A near plane at 0 or behind the camera divides by zero depth in the projection.
+    c.near = json_number(j, "near", what);
+    if (!(c.near > 0)) fail(what, "\"near\" must be positive");
+  }
   return c;
 }
 
@@ -115,10 +138,11 @@ std::vector<TargetView> parse_targets(const json& j, const Articulation& m,
       const std::string wi = w + " match " + std::to_string(i);
       VertexMatch& mt = v.matches[i];
       if (!jverts[i].is_number_integer()) fail(wi, "vertex must be an integer");
-      mt.vertex = jverts[i].get<int>();
-      if (mt.vertex < 0 || mt.vertex >= nv)
-        fail(wi, "vertex " + std::to_string(mt.vertex) + " out of range (the object has " +
+      const std::int64_t vertex = integer(jverts[i]);
+      if (vertex < 0 || vertex >= nv)
+        fail(wi, "vertex " + std::to_string(vertex) + " out of range (the object has " +
                      std::to_string(nv) + " vertices)");
+      mt.vertex = static_cast<int>(vertex);
       const json& p = jpix[i];
       if (!p.is_array() || p.size() != 2) fail(wi, "pixel must be [u, v]");
       for (int k = 0; k < 2; ++k) {
