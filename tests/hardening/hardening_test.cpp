@@ -3,6 +3,10 @@
 // here, in code.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
 
 #include <cmath>
 #include <cstring>
@@ -18,7 +22,12 @@
 #include "a3syn/asset/load.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "a3syn/core/output_batch.h"
+#include "a3syn/core/temp_cleanup.h"
+#include "a3syn/optim/articulation.h"
+#include "a3syn/optim/targets_io.h"
 #include "a3syn/rig/clip_sampling.h"
+#include "a3syn/rig/pose.h"
 #include "a3syn/rig/rig_checks.h"
 #include "a3syn/scene/scene_sdf.h"
 #include "a3syn/scene/sdf_io.h"
@@ -178,6 +187,151 @@ TEST(Hardening, MillionNodeChainIsBadInputNamingTheLimit) {
   const std::string what = expect_throw<InvalidInput>([&] { read_gltf(path); });
   EXPECT_NE(what.find("limit of 200000"), std::string::npos) << what;
   EXPECT_NE(what.find(path.string()), std::string::npos) << what;
+}
+
+TEST(Hardening, AccessorOfTwoToThe31ElementsIsRejectedBeforeAllocating) {
+  // 2^31 VEC3 elements would be 48 GiB of doubles: the count must be checked against the
+  // bufferView's bytes (or the no-bufferView limit) before anything is allocated.
+  TempDir dir;
+  for (bool with_view : {true, false}) {
+    test::GltfFixture f = test::two_joint_strip();
+    nlohmann::json d = f.with_data_uri();
+    d["accessors"][0]["count"] = std::int64_t{1} << 31;
+    if (!with_view) d["accessors"][0].erase("bufferView");
+    const fs::path path = dir.write(with_view ? "view.gltf" : "noview.gltf", d.dump());
+    const std::string what = expect_throw<InvalidInput>([&] { read_gltf(path); });
+    EXPECT_NE(what.find("accessor 0"), std::string::npos) << what;
+    EXPECT_NE(what.find(path.string()), std::string::npos) << what;
+  }
+}
+
+//! A TARGETS.json of one view with this camera, vertices and bones.
+nlohmann::json one_view_targets(const nlohmann::json& camera, const nlohmann::json& vertices,
+                                const nlohmann::json& bones) {
+  nlohmann::json pixels = nlohmann::json::array();
+  for (std::size_t i = 0; i < vertices.size(); ++i) pixels.push_back({1.0, 2.0});
+  nlohmann::json v = {{"camera", camera}, {"vertices", vertices}, {"pixels", pixels}};
+  if (!bones.is_null()) v["bones"] = bones;
+  return {{"format", "a3syn-targets/1"}, {"views", {v}}};
+}
+
+nlohmann::json fov_camera() {
+  return {
+      {"width", 64}, {"height", 48}, {"fov_y_deg", 40}, {"eye", {0, 0, 5}}, {"target", {0, 0, 0}}};
+}
+
+TEST(Hardening, TargetsCameraSizeBeyondIntIsBadInput) {
+  const RiggedAsset a = test::two_bone_fixture();
+  const Articulation model(a, rest_state(a));
+  EXPECT_NO_THROW(parse_targets(one_view_targets(fov_camera(), {0}, nullptr), model, "T.json"));
+  for (double w : {1e10, 2.5, 0.0, -1.0, 65537.0}) {
+    nlohmann::json cam = fov_camera();
+    cam["width"] = w;
+    const std::string what = expect_throw<InvalidInput>(
+        [&] { parse_targets(one_view_targets(cam, {0}, nullptr), model, "T.json"); });
+    EXPECT_NE(what.find("\"width\""), std::string::npos) << w << ": " << what;
+  }
+  for (double fov : {0.0, 180.0, -10.0}) {
+    nlohmann::json cam = fov_camera();
+    cam["fov_y_deg"] = fov;
+    EXPECT_NE(expect_throw<InvalidInput>([&] {
+                parse_targets(one_view_targets(cam, {0}, nullptr), model, "T.json");
+              }).find("fov_y_deg"),
+              std::string::npos);
+  }
+}
+
+TEST(Hardening, TargetsCameraNearPlaneMustBePositive) {
+  const RiggedAsset a = test::two_bone_fixture();
+  const Articulation model(a, rest_state(a));
+  nlohmann::json cam = camera_to_json(camera_from_fov(64, 48, 40));
+  EXPECT_NO_THROW(parse_targets(one_view_targets(cam, {0}, nullptr), model, "T.json"));
+  for (double near : {0.0, -0.5}) {
+    cam["near"] = near;
+    const std::string what = expect_throw<InvalidInput>(
+        [&] { parse_targets(one_view_targets(cam, {0}, nullptr), model, "T.json"); });
+    EXPECT_NE(what.find("near"), std::string::npos) << what;
+  }
+}
+
+TEST(Hardening, TargetsIndicesBeyondIntAreRejectedNotWrapped) {
+  // get<int> wrapped 4294967296 to 0: bone 0 and vertex 0, and the fit ran on them.
+  const RiggedAsset a = test::two_bone_fixture();
+  const Articulation model(a, rest_state(a));
+  const nlohmann::json big = std::uint64_t{4294967296};
+  std::string what = expect_throw<InvalidInput>(
+      [&] { parse_targets(one_view_targets(fov_camera(), {0}, {big}), model, "T.json"); });
+  EXPECT_NE(what.find("bone 4294967296 does not exist"), std::string::npos) << what;
+  what = expect_throw<InvalidInput>(
+      [&] { parse_targets(one_view_targets(fov_camera(), {big}, nullptr), model, "T.json"); });
+  EXPECT_NE(what.find("vertex 4294967296 out of range"), std::string::npos) << what;
+  what = expect_throw<InvalidInput>([&] {
+    parse_targets(one_view_targets(fov_camera(), {0}, {std::int64_t{-4294967296}}), model,
+                  "T.json");
+  });
+  EXPECT_NE(what.find("does not exist"), std::string::npos) << what;
+}
+
+//! Names in dir (hidden temporaries included).
+std::vector<std::string> entries(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
+  return out;
+}
+
+TEST(Hardening, OutputBatchWritesAllOrNothing) {
+  TempDir dir;
+  const fs::path blocker = dir.write("BAD", std::string("a file, not a directory"));
+  {
+    OutputBatch batch;
+    write_file_atomic(dir.path / "ok.png", std::string("first output"));
+    EXPECT_FALSE(fs::exists(dir.path / "ok.png"));  // staged, not yet in place
+    EXPECT_THROW(write_file_atomic(blocker / "x.png", std::string("second")), IoError);
+  }  // no commit: the first output's temporary is removed too
+  EXPECT_EQ(entries(dir.path), std::vector<std::string>{"BAD"});
+  {
+    OutputBatch batch;
+    write_file_atomic(dir.path / "a.txt", std::string("a"));
+    write_file_atomic(dir.path / "b.txt", std::string("b"));
+    batch.commit();
+  }
+  EXPECT_EQ(read_file_text(dir.path / "a.txt"), "a");
+  EXPECT_EQ(read_file_text(dir.path / "b.txt"), "b");
+  EXPECT_EQ(entries(dir.path).size(), 3u);
+  // A destination that is a directory fails the commit before anything is moved.
+  fs::create_directories(dir.path / "d.txt");
+  {
+    OutputBatch batch;
+    write_file_atomic(dir.path / "c.txt", std::string("c"));
+    write_file_atomic(dir.path / "d.txt", std::string("d"));
+    EXPECT_THROW(batch.commit(), IoError);
+  }
+  EXPECT_FALSE(fs::exists(dir.path / "c.txt"));
+  EXPECT_EQ(entries(dir.path).size(), 4u);
+}
+
+TEST(Hardening, SigtermRemovesTemporaryFiles) {
+  // A child stages an output (its temporary exists) and is killed by SIGTERM mid-command: the
+  // handler must unlink the temporary and the child must still die by SIGTERM.
+  TempDir dir;
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    remove_temp_files_on_signals();
+    OutputBatch batch;
+    write_file_atomic(dir.path / "big.sdf", std::string(1 << 20, 'x'));
+    bool tmp_exists = false;
+    for (const auto& e : fs::directory_iterator(dir.path))
+      tmp_exists = tmp_exists || e.path().filename().string().rfind(".big.sdf.tmp", 0) == 0;
+    if (!tmp_exists) _exit(3);
+    kill(getpid(), SIGTERM);
+    _exit(4);  // not reached: the default action ends the process
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "exit " << WEXITSTATUS(status);
+  EXPECT_EQ(WTERMSIG(status), SIGTERM);
+  EXPECT_TRUE(entries(dir.path).empty()) << entries(dir.path).front();
 }
 
 }  // namespace
