@@ -14,7 +14,10 @@ endfunction()
 a3syn_add_fuzzer(fuzz_gltf a3syn_asset a3syn_rig)
 a3syn_add_fuzzer(fuzz_targets a3syn_optim a3syn_examples)
 a3syn_add_fuzzer(fuzz_sdf a3syn_scene)
-a3syn_add_fuzzer(fuzz_cases a3syn_pipeline)
+# The cases reader is one file of pipeline with no pipeline dependencies: compiled in here so
+# fuzzing does not build the renderer and the whole pipeline library.
+a3syn_add_fuzzer(fuzz_cases a3syn_rig)
+target_sources(fuzz_cases PRIVATE ${PROJECT_SOURCE_DIR}/src/a3syn/pipeline/cases.cpp)
 
 add_executable(fuzz_seeds fuzz_seeds.cpp)
 target_link_libraries(fuzz_seeds PRIVATE a3syn_asset a3syn_scene a3syn_optim a3syn_examples

@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config ccache
   libeigen3-dev nlohmann-json3-dev libcli11-dev libassimp-dev libpng-dev libstb-dev
   libtbb-dev zlib1g-dev libgtest-dev libgmock-dev libbenchmark-dev libcpp-httplib-dev
-  python3 clang-format clang-tidy nodejs npm
+  python3 clang-format clang-tidy clang libclang-rt-dev nodejs npm
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -159,8 +159,10 @@ TEST(Hardening, SdfRadiusThatOverflowsIsBadInput) {
 
 TEST(Hardening, SavedGridWhoseDimsOverflowIsBadInput) {
   TempDir dir;
-  for (const char* dims : {"[2.5, 2, 2]", "[4294967296, 4294967296, 4294967296]",
-                           "[65536, 65536, 65536]", "[1e300, 1, 1]"}) {
+  // [2^32, 2^32, 1] claims 2^64 voxels: its product wraps to 0 in 64 bits if multiplied first.
+  for (const char* dims :
+       {"[2.5, 2, 2]", "[4294967296, 4294967296, 1]", "[4294967296, 4294967296, 4294967296]",
+        "[65536, 65536, 65536]", "[1e300, 1, 1]"}) {
     const std::string header =
         std::string("{\"format\":\"a3syn-sdf/1\",\"dtype\":\"float32\",\"dims\":") + dims +
         ",\"origin\":[0,0,0],\"voxel\":0.1}";
