@@ -20,6 +20,7 @@
 #include "a3syn/scene/scene_mesh.h"
 #include "a3syn/scene/scene_sdf_field.h"
 #include "a3syn/scene/sdf_io.h"
+#include "cli_util.h"
 #include "commands.h"
 #include "dof_flags.h"
 #include "terminal_progress.h"
