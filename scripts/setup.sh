@@ -9,6 +9,8 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libcli11-dev libassimp-dev libpng-dev libstb-dev
   libtbb-dev zlib1g-dev libgtest-dev libgmock-dev libbenchmark-dev libcpp-httplib-dev
   python3 clang-format clang-tidy nodejs npm
+  # Blender 3.4 headless: the acceptance tests import a3syn's GLBs and round-trip FBX with it.
+  blender python3-numpy
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -20,6 +20,8 @@ add_executable(a3syn
   cmd_pose.cpp
   pose_backends.cpp
   pose_options.cpp
+  cmd_apply.cpp
+  placement_flags.cpp
 )
 target_link_libraries(a3syn PRIVATE
   a3syn_asset a3syn_rig a3syn_scene a3syn_render a3syn_optim a3syn_pipeline a3syn_examples a3syn_bench_harness a3syn_backends

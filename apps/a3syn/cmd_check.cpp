@@ -18,8 +18,30 @@ void register_check(CLI::App& app) {
   cmd->add_option("ASSET", path, "glTF/GLB, FBX or COLLADA file")->required();
   cmd->add_flag("--json", json, "print JSON instead of text");
   cmd->callback([] {
-    const RiggedAsset a = load_asset(path);
-    const std::vector<CheckResult> results = check_rig(a);
+    // A file the loader refuses is a FAIL line like any other finding, not an early exit:
+    // the report names every problem found.
+    RiggedAsset a;
+    std::vector<CheckResult> results;
+    bool loaded = false;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))  // nothing to check: bad input (exit 2)
+      throw IoError(path.string() + ": file not found");
+    try {
+      a = load_asset(path);
+      loaded = true;
+    } catch (const std::exception& e) {
+      results.push_back({"load", CheckStatus::Fail, e.what()});
+    }
+    if (loaded) {
+      results.push_back({"load", a.warnings.empty() ? CheckStatus::Pass : CheckStatus::Warn,
+                         a.warnings.empty()
+                             ? std::string("read without findings")
+                             : std::to_string(a.warnings.size()) +
+                                   " loader warning(s): " + a.warnings.front() +
+                                   (a.warnings.size() > 1 ? " (and more, see inspect)" : "")});
+      const std::vector<CheckResult> rig = check_rig(a);
+      results.insert(results.end(), rig.begin(), rig.end());
+    }
     std::vector<std::string> dof;
     if (!any_failed(results)) dof = describe(a, degrees_of_freedom(a));
     if (json) {

@@ -8,6 +8,7 @@
 #include "a3syn/rig/posed_mesh.h"
 #include "a3syn/rig/rig_checks.h"
 #include "cli_util.h"
+#include "placement_flags.h"
 #include "pose_backends.h"
 #include "pose_options.h"
 
@@ -18,8 +19,7 @@ struct DemoArgs {
   std::filesystem::path out = "demo-out";
   std::string scene = "meadow";
   std::string prompt = "a dog lowering its head to graze on the grass";
-  std::string at = "0,0,0";
-  double yaw = 30;
+  PlacementFlags place{.at = {}, .size = {}, .yaw = {}, .default_yaw = 30, .default_at = "0,0,0"};
   PipelineOptions options;
 };
 
@@ -28,11 +28,13 @@ void run_demo(const DemoArgs& a) {
   const RiggedAsset rig = make_example_quadruped();
   if (any_failed(check_rig(rig))) throw UnusableRig("the built-in quadruped failed its rig checks");
   const TriangleMesh scene = make_example_scene(a.scene);
-  const std::vector<double> p = parse_numbers(a.at, 3, "--at");
-  PlacementOptions po;
-  po.location = Vec3(p[0], p[1], p[2]);
-  po.yaw_deg = a.yaw;
-  const Similarity placement = place_object(posed_mesh(rig, rest_state(rig)).vertices, po);
+  const Vec3 p = placement_location(a.place).value_or(Vec3::Zero());
+  const std::vector<Vec3> rest = posed_mesh(rig, rest_state(rig)).vertices;
+  const Similarity placement = placement_from_flags(a.place, rest);
+  std::vector<Vec3> placed;
+  for (const Vec3& v : rest) placed.push_back(placement.apply(v));
+  std::vector<std::string> warnings;
+  if (auto w = warn_size_mismatch(placed, scene.vertices)) warnings.push_back(*w);
   JobRequest req;
   req.asset = &rig;
   req.scene = &scene;
@@ -42,7 +44,12 @@ void run_demo(const DemoArgs& a) {
   req.description.object = "built-in example quadruped";
   req.description.scene = "built-in scene '" + a.scene + "'";
   req.description.prompt = a.prompt;
-  req.description.placement = {{"from", "flags"}, {"location", p}, {"yaw_deg", a.yaw}};
+  req.description.placement = {
+      {"from", "flags"},
+      {"location", {p.x(), p.y(), p.z()}},
+      {"size", a.place.size ? nlohmann::json(*a.place.size) : nlohmann::json()},
+      {"yaw_deg", a.place.yaw.value_or(a.place.default_yaw)}};
+  req.description.warnings = warnings;
   req.description.backends = {
       {"proposals", "clip"}, {"verifier", "none"}, {"correspondence", "ids"}};
   run_and_report(req, a.options, {}, std::nullopt);
@@ -59,8 +66,7 @@ void register_demo(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--prompt", a->prompt, "what the quadruped should be doing")
       ->capture_default_str();
-  cmd->add_option("--at", a->at, "X,Y,Z where it stands")->capture_default_str();
-  cmd->add_option("--yaw", a->yaw, "turn about +Y in degrees")->capture_default_str();
+  add_placement_flags(*cmd, a->place, "where it stands");
   add_pipeline_options(*cmd, a->options);
   cmd->callback([a] { run_demo(*a); });
 }

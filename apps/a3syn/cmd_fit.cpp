@@ -10,18 +10,23 @@
 #include <optional>
 
 #include "a3syn/asset/load.h"
+#include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
 #include "a3syn/core/png_io.h"
 #include "a3syn/examples/example_quadruped.h"
 #include "a3syn/optim/convergence_plot.h"
+#include "a3syn/optim/fit_pose.h"
 #include "a3syn/optim/presets.h"
 #include "a3syn/optim/targets_io.h"
+#include "a3syn/pipeline/posed_glb.h"
+#include "a3syn/rig/posed_mesh.h"
 #include "a3syn/scene/scene_mesh.h"
 #include "a3syn/scene/scene_sdf_field.h"
 #include "a3syn/scene/sdf_io.h"
 #include "commands.h"
 #include "dof_flags.h"
+#include "placement_flags.h"
 #include "terminal_progress.h"
 
 namespace a3syn::cli {
@@ -37,7 +42,8 @@ bool is_grid_file(const std::filesystem::path& p) {
 }
 
 struct FitArgs {
-  std::string object, scene, initial, targets, output, plot;
+  std::string object, scene, initial, targets, output, plot, posed;
+  PlacementFlags place;
   double floor = 0.0;
   bool floor_given = false;
   int sdf_resolution = 128;
@@ -84,7 +90,8 @@ std::vector<FitView> correspondence_views(const Articulation& model,
 
 //! --scene (a mesh or an .sdf grid, kept in storage) or --floor as the SDF field; null for
 //! neither.
-std::unique_ptr<SdfField> scene_field(const FitArgs& a, SceneSdf& storage) {
+std::unique_ptr<SdfField> scene_field(const FitArgs& a, SceneSdf& storage,
+                                      const TriangleMesh* mesh) {
   if (!a.scene.empty() && a.floor_given)
     throw InvalidInput("fit: give --scene or --floor, not both");
   if (!a.scene.empty()) {
@@ -93,8 +100,7 @@ std::unique_ptr<SdfField> scene_field(const FitArgs& a, SceneSdf& storage) {
     } else {
       SdfOptions so;
       so.resolution = a.sdf_resolution;
-      storage =
-          build_scene_sdf(load_scene_mesh(a.scene), so, terminal_progress(common_flags().quiet));
+      storage = build_scene_sdf(*mesh, so, terminal_progress(common_flags().quiet));
     }
     return std::make_unique<SceneSdfField>(storage);
   }
@@ -109,7 +115,23 @@ void run_fit(const FitArgs& a) {
   if (asset.skins.empty())
     throw UnusableRig(a.object + ": the asset has no skin, nothing to articulate");
   const Articulation model(asset, rest_state(asset), degrees_of_freedom(asset, a.dof));
-  const FitParameters initial = parse_placement(read_json_file(a.initial), model, a.initial);
+  FitParameters initial = parse_placement(read_json_file(a.initial), model, a.initial);
+  const std::vector<Vec3> rest = posed_mesh(asset, rest_state(asset)).vertices;
+  if (a.place.given()) {
+    // The flags replace the file's similarity (its bone rotations stay); without --at the
+    // object keeps the file's bottom centre.
+    BoundingBox b;
+    for (const Vec3& v : rest) b.extend(initial.T.apply(v));
+    initial.T = placement_from_flags(a.place, rest, Vec3(b.center().x(), b.lo.y(), b.center().z()));
+  }
+  // A scene mesh (not an .sdf grid) is kept for the size check and the posed GLB.
+  std::unique_ptr<TriangleMesh> scene_mesh;
+  if (!a.scene.empty() && !is_grid_file(a.scene)) {
+    scene_mesh = std::make_unique<TriangleMesh>(load_scene_mesh(a.scene));
+    std::vector<Vec3> placed;
+    for (const Vec3& v : rest) placed.push_back(initial.T.apply(v));
+    warn_size_mismatch(placed, scene_mesh->vertices);
+  }
   const std::vector<TargetView> targets =
       parse_targets(read_json_file(a.targets), model, a.targets);
 
@@ -123,7 +145,7 @@ void run_fit(const FitArgs& a) {
   nlohmann::json corr = nlohmann::json::array();
   const std::vector<FitView> views = correspondence_views(model, targets, co, a.targets, corr);
   SceneSdf scene_sdf;
-  const std::unique_ptr<SdfField> field = scene_field(a, scene_sdf);
+  const std::unique_ptr<SdfField> field = scene_field(a, scene_sdf, scene_mesh.get());
 
   FitOptions o;
   o.steps = a.steps >= 0 ? a.steps : (views.size() > 1 ? 100 : 200);
@@ -171,6 +193,12 @@ void run_fit(const FitArgs& a) {
   out["correspondence"] = corr;
   write_json_file(a.output, out);
   if (!a.plot.empty() && !r.log.empty()) write_png(a.plot, plot_bone_angles(r.log));
+  if (!a.posed.empty()) {
+    PosedGlbOptions po;
+    po.scene = scene_mesh.get();
+    if (scene_mesh) po.scene_name = std::filesystem::path(a.scene).stem().string();
+    write_posed_glb(asset, rest_state(asset), to_pose(asset, r.parameters), a.posed, po);
+  }
   if (r.diverged) throw SolverError(r.message + " (written to " + a.output + ")");
   if (!quiet) std::printf("wrote %s\n", a.output.c_str());
 }
@@ -193,13 +221,16 @@ void register_fit(CLI::App& app) {
                   "SDF grid samples along the scene's longest side")
       ->capture_default_str();
   cmd->add_option("--initial", a->initial,
-                  "PLACEMENT.json: initial similarity (and bone rotations)")
+                  "PLACEMENT.json: initial similarity (and bone rotations), or a RESULT.json")
       ->required();
+  add_placement_flags(*cmd, a->place, "where the object stands (replaces --initial's placement)");
   cmd->add_option("--targets", a->targets,
                   "TARGETS.json: per view a camera and target pixels per vertex")
       ->required();
   cmd->add_option("-o,--output", a->output, "RESULT.json")->required();
   cmd->add_option("--plot", a->plot, "PNG of each bone's angle against the step");
+  cmd->add_option("--posed", a->posed,
+                  "also write the solved pose as a GLB (as a3syn apply does; the scene beside it)");
   cmd->add_option("--steps", a->steps, "Adam steps (default 200 for one view, 100 for several)");
   cmd->add_option("--lr", a->lr, "learning rate of A, translation and rotation")
       ->capture_default_str();

@@ -5,6 +5,9 @@
 #include <vector>
 
 #include "a3syn/asset/load.h"
+#include "a3syn/core/bounding_box.h"
+#include "a3syn/pipeline/placement.h"
+#include "a3syn/rig/posed_mesh.h"
 #include "cli_util.h"
 
 namespace a3syn::cli {
@@ -77,6 +80,24 @@ nlohmann::json describe(const RiggedAsset& a) {
         {{"name", t.name}, {"width", t.width}, {"height", t.height}, {"mime_type", t.mime_type}});
   const int depth =
       node_depth.empty() ? 0 : *std::max_element(node_depth.begin(), node_depth.end());
+  // Size of the rest pose in world space (what a scene sees), and the unit it suggests.
+  nlohmann::json size = nullptr;
+  BoundingBox box;
+  try {
+    box = bounding_box(posed_mesh(a, rest_state(a)).vertices);
+  } catch (const std::exception&) {
+    // A rig that cannot be posed is `check`'s finding; inspect still lists the file.
+  }
+  if (!box.empty()) {
+    const Vec3 e = box.size();
+    size = {{"min", {box.lo.x(), box.lo.y(), box.lo.z()}},
+            {"max", {box.hi.x(), box.hi.y(), box.hi.z()}},
+            {"extent", {e.x(), e.y(), e.z()}},
+            {"height", e.y()},
+            {"longest_side", e.maxCoeff()},
+            {"diagonal", box.diagonal()},
+            {"likely_unit", likely_unit(e.maxCoeff())}};
+  }
   return {{"file", a.source.string()},
           {"nodes", a.nodes.size()},
           {"node_tree_depth", depth},
@@ -87,6 +108,9 @@ nlohmann::json describe(const RiggedAsset& a) {
           {"materials", a.materials.size()},
           {"textures", textures},
           {"clips", clips},
+          {"bounding_box", size},
+          {"copyright", a.copyright},
+          {"generator", a.generator},
           {"warnings", a.warnings}};
 }
 
@@ -133,6 +157,23 @@ void register_inspect(CLI::App& app) {
     for (const auto& t : d["textures"])
       std::cout << "    " << t["name"].get<std::string>() << " " << t["width"] << "x" << t["height"]
                 << " " << t["mime_type"].get<std::string>() << "\n";
+    if (const nlohmann::json& b = d["bounding_box"]; b.is_object()) {
+      const auto v3 = [](const nlohmann::json& v) {
+        char s[96];
+        std::snprintf(s, sizeof s, "%.4g, %.4g, %.4g", v[0].get<double>(), v[1].get<double>(),
+                      v[2].get<double>());
+        return std::string(s);
+      };
+      const std::string unit = b["likely_unit"];
+      char line[160];
+      std::snprintf(line, sizeof line, "  height     %.4g (longest side %.4g, likely in %s%s)\n",
+                    b["height"].get<double>(), b["longest_side"].get<double>(), unit.c_str(),
+                    unit == "m" ? "" : "; a3syn pose --size METRES sets the size");
+      std::cout << "  bbox       (" << v3(b["min"]) << ") to (" << v3(b["max"]) << "), extent ("
+                << v3(b["extent"]) << ")\n"
+                << line;
+    }
+    if (!a.copyright.empty()) std::cout << "  copyright  " << a.copyright << "\n";
     std::cout << "  warnings   " << a.warnings.size() << "\n";
     for (const auto& w : a.warnings) std::cout << "    " << w << "\n";
   });

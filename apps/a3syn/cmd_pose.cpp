@@ -12,6 +12,7 @@
 #include "a3syn/scene/scene_mesh.h"
 #include "backend_options.h"
 #include "cli_util.h"
+#include "placement_flags.h"
 #include "pose_backends.h"
 #include "pose_options.h"
 
@@ -19,9 +20,8 @@ namespace a3syn::cli {
 namespace {
 
 struct PoseArgs {
-  std::string object, scene, prompt, at, cases, root, id;
-  std::optional<double> size;
-  double yaw = 0;
+  std::string object, scene, prompt, cases, root, id;
+  PlacementFlags place;
   std::filesystem::path out;
   BackendChoice backends;
   PipelineOptions options;
@@ -54,9 +54,8 @@ Inputs gather(const PoseArgs& a) {
   if (!a.object.empty()) in.object = a.object;
   if (!a.scene.empty()) in.scene = a.scene;
   if (!a.prompt.empty()) in.prompt = a.prompt;
-  if (!a.at.empty()) {
-    const std::vector<double> p = parse_numbers(a.at, 3, "--at");
-    in.location = Vec3(p[0], p[1], p[2]);
+  if (const std::optional<Vec3> at = placement_location(a.place)) {
+    in.location = *at;
     in.initial.reset();
   }
   if (in.object.empty())
@@ -68,7 +67,7 @@ Inputs gather(const PoseArgs& a) {
 
 void run_pose(const PoseArgs& a) {
   Inputs in = gather(a);
-  if (a.cases.empty() && a.at.empty())
+  if (a.cases.empty() && a.place.at.empty())
     throw InvalidInput("pose needs --at X,Y,Z (where the object stands in the scene)");
   info("loading " + in.object.string() + " and " + in.scene.string());
   const RiggedAsset asset = load_asset(in.object);
@@ -81,19 +80,15 @@ void run_pose(const PoseArgs& a) {
   const TriangleMesh rest = posed_mesh(asset, rest_state(asset));
   Similarity placement;
   nlohmann::json pj;
-  if (in.initial && !a.size && a.yaw == 0) {
+  if (in.initial && !a.place.given()) {
     placement = *in.initial;
     pj = {{"from", "case"}, {"location", {in.location.x(), in.location.y(), in.location.z()}}};
   } else {
-    PlacementOptions po;
-    po.location = in.location;
-    po.size = a.size;
-    po.yaw_deg = a.yaw;
-    placement = place_object(rest.vertices, po);
+    placement = placement_from_flags(a.place, rest.vertices, in.location);
     pj = {{"from", "flags"},
           {"location", {in.location.x(), in.location.y(), in.location.z()}},
-          {"size", a.size ? nlohmann::json(*a.size) : nlohmann::json()},
-          {"yaw_deg", a.yaw}};
+          {"size", a.place.size ? nlohmann::json(*a.place.size) : nlohmann::json()},
+          {"yaw_deg", a.place.yaw.value_or(a.place.default_yaw)}};
   }
   pj["translation"] = {placement.translation.x(), placement.translation.y(),
                        placement.translation.z()};
@@ -134,9 +129,7 @@ void register_pose(CLI::App& app) {
   cmd->add_option("--object", a->object, "rigged object (glTF/GLB, FBX, ...)");
   cmd->add_option("--scene", a->scene, "scene mesh file");
   cmd->add_option("--prompt", a->prompt, "what the object should be doing");
-  cmd->add_option("--at", a->at, "X,Y,Z where the object stands in the scene (bottom centre)");
-  cmd->add_option("--size", a->size, "the object's longest side in metres (default: its own size)");
-  cmd->add_option("--yaw", a->yaw, "turn about +Y in degrees")->capture_default_str();
+  add_placement_flags(*cmd, a->place, "where the object stands in the scene (bottom centre)");
   cmd->add_option("--case", a->cases,
                   "benchmark cases file (a3syn-cases/1): object, scene, prompt, placement");
   cmd->add_option("--root", a->root, "folder the case paths are relative to");

@@ -18,13 +18,15 @@
 #include "a3syn/render/view_selection.h"
 #include "cli_util.h"
 #include "commands.h"
+#include "placement_flags.h"
 #include "render_inputs.h"
 
 namespace a3syn::cli {
 namespace {
 
 struct RenderArgs {
-  std::string object, scene, clip, cases, root, id;
+  std::string object, scene, clip, cases, root, id, result;
+  PlacementFlags place;
   double time = 0;
   bool initial = false, target = false, ring = false;
   std::string view = "30,25";
@@ -42,7 +44,7 @@ struct RenderArgs {
 void run_render(const RenderArgs& a) {
   // 8192 px is 4x the paper's largest images; beyond it one view needs gigabytes.
   if (a.size <= 0 || a.size > 8192)
-    throw InvalidInput("--size must be 1 to 8192 pixels, got " + std::to_string(a.size));
+    throw InvalidInput("--image-size must be 1 to 8192 pixels, got " + std::to_string(a.size));
   if (a.thumb <= 0) throw InvalidInput("--thumb must be positive, got " + std::to_string(a.thumb));
   std::filesystem::path object_path = a.object, scene_path = a.scene;
   ObjectPlacement placement;
@@ -63,9 +65,20 @@ void run_render(const RenderArgs& a) {
     placement.clip = a.clip;
     placement.time = a.time;
   }
+  placement.result = a.result;
+  if (a.place.given()) {
+    PlacementOptions po;
+    po.location = placement_location(a.place).value_or(placement.placement.translation);
+    po.size = a.place.size;
+    po.yaw_deg = a.place.yaw.value_or(0.0);
+    placement.drop = po;
+  }
   const TriangleMesh object = posed_object_mesh(object_path, placement);
   std::unique_ptr<TriangleMesh> scene;
-  if (!scene_path.empty()) scene = std::make_unique<TriangleMesh>(load_scene(scene_path));
+  if (!scene_path.empty()) {
+    scene = std::make_unique<TriangleMesh>(load_scene(scene_path));
+    warn_size_mismatch(object.vertices, scene->vertices);
+  }
 
   const std::vector<double> bg = parse_numbers(a.background, 3, "--background");
   LayerOptions layer;
@@ -175,6 +188,10 @@ void register_render(CLI::App& app) {
                   "animation clip to pose the object with (default: rest pose)");
   cmd->add_option("--time", args->time, "clip time in seconds")->check(finite_in(0.0, 1e6));
   cmd->add_option("--scene", args->scene, "scene mesh file");
+  cmd->add_option("--result", args->result,
+                  "RESULT.json (a3syn fit) or result.json (a3syn pose): render the solved pose");
+  add_placement_flags(*cmd, args->place,
+                      "where the object stands (bottom centre; replaces the case's or result's)");
   cmd->add_option("--case", args->cases, "benchmark cases file (a3syn-cases/1)");
   cmd->add_option(
       "--root", args->root,
@@ -191,7 +208,7 @@ void register_render(CLI::App& app) {
   auto* ring = cmd->add_flag("--ring", args->ring,
                              "render the 5 x 20 camera ring: contact sheet + visibility JSON");
   view->excludes(ring);
-  cmd->add_option("--size", args->size, "image side in pixels")->capture_default_str();
+  cmd->add_option("--image-size", args->size, "image side in pixels")->capture_default_str();
   cmd->add_option("-o,--output", args->out, "output PNG (RGB; the contact sheet with --ring)")
       ->required();
   cmd->add_option("--fov", args->fov, "vertical field of view, degrees")->capture_default_str();

@@ -22,6 +22,7 @@ void register_render(CLI::App& app);
 void register_fit(CLI::App& app);
 void register_backends(CLI::App& app);
 void register_pose(CLI::App& app);
+void register_apply(CLI::App& app);
 //! `bench` and its `speed` group; the per-topic benches register under `speed`.
 void register_bench(CLI::App& app);
 void register_bench_speed_sdf(CLI::App& speed);

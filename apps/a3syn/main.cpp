@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
   cli::register_render(app);
   cli::register_fit(app);
   cli::register_pose(app);
+  cli::register_apply(app);
   cli::register_bench(app);
   cli::register_backends(app);
   try {

@@ -2,6 +2,9 @@
 
 #include "a3syn/asset/load.h"
 #include "a3syn/core/errors.h"
+#include "a3syn/core/file_io.h"
+#include "a3syn/optim/fit_pose.h"
+#include "a3syn/optim/targets_io.h"
 #include "a3syn/pipeline/cases.h"
 #include "a3syn/rig/clip_sampling.h"
 #include "a3syn/rig/posed_mesh.h"
@@ -11,9 +14,20 @@ namespace a3syn::cli {
 
 TriangleMesh posed_object_mesh(const std::filesystem::path& path, const ObjectPlacement& p) {
   const RiggedAsset asset = load_asset(path);
+  if (!p.result.empty() && !p.clip.empty())
+    throw InvalidInput("--result is solved on the rest pose; drop --clip");
   const RigState state = p.clip.empty() ? rest_state(asset) : sample_clip(asset, p.clip, p.time);
   Pose pose;
   pose.global = p.placement;
+  if (!p.result.empty()) {
+    const Articulation model(asset, state, degrees_of_freedom(asset));
+    pose = to_pose(asset, parse_result(read_json_file(p.result), model, p.result.string()));
+  }
+  if (p.drop) {
+    Pose articulated = pose;
+    articulated.global = Similarity{};
+    pose.global = place_object(posed_mesh(asset, state, articulated).vertices, *p.drop);
+  }
   TriangleMesh mesh = posed_mesh(asset, state, pose);
   if (mesh.triangles.empty())
     throw InvalidInput(path.string() + ": the object has no triangles to render");

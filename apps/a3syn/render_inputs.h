@@ -6,6 +6,7 @@
 #include <string>
 
 #include "a3syn/asset/triangle_mesh.h"
+#include "a3syn/pipeline/placement.h"
 #include "a3syn/rig/pose.h"
 
 namespace a3syn::cli {
@@ -16,10 +17,14 @@ struct ObjectPlacement {
   std::string clip;  //!< empty = rest pose
   double time = 0;
   Similarity placement;
+  //! RESULT.json (fit or pipeline): its bone rotations and similarity replace `placement`
+  std::filesystem::path result;
+  //! --size/--yaw/--at when given: they replace the similarity (bone rotations stay)
+  std::optional<PlacementOptions> drop;
 };
 
 //! The asset's vertices at the placement, as a flat mesh with its materials and textures.
-//! InvalidInput for an asset without triangles or an unknown clip.
+//! InvalidInput for an asset without triangles, an unknown clip, a clip with a result.
 TriangleMesh posed_object_mesh(const std::filesystem::path& asset_path,
                                const ObjectPlacement& placement);
 

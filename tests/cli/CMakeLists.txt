@@ -1,7 +1,7 @@
 # Runs the a3syn executable as a user would: exit codes, one-line errors, no partial outputs.
 a3syn_add_test(a3syn_cli_tests
-  SOURCES cli_errors_test.cpp cli_commands_test.cpp
-  LIBS a3syn_asset)
+  SOURCES cli_errors_test.cpp cli_commands_test.cpp convert_lossless_test.cpp apply_cli_test.cpp
+  LIBS a3syn_asset a3syn_rig a3syn_optim a3syn_examples)
 target_compile_definitions(a3syn_cli_tests PRIVATE A3SYN_CLI_PATH="$<TARGET_FILE:a3syn>")
 add_dependencies(a3syn_cli_tests a3syn)
 

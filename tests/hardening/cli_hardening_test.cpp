@@ -47,7 +47,7 @@ TEST(CliHardening, NonFiniteAndOutOfRangeNumbersAreBadInput) {
     expect_bad_input("skin " + obj + " --clip walk --time " + t + o, "--time", out);
   for (const char* t : {"nan", "inf"})
     expect_bad_input("render --object " + obj + " --clip walk --time " + t + o, "--time", out);
-  expect_bad_input("render --object " + obj + " --size 16384" + o, "--size", out);
+  expect_bad_input("render --object " + obj + " --image-size 16384" + o, "--image-size", out);
   expect_bad_input("render --object " + obj + " --view 30,100" + o, "--view", out);
   expect_bad_input("render --object " + obj + " --view nan,10" + o, "--view", out);
   expect_bad_input("render --object " + obj + " --background nan,0,0" + o, "--background", out);

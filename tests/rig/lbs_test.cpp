@@ -54,7 +54,7 @@ RiggedAsset chain_asset() {
     p.weights.insert(p.weights.end(), {w0, w1, w2, 0.0f});
   }
   for (int t = 0; t + 2 < 30; t += 3) p.triangles.emplace_back(t, t + 1, t + 2);
-  a.meshes.push_back(Mesh{"body", {p}, {}});
+  a.meshes.push_back(Mesh{"body", {p}, {}, {}});
   Skin s;
   s.joints = {1, 2, 3};
   const auto world = forward_kinematics(a, topological_order(a), rest_state(a), {});
@@ -154,7 +154,7 @@ TEST(Lbs, RigidMeshRidesItsNode) {
   Primitive p;
   p.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 0, 1)};
   p.triangles = {Vec3i(0, 1, 2)};
-  a.meshes.push_back(Mesh{"box", {p}, {}});
+  a.meshes.push_back(Mesh{"box", {p}, {}, {}});
   const auto v = skin(a, rest_state(a));
   // Node 1 world: translate (0,3,0), rotate 90 about z, translate (1,0,0), scale 2.
   EXPECT_TRUE(v[0].isApprox(Vec3(0, 4, 0), 1e-12));

@@ -27,6 +27,14 @@ struct Material {
   int base_color_texture = -1;            //!< index into RiggedAsset::textures
   int base_color_texcoord = 0;            //!< which TEXCOORD_n set
   bool double_sided = false;
+  //! A matte dielectric (how a3syn renders) for materials built in code; the readers set
+  //! the file's values (glTF's own defaults when a file says nothing: 1 and 1).
+  double metallic_factor = 0.0;
+  double roughness_factor = 1.0;
+  Vec3 emissive_factor = Vec3::Zero();
+  std::string alpha_mode = "OPAQUE";  //!< OPAQUE, MASK or BLEND
+  double alpha_cutoff = 0.5;
+  std::string extras;  //!< the file's `extras` as JSON text (empty = none), kept for writing
 };
 
 //! Per-vertex displacements of one morph target (POSITION only; normals are optional).
@@ -56,6 +64,7 @@ struct Mesh {
   std::string name;
   std::vector<Primitive> primitives;
   std::vector<double> default_weights;  //!< morph weights, one per target (may be empty)
+  std::string extras;                   //!< JSON text or empty
 };
 
 struct Node {
@@ -72,6 +81,7 @@ struct Node {
   int mesh = -1;
   int skin = -1;
   std::vector<double> weights;  //!< node-level morph weights override (may be empty)
+  std::string extras;           //!< JSON text or empty
 
   Mat4 local_matrix() const {
     return has_matrix ? matrix : compose_trs(translation, rotation, scale);
@@ -83,6 +93,7 @@ struct Skin {
   std::vector<int> joints;         //!< node indices
   std::vector<Mat4> inverse_bind;  //!< one per joint (identity when the file has none)
   int skeleton = -1;               //!< hint only
+  std::string extras;              //!< JSON text or empty
 };
 
 enum class Interpolation { Linear, Step, CubicSpline };
@@ -107,6 +118,7 @@ struct Clip {
   std::vector<AnimationSampler> samplers;
   std::vector<AnimationChannel> channels;
   double duration = 0.0;  //!< last key time over all samplers
+  std::string extras;     //!< JSON text or empty
 };
 
 struct RiggedAsset {
@@ -119,6 +131,13 @@ struct RiggedAsset {
   std::vector<Texture> textures;
   std::vector<Clip> clips;
   std::vector<std::string> warnings;  //!< loader findings that did not stop the load
+  //! What a writer must carry over (the file's credit and provenance): asset.copyright,
+  //! asset.generator, the default scene's name, `extras` of the asset and the scene (JSON).
+  std::string copyright;
+  std::string generator;
+  std::string scene_name;
+  std::string asset_extras;
+  std::string scene_extras;
 
   //! Index of the clip with this name, or -1.
   int find_clip(const std::string& name) const;

@@ -81,6 +81,13 @@ void merge_assets(RiggedAsset& a, const RiggedAsset& b) {
   }
   for (int r : b.roots) a.roots.push_back(r + n0);
   a.warnings.insert(a.warnings.end(), b.warnings.begin(), b.warnings.end());
+  // File-level facts a lacks come from b (a scene built in code has no credit of its own).
+  for (auto [to, from] : {std::pair{&a.copyright, &b.copyright},
+                          {&a.generator, &b.generator},
+                          {&a.scene_name, &b.scene_name},
+                          {&a.asset_extras, &b.asset_extras},
+                          {&a.scene_extras, &b.scene_extras}})
+    if (to->empty()) *to = *from;
 }
 
 void add_root_transform(RiggedAsset& asset, const Mat4& transform, const std::string& name) {

@@ -12,7 +12,8 @@ namespace a3syn {
 RiggedAsset asset_from_triangle_mesh(const TriangleMesh& mesh, const std::string& name);
 
 //! Appends b's nodes, meshes, skins, materials, textures and clips to a (indices re-based,
-//! b's roots become roots of a).
+//! b's roots become roots of a); copyright, generator, scene name and extras that a lacks
+//! are b's.
 void merge_assets(RiggedAsset& a, const RiggedAsset& b);
 
 //! Wraps the asset's roots under a new root node with the given local transform.

@@ -224,6 +224,12 @@ bool decompose_trs(const Mat4& M, Vec3& t, Quat& r, Vec3& s) {
   return true;
 }
 
+//! An object's `extras` as compact JSON text (empty when absent), for the writer to carry.
+std::string extras_text(const json& obj) {
+  const json* e = gltf::find(obj, "extras");
+  return e ? e->dump() : std::string();
+}
+
 void read_nodes(const Context& ctx, const json& doc, RiggedAsset& asset) {
   const json& nodes = gltf::array_member(ctx, doc, "nodes", "document");
   const std::size_t meshes = gltf::array_member(ctx, doc, "meshes", "document").size();
@@ -240,6 +246,7 @@ void read_nodes(const Context& ctx, const json& doc, RiggedAsset& asset) {
     const std::string where = "node " + std::to_string(i);
     Node& node = asset.nodes[i];
     node.name = gltf::string_member(ctx, n, "name", "", where);
+    node.extras = extras_text(n);
     node.mesh = gltf::index_member(ctx, n, "mesh", meshes, "meshes", where);
     node.skin = gltf::index_member(ctx, n, "skin", skins, "skins", where);
     if (node.skin >= 0 && node.mesh < 0) ctx.warn(where + " has a skin but no mesh");
@@ -509,6 +516,7 @@ void GltfBuilder::meshes() {
     const std::string where = "mesh " + std::to_string(m);
     Mesh& mesh = asset_.meshes[m];
     mesh.name = gltf::string_member(ctx_, meshes[m], "name", "", where);
+    mesh.extras = extras_text(meshes[m]);
     const json& prims = gltf::array_member(ctx_, meshes[m], "primitives", where);
     for (std::size_t p = 0; p < prims.size(); ++p)
       mesh.primitives.push_back(primitive(prims[p], where + " primitive " + std::to_string(p)));
@@ -534,6 +542,7 @@ void GltfBuilder::skins() {
     const std::string where = "skin " + std::to_string(s);
     Skin skin;
     skin.name = gltf::string_member(ctx_, skins[s], "name", "", where);
+    skin.extras = extras_text(skins[s]);
     const json& joints = gltf::array_member(ctx_, skins[s], "joints", where);
     if (joints.empty()) ctx_.fail(where + " has no joints");
     for (const json& j : joints) {
@@ -684,7 +693,17 @@ void GltfBuilder::materials_and_textures() {
     Material mat;
     mat.name = gltf::string_member(ctx_, materials[m], "name", "", where);
     mat.double_sided = gltf::bool_member(ctx_, materials[m], "doubleSided", false, where);
+    mat.extras = extras_text(materials[m]);
+    mat.metallic_factor = mat.roughness_factor = 1.0;  // glTF's defaults when absent
+    const std::vector<double> emissive =
+        gltf::number_array(ctx_, materials[m], "emissiveFactor", 3, where);
+    if (!emissive.empty()) mat.emissive_factor = Vec3(emissive[0], emissive[1], emissive[2]);
+    mat.alpha_mode = gltf::string_member(ctx_, materials[m], "alphaMode", "OPAQUE", where);
+    mat.alpha_cutoff = gltf::number_member(ctx_, materials[m], "alphaCutoff", 0.5, where);
     if (const json* pbr = gltf::find(materials[m], "pbrMetallicRoughness")) {
+      const std::string pwhere = where + ".pbrMetallicRoughness";
+      mat.metallic_factor = gltf::number_member(ctx_, *pbr, "metallicFactor", 1.0, pwhere);
+      mat.roughness_factor = gltf::number_member(ctx_, *pbr, "roughnessFactor", 1.0, pwhere);
       const std::vector<double> f =
           gltf::number_array(ctx_, *pbr, "baseColorFactor", 4, where + ".pbrMetallicRoughness");
       if (!f.empty()) mat.base_color_factor = Vec4(f[0], f[1], f[2], f[3]);
@@ -712,6 +731,7 @@ void GltfBuilder::animations() {
     Clip clip;
     clip.name =
         gltf::string_member(ctx_, anims[a], "name", "animation_" + std::to_string(a), where);
+    clip.extras = extras_text(anims[a]);
     const json& samplers = gltf::array_member(ctx_, anims[a], "samplers", where);
     const json& channels = gltf::array_member(ctx_, anims[a], "channels", where);
     // Components per sampler follow from what its channels animate.
@@ -824,6 +844,8 @@ void GltfBuilder::scene() {
     return;
   }
   const std::string where = "scene " + std::to_string(s);
+  asset_.scene_name = gltf::string_member(ctx_, scenes[s], "name", "", where);
+  asset_.scene_extras = extras_text(scenes[s]);
   for (const json& n : gltf::array_member(ctx_, scenes[s], "nodes", where)) {
     if (!n.is_number_integer() || n.get<std::int64_t>() < 0 ||
         static_cast<std::size_t>(n.get<std::int64_t>()) >= asset_.nodes.size())
@@ -852,6 +874,9 @@ RiggedAsset read_gltf_bytes(const std::vector<std::uint8_t>& bytes,
       const std::string version = gltf::string_member(ctx, *a, "version", "", "asset");
       if (version.empty() || version[0] != '2')
         ctx.fail("glTF version '" + version + "' is not supported (only 2.x)");
+      asset.copyright = gltf::string_member(ctx, *a, "copyright", "", "asset");
+      asset.generator = gltf::string_member(ctx, *a, "generator", "", "asset");
+      asset.asset_extras = extras_text(*a);
     } else {
       ctx.warn("no asset object (glTF requires asset.version)");
     }

@@ -214,7 +214,13 @@ class Writer {
                          std::to_string(options_.rotations.size()) +
                          " rotations but the asset has " + std::to_string(n) + " nodes");
     json doc;
-    doc["asset"] = {{"version", "2.0"}, {"generator", options_.generator}};
+    // The source's credit and provenance travel with it (KhronosFox's CC-BY lives here).
+    doc["asset"] = {{"version", "2.0"},
+                    {"generator", asset_.generator.empty()
+                                      ? options_.generator
+                                      : options_.generator + " (from " + asset_.generator + ")"}};
+    if (!asset_.copyright.empty()) doc["asset"]["copyright"] = asset_.copyright;
+    put_extras(doc["asset"], asset_.asset_extras);
     write_images();
     write_materials();
     write_meshes();
@@ -223,7 +229,10 @@ class Writer {
     if (options_.write_animations) write_animations();
     write_baked();
     doc["scene"] = 0;
-    doc["scenes"] = json::array({{{"nodes", scene_nodes_}}});
+    json scene = {{"nodes", scene_nodes_}};
+    if (!asset_.scene_name.empty()) scene["name"] = asset_.scene_name;
+    put_extras(scene, asset_.scene_extras);
+    doc["scenes"] = json::array({scene});
     doc["nodes"] = nodes_;
     put(doc, "meshes", meshes_);
     put(doc, "skins", skins_);
@@ -242,6 +251,14 @@ class Writer {
  private:
   static void put(json& doc, const char* key, const json& arr) {
     if (!arr.empty()) doc[key] = arr;
+  }
+
+  //! The reader's `extras` text back as JSON (text that does not parse is dropped: it came
+  //! from code, not from a file).
+  static void put_extras(json& obj, const std::string& extras) {
+    if (extras.empty()) return;
+    json e = json::parse(extras, nullptr, false);
+    if (!e.is_discarded()) obj["extras"] = std::move(e);
   }
 
   void write_images() {
@@ -276,12 +293,16 @@ class Writer {
         pbr["baseColorTexture"] = {{"index", m.base_color_texture}};
         if (m.base_color_texcoord != 0) pbr["baseColorTexture"]["texCoord"] = m.base_color_texcoord;
       }
-      // The model has no metallic/roughness; a matte dielectric matches how a3syn renders.
-      pbr["metallicFactor"] = 0.0;
-      pbr["roughnessFactor"] = 1.0;
+      pbr["metallicFactor"] = m.metallic_factor;
+      pbr["roughnessFactor"] = m.roughness_factor;
       json mat = {{"pbrMetallicRoughness", pbr}};
       if (!m.name.empty()) mat["name"] = m.name;
       if (m.double_sided) mat["doubleSided"] = true;
+      if (!m.emissive_factor.isZero(0.0))
+        mat["emissiveFactor"] = vec_json(m.emissive_factor.data(), 3);
+      if (m.alpha_mode != "OPAQUE") mat["alphaMode"] = m.alpha_mode;
+      if (m.alpha_mode == "MASK" && m.alpha_cutoff != 0.5) mat["alphaCutoff"] = m.alpha_cutoff;
+      put_extras(mat, m.extras);
       materials_.push_back(std::move(mat));
     }
   }
@@ -469,6 +490,7 @@ class Writer {
       throw InvalidInput(path_.string() + ": mesh " + std::to_string(index) + " has no vertices");
     json m = {{"primitives", prims}};
     if (!mesh.name.empty()) m["name"] = mesh.name;
+    put_extras(m, mesh.extras);
     if (targets > 0) {
       std::vector<double> w = mesh.default_weights;
       w.resize(targets, 0.0);
@@ -512,6 +534,7 @@ class Writer {
       const Node& node = asset_.nodes[i];
       json j = json::object();
       if (!node.name.empty()) j["name"] = node.name;
+      put_extras(j, node.extras);
       const Vec3 a = options_.rotations.empty() ? Vec3::Zero() : options_.rotations[i];
       if (node.has_matrix) {
         Mat4 M = node.matrix;
@@ -582,6 +605,7 @@ class Writer {
       const Skin& skin = asset_.skins[si];
       json j;
       if (!skin.name.empty()) j["name"] = skin.name;
+      put_extras(j, skin.extras);
       for (int jn : skin.joints)
         if (jn < 0 || jn >= static_cast<int>(asset_.nodes.size()))
           throw InvalidInput(path_.string() + ": skin " + std::to_string(si) +
@@ -641,6 +665,7 @@ class Writer {
       if (channels.empty()) continue;  // glTF requires at least one channel
       json anim = {{"samplers", samplers}, {"channels", channels}};
       if (!clip.name.empty()) anim["name"] = clip.name;
+      put_extras(anim, clip.extras);
       animations_.push_back(std::move(anim));
     }
   }
@@ -683,7 +708,12 @@ class Writer {
       }
     }
     json j;
-    j["input"] = buf_.floats(input, 1, 0, true);
+    // Samplers of a clip (and clips of an export) share their key times: one accessor each,
+    // as the file had it, or a Blender export grows by half.
+    auto shared = input_accessors_.find(input);
+    if (shared == input_accessors_.end())
+      shared = input_accessors_.emplace(input, buf_.floats(input, 1, 0, true)).first;
+    j["input"] = shared->second;
     j["output"] = buf_.floats(out, path == ChannelPath::Weights ? 1 : expected, 0, false);
     static const char* kInterp[] = {"LINEAR", "STEP", "CUBICSPLINE"};
     j["interpolation"] = kInterp[static_cast<int>(s.interpolation)];
@@ -734,6 +764,7 @@ class Writer {
   json scene_nodes_ = json::array();
   std::vector<int> mesh_index_, plain_index_, parent_;
   std::vector<bool> animated_;
+  std::map<std::vector<float>, int> input_accessors_;  //!< key times -> accessor
 };
 
 std::string base64(const std::vector<std::uint8_t>& data) {

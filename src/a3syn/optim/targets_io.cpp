@@ -1,5 +1,6 @@
 #include "a3syn/optim/targets_io.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -161,7 +162,60 @@ json targets_to_json(const std::vector<TargetView>& views, const Articulation& m
   return {{"format", "a3syn-targets/1"}, {"views", jv}};
 }
 
+bool is_result_json(const json& j) {
+  if (!j.is_object() || !j.contains("format") || !j["format"].is_string()) return false;
+  const std::string f = j["format"].get<std::string>();
+  return f == "a3syn-fit/1" || f == "a3syn-result/1";
+}
+
+FitParameters parse_result(const json& j, const Articulation& m, const std::string& what) {
+  if (!is_result_json(j))
+    fail(what, "not a result (\"format\" must be a3syn-fit/1 or a3syn-result/1)");
+  const bool fit = j["format"] == "a3syn-fit/1";
+  const char* global = fit ? "global" : "T";
+  if (!j.contains(global)) fail(what, std::string("missing \"") + global + "\"");
+  // fit's "global" also states "scale" (= exp(log_scale)), which would read as the cases'
+  // {scale, yaw_deg} form and drop the rotation.
+  json g = j[global];
+  if (g.is_object() && g.contains("log_scale")) g.erase("scale");
+  FitParameters p = rest_parameters(m, similarity_from_json(g, what + " " + global));
+  if (fit) {
+    if (!j.contains("bones") || !j["bones"].is_array()) fail(what, "missing \"bones\" array");
+    for (const json& b : j["bones"]) {
+      if (!b.is_object() || !b.contains("name") || !b.contains("rotation"))
+        fail(what, "a bone needs \"name\" and \"rotation\"");
+      p.A[bone_by_name_or_index(b["name"], m, what)] = json_vec3(b["rotation"], what + " bone");
+    }
+  } else if (j.contains("A_bone_order") && j["A_bone_order"].is_array() &&
+             static_cast<int>(j["A_bone_order"].size()) == m.bone_count()) {
+    for (int b = 0; b < m.bone_count(); ++b)
+      p.A[b] = json_vec3(j["A_bone_order"][b], what + " A_bone_order");
+  } else if (j.contains("A") && j["A"].is_object()) {
+    for (auto it = j["A"].begin(); it != j["A"].end(); ++it)
+      p.A[bone_by_name_or_index(json(it.key()), m, what)] = json_vec3(it.value(), what + " A");
+  } else {
+    fail(what, "missing \"A_bone_order\" (one rotation per bone of this rig) or \"A\"");
+  }
+  // Bone translations by name: the model must have the same degrees of freedom.
+  const json* jt = j.contains("bone_translations") ? &j["bone_translations"] : nullptr;
+  if (jt && !jt->is_array()) fail(what, "\"bone_translations\" must be an array");
+  for (const json& t : jt ? *jt : json::array()) {
+    if (!t.is_object() || !t.contains("name") || !t.contains("body_lengths"))
+      fail(what, "a bone translation needs \"name\" and \"body_lengths\"");
+    const int b = bone_by_name_or_index(t["name"], m, what);
+    const auto& tb = m.translated_bone();
+    const auto k = std::find(tb.begin(), tb.end(), b);
+    if (k == tb.end())
+      fail(what, "bone \"" + m.bone_name()[b] +
+                     "\" is translated in the result but has no translation here (give the "
+                     "fit's --translate / --no-translate flags)");
+    p.D[k - tb.begin()] = json_vec3(t["body_lengths"], what + " bone_translations");
+  }
+  return p;
+}
+
 FitParameters parse_placement(const json& j, const Articulation& m, const std::string& what) {
+  if (is_result_json(j)) return parse_result(j, m, what);
   if (!j.is_object()) fail(what, "placement must be a JSON object");
   FitParameters p = rest_parameters(m, similarity_from_json(j, what));
   if (j.contains("bones")) {

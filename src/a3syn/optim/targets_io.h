@@ -34,8 +34,19 @@ nlohmann::json targets_to_json(const std::vector<TargetView>& views, const Artic
 
 //! PLACEMENT.json: {scale, yaw_deg, translation} (the benchmark cases' `initial`) or
 //! {translation, rotation (axis-angle), log_scale}; optional "bones": {name: [ax, ay, az]}.
+//! A result (is_result_json) is read by parse_result: a fit can start where another ended.
 FitParameters parse_placement(const nlohmann::json& j, const Articulation& model,
                               const std::string& what);
+
+//! The solved parameters of a result: `a3syn fit`'s RESULT.json ("a3syn-fit/1": global,
+//! bones by name, bone_translations by name) or the pipeline's result.json ("a3syn-result/1":
+//! T, A_bone_order or A by name). InvalidInput naming `what` for another format, a bone the
+//! rig lacks, or a translated bone that the model gives no translation (other DOF flags).
+FitParameters parse_result(const nlohmann::json& j, const Articulation& model,
+                           const std::string& what);
+
+//! True for a JSON object that parse_result reads (its "format" names a result).
+bool is_result_json(const nlohmann::json& j);
 
 //! RESULT.json of a fit (without "views", which the caller's view filter knows).
 nlohmann::json fit_result_to_json(const FitResult& r, const Articulation& model);

@@ -54,22 +54,32 @@ PlacementCheck check_placement(const std::vector<Vec3>& placed, const TriangleMe
                                const Vec3& location, const std::string& flag, double ratio,
                                double margin) {
   PlacementCheck out;
-  const Box s = box_of(scene.vertices), obj = box_of(placed);
+  const Box s = box_of(scene.vertices);
   const double slack = margin * s.longest();
   for (int k = 0; k < 3; ++k)
     if (location[k] < s.lo[k] - slack || location[k] > s.hi[k] + slack)
       throw InvalidInput(flag + " " + xyz(location) + " is outside the scene (its bounds are " +
                          xyz(s.lo) + " to " + xyz(s.hi) + ")");
-  const double a = obj.longest(), b = s.longest();
-  if (a >= ratio * b || b >= ratio * ratio * a) {
-    char w[256];
-    std::snprintf(w, sizeof w,
-                  "the object (longest side %.3g) and the scene (%.3g) differ in size by %.0fx; "
-                  "check the units or set --size METRES",
-                  a, b, a > b ? a / b : b / a);
-    out.warnings.push_back(w);
-  }
+  if (auto w = size_mismatch(placed, scene.vertices, ratio)) out.warnings.push_back(*w);
   return out;
+}
+
+std::optional<std::string> size_mismatch(const std::vector<Vec3>& placed,
+                                         const std::vector<Vec3>& scene, double ratio) {
+  const double a = box_of(placed).longest(), b = box_of(scene).longest();
+  if (!(a >= ratio * b || b >= ratio * ratio * a)) return std::nullopt;
+  char w[256];
+  std::snprintf(w, sizeof w,
+                "the object (longest side %.3g) and the scene (%.3g) differ in size by %.0fx; "
+                "check the units or set --size METRES",
+                a, b, a > b ? a / b : b / a);
+  return std::string(w);
+}
+
+std::string likely_unit(double longest_side) {
+  if (longest_side <= 20.0) return "m";
+  if (longest_side <= 2000.0) return "cm";
+  return "mm";
 }
 
 }  // namespace a3syn

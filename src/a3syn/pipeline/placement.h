@@ -25,6 +25,15 @@ struct PlacementCheck {
   std::vector<std::string> warnings;
 };
 
+//! The warning of check_placement about sizes alone (no location needed): the object `ratio`
+//! times larger than the scene or more, or ratio^2 times smaller; none when they agree.
+std::optional<std::string> size_mismatch(const std::vector<Vec3>& placed,
+                                         const std::vector<Vec3>& scene, double ratio = 10.0);
+
+//! The unit a file's longest side most likely is in, for a3syn's objects (animals, robots,
+//! furniture: 5 cm to 20 m): "m" up to 20, "cm" up to 2000 (KhronosFox: 176), "mm" beyond.
+std::string likely_unit(double longest_side);
+
 //! Sanity of an object placed in a scene: InvalidInput when the location lies outside the
 //! scene's bounding box (more than `margin` times the scene's longest side away in any axis;
 //! `flag` names what set it); a warning when the object is `ratio` times larger than the
