@@ -13,7 +13,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "a3syn/asset/gltf_writer.h"
 #include "a3syn/asset/load.h"
 #include "a3syn/bench/recovery.h"
 #include "a3syn/bench/step_benchmark.h"
@@ -21,6 +20,7 @@
 #include "a3syn/core/file_io.h"
 #include "a3syn/examples/example_quadruped.h"
 #include "a3syn/optim/presets.h"
+#include "a3syn/pipeline/posed_glb.h"
 #include "a3syn/rig/placement_json.h"
 #include "commands.h"
 #include "dof_flags.h"
@@ -158,11 +158,13 @@ void run_recovery_report(const RecoveryArgs& a) {
     }
     if (!a.write_posed.empty()) {
       // The fitted pose (the last object's when several are given), for `a3syn render`.
+      // Written as apply writes it (pipeline/posed_glb.h): the fitted asset's articulation and
+      // translations are in its nodes, the similarity on the armature root.
       const Articulation m(asset, rest_state(asset), degrees_of_freedom(asset, o.dof));
-      GltfWriteOptions w;
-      w.global = r.stage2.parameters.T.matrix();
-      w.write_animations = false;
-      write_gltf(fitted_asset(asset, m, r.stage2.parameters), a.write_posed, w);
+      const RiggedAsset fitted = fitted_asset(asset, m, r.stage2.parameters);
+      Pose placed;
+      placed.global = r.stage2.parameters.T;
+      write_posed_glb(fitted, rest_state(fitted), placed, a.write_posed);
     }
     const double leaf = r.mean_leaf_angle_deg, leaf_target = r.mean_leaf_target_angle_deg;
     std::string views;

@@ -110,7 +110,11 @@ void check_apply_in_blender(const ApplyCheck& c, const fs::path& dir) {
   ASSERT_TRUE(b.contains("armatures")) << b.dump();
   ASSERT_EQ(b["armatures"].size(), 1u) << b.dump();
   const json& arm = b["armatures"][0];
-  EXPECT_EQ(arm["action"], "a3syn_pose") << "Blender made another action active";
+  // Blender names an imported action after the animation (and the object, when several are
+  // animated): it must be the pose's, not a clip's.
+  EXPECT_TRUE(arm["action"].is_string() &&
+              arm["action"].get<std::string>().rfind("a3syn_pose", 0) == 0)
+      << "Blender made another action active: " << arm["action"];
   std::set<std::string> bones;
   for (const json& n : arm["bones"]) bones.insert(n.get<std::string>());
   for (int node : skin_joint_nodes(asset))
