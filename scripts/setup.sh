@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs every Debian package the build, the tests and the demo need, and the Khronos glTF
-# validator (npm) the writer's tests use. Quick when everything is already there.
+# Installs every Debian package the build, the tests and the demo need, the Khronos glTF
+# validator (npm) the writer's tests use, and three.js + puppeteer-core (npm) for the report's
+# 3D viewer and its browser test (Debian's chromium, headless). Quick when everything is already there.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -8,7 +9,7 @@ packages=(
   build-essential cmake ninja-build pkg-config ccache
   libeigen3-dev nlohmann-json3-dev libcli11-dev libassimp-dev libpng-dev libstb-dev
   libtbb-dev zlib1g-dev libgtest-dev libgmock-dev libbenchmark-dev libcpp-httplib-dev
-  python3 clang-format clang-tidy nodejs npm
+  python3 clang-format clang-tidy nodejs npm chromium
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -28,4 +29,9 @@ fi
 if [ ! -d tools/gltf-validate/node_modules/gltf-validator ]; then
   echo "setup: installing gltf-validator (npm)" >&2
   (cd tools/gltf-validate && npm ci --silent --no-audit --no-fund >/dev/null 2>&1 || npm install --silent --no-audit --no-fund >/dev/null)
+fi
+
+if [ ! -d tools/viewer/node_modules/three ] || [ ! -d tools/viewer/node_modules/puppeteer-core ]; then
+  echo "setup: installing three.js and puppeteer-core (npm)" >&2
+  (cd tools/viewer && npm ci --silent --no-audit --no-fund >/dev/null 2>&1 || npm install --silent --no-audit --no-fund >/dev/null)
 fi

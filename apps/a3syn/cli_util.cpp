@@ -1,6 +1,8 @@
 #include "cli_util.h"
 
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <system_error>
 
@@ -62,6 +64,20 @@ CLI::Validator finite_in(double min, double max) {
         return {};
       },
       "FINITE in [" + CLI::detail::to_string(min) + ", " + CLI::detail::to_string(max) + "]");
+}
+
+void require_extension(const std::filesystem::path& path, const std::string& ext,
+                       const std::string& flag) {
+  std::string got = path.extension().string();
+  for (char& c : got) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (got != ext)
+    throw InvalidInput(flag + " " + path.string() + ": this output is written as " + ext.substr(1) +
+                       "; give a name ending in " + ext);
+}
+
+std::filesystem::path three_js_dir() {
+  if (const char* env = std::getenv("A3SYN_THREE_DIR"); env && *env) return env;
+  return std::filesystem::path(A3SYN_SOURCE_DIR) / "tools" / "viewer" / "node_modules" / "three";
 }
 
 }  // namespace a3syn::cli

@@ -20,6 +20,15 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t n, const 
 //! Refuses to write an output over one of the inputs (InvalidInput).
 void check_output_differs(const std::filesystem::path& out, const std::filesystem::path& in);
 
+//! InvalidInput naming the flag unless path ends with ext (case-insensitive, e.g. ".png"):
+//! each output is written in one format, and a name promising another would lie.
+void require_extension(const std::filesystem::path& path, const std::string& ext,
+                       const std::string& flag);
+
+//! three.js for the report's 3D viewer: $A3SYN_THREE_DIR, else the npm package that
+//! scripts/setup.sh installs under tools/viewer in the source tree.
+std::filesystem::path three_js_dir();
+
 //! CLI11 check for a finite number in [min, max]: CLI::Range lets NaN through (every
 //! comparison with NaN is false), and inf or 1e308 reach computations that overflow.
 CLI::Validator finite_in(double min, double max);

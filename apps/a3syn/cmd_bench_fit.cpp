@@ -235,7 +235,7 @@ void register_bench_speed_fit(CLI::App& speed) {
   rcmd->add_option("--clip", rec->clip, "target clip (default: the first)");
   rcmd->add_option("--time", rec->time, "clip time (default: 40% of the clip)");
   rcmd->add_option("--seed", rec->seed, "target similarity and cameras")->capture_default_str();
-  rcmd->add_option("--views", rec->views, "stage-2 views")->capture_default_str();
+  rcmd->add_option("--stage2-views", rec->views, "stage 2: views per round")->capture_default_str();
   rcmd->add_option("--outliers", rec->outliers, "fraction of matches moved to random pixels")
       ->capture_default_str();
   rcmd->add_option("--mirror-view", rec->mirrored, "mirror this view's targets head-to-tail");
@@ -270,7 +270,7 @@ void register_bench_speed_fit(CLI::App& speed) {
   rcmd->add_option("--min-vertices", rec->min_vertices,
                    "bones with fewer surviving matches are left out [paper 1, robust 2]");
   rcmd->add_flag("--no-rp", rec->no_rp, "drop the rotation penalty (lambda_RP = 0)");
-  rcmd->add_option("--json", rec->json, "write the numbers to this file");
+  rcmd->add_option("--json-out", rec->json, "write the numbers to this JSON file");
   rcmd->add_option("--write-targets", rec->write_targets,
                    "write TARGETS.json and PLACEMENT.json of the case into this folder");
   rcmd->add_option("--write-posed", rec->write_posed,

@@ -15,11 +15,13 @@
 #include "a3syn/core/png_io.h"
 #include "a3syn/examples/example_quadruped.h"
 #include "a3syn/optim/convergence_plot.h"
+#include "a3syn/optim/fit_check.h"
 #include "a3syn/optim/presets.h"
 #include "a3syn/optim/targets_io.h"
 #include "a3syn/scene/scene_mesh.h"
 #include "a3syn/scene/scene_sdf_field.h"
 #include "a3syn/scene/sdf_io.h"
+#include "cli_util.h"
 #include "commands.h"
 #include "dof_flags.h"
 #include "terminal_progress.h"
@@ -102,7 +104,23 @@ std::unique_ptr<SdfField> scene_field(const FitArgs& a, SceneSdf& storage) {
   return nullptr;
 }
 
+//! What to try for each way a fit fails, naming the flags.
+std::string fit_problem_hint(FitProblem kind, const FitArgs& a) {
+  switch (kind) {
+    case FitProblem::targets_outside:
+      return " (check the camera's width, height and focal length in --targets " + a.targets + ")";
+    case FitProblem::scale_collapse:
+      return " (lower --lr-scale, now " + std::to_string(a.lr_scale) + ")";
+    case FitProblem::loss_above_noise:
+      return " (try more --steps, a smaller --lambda-rp or --lr, or an --initial placement "
+             "nearer the targets)";
+  }
+  return {};
+}
+
 void run_fit(const FitArgs& a) {
+  require_extension(a.output, ".json", "-o");
+  if (!a.plot.empty()) require_extension(a.plot, ".png", "--plot");
   const bool quiet = common_flags().quiet;
   const int verbose = common_flags().verbose;
   const RiggedAsset asset = a.object == "example" ? make_example_quadruped() : load_asset(a.object);
@@ -140,7 +158,10 @@ void run_fit(const FitArgs& a) {
   if (views.size() > 1 && !a.no_view_filter) {
     filter = filter_views(losses, vo);
     if (filter->status == ViewFilterStatus::none_passed)
-      throw SolverError(a.targets + ": " + filter->note);
+      throw SolverError(a.targets + ": " + filter->note +
+                        "; to fit anyway raise --epsilon above the smallest view loss, set "
+                        "--view-keep-ratio, or pass --no-view-filter (or start from an "
+                        "--initial placement nearer the targets)");
   }
   if (!quiet && views.size() > 1) {
     for (std::size_t c = 0; c < losses.size(); ++c)
@@ -149,8 +170,12 @@ void run_fit(const FitArgs& a) {
     if (filter && !filter->note.empty()) std::printf("%s\n", filter->note.c_str());
   }
   // Joint limits: the asset model carries none yet, so FitOptions::max_bone_angle stays empty.
-  const FitResult r =
-      fit(model, filter ? kept_views(views, filter->kept) : views, field.get(), initial, o);
+  const std::vector<FitView> used = filter ? kept_views(views, filter->kept) : views;
+  std::vector<TargetView> used_targets;
+  for (std::size_t c = 0; c < targets.size(); ++c)
+    if (!filter || filter->kept[c]) used_targets.push_back(targets[c]);
+  const FitResult r = fit(model, used, field.get(), initial, o);
+  const FitCheck check = check_fit(model, used, used_targets, initial, r);
 
   if (!quiet) {
     const int every = verbose > 0 ? 1 : std::max(1, o.steps / 10);
@@ -169,9 +194,23 @@ void run_fit(const FitArgs& a) {
   if (filter && !filter->note.empty()) out["view_note"] = filter->note;
   out["object"] = a.object;
   out["correspondence"] = corr;
+  out["check"] = {{"error_px", check.error_px}, {"noise_px", check.noise_px}};
+  std::string why;
+  for (const FitCheck::Problem& p : check.problems) {
+    out["problems"].push_back(p.message);
+    why += (why.empty() ? "" : "; ") + p.message + fit_problem_hint(p.kind, a);
+  }
+  if (check.failed() && !r.diverged) out["status"] = "failed";
   write_json_file(a.output, out);
-  if (!a.plot.empty() && !r.log.empty()) write_png(a.plot, plot_bone_angles(r.log));
+  if (!a.plot.empty() && !r.log.empty()) {
+    PlotOptions po;
+    po.title = "a3syn fit: " + std::filesystem::path(a.object).filename().string() + ", " +
+               std::to_string(used.size()) + " view(s), " + std::to_string(r.steps_done) + " steps";
+    po.bone_names = model.bone_name();
+    write_png(a.plot, plot_bone_angles(r.log, po));
+  }
   if (r.diverged) throw SolverError(r.message + " (written to " + a.output + ")");
+  if (check.failed()) throw SolverError("fit failed: " + why + " (written to " + a.output + ")");
   if (!quiet) std::printf("wrote %s\n", a.output.c_str());
 }
 
@@ -200,7 +239,8 @@ void register_fit(CLI::App& app) {
       ->required();
   cmd->add_option("-o,--output", a->output, "RESULT.json")->required();
   cmd->add_option("--plot", a->plot, "PNG of each bone's angle against the step");
-  cmd->add_option("--steps", a->steps, "Adam steps (default 200 for one view, 100 for several)");
+  cmd->add_option("--steps", a->steps, "Adam steps (default 200 for one view, 100 for several)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--lr", a->lr, "learning rate of A, translation and rotation")
       ->capture_default_str();
   cmd->add_option("--lr-scale", a->lr_scale, "learning rate of the log-scale")

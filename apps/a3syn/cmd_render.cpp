@@ -15,6 +15,7 @@
 #include "a3syn/render/layers.h"
 #include "a3syn/render/mask.h"
 #include "a3syn/render/ring_choice.h"
+#include "a3syn/render/ring_sheet.h"
 #include "a3syn/render/view_selection.h"
 #include "cli_util.h"
 #include "commands.h"
@@ -26,7 +27,8 @@ namespace {
 struct RenderArgs {
   std::string object, scene, clip, cases, root, id;
   double time = 0;
-  bool initial = false, target = false, ring = false;
+  std::string case_pose;  //!< "initial" or "target"
+  bool ring = false;
   std::string view = "30,25";
   int size = 512;
   std::string out;
@@ -44,15 +46,24 @@ void run_render(const RenderArgs& a) {
   if (a.size <= 0 || a.size > 8192)
     throw InvalidInput("--size must be 1 to 8192 pixels, got " + std::to_string(a.size));
   if (a.thumb <= 0) throw InvalidInput("--thumb must be positive, got " + std::to_string(a.thumb));
+  require_extension(a.out, ".png", "-o");
+  for (const auto& [flag, path] : {std::pair{"--mask", &a.mask},
+                                   {"--object-mask", &a.object_mask},
+                                   {"--dilated-mask", &a.dilated_mask},
+                                   {"--depth", &a.depth}})
+    if (!path->empty()) require_extension(*path, ".png", flag);
+  for (const auto& [flag, path] :
+       {std::pair{"--vertex-visibility", &a.vertex_json}, {"--json-out", &a.json_out}})
+    if (!path->empty()) require_extension(*path, ".json", flag);
   std::filesystem::path object_path = a.object, scene_path = a.scene;
   ObjectPlacement placement;
   if (!a.cases.empty()) {
     if (a.id.empty()) throw InvalidInput("--case needs --id");
     if (a.root.empty())
       throw InvalidInput("--case needs --root (the folder its paths are relative to)");
-    if (a.initial == a.target)
-      throw InvalidInput("--case needs exactly one of --initial and --target");
-    const CaseInputs c = read_case(a.cases, a.root, a.id, a.target);
+    if (a.case_pose.empty())
+      throw InvalidInput("--case needs --case-pose initial (the rest-pose drop) or target");
+    const CaseInputs c = read_case(a.cases, a.root, a.id, a.case_pose == "target");
     if (object_path.empty()) object_path = c.object;
     if (scene_path.empty()) scene_path = c.scene;
     placement = c.placement;
@@ -96,9 +107,9 @@ void run_render(const RenderArgs& a) {
       for (std::size_t i = b; i < e; ++i)
         thumbs[i] = render_rgb(meshes, small_views[i].camera, layer.shade, a.supersample);
     });
-    write_png(a.out, contact_sheet(thumbs, ring.azimuths));
     const int k0 = choice.stage1;
     const std::vector<int>& k2 = choice.stage2;
+    write_png(a.out, ring_sheet(thumbs, views, ring.azimuths, k0, k2));
     nlohmann::json jv = nlohmann::json::array();
     for (std::size_t i = 0; i < views.size(); ++i)
       jv.push_back({{"index", i},
@@ -139,6 +150,13 @@ void run_render(const RenderArgs& a) {
   if (std::abs(view[1]) > 90)
     throw InvalidInput("--view '" + a.view + "': elevation must be within -90..90 degrees");
   const Camera cam = orbit_camera(sphere, view[0], view[1], fitting_distance(sphere, ring), ring);
+  const Vec3 eye = cam.position();
+  char where[200];
+  std::snprintf(where, sizeof where,
+                "camera at %.4g %.4g %.4g looking at %.4g %.4g %.4g, fov %g deg, %dx%d px", eye.x(),
+                eye.y(), eye.z(), sphere.center.x(), sphere.center.y(), sphere.center.z(), a.fov,
+                cam.width, cam.height);
+  detail(where);
   layer.vertex_visibility = !a.vertex_json.empty();
   const ObjectLayers l = render_layers(object, scene.get(), cam, layer);
   write_png(a.out, l.rgb);
@@ -180,11 +198,9 @@ void register_render(CLI::App& app) {
       "--root", args->root,
       "folder the case paths are relative to (the shared/ folder for shared/benchmark/cases.json)");
   cmd->add_option("--id", args->id, "case id");
-  auto* ini = cmd->add_flag("--initial", args->initial,
-                            "place the object as the case's initial (rest-pose) drop");
-  auto* tgt =
-      cmd->add_flag("--target", args->target, "place and pose the object as the case's target");
-  ini->excludes(tgt);
+  cmd->add_option("--case-pose", args->case_pose,
+                  "initial: the case's rest-pose drop; target: its target pose and placement")
+      ->check(CLI::IsMember({"initial", "target"}));
   auto* view = cmd->add_option("--view", args->view,
                                "azimuth,elevation in degrees (azimuth 0 = object's +Z side)")
                    ->capture_default_str();
@@ -210,7 +226,7 @@ void register_render(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--depth", args->depth, "write a depth preview PNG (near bright)");
   cmd->add_option("--vertex-visibility", args->vertex_json, "write per-vertex visibility JSON");
-  cmd->add_option("--json", args->json_out, "ring JSON path (default: OUT with .json)");
+  cmd->add_option("--json-out", args->json_out, "ring JSON file (default: OUT with .json)");
   cmd->add_option("--thumb", args->thumb, "contact sheet cell size in pixels")
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed of the stage-2 view draw")->capture_default_str();

@@ -1,6 +1,7 @@
 // a3syn sdf SCENE [--resolution N | --voxel SIZE] [--around x,y,z --radius R] [-o GRID]
 //                 [--query POINTS.json -o OUT.json] [--slice-png FILE --axis y --at VALUE]
 // SCENE may also be a grid written by -o (.sdf), so queries and slices reuse it.
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -54,11 +55,26 @@ std::vector<Vec3> read_query_points(const std::filesystem::path& path) {
   return points;
 }
 
+//! The slice coordinate: --at, else the grid's middle; InvalidInput outside the grid.
+double slice_at(const SdfArgs& a, const SdfGrid& g, int axis) {
+  const double lo = g.origin[axis], hi = g.max_corner()[axis];
+  const double at = a.at_given ? a.at : 0.5 * (lo + hi);
+  if (at < lo || at > hi) {
+    char s[200];
+    std::snprintf(s, sizeof s, "--at %.6g is outside the grid, whose %s runs from %.6g to %.6g", at,
+                  a.axis.c_str(), lo, hi);
+    throw InvalidInput(s);
+  }
+  return at;
+}
+
 void run_sdf(const SdfArgs& a) {
   const CommonFlags& flags = common_flags();
   const std::filesystem::path scene = a.scene;
   if (!a.query.empty() && a.output.empty())
     throw InvalidInput("sdf: --query needs -o OUT.json for the sampled values");
+  if (!a.query.empty()) require_extension(a.output, ".json", "-o");
+  if (!a.slice_png.empty()) require_extension(a.slice_png, ".png", "--slice-png");
   // Check every input before the (possibly long) build, so bad input writes nothing.
   std::vector<Vec3> queries;
   if (!a.query.empty()) queries = read_query_points(a.query);
@@ -84,6 +100,7 @@ void run_sdf(const SdfArgs& a) {
   SceneSdf sdf;
   if (std::filesystem::exists(scene) && is_grid_file(scene)) {
     sdf = load_scene_sdf(scene);
+    if (axis >= 0) slice_at(a, sdf.grid(), axis);
   } else {
     std::vector<std::string> warnings;
     // Distances need geometry only; skipping texture decoding halves the load of textured scenes.
@@ -92,7 +109,13 @@ void run_sdf(const SdfArgs& a) {
     const TriangleMesh mesh = load_scene_mesh(scene, &warnings, geometry_only);
     if (!flags.quiet)
       for (const std::string& w : warnings) std::fprintf(stderr, "a3syn: warning: %s\n", w.c_str());
+    const auto t0 = std::chrono::steady_clock::now();
     sdf = build_scene_sdf(mesh, options, terminal_progress(flags.quiet));
+    detail("sdf: " + std::to_string(sdf.grid().point_count()) + " grid points in " +
+           std::to_string(
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()) +
+           " s");
+    if (axis >= 0) slice_at(a, sdf.grid(), axis);  // before anything is written
     if (!flags.quiet) {
       const SdfGrid& g = sdf.grid();
       std::printf("sdf %d x %d x %d, voxel %.6g, origin %.6g %.6g %.6g, %zu triangles\n", g.dims[0],
@@ -116,7 +139,7 @@ void run_sdf(const SdfArgs& a) {
   }
   if (!a.slice_png.empty()) {
     const SdfGrid& g = sdf.grid();
-    const double at = a.at_given ? a.at : 0.5 * (g.origin[axis] + g.max_corner()[axis]);
+    const double at = slice_at(a, g, axis);
     write_slice_png(a.slice_png, sdf_slice_image(sdf, axis, at));
     if (!flags.quiet)
       std::printf("wrote %s (%s = %.6g)\n", a.slice_png.c_str(), a.axis.c_str(), at);

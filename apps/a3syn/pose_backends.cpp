@@ -60,8 +60,10 @@ PoseServices make_pose_services(const BackendChoice& c, const PreparedScene& job
 void run_and_report(const JobRequest& req, const PipelineOptions& options,
                     const BackendChoice& choice, const std::optional<CaseTarget>& target) {
   PoseServices services;
+  JobRequest with_viewer = req;
+  with_viewer.report.three_dir = three_js_dir();
   const JobOutcome out = run_job(
-      req, options,
+      with_viewer, options,
       [&](const PreparedScene& job, const std::filesystem::path& cache) {
         BackendChoice c = choice;
         if (c.config.cache_dir.empty()) c.config.cache_dir = cache;

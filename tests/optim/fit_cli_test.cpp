@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -85,6 +86,78 @@ TEST_F(FitCli, BadTargetsGiveClearErrors) {
   b["views"][2]["pixels"] = nlohmann::json::array();
   b["views"][2]["scores"] = nlohmann::json::array();
   expect_error(b, "view is empty");
+}
+
+// Honest exits (issue 11 item 4): a fit that cannot have worked says `failed`, exits 1 and
+// names what to try; numbers that cannot be right are bad input naming the flag.
+TEST_F(FitCli, TargetsOutsideTheImageFail) {
+  nlohmann::json t = read_json_file(dir / "TARGETS.json");
+  for (auto& v : t["views"])
+    for (auto& p : v["pixels"]) p[0] = p[0].get<double>() + 5000;
+  write_json_file(dir / "far.json", t);
+  const CommandRun r = run(fit_args(dir / "far.json") + " --no-view-filter --steps 20");
+  EXPECT_EQ(r.rc, 1) << r.out;
+  EXPECT_NE(r.out.find("outside its"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--targets"), std::string::npos) << r.out;
+  const nlohmann::json res = read_json_file(dir / "RESULT.json");
+  EXPECT_EQ(res["status"], "failed");
+  EXPECT_FALSE(res["problems"].empty());
+}
+
+TEST_F(FitCli, CollapsingScaleFails) {
+  const CommandRun r = run(fit_args(dir / "TARGETS.json") + " --lr-scale 3 --steps 40");
+  EXPECT_EQ(r.rc, 1) << r.out;
+  EXPECT_NE(r.out.find("the scale went from"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--lr-scale"), std::string::npos) << r.out;
+  EXPECT_EQ(read_json_file(dir / "RESULT.json")["status"], "failed");
+}
+
+TEST_F(FitCli, LossFarAboveTheNoiseFails) {
+  // Zero steps: the result is the start, whose error the targets' scatter does not explain.
+  const CommandRun r = run(fit_args(dir / "TARGETS.json") + " --no-view-filter --steps 0");
+  EXPECT_EQ(r.rc, 1) << r.out;
+  EXPECT_NE(r.out.find("far above the targets' noise"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--steps"), std::string::npos) << r.out;
+}
+
+TEST_F(FitCli, BadNumbersAreBadInputNamingTheFlag) {
+  struct Case {
+    std::string args, flag;
+  };
+  for (const Case& c :
+       {Case{fit_args(dir / "TARGETS.json") + " --steps -5", "--steps"},
+        Case{"fit --object example --initial " + (dir / "PLACEMENT.json").string() + " --targets " +
+                 (dir / "TARGETS.json").string() + " -o " + (dir / "r.txt").string(),
+             "-o"},
+        Case{fit_args(dir / "TARGETS.json") + " --plot " + (dir / "p.jpg").string(), "--plot"},
+        Case{"render --object example -o " + (dir / "x.jpg").string(), "-o"},
+        Case{"render --object example --view 30,100 -o " + (dir / "x.png").string(), "--view"}}) {
+    const CommandRun r = run(c.args);
+    EXPECT_EQ(r.rc, 2) << c.args << "\n" << r.out;
+    EXPECT_NE(r.out.find(c.flag), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("a3syn: error:"), std::string::npos) << r.out;
+  }
+  EXPECT_FALSE(fs::exists(dir / "x.jpg"));
+  EXPECT_FALSE(fs::exists(dir / "p.jpg"));
+}
+
+TEST_F(FitCli, WrittenRotationsAreAtMostPi) {
+  nlohmann::json p = read_json_file(dir / "PLACEMENT.json");
+  p["rotation"] = {0, 4.5, 0};  // 4.5 rad about +Y: the same turn as 2 pi - 4.5 about -Y
+  write_json_file(dir / "P2.json", p);
+  const CommandRun r = run("fit --object example --initial " + (dir / "P2.json").string() +
+                           " --targets " + (dir / "TARGETS.json").string() + " -o " +
+                           (dir / "RESULT.json").string() + " --no-view-filter --steps 1");
+  ASSERT_TRUE(r.rc == 0 || r.rc == 1) << r.out;
+  const nlohmann::json res = read_json_file(dir / "RESULT.json");
+  const auto norm = [](const nlohmann::json& v) {
+    return std::sqrt(v[0].get<double>() * v[0].get<double>() +
+                     v[1].get<double>() * v[1].get<double>() +
+                     v[2].get<double>() * v[2].get<double>());
+  };
+  EXPECT_LE(norm(res["global"]["rotation"]), 3.14159266);
+  EXPECT_NEAR(res["global"]["rotation"][1].get<double>(), -(2 * 3.14159265358979 - 4.5), 0.05);
+  for (const auto& b : res["bones"]) EXPECT_LE(norm(b["rotation"]), 3.14159266);
 }
 
 TEST(FitCliSpeed, PrintsMsPerIterationLast) {

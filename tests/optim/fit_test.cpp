@@ -271,7 +271,7 @@ TEST_F(Creature, ConvergencePlotDrawsEveryBone) {
   o.steps = 30;
   const FitResult r = fit(model, {views[0]}, nullptr, start(), o);
   const Image img = plot_bone_angles(r.log);
-  EXPECT_EQ(img.width, 800);
+  EXPECT_EQ(img.width, 1200);
   EXPECT_EQ(img.channels, 3);
   int coloured = 0;
   for (std::size_t i = 0; i < img.pixel_count(); ++i) {

@@ -43,7 +43,7 @@ TEST(RenderCli, BadInputIsOneLineAndWritesNothing) {
   const std::string shiba = q(test::shared_dir() / "assets/rigs/ShibaInu.glb");
   for (const std::string& args :
        {std::string("--size 0"), std::string("--view 10"), std::string("--clip NoSuchClip"),
-        std::string("--case /nonexistent.json --root / --id x --target")}) {
+        std::string("--case /nonexistent.json --root / --id x --case-pose target")}) {
     const test::CliResult r =
         test::run_cli("render --object " + shiba + " " + args + " -o " + q(out));
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
@@ -57,10 +57,10 @@ TEST(RenderCli, SingleViewLayers) {
   const fs::path d = out_dir();
   const test::CliResult r = test::run_cli(
       "-q render --case " + q(test::shared_dir() / "benchmark/cases.json") + " --root " +
-      q(test::shared_dir()) + " --id kfox_chair_stand --target --size 96 -o " + q(d / "view.png") +
-      " --mask " + q(d / "mask.png") + " --object-mask " + q(d / "object_mask.png") +
-      " --dilated-mask " + q(d / "dilated.png") + " --depth " + q(d / "depth.png") +
-      " --vertex-visibility " + q(d / "vis.json"));
+      q(test::shared_dir()) + " --id kfox_chair_stand --case-pose target --size 96 -o " +
+      q(d / "view.png") + " --mask " + q(d / "mask.png") + " --object-mask " +
+      q(d / "object_mask.png") + " --dilated-mask " + q(d / "dilated.png") + " --depth " +
+      q(d / "depth.png") + " --vertex-visibility " + q(d / "vis.json"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Image rgb = read_png(d / "view.png"), mask = read_png(d / "mask.png"),
               obj = read_png(d / "object_mask.png"), dil = read_png(d / "dilated.png");
@@ -85,10 +85,11 @@ TEST(RenderCli, SingleViewLayers) {
 TEST(RenderCli, RingSheetAndJson) {
   A3SYN_REQUIRE_SHARED();
   const fs::path d = out_dir();
-  const test::CliResult r = test::run_cli(
-      "-q render --case " + q(test::shared_dir() / "benchmark/cases.json") + " --root " +
-      q(test::shared_dir()) + " --id shiba_fence_jump --initial --ring --size 64 --thumb 32 -o " +
-      q(d / "ring.png"));
+  const test::CliResult r =
+      test::run_cli("-q render --case " + q(test::shared_dir() / "benchmark/cases.json") +
+                    " --root " + q(test::shared_dir()) +
+                    " --id shiba_fence_jump --case-pose initial --ring --size 64 --thumb 32 -o " +
+                    q(d / "ring.png"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Image sheet = read_png(d / "ring.png");
   EXPECT_EQ(sheet.width, 20 * 32);

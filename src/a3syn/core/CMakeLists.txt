@@ -10,8 +10,11 @@ add_library(a3syn_core
   bounding_box.cpp
   solid_angle.cpp
   json_values.cpp
+  text.cpp
 )
 target_include_directories(a3syn_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# stb_easy_font (text.cpp) is header-only.
+target_include_directories(a3syn_core SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
 target_link_libraries(a3syn_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE TBB::tbb PNG::PNG a3syn_warnings)

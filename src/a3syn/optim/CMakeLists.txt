@@ -5,6 +5,7 @@ add_library(a3syn_optim
   objective.cpp
   adam.cpp
   fit.cpp
+  fit_check.cpp
   view_filter.cpp
   presets.cpp
   targets_io.cpp

@@ -3,61 +3,73 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <numeric>
 #include <string>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/core/text.h"
 
 namespace a3syn {
 
 namespace {
 
-// 3x5 digit glyphs, one row per 3 bits (top row first).
-constexpr unsigned char kDigits[11][5] = {{7, 5, 5, 5, 7}, {2, 6, 2, 2, 7}, {7, 1, 7, 4, 7},
-                                          {7, 1, 7, 1, 7}, {5, 5, 7, 1, 1}, {7, 4, 7, 1, 7},
-                                          {7, 4, 7, 5, 7}, {7, 1, 1, 1, 1}, {7, 5, 7, 5, 7},
-                                          {7, 5, 7, 1, 7}, {0, 0, 0, 0, 2}};  // last: '.'
+const Rgb8 kBlack{0, 0, 0}, kGrid{225, 225, 225}, kFaint{200, 200, 200}, kText{40, 40, 40};
 
 struct Canvas {
   Image& img;
-  void put(int x, int y, const Vec3& c) {
+  void put(int x, int y, const Rgb8& c) {
     if (x < 0 || y < 0 || x >= img.width || y >= img.height) return;
-    for (int k = 0; k < 3; ++k)
-      img.at(x, y, k) = static_cast<std::uint8_t>(std::clamp(c[k], 0.0, 1.0) * 255 + 0.5);
+    for (int k = 0; k < 3; ++k) img.at(x, y, k) = c[k];
   }
-  void line(double x0, double y0, double x1, double y1, const Vec3& c) {
+  void line(double x0, double y0, double x1, double y1, const Rgb8& c, int thick = 1) {
     const int n = static_cast<int>(std::ceil(std::max(std::abs(x1 - x0), std::abs(y1 - y0)))) + 1;
     for (int i = 0; i <= n; ++i) {
       const double t = static_cast<double>(i) / n;
-      put(static_cast<int>(std::lround(x0 + t * (x1 - x0))),
-          static_cast<int>(std::lround(y0 + t * (y1 - y0))), c);
-    }
-  }
-  void text(int x, int y, const std::string& s, int scale = 2) {
-    for (char ch : s) {
-      const int g = ch == '.' ? 10 : (ch >= '0' && ch <= '9' ? ch - '0' : -1);
-      if (g >= 0)
-        for (int r = 0; r < 5; ++r)
-          for (int b = 0; b < 3; ++b)
-            if (kDigits[g][r] & (4 >> b))
-              for (int dy = 0; dy < scale; ++dy)
-                for (int dx = 0; dx < scale; ++dx)
-                  put(x + b * scale + dx, y + r * scale + dy, Vec3::Zero());
-      x += 4 * scale;
+      const int x = static_cast<int>(std::lround(x0 + t * (x1 - x0)));
+      const int y = static_cast<int>(std::lround(y0 + t * (y1 - y0)));
+      for (int d = 0; d < thick; ++d) put(x, y + d - thick / 2, c);
     }
   }
 };
 
-Vec3 hue(double h) {
-  // Fully saturated, slightly dark colours so lines read on white.
-  const double r = std::abs(h * 6 - 3) - 1, g = 2 - std::abs(h * 6 - 2),
-               b = 2 - std::abs(h * 6 - 4);
-  return 0.85 * Vec3(std::clamp(r, 0.0, 1.0), std::clamp(g, 0.0, 1.0), std::clamp(b, 0.0, 1.0));
-}
+//! Distinct colours for the legend's bones (Tableau 10, readable on white).
+const Rgb8 kPalette[] = {{31, 119, 180},  {255, 127, 14}, {44, 160, 44},   {214, 39, 40},
+                         {148, 103, 189}, {140, 86, 75},  {227, 119, 194}, {127, 127, 127},
+                         {188, 189, 34},  {23, 190, 207}};
 
 std::string fmt(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, v >= 10 || v == 0 ? "%.0f" : "%.1f", v);
+  std::snprintf(buf, sizeof buf, std::abs(v) >= 10 || v == 0 ? "%.0f" : "%.1f", v);
   return buf;
+}
+
+//! One panel: a frame at [x0, x1] x [y0, y1] in pixels with data ranges and axis titles.
+struct Panel {
+  int x0, y0, x1, y1;
+  double step_max, lo, hi;
+  double X(double s) const { return x0 + (x1 - x0) * s / step_max; }
+  double Y(double v) const { return y1 - (y1 - y0) * (v - lo) / (hi - lo); }
+};
+
+void frame(Image& img, Canvas& cv, const Panel& p, const std::string& y_title,
+           const std::function<std::string(double)>& y_label, int y_ticks) {
+  for (int k = 0; k <= y_ticks; ++k) {
+    const double v = p.lo + (p.hi - p.lo) * k / y_ticks;
+    cv.line(p.x0, p.Y(v), p.x1, p.Y(v), kGrid);
+    const std::string s = y_label(v);
+    draw_text(img, p.x0 - 8 - text_width(s, 2), static_cast<int>(p.Y(v)) - 7, s, kText, 2);
+  }
+  for (int k = 0; k <= 4; ++k) {
+    const double s = p.step_max * k / 4;
+    cv.line(p.X(s), p.y1, p.X(s), p.y1 + 5, kBlack);
+    const std::string t = fmt(std::round(s));
+    draw_text(img, static_cast<int>(p.X(s)) - text_width(t, 2) / 2, p.y1 + 10, t, kText, 2);
+  }
+  cv.line(p.x0, p.y1, p.x1, p.y1, kBlack);
+  cv.line(p.x0, p.y0, p.x0, p.y1, kBlack);
+  draw_text(img, (p.x0 + p.x1) / 2 - text_width("step", 2) / 2, p.y1 + 34, "step", kBlack, 2);
+  draw_text(img, p.x0 - 40, p.y0 - 30, y_title, kBlack, 2);
 }
 
 }  // namespace
@@ -66,31 +78,105 @@ Image plot_bone_angles(const std::vector<StepRecord>& log, const PlotOptions& o)
   if (log.empty()) throw InvalidInput("convergence plot: the log is empty");
   Image img(o.width, o.height, 3, 255);
   Canvas cv{img};
-  const int left = 60, right = 20, top = 20, bottom = 40;
-  const double w = o.width - left - right, h = o.height - top - bottom;
-  const double max_step = std::max(1, log.back().step);
+  draw_text(img, o.width / 2 - text_width(o.title, 3) / 2, 10, o.title, kBlack, 3);
+  const double step_max = std::max(1, log.back().step);
+  const int top = 90, bottom = o.height - 60;
+  const int split = o.width * 2 / 5;
+
+  // Loss terms on a log scale: they span orders of magnitude and L_BC falls fastest.
+  struct Term {
+    const char* name;
+    double LossTerms::*field;
+    Rgb8 colour;
+  };
+  const Term terms[] = {{"total", &LossTerms::total, kBlack},
+                        {"L_BC", &LossTerms::bc, kPalette[0]},
+                        {"L_RP", &LossTerms::rp, kPalette[1]},
+                        {"L_SDF", &LossTerms::sdf, kPalette[2]}};
+  double lo = 1e300, hi = -1e300;
+  for (const StepRecord& r : log)
+    for (const Term& t : terms)
+      if (const double v = r.terms.*t.field; v > 0 && std::isfinite(v)) {
+        lo = std::min(lo, std::log10(v));
+        hi = std::max(hi, std::log10(v));
+      }
+  if (lo > hi) lo = hi = 0;
+  lo = std::floor(lo);
+  hi = std::max(std::ceil(hi), lo + 1);
+  const Panel loss{90, top, split - 30, bottom, step_max, lo, hi};
+  frame(
+      img, cv, loss, "loss (log scale)",
+      [](double v) {
+        char s[16];
+        std::snprintf(s, sizeof s, "1e%.0f", v);
+        return std::string(s);
+      },
+      static_cast<int>(hi - lo));
+  int lx = loss.x0 + 10;
+  for (const Term& t : terms) {
+    bool any = false;
+    for (std::size_t i = 1; i < log.size(); ++i) {
+      const double a = log[i - 1].terms.*t.field, b = log[i].terms.*t.field;
+      if (!(a > 0 && b > 0 && std::isfinite(a) && std::isfinite(b))) continue;
+      cv.line(loss.X(log[i - 1].step), loss.Y(std::log10(a)), loss.X(log[i].step),
+              loss.Y(std::log10(b)), t.colour, 2);
+      any = true;
+    }
+    if (!any) continue;
+    fill_rect(img, lx, top - 22, lx + 14, top - 12, t.colour);
+    draw_text(img, lx + 18, top - 24, t.name, kText, 2);
+    lx += 28 + text_width(t.name, 2);
+  }
+
+  // Angles: every bone, the ones that moved most in colour with their names.
+  const std::size_t B = log.front().bone_angle_deg.size();
   double max_angle = 1e-9;
   for (const StepRecord& r : log)
     for (double a : r.bone_angle_deg) max_angle = std::max(max_angle, a);
   max_angle = std::ceil(max_angle);
-  auto X = [&](double s) { return left + w * s / max_step; };
-  auto Y = [&](double a) { return top + h * (1.0 - a / max_angle); };
-  const Vec3 axis(0, 0, 0), grid(0.88, 0.88, 0.88);
-  for (int k = 0; k <= 4; ++k) {
-    cv.line(X(0), Y(max_angle * k / 4), X(max_step), Y(max_angle * k / 4), grid);
-    cv.text(4, static_cast<int>(Y(max_angle * k / 4)) - 5, fmt(max_angle * k / 4));
-    cv.line(X(max_step * k / 4), Y(0), X(max_step * k / 4), Y(0) + 5, axis);
-    cv.text(static_cast<int>(X(max_step * k / 4)) - 8, static_cast<int>(Y(0)) + 10,
-            fmt(std::round(max_step * k / 4)));
-  }
-  cv.line(X(0), Y(0), X(max_step), Y(0), axis);
-  cv.line(X(0), Y(0), X(0), Y(max_angle), axis);
-  const std::size_t B = log.front().bone_angle_deg.size();
-  for (std::size_t b = 0; b < B; ++b) {
-    const Vec3 c = hue(static_cast<double>(b) / std::max<std::size_t>(B, 1));
+  const int legend_w = 210;
+  const Panel angles{split + 60, top, o.width - legend_w - 20, bottom, step_max, 0.0, max_angle};
+  frame(img, cv, angles, "bone rotation angle (deg)", fmt, 4);
+  std::vector<std::size_t> order(B);
+  std::iota(order.begin(), order.end(), 0);
+  const auto moved = [&](std::size_t b) {
+    double m = 0;
+    for (const StepRecord& r : log)
+      if (b < r.bone_angle_deg.size())
+        m = std::max(m, std::abs(r.bone_angle_deg[b] - log.front().bone_angle_deg[b]));
+    return m;
+  };
+  std::vector<double> movement(B);
+  for (std::size_t b = 0; b < B; ++b) movement[b] = moved(b);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return movement[a] > movement[b]; });
+  const std::size_t named = std::min<std::size_t>(
+      B, std::min<std::size_t>(static_cast<std::size_t>(std::max(o.legend_bones, 0)),
+                               std::size(kPalette)));
+  const auto draw_bone = [&](std::size_t b, const Rgb8& c, int thick) {
     for (std::size_t i = 1; i < log.size(); ++i)
-      cv.line(X(log[i - 1].step), Y(log[i - 1].bone_angle_deg[b]), X(log[i].step),
-              Y(log[i].bone_angle_deg[b]), c);
+      if (b < log[i].bone_angle_deg.size())
+        cv.line(angles.X(log[i - 1].step), angles.Y(log[i - 1].bone_angle_deg[b]),
+                angles.X(log[i].step), angles.Y(log[i].bone_angle_deg[b]), c, thick);
+  };
+  for (std::size_t k = named; k < B; ++k) draw_bone(order[k], kFaint, 1);
+  const int legend_x = o.width - legend_w;
+  draw_text(img, legend_x, top - 24, "most moved bones", kBlack, 2);
+  for (std::size_t k = named; k-- > 0;) draw_bone(order[k], kPalette[k], 2);
+  for (std::size_t k = 0; k < named; ++k) {
+    const std::size_t b = order[k];
+    std::string name = b < o.bone_names.size() && !o.bone_names[b].empty()
+                           ? o.bone_names[b]
+                           : "bone " + std::to_string(b);
+    if (name.size() > 16) name = name.substr(0, 15) + "~";
+    const int y = top + 6 + static_cast<int>(k) * 26;
+    fill_rect(img, legend_x, y + 2, legend_x + 14, y + 12, kPalette[k]);
+    draw_text(img, legend_x + 20, y, name, kText, 2);
+  }
+  if (B > named) {
+    const int y = top + 6 + static_cast<int>(named) * 26;
+    cv.line(legend_x, y + 7, legend_x + 14, y + 7, kFaint, 2);
+    draw_text(img, legend_x + 20, y, std::to_string(B - named) + " others", kText, 2);
   }
   return img;
 }

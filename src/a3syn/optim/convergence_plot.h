@@ -1,6 +1,8 @@
 #pragma once
-// The paper's convergence figure: each bone's rotation angle (degrees) against the step, one
-// coloured line per bone, drawn into an RGB image by a few lines of our own code.
+// The fit's convergence figure for people: a title, the loss terms against the step (log
+// scale) beside each bone's rotation angle against the step, axis titles and ticks, and a
+// legend naming the bones that moved most (the others are drawn thin and grey).
+#include <string>
 #include <vector>
 
 #include "a3syn/core/image.h"
@@ -9,12 +11,16 @@
 namespace a3syn {
 
 struct PlotOptions {
-  int width = 800;
-  int height = 500;
+  int width = 1200;
+  int height = 520;
+  std::string title = "fit convergence";
+  //! #B bone names for the legend (empty: "bone k").
+  std::vector<std::string> bone_names;
+  int legend_bones = 8;  //!< bones with the largest angle change that get a colour and a name
 };
 
-//! RGB plot of log[i].bone_angle_deg against log[i].step; axes with ticks and the ranges
-//! written in small digits. InvalidInput for an empty log.
+//! RGB plot of the log: left, total / L_BC / L_RP / L_SDF (each where positive) on a log
+//! scale; right, log[i].bone_angle_deg against log[i].step. InvalidInput for an empty log.
 Image plot_bone_angles(const std::vector<StepRecord>& log, const PlotOptions& options = {});
 
 }  // namespace a3syn

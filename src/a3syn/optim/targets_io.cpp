@@ -6,6 +6,7 @@
 
 #include "a3syn/core/errors.h"
 #include "a3syn/core/json_values.h"
+#include "a3syn/rig/axis_angle.h"
 #include "a3syn/rig/placement_json.h"
 
 namespace a3syn {
@@ -180,8 +181,9 @@ json fit_result_to_json(const FitResult& r, const Articulation& m) {
     bones.push_back({{"name", m.bone_name()[b]},
                      {"node", m.bone_node()[b]},
                      {"level", m.bone_level()[b]},
-                     {"rotation", vec3_json(r.parameters.A[b])},
-                     {"angle_deg", r.parameters.A[b].norm() * 180.0 / std::numbers::pi}});
+                     {"rotation", vec3_json(normalized_axis_angle(r.parameters.A[b]))},
+                     {"angle_deg",
+                      normalized_axis_angle(r.parameters.A[b]).norm() * 180.0 / std::numbers::pi}});
   json translations = json::array();
   for (int k = 0; k < m.translated_count() && k < static_cast<int>(r.parameters.D.size()); ++k) {
     const int b = m.translated_bone()[k];
@@ -205,7 +207,7 @@ json fit_result_to_json(const FitResult& r, const Articulation& m) {
           {"steps", r.steps_done},
           {"global",
            {{"translation", vec3_json(T.translation)},
-            {"rotation", vec3_json(T.rotation)},
+            {"rotation", vec3_json(normalized_axis_angle(T.rotation))},
             {"log_scale", T.log_scale},
             {"scale", T.scale()}}},
           {"bones", bones},

@@ -15,6 +15,7 @@ add_library(a3syn_pipeline
   pipeline.cpp
   run_directory.cpp
   outputs.cpp
+  report_viewer.cpp
   job.cpp
 )
 target_link_libraries(a3syn_pipeline

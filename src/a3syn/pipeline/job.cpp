@@ -53,7 +53,7 @@ JobOutcome run_in(RunDirectory& dir, const JobRequest& req, const PipelineOption
   d.seconds["geometry_and_proposals"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   d.options = options_json(o);
-  write_outputs(dir.work(), out.result, job, d, o);
+  write_outputs(dir.work(), out.result, job, d, o, req.report);
   dir.commit();
   out.out = req.out;
   out.report = req.out / "report.html";

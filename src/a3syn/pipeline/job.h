@@ -18,6 +18,7 @@ struct JobRequest {
   //! Identifies the inputs beyond the options (file hashes, backend names): a saved stage is
   //! resumed only under the same key.
   std::string key;
+  ReportOptions report;  //!< where the report's 3D viewer gets three.js
 };
 
 struct JobOutcome {

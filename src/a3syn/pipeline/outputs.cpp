@@ -11,27 +11,16 @@
 #include "a3syn/optim/fit_pose.h"
 #include "a3syn/pipeline/posed_glb.h"
 #include "a3syn/pipeline/records.h"
+#include "a3syn/pipeline/report_viewer.h"
 #include "a3syn/render/camera_ring.h"
 #include "a3syn/render/shading.h"
+#include "a3syn/rig/axis_angle.h"
 #include "a3syn/rig/posed_asset.h"
 
 namespace a3syn {
 namespace {
 
 using nlohmann::json;
-
-//! Initial and solved pose from the stage-1 camera's direction, one framing for both.
-std::pair<Image, Image> before_after(const TriangleMesh& rest, const TriangleMesh& solved,
-                                     const TriangleMesh& scene, const json& view, int size) {
-  std::vector<Vec3> both = rest.vertices;
-  both.insert(both.end(), solved.vertices.begin(), solved.vertices.end());
-  const BoundingSphere sphere = bounding_sphere(both);
-  RingOptions ring;
-  ring.width = ring.height = size;
-  const double az = view.value("azimuth_deg", 30.0), el = view.value("elevation_deg", 25.0);
-  const Camera cam = orbit_camera(sphere, az, el, fitting_distance(sphere, ring), ring);
-  return {render_rgb({&rest, &scene}, cam, {}, 2), render_rgb({&solved, &scene}, cam, {}, 2)};
-}
 
 std::string esc(const std::string& s) {
   std::string o;
@@ -64,17 +53,33 @@ std::string num(const json& j, const char* key, const char* f = "%.4g") {
 
 }  // namespace
 
+Camera report_camera(const TriangleMesh& rest, const TriangleMesh& solved, const json& view,
+                     int size, Vec3* target) {
+  std::vector<Vec3> both = rest.vertices;
+  both.insert(both.end(), solved.vertices.begin(), solved.vertices.end());
+  const BoundingSphere sphere = bounding_sphere(both);
+  RingOptions ring;
+  ring.width = ring.height = size;
+  const double az = view.value("azimuth_deg", 30.0), el = view.value("elevation_deg", 25.0);
+  if (target) *target = sphere.center;
+  return orbit_camera(sphere, az, el, fitting_distance(sphere, ring), ring);
+}
+
 json result_json(const PipelineResult& r, const PreparedScene& job, const JobDescription& d) {
   const RiggedAsset& asset = *job.asset;
   const std::vector<int> bones = skin_joint_nodes(asset);
   json A = json::object();
   for (std::size_t b = 0; b < bones.size() && b < r.parameters.A.size(); ++b) {
-    const Vec3& a = r.parameters.A[b];
+    const Vec3 a = normalized_axis_angle(r.parameters.A[b]);
     std::string name = asset.nodes[bones[b]].name;
     if (name.empty() || A.contains(name)) name = "node_" + std::to_string(bones[b]);
     A[name] = {a.x(), a.y(), a.z()};
   }
-  const json params = to_json(r.parameters);
+  // result.json is for readers: every rotation with its angle in [0, pi] (rig/axis_angle.h).
+  FitParameters written = r.parameters;
+  for (Vec3& a : written.A) a = normalized_axis_angle(a);
+  written.T.rotation = normalized_axis_angle(written.T.rotation);
+  const json params = to_json(written);
   json seconds = json::object();
   for (const auto& [k, v] : d.seconds) seconds[k] = v;
   json seeds = json::array();
@@ -116,23 +121,43 @@ json result_json(const PipelineResult& r, const PreparedScene& job, const JobDes
 }
 
 void write_outputs(const std::filesystem::path& dir, const PipelineResult& r,
-                   const PreparedScene& job, const JobDescription& d, const PipelineOptions& o) {
+                   const PreparedScene& job, const JobDescription& d, const PipelineOptions& o,
+                   const ReportOptions& report) {
   const auto t0 = std::chrono::steady_clock::now();
   const RiggedAsset& asset = *job.asset;
   PosedGlbOptions glb;
   glb.scene = job.scene;
   write_posed_glb(asset, rest_state(asset), to_pose(asset, r.parameters), dir / "posed.glb", glb);
+  // The object as dropped, for the viewer's toggle (the scene is in posed.glb once).
+  FitParameters dropped = r.parameters;
+  for (Vec3& a : dropped.A) a.setZero();
+  for (Vec3& t : dropped.D) t.setZero();
+  dropped.T = job.placement;
+  write_posed_glb(asset, rest_state(asset), to_pose(asset, dropped), dir / "initial.glb");
   const TriangleMesh solved = posed_mesh(asset, r.parameters);
   const json view =
       r.stages.empty() ? json::object() : r.stages.front().value("view", json::object());
-  const auto [before, after] = before_after(job.rest, solved, *job.scene, view, o.image_size);
-  write_png(dir / "views" / "initial.png", before);
-  write_png(dir / "views" / "final.png", after);
-  if (!r.log.empty()) write_png(dir / "convergence.png", plot_bone_angles(r.log));
+  Vec3 target;
+  const Camera cam = report_camera(job.rest, solved, view, o.image_size, &target);
+  write_png(dir / "views" / "initial.png", render_rgb({&job.rest, job.scene}, cam, {}, 2));
+  write_png(dir / "views" / "final.png", render_rgb({&solved, job.scene}, cam, {}, 2));
+  if (!r.log.empty()) {
+    PlotOptions plot;
+    plot.title = "convergence: stage 1, then the stage-2 rounds";
+    for (int node : skin_joint_nodes(asset)) plot.bone_names.push_back(asset.nodes[node].name);
+    write_png(dir / "convergence.png", plot_bone_angles(r.log, plot));
+  }
+  ReportViewerFiles files;
+  files.posed_glb = dir / "posed.glb";
+  files.initial_glb = dir / "initial.glb";
+  files.scene_node = glb.scene_name;
+  const std::string no_viewer = write_report_viewer(dir, report.three_dir, files, cam, target);
   JobDescription timed = d;
   timed.seconds["outputs"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const json result = result_json(r, job, timed);
+  json result = result_json(r, job, timed);
+  result["viewer"] =
+      no_viewer.empty() ? json{{"path", "viewer/"}} : json{{"unavailable", no_viewer}};
   write_json_file(dir / "result.json", result);
   write_file_atomic(dir / "report.html", report_html(result));
 }
@@ -202,8 +227,11 @@ std::string report_html(const json& res) {
       h << "</table>\n";
     }
   }
+  const json viewer = res.value("viewer", json::object());
+  h << report_viewer_html(viewer.contains("unavailable") ? esc(viewer.value("unavailable", ""))
+                                                         : std::string());
   h << "<h2>Convergence</h2>\n"
-    << img("convergence.png", "bone rotation angles against the step", 800) << "\n";
+    << img("convergence.png", "loss terms and bone rotation angles against the step", 900) << "\n";
   h << "<h2>Bone rotations</h2>\n<table><tr><th>bone</th><th>angle "
        "(deg)</th><th>axis-angle</th></tr>\n";
   for (const auto& [bone, a] : res["A"].items()) {
@@ -222,7 +250,7 @@ std::string report_html(const json& res) {
   h << "</table>\n<p>backends: <code>" << esc(res["backends"].dump()) << "</code></p>\n"
     << "<p>placement: <code>" << esc(res["placement"].dump()) << "</code></p>\n"
     << "<p>files: <a href=\"posed.glb\">posed.glb</a>, <a "
-       "href=\"result.json\">result.json</a></p>\n"
+       "href=\"initial.glb\">initial.glb</a>, <a href=\"result.json\">result.json</a></p>\n"
     << "</body></html>\n";
   return h.str();
 }

@@ -1,5 +1,6 @@
 add_library(a3syn_rig
   pose.cpp
+  axis_angle.cpp
   placement_json.cpp
   rotation_gradient.cpp
   forward_kinematics.cpp

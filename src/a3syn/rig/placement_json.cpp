@@ -4,6 +4,7 @@
 
 #include "a3syn/core/errors.h"
 #include "a3syn/core/json_values.h"
+#include "a3syn/rig/axis_angle.h"
 
 namespace a3syn {
 
@@ -26,7 +27,7 @@ Similarity similarity_from_json(const nlohmann::json& j, const std::string& what
 
 nlohmann::json similarity_to_json(const Similarity& T) {
   return {{"translation", vec3_json(T.translation)},
-          {"rotation", vec3_json(T.rotation)},
+          {"rotation", vec3_json(normalized_axis_angle(T.rotation))},
           {"log_scale", T.log_scale}};
 }
 

@@ -2,52 +2,112 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
 
 #include "a3syn/core/errors.h"
-#include "a3syn/core/file_io.h"
-#include "a3syn/core/png_codec.h"
+#include "a3syn/core/png_io.h"
+#include "a3syn/core/text.h"
 
 namespace a3syn {
+namespace {
 
-SliceImage sdf_slice_image(const SceneSdf& sdf, int axis, double at, int scale) {
+const Rgb8 kBlack{0, 0, 0}, kText{40, 40, 40};
+
+//! The diverging map: t in [-1, 1], -1 blue, 0 near white, +1 red (ColorBrewer RdBu ends).
+Vec3 diverging(double t) {
+  const Vec3 blue(33, 102, 172), white(247, 247, 247), red(178, 24, 43);
+  t = std::clamp(t, -1.0, 1.0);
+  return t < 0 ? white + (-t) * (blue - white) : white + t * (red - white);
+}
+
+std::string number(double v) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.3g", std::abs(v) < 1e-12 ? 0.0 : v);
+  return s;
+}
+
+}  // namespace
+
+Image sdf_slice_image(const SceneSdf& sdf, int axis, double at, int scale) {
   if (axis < 0 || axis > 2) throw InvalidInput("slice axis must be x, y or z");
-  scale = std::max(1, scale);
   const SdfGrid& g = sdf.grid();
   // Image axes (u to the right, v up): x slice -> (z, y), y slice -> (x, z), z slice -> (x, y).
   const int ua = axis == 0 ? 2 : 0;
   const int va = axis == 1 ? 2 : 1;
-  SliceImage img;
-  img.width = g.dims[ua] * scale;
-  img.height = g.dims[va] * scale;
-  img.rgb.assign(static_cast<std::size_t>(img.width) * img.height * 3, 0);
-  // Colour saturates at a third of the grid's longest side; bands every 1/20 of it.
+  scale = std::max(2, scale);
+  while (std::max(g.dims[ua], g.dims[va]) * scale < 256) ++scale;
+  const int fw = g.dims[ua] * scale, fh = g.dims[va] * scale;
+  const int left = 80, top = 50, right = 150, bottom = 60;
+  Image img(left + fw + right, top + fh + bottom, 3, 255);
+
+  // Colour saturates at a third of the grid's longest side; bands every sixth of that.
   const double range = std::max(1e-300, (g.max_corner() - g.origin).maxCoeff() / 3.0);
   const double band = range / 6.0;
   const double step = g.voxel / scale;
-  for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x) {
+  const auto paint = [&](int x, int y, const Vec3& c) {
+    for (int k = 0; k < 3; ++k)
+      img.at(x, y, k) = static_cast<std::uint8_t>(std::clamp(c[k], 0.0, 255.0) + 0.5);
+  };
+  for (int y = 0; y < fh; ++y)
+    for (int x = 0; x < fw; ++x) {
       Vec3 p;
       p[axis] = at;
       p[ua] = g.origin[ua] + (x + 0.5) * step - 0.5 * g.voxel;
-      p[va] = g.origin[va] + (img.height - 1 - y + 0.5) * step - 0.5 * g.voxel;
+      p[va] = g.origin[va] + (fh - 1 - y + 0.5) * step - 0.5 * g.voxel;
       const double s = sdf.sample(p);
-      const double t = std::min(1.0, std::abs(s) / range);
-      const double shade = 0.75 + 0.25 * std::cos(2.0 * 3.14159265358979 * std::abs(s) / band);
-      // White at the surface, towards red outside and blue inside.
-      double r = s < 0 ? 1.0 - t : 1.0, gr = 1.0 - t, b = s < 0 ? 1.0 : 1.0 - t;
-      if (std::abs(s) < 0.5 * step) r = gr = b = 0;
-      std::uint8_t* px = &img.rgb[(static_cast<std::size_t>(y) * img.width + x) * 3];
-      px[0] = static_cast<std::uint8_t>(std::clamp(255.0 * r * shade, 0.0, 255.0));
-      px[1] = static_cast<std::uint8_t>(std::clamp(255.0 * gr * shade, 0.0, 255.0));
-      px[2] = static_cast<std::uint8_t>(std::clamp(255.0 * b * shade, 0.0, 255.0));
+      const double shade = 0.85 + 0.15 * std::cos(2.0 * std::numbers::pi * std::abs(s) / band);
+      const Vec3 c =
+          std::abs(s) < 0.5 * step ? Vec3(Vec3::Zero()) : Vec3(shade * diverging(s / range));
+      paint(left + x, top + y, c);
     }
+
+  // Title: which slice; axes: the in-plane coordinates at the field's corners and middle.
+  static const char* kAxis[] = {"x", "y", "z"};
+  const std::string title = std::string("SDF slice at ") + kAxis[axis] + " = " + number(at) +
+                            "  (grid " + kAxis[axis] + " " + number(g.origin[axis]) + " to " +
+                            number(g.max_corner()[axis]) + ")";
+  draw_text(img, 10, 12, title, kBlack, 2);
+  const double u0 = g.origin[ua] - 0.5 * g.voxel, u1 = u0 + g.dims[ua] * g.voxel;
+  const double v0 = g.origin[va] - 0.5 * g.voxel, v1 = v0 + g.dims[va] * g.voxel;
+  for (int k = 0; k <= 2; ++k) {
+    const std::string su = number(u0 + (u1 - u0) * k / 2);
+    const int x = left + fw * k / 2;
+    fill_rect(img, x, top + fh, x + 1, top + fh + 5, kBlack);
+    draw_text(img, std::clamp(x - text_width(su, 2) / 2, 0, img.width - text_width(su, 2)),
+              top + fh + 8, su, kText, 2);
+    const std::string sv = number(v1 - (v1 - v0) * k / 2);
+    const int y = top + fh * k / 2;
+    fill_rect(img, left - 5, y, left, y + 1, kBlack);
+    draw_text(img, left - 8 - text_width(sv, 2), std::clamp(y - 7, top - 7, top + fh - 14), sv,
+              kText, 2);
+  }
+  draw_text(img, left + fw / 2 - text_width(kAxis[ua], 2) / 2, top + fh + 34, kAxis[ua], kBlack, 2);
+  draw_text(img, 10, top + fh / 2 - 7, kAxis[va], kBlack, 2);
+
+  // Colour bar: +range at the top, -range at the bottom, the zero contour's black mark.
+  const int bx = left + fw + 25, bw = 20;
+  for (int y = 0; y < fh; ++y) {
+    const double s = range * (1.0 - 2.0 * (y + 0.5) / fh);
+    for (int x = 0; x < bw; ++x) paint(bx + x, top + y, diverging(s / range));
+  }
+  fill_rect(img, bx - 3, top + fh / 2, bx + bw + 3, top + fh / 2 + 1, kBlack);
+  for (int k = 0; k <= 4; ++k) {
+    const double s = range * (1.0 - k / 2.0);
+    const int y = top + (fh - 1) * k / 4;
+    fill_rect(img, bx + bw, y, bx + bw + 5, y + 1, kBlack);
+    const std::string label = (k == 0 ? ">= " : k == 4 ? "<= " : "") + number(s);
+    draw_text(img, bx + bw + 8, std::clamp(y - 7, top - 7, top + fh - 14), label, kText, 2);
+  }
+  draw_text(img, bx - 10, top - 24, "psi", kBlack, 2);
+  draw_text(img, bx - 10, top + fh + 8, "blue inside", kText, 1);
+  draw_text(img, bx - 10, top + fh + 20, "red outside", kText, 1);
   return img;
 }
 
-void write_slice_png(const std::filesystem::path& path, const SliceImage& image) {
-  const std::vector<std::uint8_t> png =
-      encode_png_bytes(image.width, image.height, 3, image.rgb.data(), image.rgb.size());
-  write_file_atomic(path, png.data(), png.size());
+void write_slice_png(const std::filesystem::path& path, const Image& image) {
+  write_png(path, image);
 }
 
 }  // namespace a3syn

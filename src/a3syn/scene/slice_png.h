@@ -1,26 +1,22 @@
 #pragma once
-// A picture of one axis-aligned slice of the SDF, for a person to check the sign and the
-// contours: blue inside (psi < 0), red outside, darker bands every `band` units, black zero
-// contour. Private to the sdf command's --slice-png; the general image I/O lives in render/.
-#include <cstdint>
+// A picture of one axis-aligned slice of the SDF for a person to check the sign and the
+// contours: a diverging colour map (blue inside, psi < 0; white at the surface; red outside)
+// with darker bands every sixth of the range and a black zero contour, a colour bar with its
+// values, the slice's position in the title and the two in-plane axes with their ranges.
+// Private to the sdf command's --slice-png.
 #include <filesystem>
-#include <vector>
 
+#include "a3syn/core/image.h"
 #include "a3syn/scene/scene_sdf.h"
 
 namespace a3syn {
 
-struct SliceImage {
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint8_t> rgb;  //!< width * height * 3, rows top to bottom
-};
-
-//! Slice at coordinate `at` along axis (0 = x, 1 = y, 2 = z), one pixel per grid sample
-//! times `scale`; the image's up is +y (or +z for a y slice). InvalidInput for a bad axis.
-SliceImage sdf_slice_image(const SceneSdf& sdf, int axis, double at, int scale = 2);
+//! Slice at coordinate `at` along axis (0 = x, 1 = y, 2 = z), one grid sample per `scale`
+//! pixels (at least 2, raised so the slice is at least 256 px on its longer side); the
+//! picture's up is +y (or +z for a y slice). RGB. InvalidInput for a bad axis.
+Image sdf_slice_image(const SceneSdf& sdf, int axis, double at, int scale = 2);
 
 //! 8-bit RGB PNG, written atomically; IoError naming the file.
-void write_slice_png(const std::filesystem::path& path, const SliceImage& image);
+void write_slice_png(const std::filesystem::path& path, const Image& image);
 
 }  // namespace a3syn
