@@ -240,7 +240,7 @@ void register_fit(CLI::App& app) {
   cmd->add_option("-o,--output", a->output, "RESULT.json")->required();
   cmd->add_option("--plot", a->plot, "PNG of each bone's angle against the step");
   cmd->add_option("--steps", a->steps, "Adam steps (default 200 for one view, 100 for several)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1000000));
   cmd->add_option("--lr", a->lr, "learning rate of A, translation and rotation")
       ->capture_default_str();
   cmd->add_option("--lr-scale", a->lr_scale, "learning rate of the log-scale")

@@ -47,6 +47,10 @@ void run_render(const RenderArgs& a) {
     throw InvalidInput("--size must be 1 to 8192 pixels, got " + std::to_string(a.size));
   if (a.thumb <= 0) throw InvalidInput("--thumb must be positive, got " + std::to_string(a.thumb));
   require_extension(a.out, ".png", "-o");
+  // Numbers first: bad input is refused before any file is read.
+  const std::vector<double> view = parse_numbers(a.view, 2, "--view");
+  if (std::abs(view[1]) > 90)
+    throw InvalidInput("--view '" + a.view + "': elevation must be within -90..90 degrees");
   for (const auto& [flag, path] : {std::pair{"--mask", &a.mask},
                                    {"--object-mask", &a.object_mask},
                                    {"--dilated-mask", &a.dilated_mask},
@@ -146,9 +150,6 @@ void run_render(const RenderArgs& a) {
     return;
   }
 
-  const std::vector<double> view = parse_numbers(a.view, 2, "--view");
-  if (std::abs(view[1]) > 90)
-    throw InvalidInput("--view '" + a.view + "': elevation must be within -90..90 degrees");
   const Camera cam = orbit_camera(sphere, view[0], view[1], fitting_distance(sphere, ring), ring);
   const Vec3 eye = cam.position();
   char where[200];

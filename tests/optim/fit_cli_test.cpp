@@ -97,7 +97,7 @@ TEST_F(FitCli, TargetsOutsideTheImageFail) {
   write_json_file(dir / "far.json", t);
   const CommandRun r = run(fit_args(dir / "far.json") + " --no-view-filter --steps 20");
   EXPECT_EQ(r.rc, 1) << r.out;
-  EXPECT_NE(r.out.find("outside its"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("outside their image"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("--targets"), std::string::npos) << r.out;
   const nlohmann::json res = read_json_file(dir / "RESULT.json");
   EXPECT_EQ(res["status"], "failed");
@@ -113,11 +113,17 @@ TEST_F(FitCli, CollapsingScaleFails) {
 }
 
 TEST_F(FitCli, LossFarAboveTheNoiseFails) {
-  // Zero steps: the result is the start, whose error the targets' scatter does not explain.
-  const CommandRun r = run(fit_args(dir / "TARGETS.json") + " --no-view-filter --steps 0");
+  // Views that disagree by 120 px sideways: no pose fits them all, and the scatter of each
+  // bone's matches (the noise) is what it was.
+  nlohmann::json t = read_json_file(dir / "TARGETS.json");
+  for (std::size_t c = 0; c < t["views"].size(); ++c)
+    for (auto& p : t["views"][c]["pixels"]) p[0] = p[0].get<double>() + (c % 2 ? 60.0 : -60.0);
+  write_json_file(dir / "torn.json", t);
+  const CommandRun r = run(fit_args(dir / "torn.json") + " --no-view-filter");
   EXPECT_EQ(r.rc, 1) << r.out;
   EXPECT_NE(r.out.find("far above the targets' noise"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("--steps"), std::string::npos) << r.out;
+  EXPECT_EQ(read_json_file(dir / "RESULT.json")["status"], "failed");
 }
 
 TEST_F(FitCli, BadNumbersAreBadInputNamingTheFlag) {

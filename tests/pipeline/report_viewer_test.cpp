@@ -19,7 +19,6 @@
 #include "a3syn/pipeline/placement.h"
 #include "a3syn/render/layers.h"
 #include "a3syn/rig/posed_mesh.h"
-#include "support/run_cli.h"
 
 using namespace a3syn;
 namespace fs = std::filesystem;
@@ -40,23 +39,15 @@ std::string missing_browser() {
   return {};
 }
 
-struct Shot {
-  int exit_code = -1;
-  std::string log;
-  Image image;
-};
-
-Shot screenshot(const fs::path& report, const fs::path& png, const std::string& pose, bool mask) {
-  const fs::path log = png.string() + ".log";
+//! Runs tools/viewer/screenshot.js: mask_solved.png, mask_initial.png, lit.png into dir.
+int screenshots(const fs::path& report, const fs::path& dir, std::string& log) {
+  const fs::path log_file = dir / "browser.log";
   const std::string cmd = "node '" + (kViewerTools / "screenshot.js").string() + "' '" +
-                          report.string() + "' '" + png.string() + "' " + pose +
-                          (mask ? " --mask" : "") + " >'" + log.string() + "' 2>&1";
+                          report.string() + "' '" + dir.string() + "' >'" + log_file.string() +
+                          "' 2>&1";
   const int status = std::system(cmd.c_str());
-  Shot s;
-  s.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  s.log = test::slurp(log);
-  if (s.exit_code == 0) s.image = read_png(png);
-  return s;
+  log = read_file_text(log_file);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 double iou(const Image& shot, const Image& mask) {
@@ -104,7 +95,7 @@ TEST(ReportViewer, ChromiumShowsBothPosesWhereA3synRendersThem) {
   write_outputs(dir, r, job, JobDescription{}, o, report);
   ASSERT_TRUE(fs::exists(dir / "viewer" / "models.js"));
   ASSERT_TRUE(fs::exists(dir / "initial.glb"));
-  ASSERT_NE(test::slurp(dir / "report.html").find("viewer/a3syn_viewer.js"), std::string::npos);
+  ASSERT_NE(read_file_text(dir / "report.html").find("viewer/a3syn_viewer.js"), std::string::npos);
 
   const TriangleMesh solved = posed_mesh(rig, r.parameters);
   const Camera cam = report_camera(job.rest, solved, nlohmann::json::object(), o.image_size);
@@ -114,24 +105,24 @@ TEST(ReportViewer, ChromiumShowsBothPosesWhereA3synRendersThem) {
   const Image solved_mask = render_layers(solved, nullptr, cam, lo).object_mask;
   const Image rest_mask = render_layers(job.rest, nullptr, cam, lo).object_mask;
 
-  const Shot s = screenshot(dir / "report.html", dir / "solved.png", "solved", true);
-  ASSERT_EQ(s.exit_code, 0) << s.log;
-  const Shot i = screenshot(dir / "report.html", dir / "initial.png", "initial", true);
-  ASSERT_EQ(i.exit_code, 0) << i.log;
-  const double solved_iou = iou(s.image, solved_mask), initial_iou = iou(i.image, rest_mask);
-  const double crossed = iou(i.image, solved_mask);
+  std::string log;
+  ASSERT_EQ(screenshots(dir / "report.html", dir, log), 0) << log;
+  const Image solved_shot = read_png(dir / "mask_solved.png");
+  const Image initial_shot = read_png(dir / "mask_initial.png");
+  const double solved_iou = iou(solved_shot, solved_mask),
+               initial_iou = iou(initial_shot, rest_mask);
+  const double crossed = iou(initial_shot, solved_mask);
   std::printf("IoU viewer/a3syn: solved %.4f, initial %.4f; initial shot vs solved mask %.4f\n",
               solved_iou, initial_iou, crossed);
   EXPECT_GE(solved_iou, 0.9);
   EXPECT_GE(initial_iou, 0.9);
   EXPECT_LT(crossed, initial_iou - 0.1) << "the toggle did not change the pose";
 
-  // The page as a person sees it (lit, with the scene) loads without a console error too.
-  const Shot lit = screenshot(dir / "report.html", dir / "lit.png", "solved", false);
-  ASSERT_EQ(lit.exit_code, 0) << lit.log;
+  // The page as a person sees it (lit, with the scene) is not one flat colour.
+  const Image lit = read_png(dir / "lit.png");
   int differing = 0;
-  for (std::size_t k = 3; k < lit.image.data.size(); ++k)
-    differing += lit.image.data[k] != lit.image.data[k % 3];
+  for (int y = 0; y < lit.height; ++y)
+    for (int x = 0; x < lit.width; ++x) differing += lit.at(x, y, 1) != lit.at(0, 0, 1);
   EXPECT_GT(differing, 1000) << "the lit view is one flat colour";
   fs::remove_all(dir);
 }

@@ -1,26 +1,25 @@
 #!/usr/bin/env node
 // Opens a3syn's report.html from disk in headless Chromium (Debian's, through puppeteer-core),
-// waits for the 3D viewer to load its models and writes a screenshot of the viewer's canvas.
-// Usage: node screenshot.js REPORT.html OUT.png [solved|initial] [--mask]
-// Exit 0 when the page loaded with no console error, 1 otherwise (every error is printed).
+// waits for the 3D viewer to load its models and writes screenshots of the viewer's canvas
+// into OUTDIR: mask_solved.png and mask_initial.png (the page's #mask mode: the object alone,
+// white on black, before and after the pose toggle) and lit.png (the page as a person sees it).
+// Usage: node screenshot.js REPORT.html OUTDIR
+// Exit 0 when every load finished with no console error, 1 otherwise (every error printed).
 'use strict';
 const path = require('path');
 const puppeteer = require('puppeteer-core');
 
 async function main() {
-  const args = process.argv.slice(2).filter((a) => a !== '--mask');
-  const mask = process.argv.includes('--mask');
-  const [page_path, out, pose = 'solved'] = args;
-  if (!page_path || !out) {
-    console.error('usage: node screenshot.js REPORT.html OUT.png [solved|initial] [--mask]');
+  const [report, outdir] = process.argv.slice(2);
+  if (!report || !outdir) {
+    console.error('usage: node screenshot.js REPORT.html OUTDIR');
     return 2;
   }
   const browser = await puppeteer.launch({
     executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
     headless: true,
-    // No GPU in the test machines: WebGL through SwiftShader.
-    args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-           '--allow-file-access-from-files'],
+    // No GPU on the test machines: WebGL through SwiftShader.
+    args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
   });
   const errors = [];
   try {
@@ -31,19 +30,27 @@ async function main() {
     });
     page.on('pageerror', (e) => errors.push('page error: ' + e.message));
     page.on('requestfailed', (r) => errors.push('request failed: ' + r.url()));
-    const url = 'file://' + path.resolve(page_path) + (mask ? '#mask' : '');
-    await page.goto(url, {waitUntil: 'load'});
-    await page.waitForFunction('window.a3synViewer && window.a3synViewer.ready || ' +
-                               'document.getElementById("a3syn-viewer-status").textContent.includes(":")',
-                               {timeout: 60000});
-    const ready = await page.evaluate('!!(window.a3synViewer && window.a3synViewer.ready)');
-    if (!ready) errors.push('viewer: ' + await page.evaluate(
-        'document.getElementById("a3syn-viewer-status").textContent'));
-    else {
-      await page.evaluate((p) => window.a3synViewer.show(p), pose);
-      const canvas = await page.$('#a3syn-viewer canvas');
-      await canvas.screenshot({path: out});
-    }
+    const shoot = async (hash, shots) => {
+      await page.goto('file://' + path.resolve(report) + hash, {waitUntil: 'load'});
+      // Reload so a change of hash alone really starts the page again.
+      await page.reload({waitUntil: 'load'});
+      await page.waitForFunction(
+          '(window.a3synViewer && window.a3synViewer.ready) || ' +
+              'document.getElementById("a3syn-viewer-status").textContent.includes(":")',
+          {timeout: 120000});
+      if (!(await page.evaluate('!!(window.a3synViewer && window.a3synViewer.ready)'))) {
+        errors.push('viewer: ' +
+                    await page.evaluate('document.getElementById("a3syn-viewer-status").textContent'));
+        return;
+      }
+      for (const [pose, file] of shots) {
+        await page.evaluate((p) => window.a3synViewer.show(p), pose);
+        const canvas = await page.$('#a3syn-viewer canvas');
+        await canvas.screenshot({path: path.join(outdir, file)});
+      }
+    };
+    await shoot('#mask', [['solved', 'mask_solved.png'], ['initial', 'mask_initial.png']]);
+    await shoot('', [['solved', 'lit.png']]);
   } finally {
     await browser.close();
   }
@@ -52,6 +59,6 @@ async function main() {
 }
 
 main().then((code) => process.exit(code), (e) => {
-  console.error(String(e && e.stack || e));
+  console.error(String((e && e.stack) || e));
   process.exit(1);
 });

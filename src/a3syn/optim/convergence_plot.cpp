@@ -69,7 +69,7 @@ void frame(Image& img, Canvas& cv, const Panel& p, const std::string& y_title,
   cv.line(p.x0, p.y1, p.x1, p.y1, kBlack);
   cv.line(p.x0, p.y0, p.x0, p.y1, kBlack);
   draw_text(img, (p.x0 + p.x1) / 2 - text_width("step", 2) / 2, p.y1 + 34, "step", kBlack, 2);
-  draw_text(img, p.x0 - 40, p.y0 - 30, y_title, kBlack, 2);
+  draw_text(img, p.x0 - 40, p.y0 - 50, y_title, kBlack, 2);
 }
 
 }  // namespace
@@ -80,7 +80,7 @@ Image plot_bone_angles(const std::vector<StepRecord>& log, const PlotOptions& o)
   Canvas cv{img};
   draw_text(img, o.width / 2 - text_width(o.title, 3) / 2, 10, o.title, kBlack, 3);
   const double step_max = std::max(1, log.back().step);
-  const int top = 90, bottom = o.height - 60;
+  const int top = 110, bottom = o.height - 60;
   const int split = o.width * 2 / 5;
 
   // Loss terms on a log scale: they span orders of magnitude and L_BC falls fastest.
@@ -133,7 +133,12 @@ Image plot_bone_angles(const std::vector<StepRecord>& log, const PlotOptions& o)
   double max_angle = 1e-9;
   for (const StepRecord& r : log)
     for (double a : r.bone_angle_deg) max_angle = std::max(max_angle, a);
-  max_angle = std::ceil(max_angle);
+  // Four ticks of a round number of degrees.
+  double tick = 1;
+  for (double t : {1.0, 2.0, 5.0, 10.0, 15.0, 20.0, 30.0, 45.0, 60.0, 90.0})
+    if ((tick = t) * 4 >= max_angle) break;
+  if (tick * 4 < max_angle) tick = std::ceil(max_angle / 4 / 90) * 90;
+  max_angle = 4 * tick;
   const int legend_w = 210;
   const Panel angles{split + 60, top, o.width - legend_w - 20, bottom, step_max, 0.0, max_angle};
   frame(img, cv, angles, "bone rotation angle (deg)", fmt, 4);

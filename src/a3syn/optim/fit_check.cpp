@@ -23,25 +23,29 @@ FitCheck check_fit(const Articulation& model, const std::vector<FitView>& views,
                    const std::vector<TargetView>& targets, const FitParameters& initial,
                    const FitResult& result, const FitCheckOptions& o) {
   FitCheck check;
-  double diagonal = 0;
+  double diagonal = 0, farthest = 0;
+  int outside = 0, total = 0;
+  std::string outside_views;
   for (std::size_t c = 0; c < views.size(); ++c) {
     const Camera& cam = views[c].camera;
     diagonal = std::max(diagonal, std::hypot(cam.width, cam.height));
-    int outside = 0;
-    double farthest = 0;
+    int here = 0;
     for (const BoneCluster& b : views[c].clusters) {
       const Vec2& t = b.target;
       const double beyond = std::max({-t.x(), t.x() - cam.width, -t.y(), t.y() - cam.height, 0.0});
-      if (beyond > o.outside_margin_px) ++outside;
+      if (beyond > o.outside_margin_px) ++here;
       farthest = std::max(farthest, beyond);
     }
-    if (outside > 0)
-      check.problems.push_back(
-          {FitProblem::targets_outside,
-           format("view %zu: %d of %zu bone targets lie outside its %dx%d image (up to %.0f px "
-                  "beyond the edge), so they cannot belong to that camera",
-                  c, outside, views[c].clusters.size(), cam.width, cam.height, farthest)});
+    total += static_cast<int>(views[c].clusters.size());
+    outside += here;
+    if (here > 0) outside_views += (outside_views.empty() ? "" : ", ") + std::to_string(c);
   }
+  if (outside > 0)
+    check.problems.push_back(
+        {FitProblem::targets_outside,
+         format("%d of %d bone targets lie outside their image (view %s; up to %.0f px beyond "
+                "the edge), so they cannot belong to those cameras",
+                outside, total, outside_views.c_str(), farthest)});
 
   const double change = result.parameters.T.scale() / initial.T.scale();
   if (!(change <= o.max_scale_change && change >= 1.0 / o.max_scale_change))

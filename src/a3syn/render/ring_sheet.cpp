@@ -32,7 +32,7 @@ Image ring_sheet(const std::vector<Image>& thumbs, const std::vector<RingView>& 
     if (t.width != tw || t.height != th || t.channels != 3)
       throw InvalidInput("ring sheet: thumbnails must be RGB of one size");
   const int rows = (static_cast<int>(thumbs.size()) + columns - 1) / columns;
-  const int gap = 8, left = 90, top = 60, legend = 40;
+  const int gap = 8, left = 130, top = 60, legend = 40;
   const int scale = tw >= 96 ? 2 : 1;
   Image img(left + columns * (tw + gap), top + rows * (th + gap) + legend, 3, 255);
   draw_text(img, 10, 8, "camera ring: rows = elevation, columns = azimuth (degrees)", kBlack, 2);

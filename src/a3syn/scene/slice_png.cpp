@@ -36,11 +36,15 @@ Image sdf_slice_image(const SceneSdf& sdf, int axis, double at, int scale) {
   // Image axes (u to the right, v up): x slice -> (z, y), y slice -> (x, z), z slice -> (x, y).
   const int ua = axis == 0 ? 2 : 0;
   const int va = axis == 1 ? 2 : 1;
+  // Big enough to read: the longer side at least 384 px unless the shorter reaches 256.
   scale = std::max(2, scale);
-  while (std::max(g.dims[ua], g.dims[va]) * scale < 256) ++scale;
+  while (std::max(g.dims[ua], g.dims[va]) * scale < 384 &&
+         std::min(g.dims[ua], g.dims[va]) * scale < 256)
+    ++scale;
   const int fw = g.dims[ua] * scale, fh = g.dims[va] * scale;
-  const int left = 80, top = 50, right = 150, bottom = 60;
-  Image img(left + fw + right, top + fh + bottom, 3, 255);
+  const int bar_h = std::max(fh, 240);  // the colour bar keeps its labels apart
+  const int left = 100, top = 70, right = 160, bottom = 104;
+  Image img(std::max(left + fw + right, 620), top + bar_h + bottom, 3, 255);
 
   // Colour saturates at a third of the grid's longest side; bands every sixth of that.
   const double range = std::max(1e-300, (g.max_corner() - g.origin).maxCoeff() / 3.0);
@@ -84,25 +88,25 @@ Image sdf_slice_image(const SceneSdf& sdf, int axis, double at, int scale) {
               kText, 2);
   }
   draw_text(img, left + fw / 2 - text_width(kAxis[ua], 2) / 2, top + fh + 34, kAxis[ua], kBlack, 2);
-  draw_text(img, 10, top + fh / 2 - 7, kAxis[va], kBlack, 2);
+  draw_text(img, left - 20, top - 26, kAxis[va], kBlack, 2);
 
   // Colour bar: +range at the top, -range at the bottom, the zero contour's black mark.
-  const int bx = left + fw + 25, bw = 20;
-  for (int y = 0; y < fh; ++y) {
-    const double s = range * (1.0 - 2.0 * (y + 0.5) / fh);
+  const int bx = left + fw + 30, bw = 20;
+  for (int y = 0; y < bar_h; ++y) {
+    const double s = range * (1.0 - 2.0 * (y + 0.5) / bar_h);
     for (int x = 0; x < bw; ++x) paint(bx + x, top + y, diverging(s / range));
   }
-  fill_rect(img, bx - 3, top + fh / 2, bx + bw + 3, top + fh / 2 + 1, kBlack);
+  fill_rect(img, bx - 3, top + bar_h / 2, bx + bw + 3, top + bar_h / 2 + 1, kBlack);
   for (int k = 0; k <= 4; ++k) {
     const double s = range * (1.0 - k / 2.0);
-    const int y = top + (fh - 1) * k / 4;
+    const int y = top + (bar_h - 1) * k / 4;
     fill_rect(img, bx + bw, y, bx + bw + 5, y + 1, kBlack);
     const std::string label = (k == 0 ? ">= " : k == 4 ? "<= " : "") + number(s);
-    draw_text(img, bx + bw + 8, std::clamp(y - 7, top - 7, top + fh - 14), label, kText, 2);
+    draw_text(img, bx + bw + 8, y - 7, label, kText, 2);
   }
-  draw_text(img, bx - 10, top - 24, "psi", kBlack, 2);
-  draw_text(img, bx - 10, top + fh + 8, "blue inside", kText, 1);
-  draw_text(img, bx - 10, top + fh + 20, "red outside", kText, 1);
+  draw_text(img, bx - 10, top - 26, "psi", kBlack, 2);
+  draw_text(img, bx - 10, top + bar_h + 54, "blue: inside", kText, 2);
+  draw_text(img, bx - 10, top + bar_h + 76, "red: outside", kText, 2);
   return img;
 }
 
