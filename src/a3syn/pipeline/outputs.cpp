@@ -156,6 +156,7 @@ void write_outputs(const std::filesystem::path& dir, const PipelineResult& r,
   timed.seconds["outputs"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   json result = result_json(r, job, timed);
+  if (!r.log.empty()) result["convergence_plot"] = "convergence.png";
   result["viewer"] =
       no_viewer.empty() ? json{{"path", "viewer/"}} : json{{"unavailable", no_viewer}};
   write_json_file(dir / "result.json", result);
@@ -230,8 +231,10 @@ std::string report_html(const json& res) {
   const json viewer = res.value("viewer", json::object());
   h << report_viewer_html(viewer.contains("unavailable") ? esc(viewer.value("unavailable", ""))
                                                          : std::string());
-  h << "<h2>Convergence</h2>\n"
-    << img("convergence.png", "loss terms and bone rotation angles against the step", 900) << "\n";
+  // No fit log (nothing was fitted in this run), no plot.
+  if (const std::string plot = res.value("convergence_plot", ""); !plot.empty())
+    h << "<h2>Convergence</h2>\n"
+      << img(plot, "loss terms and bone rotation angles against the step", 900) << "\n";
   h << "<h2>Bone rotations</h2>\n<table><tr><th>bone</th><th>angle "
        "(deg)</th><th>axis-angle</th></tr>\n";
   for (const auto& [bone, a] : res["A"].items()) {
