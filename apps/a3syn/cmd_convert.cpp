@@ -15,7 +15,7 @@ void register_convert(CLI::App& app) {
   cmd->callback([] {
     const std::string ext = out.extension().string();
     if (ext != ".glb" && ext != ".gltf")
-      throw InvalidInput(out.string() + ": output must end in .glb or .gltf");
+      throw InvalidInput("-o " + out.string() + ": output must end in .glb or .gltf");
     check_output_differs(out, in);
     const RiggedAsset a = load_asset(in);
     for (const std::string& w : a.warnings) detail("warning: " + w);

@@ -26,6 +26,7 @@ void register_skin(CLI::App& app) {
       ->needs("--clip");
   cmd->add_option("-o,--output", out, "output JSON file")->required();
   cmd->callback([] {
+    require_extension(out, ".json", "-o");
     check_output_differs(out, path);
     const RiggedAsset a = load_asset(path);
     const RigState state = clip.empty() ? rest_state(a) : sample_clip(a, clip, time);

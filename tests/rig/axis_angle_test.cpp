@@ -19,7 +19,9 @@ TEST(AxisAngle, NormalisedAnglesAreAtMostPiAndTheRotationIsKept) {
       EXPECT_LE(b.norm(), pi + 1e-12) << angle;
       EXPECT_LT((rotation_from_axis_angle(a) - rotation_from_axis_angle(b)).norm(), 1e-9)
           << "angle " << angle;
-      if (std::abs(angle) <= pi) EXPECT_EQ(a, b);
+      if (std::abs(angle) <= pi) {
+        EXPECT_EQ(a, b);
+      }
     }
   // 4.5 rad about x is 2 pi - 4.5 about -x.
   const Vec3 b = normalized_axis_angle(Vec3(4.5, 0, 0));

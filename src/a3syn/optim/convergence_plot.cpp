@@ -103,6 +103,7 @@ Image plot_bone_angles(const std::vector<StepRecord>& log, const PlotOptions& o)
   if (lo > hi) lo = hi = 0;
   lo = std::floor(lo);
   hi = std::max(std::ceil(hi), lo + 1);
+  lo = std::max(lo, hi - 8);  // eight decades; a term that touches 0 would squash the rest
   const Panel loss{90, top, split - 30, bottom, step_max, lo, hi};
   frame(
       img, cv, loss, "loss (log scale)",
@@ -118,8 +119,8 @@ Image plot_bone_angles(const std::vector<StepRecord>& log, const PlotOptions& o)
     for (std::size_t i = 1; i < log.size(); ++i) {
       const double a = log[i - 1].terms.*t.field, b = log[i].terms.*t.field;
       if (!(a > 0 && b > 0 && std::isfinite(a) && std::isfinite(b))) continue;
-      cv.line(loss.X(log[i - 1].step), loss.Y(std::log10(a)), loss.X(log[i].step),
-              loss.Y(std::log10(b)), t.colour, 2);
+      cv.line(loss.X(log[i - 1].step), loss.Y(std::max(std::log10(a), lo)), loss.X(log[i].step),
+              loss.Y(std::max(std::log10(b), lo)), t.colour, 2);
       any = true;
     }
     if (!any) continue;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "a3syn/core/errors.h"
 #include "a3syn/core/png_io.h"
@@ -38,7 +39,7 @@ Image sdf_slice_image(const SceneSdf& sdf, int axis, double at, int scale) {
   const int va = axis == 1 ? 2 : 1;
   // Big enough to read: the longer side at least 384 px unless the shorter reaches 256.
   scale = std::max(2, scale);
-  while (std::max(g.dims[ua], g.dims[va]) * scale < 384 &&
+  while (std::max(g.dims[ua], g.dims[va]) * scale < 512 &&
          std::min(g.dims[ua], g.dims[va]) * scale < 256)
     ++scale;
   const int fw = g.dims[ua] * scale, fh = g.dims[va] * scale;
@@ -46,14 +47,11 @@ Image sdf_slice_image(const SceneSdf& sdf, int axis, double at, int scale) {
   const int left = 100, top = 70, right = 160, bottom = 104;
   Image img(std::max(left + fw + right, 620), top + bar_h + bottom, 3, 255);
 
-  // Colour saturates at a third of the grid's longest side; bands every sixth of that.
-  const double range = std::max(1e-300, (g.max_corner() - g.origin).maxCoeff() / 3.0);
-  const double band = range / 6.0;
+  // Samples first: each sign gets the full half of the map (a two-slope diverging norm), so a
+  // thin solid's inside reads as clearly as the wide space around it.
   const double step = g.voxel / scale;
-  const auto paint = [&](int x, int y, const Vec3& c) {
-    for (int k = 0; k < 3; ++k)
-      img.at(x, y, k) = static_cast<std::uint8_t>(std::clamp(c[k], 0.0, 255.0) + 0.5);
-  };
+  std::vector<double> psi(static_cast<std::size_t>(fw) * fh);
+  double lo = 0, hi = 0;
   for (int y = 0; y < fh; ++y)
     for (int x = 0; x < fw; ++x) {
       Vec3 p;
@@ -61,9 +59,23 @@ Image sdf_slice_image(const SceneSdf& sdf, int axis, double at, int scale) {
       p[ua] = g.origin[ua] + (x + 0.5) * step - 0.5 * g.voxel;
       p[va] = g.origin[va] + (fh - 1 - y + 0.5) * step - 0.5 * g.voxel;
       const double s = sdf.sample(p);
-      const double shade = 0.85 + 0.15 * std::cos(2.0 * std::numbers::pi * std::abs(s) / band);
-      const Vec3 c =
-          std::abs(s) < 0.5 * step ? Vec3(Vec3::Zero()) : Vec3(shade * diverging(s / range));
+      psi[static_cast<std::size_t>(y) * fw + x] = s;
+      lo = std::min(lo, s);
+      hi = std::max(hi, s);
+    }
+  const double pos = std::max(hi, 1e-12), neg = std::max(-lo, 1e-12);
+  const auto norm = [&](double s) { return s >= 0 ? s / pos : s / neg; };  // [-1, 1]
+  const auto paint = [&](int x, int y, const Vec3& c) {
+    for (int k = 0; k < 3; ++k)
+      img.at(x, y, k) = static_cast<std::uint8_t>(std::clamp(c[k], 0.0, 255.0) + 0.5);
+  };
+  for (int y = 0; y < fh; ++y)
+    for (int x = 0; x < fw; ++x) {
+      const double s = psi[static_cast<std::size_t>(y) * fw + x];
+      // Darker bands every sixth of each side's range; black where the surface crosses.
+      const double t = norm(s);
+      const double shade = 0.88 + 0.12 * std::cos(2.0 * std::numbers::pi * 6.0 * std::abs(t));
+      const Vec3 c = std::abs(s) < 0.5 * step ? Vec3(Vec3::Zero()) : Vec3(shade * diverging(t));
       paint(left + x, top + y, c);
     }
 
@@ -90,19 +102,18 @@ Image sdf_slice_image(const SceneSdf& sdf, int axis, double at, int scale) {
   draw_text(img, left + fw / 2 - text_width(kAxis[ua], 2) / 2, top + fh + 34, kAxis[ua], kBlack, 2);
   draw_text(img, left - 20, top - 26, kAxis[va], kBlack, 2);
 
-  // Colour bar: +range at the top, -range at the bottom, the zero contour's black mark.
+  // Colour bar: the largest psi at the top, the smallest at the bottom, 0 in the middle.
   const int bx = left + fw + 30, bw = 20;
   for (int y = 0; y < bar_h; ++y) {
-    const double s = range * (1.0 - 2.0 * (y + 0.5) / bar_h);
-    for (int x = 0; x < bw; ++x) paint(bx + x, top + y, diverging(s / range));
+    const double t = 1.0 - 2.0 * (y + 0.5) / bar_h;
+    for (int x = 0; x < bw; ++x) paint(bx + x, top + y, diverging(t));
   }
   fill_rect(img, bx - 3, top + bar_h / 2, bx + bw + 3, top + bar_h / 2 + 1, kBlack);
   for (int k = 0; k <= 4; ++k) {
-    const double s = range * (1.0 - k / 2.0);
+    const double value = k < 2 ? pos * (1.0 - k / 2.0) : -neg * (k - 2) / 2.0;
     const int y = top + (bar_h - 1) * k / 4;
     fill_rect(img, bx + bw, y, bx + bw + 5, y + 1, kBlack);
-    const std::string label = (k == 0 ? ">= " : k == 4 ? "<= " : "") + number(s);
-    draw_text(img, bx + bw + 8, y - 7, label, kText, 2);
+    draw_text(img, bx + bw + 8, y - 7, number(value), kText, 2);
   }
   draw_text(img, bx - 10, top - 26, "psi", kBlack, 2);
   draw_text(img, bx - 10, top + bar_h + 54, "blue: inside", kText, 2);

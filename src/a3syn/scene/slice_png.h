@@ -1,8 +1,9 @@
 #pragma once
 // A picture of one axis-aligned slice of the SDF for a person to check the sign and the
-// contours: a diverging colour map (blue inside, psi < 0; white at the surface; red outside)
-// with darker bands every sixth of the range and a black zero contour, a colour bar with its
-// values, the slice's position in the title and the two in-plane axes with their ranges.
+// contours: a diverging colour map (blue inside, psi < 0; white at the surface; red outside;
+// each sign spans its half of the map up to the slice's extreme value) with darker bands every
+// sixth of each half and a black zero contour, a colour bar with its values, the slice's
+// position in the title and the two in-plane axes with their ranges.
 // Private to the sdf command's --slice-png.
 #include <filesystem>
 
