@@ -46,11 +46,14 @@ void run_render(const RenderArgs& a) {
   if (a.size <= 0 || a.size > 8192)
     throw InvalidInput("--size must be 1 to 8192 pixels, got " + std::to_string(a.size));
   if (a.thumb <= 0) throw InvalidInput("--thumb must be positive, got " + std::to_string(a.thumb));
-  require_extension(a.out, ".png", "-o");
-  // Numbers first: bad input is refused before any file is read.
+  // Numbers, then output names: bad input is refused before any file is read.
   const std::vector<double> view = parse_numbers(a.view, 2, "--view");
   if (std::abs(view[1]) > 90)
     throw InvalidInput("--view '" + a.view + "': elevation must be within -90..90 degrees");
+  const std::vector<double> bg = parse_numbers(a.background, 3, "--background");
+  for (double v : bg)
+    if (v < 0 || v > 255) throw InvalidInput("--background values must be 0..255");
+  require_extension(a.out, ".png", "-o");
   for (const auto& [flag, path] : {std::pair{"--mask", &a.mask},
                                    {"--object-mask", &a.object_mask},
                                    {"--dilated-mask", &a.dilated_mask},
@@ -82,7 +85,6 @@ void run_render(const RenderArgs& a) {
   std::unique_ptr<TriangleMesh> scene;
   if (!scene_path.empty()) scene = std::make_unique<TriangleMesh>(load_scene(scene_path));
 
-  const std::vector<double> bg = parse_numbers(a.background, 3, "--background");
   LayerOptions layer;
   for (int k = 0; k < 3; ++k) {
     if (bg[k] < 0 || bg[k] > 255) throw InvalidInput("--background values must be 0..255");
