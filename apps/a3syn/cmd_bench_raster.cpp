@@ -27,7 +27,7 @@ struct BenchArgs {
 
 void run(const BenchArgs& a) {
   if (a.views <= 0) throw InvalidInput("--views must be positive");
-  if (a.size <= 0) throw InvalidInput("--size must be positive, got " + std::to_string(a.size));
+  if (a.size <= 0) throw InvalidInput("--image-size must be positive, got " + std::to_string(a.size));
   if (a.repeat <= 0) throw InvalidInput("--repeat must be positive");
   if (a.at.size() != 3) throw InvalidInput("--at needs x y z");
   ObjectPlacement p;
@@ -96,7 +96,7 @@ void register_bench_speed_raster(CLI::App& speed) {
   cmd->add_option("--scene", args->scene, "scene mesh file")->required();
   cmd->add_option("--object", args->object, "rigged object, rest pose")->required();
   cmd->add_option("--views", args->views, "number of views")->capture_default_str();
-  cmd->add_option("--size", args->size, "image side in pixels")->capture_default_str();
+  cmd->add_option("--image-size", args->size, "image side in pixels")->capture_default_str();
   cmd->add_option("--repeat", args->repeat, "runs; the best is reported")->capture_default_str();
   cmd->add_flag("--rgb", args->rgb, "shade RGB too");
   cmd->add_option("--scale", args->scale, "object scale")->capture_default_str();

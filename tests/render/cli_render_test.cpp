@@ -44,7 +44,7 @@ TEST(RenderCli, BadInputIsOneLineAndWritesNothing) {
   for (const std::string& args :
        {std::string("--image-size 0"), std::string("--size 0"), std::string("--view 10"),
         std::string("--clip NoSuchClip"),
-        std::string("--case /nonexistent.json --root / --id x --target")}) {
+        std::string("--case /nonexistent.json --root / --id x --case-pose target")}) {
     const test::CliResult r =
         test::run_cli("render --object " + shiba + " " + args + " -o " + q(out));
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
@@ -58,7 +58,7 @@ TEST(RenderCli, SingleViewLayers) {
   const fs::path d = out_dir();
   const test::CliResult r = test::run_cli(
       "-q render --case " + q(test::shared_dir() / "benchmark/cases.json") + " --root " +
-      q(test::shared_dir()) + " --id kfox_chair_stand --target --image-size 96 -o " +
+      q(test::shared_dir()) + " --id kfox_chair_stand --case-pose target --image-size 96 -o " +
       q(d / "view.png") + " --mask " + q(d / "mask.png") + " --object-mask " +
       q(d / "object_mask.png") + " --dilated-mask " + q(d / "dilated.png") + " --depth " +
       q(d / "depth.png") + " --vertex-visibility " + q(d / "vis.json"));
@@ -89,7 +89,7 @@ TEST(RenderCli, RingSheetAndJson) {
   const test::CliResult r = test::run_cli(
       "-q render --case " + q(test::shared_dir() / "benchmark/cases.json") + " --root " +
       q(test::shared_dir()) +
-      " --id shiba_fence_jump --initial --ring --image-size 64 --thumb 32 -o " + q(d / "ring.png"));
+      " --id shiba_fence_jump --case-pose initial --ring --image-size 64 --thumb 32 -o " + q(d / "ring.png"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Image sheet = read_png(d / "ring.png");
   EXPECT_EQ(sheet.width, 20 * 32);
