@@ -92,8 +92,18 @@ TEST(RenderCli, RingSheetAndJson) {
                     q(d / "ring.png"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Image sheet = read_png(d / "ring.png");
-  EXPECT_EQ(sheet.width, 20 * 32);
-  EXPECT_EQ(sheet.height, 5 * 32);
+  // 20 x 5 thumbnails with labels around them, the stage-1 view framed red, stage 2 blue.
+  EXPECT_GT(sheet.width, 20 * 32);
+  EXPECT_GT(sheet.height, 5 * 32);
+  int red = 0, blue = 0;
+  for (int y = 0; y < sheet.height; ++y)
+    for (int x = 0; x < sheet.width; ++x) {
+      const int c[3] = {sheet.at(x, y, 0), sheet.at(x, y, 1), sheet.at(x, y, 2)};
+      red += c[0] == 220 && c[1] == 30 && c[2] == 30;
+      blue += c[0] == 30 && c[1] == 90 && c[2] == 220;
+    }
+  EXPECT_GE(red, 2 * 32 * 4) << "no red frame around the stage-1 view";
+  EXPECT_GE(blue, 2 * 4 * 32 * 3) << "no blue frames around the stage-2 views";
   const nlohmann::json j = read_json_file(d / "ring.json");
   ASSERT_EQ(j["views"].size(), 100u);
   for (const auto& v : j["views"])
