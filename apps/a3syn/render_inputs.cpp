@@ -1,5 +1,7 @@
 #include "render_inputs.h"
 
+#include <nlohmann/json.hpp>
+
 #include "a3syn/asset/load.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"

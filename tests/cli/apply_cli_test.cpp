@@ -73,7 +73,8 @@ TEST(ApplyCli, FitResultBecomesTheFilesPoseWithTheSceneBeside) {
                          " --scene " + f.q(f.scene));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   double diag = 0;
-  EXPECT_LT(pose_error(f, out, &diag), 1e-5 * diag);
+  const double err = pose_error(f, out, &diag);
+  EXPECT_LT(err, 1e-5 * diag);
   const RiggedAsset back = load_asset(out);
   ASSERT_EQ(back.clips.size(), 1u);
   EXPECT_EQ(back.clips[0].name, "a3syn_pose");
@@ -109,7 +110,8 @@ TEST(ApplyCli, PipelineResultJsonIsReadToo) {
   const auto r = run_cli("-q apply " + f.q(f.rig) + " " + f.q(res) + " -o " + f.q(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   double diag = 0;
-  EXPECT_LT(pose_error(f, out, &diag), 1e-5 * diag);
+  const double err = pose_error(f, out, &diag);
+  EXPECT_LT(err, 1e-5 * diag);
 }
 
 TEST(ApplyCli, ResultIsAPlacementAndRendersAndBadUseIsOneLine) {
@@ -132,7 +134,9 @@ TEST(ApplyCli, ResultIsAPlacementAndRendersAndBadUseIsOneLine) {
   // The output must be glTF, and the result must fit the rig.
   r = run_cli("apply " + f.q(f.rig) + " " + f.q(f.result) + " -o " + f.q(f.dir / "x.png"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  r = run_cli("apply " + f.q(f.rig) + " " + f.q(f.scene) + " -o " + f.q(f.dir / "x.glb"));
+  const fs::path placement = f.dir / "placement.json";
+  write_json_file(placement, {{"translation", {0, 0, 0}}});
+  r = run_cli("apply " + f.q(f.rig) + " " + f.q(placement) + " -o " + f.q(f.dir / "x.glb"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("not a result"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(f.dir / "x.glb"));
@@ -142,7 +146,7 @@ TEST(ApplyCli, RenderWarnsWhenObjectAndSceneSizesDifferAndSizeFixesIt) {
   const Files f;
   const std::string base = "render --object " + f.q(f.rig) + " --scene " + f.q(f.scene) +
                            " --image-size 48 -o " + f.q(f.dir / "v.png");
-  auto r = run_cli(base + " --size 60 --at 0,0,0");
+  auto r = run_cli(base + " --size 500 --at 0,0,0");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("differ in size"), std::string::npos) << r.err;
   r = run_cli(base + " --size 0.6 --yaw 90 --at 0,0,0");

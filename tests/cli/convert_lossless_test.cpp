@@ -72,11 +72,12 @@ TEST(ConvertLossless, EverySharedRigKeepsFactorsExtrasCreditAndSize) {
     const json in = glb_json(e.path()), got = glb_json(out);
     // Credit and provenance.
     EXPECT_EQ(member(got["asset"], "copyright"), member(in["asset"], "copyright")) << name;
-    if (in["asset"].contains("generator"))
+    if (in["asset"].contains("generator")) {
       EXPECT_NE(
           got["asset"].value("generator", "").find(in["asset"]["generator"].get<std::string>()),
           std::string::npos)
           << name << ": generator " << got["asset"];
+    }
     EXPECT_EQ(member(got["asset"], "extras"), member(in["asset"], "extras")) << name;
     // Scene name and extras of the default scene.
     const json& s_in = in["scenes"][in.value("scene", 0)];

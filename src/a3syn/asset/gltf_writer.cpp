@@ -7,6 +7,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <tuple>
 
 #include "a3syn/asset/mesh_instances.h"
 #include "a3syn/core/errors.h"
@@ -20,6 +21,7 @@ namespace {
 using nlohmann::json;
 
 constexpr int kFloat = 5126;
+constexpr int kUnsignedByte = 5121;
 constexpr int kUnsignedShort = 5123;
 constexpr int kUnsignedInt = 5125;
 constexpr int kArrayBuffer = 34962;
@@ -69,6 +71,15 @@ class BufferBuilder {
     return push({{"bufferView", add_view(data.data(), data.size() * 2, target)},
                  {"componentType", kUnsignedShort},
                  {"count", data.size() / comps},
+                 {"type", type_name(comps)}});
+  }
+
+  //! Values below 256 as an unsigned byte accessor (4-byte aligned view).
+  int ubytes(const std::vector<std::uint16_t>& data, int comps, int target) {
+    std::vector<std::uint8_t> b(data.begin(), data.end());
+    return push({{"bufferView", add_view(b.data(), b.size(), target)},
+                 {"componentType", kUnsignedByte},
+                 {"count", b.size() / comps},
                  {"type", type_name(comps)}});
   }
 
@@ -438,7 +449,11 @@ class Writer {
       }
     }
     for (std::size_t s = 0; s < sets; ++s) {
-      attrs["JOINTS_" + std::to_string(s)] = buf_.ushorts(joints[s], 4, kArrayBuffer);
+      // Unsigned bytes when the skin has at most 256 joints (as exporters write them): half
+      // the size of shorts.
+      attrs["JOINTS_" + std::to_string(s)] = joint_count <= 256
+                                                 ? buf_.ubytes(joints[s], 4, kArrayBuffer)
+                                                 : buf_.ushorts(joints[s], 4, kArrayBuffer);
       attrs["WEIGHTS_" + std::to_string(s)] = buf_.floats(weights[s], 4, kArrayBuffer, false);
     }
   }
@@ -708,13 +723,10 @@ class Writer {
       }
     }
     json j;
-    // Samplers of a clip (and clips of an export) share their key times: one accessor each,
-    // as the file had it, or a Blender export grows by half.
-    auto shared = input_accessors_.find(input);
-    if (shared == input_accessors_.end())
-      shared = input_accessors_.emplace(input, buf_.floats(input, 1, 0, true)).first;
-    j["input"] = shared->second;
-    j["output"] = buf_.floats(out, path == ChannelPath::Weights ? 1 : expected, 0, false);
+    // Samplers share their key times (and clips their constant channels): one accessor per
+    // distinct content, as the file had it, or a Blender export grows by half.
+    j["input"] = shared_floats(input, 1, true);
+    j["output"] = shared_floats(out, path == ChannelPath::Weights ? 1 : expected, false);
     static const char* kInterp[] = {"LINEAR", "STEP", "CUBICSPLINE"};
     j["interpolation"] = kInterp[static_cast<int>(s.interpolation)];
     return j;
@@ -764,7 +776,16 @@ class Writer {
   json scene_nodes_ = json::array();
   std::vector<int> mesh_index_, plain_index_, parent_;
   std::vector<bool> animated_;
-  std::map<std::vector<float>, int> input_accessors_;  //!< key times -> accessor
+  //! Animation accessors by (components, min/max, content).
+  std::map<std::tuple<int, bool, std::vector<float>>, int> animation_accessors_;
+
+  int shared_floats(const std::vector<float>& data, int comps, bool min_max) {
+    auto key = std::make_tuple(comps, min_max, data);
+    auto it = animation_accessors_.find(key);
+    if (it == animation_accessors_.end())
+      it = animation_accessors_.emplace(std::move(key), buf_.floats(data, comps, 0, min_max)).first;
+    return it->second;
+  }
 };
 
 std::string base64(const std::vector<std::uint8_t>& data) {
