@@ -260,12 +260,17 @@ TEST(Hardening, TargetsIndicesBeyondIntAreRejectedNotWrapped) {
   // get<int> wrapped 4294967296 to 0: bone 0 and vertex 0, and the fit ran on them.
   const RiggedAsset a = test::two_bone_fixture();
   const Articulation model(a, rest_state(a));
+  // json::array: a braced {json} copies the value instead of making an array of it.
   const nlohmann::json big = std::uint64_t{4294967296};
-  std::string what = expect_throw<InvalidInput>(
-      [&] { parse_targets(one_view_targets(fov_camera(), {0}, {big}), model, "T.json"); });
+  std::string what = expect_throw<InvalidInput>([&] {
+    parse_targets(one_view_targets(fov_camera(), {0}, nlohmann::json::array({big})), model,
+                  "T.json");
+  });
   EXPECT_NE(what.find("bone 4294967296 does not exist"), std::string::npos) << what;
-  what = expect_throw<InvalidInput>(
-      [&] { parse_targets(one_view_targets(fov_camera(), {big}, nullptr), model, "T.json"); });
+  what = expect_throw<InvalidInput>([&] {
+    parse_targets(one_view_targets(fov_camera(), nlohmann::json::array({big}), nullptr), model,
+                  "T.json");
+  });
   EXPECT_NE(what.find("vertex 4294967296 out of range"), std::string::npos) << what;
   what = expect_throw<InvalidInput>([&] {
     parse_targets(one_view_targets(fov_camera(), {0}, {std::int64_t{-4294967296}}), model,
