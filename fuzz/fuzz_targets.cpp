@@ -1,5 +1,7 @@
 // TARGETS.json and PLACEMENT.json (the fit's inputs) on arbitrary bytes, against the example
 // quadruped's articulation.
+#include <nlohmann/json.hpp>
+
 #include "a3syn/core/json_text.h"
 #include "a3syn/examples/example_quadruped.h"
 #include "a3syn/optim/targets_io.h"
