@@ -1,10 +1,13 @@
 #include "pose_options.h"
 
+#include "dof_flags.h"
+
 namespace a3syn::cli {
 
 void add_pipeline_options(CLI::App& cmd, PipelineOptions& o) {
   const auto pos = CLI::PositiveNumber;
   const auto nonneg = CLI::NonNegativeNumber;
+  add_dof_flags(&cmd, o.dof);
   cmd.add_option("--image-size", o.image_size, "side of every view in pixels")
       ->capture_default_str()
       ->check(CLI::Range(16, 4096));

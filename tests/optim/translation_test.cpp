@@ -7,8 +7,10 @@
 #include "a3syn/core/errors.h"
 #include "a3syn/examples/example_quadruped.h"
 #include "a3syn/optim/fit.h"
+#include "a3syn/optim/fit_pose.h"
 #include "a3syn/optim/objective.h"
 #include "a3syn/rig/degrees_of_freedom.h"
+#include "a3syn/rig/freeze_pose.h"
 #include "test_rig.h"
 
 namespace a3syn {
@@ -145,6 +147,35 @@ TEST_F(TranslationFixture, ChainMatchesTheRigWithTranslatedLocals) {
   double err = 0.0;
   for (std::size_t v = 0; v < ref.size(); ++v) err = std::max(err, (ref[v] - st.y[v]).norm());
   EXPECT_LT(err, 1e-12);
+}
+
+TEST_F(TranslationFixture, ToPoseCarriesTranslationsIntoThePoseAndTheFrozenNodes) {
+  // The one conversion of D: to_pose's node offsets give the chain's vertices through the
+  // rig's own skinning, and so do the nodes freeze_pose writes (what posed.glb holds).
+  ChainState st;
+  chain_forward_matrices(model, p, st);
+  chain_forward_vertices(model, st);
+  const Pose pose = to_pose(model, p);
+  ASSERT_EQ(pose.translations.size(), asset.nodes.size());
+  const std::vector<int> order = topological_order(asset);
+  const auto direct = skin_asset(asset, model.skinning(), order, rest_state(asset), pose);
+  const RiggedAsset frozen = freeze_pose(asset, rest_state(asset), pose);
+  Pose placed;
+  placed.global = p.T;
+  const auto via_nodes = skin_asset(frozen, prepare_skinning(frozen), topological_order(frozen),
+                                    rest_state(frozen), placed);
+  double err = 0.0, err_nodes = 0.0;
+  for (std::size_t v = 0; v < st.y.size(); ++v) {
+    err = std::max(err, (direct[v] - st.y[v]).norm());
+    err_nodes = std::max(err_nodes, (via_nodes[v] - st.y[v]).norm());
+  }
+  EXPECT_LT(err, 1e-12);
+  EXPECT_LT(err_nodes, 1e-12);
+  // Without the model the body-length units are unknown: refused, not dropped.
+  EXPECT_THROW(to_pose(asset, p), InvalidInput);
+  FitParameters short_d = p;
+  short_d.D.pop_back();
+  EXPECT_THROW(to_pose(model, short_d), InvalidInput);
 }
 
 TEST_F(TranslationFixture, EveryTermMatchesFiniteDifferences) {

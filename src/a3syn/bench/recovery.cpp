@@ -45,18 +45,7 @@ double mean_over(const std::vector<int>& ids, const std::vector<double>& values)
 }  // namespace
 
 RiggedAsset fitted_asset(const RiggedAsset& asset, const Articulation& m, const FitParameters& p) {
-  // A bone translation d adds to the local translation (local = [M exp([a]) S | t + d]), so it
-  // goes into the rig state; the rotations are to_pose's, frozen into the nodes.
-  RigState state = rest_state(asset);
-  for (int k = 0; k < m.translated_count() && k < static_cast<int>(p.D.size()); ++k) {
-    LocalTransform& l = state.locals[m.bone_node()[m.translated_bone()[k]]];
-    const Vec3 d = m.translation_unit()[k] * p.D[k];
-    if (l.use_matrix)
-      l.matrix.topRightCorner<3, 1>() += d;
-    else
-      l.translation += d;
-  }
-  return freeze_pose(asset, state, to_pose(asset, p).rotations);
+  return freeze_pose(asset, rest_state(asset), to_pose(m, p));
 }
 
 std::vector<int> leaf_bones(const Articulation& model) {

@@ -8,7 +8,29 @@
 
 namespace a3syn {
 
+Pose to_pose(const Articulation& m, const FitParameters& p) {
+  if (static_cast<int>(p.A.size()) != m.bone_count() ||
+      static_cast<int>(p.D.size()) != m.translated_count())
+    throw InvalidInput("fit parameters have " + std::to_string(p.A.size()) + " rotations and " +
+                       std::to_string(p.D.size()) + " translations, the model " +
+                       std::to_string(m.bone_count()) + " and " +
+                       std::to_string(m.translated_count()));
+  Pose pose;
+  pose.rotations.assign(m.node_count(), Vec3::Zero());
+  for (int b = 0; b < m.bone_count(); ++b) pose.rotations[m.bone_node()[b]] = p.A[b];
+  if (m.translated_count() > 0) {
+    pose.translations.assign(m.node_count(), Vec3::Zero());
+    for (int k = 0; k < m.translated_count(); ++k)
+      pose.translations[m.bone_node()[m.translated_bone()[k]]] = m.translation_unit()[k] * p.D[k];
+  }
+  pose.global = p.T;
+  return pose;
+}
+
 Pose to_pose(const RiggedAsset& asset, const FitParameters& p) {
+  if (!p.D.empty())
+    throw InvalidInput("fit parameters have " + std::to_string(p.D.size()) +
+                       " bone translations; converting them needs the fit's model");
   const std::vector<int> bones = skin_joint_nodes(asset);
   if (bones.size() != p.A.size())
     throw InvalidInput("fit parameters have " + std::to_string(p.A.size()) +
@@ -26,6 +48,11 @@ TriangleMesh posed_mesh(const RiggedAsset& asset, const FitParameters& p) {
 
 TriangleMesh posed_mesh(const RiggedAsset& asset, const RigState& state, const FitParameters& p) {
   return posed_mesh(asset, state, to_pose(asset, p));
+}
+
+TriangleMesh posed_mesh(const RiggedAsset& asset, const RigState& state, const Articulation& m,
+                        const FitParameters& p) {
+  return posed_mesh(asset, state, to_pose(m, p));
 }
 
 }  // namespace a3syn

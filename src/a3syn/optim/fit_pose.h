@@ -1,18 +1,31 @@
 #pragma once
 // From fit parameters (bone order, Articulation::bone_node) to the rig's own terms: a Pose in
-// node order and the posed mesh, so results can be rendered, measured and written.
+// node order and the posed mesh, so results can be rendered, measured and written. The one
+// conversion of the fit's bone translations (D, body lengths) into the rig's local offsets.
 #include "a3syn/asset/triangle_mesh.h"
+#include "a3syn/optim/articulation.h"
 #include "a3syn/optim/parameters.h"
 #include "a3syn/rig/pose.h"
 
 namespace a3syn {
 
-//! Pose with rotations[bone_node[b]] = A[b] (other nodes 0) and the global similarity T.
-//! Bones are skin_joint_nodes(asset); InvalidInput when p has a different bone count.
+//! Pose with rotations[bone_node[b]] = A[b], translations[bone_node[translated_bone[k]]] =
+//! translation_unit[k] * D[k] (empty when the model has no translated bone; other nodes 0)
+//! and the global similarity T, on the rig state the model was built on.
+//! InvalidInput when p's counts differ from the model's.
+Pose to_pose(const Articulation& model, const FitParameters& p);
+
+//! Rotations only: InvalidInput when p has bone translations (they need the model's units)
+//! or a different bone count. Bones are skin_joint_nodes(asset).
 Pose to_pose(const RiggedAsset& asset, const FitParameters& p);
 
-//! The asset at state (rest by default) posed by p.
+//! The asset at state (rest by default) posed by p (rotations only, as to_pose(asset, p)).
 TriangleMesh posed_mesh(const RiggedAsset& asset, const FitParameters& p);
 TriangleMesh posed_mesh(const RiggedAsset& asset, const RigState& state, const FitParameters& p);
+
+//! The asset at the model's rig state posed by p, bone translations included.
+//! \param state the state the model was built on
+TriangleMesh posed_mesh(const RiggedAsset& asset, const RigState& state, const Articulation& model,
+                        const FitParameters& p);
 
 }  // namespace a3syn

@@ -8,12 +8,12 @@
 #include "a3syn/core/file_io.h"
 #include "a3syn/core/png_io.h"
 #include "a3syn/optim/convergence_plot.h"
-#include "a3syn/optim/fit_pose.h"
 #include "a3syn/pipeline/posed_glb.h"
 #include "a3syn/pipeline/records.h"
 #include "a3syn/render/camera_ring.h"
 #include "a3syn/render/shading.h"
 #include "a3syn/rig/posed_asset.h"
+#include "a3syn/rig/posed_mesh.h"
 
 namespace a3syn {
 namespace {
@@ -68,12 +68,23 @@ json result_json(const PipelineResult& r, const PreparedScene& job, const JobDes
   const RiggedAsset& asset = *job.asset;
   const std::vector<int> bones = skin_joint_nodes(asset);
   json A = json::object();
+  std::map<int, std::string> key;  // node -> its key in A (name, or node_N when not unique)
   for (std::size_t b = 0; b < bones.size() && b < r.parameters.A.size(); ++b) {
     const Vec3& a = r.parameters.A[b];
     std::string name = asset.nodes[bones[b]].name;
     if (name.empty() || A.contains(name)) name = "node_" + std::to_string(bones[b]);
     A[name] = {a.x(), a.y(), a.z()};
+    key[bones[b]] = name;
   }
+  // Bone translations as the offsets posed.glb adds to the nodes' rest translations.
+  json translations = json::object();
+  for (int n : r.translated_nodes)
+    if (n >= 0 && static_cast<std::size_t>(n) < r.pose.translations.size()) {
+      const Vec3& d = r.pose.translations[n];
+      const auto it = key.find(n);
+      translations[it != key.end() ? it->second : "node_" + std::to_string(n)] = {d.x(), d.y(),
+                                                                                  d.z()};
+    }
   const json params = to_json(r.parameters);
   json seconds = json::object();
   for (const auto& [k, v] : d.seconds) seconds[k] = v;
@@ -102,8 +113,13 @@ json result_json(const PipelineResult& r, const PreparedScene& job, const JobDes
           {"A", A},
           {"A_bone_order", params["A"]},
           {"T", params["T"]},
+          {"translations", translations},
+          {"D_translated_order", params.value("D", json::array())},
           {"losses", to_json(r.terms)},
-          {"metrics", {{"non_collision", r.metrics.non_collision}, {"contact", r.metrics.contact}}},
+          {"metrics",
+           {{"non_collision", r.metrics.non_collision},
+            {"contact", r.metrics.contact},
+            {"seam_gap_percent", 100.0 * r.terms.seam_gap}}},
           {"seconds", seconds},
           {"backends", d.backends},
           {"seeds", seeds},
@@ -121,8 +137,8 @@ void write_outputs(const std::filesystem::path& dir, const PipelineResult& r,
   const RiggedAsset& asset = *job.asset;
   PosedGlbOptions glb;
   glb.scene = job.scene;
-  write_posed_glb(asset, rest_state(asset), to_pose(asset, r.parameters), dir / "posed.glb", glb);
-  const TriangleMesh solved = posed_mesh(asset, r.parameters);
+  write_posed_glb(asset, rest_state(asset), r.pose, dir / "posed.glb", glb);
+  const TriangleMesh solved = posed_mesh(asset, rest_state(asset), r.pose);
   const json view =
       r.stages.empty() ? json::object() : r.stages.front().value("view", json::object());
   const auto [before, after] = before_after(job.rest, solved, *job.scene, view, o.image_size);

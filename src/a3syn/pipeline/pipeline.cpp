@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/optim/fit_pose.h"
 #include "a3syn/optim/view_filter.h"
 #include "a3syn/pipeline/overlay.h"
 #include "a3syn/pipeline/records.h"
@@ -46,13 +47,18 @@ struct Run {
 
   Run(const PreparedScene& j, const std::string& p, const PipelineServices& s,
       const PipelineOptions& opt)
-      : job(j), prompt(p), svc(s), o(opt), model(*j.asset, rest_state(*j.asset)), field(j.sdf) {
+      : job(j),
+        prompt(p),
+        svc(s),
+        o(opt),
+        model(*j.asset, rest_state(*j.asset), degrees_of_freedom(*j.asset, opt.dof)),
+        field(j.sdf) {
     object = posed_triangle_mesh(*j.asset, model.skinning(), model.positions());
     ring = o.ring;
     ring.width = ring.height = o.image_size;
     stats_ring = ring;
     stats_ring.width = stats_ring.height = std::min(o.stats_size, o.image_size);
-    params = rest_parameters(model.bone_count(), j.placement);
+    params = rest_parameters(model, j.placement);
   }
 
   void log(int level, const std::string& line) const {
@@ -429,6 +435,9 @@ PipelineResult run_pipeline(const PreparedScene& job, const std::string& prompt,
   if (o.settle_contact) run.settle();
   PipelineResult res = std::move(run.result);
   res.parameters = run.params;
+  res.pose = to_pose(run.model, run.params);
+  for (int b : run.model.translated_bone())
+    res.translated_nodes.push_back(run.model.bone_node()[b]);
   res.metrics = physical_metrics(job.sdf, run.posed(run.params).vertices, o.metrics);
   res.seconds_total = since(t0);
   return res;
@@ -474,7 +483,14 @@ nlohmann::json options_json(const PipelineOptions& o) {
            {{"articulation", o.fit.learning_rates.articulation},
             {"translation", o.fit.learning_rates.translation},
             {"rotation", o.fit.learning_rates.rotation},
-            {"log_scale", o.fit.learning_rates.log_scale}}},
+            {"log_scale", o.fit.learning_rates.log_scale},
+            {"bone_translation", o.fit.learning_rates.bone_translation}}},
+          {"dof",
+           {{"translate", o.dof.translate},
+            {"translate_bones", o.dof.translate_bones},
+            {"clip_translation_tolerance", o.dof.clip_translation_tolerance},
+            {"lambda_tp", o.fit.loss.lambda_tp},
+            {"lambda_seam", o.fit.loss.lambda_seam}}},
           {"correspondence",
            {{"tau", o.correspondence.tau},
             {"std_factor", o.correspondence.std_factor},

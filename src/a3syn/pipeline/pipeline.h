@@ -18,6 +18,7 @@
 #include "a3syn/pipeline/proposal_source.h"
 #include "a3syn/render/camera_ring.h"
 #include "a3syn/render/view_selection.h"
+#include "a3syn/rig/degrees_of_freedom.h"
 #include "a3syn/scene/metrics.h"
 #include "a3syn/scene/scene_sdf.h"
 
@@ -60,6 +61,8 @@ struct PipelineOptions {
   Stage1Config stage1;
   Stage2Config stage2;
   FitOptions fit;  //!< learning rates and loss weights (steps come from the stages)
+  //! Which bones also translate (rig/degrees_of_freedom.h); translate = false is the paper.
+  DegreesOfFreedomOptions dof;
   BoneCorrespondenceOptions correspondence;
   MetricOptions metrics;
   std::uint64_t seed = 0;
@@ -116,8 +119,12 @@ struct PipelineServices {
 
 struct PipelineResult {
   FitParameters parameters;
-  LossTerms terms;              //!< final losses of the last fit
-  std::vector<StepRecord> log;  //!< every step, stage 2 rounds after stage 1 (steps continue)
+  //! parameters in the rig's terms (optim/fit_pose.h to_pose): node rotations, node
+  //! translations in the parent's frame (empty without translated bones), the similarity
+  Pose pose;
+  std::vector<int> translated_nodes;  //!< nodes with a translation, in FitParameters::D order
+  LossTerms terms;                    //!< final losses of the last fit
+  std::vector<StepRecord> log;        //!< every step, stage 2 rounds after stage 1 (steps continue)
   PhysicalMetrics metrics;
   std::vector<nlohmann::json> stages;  //!< the stage records (stage1, stage2_round1, ...)
   nlohmann::json proposal;             //!< info of the accepted stage-1 proposal

@@ -37,7 +37,7 @@ Clip pose_action(const RiggedAsset& posed, const std::string& name) {
 
 RiggedAsset posed_asset_for_export(const RiggedAsset& asset, const RigState& state,
                                    const Pose& pose, const PosedGlbOptions& o) {
-  RiggedAsset posed = freeze_pose(asset, state, pose.rotations);
+  RiggedAsset posed = freeze_pose(asset, state, pose);
   std::vector<Clip> clips{pose_action(posed, o.pose_name)};
   if (o.keep_clips) clips.insert(clips.end(), asset.clips.begin(), asset.clips.end());
   posed.clips = std::move(clips);

@@ -17,11 +17,18 @@ Vec3 v3(const nlohmann::json& j, const std::string& what) {
 nlohmann::json to_json(const FitParameters& p) {
   nlohmann::json A = nlohmann::json::array();
   for (const Vec3& a : p.A) A.push_back(v3(a));
-  return {{"A", A},
-          {"T",
-           {{"translation", v3(p.T.translation)},
-            {"rotation", v3(p.T.rotation)},
-            {"log_scale", p.T.log_scale}}}};
+  nlohmann::json j = {{"A", A},
+                      {"T",
+                       {{"translation", v3(p.T.translation)},
+                        {"rotation", v3(p.T.rotation)},
+                        {"log_scale", p.T.log_scale}}}};
+  // Bone translations only where the rig has them: rotation-only records stay as they were.
+  if (!p.D.empty()) {
+    nlohmann::json D = nlohmann::json::array();
+    for (const Vec3& d : p.D) D.push_back(v3(d));
+    j["D"] = D;
+  }
+  return j;
 }
 
 FitParameters parameters_from_json(const nlohmann::json& j, const std::string& what) {
@@ -32,6 +39,8 @@ FitParameters parameters_from_json(const nlohmann::json& j, const std::string& w
     p.T.translation = v3(T.at("translation"), what);
     p.T.rotation = v3(T.at("rotation"), what);
     p.T.log_scale = T.at("log_scale").get<double>();
+    if (j.contains("D"))
+      for (const nlohmann::json& d : j.at("D")) p.D.push_back(v3(d, what));
     return p;
   } catch (const nlohmann::json::exception& e) {
     throw InvalidInput(what + ": malformed parameters (" + e.what() + ")");
@@ -43,7 +52,10 @@ nlohmann::json to_json(const LossTerms& t) {
           {"bc", t.bc},
           {"rp", t.rp},
           {"sdf", t.sdf},
-          {"sdf_pulling", t.sdf_pulling}};
+          {"sdf_pulling", t.sdf_pulling},
+          {"tp", t.tp},
+          {"seam", t.seam},
+          {"seam_gap", t.seam_gap}};
 }
 
 LossTerms terms_from_json(const nlohmann::json& j) {
@@ -53,6 +65,9 @@ LossTerms terms_from_json(const nlohmann::json& j) {
   t.rp = j.value("rp", 0.0);
   t.sdf = j.value("sdf", 0.0);
   t.sdf_pulling = j.value("sdf_pulling", false);
+  t.tp = j.value("tp", 0.0);
+  t.seam = j.value("seam", 0.0);
+  t.seam_gap = j.value("seam_gap", 0.0);
   return t;
 }
 

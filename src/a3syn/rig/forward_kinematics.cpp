@@ -88,21 +88,38 @@ void forward_kinematics_vjp(const KinematicTree& k, const NodeArticulation& art,
   }
 }
 
+NodeArticulation node_order_articulation(std::size_t nodes, const std::vector<Vec3>& rotations,
+                                         const std::vector<Vec3>& translations,
+                                         std::vector<int>& identity) {
+  const auto check = [nodes](const std::vector<Vec3>& v, const char* what) {
+    if (!v.empty() && v.size() != nodes)
+      throw InvalidInput("pose has " + std::to_string(v.size()) + " " + what + " for " +
+                         std::to_string(nodes) + " nodes");
+  };
+  check(rotations, "rotations");
+  check(translations, "translations");
+  identity.resize(rotations.empty() && translations.empty() ? 0 : nodes);
+  for (std::size_t i = 0; i < identity.size(); ++i) identity[i] = static_cast<int>(i);
+  NodeArticulation art;
+  if (!rotations.empty()) {
+    art.rotation_index = identity;
+    art.rotations = rotations;
+  }
+  if (!translations.empty()) {
+    art.translation_index = identity;
+    art.translations = translations;
+  }
+  return art;
+}
+
 std::vector<Mat4> forward_kinematics(const RiggedAsset& asset, const std::vector<int>& order,
-                                     const RigState& state, const std::vector<Vec3>& rotations) {
-  if (!rotations.empty() && rotations.size() != asset.nodes.size())
-    throw InvalidInput("pose has " + std::to_string(rotations.size()) + " rotations for " +
-                       std::to_string(asset.nodes.size()) + " nodes");
+                                     const RigState& state, const std::vector<Vec3>& rotations,
+                                     const std::vector<Vec3>& translations) {
+  std::vector<int> identity;
+  const NodeArticulation art =
+      node_order_articulation(asset.nodes.size(), rotations, translations, identity);
   KinematicTree k = kinematic_tree(asset, state);
   k.order = order;
-  std::vector<int> index;
-  if (!rotations.empty()) {
-    index.resize(rotations.size());
-    for (std::size_t i = 0; i < index.size(); ++i) index[i] = static_cast<int>(i);
-  }
-  NodeArticulation art;
-  art.rotation_index = index;
-  art.rotations = rotations;
   std::vector<Mat34> local, world;
   forward_kinematics(k, art, local, world);
   std::vector<Mat4> out(world.size(), Mat4::Identity());

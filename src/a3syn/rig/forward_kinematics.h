@@ -38,6 +38,13 @@ struct NodeArticulation {
   std::span<const Vec3> translations;  //!< offsets d, in the parent's frame and units
 };
 
+//! Per-node rotations and translations (#nodes each, or empty for none) as a NodeArticulation
+//! over every node; its index lists point into identity, which must outlive it.
+//! InvalidInput when a non-empty list does not have one entry per node.
+NodeArticulation node_order_articulation(std::size_t nodes, const std::vector<Vec3>& rotations,
+                                         const std::vector<Vec3>& translations,
+                                         std::vector<int>& identity);
+
 //! local and world (#nodes) for the articulation.
 void forward_kinematics(const KinematicTree& tree, const NodeArticulation& art,
                         std::vector<Mat34>& local, std::vector<Mat34>& world);
@@ -53,8 +60,10 @@ void forward_kinematics_vjp(const KinematicTree& tree, const NodeArticulation& a
 //! World matrices of every node (#nodes), before the pose's global similarity.
 //! \param order from topological_order(asset)
 //! \param rotations #nodes axis-angle articulations, or empty for none
+//! \param translations #nodes offsets in the parent's frame (Pose::translations), or empty
 std::vector<Mat4> forward_kinematics(const RiggedAsset& asset, const std::vector<int>& order,
-                                     const RigState& state, const std::vector<Vec3>& rotations);
+                                     const RigState& state, const std::vector<Vec3>& rotations,
+                                     const std::vector<Vec3>& translations = {});
 
 //! c = a * b for 3x4 affine matrices (implicit last row 0 0 0 1).
 inline Mat34 affine_mul(const Mat34& a, const Mat34& b) {

@@ -202,19 +202,11 @@ void lbs(const SkinningData& data, const std::vector<Mat4>& slots,
 std::vector<Vec3> skin_asset(const RiggedAsset& asset, const SkinningData& data,
                              const std::vector<int>& order, const RigState& state,
                              const Pose& pose) {
-  if (!pose.rotations.empty() && pose.rotations.size() != asset.nodes.size())
-    throw InvalidInput("pose has " + std::to_string(pose.rotations.size()) + " rotations for " +
-                       std::to_string(asset.nodes.size()) + " nodes");
+  std::vector<int> identity;
+  const NodeArticulation art =
+      node_order_articulation(asset.nodes.size(), pose.rotations, pose.translations, identity);
   KinematicTree tree = kinematic_tree(asset, state);
   tree.order = order;
-  std::vector<int> index;
-  if (!pose.rotations.empty()) {
-    index.resize(pose.rotations.size());
-    for (std::size_t i = 0; i < index.size(); ++i) index[i] = static_cast<int>(i);
-  }
-  NodeArticulation art;
-  art.rotation_index = index;
-  art.rotations = pose.rotations;
   std::vector<Mat34> local, world, slots;
   forward_kinematics(tree, art, local, world);
   const Mat4 G4 = pose.global.matrix();

@@ -42,19 +42,23 @@ RigState rest_state(const RiggedAsset& asset) {
   return state;
 }
 
-Mat4 local_matrix(const LocalTransform& local, const Vec3& a) {
+Mat4 local_matrix(const LocalTransform& local, const Vec3& a, const Vec3& d) {
   const bool articulated = a.squaredNorm() > 0.0;
   if (local.use_matrix) {
-    if (!articulated) return local.matrix;
-    Mat4 E = Mat4::Identity();
-    E.topLeftCorner<3, 3>() = rotation_from_axis_angle(a);
-    return local.matrix * E;
+    Mat4 M = local.matrix;
+    if (articulated) {
+      Mat4 E = Mat4::Identity();
+      E.topLeftCorner<3, 3>() = rotation_from_axis_angle(a);
+      M = M * E;
+    }
+    M.topRightCorner<3, 1>() += d;
+    return M;
   }
   Mat3 R = local.rotation.normalized().toRotationMatrix();
   if (articulated) R = R * rotation_from_axis_angle(a);
   Mat4 M = Mat4::Identity();
   M.topLeftCorner<3, 3>() = R * local.scale.asDiagonal();
-  M.topRightCorner<3, 1>() = local.translation;
+  M.topRightCorner<3, 1>() = local.translation + d;
   return M;
 }
 

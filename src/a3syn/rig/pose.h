@@ -1,7 +1,9 @@
 #pragma once
 // What a pose is (DESIGN.md section 1): per node an axis-angle rotation applied in the node's
-// local frame after its rest rotation, local = T * R * exp([a]) * S, plus a global similarity
-// placement = translation + R(rotation) * exp(log_scale) * x. a = 0 is the node's own TRS.
+// local frame after its rest rotation and, for bones that have the degree of freedom
+// (rig/degrees_of_freedom.h), a translation offset d in the parent's frame,
+// local = (T + d) * R * exp([a]) * S, plus a global similarity
+// placement = translation + R(rotation) * exp(log_scale) * x. a = 0, d = 0 is the node's own TRS.
 #include <vector>
 
 #include "a3syn/asset/asset.h"
@@ -40,13 +42,17 @@ struct RigState {
 //! Articulation on top of a RigState.
 struct Pose {
   std::vector<Vec3> rotations;  //!< #nodes axis-angle vectors (empty = all zero)
+  //! #nodes translation offsets added to the local translation, in the parent's frame and
+  //! units (empty = all zero)
+  std::vector<Vec3> translations;
   Similarity global;
 };
 
 //! The asset's own rest state: every node's TRS, default morph weights.
 RigState rest_state(const RiggedAsset& asset);
 
-//! Local matrix T * R * exp([a]) * S of one node (a in the node's local frame after R).
-Mat4 local_matrix(const LocalTransform& local, const Vec3& a);
+//! Local matrix (T + d) * R * exp([a]) * S of one node (a in the node's local frame after R,
+//! d in the parent's frame).
+Mat4 local_matrix(const LocalTransform& local, const Vec3& a, const Vec3& d = Vec3::Zero());
 
 }  // namespace a3syn
