@@ -1,7 +1,8 @@
 # Model backends against loopback HTTP servers started inside the tests (127.0.0.1 only).
 a3syn_add_test(a3syn_backends_tests
   SOURCES comfyui_test.cpp sdapi_test.cpp openai_test.cpp cache_test.cpp config_test.cpp
-  LIBS a3syn_backends PkgConfig::CPP_HTTPLIB)
+    pipeline_replay_test.cpp
+  LIBS a3syn_backends a3syn_pipeline a3syn_examples PkgConfig::CPP_HTTPLIB)
 
 # `a3syn backends` as a user runs it.
 a3syn_add_test(a3syn_backends_cli_tests

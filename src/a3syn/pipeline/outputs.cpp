@@ -86,19 +86,14 @@ json result_json(const PipelineResult& r, const PreparedScene& job, const JobDes
                                                                                   d.z()};
     }
   const json params = to_json(r.parameters);
-  json seconds = json::object();
-  for (const auto& [k, v] : d.seconds) seconds[k] = v;
   json seeds = json::array();
   for (const json& s : r.stages) {
     const std::string name = s.value("name", "");
-    seconds[name] = s.value("seconds", 0.0);
-    seconds[name + "_proposals"] = s.value("seconds_proposals", 0.0);
     if (s.contains("proposals"))
       for (const json& p : s["proposals"]) seeds.push_back({{"stage", name}, {"seed", p["seed"]}});
     if (s.contains("attempts"))
       for (const json& p : s["attempts"]) seeds.push_back({{"stage", name}, {"seed", p["seed"]}});
   }
-  seconds["pipeline"] = r.seconds_total;
   json views = json::object();
   for (const json& s : r.stages)
     views[s.value("name", "")] = s.contains("view") ? s["view"] : s.value("views", json());
@@ -120,7 +115,6 @@ json result_json(const PipelineResult& r, const PreparedScene& job, const JobDes
            {{"non_collision", r.metrics.non_collision},
             {"contact", r.metrics.contact},
             {"seam_gap_percent", 100.0 * r.terms.seam_gap}}},
-          {"seconds", seconds},
           {"backends", d.backends},
           {"seeds", seeds},
           {"views", views},
@@ -129,6 +123,13 @@ json result_json(const PipelineResult& r, const PreparedScene& job, const JobDes
           {"options", d.options},
           {"warnings", warnings},
           {"stages", r.stages}};
+}
+
+json timings_json(const PipelineResult& r, const JobDescription& d) {
+  json seconds = json::object();
+  for (const auto& [k, v] : d.seconds) seconds[k] = v;
+  for (const auto& [k, v] : r.seconds) seconds[k] = v;
+  return {{"format", "a3syn-timings/1"}, {"seconds", seconds}};
 }
 
 void write_outputs(const std::filesystem::path& dir, const PipelineResult& r,
@@ -148,12 +149,15 @@ void write_outputs(const std::filesystem::path& dir, const PipelineResult& r,
   JobDescription timed = d;
   timed.seconds["outputs"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const json result = result_json(r, job, timed);
+  const json result = result_json(r, job, d);
+  const json timings = timings_json(r, timed);
   write_json_file(dir / "result.json", result);
-  write_file_atomic(dir / "report.html", report_html(result));
+  write_json_file(dir / "timings.json", timings);
+  write_file_atomic(dir / "report.html", report_html(result, timings));
 }
 
-std::string report_html(const json& res) {
+std::string report_html(const json& res, const json& timings) {
+  const json& secs = timings.contains("seconds") ? timings["seconds"] : json::object();
   std::ostringstream h;
   h << "<!doctype html><html><head><meta charset=\"utf-8\"><title>a3syn: "
     << esc(res.value("prompt", "")) << "</title><style>body{font-family:sans-serif;margin:2em;"
@@ -184,7 +188,8 @@ std::string report_html(const json& res) {
       h << "<h2>Stage 1: single view</h2>\n<p>view " << s["view"].value("index", -1) << " (azimuth "
         << num(s["view"], "azimuth_deg", "%.0f") << ", elevation "
         << num(s["view"], "elevation_deg", "%.0f") << ", occlusion "
-        << num(s["view"], "occlusion", "%.3f") << "), " << num(s, "seconds", "%.2f") << " s</p>\n"
+        << num(s["view"], "occlusion", "%.3f") << "), " << num(secs, name.c_str(), "%.2f")
+        << " s</p>\n"
         << img("views/stage1_render.png", "render") << img("views/stage1_mask.png", "dilated mask");
       for (const json& p : s.value("proposals", json::array()))
         h << img(p.value("image", ""), "seed " + std::to_string(p.value("seed", 0ull)) +
@@ -198,7 +203,7 @@ std::string report_html(const json& res) {
         << num(s, "gamma", "%.2f") << ", epsilon " << num(s, "epsilon", "%.0f")
         << " px&sup2;, status " << esc(s.value("status", ""))
         << (s.contains("note") ? " (" + esc(s.value("note", "")) + ")" : std::string()) << ", "
-        << num(s, "seconds", "%.2f")
+        << num(secs, name.c_str(), "%.2f")
         << " s</p>\n<table><tr><th>view</th><th>render</th><th>proposal</th>"
         << "<th>correspondences</th><th>L_BC</th><th>kept</th></tr>\n";
       const json attempts = s.value("attempts", json::array());
@@ -230,7 +235,7 @@ std::string report_html(const json& res) {
     h << "<tr><td>" << esc(bone) << "</td><td>" << s << "</td></tr>\n";
   }
   h << "</table>\n<h2>Run</h2>\n<table>";
-  for (const auto& [k, v] : res["seconds"].items()) {
+  for (const auto& [k, v] : secs.items()) {
     char s[64];
     std::snprintf(s, sizeof s, "%.3f s", v.get<double>());
     h << "<tr><td>" << esc(k) << "</td><td>" << s << "</td></tr>";

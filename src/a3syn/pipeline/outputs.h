@@ -21,20 +21,25 @@ struct JobDescription {
   nlohmann::json backends;   //!< proposals, correspondence, verifier and their settings
   nlohmann::json options;    //!< options_json
   std::vector<std::string> warnings;
-  std::map<std::string, double> seconds;  //!< extra wall times (load, sdf, ...)
+  std::map<std::string, double> seconds;  //!< extra wall times (load, sdf, ...): timings.json
 };
 
-//! result.json's content.
+//! result.json's content (docs/result_format.md): everything about the run except wall
+//! times, so the same inputs and backend answers give the same bytes.
 nlohmann::json result_json(const PipelineResult& result, const PreparedScene& job,
                            const JobDescription& description);
 
-//! Writes posed.glb, result.json, views/initial.png, views/final.png, convergence.png and
-//! report.html into dir (the run's work folder).
+//! timings.json's content: {"format": "a3syn-timings/1", "seconds": {name: wall seconds}},
+//! description.seconds (load, sdf, outputs, ...) and result.seconds (per stage).
+nlohmann::json timings_json(const PipelineResult& result, const JobDescription& description);
+
+//! Writes posed.glb, result.json, timings.json, views/initial.png, views/final.png,
+//! convergence.png and report.html into dir (the run's work folder).
 void write_outputs(const std::filesystem::path& dir, const PipelineResult& result,
                    const PreparedScene& job, const JobDescription& description,
                    const PipelineOptions& options);
 
-//! The report page for a result.json (image paths relative to the page).
-std::string report_html(const nlohmann::json& result);
+//! The report page for a result.json and its timings.json (image paths relative to the page).
+std::string report_html(const nlohmann::json& result, const nlohmann::json& timings);
 
 }  // namespace a3syn

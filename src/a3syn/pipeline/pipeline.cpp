@@ -260,8 +260,8 @@ void Run::stage1() {
                       "--max-attempts or change the prompt");
   const FitResult r = optimise({FitView{rv.camera, kept}}, c.steps);
   take(r, record);
-  record["seconds"] = since(t0);
-  record["seconds_proposals"] = propose_s;
+  result.seconds["stage1"] = since(t0);
+  result.seconds["stage1_proposals"] = propose_s;
   log(0, "stage 1: " + std::to_string(kept.size()) + " bones matched, " +
              std::to_string(r.steps_done) + " steps" +
              fmt(", L_BC %.1f px^2, L_SDF %.4f, %.2f s", r.terms.bc, r.terms.sdf, since(t0)));
@@ -363,9 +363,10 @@ void Run::stage2_round(int round) {
                " views kept" +
                fmt(", L_MVBC %.1f px^2, L_SDF %.4f, %.2f s", r.terms.bc, r.terms.sdf, since(t0)));
   }
-  record["seconds"] = since(t0);
-  record["seconds_proposals"] = propose_s;
-  finish("stage2_round" + std::to_string(round + 1), record);
+  const std::string name = "stage2_round" + std::to_string(round + 1);
+  result.seconds[name] = since(t0);
+  result.seconds[name + "_proposals"] = propose_s;
+  finish(name, record);
 }
 
 void check(const PipelineOptions& o) {
@@ -440,6 +441,7 @@ PipelineResult run_pipeline(const PreparedScene& job, const std::string& prompt,
     res.translated_nodes.push_back(run.model.bone_node()[b]);
   res.metrics = physical_metrics(job.sdf, run.posed(run.params).vertices, o.metrics);
   res.seconds_total = since(t0);
+  res.seconds["pipeline"] = res.seconds_total;
   return res;
 }
 

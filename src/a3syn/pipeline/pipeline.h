@@ -7,6 +7,7 @@
 // Model calls go through a ProposalSource, a Correspondence and an optional Verifier; stage
 // results go to a StageStore so an interrupted run resumes from its last finished stage.
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -131,6 +132,9 @@ struct PipelineResult {
   nlohmann::json settle;               //!< what settle_contact did
   std::vector<std::string> warnings;
   double seconds_total = 0;
+  //! Wall times by stage ("stage1", "stage1_proposals", "stage2_round1", ..., "pipeline");
+  //! kept out of the stage records so a replayed run's records are the same bytes.
+  std::map<std::string, double> seconds;
 };
 
 //! InvalidInput for options out of range; SolverError when the verifier rejected every
