@@ -26,7 +26,8 @@ png_uint_32 format_of(int channels) {
 }  // namespace
 
 std::vector<std::uint8_t> encode_png_bytes(int width, int height, int channels,
-                                           const std::uint8_t* data, std::size_t size) {
+                                           const std::uint8_t* data, std::size_t size,
+                                           PngCompression compression) {
   if (width <= 0 || height <= 0) throw InvalidInput("cannot encode an empty image as PNG");
   if (channels < 1 || channels > 4 ||
       size != static_cast<std::size_t>(width) * height * static_cast<std::size_t>(channels))
@@ -40,9 +41,10 @@ std::vector<std::uint8_t> encode_png_bytes(int width, int height, int channels,
   png.width = static_cast<png_uint_32>(width);
   png.height = static_cast<png_uint_32>(height);
   png.format = format_of(channels);
-  png_alloc_size_t bytes = 0;
-  if (!png_image_write_get_memory_size(png, bytes, 0, data, 0, nullptr))
-    throw InvalidInput(std::string("PNG encoding failed: ") + png.message);
+  if (compression == PngCompression::Fast) png.flags |= PNG_IMAGE_FLAG_FAST;
+  // One pass into a buffer of the worst-case size (png_image_write_get_memory_size would
+  // compress the whole image once more just to measure it).
+  png_alloc_size_t bytes = PNG_IMAGE_PNG_SIZE_MAX(png);
   std::vector<std::uint8_t> out(bytes);
   if (!png_image_write_to_memory(&png, out.data(), &bytes, 0, data, 0, nullptr))
     throw InvalidInput(std::string("PNG encoding failed: ") + png.message);

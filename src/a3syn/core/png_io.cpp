@@ -12,17 +12,17 @@ Image decode_png(const std::vector<std::uint8_t>& bytes, const std::string& what
   return image;
 }
 
-std::vector<std::uint8_t> encode_png(const Image& image) {
+std::vector<std::uint8_t> encode_png(const Image& image, PngCompression compression) {
   return encode_png_bytes(image.width, image.height, image.channels, image.data.data(),
-                          image.data.size());
+                          image.data.size(), compression);
 }
 
 Image read_png(const std::filesystem::path& path) {
   return decode_png(read_file_bytes(path), path.string());
 }
 
-void write_png(const std::filesystem::path& path, const Image& image) {
-  const std::vector<std::uint8_t> bytes = encode_png(image);
+void write_png(const std::filesystem::path& path, const Image& image, PngCompression compression) {
+  const std::vector<std::uint8_t> bytes = encode_png(image, compression);
   write_file_atomic(path, bytes.data(), bytes.size());
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "a3syn/core/image.h"
+#include "a3syn/core/png_codec.h"
 
 namespace a3syn {
 
@@ -14,12 +15,14 @@ namespace a3syn {
 Image decode_png(const std::vector<std::uint8_t>& bytes, const std::string& what = "PNG data");
 
 //! Encodes an image of 1 to 4 channels. InvalidInput for an empty image.
-std::vector<std::uint8_t> encode_png(const Image& image);
+std::vector<std::uint8_t> encode_png(const Image& image,
+                                     PngCompression compression = PngCompression::Compact);
 
 //! Reads a PNG file (IoError when it cannot be read, InvalidInput when it is not a PNG).
 Image read_png(const std::filesystem::path& path);
 
 //! Writes a PNG file atomically (the file appears complete or not at all).
-void write_png(const std::filesystem::path& path, const Image& image);
+void write_png(const std::filesystem::path& path, const Image& image,
+               PngCompression compression = PngCompression::Compact);
 
 }  // namespace a3syn

@@ -86,7 +86,8 @@ void RunDirectory::save(const std::string& name, const nlohmann::json& record) {
 }
 
 void RunDirectory::write_image(const std::string& relative, const Image& image) {
-  write_png(work_ / relative, image);
+  // Views are intermediate pictures a run writes by the dozen: speed over file size.
+  write_png(work_ / relative, image, PngCompression::Fast);
 }
 
 void RunDirectory::discard_if_empty() {
