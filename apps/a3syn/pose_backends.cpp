@@ -66,8 +66,12 @@ void run_and_report(const JobRequest& req, const PipelineOptions& options,
       with_viewer, options,
       [&](const PreparedScene& job, const std::filesystem::path& cache) {
         BackendChoice c = choice;
-        if (c.config.cache_dir.empty()) c.config.cache_dir = cache;
+        // The default cache lives in the run folder, which is renamed into place at the end:
+        // result.json names where it will be, not the temporary folder.
+        const bool in_run = c.config.cache_dir.empty();
+        if (in_run) c.config.cache_dir = cache;
         services = make_pose_services(c, job, req.description.prompt, target, options.supersample);
+        if (in_run) services.description["cache"] = "cache (in the output folder)";
         return PipelineServices{services.source.get(),
                                 services.correspondence.get(),
                                 services.verifier.get(),

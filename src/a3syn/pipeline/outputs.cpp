@@ -8,7 +8,6 @@
 #include "a3syn/core/file_io.h"
 #include "a3syn/core/png_io.h"
 #include "a3syn/optim/convergence_plot.h"
-#include "a3syn/optim/fit_pose.h"
 #include "a3syn/pipeline/posed_glb.h"
 #include "a3syn/pipeline/records.h"
 #include "a3syn/pipeline/report_viewer.h"
@@ -16,6 +15,7 @@
 #include "a3syn/render/shading.h"
 #include "a3syn/rig/axis_angle.h"
 #include "a3syn/rig/posed_asset.h"
+#include "a3syn/rig/posed_mesh.h"
 
 namespace a3syn {
 namespace {
@@ -69,30 +69,36 @@ json result_json(const PipelineResult& r, const PreparedScene& job, const JobDes
   const RiggedAsset& asset = *job.asset;
   const std::vector<int> bones = skin_joint_nodes(asset);
   json A = json::object();
+  std::map<int, std::string> key;  // node -> its key in A (name, or node_N when not unique)
   for (std::size_t b = 0; b < bones.size() && b < r.parameters.A.size(); ++b) {
     const Vec3 a = normalized_axis_angle(r.parameters.A[b]);
     std::string name = asset.nodes[bones[b]].name;
     if (name.empty() || A.contains(name)) name = "node_" + std::to_string(bones[b]);
     A[name] = {a.x(), a.y(), a.z()};
+    key[bones[b]] = name;
   }
+  // Bone translations as the offsets posed.glb adds to the nodes' rest translations.
+  json translations = json::object();
+  for (int n : r.translated_nodes)
+    if (n >= 0 && static_cast<std::size_t>(n) < r.pose.translations.size()) {
+      const Vec3& d = r.pose.translations[n];
+      const auto it = key.find(n);
+      translations[it != key.end() ? it->second : "node_" + std::to_string(n)] = {d.x(), d.y(),
+                                                                                  d.z()};
+    }
   // result.json is for readers: every rotation with its angle in [0, pi] (rig/axis_angle.h).
   FitParameters written = r.parameters;
   for (Vec3& a : written.A) a = normalized_axis_angle(a);
   written.T.rotation = normalized_axis_angle(written.T.rotation);
   const json params = to_json(written);
-  json seconds = json::object();
-  for (const auto& [k, v] : d.seconds) seconds[k] = v;
   json seeds = json::array();
   for (const json& s : r.stages) {
     const std::string name = s.value("name", "");
-    seconds[name] = s.value("seconds", 0.0);
-    seconds[name + "_proposals"] = s.value("seconds_proposals", 0.0);
     if (s.contains("proposals"))
       for (const json& p : s["proposals"]) seeds.push_back({{"stage", name}, {"seed", p["seed"]}});
     if (s.contains("attempts"))
       for (const json& p : s["attempts"]) seeds.push_back({{"stage", name}, {"seed", p["seed"]}});
   }
-  seconds["pipeline"] = r.seconds_total;
   json views = json::object();
   for (const json& s : r.stages)
     views[s.value("name", "")] = s.contains("view") ? s["view"] : s.value("views", json());
@@ -107,9 +113,13 @@ json result_json(const PipelineResult& r, const PreparedScene& job, const JobDes
           {"A", A},
           {"A_bone_order", params["A"]},
           {"T", params["T"]},
+          {"translations", translations},
+          {"D_translated_order", params.value("D", json::array())},
           {"losses", to_json(r.terms)},
-          {"metrics", {{"non_collision", r.metrics.non_collision}, {"contact", r.metrics.contact}}},
-          {"seconds", seconds},
+          {"metrics",
+           {{"non_collision", r.metrics.non_collision},
+            {"contact", r.metrics.contact},
+            {"seam_gap_percent", 100.0 * r.terms.seam_gap}}},
           {"backends", d.backends},
           {"seeds", seeds},
           {"views", views},
@@ -120,6 +130,13 @@ json result_json(const PipelineResult& r, const PreparedScene& job, const JobDes
           {"stages", r.stages}};
 }
 
+json timings_json(const PipelineResult& r, const JobDescription& d) {
+  json seconds = json::object();
+  for (const auto& [k, v] : d.seconds) seconds[k] = v;
+  for (const auto& [k, v] : r.seconds) seconds[k] = v;
+  return {{"format", "a3syn-timings/1"}, {"seconds", seconds}};
+}
+
 void write_outputs(const std::filesystem::path& dir, const PipelineResult& r,
                    const PreparedScene& job, const JobDescription& d, const PipelineOptions& o,
                    const ReportOptions& report) {
@@ -127,14 +144,12 @@ void write_outputs(const std::filesystem::path& dir, const PipelineResult& r,
   const RiggedAsset& asset = *job.asset;
   PosedGlbOptions glb;
   glb.scene = job.scene;
-  write_posed_glb(asset, rest_state(asset), to_pose(asset, r.parameters), dir / "posed.glb", glb);
+  write_posed_glb(asset, rest_state(asset), r.pose, dir / "posed.glb", glb);
   // The object as dropped, for the viewer's toggle (the scene is in posed.glb once).
-  FitParameters dropped = r.parameters;
-  for (Vec3& a : dropped.A) a.setZero();
-  for (Vec3& t : dropped.D) t.setZero();
-  dropped.T = job.placement;
-  write_posed_glb(asset, rest_state(asset), to_pose(asset, dropped), dir / "initial.glb");
-  const TriangleMesh solved = posed_mesh(asset, r.parameters);
+  Pose dropped;
+  dropped.global = job.placement;
+  write_posed_glb(asset, rest_state(asset), dropped, dir / "initial.glb");
+  const TriangleMesh solved = posed_mesh(asset, rest_state(asset), r.pose);
   const json view =
       r.stages.empty() ? json::object() : r.stages.front().value("view", json::object());
   Vec3 target;
@@ -155,15 +170,18 @@ void write_outputs(const std::filesystem::path& dir, const PipelineResult& r,
   JobDescription timed = d;
   timed.seconds["outputs"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  json result = result_json(r, job, timed);
+  json result = result_json(r, job, d);
   if (!r.log.empty()) result["convergence_plot"] = "convergence.png";
   result["viewer"] =
       no_viewer.empty() ? json{{"path", "viewer/"}} : json{{"unavailable", no_viewer}};
+  const json timings = timings_json(r, timed);
   write_json_file(dir / "result.json", result);
-  write_file_atomic(dir / "report.html", report_html(result));
+  write_json_file(dir / "timings.json", timings);
+  write_file_atomic(dir / "report.html", report_html(result, timings));
 }
 
-std::string report_html(const json& res) {
+std::string report_html(const json& res, const json& timings) {
+  const json& secs = timings.contains("seconds") ? timings["seconds"] : json::object();
   std::ostringstream h;
   h << "<!doctype html><html><head><meta charset=\"utf-8\"><title>a3syn: "
     << esc(res.value("prompt", "")) << "</title><style>body{font-family:sans-serif;margin:2em;"
@@ -194,7 +212,8 @@ std::string report_html(const json& res) {
       h << "<h2>Stage 1: single view</h2>\n<p>view " << s["view"].value("index", -1) << " (azimuth "
         << num(s["view"], "azimuth_deg", "%.0f") << ", elevation "
         << num(s["view"], "elevation_deg", "%.0f") << ", occlusion "
-        << num(s["view"], "occlusion", "%.3f") << "), " << num(s, "seconds", "%.2f") << " s</p>\n"
+        << num(s["view"], "occlusion", "%.3f") << "), " << num(secs, name.c_str(), "%.2f")
+        << " s</p>\n"
         << img("views/stage1_render.png", "render") << img("views/stage1_mask.png", "dilated mask");
       for (const json& p : s.value("proposals", json::array()))
         h << img(p.value("image", ""), "seed " + std::to_string(p.value("seed", 0ull)) +
@@ -208,7 +227,7 @@ std::string report_html(const json& res) {
         << num(s, "gamma", "%.2f") << ", epsilon " << num(s, "epsilon", "%.0f")
         << " px&sup2;, status " << esc(s.value("status", ""))
         << (s.contains("note") ? " (" + esc(s.value("note", "")) + ")" : std::string()) << ", "
-        << num(s, "seconds", "%.2f")
+        << num(secs, name.c_str(), "%.2f")
         << " s</p>\n<table><tr><th>view</th><th>render</th><th>proposal</th>"
         << "<th>correspondences</th><th>L_BC</th><th>kept</th></tr>\n";
       const json attempts = s.value("attempts", json::array());
@@ -245,7 +264,7 @@ std::string report_html(const json& res) {
     h << "<tr><td>" << esc(bone) << "</td><td>" << s << "</td></tr>\n";
   }
   h << "</table>\n<h2>Run</h2>\n<table>";
-  for (const auto& [k, v] : res["seconds"].items()) {
+  for (const auto& [k, v] : secs.items()) {
     char s[64];
     std::snprintf(s, sizeof s, "%.3f s", v.get<double>());
     h << "<tr><td>" << esc(k) << "</td><td>" << s << "</td></tr>";

@@ -22,7 +22,7 @@ struct JobDescription {
   nlohmann::json backends;   //!< proposals, correspondence, verifier and their settings
   nlohmann::json options;    //!< options_json
   std::vector<std::string> warnings;
-  std::map<std::string, double> seconds;  //!< extra wall times (load, sdf, ...)
+  std::map<std::string, double> seconds;  //!< extra wall times (load, sdf, ...): timings.json
 };
 
 //! Where the report's viewer gets three.js (a directory holding build/three.min.js and
@@ -37,17 +37,22 @@ struct ReportOptions {
 Camera report_camera(const TriangleMesh& rest, const TriangleMesh& solved,
                      const nlohmann::json& view, int size, Vec3* target = nullptr);
 
-//! result.json's content.
+//! result.json's content (docs/result_format.md): everything about the run except wall
+//! times, so the same inputs and backend answers give the same bytes.
 nlohmann::json result_json(const PipelineResult& result, const PreparedScene& job,
                            const JobDescription& description);
 
-//! Writes posed.glb, initial.glb, result.json, views/initial.png, views/final.png,
-//! convergence.png, report.html and viewer/ into dir (the run's work folder).
+//! timings.json's content: {"format": "a3syn-timings/1", "seconds": {name: wall seconds}},
+//! description.seconds (load, sdf, outputs, ...) and result.seconds (per stage).
+nlohmann::json timings_json(const PipelineResult& result, const JobDescription& description);
+
+//! Writes posed.glb, initial.glb, result.json, timings.json, views/initial.png,
+//! views/final.png, convergence.png, report.html and viewer/ into dir (the run's work folder).
 void write_outputs(const std::filesystem::path& dir, const PipelineResult& result,
                    const PreparedScene& job, const JobDescription& description,
                    const PipelineOptions& options, const ReportOptions& report = {});
 
-//! The report page for a result.json (image paths relative to the page).
-std::string report_html(const nlohmann::json& result);
+//! The report page for a result.json and its timings.json (image paths relative to the page).
+std::string report_html(const nlohmann::json& result, const nlohmann::json& timings);
 
 }  // namespace a3syn

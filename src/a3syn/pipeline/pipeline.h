@@ -7,6 +7,7 @@
 // Model calls go through a ProposalSource, a Correspondence and an optional Verifier; stage
 // results go to a StageStore so an interrupted run resumes from its last finished stage.
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "a3syn/pipeline/proposal_source.h"
 #include "a3syn/render/camera_ring.h"
 #include "a3syn/render/view_selection.h"
+#include "a3syn/rig/degrees_of_freedom.h"
 #include "a3syn/scene/metrics.h"
 #include "a3syn/scene/scene_sdf.h"
 
@@ -60,6 +62,8 @@ struct PipelineOptions {
   Stage1Config stage1;
   Stage2Config stage2;
   FitOptions fit;  //!< learning rates and loss weights (steps come from the stages)
+  //! Which bones also translate (rig/degrees_of_freedom.h); translate = false is the paper.
+  DegreesOfFreedomOptions dof;
   BoneCorrespondenceOptions correspondence;
   MetricOptions metrics;
   std::uint64_t seed = 0;
@@ -116,14 +120,21 @@ struct PipelineServices {
 
 struct PipelineResult {
   FitParameters parameters;
-  LossTerms terms;              //!< final losses of the last fit
-  std::vector<StepRecord> log;  //!< every step, stage 2 rounds after stage 1 (steps continue)
+  //! parameters in the rig's terms (optim/fit_pose.h to_pose): node rotations, node
+  //! translations in the parent's frame (empty without translated bones), the similarity
+  Pose pose;
+  std::vector<int> translated_nodes;  //!< nodes with a translation, in FitParameters::D order
+  LossTerms terms;                    //!< final losses of the last fit
+  std::vector<StepRecord> log;        //!< every step, stage 2 rounds after stage 1 (steps continue)
   PhysicalMetrics metrics;
   std::vector<nlohmann::json> stages;  //!< the stage records (stage1, stage2_round1, ...)
   nlohmann::json proposal;             //!< info of the accepted stage-1 proposal
   nlohmann::json settle;               //!< what settle_contact did
   std::vector<std::string> warnings;
   double seconds_total = 0;
+  //! Wall times by stage ("stage1", "stage1_proposals", "stage2_round1", ..., "pipeline");
+  //! kept out of the stage records so a replayed run's records are the same bytes.
+  std::map<std::string, double> seconds;
 };
 
 //! InvalidInput for options out of range; SolverError when the verifier rejected every
