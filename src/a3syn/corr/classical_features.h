@@ -1,0 +1,48 @@
+#pragma once
+// The weight-free extractor `classical` (docs/features.md): per cell, box-filtered CIE Lab
+// colour and a gradient orientation histogram, sampled at the cell and at four points around
+// it, at three scales; each channel standardised over the object's region, each scale block
+// normalised. It matches renders of one asset against renders of the same asset (shading,
+// colours and silhouettes agree up to the pose change); it knows nothing of semantics, so a
+// generated image of another-looking object needs a learned extractor.
+#include <vector>
+
+#include "a3syn/corr/feature_map.h"
+
+namespace a3syn {
+
+struct ClassicalFeatureOptions {
+  //! Box radii of the scales, fractions of the image's shorter side (at least one pixel).
+  std::vector<double> scales = {0.008, 0.016, 0.032};
+  //! Distance of the four outer samples from the cell, in box radii of their scale.
+  double ring = 1.5;
+  int orientation_bins = 8;  //!< signed gradient directions over 360 degrees
+  //! Weight of the three colour channels against the gradient channels (all standardised).
+  double colour_weight = 1.0;
+  int stride = 2;  //!< cell side in pixels
+};
+
+//! Descriptor length: scales x 5 samples x (3 + orientation_bins).
+int classical_feature_dim(const ClassicalFeatureOptions& options);
+
+//! The feature map of an image. \param mask as FeatureExtractor::extract; the standardising
+//! statistics are taken over its pixels (all pixels when null or empty of set pixels).
+//! InvalidInput for an empty image, a mask of another size or options out of range.
+FeatureMap classical_features(const Image& image, const Image* mask,
+                              const ClassicalFeatureOptions& options = {});
+
+class ClassicalFeatureExtractor : public FeatureExtractor {
+ public:
+  explicit ClassicalFeatureExtractor(ClassicalFeatureOptions options = {})
+      : options_(std::move(options)) {}
+  std::string name() const override { return "classical"; }
+  FeatureMap extract(const Image& image, const Image* mask) override {
+    return classical_features(image, mask, options_);
+  }
+  const ClassicalFeatureOptions& options() const { return options_; }
+
+ private:
+  ClassicalFeatureOptions options_;
+};
+
+}  // namespace a3syn

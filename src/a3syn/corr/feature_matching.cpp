@@ -1,0 +1,133 @@
+#include "a3syn/corr/feature_matching.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "a3syn/core/errors.h"
+#include "a3syn/core/parallel.h"
+
+namespace a3syn {
+namespace {
+
+using MatF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic>;
+
+float dot(const float* a, const float* b, int n) {
+  float s = 0;
+  for (int k = 0; k < n; ++k) s += a[k] * b[k];
+  return s;
+}
+
+std::vector<std::uint8_t> allowed_cells(const FeatureMap& t, const Image* region) {
+  std::vector<std::uint8_t> ok(t.cell_count(), 1);
+  if (!region) return ok;
+  for (int j = 0; j < t.height; ++j)
+    for (int i = 0; i < t.width; ++i) {
+      const Vec2 c = cell_center(t, i, j);
+      const int x = std::clamp(static_cast<int>(c.x()), 0, region->width - 1);
+      const int y = std::clamp(static_cast<int>(c.y()), 0, region->height - 1);
+      ok[static_cast<std::size_t>(j) * t.width + i] = region->at(x, y) >= 128;
+    }
+  return ok;
+}
+
+}  // namespace
+
+std::vector<FeatureMatch> match_features(const FeatureMap& source, const std::vector<Vec2>& points,
+                                         const FeatureMap& target, const Image* region,
+                                         const FeatureMatchOptions& o) {
+  if (source.dim != target.dim || source.dim <= 0)
+    throw InvalidInput("feature matching: descriptor lengths differ (" +
+                       std::to_string(source.dim) + " and " + std::to_string(target.dim) + ")");
+  if (region && (region->channels != 1 || region->empty()))
+    throw InvalidInput("feature matching: the region must be a one-channel mask");
+  if (o.window < 0 || !(o.temperature > 0) || !(o.mutual_radius >= 0))
+    throw InvalidInput("feature matching: window >= 0, temperature > 0 and mutual radius >= 0");
+  const int D = source.dim;
+  std::vector<FeatureMatch> out(points.size());
+
+  // Source cells, each once however many points fall in it.
+  std::map<std::pair<int, int>, int> index;
+  std::vector<std::pair<int, int>> cells;
+  std::vector<int> cell_of_point(points.size());
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    int i = 0, j = 0;
+    cell_of(source, points[p], i, j);
+    const auto [it, fresh] = index.try_emplace({i, j}, static_cast<int>(cells.size()));
+    if (fresh) cells.push_back({i, j});
+    cell_of_point[p] = it->second;
+  }
+  const std::vector<std::uint8_t> ok = allowed_cells(target, region);
+  std::vector<int> tcells;
+  for (std::size_t c = 0; c < ok.size(); ++c)
+    if (ok[c]) tcells.push_back(static_cast<int>(c));
+  if (cells.empty() || tcells.empty()) return out;
+
+  const int ns = static_cast<int>(cells.size()), nt = static_cast<int>(tcells.size());
+  MatF S(D, ns), T(D, nt);
+  for (int s = 0; s < ns; ++s)
+    std::copy_n(source.at(cells[s].first, cells[s].second), D, S.col(s).data());
+  for (int t = 0; t < nt; ++t) std::copy_n(target.data.data() + tcells[t] * D, D, T.col(t).data());
+
+  // Cosines block by block: each source's best target, and each target's best source.
+  std::vector<int> best_t(ns, -1);
+  std::vector<float> best_ts(ns, -std::numeric_limits<float>::infinity());
+  std::vector<int> best_s(nt, -1);
+  std::vector<float> best_ss(nt, -std::numeric_limits<float>::infinity());
+  constexpr int block = 64;
+  for (int s0 = 0; s0 < ns; s0 += block) {
+    const int n = std::min(block, ns - s0);
+    const MatF C = S.middleCols(s0, n).transpose() * T;  // n x nt
+    for (int r = 0; r < n; ++r) {
+      Eigen::Index c = 0;
+      best_ts[s0 + r] = C.row(r).maxCoeff(&c);
+      best_t[s0 + r] = static_cast<int>(c);
+    }
+    for (int t = 0; t < nt; ++t) {
+      Eigen::Index r = 0;
+      const float v = C.col(t).maxCoeff(&r);
+      if (v > best_ss[t]) {
+        best_ss[t] = v;
+        best_s[t] = s0 + static_cast<int>(r);
+      }
+    }
+  }
+
+  // Refine each source cell's best target and check it both ways.
+  std::vector<Vec2> at(ns);
+  std::vector<std::uint8_t> kept(ns, 1);
+  parallel_for(static_cast<std::size_t>(ns), [&](std::size_t a, std::size_t b) {
+    for (std::size_t s = a; s < b; ++s) {
+      const int tc = tcells[best_t[s]];
+      const int ti = tc % target.width, tj = tc / target.width;
+      if (o.mutual) {
+        const auto [bi, bj] = cells[best_s[best_t[s]]];
+        const Vec2 d =
+            cell_center(source, bi, bj) - cell_center(source, cells[s].first, cells[s].second);
+        kept[s] = d.norm() <= o.mutual_radius;
+      }
+      const float* q = S.col(static_cast<Eigen::Index>(s)).data();
+      Vec2 sum = Vec2::Zero();
+      double wsum = 0;
+      for (int j = std::max(tj - o.window, 0); j <= std::min(tj + o.window, target.height - 1); ++j)
+        for (int i = std::max(ti - o.window, 0); i <= std::min(ti + o.window, target.width - 1);
+             ++i) {
+          if (!ok[static_cast<std::size_t>(j) * target.width + i]) continue;
+          const double w = std::exp((dot(q, target.at(i, j), D) - best_ts[s]) / o.temperature);
+          sum += w * cell_center(target, i, j);
+          wsum += w;
+        }
+      at[s] = sum / wsum;  // the best cell itself is in the window with weight 1
+    }
+  });
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    const int s = cell_of_point[p];
+    const Vec2 offset = points[p] - cell_center(source, cells[s].first, cells[s].second);
+    out[p] = {at[s] + offset, best_ts[s], static_cast<bool>(kept[s])};
+  }
+  return out;
+}
+
+}  // namespace a3syn

@@ -1,0 +1,40 @@
+#pragma once
+// Dense matching of two feature maps (issue 13): cosine nearest neighbour restricted to a
+// region of the target (the proposal's object: the dilated mask), with GeoAware-SC's
+// zero-shot options: mutual nearest neighbours and a window soft-argmax around the best cell.
+#include <vector>
+
+#include "a3syn/corr/feature_map.h"
+
+namespace a3syn {
+
+struct FeatureMatchOptions {
+  //! Keep a match only when the target cell's own nearest source cell lies within
+  //! mutual_radius pixels of the source (the sources being the points asked for).
+  bool mutual = false;
+  double mutual_radius = 4.0;
+  //! Half side, in cells, of the soft-argmax window around the best cell; 0 = plain argmax.
+  int window = 2;
+  //! Softmax temperature on cosines in the window (smaller: closer to the argmax).
+  double temperature = 0.02;
+};
+
+struct FeatureMatch {
+  Vec2 pixel = Vec2::Zero();  //!< in the target image
+  double score = 0;           //!< cosine of the best cell
+  bool kept = false;          //!< false: no region cell, or the mutual check failed
+};
+
+//! For every source point, its best target cell by cosine among the region's cells, refined by
+//! the window soft-argmax; the point's offset from its own cell's centre is carried over (both
+//! images see the object at the same scale: same camera, another pose).
+//! \param sources pixel points in the source image
+//! \param region null (every target cell), or one channel of the target image's size
+//!   (cells of size target.cell_x x target.cell_y), 255 = allowed; a cell is allowed when the
+//!   pixel under its centre is set
+//! InvalidInput for maps of different descriptor length or a bad region.
+std::vector<FeatureMatch> match_features(const FeatureMap& source, const std::vector<Vec2>& sources,
+                                         const FeatureMap& target, const Image* region,
+                                         const FeatureMatchOptions& options = {});
+
+}  // namespace a3syn

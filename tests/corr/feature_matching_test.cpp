@@ -1,0 +1,106 @@
+// Feature maps and their matching on synthetic images with a known answer: a smooth random
+// texture shifted by whole pixels is found at the shift; the region restricts where matches
+// may land; descriptors are unit vectors of the documented length.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "a3syn/core/errors.h"
+#include "a3syn/corr/classical_features.h"
+#include "a3syn/corr/feature_matching.h"
+
+using namespace a3syn;
+
+namespace {
+
+//! Grey plus random signed coloured Gaussian blobs: smooth, textured everywhere. Drawn at (x - dx,
+//! y - dy).
+Image blobs(int size, int dx, int dy) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  struct Blob {
+    double x, y, s, r, g, b;
+  };
+  std::vector<Blob> bs;
+  for (int k = 0; k < 300; ++k)
+    bs.push_back({u(rng) * size * 1.4 - 0.2 * size, u(rng) * size * 1.4 - 0.2 * size,
+                  2 + 6 * u(rng), u(rng), u(rng), u(rng)});
+  Image im(size, size, 3);
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      double c[3] = {0.5, 0.5, 0.5};
+      for (const Blob& b : bs) {
+        const double e = std::exp(
+            -((x - dx - b.x) * (x - dx - b.x) + (y - dy - b.y) * (y - dy - b.y)) / (2 * b.s * b.s));
+        c[0] += 0.5 * e * (b.r - 0.5);  // signed around grey: rarely clipped flat
+        c[1] += 0.5 * e * (b.g - 0.5);
+        c[2] += 0.5 * e * (b.b - 0.5);
+      }
+      for (int k = 0; k < 3; ++k)
+        im.at(x, y, k) = static_cast<std::uint8_t>(std::clamp(c[k], 0.0, 1.0) * 255);
+    }
+  return im;
+}
+
+}  // namespace
+
+TEST(ClassicalFeatures, ShapesAndUnitDescriptors) {
+  const Image im = blobs(64, 0, 0);
+  ClassicalFeatureOptions o;
+  const FeatureMap m = classical_features(im, nullptr, o);
+  EXPECT_EQ(m.width, 32);
+  EXPECT_EQ(m.height, 32);
+  EXPECT_EQ(m.dim, classical_feature_dim(o));
+  EXPECT_EQ(m.dim, 3 * 5 * 11);
+  EXPECT_EQ(m.data.size(), m.cell_count() * m.dim);
+  for (int j = 0; j < m.height; j += 7)
+    for (int i = 0; i < m.width; i += 5) {
+      double n = 0;
+      for (int k = 0; k < m.dim; ++k) n += m.at(i, j)[k] * m.at(i, j)[k];
+      EXPECT_NEAR(n, 1.0, 1e-4);
+    }
+  EXPECT_EQ(cell_center(m, 3, 4), Vec2(7, 9));
+  EXPECT_THROW(classical_features(Image(), nullptr, o), InvalidInput);
+  const Image bad_mask(10, 10, 1);
+  EXPECT_THROW(classical_features(im, &bad_mask, o), InvalidInput);
+}
+
+TEST(FeatureMatching, FindsAKnownShift) {
+  const int dx = 7, dy = -4;
+  const Image a = blobs(96, 0, 0), b = blobs(96, dx, dy);
+  ClassicalFeatureOptions o;
+  o.stride = 1;
+  const FeatureMap fa = classical_features(a, nullptr, o), fb = classical_features(b, nullptr, o);
+  std::vector<Vec2> pts;
+  for (int y = 20; y < 76; y += 6)
+    for (int x = 20; x < 76; x += 6) pts.push_back(Vec2(x + 0.5, y + 0.5));
+  const std::vector<FeatureMatch> m = match_features(fa, pts, fb, nullptr);
+  int close = 0;
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    ASSERT_TRUE(m[k].kept);
+    close += (m[k].pixel - (pts[k] + Vec2(dx, dy))).norm() < 1.0;
+  }
+  EXPECT_GT(close, static_cast<int>(0.9 * pts.size())) << close << " of " << pts.size();
+}
+
+TEST(FeatureMatching, RegionRestrictsTheTargets) {
+  const Image a = blobs(64, 0, 0);
+  const FeatureMap f = classical_features(a, nullptr);
+  Image region(64, 64, 1, 0);
+  for (int y = 0; y < 64; ++y)
+    for (int x = 40; x < 64; ++x) region.at(x, y) = 255;
+  const std::vector<Vec2> pts = {Vec2(10.5, 30.5), Vec2(50.5, 20.5)};
+  FeatureMatchOptions o;
+  o.window = 0;
+  const std::vector<FeatureMatch> m = match_features(f, pts, f, &region, o);
+  EXPECT_GE(m[0].pixel.x(), 40.0);  // its own spot is outside the region
+  EXPECT_LT((m[1].pixel - pts[1]).norm(), 1.0)
+      << m[1].pixel.transpose() << " " << m[1].score;  // inside: found itself
+  EXPECT_NEAR(m[1].score, 1.0, 1e-4);
+  const Image empty(64, 64, 1, 0);
+  EXPECT_FALSE(match_features(f, pts, f, &empty)[0].kept);
+  FeatureMap other = f;
+  other.dim = 3;
+  EXPECT_THROW(match_features(f, pts, other, nullptr), InvalidInput);
+}
