@@ -5,10 +5,12 @@ add_library(a3syn_pipeline
   placement.cpp
   posed_glb.cpp
   correspondence.cpp
+  feature_correspondence.cpp
   view_render.cpp
   clip_choice.cpp
   clip_source.cpp
   oracle_source.cpp
+  images_source.cpp
   inpainter_source.cpp
   records.cpp
   overlay.cpp

@@ -1,8 +1,8 @@
 #pragma once
 // Dense correspondence between our render of the current pose and a proposal image, as
 // vertex -> pixel matches for the bone correspondence (corr/bone_correspondence.h). `ids` is
-// exact and needs a proposal that knows its vertices (clip, oracle); a learned feature
-// extractor plugs in behind the same interface.
+// exact and needs a proposal that knows its vertices (clip, oracle); feature matching
+// (feature_correspondence.h) works on the images alone.
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,6 +20,9 @@ struct CorrespondenceInput {
   const std::vector<Vec2>* render_pixels = nullptr;           //!< #V current pose projections
   const std::vector<std::uint8_t>* render_visible = nullptr;  //!< #V visible in our render
   const VertexPixels* proposal_vertices = nullptr;            //!< from a rendering source, or null
+  //! Where the proposal's object may be: the view's dilated (repaint) mask, one channel of the
+  //! image's size, 255 = inside; null = anywhere.
+  const Image* region = nullptr;
 };
 
 class Correspondence {

@@ -18,6 +18,9 @@ struct JobRequest {
   //! Identifies the inputs beyond the options (file hashes, backend names): a saved stage is
   //! resumed only under the same key.
   std::string key;
+  //! Insist on going on with an interrupted run of the same inputs (--resume): InvalidInput
+  //! when there is none, instead of starting over.
+  bool resume = false;
 };
 
 struct JobOutcome {
@@ -32,6 +35,9 @@ struct JobOutcome {
 using ServicesFactory = std::function<PipelineServices(const PreparedScene& job,
                                                        const std::filesystem::path& cache_dir)>;
 
+//! A source waiting for images made outside (ProposalsPending) leaves the run folder with its
+//! views and finished stages, plus WAITING.txt listing the files awaited; the exception goes on
+//! to the caller with that file's path in its message.
 JobOutcome run_job(const JobRequest& request, const PipelineOptions& options,
                    const ServicesFactory& make_services,
                    const std::function<void(int, const std::string&)>& log = {});

@@ -120,6 +120,7 @@ struct Run {
     in.render_pixels = &ours.pixels;
     in.render_visible = &ours.layers.vertex_visible;
     in.proposal_vertices = exact;
+    in.region = &view.mask;
     const std::vector<VertexMatch> m = svc.correspondence->match(in);
     info["matches"] = m.size();
     if (m.empty()) return {};

@@ -5,7 +5,10 @@
 // themselves (clip, oracle) also say exactly where every vertex lands in each image, which
 // the exact `ids` correspondence reads; generative ones (an Inpainter) leave that empty.
 #include <cstdint>
+#include <filesystem>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -46,6 +49,23 @@ struct Proposal {
   std::vector<VertexPixels> vertices;  //!< one per view for rendering sources, else empty
   std::string note;                    //!< what the source did, for logs and the report
   nlohmann::json info;                 //!< source-specific record (saved with the stage)
+};
+
+//! Thrown by a source whose images are made outside the program (`images`) when they are not
+//! there yet: the run stops with its finished stages and views kept, and resumes when rerun.
+//! The command line exits with status 4.
+class ProposalsPending : public std::runtime_error {
+ public:
+  struct File {
+    std::string view;                //!< the view's render, relative to the run's folder
+    std::filesystem::path proposal;  //!< the image awaited for it
+  };
+  ProposalsPending(const std::string& what, std::vector<File> files)
+      : std::runtime_error(what), files_(std::move(files)) {}
+  const std::vector<File>& files() const { return files_; }
+
+ private:
+  std::vector<File> files_;
 };
 
 class ProposalSource {

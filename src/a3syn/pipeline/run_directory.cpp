@@ -27,7 +27,26 @@ bool is_a3syn_output(const fs::path& dir) {
   return fs::exists(dir / "result.json") || fs::exists(dir / "a3syn-run.json");
 }
 
+fs::path work_folder(const fs::path& out) {
+  fs::path clean = out;
+  if (clean.filename().empty()) clean = clean.parent_path();
+  return clean.string() + ".partial";
+}
+
+bool same_key(const fs::path& work, const std::string& key) {
+  try {
+    const fs::path marker = work / "a3syn-run.json";
+    return fs::exists(marker) && read_json_file(marker).value("key", "") == key;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 }  // namespace
+
+bool has_resumable_run(const fs::path& out, const std::string& key) {
+  return !out.empty() && same_key(work_folder(out), key);
+}
 
 std::string stable_hash(const std::string& text) { return hex(fnv(text.data(), text.size())); }
 
@@ -47,19 +66,9 @@ RunDirectory::RunDirectory(const fs::path& out, const std::string& key) : out_(o
                          ": exists and is not an a3syn output directory (no result.json); "
                          "choose another path");
   }
-  fs::path clean = out_;
-  if (clean.filename().empty()) clean = clean.parent_path();
-  work_ = clean.string() + ".partial";
+  work_ = work_folder(out_);
   const fs::path marker = work_ / "a3syn-run.json";
-  if (fs::exists(work_, ec)) {
-    bool same = false;
-    try {
-      same = fs::exists(marker) && read_json_file(marker).value("key", "") == key_;
-    } catch (const std::exception&) {
-      same = false;
-    }
-    if (!same) fs::remove_all(work_, ec);
-  }
+  if (fs::exists(work_, ec) && !same_key(work_, key_)) fs::remove_all(work_, ec);
   fs::create_directories(work_ / "stages", ec);
   if (ec || !fs::is_directory(work_ / "stages"))
     throw IoError("-o " + out_.string() + ": cannot create the work folder " + work_.string() +

@@ -42,6 +42,9 @@ class RunDirectory : public StageStore {
   int resumable_ = 0;
 };
 
+//! True when out has an interrupted run ("<out>.partial") started with this key.
+bool has_resumable_run(const std::filesystem::path& out, const std::string& key);
+
 //! A short stable hash (FNV-1a 64, hex) of text, for run keys.
 std::string stable_hash(const std::string& text);
 

@@ -1,0 +1,45 @@
+#include "a3syn/pipeline/feature_correspondence.h"
+
+#include "a3syn/core/errors.h"
+
+namespace a3syn {
+
+FeatureCorrespondence::FeatureCorrespondence(std::unique_ptr<FeatureExtractor> extractor,
+                                             FeatureMatchOptions options)
+    : extractor_(std::move(extractor)), options_(options) {
+  if (!extractor_) throw InvalidInput("feature correspondence: no feature extractor");
+}
+
+std::vector<VertexMatch> FeatureCorrespondence::match(const CorrespondenceInput& in) {
+  const std::string who = name() + " correspondence: ";
+  if (!in.render || !in.proposal || in.render->empty() || in.proposal->empty())
+    throw InvalidInput(who + "needs our render and the proposal image");
+  if (!in.render_pixels || !in.render_visible ||
+      in.render_pixels->size() != in.render_visible->size())
+    throw InvalidInput(who + "needs the render's vertex pixels and visibility");
+  if (in.render->width != in.proposal->width || in.render->height != in.proposal->height)
+    throw InvalidInput(who + "the proposal is " + std::to_string(in.proposal->width) + "x" +
+                       std::to_string(in.proposal->height) + ", our render " +
+                       std::to_string(in.render->width) + "x" + std::to_string(in.render->height));
+  const Image* region = in.region && !in.region->empty() ? in.region : nullptr;
+  if (region && (region->width != in.proposal->width || region->height != in.proposal->height))
+    throw InvalidInput(who + "the object region's size differs from the images'");
+  // The same region normalises both images: it holds our object in the render and, by the
+  // repaint contract, the proposed object in the proposal.
+  const FeatureMap ours = extractor_->extract(*in.render, region);
+  const FeatureMap theirs = extractor_->extract(*in.proposal, region);
+  std::vector<int> vertex;
+  std::vector<Vec2> points;
+  for (std::size_t v = 0; v < in.render_visible->size(); ++v)
+    if ((*in.render_visible)[v]) {
+      vertex.push_back(static_cast<int>(v));
+      points.push_back((*in.render_pixels)[v]);
+    }
+  const std::vector<FeatureMatch> m = match_features(ours, points, theirs, region, options_);
+  std::vector<VertexMatch> out;
+  for (std::size_t k = 0; k < m.size(); ++k)
+    if (m[k].kept) out.push_back({vertex[k], m[k].pixel, m[k].score, -1});
+  return out;
+}
+
+}  // namespace a3syn

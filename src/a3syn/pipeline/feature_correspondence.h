@@ -1,0 +1,32 @@
+#pragma once
+// Correspondence from images alone (issue 13): a FeatureExtractor maps our render and the
+// proposal to feature maps, and every vertex visible in our render is matched, from its
+// projected pixel, to the proposal's most similar cell inside the view's object region (the
+// dilated mask). The extractor is the plug-in point: `classical` (corr/classical_features.h)
+// now, a learned one (DINOv2 through TorchScript) later.
+#include <memory>
+
+#include "a3syn/corr/feature_map.h"
+#include "a3syn/corr/feature_matching.h"
+#include "a3syn/pipeline/correspondence.h"
+
+namespace a3syn {
+
+class FeatureCorrespondence : public Correspondence {
+ public:
+  //! InvalidInput for a null extractor.
+  explicit FeatureCorrespondence(std::unique_ptr<FeatureExtractor> extractor,
+                                 FeatureMatchOptions options = {});
+  //! The extractor's name ("classical", ...).
+  std::string name() const override { return extractor_->name(); }
+  //! Needs render, proposal, render_pixels and render_visible; reads region when given.
+  //! Scores are cosines, so BoneCorrespondenceOptions::tau filters them.
+  std::vector<VertexMatch> match(const CorrespondenceInput& input) override;
+  const FeatureMatchOptions& options() const { return options_; }
+
+ private:
+  std::unique_ptr<FeatureExtractor> extractor_;
+  FeatureMatchOptions options_;
+};
+
+}  // namespace a3syn

@@ -1,0 +1,215 @@
+// The classical feature correspondence on two renders of the built-in quadruped in slightly
+// different poses, against the exact `ids` matches of the same pair: most visible vertices
+// land within a few pixels. A random or a constant descriptor behind the same matcher fails
+// the same bounds, so they measure the extractor, not the geometry.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+#include <unordered_map>
+
+#include "a3syn/core/errors.h"
+#include "a3syn/corr/classical_features.h"
+#include "a3syn/examples/example_quadruped.h"
+#include "a3syn/examples/example_scene.h"
+#include "a3syn/pipeline/feature_correspondence.h"
+#include "a3syn/pipeline/view_render.h"
+#include "a3syn/render/camera_ring.h"
+#include "a3syn/render/mask.h"
+#include "a3syn/rig/clip_sampling.h"
+#include "a3syn/rig/posed_mesh.h"
+
+using namespace a3syn;
+
+namespace {
+
+struct Pair {
+  RiggedAsset rig = make_example_quadruped();
+  TriangleMesh scene = make_example_scene("meadow");
+  ProposalView view;
+  ViewRender ours;
+  Proposal other;
+  Pair(double t0 = 0.0, double t1 = 0.12, int size = 256, const std::string& clip = "walk") {
+    const TriangleMesh a = posed_mesh(rig, sample_clip(rig, clip, t0));
+    const TriangleMesh b = posed_mesh(rig, sample_clip(rig, clip, t1));
+    RingOptions ring;
+    ring.width = ring.height = size;
+    const BoundingSphere s = bounding_sphere(a.vertices);
+    const Camera cam = orbit_camera(s, 35, 20, fitting_distance(s, ring), ring);
+    ours = render_view(a, &scene, cam, 1);
+    view = {cam, ours.layers.rgb,
+            dilate_mask(ours.layers.object_mask, default_dilation_radius(size, size))};
+    other = render_proposal(b, &scene, {view}, 0, 1);
+  }
+  CorrespondenceInput input(bool exact) const {
+    CorrespondenceInput in;
+    in.camera = &view.camera;
+    in.render = &view.render;
+    in.proposal = &other.images[0];
+    in.render_pixels = &ours.pixels;
+    in.render_visible = &ours.layers.vertex_visible;
+    in.proposal_vertices = exact ? &other.vertices[0] : nullptr;
+    in.region = &view.mask;
+    return in;
+  }
+};
+
+struct Errors {
+  double median = 0;
+  double within5 = 0;
+  double moved = 0;  //!< median exact displacement between the two poses, pixels
+  std::size_t count = 0;
+};
+
+//! Pixel errors of `found` against the exact matches, over the vertices both give.
+Errors compare(const Pair& p, Correspondence& c) {
+  IdsCorrespondence ids;
+  std::unordered_map<int, Vec2> exact;
+  std::vector<double> moved;
+  for (const VertexMatch& m : ids.match(p.input(true))) {
+    exact[m.vertex] = m.pixel;
+    moved.push_back((m.pixel - p.ours.pixels[m.vertex]).norm());
+  }
+  std::vector<double> e;
+  for (const VertexMatch& m : c.match(p.input(false))) {
+    const auto it = exact.find(m.vertex);
+    if (it != exact.end()) e.push_back((m.pixel - it->second).norm());
+  }
+  Errors r;
+  r.count = e.size();
+  if (e.empty()) return r;
+  std::sort(e.begin(), e.end());
+  std::sort(moved.begin(), moved.end());
+  r.median = e[e.size() / 2];
+  r.moved = moved[moved.size() / 2];
+  r.within5 =
+      static_cast<double>(std::count_if(e.begin(), e.end(), [](double x) { return x <= 5; })) /
+      e.size();
+  return r;
+}
+
+class RandomFeatures : public FeatureExtractor {
+ public:
+  std::string name() const override { return "random"; }
+  FeatureMap extract(const Image& image, const Image*) override {
+    FeatureMap m;
+    m.width = image.width;
+    m.height = image.height;
+    m.dim = 16;
+    std::normal_distribution<float> n;
+    m.data.resize(m.cell_count() * m.dim);
+    for (float& v : m.data) v = n(rng_);
+    for (std::size_t c = 0; c < m.cell_count(); ++c) {
+      float s = 0;
+      for (int k = 0; k < m.dim; ++k) s += m.data[c * m.dim + k] * m.data[c * m.dim + k];
+      for (int k = 0; k < m.dim; ++k) m.data[c * m.dim + k] /= std::sqrt(s);
+    }
+    return m;
+  }
+
+ private:
+  std::mt19937 rng_{7};
+};
+
+class ConstantFeatures : public FeatureExtractor {
+ public:
+  std::string name() const override { return "constant"; }
+  FeatureMap extract(const Image& image, const Image*) override {
+    FeatureMap m;
+    m.width = image.width;
+    m.height = image.height;
+    m.dim = 4;
+    m.data.assign(m.cell_count() * m.dim, 0.5f);
+    return m;
+  }
+};
+
+}  // namespace
+
+TEST(FeatureCorrespondence, ClassicalLandsNearTheExactMatches) {
+  const Pair p;
+  FeatureCorrespondence classical(std::make_unique<ClassicalFeatureExtractor>());
+  EXPECT_EQ(classical.name(), "classical");
+  const Errors e = compare(p, classical);
+  std::printf(
+      "classical: %zu vertices, median error %.2f px, %.1f%% within 5 px (poses differ by "
+      "a median %.2f px)\n",
+      e.count, e.median, 100 * e.within5, e.moved);
+  ASSERT_GT(e.count, 300u);
+  EXPECT_GT(e.moved, 1.5) << "the two poses must differ for the test to mean anything";
+  EXPECT_LT(e.median, 3.0);
+  EXPECT_GT(e.within5, 0.7);
+}
+
+TEST(FeatureCorrespondence, LargerPoseChangesMatchWorse) {
+  // docs/features.md's limits: the graze clip from standing to the neck a third and all the
+  // way (83 degrees) down, at 256 px.
+  FeatureCorrespondence classical(std::make_unique<ClassicalFeatureExtractor>());
+  const Errors small = compare(Pair(0.0, 0.35, 256, "graze"), classical);
+  const Errors large = compare(Pair(0.0, 1.0, 256, "graze"), classical);
+  for (const Errors* e : {&small, &large})
+    std::printf(
+        "graze: poses differ by a median %.2f px: median error %.2f px, %.1f%% within 5 px\n",
+        e->moved, e->median, 100 * e->within5);
+  EXPECT_GT(large.moved, small.moved);
+  EXPECT_GT(small.within5, 0.7);
+  EXPECT_LT(large.within5, small.within5);
+}
+
+TEST(FeatureCorrespondence, MutualNearestNeighboursKeepFewerButCloserMatches) {
+  const Pair p;
+  FeatureCorrespondence plain(std::make_unique<ClassicalFeatureExtractor>());
+  FeatureMatchOptions mo;
+  mo.mutual = true;
+  FeatureCorrespondence mutual(std::make_unique<ClassicalFeatureExtractor>(), mo);
+  const Errors a = compare(p, plain), b = compare(p, mutual);
+  std::printf("mutual: %zu of %zu kept, %.1f%% within 5 px (all: %.1f%%)\n", b.count, a.count,
+              100 * b.within5, 100 * a.within5);
+  EXPECT_LT(b.count, a.count);
+  EXPECT_GT(b.count, a.count / 4);
+  EXPECT_GE(b.within5, a.within5);
+}
+
+TEST(FeatureCorrespondence, RandomOrConstantDescriptorsFailTheSameBounds) {
+  const Pair p;
+  FeatureCorrespondence random(std::make_unique<RandomFeatures>());
+  FeatureCorrespondence constant(std::make_unique<ConstantFeatures>());
+  const Errors r = compare(p, random), c = compare(p, constant);
+  std::printf("random: median %.1f px, %.1f%% within 5 px; constant: median %.1f px, %.1f%%\n",
+              r.median, 100 * r.within5, c.median, 100 * c.within5);
+  EXPECT_FALSE(r.median < 3.0 && r.within5 > 0.7);
+  EXPECT_FALSE(c.median < 3.0 && c.within5 > 0.7);
+}
+
+TEST(FeatureCorrespondence, MatchesStayInsideTheObjectRegion) {
+  const Pair p;
+  FeatureCorrespondence classical(std::make_unique<ClassicalFeatureExtractor>());
+  for (const VertexMatch& m : classical.match(p.input(false))) {
+    const int x = std::clamp(static_cast<int>(m.pixel.x()), 0, p.view.mask.width - 1);
+    const int y = std::clamp(static_cast<int>(m.pixel.y()), 0, p.view.mask.height - 1);
+    // Soft-argmax averages cell centres inside the region; the carried sub-cell offset is
+    // under a cell, so a match is at most a pixel or two off the region's edge.
+    bool near = false;
+    for (int dy = -2; dy <= 2 && !near; ++dy)
+      for (int dx = -2; dx <= 2 && !near; ++dx) {
+        const int u = std::clamp(x + dx, 0, p.view.mask.width - 1);
+        const int v = std::clamp(y + dy, 0, p.view.mask.height - 1);
+        near = p.view.mask.at(u, v) >= 128;
+      }
+    ASSERT_TRUE(near) << "vertex " << m.vertex << " matched outside the region";
+  }
+}
+
+TEST(FeatureCorrespondence, NeedsTheImages) {
+  const Pair p(0.0, 0.12, 64);
+  FeatureCorrespondence classical(std::make_unique<ClassicalFeatureExtractor>());
+  CorrespondenceInput in = p.input(false);
+  in.proposal = nullptr;
+  EXPECT_THROW(classical.match(in), InvalidInput);
+  const Image small(32, 32, 3, 0);
+  in = p.input(false);
+  in.proposal = &small;
+  EXPECT_THROW(classical.match(in), InvalidInput);
+  EXPECT_THROW(FeatureCorrespondence(nullptr), InvalidInput);
+}
