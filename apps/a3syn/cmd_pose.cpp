@@ -23,6 +23,9 @@ struct PoseArgs {
   std::optional<double> size;
   double yaw = 0;
   std::filesystem::path out;
+  std::vector<std::string> proposals;  //!< NAME, or images DIR
+  bool correspondence_given = false;
+  bool resume = false;
   BackendChoice backends;
   PipelineOptions options;
 };
@@ -66,7 +69,24 @@ Inputs gather(const PoseArgs& a) {
   return in;
 }
 
-void run_pose(const PoseArgs& a) {
+//! --proposals NAME [DIR] into the choice; without --correspondence, sources that give images
+//! only (images, model backends) are matched by the weight-free `classical` extractor.
+void resolve_backends(PoseArgs& a) {
+  if (!a.proposals.empty()) a.backends.proposals = a.proposals[0];
+  if (a.backends.proposals == "images") {
+    if (a.proposals.size() < 2)
+      throw InvalidInput(
+          "--proposals images needs the folder of the images: --proposals images DIR");
+    a.backends.images_dir = a.proposals[1];
+  } else if (a.proposals.size() > 1) {
+    throw InvalidInput("--proposals " + a.proposals[0] + " takes no folder (only images DIR does)");
+  }
+  const bool renders = a.backends.proposals == "clip" || a.backends.proposals == "oracle";
+  if (!a.correspondence_given && !renders) a.backends.correspondence = "classical";
+}
+
+void run_pose(PoseArgs& a) {
+  resolve_backends(a);
   Inputs in = gather(a);
   if (a.cases.empty() && a.at.empty())
     throw InvalidInput("pose needs --at X,Y,Z (where the object stands in the scene)");
@@ -113,6 +133,7 @@ void run_pose(const PoseArgs& a) {
   req.placement = placement;
   req.out = a.out;
   req.key = file_hash(in.object) + file_hash(in.scene);
+  req.resume = a.resume;
   req.description.object = in.object.string();
   req.description.scene = in.scene.string();
   req.description.prompt = in.prompt;
@@ -122,6 +143,8 @@ void run_pose(const PoseArgs& a) {
   req.description.backends = {{"proposals", a.backends.proposals},
                               {"verifier", a.backends.verifier},
                               {"correspondence", a.backends.correspondence}};
+  if (!a.backends.images_dir.empty())
+    req.description.backends["images"] = a.backends.images_dir.string();
   run_and_report(req, a.options, a.backends, in.target);
 }
 
@@ -142,17 +165,28 @@ void register_pose(CLI::App& app) {
   cmd->add_option("--root", a->root, "folder the case paths are relative to");
   cmd->add_option("--id", a->id, "case id");
   cmd->add_option("-o,--output", a->out, "output directory")->required();
-  cmd->add_option("--proposals", a->backends.proposals,
-                  "proposal source: clip, oracle (needs --case) or a model backend")
-      ->capture_default_str();
+  cmd->add_option("--proposals", a->proposals,
+                  "proposal source: clip, oracle (needs --case), images DIR (your own images, "
+                  "docs/features.md) or a model backend")
+      ->expected(1, 2)
+      ->default_str("clip");
   cmd->add_option("--verifier", a->backends.verifier, "proposal verifier: none or a model backend")
       ->capture_default_str();
-  cmd->add_option("--correspondence", a->backends.correspondence, "correspondence: ids")
-      ->capture_default_str();
+  CLI::Option* corr = cmd->add_option(
+      "--correspondence", a->backends.correspondence,
+      "correspondence: ids (exact; clip and oracle) or classical (weight-free features; the "
+      "default for images and model backends)");
+  corr->default_str("ids");
+  cmd->add_flag("--resume", a->resume,
+                "go on with the interrupted run beside -o (e.g. once the images that "
+                "--proposals images waited for are there); an error when there is none");
   // Endpoints, --config, --cache (default: in the output directory) and the rest.
   add_backend_options(*cmd, a->backends.config);
   add_pipeline_options(*cmd, a->options);
-  cmd->callback([a] { run_pose(*a); });
+  cmd->callback([a, corr] {
+    a->correspondence_given = corr->count() > 0;
+    run_pose(*a);
+  });
 }
 
 }  // namespace a3syn::cli

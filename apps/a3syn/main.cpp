@@ -1,9 +1,11 @@
-// a3syn command line. Exit codes: 0 success, 2 bad input, 3 unusable rig, 1 anything else.
+// a3syn command line. Exit codes: 0 success, 2 bad input, 3 unusable rig, 4 waiting for
+// proposal images made outside (pose --proposals images), 1 anything else.
 #include <cstdio>
 #include <exception>
 #include <string>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/pipeline/proposal_source.h"
 #include "commands.h"
 
 namespace a3syn::cli {
@@ -82,6 +84,9 @@ int main(int argc, char** argv) {
   } catch (const UnusableRig& e) {
     print_error("unusable rig", e.what());
     return 3;
+  } catch (const ProposalsPending& e) {
+    print_error("waiting", e.what());
+    return 4;
   } catch (const std::exception& e) {
     print_error("error", e.what());
     return 1;

@@ -2,7 +2,10 @@
 
 #include "a3syn/backends/backend_factory.h"
 #include "a3syn/core/errors.h"
+#include "a3syn/corr/classical_features.h"
 #include "a3syn/pipeline/clip_source.h"
+#include "a3syn/pipeline/feature_correspondence.h"
+#include "a3syn/pipeline/images_source.h"
 #include "a3syn/pipeline/inpainter_source.h"
 #include "a3syn/pipeline/oracle_source.h"
 #include "cli_util.h"
@@ -39,15 +42,22 @@ PoseServices make_pose_services(const BackendChoice& c, const PreparedScene& job
       throw InvalidInput(
           "--proposals oracle renders a case's target: it needs --case, --root and --id");
     s.source = std::make_unique<OracleProposalSource>(*job.asset, *job.scene, *target, supersample);
+  } else if (c.proposals == "images") {
+    s.source = std::make_unique<ImagesProposalSource>(c.images_dir);
   } else {
     s.inpainter = make_model_inpainter(c.proposals, c.config, c.config.cache_dir);
     s.source = std::make_unique<InpainterProposalSource>(*s.inpainter);
   }
   s.verifier = make_model_verifier(c.verifier, c.config, c.config.cache_dir);
-  if (c.correspondence != "ids")
+  if (c.correspondence == "ids")
+    s.correspondence = std::make_unique<IdsCorrespondence>();
+  else if (c.correspondence == "classical")
+    s.correspondence =
+        std::make_unique<FeatureCorrespondence>(std::make_unique<ClassicalFeatureExtractor>());
+  else
     throw InvalidInput("--correspondence " + c.correspondence +
-                       ": unknown (built in: ids; learned feature extractors plug in later)");
-  s.correspondence = std::make_unique<IdsCorrespondence>();
+                       ": unknown (built in: ids, classical; learned feature extractors plug in "
+                       "later)");
   s.description = {{"proposals", {{"name", c.proposals}, {"settings", s.source->settings()}}},
                    {"verifier",
                     {{"name", c.verifier},

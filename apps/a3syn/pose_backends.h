@@ -16,9 +16,10 @@
 namespace a3syn::cli {
 
 struct BackendChoice {
-  std::string proposals = "clip";  //!< clip, oracle, or a model backend
+  std::string proposals = "clip";    //!< clip, oracle, images, or a model backend
+  std::filesystem::path images_dir;  //!< for `images`: the folder of the user's proposals
   std::string verifier = "none";
-  std::string correspondence = "ids";
+  std::string correspondence = "ids";  //!< ids or classical
   //! Endpoints, time-outs and the record/replay directory (--cache; empty = inside the run
   //! directory), filled by add_backend_options.
   BackendConfig config;

@@ -154,3 +154,35 @@ TEST(PoseCli, SharedCasesRunWithClipProposals) {
   }
   fs::remove_all(d);
 }
+
+TEST(PoseCli, OwnProposalImagesWaitWithStatus4AndResume) {
+  const Files f;
+  const fs::path out = f.dir / "out", mine = f.dir / "mine";
+  const std::string cmd = f.args("a dog walking") + "--at 0,0,0 --rounds 0 --proposals images '" +
+                          mine.string() + "' -o '" + out.string() + "'";
+  const auto early = run_cli(cmd + " --resume");
+  EXPECT_EQ(early.exit_code, 2) << early.err;
+  EXPECT_NE(early.err.find("--resume"), std::string::npos) << early.err;
+
+  const auto wait = run_cli(cmd);
+  ASSERT_EQ(wait.exit_code, 4) << wait.err;
+  EXPECT_EQ(wait.err.rfind("a3syn: waiting: ", 0), 0u) << wait.err;
+  EXPECT_EQ(std::count(wait.err.begin(), wait.err.end(), '\n'), 1) << wait.err;
+  const fs::path work = out.string() + ".partial";
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_NE(slurp(work / "WAITING.txt").find((mine / "stage1_proposal.png").string()),
+            std::string::npos);
+  // A retouched render, in its simplest form: the render itself.
+  fs::create_directories(mine);
+  fs::copy_file(work / "views" / "stage1_render.png", mine / "stage1_proposal.png");
+  const auto resumed = run_cli(cmd + " --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  const nlohmann::json result = nlohmann::json::parse(slurp(out / "result.json"));
+  EXPECT_EQ(result["backends"]["correspondence"]["name"], "classical") << result["backends"];
+  EXPECT_FALSE(fs::exists(out / "WAITING.txt"));
+
+  const auto no_dir = run_cli(f.args("a dog walking") + "--at 0,0,0 --proposals images -o '" +
+                              (f.dir / "other").string() + "'");
+  EXPECT_EQ(no_dir.exit_code, 2) << no_dir.err;
+  EXPECT_NE(no_dir.err.find("--proposals images DIR"), std::string::npos) << no_dir.err;
+}
