@@ -158,8 +158,9 @@ TEST(PoseCli, SharedCasesRunWithClipProposals) {
 TEST(PoseCli, OwnProposalImagesWaitWithStatus4AndResume) {
   const Files f;
   const fs::path out = f.dir / "out", mine = f.dir / "mine";
-  const std::string cmd = f.args("a dog walking") + "--at 0,0,0 --rounds 0 --proposals images '" +
-                          mine.string() + "' -o '" + out.string() + "'";
+  const std::string cmd = f.args("a dog walking") +
+                          "-q --at 0,0,0 --rounds 0 --proposals images '" + mine.string() +
+                          "' -o '" + out.string() + "'";
   const auto early = run_cli(cmd + " --resume");
   EXPECT_EQ(early.exit_code, 2) << early.err;
   EXPECT_NE(early.err.find("--resume"), std::string::npos) << early.err;
