@@ -36,8 +36,10 @@ def examples(readme):
             continue
         pending = ""
         argv = shlex.split(text, comments=True)
+        # A comment "(exit N)" states an example's expected exit status (default 0).
+        expect = re.search(r"#.*\(exit (\d+)\b", text)
         if argv and argv[0] in ("a3syn", "./a3syn"):
-            out.append((start, argv))
+            out.append((start, argv, int(expect.group(1)) if expect else 0))
     return out
 
 
@@ -65,7 +67,7 @@ def main():
             print("FAIL: no a3syn example found in README.md")
             return 1
         failed, ran, skipped = 0, 0, 0
-        for line, argv in cmds:
+        for line, argv, expected in cmds:
             shown = " ".join(shlex.quote(x) for x in argv)
             if a.only and a.only not in shown:
                 continue
@@ -81,9 +83,9 @@ def main():
             r = subprocess.run([a.binary] + argv[1:], cwd=clone, capture_output=True, text=True,
                                timeout=900)
             ran += 1
-            status = "ok" if r.returncode == 0 else f"FAIL (exit {r.returncode})"
+            status = "ok" if r.returncode == expected else f"FAIL (exit {r.returncode})"
             print(f"{status} README.md:{line} ({time.time() - t0:.1f} s): {shown}")
-            if r.returncode != 0:
+            if r.returncode != expected:
                 failed += 1
                 print("  stderr: " + r.stderr.strip().replace("\n", "\n          ")[-2000:])
         print(f"{ran} run, {failed} failed, {skipped} skipped")
