@@ -30,6 +30,7 @@ add_subdirectory(optim)
 add_subdirectory(pipeline)
 add_subdirectory(cli)
 add_subdirectory(hardening)
+add_subdirectory(bench)
 
 # Module dependencies point down DESIGN.md section 3's order (tools/check_deps.py), and the
 # check itself fails on an arrow that points up.

@@ -4,6 +4,8 @@
 #include <numbers>
 #include <random>
 
+#include "a3syn/bench/match_corruption.h"
+#include "a3syn/bench/pose_error.h"
 #include "a3syn/bench/synthetic_targets.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/optim/fit_pose.h"
@@ -14,27 +16,6 @@
 namespace a3syn {
 
 namespace {
-
-double mean_joint_error(const std::vector<Vec3>& a, const std::vector<Vec3>& b,
-                        const std::vector<int>& bones) {
-  double s = 0.0;
-  for (int i : bones) s += (a[i] - b[i]).norm();
-  return bones.empty() ? 0.0 : s / static_cast<double>(bones.size());
-}
-
-// Bones whose own node carries skin weight (bones with none cannot be seen in any view).
-std::vector<int> weighted_bones(const Articulation& m) {
-  std::vector<bool> w(m.bone_count(), false);
-  const auto& in = m.influences();
-  for (std::size_t k = 0; k < in.slot.size(); ++k) {
-    const int b = m.node_bone()[m.slot_node()[in.slot[k]]];
-    if (b >= 0 && in.q[k][3] > 0.0) w[b] = true;
-  }
-  std::vector<int> out;
-  for (int b = 0; b < m.bone_count(); ++b)
-    if (w[b]) out.push_back(b);
-  return out;
-}
 
 double mean_over(const std::vector<int>& ids, const std::vector<double>& values) {
   double s = 0.0;
@@ -167,10 +148,7 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
         m.pixel = project(view.camera, y - 2.0 * (y - center).dot(body_axis) * body_axis);
       }
     }
-    if (o.outlier_fraction > 0.0)
-      for (VertexMatch& m : matches)
-        if (uni(rng) < o.outlier_fraction)
-          m.pixel = Vec2(uni(rng) * o.image_size, uni(rng) * o.image_size);
+    move_to_random_pixels(matches, o.outlier_fraction, o.image_size, o.image_size, {}, rng);
     view.clusters = bone_correspondence(model.vertex_bone(), B, matches, o.correspondence).clusters;
     res.targets.push_back({view.camera, matches});
     views.push_back(std::move(view));

@@ -1,0 +1,232 @@
+// a3syn bench cases: the pipeline on every case of a cases file, scored against the targets
+// (docs/benchmark.md); a3syn bench merge joins shards; a3syn bench table puts runs side by side.
+//   a3syn bench cases FILE.json --root DIR [-o OUT] [--ids ID,...] [--preset paper|robust]
+//     [--ablation none|no-rp|no-mv|sv-only|no-sdf] [--outliers F] [--jitter PX]
+//     [--swap-limbs F] [--mirror-views F] [--jobs N] [--shard I/N]
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "a3syn/bench/case_bench.h"
+#include "a3syn/core/errors.h"
+#include "a3syn/core/file_io.h"
+#include "cli_util.h"
+#include "pose_options.h"
+
+namespace a3syn::cli {
+namespace {
+
+struct CasesArgs {
+  std::filesystem::path cases, root, out = "bench-cases";
+  std::vector<std::string> ids;
+  std::string preset = "paper", ablation = "none", shard;
+  int jobs = 1;
+  bool no_sheet = false;
+  CaseBenchOptions options;
+};
+
+void write_bench(const std::filesystem::path& out, const nlohmann::json& bench) {
+  write_json_file(out / "bench.json", bench);
+  write_file_atomic(out / "bench.md", bench_markdown(bench));
+}
+
+void run_cases(CasesArgs& a) {
+  if (a.root.empty())
+    throw InvalidInput("bench cases needs --root (the folder case paths are relative to)");
+  if (a.jobs < 1) throw InvalidInput("--jobs must be at least 1");
+  a.options.preset = preset_from_name(a.preset);
+  a.options.ablation = ablation_from_name(a.ablation);
+  a.options.contact_sheet = !a.no_sheet;
+  std::vector<std::string> ids = case_ids(a.cases);
+  if (!a.ids.empty()) {
+    for (const std::string& id : a.ids)
+      if (std::find(ids.begin(), ids.end(), id) == ids.end())
+        throw InvalidInput("--ids: no case '" + id + "' in " + a.cases.string());
+    ids = a.ids;
+  }
+  if (!a.shard.empty()) {
+    const std::size_t slash = a.shard.find('/');
+    int i = 0, n = 0;
+    try {
+      if (slash == std::string::npos) throw std::invalid_argument("no slash");
+      i = std::stoi(a.shard.substr(0, slash));
+      n = std::stoi(a.shard.substr(slash + 1));
+    } catch (const std::exception&) {
+      throw InvalidInput("--shard " + a.shard + ": expected I/N, e.g. 1/4");
+    }
+    ids = shard_ids(ids, i, n);
+  }
+  check_output_differs(a.out, a.cases);
+  std::filesystem::create_directories(a.out);
+  info("bench cases: " + std::to_string(ids.size()) + " cases, " + std::to_string(a.jobs) +
+       " at a time, into " + a.out.string());
+  const auto t0 = std::chrono::steady_clock::now();
+  std::mutex mu;
+  std::vector<nlohmann::json> scores(ids.size());
+  std::vector<std::exception_ptr> failed(ids.size());
+  std::atomic<std::size_t> next{0};
+  const auto log = [&](int level, const std::string& line) {
+    std::lock_guard<std::mutex> lock(mu);
+    (level == 0 ? info : detail)(line);
+  };
+  const auto worker = [&] {
+    for (std::size_t k; (k = next++) < ids.size();) {
+      try {
+        scores[k] = run_bench_case(a.cases, a.root, ids[k], a.out, a.options, log);
+      } catch (const std::exception& e) {
+        failed[k] = std::current_exception();
+        log(0, ids[k] + ": failed: " + e.what());
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 1; j < std::min<int>(a.jobs, static_cast<int>(ids.size())); ++j)
+    pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::json cases = nlohmann::json::array();
+  std::exception_ptr first;
+  int failures = 0;
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    if (failed[k]) {
+      ++failures;
+      if (!first) first = failed[k];
+    } else {
+      cases.push_back(scores[k]);
+    }
+  }
+  const nlohmann::json bench = bench_document(cases, bench_settings(a.options), wall);
+  write_bench(a.out, bench);
+  const nlohmann::json& s = bench["summary"];
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "joint error %.2f%% (median %.2f%%, worst %.2f%%), non-collision %.4f, contact "
+                "%.2f grounded / %.2f airborne, wall %.1f s",
+                s["joint_error_pct"].get<double>(), s["joint_error_pct_median"].get<double>(),
+                s["joint_error_pct_max"].get<double>(), s["non_collision"].get<double>(),
+                s["contact_grounded"].get<double>(), s["contact_airborne"].get<double>(), wall);
+  info(line);
+  if (!common_flags().quiet) std::printf("%s\n", (a.out / "bench.md").string().c_str());
+  if (first) {
+    info(std::to_string(failures) + " of " + std::to_string(ids.size()) +
+         " cases failed; bench.json holds the others");
+    std::rethrow_exception(first);
+  }
+}
+
+struct MergeArgs {
+  std::vector<std::filesystem::path> inputs;
+  std::filesystem::path out;
+};
+
+void run_merge(const MergeArgs& a) {
+  std::vector<nlohmann::json> benches;
+  for (const std::filesystem::path& in : a.inputs)
+    benches.push_back(read_json_file(in / "bench.json"));
+  const nlohmann::json merged = merge_benches(benches);
+  std::filesystem::create_directories(a.out);
+  // The per-case folders come along, so the merged output reads like one run's.
+  for (const std::filesystem::path& in : a.inputs)
+    for (const nlohmann::json& c : read_json_file(in / "bench.json")["cases"]) {
+      const std::string id = c["id"].get<std::string>();
+      const std::filesystem::path from = in / id, to = a.out / id;
+      if (std::filesystem::exists(from) && !std::filesystem::exists(to) &&
+          std::filesystem::weakly_canonical(from) != std::filesystem::weakly_canonical(to))
+        std::filesystem::copy(from, to, std::filesystem::copy_options::recursive);
+    }
+  write_bench(a.out, merged);
+  info("merged " + std::to_string(merged["cases"].size()) + " cases from " +
+       std::to_string(a.inputs.size()) + " outputs");
+  if (!common_flags().quiet) std::printf("%s\n", (a.out / "bench.md").string().c_str());
+}
+
+struct TableArgs {
+  std::vector<std::filesystem::path> inputs;
+  std::filesystem::path out;
+};
+
+void run_table(const TableArgs& a) {
+  std::vector<nlohmann::json> benches;
+  for (const std::filesystem::path& in : a.inputs)
+    benches.push_back(read_json_file(in / "bench.json"));
+  const std::string md = bench_table_markdown(benches);
+  if (a.out.empty())
+    std::printf("%s", md.c_str());
+  else
+    write_file_atomic(a.out, md);
+}
+
+}  // namespace
+
+void register_bench_cases(CLI::App& bench) {
+  auto a = std::make_shared<CasesArgs>();
+  CLI::App* cmd = bench.add_subcommand(
+      "cases",
+      "the whole pipeline on every case of a cases file with the oracle proposal source and "
+      "exact (optionally corrupted) correspondences, scored against the targets; writes "
+      "OUT/bench.json, OUT/bench.md and OUT/<id>/ (docs/benchmark.md)");
+  cmd->add_option("cases", a->cases, "cases file (a3syn-cases/1)")->required();
+  cmd->add_option("--root", a->root, "folder the case paths are relative to")->required();
+  cmd->add_option("-o,--output", a->out, "output directory")->capture_default_str();
+  cmd->add_option("--ids", a->ids, "only these cases")->delimiter(',');
+  cmd->add_option("--preset", a->preset, "paper (the paper's filters) or robust (docs/presets.md)")
+      ->check(CLI::IsMember({"paper", "robust"}))
+      ->capture_default_str();
+  cmd->add_option("--ablation", a->ablation,
+                  "none (full method), no-rp (lambda_RP = 0), no-mv (one view per stage-2 "
+                  "round), sv-only (stage 1 only), no-sdf (no SDF loss, no settling)")
+      ->check(CLI::IsMember({"none", "no-rp", "no-mv", "sv-only", "no-sdf"}))
+      ->capture_default_str();
+  cmd->add_option("--outliers", a->options.corruption.outliers,
+                  "fraction of matches moved to random object pixels")
+      ->check(finite_in(0, 1))
+      ->capture_default_str();
+  cmd->add_option("--jitter", a->options.corruption.jitter_px,
+                  "Gaussian pixel noise (sigma, pixels) on every match")
+      ->check(finite_in(0, 1e4))
+      ->capture_default_str();
+  cmd->add_option("--swap-limbs", a->options.corruption.swap_limbs,
+                  "per view, probability of each left/right bone pair being swapped")
+      ->check(finite_in(0, 1))
+      ->capture_default_str();
+  cmd->add_option("--mirror-views", a->options.corruption.mirror_views,
+                  "probability of each stage-2 proposal view being mirrored head-to-tail")
+      ->check(finite_in(0, 1))
+      ->capture_default_str();
+  cmd->add_option("--corruption-seed", a->options.corruption.seed,
+                  "seed of the corruptions (mixed with each case id)")
+      ->capture_default_str();
+  cmd->add_option("--jobs", a->jobs, "cases run in parallel")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--shard", a->shard, "run only slice I of N (1-based), e.g. 2/4");
+  cmd->add_option("--oracle-supersample", a->options.oracle_supersample,
+                  "supersampling of the oracle's renders")
+      ->check(CLI::Range(1, 8))
+      ->capture_default_str();
+  cmd->add_flag("--no-contact-sheet", a->no_sheet, "skip OUT/<id>/contact_sheet.png");
+  add_pipeline_options(*cmd, a->options.pipeline);
+  cmd->callback([a] { run_cases(*a); });
+
+  auto m = std::make_shared<MergeArgs>();
+  CLI::App* merge = bench.add_subcommand(
+      "merge", "join the outputs of `bench cases` shards (same settings) into one");
+  merge->add_option("inputs", m->inputs, "output directories of the shards")->required();
+  merge->add_option("-o,--output", m->out, "merged output directory")->required();
+  merge->callback([m] { run_merge(*m); });
+
+  auto t = std::make_shared<TableArgs>();
+  CLI::App* table = bench.add_subcommand(
+      "table",
+      "one paper-style table (Initial, single-view only, without rotation penalty, without "
+      "SDF, full) from several `bench cases` outputs");
+  table->add_option("inputs", t->inputs, "output directories of the runs")->required();
+  table->add_option("-o,--output", t->out, "write the table here (default: standard output)");
+  table->callback([t] { run_table(*t); });
+}
+
+}  // namespace a3syn::cli

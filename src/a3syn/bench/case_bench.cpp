@@ -1,0 +1,488 @@
+#include "a3syn/bench/case_bench.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <memory>
+
+#include "a3syn/asset/load.h"
+#include "a3syn/bench/contact_sheet.h"
+#include "a3syn/bench/pose_error.h"
+#include "a3syn/core/errors.h"
+#include "a3syn/core/file_io.h"
+#include "a3syn/core/json_values.h"
+#include "a3syn/core/png_io.h"
+#include "a3syn/pipeline/cases.h"
+#include "a3syn/pipeline/job.h"
+#include "a3syn/pipeline/oracle_source.h"
+#include "a3syn/rig/clip_sampling.h"
+#include "a3syn/rig/posed_mesh.h"
+#include "a3syn/rig/rig_checks.h"
+#include "a3syn/scene/scene_mesh.h"
+
+namespace a3syn {
+
+using nlohmann::json;
+
+Ablation ablation_from_name(const std::string& n) {
+  if (n == "none") return Ablation::none;
+  if (n == "no-rp") return Ablation::no_rp;
+  if (n == "no-mv") return Ablation::no_mv;
+  if (n == "sv-only") return Ablation::sv_only;
+  if (n == "no-sdf") return Ablation::no_sdf;
+  throw InvalidInput("unknown ablation \"" + n + "\" (none, no-rp, no-mv, sv-only, no-sdf)");
+}
+
+std::string ablation_name(Ablation a) {
+  switch (a) {
+    case Ablation::no_rp:
+      return "no-rp";
+    case Ablation::no_mv:
+      return "no-mv";
+    case Ablation::sv_only:
+      return "sv-only";
+    case Ablation::no_sdf:
+      return "no-sdf";
+    case Ablation::none:
+      break;
+  }
+  return "none";
+}
+
+std::string ablation_row(Ablation a) {
+  switch (a) {
+    case Ablation::no_rp:
+      return "without rotation penalty";
+    case Ablation::no_mv:
+      return "one view per stage-2 round";
+    case Ablation::sv_only:
+      return "single-view only";
+    case Ablation::no_sdf:
+      return "without SDF";
+    case Ablation::none:
+      break;
+  }
+  return "full";
+}
+
+PipelineOptions effective_options(const CaseBenchOptions& b) {
+  PipelineOptions o = b.pipeline;
+  o.correspondence = correspondence_options(b.preset);
+  o.stage2.keep_ratio = view_filter_options(b.preset).keep_ratio;
+  switch (b.ablation) {
+    case Ablation::no_rp:
+      o.fit.loss.lambda_rp = 0.0;
+      break;
+    case Ablation::no_mv:
+      o.stage2.views = 1;
+      break;
+    case Ablation::sv_only:
+      o.stage2.rounds = 0;
+      break;
+    case Ablation::no_sdf:
+      o.fit.loss.sdf.lambda_penetration = 0.0;
+      o.fit.loss.sdf.lambda_contact = 0.0;
+      o.settle_contact = false;
+      break;
+    case Ablation::none:
+      break;
+  }
+  return o;
+}
+
+json bench_settings(const CaseBenchOptions& b) {
+  const MatchCorruption& c = b.corruption;
+  return {{"preset", b.preset == Preset::robust ? "robust" : "paper"},
+          {"ablation", ablation_name(b.ablation)},
+          {"corruption",
+           {{"label", c.label()},
+            {"outliers", c.outliers},
+            {"jitter_px", c.jitter_px},
+            {"swap_limbs", c.swap_limbs},
+            {"mirror_views", c.mirror_views},
+            {"seed", c.seed}}},
+          {"oracle_supersample", b.oracle_supersample},
+          {"pipeline", options_json(effective_options(b))}};
+}
+
+std::vector<std::string> case_ids(const std::filesystem::path& file) {
+  const json j = read_json_file(file);
+  if (!j.is_object() || j.value("format", "") != "a3syn-cases/1" || !j.contains("cases") ||
+      !j["cases"].is_array())
+    throw InvalidInput(file.string() + ": not an a3syn-cases/1 file with a 'cases' array");
+  std::vector<std::string> ids;
+  for (const json& c : j["cases"]) {
+    if (!c.is_object() || !c.contains("id") || !c["id"].is_string())
+      throw InvalidInput(file.string() + ": a case without a string 'id'");
+    ids.push_back(c["id"].get<std::string>());
+  }
+  return ids;
+}
+
+std::vector<std::string> shard_ids(const std::vector<std::string>& ids, int index, int count) {
+  if (count < 1 || index < 1 || index > count)
+    throw InvalidInput("shard " + std::to_string(index) + "/" + std::to_string(count) +
+                       ": I/N needs 1 <= I <= N");
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    if (static_cast<int>(k % count) == index - 1) out.push_back(ids[k]);
+  return out;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::uint64_t id_hash(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+//! World-space joints and vertices of parameters p on model.
+struct Posed {
+  std::vector<Vec3> joints, vertices;
+};
+Posed pose_of(const Articulation& m, const FitParameters& p) {
+  ChainState st;
+  chain_forward_matrices(m, p, st);
+  chain_forward_vertices(m, st);
+  return {bone_positions(m, st), std::move(st.y)};
+}
+
+//! The error block of one pose against the target.
+json errors(const Posed& p, const Posed& target, const std::vector<int>& counted,
+            double body_length, const PhysicalMetrics& metrics) {
+  const double je = mean_joint_error(p.joints, target.joints, counted);
+  const double ve = mean_point_error(p.vertices, target.vertices);
+  return {{"joint_error_m", je},
+          {"joint_error_pct", 100.0 * je / body_length},
+          {"vertex_error_pct", 100.0 * ve / body_length},
+          {"non_collision", metrics.non_collision},
+          {"contact", metrics.contact}};
+}
+
+//! Steps, views dropped and wall time per stage from the pipeline's stage records.
+void stage_details(const PipelineResult& r, json& score) {
+  int steps = 0, views = 0, dropped = 0;
+  json seconds = json::object();
+  for (const json& s : r.stages) {
+    steps += s.value("steps_done", 0);
+    const std::string name = s.value("name", "stage");
+    if (s.contains("seconds")) seconds[name] = s["seconds"];
+    if (!s.contains("attempts")) continue;
+    for (const json& a : s["attempts"])
+      for (const json& v : a.value("views", json::array())) {
+        ++views;
+        if (!v.value("kept", false)) ++dropped;
+      }
+  }
+  score["steps"] = steps;
+  score["stage2_views"] = views;
+  score["views_dropped"] = dropped;
+  score["stage_seconds"] = seconds;
+}
+
+}  // namespace
+
+json run_bench_case(const std::filesystem::path& cases_file, const std::filesystem::path& root,
+                    const std::string& id, const std::filesystem::path& out,
+                    const CaseBenchOptions& b,
+                    const std::function<void(int, const std::string&)>& log) {
+  const json settings = bench_settings(b);
+  const std::string settings_key = stable_hash(settings.dump());
+  const std::filesystem::path dir = out / id;
+  const std::filesystem::path score_file = dir / "score.json";
+  if (std::filesystem::exists(score_file)) {
+    json done = read_json_file(score_file);
+    if (done.value("settings_key", "") == settings_key) {
+      if (log) log(0, id + ": finished earlier, not run again");
+      return done;
+    }
+  }
+  const auto t0 = Clock::now();
+  const CaseInputs in = read_case(cases_file, root, id);
+  const RiggedAsset asset = load_asset(in.object);
+  if (asset.skins.empty()) throw UnusableRig(in.object.string() + ": the asset has no skin");
+  if (any_failed(check_rig(asset)))
+    throw UnusableRig(in.object.string() + ": rig checks failed (see a3syn check)");
+  const TriangleMesh scene = load_scene_mesh(in.scene);
+  const PipelineOptions o = effective_options(b);
+
+  // Scoring reads the target too, after the solve and apart from it: the solver only ever
+  // sees the oracle's renders of it.
+  const CaseTarget target = read_case_target(cases_file, id);
+  const RigState rest = rest_state(asset);
+  const Articulation model(asset, rest);
+  const Articulation target_model(asset, sample_clip(asset, target.clip, target.time));
+  const Posed target_pose =
+      pose_of(target_model, rest_parameters(target_model.bone_count(), target.placement));
+  const std::vector<int> counted = weighted_bones(model);
+  const double body_length =
+      longest_box_side(pose_of(model, rest_parameters(model, Similarity{})).vertices) *
+      target.placement.scale();
+  const Posed initial_pose = pose_of(model, rest_parameters(model, in.initial));
+
+  MatchCorruption corruption = b.corruption;
+  corruption.seed = b.corruption.seed ^ id_hash(id);
+  std::unique_ptr<OracleProposalSource> oracle;
+  std::unique_ptr<MirroringProposalSource> mirror;
+  IdsCorrespondence ids;
+  std::unique_ptr<CorruptedCorrespondence> corrupted;
+  PhysicalMetrics initial_metrics, target_metrics;
+  double target_min_psi = 0;
+
+  JobRequest req;
+  req.asset = &asset;
+  req.scene = &scene;
+  req.placement = in.initial;
+  req.out = dir;
+  req.key = file_hash(in.object) + file_hash(in.scene) + settings_key;
+  req.description.object = in.object.string();
+  req.description.scene = in.scene.string();
+  req.description.prompt = in.prompt;
+  req.description.case_id = id;
+  req.description.placement = {{"from", "case"}, {"location", vec3_json(in.location)}};
+  req.description.backends = {{"proposals", "oracle"},
+                              {"correspondence", "ids"},
+                              {"verifier", "none"},
+                              {"corruption", settings["corruption"]}};
+  const auto prefixed = [&](int level, const std::string& line) {
+    if (log) log(level, id + ": " + line);
+  };
+  const JobOutcome outcome = run_job(
+      req, o,
+      [&](const PreparedScene& job, const std::filesystem::path&) {
+        initial_metrics = physical_metrics(job.sdf, initial_pose.vertices, o.metrics);
+        target_metrics = physical_metrics(job.sdf, target_pose.vertices, o.metrics);
+        target_min_psi = std::numeric_limits<double>::infinity();
+        for (const Vec3& v : target_pose.vertices)
+          target_min_psi = std::min(target_min_psi, job.sdf.sample(v));
+        oracle = std::make_unique<OracleProposalSource>(asset, scene, target, b.oracle_supersample);
+        ProposalSource* source = oracle.get();
+        if (corruption.mirror_views > 0) {
+          mirror = std::make_unique<MirroringProposalSource>(
+              *oracle, model, corruption.mirror_views, corruption.seed);
+          source = mirror.get();
+        }
+        Correspondence* corr = &ids;
+        if (corruption.outliers > 0 || corruption.jitter_px > 0 || corruption.swap_limbs > 0) {
+          corrupted = std::make_unique<CorruptedCorrespondence>(ids, asset, model, corruption);
+          corr = corrupted.get();
+        }
+        return PipelineServices{
+            source,
+            corr,
+            nullptr,
+            nullptr,
+            {},
+            {{"proposals", {{"name", "oracle"}, {"settings", source->settings()}}},
+             {"correspondence", {{"name", corr->name()}}},
+             {"corruption", settings["corruption"]}}};
+      },
+      prefixed);
+  const PipelineResult& r = outcome.result;
+
+  // The result's articulation: the pipeline's own (rotations, plus translations when it
+  // solved some, which need the rig's translation degrees of freedom).
+  std::unique_ptr<Articulation> translated;
+  const Articulation* result_model = &model;
+  if (!r.parameters.D.empty()) {
+    translated = std::make_unique<Articulation>(asset, rest, degrees_of_freedom(asset));
+    if (translated->translated_count() != static_cast<int>(r.parameters.D.size()))
+      throw SolverError(id + ": the result has " + std::to_string(r.parameters.D.size()) +
+                        " bone translations, the rig's default degrees of freedom " +
+                        std::to_string(translated->translated_count()));
+    result_model = translated.get();
+  }
+  const Posed result_pose = pose_of(*result_model, r.parameters);
+
+  json score = errors(result_pose, target_pose, counted, body_length, r.metrics);
+  score["id"] = id;
+  score["seconds"] = std::chrono::duration<double>(Clock::now() - t0).count();
+  score["airborne"] = target_min_psi > 0.02 * body_length;
+  score["body_length_m"] = body_length;
+  score["counted_joints"] = counted.size();
+  score["initial"] = errors(initial_pose, target_pose, counted, body_length, initial_metrics);
+  score["target"] = {{"non_collision", target_metrics.non_collision},
+                     {"contact", target_metrics.contact},
+                     {"min_psi_m", target_min_psi}};
+  stage_details(r, score);
+  if (mirror) score["mirrored_views"] = mirror->mirrored_views();
+  if (corrupted) score["swapped_limb_pairs"] = corrupted->swapped_pairs();
+  if (b.contact_sheet && oracle) {
+    TriangleMesh result_mesh = posed_mesh(asset, rest);
+    result_mesh.vertices = result_pose.vertices;
+    write_png(dir / "contact_sheet.png",
+              contact_sheet(*oracle, result_mesh, scene, target_pose.vertices, target.placement));
+  }
+  score["settings_key"] = settings_key;
+  write_json_file(score_file, score);
+  if (log)
+    log(0, id + ": joint error " + std::to_string(score["joint_error_pct"].get<double>()) +
+               "% of the body length, non-collision " + std::to_string(r.metrics.non_collision) +
+               ", contact " + std::to_string(r.metrics.contact));
+  return score;
+}
+
+namespace {
+
+double mean_of(const json& cases, const std::function<double(const json&)>& f) {
+  double s = 0;
+  for (const json& c : cases) s += f(c);
+  return cases.empty() ? 0.0 : s / static_cast<double>(cases.size());
+}
+
+json block_summary(const json& cases, const std::string& block) {
+  const auto at = [&](const json& c) -> const json& { return block.empty() ? c : c.at(block); };
+  std::vector<double> pct;
+  for (const json& c : cases) pct.push_back(at(c).at("joint_error_pct").get<double>());
+  std::sort(pct.begin(), pct.end());
+  json grounded = json::array(), airborne = json::array();
+  for (const json& c : cases) (c.value("airborne", false) ? airborne : grounded).push_back(c);
+  const auto num = [&](const char* key) {
+    return [&, key](const json& c) { return at(c).at(key).get<double>(); };
+  };
+  double min_nc = 1.0;
+  for (const json& c : cases) min_nc = std::min(min_nc, at(c).at("non_collision").get<double>());
+  json s = {{"joint_error_pct", mean_of(cases, num("joint_error_pct"))},
+            {"joint_error_pct_median", pct.empty() ? 0.0 : pct[pct.size() / 2]},
+            {"joint_error_pct_max", pct.empty() ? 0.0 : pct.back()},
+            {"joint_error_m", mean_of(cases, num("joint_error_m"))},
+            {"vertex_error_pct", mean_of(cases, num("vertex_error_pct"))},
+            {"non_collision", mean_of(cases, num("non_collision"))},
+            {"non_collision_min", min_nc},
+            {"contact_grounded", mean_of(grounded, num("contact"))},
+            {"contact_airborne", mean_of(airborne, num("contact"))},
+            {"contact_all", mean_of(cases, num("contact"))}};
+  return s;
+}
+
+std::string f3(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3f", v);
+  return b;
+}
+std::string f2(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", v);
+  return b;
+}
+
+std::string row(const std::string& name, const json& s) {
+  return "| " + name + " | " + f2(s["joint_error_pct"]) + "% | " + f2(s["joint_error_pct_median"]) +
+         "% | " + f2(s["joint_error_pct_max"]) + "% | " + f3(s["joint_error_m"]) + " | " +
+         f2(s["vertex_error_pct"]) + "% | " + f3(s["non_collision"]) + " | " +
+         f2(s["contact_grounded"]) + " | " + f2(s["contact_airborne"]) + " |\n";
+}
+
+const char* kHeader =
+    "| method | joint error (mean) | median | worst | joint error m | vertex error | "
+    "non-collision | contact (grounded) | contact (airborne) |\n"
+    "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+
+std::string run_label(const json& settings) {
+  const Ablation a = ablation_from_name(settings.value("ablation", "none"));
+  std::string l = ablation_row(a);
+  const std::string c = settings["corruption"].value("label", "exact");
+  if (c != "exact") l += ", " + c;
+  if (settings.value("preset", "paper") != "paper") l += " (" + settings.value("preset", "") + ")";
+  return l;
+}
+
+}  // namespace
+
+json bench_summary(const json& cases) {
+  json s = block_summary(cases, "");
+  s["initial"] = block_summary(cases, "initial");
+  int airborne = 0;
+  double secs = 0;
+  for (const json& c : cases) {
+    airborne += c.value("airborne", false) ? 1 : 0;
+    secs += c.value("seconds", 0.0);
+  }
+  s["cases"] = cases.size();
+  s["airborne_cases"] = airborne;
+  s["case_seconds_sum"] = secs;
+  return s;
+}
+
+json bench_document(json cases, const json& settings, double wall_seconds) {
+  std::sort(cases.begin(), cases.end(),
+            [](const json& a, const json& b) { return a["id"] < b["id"]; });
+  json s = bench_summary(cases);
+  s["settings"] = settings;
+  s["wall_seconds"] = wall_seconds;
+  return {{"cases", cases}, {"summary", s}};
+}
+
+std::string bench_markdown(const json& bench) {
+  const json& s = bench.at("summary");
+  std::string md = "# a3syn bench cases\n\n" + std::to_string(s["cases"].get<int>()) + " cases (" +
+                   std::to_string(s["airborne_cases"].get<int>()) +
+                   " airborne: contact reported apart), preset " +
+                   s["settings"].value("preset", "paper") + ", correspondences " +
+                   s["settings"]["corruption"].value("label", "exact") + ", wall " +
+                   f2(s.value("wall_seconds", 0.0)) +
+                   " s.\n\nJoint errors are mean world-space "
+                   "joint position errors over the bones carrying skin weight, in % of the "
+                   "target's body length.\n\n";
+  md += kHeader;
+  md += row("Initial", s["initial"]);
+  md += row(run_label(s["settings"]), s);
+  md +=
+      "\n| case | joint error | joint error m | vertex error | non-collision | contact | "
+      "airborne | initial joint error | views dropped | seconds |\n"
+      "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const json& c : bench.at("cases"))
+    md += "| " + c["id"].get<std::string>() + " | " + f2(c["joint_error_pct"]) + "% | " +
+          f3(c["joint_error_m"]) + " | " + f2(c["vertex_error_pct"]) + "% | " +
+          f3(c["non_collision"]) + " | " + f2(c["contact"]) + " | " +
+          (c.value("airborne", false) ? "yes" : "no") + " | " +
+          f2(c["initial"]["joint_error_pct"]) + "% | " +
+          std::to_string(c.value("views_dropped", 0)) + "/" +
+          std::to_string(c.value("stage2_views", 0)) + " | " + f2(c["seconds"]) + " |\n";
+  return md;
+}
+
+std::string bench_table_markdown(const std::vector<json>& benches) {
+  if (benches.empty()) throw InvalidInput("bench table: no runs given");
+  const std::map<std::string, int> order = {
+      {"sv-only", 0}, {"no-mv", 1}, {"no-rp", 2}, {"no-sdf", 3}, {"none", 4}};
+  std::vector<const json*> runs;
+  for (const json& b : benches) runs.push_back(&b);
+  std::stable_sort(runs.begin(), runs.end(), [&](const json* a, const json* b) {
+    return order.at((*a)["summary"]["settings"].value("ablation", "none")) <
+           order.at((*b)["summary"]["settings"].value("ablation", "none"));
+  });
+  std::string md = kHeader;
+  md += row("Initial", benches.front()["summary"]["initial"]);
+  for (const json* b : runs) md += row(run_label((*b)["summary"]["settings"]), (*b)["summary"]);
+  return md;
+}
+
+json merge_benches(const std::vector<json>& benches) {
+  if (benches.empty()) throw InvalidInput("bench merge: no outputs given");
+  const json& settings = benches.front().at("summary").at("settings");
+  json cases = json::array();
+  std::map<std::string, int> seen;
+  double wall = 0;
+  for (const json& b : benches) {
+    if (b.at("summary").at("settings") != settings)
+      throw InvalidInput("bench merge: the outputs were run with different settings (" +
+                         run_label(settings) + " against " + run_label(b["summary"]["settings"]) +
+                         ")");
+    wall = std::max(wall, b["summary"].value("wall_seconds", 0.0));
+    for (const json& c : b.at("cases")) {
+      const std::string id = c.at("id").get<std::string>();
+      if (seen[id]++) throw InvalidInput("bench merge: case " + id + " is in two outputs");
+      cases.push_back(c);
+    }
+  }
+  return bench_document(cases, settings, wall);
+}
+
+}  // namespace a3syn

@@ -1,0 +1,85 @@
+#pragma once
+// `a3syn bench cases` (issue 12, docs/benchmark.md): every case of a cases file solved by the
+// whole pipeline with the `oracle` proposal source (the only reader of the case's target
+// while solving) and the exact `ids` correspondence, optionally corrupted; then the result
+// scored against the target: joint and vertex error, non-collision, contact, wall time.
+// Each case lands in OUT/<id>/ (the pipeline's outputs, score.json, contact_sheet.png); a
+// case with a score.json of the same settings is not run again.
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "a3syn/bench/corrupted_services.h"
+#include "a3syn/optim/presets.h"
+#include "a3syn/pipeline/pipeline.h"
+
+namespace a3syn {
+
+//! What is taken out of the full method (docs/benchmark.md).
+enum class Ablation {
+  none,     //!< the full method
+  no_rp,    //!< lambda_RP = 0
+  no_mv,    //!< stage 2 rounds run, each on one view instead of four
+  sv_only,  //!< stage 1 only (no stage 2)
+  no_sdf,   //!< lambda_pen = lambda_no-contact = 0 and no settling to contact
+};
+
+//! "none", "no-rp", "no-mv", "sv-only", "no-sdf"; InvalidInput naming the word otherwise.
+Ablation ablation_from_name(const std::string& name);
+std::string ablation_name(Ablation a);
+//! The row label of the paper-style table ("full", "single-view only", ...).
+std::string ablation_row(Ablation a);
+
+struct CaseBenchOptions {
+  PipelineOptions pipeline;  //!< before preset and ablation
+  Preset preset = Preset::paper;
+  Ablation ablation = Ablation::none;
+  MatchCorruption corruption;  //!< seed is mixed with each case's id
+  int oracle_supersample = 1;  //!< the oracle's renders (the pipeline's own: pipeline.supersample)
+  bool contact_sheet = true;
+};
+
+//! pipeline with the preset's correspondence and view-filter choices and the ablation applied.
+PipelineOptions effective_options(const CaseBenchOptions& options);
+
+//! The settings as JSON (bench.json's summary.settings; the resume key of a case).
+nlohmann::json bench_settings(const CaseBenchOptions& options);
+
+//! The ids of a cases file, in file order. InvalidInput for a malformed file.
+std::vector<std::string> case_ids(const std::filesystem::path& cases_file);
+
+//! The deterministic slice I of N (1-based): the ids at positions k with k % N == I - 1.
+//! InvalidInput unless 1 <= I <= N.
+std::vector<std::string> shard_ids(const std::vector<std::string>& ids, int index, int count);
+
+//! Runs (or, when OUT/<id>/score.json has the same settings, reads) one case; returns its
+//! score (bench.json's case object plus details). UnusableRig, InvalidInput, SolverError as
+//! `a3syn pose` raises them.
+nlohmann::json run_bench_case(const std::filesystem::path& cases_file,
+                              const std::filesystem::path& root, const std::string& id,
+                              const std::filesystem::path& out, const CaseBenchOptions& options,
+                              const std::function<void(int, const std::string&)>& log = {});
+
+//! bench.json's summary of case scores (means; contact over grounded and airborne apart).
+nlohmann::json bench_summary(const nlohmann::json& cases);
+
+//! {"cases": sorted by id, "summary": bench_summary + settings}.
+nlohmann::json bench_document(nlohmann::json cases, const nlohmann::json& settings,
+                              double wall_seconds);
+
+//! bench.md: the paper-style rows (Initial and this run) and the per-case table.
+std::string bench_markdown(const nlohmann::json& bench);
+
+//! One table from several runs (bench.json documents of different ablations): rows Initial
+//! (of the first), then each run in the paper's order (single-view only, one view per round,
+//! without rotation penalty, without SDF, full).
+std::string bench_table_markdown(const std::vector<nlohmann::json>& benches);
+
+//! Shards of one benchmark joined: cases of all (InvalidInput for different settings or a
+//! case in two shards), summary recomputed, wall seconds the largest shard's.
+nlohmann::json merge_benches(const std::vector<nlohmann::json>& benches);
+
+}  // namespace a3syn

@@ -1,0 +1,116 @@
+// `bench cases` on a 3-case subset of the shared benchmark (loose bounds; the full table is a
+// benchmark command, docs/benchmark.md), plus the pieces that need no data: shards, merge.
+#include "a3syn/bench/case_bench.h"
+
+#include <gtest/gtest.h>
+
+#include "a3syn/core/errors.h"
+#include "a3syn/core/file_io.h"
+#include "support/shared_data.h"
+
+namespace a3syn {
+namespace {
+
+TEST(CaseBench, ShardsPartitionTheIdsDeterministically) {
+  const std::vector<std::string> ids = {"a", "b", "c", "d", "e"};
+  EXPECT_EQ(shard_ids(ids, 1, 2), (std::vector<std::string>{"a", "c", "e"}));
+  EXPECT_EQ(shard_ids(ids, 2, 2), (std::vector<std::string>{"b", "d"}));
+  EXPECT_EQ(shard_ids(ids, 1, 1), ids);
+  EXPECT_THROW(shard_ids(ids, 0, 2), InvalidInput);
+  EXPECT_THROW(shard_ids(ids, 3, 2), InvalidInput);
+}
+
+TEST(CaseBench, AblationsChangeWhatTheyName) {
+  CaseBenchOptions b;
+  b.ablation = Ablation::sv_only;
+  EXPECT_EQ(effective_options(b).stage2.rounds, 0);
+  b.ablation = Ablation::no_rp;
+  EXPECT_EQ(effective_options(b).fit.loss.lambda_rp, 0.0);
+  b.ablation = Ablation::no_mv;
+  EXPECT_EQ(effective_options(b).stage2.views, 1);
+  b.ablation = Ablation::no_sdf;
+  EXPECT_EQ(effective_options(b).fit.loss.sdf.lambda_contact, 0.0);
+  EXPECT_FALSE(effective_options(b).settle_contact);
+  b.ablation = Ablation::none;
+  b.preset = Preset::robust;
+  EXPECT_EQ(effective_options(b).correspondence.filter_passes, 2);
+  EXPECT_THROW(ablation_from_name("no-such"), InvalidInput);
+}
+
+nlohmann::json fake_case(const std::string& id, double pct, bool airborne, double contact) {
+  const nlohmann::json block = {{"joint_error_pct", pct},
+                                {"joint_error_m", pct / 100},
+                                {"vertex_error_pct", pct},
+                                {"non_collision", 1.0},
+                                {"contact", contact}};
+  nlohmann::json c = block;
+  c["id"] = id;
+  c["seconds"] = 1.0;
+  c["airborne"] = airborne;
+  c["initial"] = block;
+  return c;
+}
+
+TEST(CaseBench, MergeJoinsShardsAndRefusesOverlaps) {
+  const nlohmann::json settings = bench_settings({});
+  const nlohmann::json a = bench_document(
+      {fake_case("x", 1.0, false, 1.0), fake_case("z", 3.0, true, 0.0)}, settings, 5);
+  const nlohmann::json b = bench_document({fake_case("y", 2.0, false, 0.0)}, settings, 7);
+  const nlohmann::json m = merge_benches({a, b});
+  ASSERT_EQ(m["cases"].size(), 3u);
+  EXPECT_EQ(m["cases"][1]["id"], "y");
+  EXPECT_DOUBLE_EQ(m["summary"]["joint_error_pct"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(m["summary"]["contact_grounded"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(m["summary"]["contact_airborne"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(m["summary"]["wall_seconds"].get<double>(), 7.0);
+  EXPECT_THROW(merge_benches({a, a}), InvalidInput);
+  CaseBenchOptions other;
+  other.ablation = Ablation::no_rp;
+  EXPECT_THROW(merge_benches({a, bench_document({}, bench_settings(other), 1)}), InvalidInput);
+  const std::string md = bench_markdown(m);
+  EXPECT_NE(md.find("| Initial |"), std::string::npos);
+  EXPECT_NE(md.find("| full |"), std::string::npos);
+}
+
+TEST(CaseBench, ThreeSharedCasesComeCloseToTheirTargets) {
+  A3SYN_REQUIRE_SHARED("benchmark/cases.json", "assets/rigs/KhronosFox.glb", "assets/rigs/Fox.glb",
+                       "assets/rigs/RobotExpressive.glb", "assets/scenes/chair.glb",
+                       "assets/scenes/meadow.glb", "assets/scenes/stairs.glb");
+  const std::filesystem::path out =
+      std::filesystem::path(::testing::TempDir()) / "a3syn_bench_cases";
+  std::filesystem::remove_all(out);
+  CaseBenchOptions b;
+  // Smaller views and SDF than the benchmark's defaults keep the test short.
+  b.pipeline.image_size = 256;
+  b.pipeline.sdf.resolution = 64;
+  b.contact_sheet = true;
+  const std::filesystem::path cases = test::shared_dir() / "benchmark/cases.json";
+  nlohmann::json all = nlohmann::json::array();
+  for (const char* id : {"kfox_chair_stand", "fox_meadow_walk", "robot_stairs_stand"}) {
+    const nlohmann::json s = run_bench_case(cases, test::shared_dir(), id, out, b);
+    std::printf(
+        "%s: joint error %.2f%% (initial %.2f%%), vertex %.2f%%, non-collision %.4f, "
+        "contact %.0f, %.1f s\n",
+        id, s["joint_error_pct"].get<double>(), s["initial"]["joint_error_pct"].get<double>(),
+        s["vertex_error_pct"].get<double>(), s["non_collision"].get<double>(),
+        s["contact"].get<double>(), s["seconds"].get<double>());
+    EXPECT_LT(s["joint_error_pct"].get<double>(), 10.0) << id;
+    EXPECT_LT(s["joint_error_pct"].get<double>(), s["initial"]["joint_error_pct"].get<double>())
+        << id;
+    EXPECT_GE(s["non_collision"].get<double>(), 0.95) << id;
+    EXPECT_FALSE(s["airborne"].get<bool>()) << id;
+    EXPECT_TRUE(std::filesystem::exists(out / id / "posed.glb")) << id;
+    EXPECT_TRUE(std::filesystem::exists(out / id / "result.json")) << id;
+    EXPECT_TRUE(std::filesystem::exists(out / id / "contact_sheet.png")) << id;
+    all.push_back(s);
+  }
+  // A finished case is read back, not run again.
+  const nlohmann::json again = run_bench_case(cases, test::shared_dir(), "fox_meadow_walk", out, b);
+  EXPECT_EQ(again["seconds"], all[1]["seconds"]);
+  const nlohmann::json doc = bench_document(all, bench_settings(b), 0);
+  EXPECT_LT(doc["summary"]["joint_error_pct"].get<double>(),
+            doc["summary"]["initial"]["joint_error_pct"].get<double>());
+}
+
+}  // namespace
+}  // namespace a3syn
