@@ -51,7 +51,7 @@ TEST(MatchCorruption, MirrorPutsTheHeadWhereTheTailWas) {
   std::vector<double> along;
   for (int i = 0; i < 8; ++i) {
     const bool head = i >= 4;
-    v.pixel.push_back(Vec2(head ? 100 : 0, 10 + i));
+    v.pixel.push_back(Vec2(head ? 100 : 0, 10 + i % 4));
     v.visible.push_back(1);
     along.push_back(head ? 1.0 + i : -1.0 - i);
   }

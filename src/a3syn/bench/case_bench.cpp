@@ -357,7 +357,8 @@ json block_summary(const json& cases, const std::string& block) {
             {"non_collision_min", min_nc},
             {"contact_grounded", mean_of(grounded, num("contact"))},
             {"contact_airborne", mean_of(airborne, num("contact"))},
-            {"contact_all", mean_of(cases, num("contact"))}};
+            {"contact_all", mean_of(cases, num("contact"))},
+            {"airborne_cases", airborne.size()}};
   return s;
 }
 
@@ -376,7 +377,8 @@ std::string row(const std::string& name, const json& s) {
   return "| " + name + " | " + f2(s["joint_error_pct"]) + "% | " + f2(s["joint_error_pct_median"]) +
          "% | " + f2(s["joint_error_pct_max"]) + "% | " + f3(s["joint_error_m"]) + " | " +
          f2(s["vertex_error_pct"]) + "% | " + f3(s["non_collision"]) + " | " +
-         f2(s["contact_grounded"]) + " | " + f2(s["contact_airborne"]) + " |\n";
+         f2(s["contact_grounded"]) + " | " +
+         (s.value("airborne_cases", 0) > 0 ? f2(s["contact_airborne"]) : std::string("-")) + " |\n";
 }
 
 const char* kHeader =
@@ -398,14 +400,9 @@ std::string run_label(const json& settings) {
 json bench_summary(const json& cases) {
   json s = block_summary(cases, "");
   s["initial"] = block_summary(cases, "initial");
-  int airborne = 0;
   double secs = 0;
-  for (const json& c : cases) {
-    airborne += c.value("airborne", false) ? 1 : 0;
-    secs += c.value("seconds", 0.0);
-  }
+  for (const json& c : cases) secs += c.value("seconds", 0.0);
   s["cases"] = cases.size();
-  s["airborne_cases"] = airborne;
   s["case_seconds_sum"] = secs;
   return s;
 }
