@@ -11,7 +11,7 @@ namespace {
 TEST(MatchCorruption, LeftRightPartnersByName) {
   const std::vector<std::string> names = {
       "Ear1.L",          "Ear1.R",           "Head",  "FootL", "FootR",
-      "b_LeftLeg01_015", "b_RightLeg01_015", "Tail1", "Hips"};
+      "b_LeftLeg01_015", "b_RightLeg01_019", "Tail1", "Hips"};
   const std::vector<int> p = left_right_partners(names);
   EXPECT_EQ(p[0], 1);
   EXPECT_EQ(p[1], 0);

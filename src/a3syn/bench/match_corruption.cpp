@@ -59,14 +59,25 @@ std::string other_side(const std::string& n) {
   return {};
 }
 
+//! The name without a trailing "_<digits>" (exporters number joints: "b_LeftLeg01_015" and
+//! "b_RightLeg01_019" are a pair).
+std::string without_number(const std::string& n) {
+  const std::size_t u = n.find_last_of('_');
+  if (u == std::string::npos || u == 0 || u + 1 == n.size()) return n;
+  for (std::size_t i = u + 1; i < n.size(); ++i)
+    if (n[i] < '0' || n[i] > '9') return n;
+  return n.substr(0, u);
+}
+
 }  // namespace
 
 std::vector<int> left_right_partners(const std::vector<std::string>& names) {
   std::map<std::string, int> index;
-  for (std::size_t b = 0; b < names.size(); ++b) index.emplace(names[b], static_cast<int>(b));
+  for (std::size_t b = 0; b < names.size(); ++b)
+    index.emplace(without_number(names[b]), static_cast<int>(b));
   std::vector<int> out(names.size(), -1);
   for (std::size_t b = 0; b < names.size(); ++b) {
-    const std::string o = other_side(names[b]);
+    const std::string o = other_side(without_number(names[b]));
     const auto it = o.empty() ? index.end() : index.find(o);
     if (it != index.end() && it->second != static_cast<int>(b)) out[b] = it->second;
   }

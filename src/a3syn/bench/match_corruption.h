@@ -23,7 +23,7 @@ void jitter_pixels(std::vector<VertexMatch>& matches, double sigma, std::mt19937
 
 //! Per bone, its left/right counterpart by name (-1 when none): ".L"/".R", "_L"/"_R",
 //! "Left"/"Right" (any case) and a trailing capital L/R after a lower-case letter or digit
-//! ("FootL"/"FootR").
+//! ("FootL"/"FootR"), after dropping a trailing "_<digits>" joint number.
 std::vector<int> left_right_partners(const std::vector<std::string>& bone_names);
 
 //! Each left/right pair, with probability fraction, swapped: the matches of either bone are
