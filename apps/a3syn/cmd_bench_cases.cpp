@@ -57,6 +57,8 @@ void run_cases(CasesArgs& a) {
     } catch (const std::exception&) {
       throw InvalidInput("--shard " + a.shard + ": expected I/N, e.g. 1/4");
     }
+    if (n < 1 || i < 1 || i > n)
+      throw InvalidInput("--shard " + a.shard + ": I/N needs 1 <= I <= N");
     ids = shard_ids(ids, i, n);
   }
   check_output_differs(a.out, a.cases);

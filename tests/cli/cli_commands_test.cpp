@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "support/run_cli.h"
@@ -45,12 +46,29 @@ double max_vertex_error(const nlohmann::json& a, const nlohmann::json& b, double
 }  // namespace
 
 TEST(CliCommands, HelpOnEverySubcommand) {
-  for (const std::string sub :
-       {"", "inspect", "check", "skin", "convert", "demo", "pose", "bench"}) {
+  for (const std::string sub : {"", "inspect", "check", "skin", "convert", "demo", "pose", "bench",
+                                "bench cases", "bench merge", "bench table"}) {
     const auto r = run_cli(sub + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub << ": " << r.err;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
   }
+}
+
+TEST(CliCommands, BenchCasesFlagErrorsNameTheFlag) {
+  const fs::path d = temp_dir("a3syn_cli_bench_cases");
+  const fs::path cases = d / "cases.json";
+  { std::ofstream(cases) << R"({"format": "a3syn-cases/1", "cases": [{"id": "a"}]})"; }
+  const std::string base = "bench cases '" + cases.string() + "' --root '" + d.string() + "' -o '" +
+                           (d / "out").string() + "'";
+  auto r = run_cli(base + " --shard 3/2");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--shard"), std::string::npos) << r.err;
+  r = run_cli(base + " --ids nope");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--ids"), std::string::npos) << r.err;
+  r = run_cli(base + " --ablation no-such");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_FALSE(fs::exists(d / "out" / "bench.json"));
 }
 
 TEST(CliCommands, DemoWritesAnAssetThatInspectsAndChecks) {
