@@ -5,14 +5,11 @@
 #include <assimp/scene.h>
 #include <algorithm>
 #include <assimp/Importer.hpp>
-#include <cctype>
 #include <cmath>
 #include <map>
-#include <optional>
 #include <string>
 #include <unordered_map>
 
-#include "a3syn/asset/asset_edit.h"
 #include "a3syn/asset/assimp_textures.h"
 #include "a3syn/core/errors.h"
 
@@ -95,8 +92,11 @@ class Converter {
       if (am->Get(AI_MATKEY_TWOSIDED, two_sided) == AI_SUCCESS) m.double_sided = two_sided != 0;
       // PBR factors where the format has them (glTF via assimp, FBX's PBR extensions).
       float f = 0.0f;
-      if (am->Get(AI_MATKEY_METALLIC_FACTOR, f) == AI_SUCCESS) m.metallic_factor = f;
-      if (am->Get(AI_MATKEY_ROUGHNESS_FACTOR, f) == AI_SUCCESS) m.roughness_factor = f;
+      // Only values glTF can hold: assimp's FBX reader reports e.g. roughness -0.58.
+      if (am->Get(AI_MATKEY_METALLIC_FACTOR, f) == AI_SUCCESS && f >= 0 && f <= 1)
+        m.metallic_factor = f;
+      if (am->Get(AI_MATKEY_ROUGHNESS_FACTOR, f) == AI_SUCCESS && f >= 0 && f <= 1)
+        m.roughness_factor = f;
       aiColor3D e(0, 0, 0);
       if (am->Get(AI_MATKEY_COLOR_EMISSIVE, e) == AI_SUCCESS)
         m.emissive_factor = Vec3(e.r, e.g, e.b);
@@ -386,67 +386,6 @@ class Converter {
 
 }  // namespace
 
-namespace {
-
-//! A number of the scene's metadata (FBX GlobalSettings), or none.
-std::optional<double> metadata_number(const aiScene& scene, const char* key) {
-  if (!scene.mMetaData) return std::nullopt;
-  int i = 0;
-  float f = 0;
-  double d = 0;
-  if (scene.mMetaData->Get(key, i)) return i;
-  if (scene.mMetaData->Get(key, f)) return f;
-  if (scene.mMetaData->Get(key, d)) return d;
-  return std::nullopt;
-}
-
-//! FBX states its unit (UnitScaleFactor: centimetres per file unit) and its axes (UpAxis,
-//! FrontAxis, CoordAxis with signs); assimp reports them but leaves the coordinates as stored.
-//! The asset is brought to glTF's metres, +Y up, +Z front, +X right on its root node, so a
-//! Blender FBX (centimetres, objects scaled by 100) reads at the size Blender shows.
-void apply_fbx_units(const aiScene& scene, RiggedAsset& asset) {
-  const std::optional<double> unit = metadata_number(scene, "UnitScaleFactor");
-  const double s = unit && *unit > 0 && std::isfinite(*unit) ? *unit / 100.0 : 1.0;
-  Mat3 R = Mat3::Identity();
-  const auto axis = [&](const char* key, const char* sign_key, int dflt) {
-    const int a = static_cast<int>(metadata_number(scene, key).value_or(dflt));
-    const double sign = metadata_number(scene, sign_key).value_or(1.0) < 0 ? -1.0 : 1.0;
-    return std::pair{a, sign};
-  };
-  const auto [right, right_sign] = axis("CoordAxis", "CoordAxisSign", 0);
-  const auto [up, up_sign] = axis("UpAxis", "UpAxisSign", 1);
-  const auto [front, front_sign] = axis("FrontAxis", "FrontAxisSign", 2);
-  if (right >= 0 && right < 3 && up >= 0 && up < 3 && front >= 0 && front < 3) {
-    Mat3 M = Mat3::Zero();
-    M(0, right) = right_sign;
-    M(1, up) = up_sign;
-    M(2, front) = front_sign;
-    if (std::abs(M.determinant() - 1.0) < 1e-9)
-      R = M;
-    else
-      asset.warnings.push_back("FBX axes (CoordAxis " + std::to_string(right) + ", UpAxis " +
-                               std::to_string(up) + ", FrontAxis " + std::to_string(front) +
-                               ") are not a rotation of glTF's; kept as stored");
-  }
-  if (s == 1.0 && R.isIdentity(0.0)) return;
-  Mat4 T = Mat4::Identity();
-  T.topLeftCorner<3, 3>() = s * R;
-  bool root_animated = false;
-  for (const Clip& c : asset.clips)
-    for (const AnimationChannel& ch : c.channels) root_animated |= ch.node == asset.roots.front();
-  Node& root = asset.nodes[asset.roots.front()];
-  if (asset.roots.size() == 1 && !root_animated && !root.has_matrix) {
-    // Folded into assimp's synthetic root node: (sR)(T R S) = [sR t] (R R) (s S).
-    root.translation = s * (R * root.translation);
-    root.rotation = (Quat(R) * root.rotation).normalized();
-    root.scale *= s;
-  } else {
-    add_root_transform(asset, T, "fbx_units");
-  }
-}
-
-}  // namespace
-
 RiggedAsset read_with_assimp(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw IoError(path.string() + ": file not found");
@@ -465,10 +404,6 @@ RiggedAsset read_with_assimp(const std::filesystem::path& path) {
   RiggedAsset asset;
   asset.source = path;
   Converter(*scene, path, asset).run();
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext == ".fbx") apply_fbx_units(*scene, asset);
   if (asset.meshes.empty())
     throw InvalidInput(path.string() + ": not a model (assimp found no triangle meshes)");
   return asset;

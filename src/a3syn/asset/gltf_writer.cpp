@@ -21,7 +21,6 @@ namespace {
 using nlohmann::json;
 
 constexpr int kFloat = 5126;
-constexpr int kUnsignedByte = 5121;
 constexpr int kUnsignedShort = 5123;
 constexpr int kUnsignedInt = 5125;
 constexpr int kArrayBuffer = 34962;
@@ -71,15 +70,6 @@ class BufferBuilder {
     return push({{"bufferView", add_view(data.data(), data.size() * 2, target)},
                  {"componentType", kUnsignedShort},
                  {"count", data.size() / comps},
-                 {"type", type_name(comps)}});
-  }
-
-  //! Values below 256 as an unsigned byte accessor (4-byte aligned view).
-  int ubytes(const std::vector<std::uint16_t>& data, int comps, int target) {
-    std::vector<std::uint8_t> b(data.begin(), data.end());
-    return push({{"bufferView", add_view(b.data(), b.size(), target)},
-                 {"componentType", kUnsignedByte},
-                 {"count", b.size() / comps},
                  {"type", type_name(comps)}});
   }
 
@@ -304,8 +294,9 @@ class Writer {
         pbr["baseColorTexture"] = {{"index", m.base_color_texture}};
         if (m.base_color_texcoord != 0) pbr["baseColorTexture"]["texCoord"] = m.base_color_texcoord;
       }
-      pbr["metallicFactor"] = m.metallic_factor;
-      pbr["roughnessFactor"] = m.roughness_factor;
+      // glTF allows 0..1 only (assimp reports FBX values outside it).
+      pbr["metallicFactor"] = std::clamp(m.metallic_factor, 0.0, 1.0);
+      pbr["roughnessFactor"] = std::clamp(m.roughness_factor, 0.0, 1.0);
       json mat = {{"pbrMetallicRoughness", pbr}};
       if (!m.name.empty()) mat["name"] = m.name;
       if (m.double_sided) mat["doubleSided"] = true;
@@ -449,11 +440,7 @@ class Writer {
       }
     }
     for (std::size_t s = 0; s < sets; ++s) {
-      // Unsigned bytes when the skin has at most 256 joints (as exporters write them): half
-      // the size of shorts.
-      attrs["JOINTS_" + std::to_string(s)] = joint_count <= 256
-                                                 ? buf_.ubytes(joints[s], 4, kArrayBuffer)
-                                                 : buf_.ushorts(joints[s], 4, kArrayBuffer);
+      attrs["JOINTS_" + std::to_string(s)] = buf_.ushorts(joints[s], 4, kArrayBuffer);
       attrs["WEIGHTS_" + std::to_string(s)] = buf_.floats(weights[s], 4, kArrayBuffer, false);
     }
   }
