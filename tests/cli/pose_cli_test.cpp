@@ -57,8 +57,9 @@ TEST(PoseCli, DemoWritesEveryOutputAndAReportWhoseImagesExist) {
   const auto r = run_cli("demo" + kSmall + "-o '" + d.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, (d / "report.html").string() + "\n");
-  for (const char* f : {"posed.glb", "result.json", "convergence.png", "report.html",
-                        "views/final.png", "views/stage1_overlay.png", "stages/stage1.json"})
+  for (const char* f :
+       {"posed.glb", "initial.glb", "result.json", "timings.json", "convergence.png", "report.html",
+        "views/final.png", "views/stage1_overlay.png", "stages/stage1.json"})
     EXPECT_TRUE(fs::exists(d / f)) << f;
   EXPECT_FALSE(partial_left(d));
   // Progress: one line per stage and round.
@@ -69,8 +70,11 @@ TEST(PoseCli, DemoWritesEveryOutputAndAReportWhoseImagesExist) {
   EXPECT_EQ(j["metrics"]["contact"].get<double>(), 1.0);
   EXPECT_GE(j["A"].size(), 15u);
   EXPECT_EQ(j["clip_choice"]["clip"], "graze");
+  // Wall times are in timings.json, so result.json replays byte for byte.
+  EXPECT_FALSE(j.contains("seconds"));
+  const auto t = nlohmann::json::parse(slurp(d / "timings.json"));
   for (const char* k : {"sdf", "stage1", "stage2_round1", "stage2_round3", "outputs"})
-    EXPECT_TRUE(j["seconds"].contains(k)) << k;
+    EXPECT_TRUE(t["seconds"].contains(k)) << k;
   const std::string html = slurp(d / "report.html");
   const std::regex src("src=\"([^\"]+)\"");
   int images = 0;

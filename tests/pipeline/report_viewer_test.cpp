@@ -86,6 +86,7 @@ TEST(ReportViewer, ChromiumShowsBothPosesWhereA3synRendersThem) {
   for (std::size_t b = 0; b < r.parameters.A.size(); ++b)
     r.parameters.A[b] = Vec3(0.35 * std::sin(1.0 + b), 0.2 * std::cos(2.0 * b), 0.45);
   r.parameters.T.translation += Vec3(0.1, 0.05, 0);
+  r.pose = to_pose(model, r.parameters);  // what write_outputs writes
 
   const fs::path dir = fs::temp_directory_path() / ("a3syn_viewer_" + std::to_string(::getpid()));
   fs::remove_all(dir);

@@ -118,7 +118,7 @@ TEST(RenderCli, BenchPrintsSecondsLast) {
   const test::CliResult r = test::run_cli(
       "bench speed raster --scene " + q(test::shared_dir() / "assets/scenes/chair.glb") +
       " --object " + q(test::shared_dir() / "assets/rigs/KhronosFox.glb") +
-      " --scale 0.005817 --views 7 --size 64 --repeat 1");
+      " --scale 0.005817 --views 7 --image-size 64 --repeat 1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string last = r.out.substr(r.out.rfind("seconds "));
   EXPECT_EQ(last.back(), '\n');

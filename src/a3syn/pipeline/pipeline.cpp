@@ -74,9 +74,10 @@ struct Run {
     object.vertices = std::move(st.y);
     return object;
   }
-  FitResult optimise(const std::vector<FitView>& views, int steps) {
+  FitResult optimise(const std::vector<FitView>& views, int steps, bool translate = true) {
     FitOptions f = o.fit;
     f.steps = steps;
+    if (!translate) f.learning_rates.bone_translation = 0.0;
     return fit(model, views, &field, params, f);
   }
   void take(const FitResult& r, nlohmann::json& record) {
@@ -259,7 +260,7 @@ void Run::stage1() {
                       " proposals over " + std::to_string(c.max_attempts) +
                       " attempts (the verifier rejected them or nothing matched); raise "
                       "--max-attempts or change the prompt");
-  const FitResult r = optimise({FitView{rv.camera, kept}}, c.steps);
+  const FitResult r = optimise({FitView{rv.camera, kept}}, c.steps, c.translate);
   take(r, record);
   result.seconds["stage1"] = since(t0);
   result.seconds["stage1_proposals"] = propose_s;
@@ -463,7 +464,8 @@ nlohmann::json options_json(const PipelineOptions& o) {
             {"max_attempts", a.max_attempts},
             {"steps", a.steps},
             {"dilation", a.dilation},
-            {"occlusion_tolerance", a.view.occlusion_tolerance}}},
+            {"occlusion_tolerance", a.view.occlusion_tolerance},
+            {"translate", a.translate}}},
           {"stage2",
            {{"rounds", b.rounds},
             {"views", b.views},

@@ -33,6 +33,11 @@ struct Stage1Config {
   int steps = 200;
   double dilation = 0.15;  //!< repaint mask dilation radius, fraction of the image side
   Stage1Options view;
+  //! Not in the paper (it only rotates): bone translations move in stage 1 too. Off by
+  //! default: one view cannot tell a foot translated in depth from a leg turned, and the
+  //! fit then explains the view with translations that stage 2's views reject
+  //! (docs/benchmark.md); they start in stage 2, where several views pin them down.
+  bool translate = false;
 };
 
 struct Stage2Config {
