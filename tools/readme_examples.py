@@ -37,7 +37,7 @@ def examples(readme):
         pending = ""
         argv = shlex.split(text, comments=True)
         # A comment "(exit N)" states an example's expected exit status (default 0).
-        expect = re.search(r"#.*\(exit (\d+)\b", text)
+        expect = re.search(r"#.*\(exit (\d+)\)", text)
         if argv and argv[0] in ("a3syn", "./a3syn"):
             out.append((start, argv, int(expect.group(1)) if expect else 0))
     return out

@@ -36,7 +36,7 @@ void run_apply(const ApplyArgs& a) {
   const RiggedAsset asset = a.asset == "example" ? make_example_quadruped() : load_asset(a.asset);
   if (asset.skins.empty()) throw UnusableRig(a.asset + ": the asset has no skin, nothing to pose");
   const Articulation model(asset, rest_state(asset), degrees_of_freedom(asset, a.dof));
-  const Pose pose = to_pose(asset, parse_result(read_json_file(a.result), model, a.result));
+  const Pose pose = to_pose(model, parse_result(read_json_file(a.result), model, a.result));
   PosedGlbOptions o;
   o.pose_name = a.pose_name;
   o.keep_clips = a.keep_clips;

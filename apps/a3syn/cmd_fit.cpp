@@ -235,7 +235,7 @@ void run_fit(const FitArgs& a) {
     PosedGlbOptions po;
     po.scene = scene_mesh.get();
     if (scene_mesh) po.scene_name = std::filesystem::path(a.scene).stem().string();
-    write_posed_glb(asset, rest_state(asset), to_pose(asset, r.parameters), a.posed, po);
+    write_posed_glb(asset, rest_state(asset), to_pose(model, r.parameters), a.posed, po);
   }
   if (r.diverged) throw SolverError(r.message + " (written to " + a.output + ")");
   if (check.failed()) throw SolverError("fit failed: " + why + " (written to " + a.output + ")");

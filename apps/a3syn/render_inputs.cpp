@@ -23,7 +23,7 @@ TriangleMesh posed_object_mesh(const std::filesystem::path& path, const ObjectPl
   pose.global = p.placement;
   if (!p.result.empty()) {
     const Articulation model(asset, state, degrees_of_freedom(asset));
-    pose = to_pose(asset, parse_result(read_json_file(p.result), model, p.result.string()));
+    pose = to_pose(model, parse_result(read_json_file(p.result), model, p.result.string()));
   }
   if (p.drop) {
     Pose articulated = pose;
