@@ -27,7 +27,8 @@ struct BenchArgs {
 
 void run(const BenchArgs& a) {
   if (a.views <= 0) throw InvalidInput("--views must be positive");
-  if (a.size <= 0) throw InvalidInput("--image-size must be positive, got " + std::to_string(a.size));
+  if (a.size <= 0)
+    throw InvalidInput("--image-size must be positive, got " + std::to_string(a.size));
   if (a.repeat <= 0) throw InvalidInput("--repeat must be positive");
   if (a.at.size() != 3) throw InvalidInput("--at needs x y z");
   ObjectPlacement p;

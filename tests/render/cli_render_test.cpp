@@ -89,7 +89,8 @@ TEST(RenderCli, RingSheetAndJson) {
   const test::CliResult r = test::run_cli(
       "-q render --case " + q(test::shared_dir() / "benchmark/cases.json") + " --root " +
       q(test::shared_dir()) +
-      " --id shiba_fence_jump --case-pose initial --ring --image-size 64 --thumb 32 -o " + q(d / "ring.png"));
+      " --id shiba_fence_jump --case-pose initial --ring --image-size 64 --thumb 32 -o " +
+      q(d / "ring.png"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Image sheet = read_png(d / "ring.png");
   // 20 x 5 thumbnails with labels around them, the stage-1 view framed red, stage 2 blue.
