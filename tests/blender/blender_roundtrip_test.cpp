@@ -98,7 +98,7 @@ void check_apply_in_blender(const ApplyCheck& c, const fs::path& dir) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
 
   // a3syn's own skinning of the solved pose is the reference.
-  const std::vector<Vec3> want = posed_mesh(asset, rest_state(asset), to_pose(asset, p)).vertices;
+  const std::vector<Vec3> want = posed_mesh(asset, rest_state(asset), to_pose(model, p)).vertices;
   json flat = json::array();
   for (const Vec3& v : want) flat.insert(flat.end(), {v.x(), v.y(), v.z()});
   const fs::path ref = dir / "reference.json";

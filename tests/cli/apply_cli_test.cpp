@@ -33,13 +33,13 @@ struct Files {
   fs::path dir = fs::temp_directory_path() / ("a3syn_apply_" + std::to_string(::getpid()));
   fs::path rig = dir / "quadruped.glb", scene = dir / "stairs.glb", result = dir / "RESULT.json";
   RiggedAsset asset = make_example_quadruped();
+  Articulation m{asset, rest_state(asset), degrees_of_freedom(asset)};
   FitParameters p;
   Files() {
     fs::remove_all(dir);
     fs::create_directories(dir);
     write_gltf(asset, rig);
     write_gltf(asset_from_triangle_mesh(make_example_scene("stairs"), "stairs"), scene);
-    const Articulation m(asset, rest_state(asset), degrees_of_freedom(asset));
     p = rest_parameters(m, Similarity::from_yaw(0.8, -50.0, Vec3(0.3, 0.2, 0.1)));
     for (int b = 1; b < m.bone_count(); b += 2) p.A[b] = Vec3(0.3, -0.2, 0.25) * (1 + b % 3);
     FitResult r;
@@ -54,7 +54,7 @@ struct Files {
 double pose_error(const Files& f, const fs::path& glb, double* diagonal) {
   const RiggedAsset back = load_asset(glb);
   const std::vector<Vec3> want =
-      posed_mesh(f.asset, rest_state(f.asset), to_pose(f.asset, f.p)).vertices;
+      posed_mesh(f.asset, rest_state(f.asset), to_pose(f.m, f.p)).vertices;
   // The scene (if any) comes first in the file: the rig's vertices are the last ones.
   const std::vector<Vec3> got = posed_mesh(back, rest_state(back)).vertices;
   EXPECT_GE(got.size(), want.size());

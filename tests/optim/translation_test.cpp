@@ -171,8 +171,6 @@ TEST_F(TranslationFixture, ToPoseCarriesTranslationsIntoThePoseAndTheFrozenNodes
   }
   EXPECT_LT(err, 1e-12);
   EXPECT_LT(err_nodes, 1e-12);
-  // Without the model the body-length units are unknown: refused, not dropped.
-  EXPECT_THROW(to_pose(asset, p), InvalidInput);
   FitParameters short_d = p;
   short_d.D.pop_back();
   EXPECT_THROW(to_pose(model, short_d), InvalidInput);

@@ -111,24 +111,25 @@ TEST(ViewFilter, StatusAndScaledEpsilon) {
 
 TEST(FitPose, BoneOrderToNodeOrderAndTheSameMesh) {
   const RiggedAsset rig = make_example_quadruped();
-  const std::vector<int> bones = skin_joint_nodes(rig);
-  FitParameters p =
-      rest_parameters(static_cast<int>(bones.size()), Similarity::from_yaw(2.0, 30, Vec3(1, 2, 3)));
+  const Articulation model(rig, rest_state(rig));
+  const std::vector<int>& bones = model.bone_node();
+  EXPECT_EQ(bones, skin_joint_nodes(rig));
+  FitParameters p = rest_parameters(model, Similarity::from_yaw(2.0, 30, Vec3(1, 2, 3)));
   for (std::size_t b = 0; b < bones.size(); ++b) p.A[b] = Vec3(0.01 * b, -0.02, 0.03 * (b % 3));
-  const Pose pose = to_pose(rig, p);
+  const Pose pose = to_pose(model, p);
   ASSERT_EQ(pose.rotations.size(), rig.nodes.size());
   for (std::size_t b = 0; b < bones.size(); ++b) EXPECT_EQ(pose.rotations[bones[b]], p.A[b]);
   const SkinningData data = prepare_skinning(rig);
   const std::vector<Vec3> ref =
       skin_asset(rig, data, topological_order(rig), rest_state(rig), pose);
-  const TriangleMesh m = posed_mesh(rig, p);
+  const TriangleMesh m = posed_mesh(rig, rest_state(rig), model, p);
   ASSERT_EQ(m.vertices.size(), ref.size());
   double err = 0;
   for (std::size_t v = 0; v < ref.size(); ++v) err = std::max(err, (m.vertices[v] - ref[v]).norm());
   EXPECT_LT(err, 1e-12);
   EXPECT_EQ(m.triangles.size(), data.triangles.size());
   p.A.pop_back();
-  EXPECT_THROW(to_pose(rig, p), InvalidInput);
+  EXPECT_THROW(to_pose(model, p), InvalidInput);
 }
 
 TEST(Cases, ReaderNeverReturnsTheTargetAndNamesBadFields) {

@@ -98,7 +98,7 @@ TEST(ReportViewer, ChromiumShowsBothPosesWhereA3synRendersThem) {
   ASSERT_TRUE(fs::exists(dir / "initial.glb"));
   ASSERT_NE(read_file_text(dir / "report.html").find("viewer/a3syn_viewer.js"), std::string::npos);
 
-  const TriangleMesh solved = posed_mesh(rig, r.parameters);
+  const TriangleMesh solved = posed_mesh(rig, rest_state(rig), r.pose);
   const Camera cam = report_camera(job.rest, solved, nlohmann::json::object(), o.image_size);
   LayerOptions lo;
   lo.rgb = false;

@@ -1,7 +1,8 @@
 #pragma once
 // From fit parameters (bone order, Articulation::bone_node) to the rig's own terms: a Pose in
 // node order and the posed mesh, so results can be rendered, measured and written. The one
-// conversion of the fit's bone translations (D, body lengths) into the rig's local offsets.
+// conversion of the fit's bone translations (D, body lengths) into the rig's local offsets;
+// it always goes through the model, because only the model knows the bones' order and units.
 #include "a3syn/asset/triangle_mesh.h"
 #include "a3syn/optim/articulation.h"
 #include "a3syn/optim/parameters.h"
@@ -14,14 +15,6 @@ namespace a3syn {
 //! and the global similarity T, on the rig state the model was built on.
 //! InvalidInput when p's counts differ from the model's.
 Pose to_pose(const Articulation& model, const FitParameters& p);
-
-//! Rotations only: InvalidInput when p has bone translations (they need the model's units)
-//! or a different bone count. Bones are skin_joint_nodes(asset).
-Pose to_pose(const RiggedAsset& asset, const FitParameters& p);
-
-//! The asset at state (rest by default) posed by p (rotations only, as to_pose(asset, p)).
-TriangleMesh posed_mesh(const RiggedAsset& asset, const FitParameters& p);
-TriangleMesh posed_mesh(const RiggedAsset& asset, const RigState& state, const FitParameters& p);
 
 //! The asset at the model's rig state posed by p, bone translations included.
 //! \param state the state the model was built on
