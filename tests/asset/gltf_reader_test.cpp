@@ -371,14 +371,14 @@ TEST(GltfReader, MaterialAndTextureFromDataUri) {
   ASSERT_EQ(t.width, 2);
   ASSERT_EQ(t.height, 2);
   // Row 0: red, green; row 1: blue, (10, 20, 30, 128).
-  EXPECT_EQ(std::vector<int>(t.rgba.begin(), t.rgba.begin() + 4),
+  EXPECT_EQ(std::vector<int>(t.rgba->begin(), t.rgba->begin() + 4),
             (std::vector<int>{255, 0, 0, 255}));
-  EXPECT_EQ(std::vector<int>(t.rgba.begin() + 4, t.rgba.begin() + 8),
+  EXPECT_EQ(std::vector<int>(t.rgba->begin() + 4, t.rgba->begin() + 8),
             (std::vector<int>{0, 255, 0, 255}));
-  EXPECT_EQ(std::vector<int>(t.rgba.begin() + 12, t.rgba.end()),
+  EXPECT_EQ(std::vector<int>(t.rgba->begin() + 12, t.rgba->end()),
             (std::vector<int>{10, 20, 30, 128}));
-  EXPECT_GT(t.encoded.size(), 8u);
-  EXPECT_EQ(t.encoded[1], 'P');
+  EXPECT_GT(t.encoded->size(), 8u);
+  EXPECT_EQ((*t.encoded)[1], 'P');
   // The skinning tables pick TEXCOORD_1, the material's set.
   EXPECT_EQ(prepare_skinning(a).uvs[2], Vec2(0, 1));
 }
@@ -410,15 +410,15 @@ TEST(GltfReader, TextureFromBufferViewAndExternalFile) {
   ASSERT_EQ(a.textures.size(), 2u);
   for (const Texture& t : a.textures) {
     ASSERT_EQ(t.width, 2);
-    EXPECT_EQ(t.rgba[8 + 2], 255);  // blue pixel
+    EXPECT_EQ((*t.rgba)[8 + 2], 255);  // blue pixel
     EXPECT_EQ(t.mime_type, "image/png");
-    EXPECT_EQ(t.encoded, png);
+    EXPECT_EQ(*t.encoded, png);
   }
   EXPECT_EQ(a.textures[0].name, "from_view");
   // Without decoding, the encoded bytes are still kept.
   const RiggedAsset raw = read_gltf(dir.path / "t.glb", GltfReadOptions{.decode_textures = false});
   EXPECT_EQ(raw.textures[0].width, 0);
-  EXPECT_EQ(raw.textures[0].encoded, png);
+  EXPECT_EQ(*raw.textures[0].encoded, png);
 }
 
 TEST(GltfReader, SeveralSkinsAndARigidMesh) {
@@ -523,7 +523,7 @@ TEST(GltfReader, SharedRigsLoadWithExpectedCounts) {
   ASSERT_EQ(fox.textures.size(), 1u);
   EXPECT_EQ(fox.textures[0].mime_type, "image/png");
   EXPECT_GT(fox.textures[0].width, 0);
-  EXPECT_EQ(fox.textures[0].rgba.size(),
+  EXPECT_EQ(fox.textures[0].rgba->size(),
             static_cast<std::size_t>(fox.textures[0].width * fox.textures[0].height * 4));
   EXPECT_GE(fox.materials.at(0).base_color_texture, 0);
 }

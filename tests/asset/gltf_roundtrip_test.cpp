@@ -98,7 +98,7 @@ TEST(GltfRoundTrip, FixtureReloadsToTheSameVertices) {
   const RiggedAsset back = read_gltf(file);
   EXPECT_LT(relative_error(skin(back, rest_state(back)), skin(src, rest_state(src))), 1e-5);
   ASSERT_EQ(back.textures.size(), 1u);
-  EXPECT_EQ(back.textures[0].rgba, src.textures[0].rgba);  // PNG encoded by the writer, lossless
+  EXPECT_EQ(*back.textures[0].rgba, *src.textures[0].rgba);  // PNG encoded by the writer, lossless
   EXPECT_EQ(back.materials[0].double_sided, true);
 }
 

@@ -112,11 +112,13 @@ inline RiggedAsset two_bone_fixture() {
   Texture tex;
   tex.name = "checker";
   tex.width = tex.height = 4;
+  std::vector<std::uint8_t> rgba;
   for (int y = 0; y < 4; ++y)
     for (int x = 0; x < 4; ++x) {
       const std::uint8_t c = (x + y) % 2 ? 230 : 40;
-      tex.rgba.insert(tex.rgba.end(), {c, static_cast<std::uint8_t>(255 - c), 128, 255});
+      rgba.insert(rgba.end(), {c, static_cast<std::uint8_t>(255 - c), 128, 255});
     }
+  tex.rgba = share_bytes(std::move(rgba));
   a.textures.push_back(tex);
 
   Clip clip;

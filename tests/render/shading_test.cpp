@@ -15,15 +15,16 @@ Texture two_colour_texture() {
   Texture t;
   t.width = 4;
   t.height = 4;
-  t.rgba.resize(64);
+  std::vector<std::uint8_t> rgba(64);
   for (int y = 0; y < 4; ++y)
     for (int x = 0; x < 4; ++x) {
-      std::uint8_t* p = &t.rgba[(y * 4 + x) * 4];
+      std::uint8_t* p = &rgba[(y * 4 + x) * 4];
       p[0] = y < 2 ? 200 : 0;
       p[1] = 0;
       p[2] = y < 2 ? 0 : 200;
       p[3] = 255;
     }
+  t.rgba = share_bytes(std::move(rgba));
   return t;
 }
 

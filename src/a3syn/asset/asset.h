@@ -3,6 +3,7 @@
 // Readers (glTF, assimp) fill it; the writer, rig checks and the rig module read it.
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -10,15 +11,22 @@
 
 namespace a3syn {
 
+//! Immutable bytes shared by every copy, never null. An asset's textures travel into every
+//! posed mesh (the clip source poses hundreds of candidates); copies share the pixels.
+using SharedBytes = std::shared_ptr<const std::vector<std::uint8_t>>;
+inline SharedBytes share_bytes(std::vector<std::uint8_t> bytes) {
+  return std::make_shared<const std::vector<std::uint8_t>>(std::move(bytes));
+}
+
 //! Decoded image, always 8-bit RGBA, rows top to bottom as stored in the file
 //! (glTF UV (0,0) is the top-left corner of the image).
 struct Texture {
   std::string name;
   int width = 0;
   int height = 0;
-  std::vector<std::uint8_t> rgba;     //!< width * height * 4
-  std::string mime_type;              //!< "image/png" or "image/jpeg" of the source
-  std::vector<std::uint8_t> encoded;  //!< original bytes when known (the writer reuses them)
+  SharedBytes rgba = share_bytes({});     //!< width * height * 4
+  std::string mime_type;                  //!< "image/png" or "image/jpeg" of the source
+  SharedBytes encoded = share_bytes({});  //!< original bytes when known (the writer reuses them)
 };
 
 struct Material {

@@ -19,7 +19,7 @@ bool decode_bytes(const std::uint8_t* data, std::size_t size, const std::string&
   out.mime_type = sniff_image_mime(data, size);
   // Only PNG and JPEG bytes can be reused by a glTF writer; others are re-encoded there.
   if (out.mime_type == "image/png" || out.mime_type == "image/jpeg")
-    out.encoded.assign(data, data + size);
+    out.encoded = share_bytes({data, data + size});
   return true;
 }
 
@@ -35,14 +35,15 @@ bool decode_embedded_texture(const aiTexture& tex, const std::string& ref, Textu
   // Raw texels, aiTexel is B, G, R, A.
   out.width = static_cast<int>(tex.mWidth);
   out.height = static_cast<int>(tex.mHeight);
-  out.rgba.resize(static_cast<std::size_t>(out.width) * out.height * 4);
+  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(out.width) * out.height * 4);
   for (std::size_t i = 0; i < static_cast<std::size_t>(out.width) * out.height; ++i) {
     const aiTexel& t = tex.pcData[i];
-    out.rgba[i * 4 + 0] = t.r;
-    out.rgba[i * 4 + 1] = t.g;
-    out.rgba[i * 4 + 2] = t.b;
-    out.rgba[i * 4 + 3] = t.a;
+    rgba[i * 4 + 0] = t.r;
+    rgba[i * 4 + 1] = t.g;
+    rgba[i * 4 + 2] = t.b;
+    rgba[i * 4 + 3] = t.a;
   }
+  out.rgba = share_bytes(std::move(rgba));
   return true;
 }
 

@@ -666,12 +666,14 @@ void GltfBuilder::materials_and_textures() {
     auto it = decoded.find(src);
     if (it == decoded.end()) {
       Texture d;
-      if (image_bytes(src, d.encoded, d.mime_type)) {
-        const std::string sniffed = sniff_image_mime(d.encoded.data(), d.encoded.size());
+      std::vector<std::uint8_t> encoded;
+      if (image_bytes(src, encoded, d.mime_type)) {
+        d.encoded = share_bytes(std::move(encoded));
+        const std::string sniffed = sniff_image_mime(d.encoded->data(), d.encoded->size());
         if (d.mime_type.empty()) d.mime_type = sniffed;
         std::string error;
         if (options_.decode_textures &&
-            !decode_image_rgba(d.encoded.data(), d.encoded.size(), d, error))
+            !decode_image_rgba(d.encoded->data(), d.encoded->size(), d, error))
           ctx_.warn("image " + std::to_string(src) + " (" +
                     (d.mime_type.empty() ? "unknown type" : d.mime_type) +
                     ") cannot be decoded: " + error);

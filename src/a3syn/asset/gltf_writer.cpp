@@ -265,10 +265,10 @@ class Writer {
   void write_images() {
     for (const Texture& t : asset_.textures) {
       std::vector<std::uint8_t> png;
-      const std::vector<std::uint8_t>* bytes = &t.encoded;
+      const std::vector<std::uint8_t>* bytes = t.encoded.get();
       std::string mime = t.mime_type;
-      if (t.encoded.empty() || (mime != "image/png" && mime != "image/jpeg")) {
-        png = encode_png_bytes(t.width, t.height, 4, t.rgba.data(), t.rgba.size());
+      if (bytes->empty() || (mime != "image/png" && mime != "image/jpeg")) {
+        png = encode_png_bytes(t.width, t.height, 4, t.rgba->data(), t.rgba->size());
         bytes = &png;
         mime = "image/png";
       }

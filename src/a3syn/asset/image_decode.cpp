@@ -37,7 +37,8 @@ bool decode_image_rgba(const std::uint8_t* data, std::size_t size, Texture& out,
   }
   out.width = w;
   out.height = h;
-  out.rgba.assign(pixels, pixels + static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+  out.rgba =
+      share_bytes({pixels, pixels + static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4});
   stbi_image_free(pixels);
   return true;
 }

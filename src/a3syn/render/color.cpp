@@ -64,8 +64,8 @@ float srgb8_to_linear(std::uint8_t c) { return decode_table()[c]; }
 
 Vec4f sample_texture_linear(const Texture& tex, double u, double v) {
   if (tex.width <= 0 || tex.height <= 0 ||
-      tex.rgba.size() < static_cast<std::size_t>(tex.width) * tex.height * 4 || !std::isfinite(u) ||
-      !std::isfinite(v))
+      tex.rgba->size() < static_cast<std::size_t>(tex.width) * tex.height * 4 ||
+      !std::isfinite(u) || !std::isfinite(v))
     return Vec4f::Ones();
   const auto& lut = decode_table();
   // Texel centres at half-integers, as the rasterizer's pixel centres.
@@ -87,7 +87,7 @@ Vec4f sample_texture_linear(const Texture& tex, double u, double v) {
   x1 = std::clamp(x1, 0, tex.width - 1);
   y1 = std::clamp(y1, 0, tex.height - 1);
   auto texel = [&](int xi, int yi) {
-    const std::uint8_t* p = &tex.rgba[(static_cast<std::size_t>(yi) * tex.width + xi) * 4];
+    const std::uint8_t* p = &(*tex.rgba)[(static_cast<std::size_t>(yi) * tex.width + xi) * 4];
     return Vec4f(lut[p[0]], lut[p[1]], lut[p[2]], p[3] / 255.0f);
   };
   return (1 - ty) * ((1 - tx) * texel(x0, y0) + tx * texel(x1, y0)) +
