@@ -11,7 +11,7 @@ target_compile_definitions(a3syn_bench_skinning PRIVATE A3SYN_SHARED_DIR="${A3SY
 # placed in it, ids and depth, <= 0.75 s on both cores; Open3D's Embree ray casting 2.26 s).
 add_executable(a3syn_bench_raster raster_bench.cpp)
 target_link_libraries(a3syn_bench_raster PRIVATE a3syn_render a3syn_scene a3syn_asset a3syn_rig
-  benchmark::benchmark a3syn_warnings)
+  a3syn_examples benchmark::benchmark a3syn_warnings)
 target_compile_definitions(a3syn_bench_raster PRIVATE A3SYN_SHARED_DIR="${A3SYN_BENCH_SHARED_DIR}")
 
 # Fitting (issue 5's target: one step <= 0.14 ms on ShibaInu; PyTorch 14.0 ms, Horse 20.3 ms).

@@ -10,6 +10,7 @@
 
 #include "a3syn/asset/load.h"
 #include "a3syn/core/parallel.h"
+#include "a3syn/examples/example_scene.h"
 #include "a3syn/render/camera_ring.h"
 #include "a3syn/render/mask.h"
 #include "a3syn/render/rasterizer.h"
@@ -68,16 +69,7 @@ const Setup* procedural() {
   static std::unique_ptr<Setup> s = [] {
     auto out = std::make_unique<Setup>();
     auto box = [](TriangleMesh& m, const Vec3& lo, const Vec3& hi) {
-      const int b = static_cast<int>(m.vertices.size());
-      for (int i = 0; i < 8; ++i)
-        m.vertices.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(),
-                                i & 4 ? hi.z() : lo.z());
-      const int q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-      for (const auto& f : q) {
-        m.triangles.emplace_back(b + f[0], b + f[1], b + f[2]);
-        m.triangles.emplace_back(b + f[0], b + f[2], b + f[3]);
-      }
+      append_mesh(m, make_box(lo, hi, Vec4::Ones()));
     };
     box(out->scene, Vec3(-5, -0.1, -5), Vec3(5, 0, 5));
     for (int i = 0; i < 1580; ++i) {  // 1580 boxes = 18960 triangles of furniture-like clutter

@@ -9,6 +9,7 @@
 #include "a3syn/asset/load.h"
 #include "a3syn/bench/recovery.h"
 #include "a3syn/bench/synthetic_targets.h"
+#include "a3syn/core/bounding_box.h"
 #include "a3syn/examples/example_quadruped.h"
 #include "a3syn/optim/objective.h"
 #include "support/shared_data.h"
@@ -31,12 +32,7 @@ void check_all_gradients(const RiggedAsset& asset) {
   FitParameters rest = rest_parameters(B, Similarity{});
   chain_forward_matrices(model, rest, st);
   chain_forward_vertices(model, st);
-  Vec3 lo = st.y[0], hi = st.y[0];
-  for (const Vec3& y : st.y) {
-    lo = lo.cwiseMin(y);
-    hi = hi.cwiseMax(y);
-  }
-  const double size = (hi - lo).maxCoeff();
+  const double size = bounding_box(st.y).longest_side();
   FitParameters target = test::random_parameters(B, rng, 0.3);
   target.T = Similarity::from_yaw(1.0 / size, 30, Vec3::Zero());
   FitParameters p = test::random_parameters(B, rng, 0.2);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "a3syn/bench/synthetic_targets.h"
+#include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/optim/convergence_plot.h"
 #include "a3syn/optim/fit.h"
@@ -34,15 +35,11 @@ struct Creature : ::testing::Test {
     chain_forward_matrices(model, target, st);
     chain_forward_vertices(model, st);
     target_joints = bone_positions(model, st);
-    Vec3 lo = st.y[0], hi = st.y[0];
-    for (const Vec3& y : st.y) {
-      lo = lo.cwiseMin(y);
-      hi = hi.cwiseMax(y);
-    }
-    body = (hi - lo).maxCoeff();
+    const BoundingBox box = bounding_box(st.y);
+    body = box.longest_side();
     for (double az : {10.0, 100.0, 190.0, 280.0}) {
       TargetView tv;
-      tv.camera = orbit_camera(0.5 * (lo + hi), 2.5 * (hi - lo).norm(), az, 25.0);
+      tv.camera = orbit_camera(box.center(), 2.5 * box.diagonal(), az, 25.0);
       tv.matches = exact_matches(tv.camera, st.y,
                                  visible_vertices(tv.camera, st.y, model.skinning().triangles));
       target_views.push_back(tv);

@@ -22,6 +22,7 @@
 #include "a3syn/pipeline/view_render.h"
 #include "a3syn/rig/clip_sampling.h"
 #include "a3syn/rig/posed_mesh.h"
+#include "small_options.h"
 
 using namespace a3syn;
 namespace fs = std::filesystem;
@@ -60,16 +61,13 @@ double mean_distance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
 struct Fixture {
   RiggedAsset rig = make_example_quadruped();
   TriangleMesh scene = make_example_scene("meadow");
-  PipelineOptions options;
+  PipelineOptions options = test::small_pipeline_options();
   fs::path root = fs::temp_directory_path() / ("a3syn_images_" + std::to_string(::getpid()));
   fs::path images = root / "mine";
   JobRequest req;
   Similarity placement;
   double target_time = 0.35;  //!< graze: the neck a third of the way down
   Fixture() {
-    options.image_size = 128;
-    options.supersample = 1;
-    options.sdf.resolution = 48;
     options.stage2.rounds = 1;
     fs::remove_all(root);
     PlacementOptions p;

@@ -7,6 +7,8 @@
 
 #include "a3syn/asset/load.h"
 #include "a3syn/asset/node_order.h"
+#include "a3syn/bench/pose_error.h"
+#include "a3syn/core/bounding_box.h"
 #include "a3syn/examples/example_quadruped.h"
 #include "a3syn/examples/example_scene.h"
 #include "a3syn/optim/articulation.h"
@@ -20,46 +22,19 @@
 #include "a3syn/rig/freeze_pose.h"
 #include "a3syn/rig/posed_mesh.h"
 #include "a3syn/scene/scene_mesh.h"
+#include "small_options.h"
 #include "support/shared_data.h"
 
 using namespace a3syn;
+using a3syn::test::small_pipeline_options;
 
 namespace {
-
-PipelineOptions small() {
-  PipelineOptions o;
-  o.image_size = 128;
-  o.supersample = 1;
-  o.sdf.resolution = 48;
-  return o;
-}
-
-//! Nodes of the skin joints whose own node carries skin weight (the bones a view can show).
-std::vector<int> weighted_joint_nodes(const RiggedAsset& asset) {
-  const Articulation m(asset, rest_state(asset));
-  std::vector<bool> w(m.bone_count(), false);
-  const SkinInfluences& in = m.influences();
-  for (std::size_t k = 0; k < in.slot.size(); ++k) {
-    const int b = m.node_bone()[m.slot_node()[in.slot[k]]];
-    if (b >= 0 && in.q[k][3] > 0.0) w[b] = true;
-  }
-  std::vector<int> out;
-  for (int b = 0; b < m.bone_count(); ++b)
-    if (w[b]) out.push_back(m.bone_node()[b]);
-  return out;
-}
 
 std::vector<Vec3> joints(const std::vector<Mat4>& world, const Similarity& g,
                          const std::vector<int>& nodes) {
   std::vector<Vec3> out;
   for (int n : nodes) out.push_back(g.apply(world[n].topRightCorner<3, 1>()));
   return out;
-}
-
-double longest_side(const std::vector<Vec3>& v) {
-  Vec3 lo = v.front(), hi = v.front();
-  for (const Vec3& x : v) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
-  return (hi - lo).maxCoeff();
 }
 
 }  // namespace
@@ -74,22 +49,24 @@ TEST(PipelineDof, ShibaGallopOracleIsCloserWithTranslations) {
   ASSERT_EQ(target.clip, "Gallop");
   const RiggedAsset asset = load_asset(c.object);
   const TriangleMesh scene = load_scene_mesh(c.scene);
-  const PipelineOptions base = small();
+  const PipelineOptions base = small_pipeline_options();
   const PreparedScene job = prepare_scene(asset, scene, c.initial, base);
 
-  const std::vector<int> counted = weighted_joint_nodes(asset);
+  const Articulation model(asset, rest_state(asset));
+  std::vector<int> counted;  // nodes of the bones that carry skin weight (bench/pose_error.h)
+  for (int b : weighted_bones(model)) counted.push_back(model.bone_node()[b]);
+  std::vector<int> all(counted.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
   const std::vector<int> order = topological_order(asset);
   const std::vector<Vec3> truth =
       joints(forward_kinematics(asset, order, sample_clip(asset, target.clip, target.time), {}),
              target.placement, counted);
-  const double body = longest_side(job.rest.vertices);
+  const double body = bounding_box(job.rest.vertices).longest_side();
   const auto joint_error = [&](const Pose& pose) {
     const std::vector<Vec3> got = joints(
         forward_kinematics(asset, order, rest_state(asset), pose.rotations, pose.translations),
         pose.global, counted);
-    double s = 0;
-    for (std::size_t i = 0; i < got.size(); ++i) s += (got[i] - truth[i]).norm();
-    return s / static_cast<double>(got.size()) / body;
+    return mean_joint_error(got, truth, all) / body;
   };
 
   IdsCorrespondence ids;
@@ -136,7 +113,7 @@ TEST(PipelineDof, ShibaGallopOracleIsCloserWithTranslations) {
 TEST(PipelineDof, QuadrupedWithoutTranslatedBonesIsBitIdentical) {
   const RiggedAsset rig = make_example_quadruped();
   const TriangleMesh scene = make_example_scene("meadow");
-  PipelineOptions o = small();
+  PipelineOptions o = small_pipeline_options();
   o.stage2.rounds = 1;
   PlacementOptions p;
   p.yaw_deg = 30;

@@ -13,23 +13,17 @@
 #include "a3syn/pipeline/pipeline.h"
 #include "a3syn/pipeline/placement.h"
 #include "a3syn/rig/posed_mesh.h"
+#include "small_options.h"
 
 using namespace a3syn;
+using a3syn::test::small_pipeline_options;
 
 namespace {
-
-PipelineOptions small() {
-  PipelineOptions o;
-  o.image_size = 128;
-  o.supersample = 1;
-  o.sdf.resolution = 48;
-  return o;
-}
 
 struct Fixture {
   RiggedAsset rig = make_example_quadruped();
   TriangleMesh scene = make_example_scene("meadow");
-  PipelineOptions options = small();
+  PipelineOptions options = small_pipeline_options();
   PreparedScene job;
   Fixture() {
     PlacementOptions p;

@@ -11,6 +11,7 @@
 #include "a3syn/asset/load.h"
 #include "a3syn/bench/contact_sheet.h"
 #include "a3syn/bench/pose_error.h"
+#include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
 #include "a3syn/core/json_values.h"
@@ -222,7 +223,7 @@ json run_bench_case(const std::filesystem::path& cases_file, const std::filesyst
       pose_of(target_model, rest_parameters(target_model.bone_count(), target.placement));
   const std::vector<int> counted = weighted_bones(model);
   const double body_length =
-      longest_box_side(pose_of(model, rest_parameters(model, Similarity{})).vertices) *
+      bounding_box(pose_of(model, rest_parameters(model, Similarity{})).vertices).longest_side() *
       target.placement.scale();
   const Posed initial_pose = pose_of(model, rest_parameters(model, in.initial));
 

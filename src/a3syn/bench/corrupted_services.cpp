@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "a3syn/bench/match_corruption.h"
+#include "a3syn/core/bounding_box.h"
 
 namespace a3syn {
 
@@ -54,12 +55,8 @@ MirroringProposalSource::MirroringProposalSource(ProposalSource& inner, const Ar
   ChainState st;
   chain_forward_matrices(model, rest_parameters(model, Similarity{}), st);
   chain_forward_vertices(model, st);
-  Vec3 lo = st.y.at(0), hi = st.y.at(0);
-  for (const Vec3& y : st.y) {
-    lo = lo.cwiseMin(y);
-    hi = hi.cwiseMax(y);
-  }
-  const int axis = (hi - lo).x() >= (hi - lo).z() ? 0 : 2;
+  const Vec3 size = bounding_box(st.y).size();
+  const int axis = size.x() >= size.z() ? 0 : 2;
   for (const Vec3& y : st.y) along_.push_back(y[axis]);
 }
 

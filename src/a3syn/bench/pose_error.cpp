@@ -33,14 +33,4 @@ double mean_point_error(const std::vector<Vec3>& a, const std::vector<Vec3>& b) 
   return a.empty() ? 0.0 : s / static_cast<double>(a.size());
 }
 
-double longest_box_side(const std::vector<Vec3>& points) {
-  if (points.empty()) return 0.0;
-  Vec3 lo = points[0], hi = points[0];
-  for (const Vec3& p : points) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  return (hi - lo).maxCoeff();
-}
-
 }  // namespace a3syn

@@ -18,7 +18,4 @@ double mean_joint_error(const std::vector<Vec3>& a, const std::vector<Vec3>& b,
 //! Mean |a_v - b_v| over all points (#V each; 0 for none).
 double mean_point_error(const std::vector<Vec3>& a, const std::vector<Vec3>& b);
 
-//! Longest side of the axis-aligned box of points (0 for none).
-double longest_box_side(const std::vector<Vec3>& points);
-
 }  // namespace a3syn

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "a3syn/bench/synthetic_targets.h"
+#include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
 
 namespace a3syn {
@@ -19,12 +20,7 @@ StepBenchmark::StepBenchmark(const RiggedAsset& asset, double visible_fraction, 
   ChainState st;
   chain_forward_matrices(*model_, rest_parameters(*model_, Similarity{}), st);
   chain_forward_vertices(*model_, st);
-  Vec3 lo = st.y[0], hi = st.y[0];
-  for (const Vec3& y : st.y) {
-    lo = lo.cwiseMin(y);
-    hi = hi.cwiseMax(y);
-  }
-  const double scale = 1.0 / (hi - lo).maxCoeff();
+  const double scale = 1.0 / bounding_box(st.y).longest_side();
   const Similarity T = Similarity::from_yaw(scale, 30.0, Vec3::Zero());
   // Targets: a perturbed pose's exact projections, so every term has a gradient.
   std::mt19937 rng(7);
@@ -34,14 +30,9 @@ StepBenchmark::StepBenchmark(const RiggedAsset& asset, double visible_fraction, 
   for (Vec3& d : target.D) d = 0.1 * Vec3(u(rng), u(rng), u(rng));
   chain_forward_matrices(*model_, target, st);
   chain_forward_vertices(*model_, st);
-  lo = hi = st.y[0];
-  for (const Vec3& y : st.y) {
-    lo = lo.cwiseMin(y);
-    hi = hi.cwiseMax(y);
-  }
-  const Vec3 center = 0.5 * (lo + hi);
+  const BoundingBox box = bounding_box(st.y);
   FitView view;
-  view.camera = orbit_camera(center, 3.0 * (hi - lo).norm(), 60.0, 25.0);
+  view.camera = orbit_camera(box.center(), 3.0 * box.diagonal(), 60.0, 25.0);
   const int stride = std::max(1, static_cast<int>(std::lround(1.0 / visible_fraction)));
   std::vector<int> vis;
   for (int v = 0; v < vertex_count(); v += stride) vis.push_back(v);
@@ -53,10 +44,10 @@ StepBenchmark::StepBenchmark(const RiggedAsset& asset, double visible_fraction, 
           .clusters;
   clusters_ = static_cast<int>(view.clusters.size());
   // A floor through the lowest 2% of the object's height.
-  const double floor = lo.y() + 0.02 * (hi.y() - lo.y());
+  const double floor = box.lo.y() + 0.02 * box.size().y();
   const PlaneSdf plane(Vec3::UnitY(), floor);
-  const Vec3 pad = Vec3::Constant(0.25 * (hi - lo).norm());
-  sdf_ = std::make_unique<GridSdf>(plane, lo - pad, hi + pad, sdf_resolution);
+  const Vec3 pad = Vec3::Constant(0.25 * box.diagonal());
+  sdf_ = std::make_unique<GridSdf>(plane, box.lo - pad, box.hi + pad, sdf_resolution);
   objective_ = std::make_unique<FitObjective>(*model_, std::vector<FitView>{view}, sdf_.get());
   x_ = pack(rest_parameters(*model_, T));
   grad_.resize(x_.size());

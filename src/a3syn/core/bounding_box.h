@@ -20,6 +20,8 @@ struct BoundingBox {
   Vec3 center() const { return 0.5 * (lo + hi); }
   Vec3 size() const { return hi - lo; }  //!< only meaningful when not empty
   double diagonal() const { return empty() ? 0.0 : (hi - lo).norm(); }
+  //! The body length of DESIGN.md: the longest side (0 when empty).
+  double longest_side() const { return empty() ? 0.0 : (hi - lo).maxCoeff(); }
 };
 
 //! Box of the points (empty() for none).

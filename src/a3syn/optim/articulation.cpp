@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/rig/forward_kinematics.h"
 #include "a3syn/rig/posed_asset.h"
@@ -66,11 +67,7 @@ void Articulation::setup_translations(const DegreesOfFreedom& dof) {
   slot_matrices(skinning_, world, nullptr, slots);
   std::vector<Vec3> y;
   lbs(influences_, slots, y);
-  if (!y.empty()) {
-    Vec3 lo = y[0], hi = y[0];
-    for (const Vec3& v : y) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
-    if ((hi - lo).maxCoeff() > 0.0) body_length_ = (hi - lo).maxCoeff();
-  }
+  if (const double l = bounding_box(y).longest_side(); l > 0.0) body_length_ = l;
   for (std::size_t m = 0; m < translated_bone_.size(); ++m) {
     const int node = bone_node_[translated_bone_[m]];
     node_translation_[node] = static_cast<int>(m);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/pipeline/view_render.h"
 #include "a3syn/rig/clip_sampling.h"
@@ -38,13 +39,9 @@ ClipProposalSource::ClipProposalSource(const RiggedAsset& asset, const TriangleM
   Pose pose;
   pose.global = placement;
   const std::vector<Vec3> rest = skin_asset(asset, data_, order_, rest_state(asset), pose);
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const Vec3& p : rest) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  pivot_ = Vec3((lo.x() + hi.x()) / 2, lo.y(), (lo.z() + hi.z()) / 2);
-  const double diagonal = (hi - lo).norm();
+  const BoundingBox box = bounding_box(rest);
+  pivot_ = Vec3(box.center().x(), box.lo.y(), box.center().z());
+  const double diagonal = (box.hi - box.lo).norm();
 
   const double duration = pick_.clip >= 0 ? asset.clips[pick_.clip].duration : 0.0;
   const int nt = duration > 0 ? o.time_samples : 1;

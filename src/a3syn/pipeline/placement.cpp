@@ -1,28 +1,12 @@
 #include "a3syn/pipeline/placement.h"
 
 #include <cstdio>
-#include <limits>
 
+#include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
 
 namespace a3syn {
 namespace {
-
-struct Box {
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
-  Vec3 hi = -Vec3::Constant(std::numeric_limits<double>::infinity());
-  void add(const Vec3& p) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  double longest() const { return (hi - lo).maxCoeff(); }
-};
-
-Box box_of(const std::vector<Vec3>& v) {
-  Box b;
-  for (const Vec3& p : v) b.add(p);
-  return b;
-}
 
 std::string xyz(const Vec3& v) {
   char s[96];
@@ -34,16 +18,16 @@ std::string xyz(const Vec3& v) {
 
 Similarity place_object(const std::vector<Vec3>& rest, const PlacementOptions& o) {
   if (rest.empty()) throw InvalidInput("placement: the object has no vertices");
-  const Box own = box_of(rest);
+  const BoundingBox own = bounding_box(rest);
   double scale = 1.0;
   if (o.size) {
     if (!(*o.size > 0)) throw InvalidInput("--size must be positive (metres, longest side)");
-    if (!(own.longest() > 0)) throw InvalidInput("placement: the object has no extent");
-    scale = *o.size / own.longest();
+    if (!(own.longest_side() > 0)) throw InvalidInput("placement: the object has no extent");
+    scale = *o.size / own.longest_side();
   }
   Similarity T = Similarity::from_yaw(scale, o.yaw_deg, Vec3::Zero());
-  Box turned;
-  for (const Vec3& p : rest) turned.add(T.apply(p));
+  BoundingBox turned;
+  for (const Vec3& p : rest) turned.extend(T.apply(p));
   const Vec3 bottom((turned.lo.x() + turned.hi.x()) / 2, turned.lo.y(),
                     (turned.lo.z() + turned.hi.z()) / 2);
   T.translation = o.location - bottom;
@@ -54,8 +38,8 @@ PlacementCheck check_placement(const std::vector<Vec3>& placed, const TriangleMe
                                const Vec3& location, const std::string& flag, double ratio,
                                double margin) {
   PlacementCheck out;
-  const Box s = box_of(scene.vertices);
-  const double slack = margin * s.longest();
+  const BoundingBox s = bounding_box(scene.vertices);
+  const double slack = margin * s.longest_side();
   for (int k = 0; k < 3; ++k)
     if (location[k] < s.lo[k] - slack || location[k] > s.hi[k] + slack)
       throw InvalidInput(flag + " " + xyz(location) + " is outside the scene (its bounds are " +
@@ -66,7 +50,7 @@ PlacementCheck check_placement(const std::vector<Vec3>& placed, const TriangleMe
 
 std::optional<std::string> size_mismatch(const std::vector<Vec3>& placed,
                                          const std::vector<Vec3>& scene, double ratio) {
-  const double a = box_of(placed).longest(), b = box_of(scene).longest();
+  const double a = bounding_box(placed).longest_side(), b = bounding_box(scene).longest_side();
   if (!(a >= ratio * b || b >= ratio * ratio * a)) return std::nullopt;
   char w[256];
   std::snprintf(w, sizeof w,

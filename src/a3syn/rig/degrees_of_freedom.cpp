@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/rig/forward_kinematics.h"
 #include "a3syn/rig/lbs.h"
@@ -23,10 +24,7 @@ namespace {
 double rest_body_length(const RiggedAsset& asset, const SkinningData& data) {
   const std::vector<Vec3> v =
       skin_asset(asset, data, topological_order(asset), rest_state(asset), Pose{});
-  if (v.empty()) return 1.0;
-  Vec3 lo = v[0], hi = v[0];
-  for (const Vec3& y : v) lo = lo.cwiseMin(y), hi = hi.cwiseMax(y);
-  const double l = (hi - lo).maxCoeff();
+  const double l = bounding_box(v).longest_side();
   return l > 0.0 ? l : 1.0;
 }
 
