@@ -103,6 +103,7 @@ struct RecoveryArgs {
   std::optional<std::string> center;
   bool median_scale = false;
   std::optional<double> std_factor, keep_ratio;
+  std::optional<std::string> stage1_depth;
   bool rotations_only = false;
   DegreesOfFreedomOptions dof;
   double lambda_tp = -1.0, lambda_seam = -1.0;
@@ -146,6 +147,7 @@ void run_recovery_report(const RecoveryArgs& a) {
     if (a.std_factor) o.correspondence.std_factor = *a.std_factor;
     if (a.min_vertices) o.correspondence.min_vertices = *a.min_vertices;
     if (a.keep_ratio) o.view_filter.keep_ratio = *a.keep_ratio;
+    o.stage1_fixed_depth = a.stage1_depth ? *a.stage1_depth == "fixed" : stage1_fixed_depth(preset);
     o.stage1_steps = a.stage1;
     o.stage2_steps = a.stage2;
     const RecoveryResult r = run_recovery(asset, o);
@@ -258,6 +260,10 @@ void register_bench_speed_fit(CLI::App& speed) {
                    "docs/presets.md); the flags below override single values")
       ->check(CLI::IsMember({"paper", "robust"}))
       ->capture_default_str();
+  rcmd->add_option("--stage1-depth", rec->stage1_depth,
+                   "single-view stage: the object's depth along the camera axis fixed or free "
+                   "[paper free, robust fixed]")
+      ->check(CLI::IsMember({"fixed", "free"}));
   rcmd->add_option("--filter-passes", rec->passes,
                    "standard-deviation filter passes [paper 1, robust 2]");
   rcmd->add_option("--center", rec->center,

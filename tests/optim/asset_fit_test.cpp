@@ -141,6 +141,7 @@ TEST(AssetRecovery, OutliersOnFormerFailures) {
     o.seed = c.seed;
     o.correspondence = robust_correspondence_options();
     o.view_filter = robust_view_filter_options();
+    o.stage1_fixed_depth = true;
     const RecoveryResult r = run_recovery(c.asset, o);
     const std::string name = c.asset.source.stem().string() + " seed " + std::to_string(c.seed);
     EXPECT_LE(r.final_error, 0.05) << name << ", single view " << r.stage1_error;
@@ -150,6 +151,32 @@ TEST(AssetRecovery, OutliersOnFormerFailures) {
     int kept = 0;
     for (bool k : r.view_kept) kept += k ? 1 : 0;
     EXPECT_GE(kept, 2) << name;
+  }
+}
+
+// The two runs of the 140 that the robust filters alone lost in the single view (72.6% and
+// 117.4%): the outliers pushed the object along the camera axis, which one view cannot see.
+// With the depth fixed there in stage 1 (the robust preset) both recover.
+TEST(AssetRecovery, OutliersCannotPushTheSingleViewInDepth) {
+  struct Case {
+    RiggedAsset asset;
+    unsigned seed;
+  };
+  std::vector<Case> cases;
+  cases.push_back({make_example_quadruped(), 2});
+  if (test::shared_available())
+    cases.push_back({load_asset(test::shared_dir() / "assets" / "rigs" / "Fox.glb"), 5});
+  for (const Case& c : cases) {
+    RecoveryOptions o;
+    o.outlier_fraction = 0.3;
+    o.seed = c.seed;
+    o.correspondence = robust_correspondence_options();
+    o.view_filter = robust_view_filter_options();
+    o.stage1_fixed_depth = true;
+    const RecoveryResult r = run_recovery(c.asset, o);
+    const std::string name = c.asset.source.stem().string() + " seed " + std::to_string(c.seed);
+    EXPECT_LE(r.final_error, 0.05) << name << ", single view " << r.stage1_error;
+    EXPECT_LE(r.stage1_error, 0.10) << name;
   }
 }
 

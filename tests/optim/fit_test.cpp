@@ -178,6 +178,23 @@ TEST_F(Creature, JointLimitHookClampsAngles) {
   EXPECT_THROW(fit(model, {views[0]}, nullptr, start(), o), InvalidInput);
 }
 
+TEST_F(Creature, FixedTranslationDirectionKeepsThatComponent) {
+  FitOptions o;
+  o.steps = 60;
+  const Vec3 axis = views[0].camera.viewing_direction();
+  EXPECT_NEAR(axis.norm(), 1.0, 1e-12);
+  const FitParameters p0 = start();
+  const FitResult free = fit(model, {views[0]}, nullptr, p0, o);
+  o.fixed_translation_direction = 3.0 * axis;  // any length: only the direction counts
+  const FitResult fixed = fit(model, {views[0]}, nullptr, p0, o);
+  const double moved = (fixed.parameters.T.translation - p0.T.translation).norm();
+  EXPECT_GT(moved, 1e-4);  // it still moves across the view
+  EXPECT_NEAR(axis.dot(fixed.parameters.T.translation - p0.T.translation), 0.0, 1e-12);
+  EXPECT_GT(std::abs(axis.dot(free.parameters.T.translation - p0.T.translation)), 1e-6);
+  o.fixed_translation_direction = Vec3(std::nan(""), 0, 0);
+  EXPECT_THROW(fit(model, {views[0]}, nullptr, p0, o), InvalidInput);
+}
+
 TEST(Adam, EachGroupMovesByItsLearningRateOnTheFirstStep) {
   const int B = 2;
   const auto groups = parameter_groups(B);

@@ -73,6 +73,7 @@ PipelineOptions effective_options(const CaseBenchOptions& b) {
   PipelineOptions o = b.pipeline;
   o.correspondence = correspondence_options(b.preset);
   o.stage2.keep_ratio = view_filter_options(b.preset).keep_ratio;
+  o.stage1.fixed_depth = stage1_fixed_depth(b.preset);
   switch (b.ablation) {
     case Ablation::no_rp:
       o.fit.loss.lambda_rp = 0.0;

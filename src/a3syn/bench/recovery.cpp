@@ -203,6 +203,7 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
   FitOptions f1 = o.fit;
   f1.steps = o.stage1_steps;
   if (!o.stage1_translations) f1.learning_rates.bone_translation = 0.0;
+  if (o.stage1_fixed_depth) f1.fixed_translation_direction = views[0].camera.viewing_direction();
   res.stage1 = fit(model, {views[0]}, nullptr, initial, f1);
   res.stage1_error = joint_error(res.stage1.parameters);
   FitOptions f2 = o.fit;

@@ -30,6 +30,8 @@ struct RecoveryOptions {
   //! depth, and with outlier matches a translated part slides along the view rays there
   //! (docs/degrees_of_freedom.md); stage 2 learns them from all views.
   bool stage1_translations = false;
+  //! Stage 1 keeps the global translation's depth along view 0's axis (optim/fit.h).
+  bool stage1_fixed_depth = false;
   double outlier_fraction = 0.0;  //!< matches moved to random pixels in every view
   int mirrored_view = -1;         //!< this view's targets mirrored head-to-tail (-1 none)
   FitOptions fit;                 //!< steps are taken from the stage counts above

@@ -17,6 +17,8 @@ struct Camera {
 
   Vec3 to_camera(const Vec3& x) const { return R * x + t; }
   Vec3 position() const { return -R.transpose() * t; }
+  //! World direction of the optical axis (the camera looks along -z of its frame).
+  Vec3 viewing_direction() const { return -R.row(2).transpose(); }
 };
 
 //! Intrinsics from a vertical field of view in degrees (square pixels, centred principal point).

@@ -45,6 +45,10 @@ FitResult fit(const Articulation& model, const std::vector<FitView>& views, cons
   if (!o.max_bone_angle.empty() && static_cast<int>(o.max_bone_angle.size()) != model.bone_count())
     throw InvalidInput("joint limits given for " + std::to_string(o.max_bone_angle.size()) +
                        " bones, the rig has " + std::to_string(model.bone_count()));
+  if (!o.fixed_translation_direction.allFinite())
+    throw InvalidInput("fixed translation direction must be finite");
+  const bool fixed_direction = o.fixed_translation_direction.norm() > 0.0;
+  const Vec3 d = fixed_direction ? o.fixed_translation_direction.normalized() : Vec3::Zero();
   const int B = model.bone_count();
   FitObjective objective(model, views, sdf, o.loss);
   VecX x = pack(initial);
@@ -79,9 +83,10 @@ FitResult fit(const Articulation& model, const std::vector<FitView>& views, cons
     if (o.record_log) res.log.push_back(record(step, t, x, B));
     if (last) break;
     adam.step(x, grad);
-    if (!o.max_bone_angle.empty()) {
+    if (!o.max_bone_angle.empty() || fixed_direction) {
       FitParameters p = unpack(x, model);
-      clamp_joint_limits(p.A, o.max_bone_angle);
+      if (!o.max_bone_angle.empty()) clamp_joint_limits(p.A, o.max_bone_angle);
+      if (fixed_direction) p.T.translation -= d * d.dot(p.T.translation - initial.T.translation);
       x = pack(p);
     }
   }

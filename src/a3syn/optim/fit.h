@@ -23,6 +23,10 @@ struct FitOptions {
   //! model carries no limits today, so this is empty unless a caller fills it; after every
   //! step a bone beyond its limit is scaled back onto it.
   std::vector<double> max_bone_angle;
+  //! A unit direction along which the global translation keeps its initial value (zero:
+  //! free). One view cannot see depth, so off matches can push the object along the viewing
+  //! direction unopposed; the robust preset's stage 1 fixes it there (docs/presets.md).
+  Vec3 fixed_translation_direction = Vec3::Zero();
   bool record_log = true;
 };
 

@@ -20,4 +20,6 @@ ViewFilterOptions view_filter_options(Preset preset) {
   return preset == Preset::robust ? robust_view_filter_options() : ViewFilterOptions{};
 }
 
+bool stage1_fixed_depth(Preset preset) { return preset == Preset::robust; }
+
 }  // namespace a3syn

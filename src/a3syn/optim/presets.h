@@ -15,5 +15,8 @@ Preset preset_from_name(std::string_view name);
 
 BoneCorrespondenceOptions correspondence_options(Preset preset);
 ViewFilterOptions view_filter_options(Preset preset);
+//! Whether the single-view stage keeps the object's depth along its camera's axis
+//! (FitOptions::fixed_translation_direction): robust yes, paper no.
+bool stage1_fixed_depth(Preset preset);
 
 }  // namespace a3syn

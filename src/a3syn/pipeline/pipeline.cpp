@@ -74,10 +74,12 @@ struct Run {
     object.vertices = std::move(st.y);
     return object;
   }
-  FitResult optimise(const std::vector<FitView>& views, int steps, bool translate = true) {
+  FitResult optimise(const std::vector<FitView>& views, int steps, bool translate = true,
+                     const Vec3& fixed_direction = Vec3::Zero()) {
     FitOptions f = o.fit;
     f.steps = steps;
     if (!translate) f.learning_rates.bone_translation = 0.0;
+    f.fixed_translation_direction = fixed_direction;
     return fit(model, views, &field, params, f);
   }
   void take(const FitResult& r, nlohmann::json& record) {
@@ -260,7 +262,8 @@ void Run::stage1() {
                       " proposals over " + std::to_string(c.max_attempts) +
                       " attempts (the verifier rejected them or nothing matched); raise "
                       "--max-attempts or change the prompt");
-  const FitResult r = optimise({FitView{rv.camera, kept}}, c.steps, c.translate);
+  const FitResult r = optimise({FitView{rv.camera, kept}}, c.steps, c.translate,
+                               c.fixed_depth ? rv.camera.viewing_direction() : Vec3::Zero());
   take(r, record);
   result.seconds["stage1"] = since(t0);
   result.seconds["stage1_proposals"] = propose_s;
@@ -465,7 +468,8 @@ nlohmann::json options_json(const PipelineOptions& o) {
             {"steps", a.steps},
             {"dilation", a.dilation},
             {"occlusion_tolerance", a.view.occlusion_tolerance},
-            {"translate", a.translate}}},
+            {"translate", a.translate},
+            {"fixed_depth", a.fixed_depth}}},
           {"stage2",
            {{"rounds", b.rounds},
             {"views", b.views},

@@ -38,6 +38,9 @@ struct Stage1Config {
   //! fit then explains the view with translations that stage 2's views reject
   //! (docs/benchmark.md); they start in stage 2, where several views pin them down.
   bool translate = false;
+  //! Keep the object's depth along the stage-1 camera's axis (optim/presets.h
+  //! stage1_fixed_depth: the robust preset; the paper lets it move).
+  bool fixed_depth = false;
 };
 
 struct Stage2Config {
