@@ -185,6 +185,47 @@ TEST(Rasterizer, AgreesWithBruteForceRayCasting) {
   EXPECT_LT(worst, 1e-4);
 }
 
+TEST(Rasterizer, WindowMatchesTheFullRenderInsideAndIsEmptyOutside) {
+  // The same scene as above (intersecting boxes, random triangles crossing the near plane):
+  // every buffer agrees bit for bit inside the window, and nothing is drawn outside it.
+  TriangleMesh boxes = make_box_mesh(Vec3(-1, -1, -1), Vec3(1, 0.5, 1));
+  append_mesh(boxes, make_box_mesh(Vec3(0.3, -0.2, 0.2), Vec3(1.4, 1.3, 1.5)));
+  const TriangleMesh soup =
+      test::make_random_triangles(300, Vec3(-2, -2, -2), Vec3(2, 2, 4.8), 1.5, 7);
+  Camera cam = camera_from_fov(120, 90, 60);
+  look_at(cam, Vec3(0.5, 1.0, 4.0), Vec3(0, 0, 0));
+  cam.near = 0.1;
+  const std::vector<const TriangleMesh*> meshes{&boxes, &soup};
+  RasterOptions full_opt;
+  full_opt.barycentrics = true;
+  const RasterBuffers full = rasterize(meshes, cam, full_opt);
+  for (const PixelWindow w : {PixelWindow{17, 9, 70, 52}, PixelWindow{-5, 40, 200, 41},
+                              PixelWindow{119, 89, 119, 89}, PixelWindow{30, 30, 29, 60}}) {
+    RasterOptions opt = full_opt;
+    opt.window = w;
+    const RasterBuffers b = rasterize(meshes, cam, opt);
+    int inside = 0;
+    for (int y = 0; y < cam.height; ++y)
+      for (int x = 0; x < cam.width; ++x) {
+        const std::size_t i = b.index(x, y);
+        if (x >= w.x0 && x <= w.x1 && y >= w.y0 && y <= w.y1) {
+          ++inside;
+          ASSERT_EQ(b.mesh_id[i], full.mesh_id[i]) << x << "," << y;
+          ASSERT_EQ(b.triangle_id[i], full.triangle_id[i]) << x << "," << y;
+          ASSERT_EQ(b.depth[i], full.depth[i]) << x << "," << y;
+          ASSERT_EQ(b.bary[i], full.bary[i]) << x << "," << y;
+        } else {
+          ASSERT_EQ(b.mesh_id[i], -1) << x << "," << y;
+          ASSERT_EQ(b.triangle_id[i], -1);
+          ASSERT_TRUE(std::isinf(b.depth[i]));
+        }
+      }
+    EXPECT_EQ(inside, w.empty() ? 0
+                                : (std::min(w.x1, cam.width - 1) - std::max(w.x0, 0) + 1) *
+                                      (std::min(w.y1, cam.height - 1) - std::max(w.y0, 0) + 1));
+  }
+}
+
 TEST(Rasterizer, BadInput) {
   const TriangleMesh quad =
       make_quad(Vec3(-1, -1, 0), Vec3(1, -1, 0), Vec3(1, 1, 0), Vec3(-1, 1, 0));

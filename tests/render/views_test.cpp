@@ -68,6 +68,35 @@ TEST(ViewSelection, StatsFromRenders) {
   }
 }
 
+TEST(ViewSelection, StatsEqualThoseOfFullRenders) {
+  // view_stats draws the scene only around the object's pixels; the counts must be those of
+  // full renders of the object alone and with the scene, in every view of the ring. The
+  // scene: a floor the box stands on (contact: depth ties along the touching edge), a wall
+  // hiding part of it from some sides, and random triangles, some in front of the camera.
+  TriangleMesh box = test::make_box_mesh(Vec3(-1, 0, -1), Vec3(1, 1.5, 1));
+  TriangleMesh scene =
+      test::make_quad(Vec3(-9, 0, -9), Vec3(9, 0, -9), Vec3(9, 0, 9), Vec3(-9, 0, 9));
+  append_mesh(scene, test::make_quad(Vec3(-4, 0, 2), Vec3(0, 0, 2), Vec3(0, 1, 2), Vec3(-4, 1, 2)));
+  append_mesh(scene, test::make_random_triangles(200, Vec3(-6, -1, -6), Vec3(6, 4, 6), 0.8, 3));
+  RingOptions opt;
+  opt.width = opt.height = 48;
+  std::vector<Camera> cams;
+  for (const RingView& v : camera_ring(bounding_sphere(box.vertices), opt))
+    cams.push_back(v.camera);
+  const std::vector<ViewStats> st = view_stats(box, &scene, cams);
+  ASSERT_EQ(st.size(), cams.size());
+  int occluded = 0;
+  for (std::size_t v = 0; v < cams.size(); ++v) {
+    const ViewStats full =
+        view_stats(rasterize({&box}, cams[v]), rasterize({&box, &scene}, cams[v]), 0);
+    EXPECT_EQ(st[v].object_pixels, full.object_pixels) << v;
+    EXPECT_EQ(st[v].visible_pixels, full.visible_pixels) << v;
+    EXPECT_EQ(st[v].visibility, full.visibility) << v;
+    occluded += full.visible_pixels < full.object_pixels;
+  }
+  EXPECT_GT(occluded, 10);  // the scene does hide the object in many views
+}
+
 std::vector<ViewStats> made_up_stats() {
   // (object pixels, visible pixels)
   const int data[][2] = {{100, 50},  {300, 285}, {200, 200}, {0, 0},

@@ -39,8 +39,9 @@ struct Corner {
 };
 
 // Adds the triangle (a, b, c) to out when it covers a pixel centre of the image.
+// Only pixels in win (inside the width x height image) are drawn.
 void setup_triangle(const Corner (&c)[3], std::uint32_t id, int width, int height,
-                    std::vector<Setup>& out) {
+                    const PixelWindow& win, std::vector<Setup>& out) {
   const double minx = std::min({c[0].x, c[1].x, c[2].x}), maxx = std::max({c[0].x, c[1].x, c[2].x});
   const double miny = std::min({c[0].y, c[1].y, c[2].y}), maxy = std::max({c[0].y, c[1].y, c[2].y});
   // Pixel x covers centre x + 0.5; clamp in double before converting (clipped vertices can
@@ -50,10 +51,10 @@ void setup_triangle(const Corner (&c)[3], std::uint32_t id, int width, int heigh
   const double fy0 = std::ceil(std::clamp(miny - 0.5, -1.0, height + 1.0));
   const double fy1 = std::floor(std::clamp(maxy - 0.5, -1.0, height + 1.0));
   Setup s;
-  s.x0 = std::max(0, static_cast<int>(fx0));
-  s.x1 = std::min(width - 1, static_cast<int>(fx1));
-  s.y0 = std::max(0, static_cast<int>(fy0));
-  s.y1 = std::min(height - 1, static_cast<int>(fy1));
+  s.x0 = std::max(win.x0, static_cast<int>(fx0));
+  s.x1 = std::min(win.x1, static_cast<int>(fx1));
+  s.y0 = std::max(win.y0, static_cast<int>(fy0));
+  s.y1 = std::min(win.y1, static_cast<int>(fy1));
   if (s.x0 > s.x1 || s.y0 > s.y1) return;
   double sign[3];
   for (int i = 0; i < 3; ++i) {
@@ -105,8 +106,9 @@ ScreenVertex to_screen(const Camera& cam, const Vec3& p) {
 }
 
 // Clips triangle (camera-space p) against depth >= near and sets up the fan of pieces.
-void setup_clipped(const Camera& cam, const Vec3 (&p)[3], const std::uint64_t (&key)[3],
-                   std::uint64_t fresh_key, std::uint32_t id, std::vector<Setup>& out) {
+void setup_clipped(const Camera& cam, const PixelWindow& win, const Vec3 (&p)[3],
+                   const std::uint64_t (&key)[3], std::uint64_t fresh_key, std::uint32_t id,
+                   std::vector<Setup>& out) {
   Corner poly[4];
   int n = 0;
   for (int i = 0; i < 3; ++i) {
@@ -129,7 +131,7 @@ void setup_clipped(const Camera& cam, const Vec3 (&p)[3], const std::uint64_t (&
   }
   for (int k = 1; k + 1 < n; ++k) {
     const Corner tri[3] = {poly[0], poly[k], poly[k + 1]};
-    setup_triangle(tri, id, cam.width, cam.height, out);
+    setup_triangle(tri, id, cam.width, cam.height, win, out);
   }
 }
 
@@ -192,6 +194,16 @@ RasterBuffers rasterize(const std::vector<const TriangleMesh*>& meshes, const Ca
                         const RasterOptions& options) {
   validate(meshes, camera);
   const int W = camera.width, H = camera.height;
+  // The full image, or the part of the window inside it: setup clamps each triangle's pixel
+  // box to the image as always, then to the window, so a triangle covers the same pixels
+  // inside the window as without one.
+  PixelWindow win{0, 0, W - 1, H - 1};
+  if (options.window) {
+    win.x0 = std::max(win.x0, options.window->x0);
+    win.y0 = std::max(win.y0, options.window->y0);
+    win.x1 = std::min(win.x1, options.window->x1);
+    win.y1 = std::min(win.y1, options.window->y1);
+  }
 
   // Flat global numbering of vertices and triangles over the meshes.
   std::vector<std::size_t> vertex_offset(meshes.size() + 1, 0),
@@ -251,12 +263,12 @@ RasterBuffers rasterize(const std::vector<const TriangleMesh*>& meshes, const Ca
           const Corner c[3] = {{s[0]->x, s[0]->y, s[0]->w, key[0]},
                                {s[1]->x, s[1]->y, s[1]->w, key[1]},
                                {s[2]->x, s[2]->y, s[2]->w, key[2]}};
-          setup_triangle(c, static_cast<std::uint32_t>(g), W, H, out);
+          setup_triangle(c, static_cast<std::uint32_t>(g), W, H, win, out);
         } else {
           const Vec3 p[3] = {camera.to_camera(meshes[m]->vertices[f[0]]),
                              camera.to_camera(meshes[m]->vertices[f[1]]),
                              camera.to_camera(meshes[m]->vertices[f[2]])};
-          setup_clipped(camera, p, key, nv + 3 * static_cast<std::uint64_t>(g),
+          setup_clipped(camera, win, p, key, nv + 3 * static_cast<std::uint64_t>(g),
                         static_cast<std::uint32_t>(g), out);
         }
       }

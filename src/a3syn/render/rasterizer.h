@@ -15,6 +15,7 @@
 //   an edge shared by two triangles belongs to exactly one of them.
 // - Interpolation is perspective-correct: 1/depth is interpolated linearly in the image, and
 //   barycentrics are those of the camera ray's hit on the original 3D triangle.
+#include <optional>
 #include <vector>
 
 #include "a3syn/asset/triangle_mesh.h"
@@ -22,9 +23,20 @@
 
 namespace a3syn {
 
+//! Inclusive pixel rectangle [x0, x1] x [y0, y1].
+struct PixelWindow {
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+  bool empty() const { return x0 > x1 || y0 > y1; }
+};
+
 struct RasterOptions {
   bool barycentrics =
       false;  //!< fill RasterBuffers::bary (costs one ray-triangle test per hit pixel)
+  //! When set, only pixels inside it are drawn (the others stay background) and triangles
+  //! missing it are dropped at setup. Inside the window every buffer is identical to the
+  //! full render: a pixel's nearest surface never depends on triangles that do not cover it.
+  //! The ring statistics use it to draw the scene only where the object is.
+  std::optional<PixelWindow> window;
 };
 
 struct RasterBuffers {

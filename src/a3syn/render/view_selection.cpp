@@ -25,6 +25,22 @@ ViewStats view_stats(const RasterBuffers& alone, const RasterBuffers& with_scene
   return s;
 }
 
+namespace {
+// Smallest pixel rectangle holding every drawn pixel (empty when none is).
+PixelWindow pixel_box(const RasterBuffers& b) {
+  PixelWindow w{b.width, b.height, -1, -1};
+  for (int y = 0; y < b.height; ++y)
+    for (int x = 0; x < b.width; ++x)
+      if (b.mesh_id[b.index(x, y)] >= 0) {
+        w.x0 = std::min(w.x0, x);
+        w.x1 = std::max(w.x1, x);
+        w.y0 = std::min(w.y0, y);
+        w.y1 = std::max(w.y1, y);
+      }
+  return w;
+}
+}  // namespace
+
 std::vector<ViewStats> view_stats(const TriangleMesh& object, const TriangleMesh* scene,
                                   const std::vector<Camera>& cameras) {
   if (object.triangles.empty())
@@ -39,7 +55,16 @@ std::vector<ViewStats> view_stats(const TriangleMesh& object, const TriangleMesh
         out[v] = view_stats(alone, alone, 0);
         continue;
       }
-      out[v] = view_stats(alone, rasterize({&object, scene}, cameras[v]), 0);
+      // Only object pixels are counted, so the scene is drawn only in the box around them:
+      // the counts are those of the full render (rasterizer.h, RasterOptions::window), and
+      // most of a large scene (a room) is dropped at triangle setup.
+      RasterOptions only_object;
+      only_object.window = pixel_box(alone);
+      if (only_object.window->empty()) {
+        out[v] = view_stats(alone, alone, 0);
+        continue;
+      }
+      out[v] = view_stats(alone, rasterize({&object, scene}, cameras[v], only_object), 0);
     }
   });
   return out;
