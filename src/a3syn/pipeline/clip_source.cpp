@@ -24,6 +24,17 @@ RigState state_at(const RiggedAsset& a, int clip, double t) {
   return clip < 0 ? rest_state(a) : sample_clip(a, a.clips[clip], t);
 }
 
+bool same_cameras(const std::vector<Camera>& a, const std::vector<Camera>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Camera &x = a[i], &y = b[i];
+    if (x.width != y.width || x.height != y.height || x.fx != y.fx || x.fy != y.fy ||
+        x.cx != y.cx || x.cy != y.cy || x.near != y.near || x.R != y.R || x.t != y.t)
+      return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 ClipProposalSource::ClipProposalSource(const RiggedAsset& asset, const TriangleMesh& scene,
@@ -145,8 +156,15 @@ std::vector<Proposal> ClipProposalSource::propose(const ProposalRequest& r) {
     const int rank =
         r.stage == 1 ? static_cast<int>((r.proposal + i) % candidates_.size()) : accepted_;
     const ClipCandidate& c = candidates_[rank];
-    Proposal p =
-        render_proposal(candidate_mesh(c), &scene_, r.views, r.seeds[i], options_.supersample);
+    std::vector<Camera> cameras;
+    for (const ProposalView& v : r.views) cameras.push_back(v.camera);
+    if (rank != last_rank_ || !same_cameras(cameras, last_cameras_)) {
+      last_ = render_proposal(candidate_mesh(c), &scene_, r.views, 0, options_.supersample);
+      last_rank_ = rank;
+      last_cameras_ = std::move(cameras);
+    }
+    Proposal p = last_;
+    p.seed = r.seeds[i];
     p.info = describe(c);
     p.note = p.info["clip"].get<std::string>() + " " + p.info["reason"].get<std::string>();
     out.push_back(std::move(p));

@@ -67,6 +67,11 @@ class ClipProposalSource : public ProposalSource {
   std::vector<int> order_;
   ClipPick pick_;
   std::vector<ClipCandidate> candidates_;
+  //! The last render and what it showed: a stage-2 retry asks for the same candidate in the
+  //! same views (only the seed differs, which a render ignores), so it is not drawn again.
+  int last_rank_ = -1;
+  std::vector<Camera> last_cameras_;
+  Proposal last_;
   int accepted_ = 0;
 };
 
