@@ -13,6 +13,7 @@ add_executable(a3syn
   cmd_bench_sdf.cpp
   cmd_bench_raster.cpp
   cmd_bench_fit.cpp
+  cmd_bench_case.cpp
   cmd_bench_cases.cpp
   cmd_backends.cpp
   backend_options.cpp

@@ -15,6 +15,7 @@ void register_bench(CLI::App& app) {
   register_bench_speed_sdf(*speed);
   register_bench_speed_raster(*speed);
   register_bench_speed_fit(*speed);
+  register_bench_speed_case(*speed);
   register_bench_cases(*bench);
 }
 

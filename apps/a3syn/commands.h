@@ -28,5 +28,6 @@ void register_bench(CLI::App& app);
 void register_bench_speed_sdf(CLI::App& speed);
 void register_bench_speed_raster(CLI::App& speed);
 void register_bench_speed_fit(CLI::App& speed);
+void register_bench_speed_case(CLI::App& speed);
 
 }  // namespace a3syn::cli

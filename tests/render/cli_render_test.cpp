@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "a3syn/core/file_io.h"
 #include "a3syn/core/png_io.h"
@@ -124,6 +125,30 @@ TEST(RenderCli, BenchPrintsSecondsLast) {
   const std::string last = r.out.substr(r.out.rfind("seconds "));
   EXPECT_EQ(last.back(), '\n');
   EXPECT_GT(std::stod(last.substr(8)), 0.0);
+}
+
+TEST(RenderCli, BenchCaseSplitsGeometryFromModelCalls) {
+  A3SYN_REQUIRE_SHARED("benchmark/cases.json", "assets/rigs/KhronosFox.glb",
+                       "assets/scenes/chair.glb");
+  const fs::path out = out_dir() / "bench_case";
+  const test::CliResult r =
+      test::run_cli("bench speed case --case " + q(test::shared_dir() / "benchmark/cases.json") +
+                    " --root " + q(test::shared_dir()) + " --id kfox_chair_stand -o " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // One row for the case: geometric wall and CPU, sdf, outputs, model wall and CPU, load.
+  const std::size_t row = r.out.find("\nkfox_chair_stand ");
+  ASSERT_NE(row, std::string::npos) << r.out;
+  std::istringstream cols(r.out.substr(row + 1));
+  std::string id;
+  double v[7];
+  cols >> id;
+  for (double& x : v) ASSERT_TRUE(cols >> x) << r.out;
+  EXPECT_GT(v[0], v[2]);  // geometric work includes the SDF
+  EXPECT_GT(v[4], 0.0);   // the clip source's search and renders are counted apart
+  EXPECT_TRUE(fs::exists(out / "kfox_chair_stand" / "timings.json"));
+  const std::string last = r.out.substr(r.out.rfind("seconds "));
+  EXPECT_EQ(last.back(), '\n');
+  EXPECT_NEAR(std::stod(last.substr(8)), v[0], 1e-3);
 }
 
 }  // namespace
