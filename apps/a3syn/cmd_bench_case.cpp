@@ -90,7 +90,8 @@ CaseTimes time_case(const std::filesystem::path& cases, const std::filesystem::p
     scene = load_scene_mesh(c.scene);
     return 0;
   });
-  std::filesystem::remove_all(out);
+  // A finished run there would be resumed, not timed: start afresh (only over our own output).
+  if (std::filesystem::exists(out / "result.json")) std::filesystem::remove_all(out);
   JobRequest req;
   req.asset = &asset;
   req.scene = &scene;
