@@ -179,3 +179,27 @@ TEST(PipelineRun, IdsNeedsARenderingSource) {
         << e.what();
   }
 }
+
+TEST(PipelineRun, ClipRetryOfTheSameViewsGivesTheSameRenderWithItsOwnSeed) {
+  // Stage-2 retries ask the clip source for the accepted candidate in the same views: the
+  // render is reused, so it must equal a fresh source's render; other views are drawn anew.
+  Fixture f;
+  ClipProposalSource clip(f.rig, f.scene, f.job.sdf, f.job.placement, "a dog grazing");
+  ClipProposalSource fresh(f.rig, f.scene, f.job.sdf, f.job.placement, "a dog grazing");
+  Camera a = camera_from_fov(64, 64, 40), b = a;
+  look_at(a, f.job.placement.translation + Vec3(2, 1, 2), f.job.placement.translation);
+  look_at(b, f.job.placement.translation + Vec3(-2, 1, 2), f.job.placement.translation);
+  ProposalRequest r{2, 0, 0, {{a, {}, {}}}, "a dog grazing", 0.8, {7}};
+  const Proposal first = clip.propose(r).at(0);
+  r.attempt = 1;
+  r.seeds = {8};
+  const Proposal again = clip.propose(r).at(0);
+  EXPECT_EQ(first.seed, 7u);
+  EXPECT_EQ(again.seed, 8u);
+  EXPECT_EQ(again.images.at(0).data, fresh.propose(r).at(0).images.at(0).data);
+  EXPECT_EQ(again.vertices.at(0).pixel, first.vertices.at(0).pixel);
+  r.views[0].camera = b;
+  const Proposal other = clip.propose(r).at(0);
+  EXPECT_NE(other.images.at(0).data, first.images.at(0).data);
+  EXPECT_EQ(other.images.at(0).data, fresh.propose(r).at(0).images.at(0).data);
+}
