@@ -180,9 +180,11 @@ void write_outputs(const std::filesystem::path& dir, const PipelineResult& r,
   write_file_atomic(dir / "report.html", report_html(result, timings));
 }
 
-std::string report_html(const json& res, const json& timings) {
-  const json& secs = timings.contains("seconds") ? timings["seconds"] : json::object();
-  std::ostringstream h;
+namespace {
+
+// The report's sections, in the paper's order: header, input and result, stage 1, each
+// stage-2 round, the 3D viewer, convergence, bone rotations, run details.
+void report_head(std::ostringstream& h, const json& res) {
   h << "<!doctype html><html><head><meta charset=\"utf-8\"><title>a3syn: "
     << esc(res.value("prompt", "")) << "</title><style>body{font-family:sans-serif;margin:2em;"
     << "max-width:1200px}figure{display:inline-block;margin:4px;text-align:center}"
@@ -195,6 +197,9 @@ std::string report_html(const json& res, const json& timings) {
     << "</p>\n";
   for (const json& w : res.value("warnings", json::array()))
     h << "<p><b>warning:</b> " << esc(w.get<std::string>()) << "</p>\n";
+}
+
+void report_result(std::ostringstream& h, const json& res) {
   h << "<h2>Input and result</h2>\n"
     << img("views/initial.png", "rest pose as dropped", 384)
     << img("views/final.png", "solved pose", 384) << "\n";
@@ -206,54 +211,47 @@ std::string report_html(const json& res, const json& timings) {
   if (cc.is_object() && cc.contains("clip"))
     h << "<p>clip proposal: <b>" << esc(cc.value("clip", "")) << "</b> &mdash; "
       << esc(cc.value("clip_reason", "")) << "; " << esc(cc.value("reason", "")) << "</p>\n";
-  for (const json& s : res["stages"]) {
-    const std::string name = s.value("name", "");
-    if (name == "stage1") {
-      h << "<h2>Stage 1: single view</h2>\n<p>view " << s["view"].value("index", -1) << " (azimuth "
-        << num(s["view"], "azimuth_deg", "%.0f") << ", elevation "
-        << num(s["view"], "elevation_deg", "%.0f") << ", occlusion "
-        << num(s["view"], "occlusion", "%.3f") << "), " << num(secs, name.c_str(), "%.2f")
-        << " s</p>\n"
-        << img("views/stage1_render.png", "render") << img("views/stage1_mask.png", "dilated mask");
-      for (const json& p : s.value("proposals", json::array()))
-        h << img(p.value("image", ""), "seed " + std::to_string(p.value("seed", 0ull)) +
-                                           (p.value("valid", false) ? " accepted" : " rejected"));
-      h << "<br>"
-        << img("views/stage1_overlay.png", "bone correspondences: render (left), proposal (right)",
-               512)
-        << "\n";
-    } else {
-      h << "<h2>Stage 2, round " << s.value("round", 0) << "</h2>\n<p>gamma "
-        << num(s, "gamma", "%.2f") << ", epsilon " << num(s, "epsilon", "%.0f")
-        << " px&sup2;, status " << esc(s.value("status", ""))
-        << (s.contains("note") ? " (" + esc(s.value("note", "")) + ")" : std::string()) << ", "
-        << num(secs, name.c_str(), "%.2f")
-        << " s</p>\n<table><tr><th>view</th><th>render</th><th>proposal</th>"
-        << "<th>correspondences</th><th>L_BC</th><th>kept</th></tr>\n";
-      const json attempts = s.value("attempts", json::array());
-      const json per =
-          attempts.empty() ? json::array() : attempts.back().value("views", json::array());
-      const std::string tag = "views/stage2_r" + std::to_string(s.value("round", 0)) + "_v";
-      for (std::size_t k = 0; k < s.value("views", json::array()).size(); ++k) {
-        const json info = k < per.size() ? per[k] : json::object();
-        const std::string base = tag + std::to_string(k);
-        h << "<tr><td>" << k << "</td><td>" << img(base + "_render.png", "", 160) << "</td><td>"
-          << img(base + "_proposal.png", "", 160) << "</td><td>"
-          << (info.contains("loss") ? img(base + "_overlay.png", "", 320)
-                                    : std::string("no matches"))
-          << "</td><td>" << num(info, "loss", "%.1f") << "</td><td>"
-          << (info.value("kept", false) ? "yes" : "no") << "</td></tr>\n";
-      }
-      h << "</table>\n";
-    }
+}
+
+void report_stage1(std::ostringstream& h, const json& s, const json& secs) {
+  h << "<h2>Stage 1: single view</h2>\n<p>view " << s["view"].value("index", -1) << " (azimuth "
+    << num(s["view"], "azimuth_deg", "%.0f") << ", elevation "
+    << num(s["view"], "elevation_deg", "%.0f") << ", occlusion "
+    << num(s["view"], "occlusion", "%.3f") << "), " << num(secs, "stage1", "%.2f") << " s</p>\n"
+    << img("views/stage1_render.png", "render") << img("views/stage1_mask.png", "dilated mask");
+  for (const json& p : s.value("proposals", json::array()))
+    h << img(p.value("image", ""), "seed " + std::to_string(p.value("seed", 0ull)) +
+                                       (p.value("valid", false) ? " accepted" : " rejected"));
+  h << "<br>"
+    << img("views/stage1_overlay.png", "bone correspondences: render (left), proposal (right)", 512)
+    << "\n";
+}
+
+void report_stage2_round(std::ostringstream& h, const json& s, const json& secs) {
+  const std::string name = s.value("name", "");
+  h << "<h2>Stage 2, round " << s.value("round", 0) << "</h2>\n<p>gamma " << num(s, "gamma", "%.2f")
+    << ", epsilon " << num(s, "epsilon", "%.0f") << " px&sup2;, status "
+    << esc(s.value("status", ""))
+    << (s.contains("note") ? " (" + esc(s.value("note", "")) + ")" : std::string()) << ", "
+    << num(secs, name.c_str(), "%.2f")
+    << " s</p>\n<table><tr><th>view</th><th>render</th><th>proposal</th>"
+    << "<th>correspondences</th><th>L_BC</th><th>kept</th></tr>\n";
+  const json attempts = s.value("attempts", json::array());
+  const json per = attempts.empty() ? json::array() : attempts.back().value("views", json::array());
+  const std::string tag = "views/stage2_r" + std::to_string(s.value("round", 0)) + "_v";
+  for (std::size_t k = 0; k < s.value("views", json::array()).size(); ++k) {
+    const json info = k < per.size() ? per[k] : json::object();
+    const std::string base = tag + std::to_string(k);
+    h << "<tr><td>" << k << "</td><td>" << img(base + "_render.png", "", 160) << "</td><td>"
+      << img(base + "_proposal.png", "", 160) << "</td><td>"
+      << (info.contains("loss") ? img(base + "_overlay.png", "", 320) : std::string("no matches"))
+      << "</td><td>" << num(info, "loss", "%.1f") << "</td><td>"
+      << (info.value("kept", false) ? "yes" : "no") << "</td></tr>\n";
   }
-  const json viewer = res.value("viewer", json::object());
-  h << report_viewer_html(viewer.contains("unavailable") ? esc(viewer.value("unavailable", ""))
-                                                         : std::string());
-  // No fit log (nothing was fitted in this run), no plot.
-  if (const std::string plot = res.value("convergence_plot", ""); !plot.empty())
-    h << "<h2>Convergence</h2>\n"
-      << img(plot, "loss terms and bone rotation angles against the step", 900) << "\n";
+  h << "</table>\n";
+}
+
+void report_rotations(std::ostringstream& h, const json& res) {
   h << "<h2>Bone rotations</h2>\n<table><tr><th>bone</th><th>angle "
        "(deg)</th><th>axis-angle</th></tr>\n";
   for (const auto& [bone, a] : res["A"].items()) {
@@ -263,7 +261,11 @@ std::string report_html(const json& res, const json& timings) {
                   v.x(), v.y(), v.z());
     h << "<tr><td>" << esc(bone) << "</td><td>" << s << "</td></tr>\n";
   }
-  h << "</table>\n<h2>Run</h2>\n<table>";
+  h << "</table>\n";
+}
+
+void report_run(std::ostringstream& h, const json& res, const json& secs) {
+  h << "<h2>Run</h2>\n<table>";
   for (const auto& [k, v] : secs.items()) {
     char s[64];
     std::snprintf(s, sizeof s, "%.3f s", v.get<double>());
@@ -272,8 +274,32 @@ std::string report_html(const json& res, const json& timings) {
   h << "</table>\n<p>backends: <code>" << esc(res["backends"].dump()) << "</code></p>\n"
     << "<p>placement: <code>" << esc(res["placement"].dump()) << "</code></p>\n"
     << "<p>files: <a href=\"posed.glb\">posed.glb</a>, <a "
-       "href=\"initial.glb\">initial.glb</a>, <a href=\"result.json\">result.json</a></p>\n"
-    << "</body></html>\n";
+       "href=\"initial.glb\">initial.glb</a>, <a href=\"result.json\">result.json</a></p>\n";
+}
+
+}  // namespace
+
+std::string report_html(const json& res, const json& timings) {
+  const json& secs = timings.contains("seconds") ? timings["seconds"] : json::object();
+  std::ostringstream h;
+  report_head(h, res);
+  report_result(h, res);
+  for (const json& s : res["stages"]) {
+    if (s.value("name", "") == "stage1")
+      report_stage1(h, s, secs);
+    else
+      report_stage2_round(h, s, secs);
+  }
+  const json viewer = res.value("viewer", json::object());
+  h << report_viewer_html(viewer.contains("unavailable") ? esc(viewer.value("unavailable", ""))
+                                                         : std::string());
+  // No fit log (nothing was fitted in this run), no plot.
+  if (const std::string plot = res.value("convergence_plot", ""); !plot.empty())
+    h << "<h2>Convergence</h2>\n"
+      << img(plot, "loss terms and bone rotation angles against the step", 900) << "\n";
+  report_rotations(h, res);
+  report_run(h, res, secs);
+  h << "</body></html>\n";
   return h.str();
 }
 
