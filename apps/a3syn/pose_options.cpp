@@ -64,6 +64,23 @@ void add_pipeline_options(CLI::App& cmd, PipelineOptions& o) {
   cmd.add_flag(
       "!--no-settle", o.settle_contact,
       "keep the optimiser's last pose even when it hovers above contact (the paper's output)");
+  cmd.add_option("--lambda-tp", o.fit.loss.lambda_tp, "bone-translation penalty weight")
+      ->capture_default_str()
+      ->check(nonneg);
+  cmd.add_option("--lambda-seam", o.fit.loss.lambda_seam,
+                 "seam term weight (keeps translated parts attached)")
+      ->capture_default_str()
+      ->check(nonneg);
+  cmd.add_option_function<std::string>(
+         "--contact-pull",
+         [&o](const std::string& rule) { o.contact.rule = contact_pull_from_name(rule); },
+         "when the SDF term pulls towards contact: always (the paper), touching (stage 2, "
+         "when the pose lies within --contact-margin of the scene), never")
+      ->check(CLI::IsMember({"always", "touching", "never"}));
+  cmd.add_option("--contact-margin", o.contact.margin,
+                 "touching: lowest-vertex gap counted as contact, in body lengths")
+      ->capture_default_str()
+      ->check(nonneg);
   cmd.add_option("--lambda-rp", o.fit.loss.lambda_rp, "rotation penalty weight")
       ->capture_default_str()
       ->check(nonneg);

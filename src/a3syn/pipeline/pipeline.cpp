@@ -74,11 +74,35 @@ struct Run {
     object.vertices = std::move(st.y);
     return object;
   }
-  FitResult optimise(const std::vector<FitView>& views, int steps, bool translate = true) {
+  FitResult optimise(const std::vector<FitView>& views, int steps, bool translate, bool pull) {
     FitOptions f = o.fit;
     f.steps = steps;
     if (!translate) f.learning_rates.bone_translation = 0.0;
+    if (!pull) f.loss.sdf.lambda_contact = 0.0;
     return fit(model, views, &field, params, f);
+  }
+  //! The current pose's lowest vertex above the scene (psi, metres; negative inside).
+  double lowest_gap() {
+    double m = std::numeric_limits<double>::infinity();
+    for (const Vec3& x : posed(params).vertices) m = std::min(m, job.sdf.sample(x));
+    return m;
+  }
+  //! The placed rest pose's longest box side at the current scale.
+  double body_length() const {
+    Vec3 lo = job.rest.vertices.front(), hi = lo;
+    for (const Vec3& x : job.rest.vertices) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+    return (hi - lo).maxCoeff() * std::exp(params.T.log_scale - job.placement.log_scale);
+  }
+  //! Whether the next fit pulls to contact (ContactPullOptions), noted in its stage record.
+  bool pull_contact(bool stage1, nlohmann::json& record) {
+    bool pull = o.contact.rule == ContactPull::always;
+    if (o.contact.rule == ContactPull::touching && !stage1) {
+      const double gap = lowest_gap(), length = body_length();
+      pull = gap <= o.contact.margin * length;
+      record["contact_gap_body_lengths"] = gap / length;
+    }
+    record["contact_pull"] = pull;
+    return pull;
   }
   void take(const FitResult& r, nlohmann::json& record) {
     params = r.parameters;
@@ -260,7 +284,8 @@ void Run::stage1() {
                       " proposals over " + std::to_string(c.max_attempts) +
                       " attempts (the verifier rejected them or nothing matched); raise "
                       "--max-attempts or change the prompt");
-  const FitResult r = optimise({FitView{rv.camera, kept}}, c.steps, c.translate);
+  const FitResult r =
+      optimise({FitView{rv.camera, kept}}, c.steps, c.translate, pull_contact(true, record));
   take(r, record);
   result.seconds["stage1"] = since(t0);
   result.seconds["stage1_proposals"] = propose_s;
@@ -359,7 +384,7 @@ void Run::stage2_round(int round) {
     log(0, "stage 2 round " + std::to_string(round + 1) + ": " + record["note"].get<std::string>());
   } else {
     record["status"] = "ok";
-    const FitResult r = optimise(kept_views, c.steps);
+    const FitResult r = optimise(kept_views, c.steps, true, pull_contact(false, record));
     take(r, record);
     log(0, "stage 2 round " + std::to_string(round + 1) + ": " + std::to_string(kept_views.size()) +
                " views kept" +
@@ -385,9 +410,29 @@ void check(const PipelineOptions& o) {
   need(o.stage2.views >= 1, "stage 2 needs at least one view");
   need(o.stage2.epsilon > 0 && o.stage2.epsilon_image_size > 0, "epsilon must be positive");
   need(o.sdf_extent > 0, "the SDF extent must be positive");
+  need(o.contact.margin >= 0, "the contact margin must not be negative");
 }
 
 }  // namespace
+
+ContactPull contact_pull_from_name(const std::string& name) {
+  if (name == "always") return ContactPull::always;
+  if (name == "touching") return ContactPull::touching;
+  if (name == "never") return ContactPull::never;
+  throw InvalidInput("unknown contact pull rule \"" + name + "\" (always, touching or never)");
+}
+
+std::string contact_pull_name(ContactPull rule) {
+  switch (rule) {
+    case ContactPull::touching:
+      return "touching";
+    case ContactPull::never:
+      return "never";
+    case ContactPull::always:
+      break;
+  }
+  return "always";
+}
 
 double scaled_epsilon(const Stage2Config& c, int image_size) {
   const double f = static_cast<double>(image_size) / c.epsilon_image_size;
@@ -483,7 +528,9 @@ nlohmann::json options_json(const PipelineOptions& o) {
             {"lambda_rp", o.fit.loss.lambda_rp},
             {"alpha", o.fit.loss.alpha},
             {"lambda_penetration", o.fit.loss.sdf.lambda_penetration},
-            {"lambda_contact", o.fit.loss.sdf.lambda_contact}}},
+            {"lambda_contact", o.fit.loss.sdf.lambda_contact},
+            {"contact_pull", contact_pull_name(o.contact.rule)},
+            {"contact_margin", o.contact.margin}}},
           {"learning_rates",
            {{"articulation", o.fit.learning_rates.articulation},
             {"translation", o.fit.learning_rates.translation},

@@ -55,6 +55,27 @@ struct Stage2Config {
   double dilation = 0.15;
 };
 
+//! What the SDF term's pull to contact (optim/losses.h: min_v psi while no vertex penetrates)
+//! does; the push-out is on in every rule.
+enum class ContactPull {
+  always,    //!< the paper: every fit pulls towards contact
+  touching,  //!< pull only where the evidence puts the object on the scene (ContactPullOptions)
+  never,     //!< never pull; contact comes from settling alone
+};
+
+struct ContactPullOptions {
+  ContactPull rule = ContactPull::always;
+  //! touching: stage 1 never pulls (one view trades depth for contact); a stage-2 round pulls
+  //! when the pose it starts from has its lowest vertex within margin body lengths (the
+  //! placed rest pose's longest box side at the current scale) of the scene. A pose the views
+  //! put higher stays where they put it.
+  double margin = 0.05;
+};
+
+//! "always", "touching" or "never"; InvalidInput naming the word otherwise.
+ContactPull contact_pull_from_name(const std::string& name);
+std::string contact_pull_name(ContactPull rule);
+
 struct PipelineOptions {
   int image_size = 512;  //!< side of every view
   int supersample = 1;   //!< RGB renders (2 looks smoother and costs 4x the shading)
@@ -66,7 +87,8 @@ struct PipelineOptions {
   double sdf_extent = 2.0;  //!< the SDF cube's half side in object bounding radii
   Stage1Config stage1;
   Stage2Config stage2;
-  FitOptions fit;  //!< learning rates and loss weights (steps come from the stages)
+  FitOptions fit;              //!< learning rates and loss weights (steps come from the stages)
+  ContactPullOptions contact;  //!< when fit.loss.sdf.lambda_contact applies
   //! Which bones also translate (rig/degrees_of_freedom.h); translate = false is the paper.
   DegreesOfFreedomOptions dof;
   BoneCorrespondenceOptions correspondence;
