@@ -77,8 +77,11 @@ TEST(PipelineContact, HoveringTargetStaysAtItsHeightWhenTouchingDecides) {
   EXPECT_EQ(r.metrics.contact, 0.0);
   EXPECT_FALSE(r.settle.value("moved", true));
   // Every stage-2 round saw the gap and left the pull off.
-  for (const nlohmann::json& s : r.stages)
-    if (s.contains("contact_pull")) EXPECT_FALSE(s["contact_pull"].get<bool>()) << s["name"];
+  for (const nlohmann::json& s : r.stages) {
+    if (s.contains("contact_pull")) {
+      EXPECT_FALSE(s["contact_pull"].get<bool>()) << s.value("name", "");
+    }
+  }
 }
 
 TEST(PipelineContact, PaperPullDragsTheHoveringTargetDown) {
