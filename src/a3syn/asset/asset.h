@@ -67,6 +67,9 @@ struct Mesh {
   std::string extras;                   //!< JSON text or empty
 };
 
+//! Morph targets of a mesh: the largest count of its primitives (one weight each).
+std::size_t morph_target_count(const Mesh& mesh);
+
 struct Node {
   std::string name;
   int parent = -1;

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "a3syn/asset/gltf_accessor.h"
@@ -361,7 +362,15 @@ class GltfBuilder {
                                                   const std::string& where, int width,
                                                   std::size_t count, bool normalized = false);
   Primitive primitive(const json& p, const std::string& where);
+  void vertex_attributes(const json& attrs, const std::string& where, Primitive& prim);
+  void skin_influences(const json& attrs, const std::string& where, Primitive& prim);
+  void morph_targets(const json& p, const std::string& where, Primitive& prim);
+  void triangles(const json& p, const std::string& where, Primitive& prim);
   bool image_bytes(int image, std::vector<std::uint8_t>& bytes, std::string& mime);
+  std::optional<AnimationChannel> channel(const json& c, const std::string& cwhere,
+                                          std::size_t samplers, int& comp);
+  int morph_weight_count(int node, const std::string& cwhere);
+  AnimationSampler sampler(const json& js, const std::string& swhere, int components);
 
   const Context& ctx_;
   const json& doc_;
@@ -402,8 +411,17 @@ Primitive GltfBuilder::primitive(const json& p, const std::string& where) {
     ctx_.warn(where + " has no POSITION; it contributes no vertices");
     return prim;
   }
-  const std::size_t nv = pos->count;
-  prim.positions = to_vec3(*pos);
+  prim.positions = to_vec3(*pos);  // the count every other attribute must have
+  vertex_attributes(attrs, where, prim);
+  skin_influences(attrs, where, prim);
+  morph_targets(p, where, prim);
+  triangles(p, where, prim);
+  return prim;
+}
+
+// NORMAL, TEXCOORD_n and COLOR_0, each with POSITION's count.
+void GltfBuilder::vertex_attributes(const json& attrs, const std::string& where, Primitive& prim) {
+  const std::size_t nv = prim.positions.size();
   if (auto n = attribute(attrs, "NORMAL", where, 3, nv)) prim.normals = to_vec3(*n);
   for (int set = 0;; ++set) {
     auto uv = attribute(attrs, "TEXCOORD_" + std::to_string(set), where, 2, nv);
@@ -420,6 +438,10 @@ Primitive GltfBuilder::primitive(const json& p, const std::string& where) {
       prim.colors[i] = Vec4(v[0], v[1], v[2], c->width == 4 ? v[3] : 1.0);
     }
   }
+}
+
+void GltfBuilder::skin_influences(const json& attrs, const std::string& where, Primitive& prim) {
+  const std::size_t nv = prim.positions.size();
   // JOINTS_n / WEIGHTS_n sets, concatenated four influences at a time.
   std::vector<std::shared_ptr<const AccessorValues>> jsets, wsets;
   for (int set = 0;; ++set) {
@@ -463,6 +485,10 @@ Primitive GltfBuilder::primitive(const json& p, const std::string& where) {
               static_cast<float>(wsets[s]->values[4 * v + k]);
         }
   }
+}
+
+void GltfBuilder::morph_targets(const json& p, const std::string& where, Primitive& prim) {
+  const std::size_t nv = prim.positions.size();
   // Morph targets: displacements added to the base before skinning.
   const json& targets = gltf::array_member(ctx_, p, "targets", where);
   for (std::size_t t = 0; t < targets.size(); ++t) {
@@ -473,7 +499,11 @@ Primitive GltfBuilder::primitive(const json& p, const std::string& where) {
     if (auto d = attribute(targets[t], "NORMAL", twhere, 3, nv)) mt.normals = to_vec3(*d);
     prim.targets.push_back(std::move(mt));
   }
+}
 
+// Indices (or the implicit 0..n-1) assembled by mode; only triangle modes give faces.
+void GltfBuilder::triangles(const json& p, const std::string& where, Primitive& prim) {
+  const std::size_t nv = prim.positions.size();
   const std::int64_t mode = gltf::int_member(ctx_, p, "mode", 4, where);
   std::vector<std::uint32_t> idx;
   const int ia =
@@ -506,7 +536,6 @@ Primitive GltfBuilder::primitive(const json& p, const std::string& where) {
               (mode >= 0 && mode < 4 ? std::string(names[mode]) : std::to_string(mode)) +
               " has no triangles; skipped (its vertices are kept)");
   }
-  return prim;
 }
 
 void GltfBuilder::meshes() {
@@ -524,8 +553,7 @@ void GltfBuilder::meshes() {
       if (!w.is_number()) ctx_.fail(where + ".weights has a non-number");
       mesh.default_weights.push_back(w.get<double>());
     }
-    std::size_t targets = 0;
-    for (const Primitive& p : mesh.primitives) targets = std::max(targets, p.targets.size());
+    const std::size_t targets = morph_target_count(mesh);
     for (const Primitive& p : mesh.primitives)
       if (p.targets.size() != targets && !p.positions.empty())
         ctx_.warn(where + ": primitives have different morph target counts");
@@ -737,101 +765,118 @@ void GltfBuilder::animations() {
     // Components per sampler follow from what its channels animate.
     std::vector<int> components(samplers.size(), 0);
     for (std::size_t c = 0; c < channels.size(); ++c) {
-      const std::string cwhere = where + " channel " + std::to_string(c);
-      const int s = gltf::index_member(ctx_, channels[c], "sampler", samplers.size(),
-                                       "samplers in the animation", cwhere);
-      if (s < 0) ctx_.fail(cwhere + " has no sampler");
-      const json* target = gltf::find(channels[c], "target");
-      if (!target) ctx_.fail(cwhere + " has no target");
-      const int node = gltf::index_member(ctx_, *target, "node", asset_.nodes.size(), "nodes",
-                                          cwhere + ".target");
-      const std::string path = gltf::string_member(ctx_, *target, "path", "", cwhere + ".target");
-      if (node < 0) {
-        ctx_.warn(cwhere + " has no target node (extension?); skipped");
-        continue;
-      }
-      AnimationChannel ch;
-      ch.node = node;
-      ch.sampler = s;
       int comp = 0;
-      if (path == "translation")
-        ch.path = ChannelPath::Translation, comp = 3;
-      else if (path == "rotation")
-        ch.path = ChannelPath::Rotation, comp = 4;
-      else if (path == "scale")
-        ch.path = ChannelPath::Scale, comp = 3;
-      else if (path == "weights") {
-        ch.path = ChannelPath::Weights;
-        const int mesh = asset_.nodes[node].mesh;
-        if (mesh < 0)
-          ctx_.fail(cwhere + " animates morph weights of node " + std::to_string(node) +
-                    ", which has no mesh");
-        std::size_t targets = 0;
-        for (const Primitive& p : asset_.meshes[mesh].primitives)
-          targets = std::max(targets, p.targets.size());
-        if (targets == 0)
-          ctx_.fail(cwhere + " animates morph weights of mesh " + std::to_string(mesh) +
-                    ", which has no targets");
-        comp = static_cast<int>(targets);
-      } else {
-        ctx_.warn(cwhere + ": path '" + path + "' is not supported; skipped");
-        continue;
-      }
-      if (asset_.nodes[node].has_matrix && ch.path != ChannelPath::Weights)
-        ctx_.warn(cwhere + " animates node " + std::to_string(node) +
-                  ", which is given by a matrix");
+      const auto ch =
+          channel(channels[c], where + " channel " + std::to_string(c), samplers.size(), comp);
+      if (!ch) continue;
+      const int s = ch->sampler;
       if (components[s] != 0 && components[s] != comp)
         ctx_.fail(where + " sampler " + std::to_string(s) + " drives channels of different widths");
       components[s] = comp;
-      clip.channels.push_back(ch);
+      clip.channels.push_back(*ch);
     }
     for (std::size_t s = 0; s < samplers.size(); ++s) {
-      const std::string swhere = where + " sampler " + std::to_string(s);
-      AnimationSampler smp;
-      const std::string interp =
-          gltf::string_member(ctx_, samplers[s], "interpolation", "LINEAR", swhere);
-      if (interp == "LINEAR")
-        smp.interpolation = Interpolation::Linear;
-      else if (interp == "STEP")
-        smp.interpolation = Interpolation::Step;
-      else if (interp == "CUBICSPLINE")
-        smp.interpolation = Interpolation::CubicSpline;
-      else
-        ctx_.fail(swhere + ": interpolation '" + interp + "' is not LINEAR, STEP or CUBICSPLINE");
-      const int in = gltf::index_member(ctx_, samplers[s], "input", reader_.accessor_count(),
-                                        "accessors", swhere);
-      const int out = gltf::index_member(ctx_, samplers[s], "output", reader_.accessor_count(),
-                                         "accessors", swhere);
-      if (in < 0 || out < 0) ctx_.fail(swhere + " needs input and output");
-      auto iv = reader_.read(in, "input of " + swhere);
-      auto ov = reader_.read(out, "output of " + swhere);
-      if (iv->width != 1)
-        ctx_.fail("accessor " + std::to_string(in) + " (input of " + swhere + ") is not SCALAR");
-      smp.input = iv->values;
-      for (std::size_t k = 0; k < smp.input.size(); ++k)
-        if (!std::isfinite(smp.input[k]))
-          ctx_.fail("accessor " + std::to_string(in) + " (input of " + swhere + "): key time " +
-                    std::to_string(k) + " is not finite");
-      for (std::size_t k = 1; k < smp.input.size(); ++k)
-        if (smp.input[k] < smp.input[k - 1])
-          ctx_.fail("accessor " + std::to_string(in) + " (input of " + swhere +
-                    "): key times decrease at key " + std::to_string(k));
-      const int comp = components[s] != 0 ? components[s] : ov->width;
-      const std::size_t per_key = smp.interpolation == Interpolation::CubicSpline ? 3 : 1;
-      if (ov->values.size() != smp.input.size() * per_key * static_cast<std::size_t>(comp))
-        ctx_.fail("accessor " + std::to_string(out) + " (output of " + swhere + ") has " +
-                  std::to_string(ov->values.size()) + " values, expected " +
-                  std::to_string(smp.input.size()) + " keys x " + std::to_string(per_key) + " x " +
-                  std::to_string(comp) + " components");
-      if (smp.interpolation == Interpolation::CubicSpline && smp.input.size() < 2)
-        ctx_.warn(swhere + ": CUBICSPLINE with fewer than two keys");
-      smp.output = ov->values;
-      smp.components = comp;
+      AnimationSampler smp =
+          sampler(samplers[s], where + " sampler " + std::to_string(s), components[s]);
       if (!smp.input.empty()) clip.duration = std::max(clip.duration, smp.input.back());
       clip.samplers.push_back(std::move(smp));
     }
     asset_.clips.push_back(std::move(clip));
   }
+}
+
+// One channel: its node, sampler and path, and in comp the width its sampler's values have;
+// nullopt (after a warning) for a channel that is skipped.
+std::optional<AnimationChannel> GltfBuilder::channel(const json& c, const std::string& cwhere,
+                                                     std::size_t samplers, int& comp) {
+  const int s =
+      gltf::index_member(ctx_, c, "sampler", samplers, "samplers in the animation", cwhere);
+  if (s < 0) ctx_.fail(cwhere + " has no sampler");
+  const json* target = gltf::find(c, "target");
+  if (!target) ctx_.fail(cwhere + " has no target");
+  const int node =
+      gltf::index_member(ctx_, *target, "node", asset_.nodes.size(), "nodes", cwhere + ".target");
+  const std::string path = gltf::string_member(ctx_, *target, "path", "", cwhere + ".target");
+  if (node < 0) {
+    ctx_.warn(cwhere + " has no target node (extension?); skipped");
+    return std::nullopt;
+  }
+  AnimationChannel ch;
+  ch.node = node;
+  ch.sampler = s;
+  if (path == "translation")
+    ch.path = ChannelPath::Translation, comp = 3;
+  else if (path == "rotation")
+    ch.path = ChannelPath::Rotation, comp = 4;
+  else if (path == "scale")
+    ch.path = ChannelPath::Scale, comp = 3;
+  else if (path == "weights")
+    ch.path = ChannelPath::Weights, comp = morph_weight_count(node, cwhere);
+  else {
+    ctx_.warn(cwhere + ": path '" + path + "' is not supported; skipped");
+    return std::nullopt;
+  }
+  if (asset_.nodes[node].has_matrix && ch.path != ChannelPath::Weights)
+    ctx_.warn(cwhere + " animates node " + std::to_string(node) + ", which is given by a matrix");
+  return ch;
+}
+
+// Morph weights per key of a weights channel on `node`: its mesh's largest target count.
+int GltfBuilder::morph_weight_count(int node, const std::string& cwhere) {
+  const int mesh = asset_.nodes[node].mesh;
+  if (mesh < 0)
+    ctx_.fail(cwhere + " animates morph weights of node " + std::to_string(node) +
+              ", which has no mesh");
+  const std::size_t targets = morph_target_count(asset_.meshes[mesh]);
+  if (targets == 0)
+    ctx_.fail(cwhere + " animates morph weights of mesh " + std::to_string(mesh) +
+              ", which has no targets");
+  return static_cast<int>(targets);
+}
+
+// A sampler's key times (finite, not decreasing) and values; `components` is what its
+// channels need (0: none drives it, its accessor's width stands).
+AnimationSampler GltfBuilder::sampler(const json& js, const std::string& swhere, int components) {
+  AnimationSampler smp;
+  const std::string interp = gltf::string_member(ctx_, js, "interpolation", "LINEAR", swhere);
+  if (interp == "LINEAR")
+    smp.interpolation = Interpolation::Linear;
+  else if (interp == "STEP")
+    smp.interpolation = Interpolation::Step;
+  else if (interp == "CUBICSPLINE")
+    smp.interpolation = Interpolation::CubicSpline;
+  else
+    ctx_.fail(swhere + ": interpolation '" + interp + "' is not LINEAR, STEP or CUBICSPLINE");
+  const int in =
+      gltf::index_member(ctx_, js, "input", reader_.accessor_count(), "accessors", swhere);
+  const int out =
+      gltf::index_member(ctx_, js, "output", reader_.accessor_count(), "accessors", swhere);
+  if (in < 0 || out < 0) ctx_.fail(swhere + " needs input and output");
+  auto iv = reader_.read(in, "input of " + swhere);
+  auto ov = reader_.read(out, "output of " + swhere);
+  if (iv->width != 1)
+    ctx_.fail("accessor " + std::to_string(in) + " (input of " + swhere + ") is not SCALAR");
+  smp.input = iv->values;
+  for (std::size_t k = 0; k < smp.input.size(); ++k)
+    if (!std::isfinite(smp.input[k]))
+      ctx_.fail("accessor " + std::to_string(in) + " (input of " + swhere + "): key time " +
+                std::to_string(k) + " is not finite");
+  for (std::size_t k = 1; k < smp.input.size(); ++k)
+    if (smp.input[k] < smp.input[k - 1])
+      ctx_.fail("accessor " + std::to_string(in) + " (input of " + swhere +
+                "): key times decrease at key " + std::to_string(k));
+  const int comp = components != 0 ? components : ov->width;
+  const std::size_t per_key = smp.interpolation == Interpolation::CubicSpline ? 3 : 1;
+  if (ov->values.size() != smp.input.size() * per_key * static_cast<std::size_t>(comp))
+    ctx_.fail("accessor " + std::to_string(out) + " (output of " + swhere + ") has " +
+              std::to_string(ov->values.size()) + " values, expected " +
+              std::to_string(smp.input.size()) + " keys x " + std::to_string(per_key) + " x " +
+              std::to_string(comp) + " components");
+  if (smp.interpolation == Interpolation::CubicSpline && smp.input.size() < 2)
+    ctx_.warn(swhere + ": CUBICSPLINE with fewer than two keys");
+  smp.output = ov->values;
+  smp.components = comp;
+  return smp;
 }
 
 void GltfBuilder::scene() {
