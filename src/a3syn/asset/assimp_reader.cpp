@@ -174,96 +174,113 @@ class Converter {
     std::size_t targets = 0;
     for (const aiMesh* m : parts) targets = std::max<std::size_t>(targets, m->mNumAnimMeshes);
     for (const aiMesh* m : parts) {
-      Primitive p;
-      const unsigned nv = m->mNumVertices;
-      p.positions.reserve(nv);
-      for (unsigned v = 0; v < nv; ++v)
-        p.positions.emplace_back(m->mVertices[v].x, m->mVertices[v].y, m->mVertices[v].z);
-      if (m->mNormals)
-        for (unsigned v = 0; v < nv; ++v)
-          p.normals.emplace_back(m->mNormals[v].x, m->mNormals[v].y, m->mNormals[v].z);
-      for (unsigned s = 0; s < AI_MAX_NUMBER_OF_TEXTURECOORDS && m->mTextureCoords[s]; ++s) {
-        p.texcoords.emplace_back();
-        // aiProcess_FlipUVs already put (0,0) at the image's top-left, as glTF has it.
-        for (unsigned v = 0; v < nv; ++v)
-          p.texcoords.back().emplace_back(m->mTextureCoords[s][v].x, m->mTextureCoords[s][v].y);
-      }
-      if (m->mColors[0])
-        for (unsigned v = 0; v < nv; ++v)
-          p.colors.emplace_back(m->mColors[0][v].r, m->mColors[0][v].g, m->mColors[0][v].b,
-                                m->mColors[0][v].a);
-      for (unsigned f = 0; f < m->mNumFaces; ++f) {
-        const aiFace& face = m->mFaces[f];
-        if (face.mNumIndices != 3) continue;  // points and lines of a mixed mesh
-        p.triangles.emplace_back(face.mIndices[0], face.mIndices[1], face.mIndices[2]);
-      }
-      p.material = static_cast<int>(m->mMaterialIndex) < static_cast<int>(out_.materials.size())
-                       ? static_cast<int>(m->mMaterialIndex)
-                       : -1;
-      for (unsigned t = 0; t < targets; ++t) {
-        MorphTarget target;
-        if (t < m->mNumAnimMeshes) {
-          const aiAnimMesh* am = m->mAnimMeshes[t];
-          // assimp stores morphed positions (base + delta); the model keeps deltas.
-          if (am->mVertices && am->mNumVertices == nv)
-            for (unsigned v = 0; v < nv; ++v)
-              target.positions.push_back(
-                  Vec3(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z) -
-                  p.positions[v]);
-          if (am->mNormals && am->mNumVertices == nv && m->mNormals)
-            for (unsigned v = 0; v < nv; ++v)
-              target.normals.push_back(
-                  Vec3(am->mNormals[v].x, am->mNormals[v].y, am->mNormals[v].z) - p.normals[v]);
-          if (mesh.default_weights.size() <= t) mesh.default_weights.resize(t + 1, 0.0);
-          mesh.default_weights[t] = am->mWeight;
-        }
-        p.targets.push_back(std::move(target));
-      }
-      if (skinned) {
-        std::vector<std::vector<std::pair<int, float>>> rows(nv);
-        for (unsigned b = 0; b < m->mNumBones; ++b) {
-          const aiBone* bone = m->mBones[b];
-          auto it = by_name_.find(bone->mName.C_Str());
-          if (it == by_name_.end())
-            throw InvalidInput(path_.string() + ": bone '" + std::string(bone->mName.C_Str()) +
-                               "' of mesh '" + m->mName.C_Str() + "' names no node");
-          auto [jt, fresh] =
-              joint_of_node.try_emplace(it->second, static_cast<int>(skin.joints.size()));
-          if (fresh) {
-            skin.joints.push_back(it->second);
-            skin.inverse_bind.push_back(to_mat4(bone->mOffsetMatrix));
-          } else if (!skin.inverse_bind[jt->second].isApprox(to_mat4(bone->mOffsetMatrix), 1e-6)) {
-            out_.warnings.push_back(path_.string() + ": bone '" + bone->mName.C_Str() +
-                                    "' has different offset matrices in the meshes of node '" +
-                                    skin.name + "'; the first is used");
-          }
-          for (unsigned w = 0; w < bone->mNumWeights; ++w) {
-            const aiVertexWeight& vw = bone->mWeights[w];
-            if (vw.mVertexId >= nv)
-              throw InvalidInput(path_.string() + ": bone '" + std::string(bone->mName.C_Str()) +
-                                 "' weights vertex " + std::to_string(vw.mVertexId) +
-                                 " of a mesh with " + std::to_string(nv));
-            rows[vw.mVertexId].emplace_back(jt->second, vw.mWeight);
-          }
-        }
-        std::size_t k = 0;
-        for (const auto& r : rows) k = std::max(k, r.size());
-        k = std::max<std::size_t>(4, (k + 3) / 4 * 4);  // whole JOINTS/WEIGHTS sets of four
-        p.influences_per_vertex = static_cast<int>(k);
-        p.joints.assign(nv * k, 0);
-        p.weights.assign(nv * k, 0.0f);
-        for (unsigned v = 0; v < nv; ++v)
-          for (std::size_t i = 0; i < rows[v].size(); ++i) {
-            p.joints[v * k + i] = rows[v][i].first;
-            p.weights[v * k + i] = rows[v][i].second;
-          }
-      }
+      Primitive p = primitive_geometry(m);
+      morph_targets(m, targets, p, mesh);
+      if (skinned) skin_weights(m, skin, joint_of_node, p);
       mesh.primitives.push_back(std::move(p));
     }
     if (mesh.default_weights.size() < targets) mesh.default_weights.resize(targets, 0.0);
     if (skinned) out_.skins.push_back(std::move(skin));
     out_.meshes.push_back(std::move(mesh));
     return static_cast<int>(out_.meshes.size()) - 1;
+  }
+
+  //! Vertices, normals, UV sets, colours, triangles and material of one assimp mesh.
+  Primitive primitive_geometry(const aiMesh* m) const {
+    Primitive p;
+    const unsigned nv = m->mNumVertices;
+    p.positions.reserve(nv);
+    for (unsigned v = 0; v < nv; ++v)
+      p.positions.emplace_back(m->mVertices[v].x, m->mVertices[v].y, m->mVertices[v].z);
+    if (m->mNormals)
+      for (unsigned v = 0; v < nv; ++v)
+        p.normals.emplace_back(m->mNormals[v].x, m->mNormals[v].y, m->mNormals[v].z);
+    for (unsigned s = 0; s < AI_MAX_NUMBER_OF_TEXTURECOORDS && m->mTextureCoords[s]; ++s) {
+      p.texcoords.emplace_back();
+      // aiProcess_FlipUVs already put (0,0) at the image's top-left, as glTF has it.
+      for (unsigned v = 0; v < nv; ++v)
+        p.texcoords.back().emplace_back(m->mTextureCoords[s][v].x, m->mTextureCoords[s][v].y);
+    }
+    if (m->mColors[0])
+      for (unsigned v = 0; v < nv; ++v)
+        p.colors.emplace_back(m->mColors[0][v].r, m->mColors[0][v].g, m->mColors[0][v].b,
+                              m->mColors[0][v].a);
+    for (unsigned f = 0; f < m->mNumFaces; ++f) {
+      const aiFace& face = m->mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines of a mixed mesh
+      p.triangles.emplace_back(face.mIndices[0], face.mIndices[1], face.mIndices[2]);
+    }
+    p.material = static_cast<int>(m->mMaterialIndex) < static_cast<int>(out_.materials.size())
+                     ? static_cast<int>(m->mMaterialIndex)
+                     : -1;
+    return p;
+  }
+
+  //! `targets` morph targets on p (the mesh's largest count: a part with fewer gets empty
+  //! ones) and their default weights on mesh.
+  static void morph_targets(const aiMesh* m, std::size_t targets, Primitive& p, Mesh& mesh) {
+    const unsigned nv = m->mNumVertices;
+    for (unsigned t = 0; t < targets; ++t) {
+      MorphTarget target;
+      if (t < m->mNumAnimMeshes) {
+        const aiAnimMesh* am = m->mAnimMeshes[t];
+        // assimp stores morphed positions (base + delta); the model keeps deltas.
+        if (am->mVertices && am->mNumVertices == nv)
+          for (unsigned v = 0; v < nv; ++v)
+            target.positions.push_back(
+                Vec3(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z) - p.positions[v]);
+        if (am->mNormals && am->mNumVertices == nv && m->mNormals)
+          for (unsigned v = 0; v < nv; ++v)
+            target.normals.push_back(Vec3(am->mNormals[v].x, am->mNormals[v].y, am->mNormals[v].z) -
+                                     p.normals[v]);
+        if (mesh.default_weights.size() <= t) mesh.default_weights.resize(t + 1, 0.0);
+        mesh.default_weights[t] = am->mWeight;
+      }
+      p.targets.push_back(std::move(target));
+    }
+  }
+
+  //! The mesh's bone weights as joints of `skin` (joints shared by the node's meshes, in
+  //! first-seen order), padded to whole JOINTS/WEIGHTS sets of four.
+  void skin_weights(const aiMesh* m, Skin& skin, std::map<int, int>& joint_of_node, Primitive& p) {
+    const unsigned nv = m->mNumVertices;
+    std::vector<std::vector<std::pair<int, float>>> rows(nv);
+    for (unsigned b = 0; b < m->mNumBones; ++b) {
+      const aiBone* bone = m->mBones[b];
+      auto it = by_name_.find(bone->mName.C_Str());
+      if (it == by_name_.end())
+        throw InvalidInput(path_.string() + ": bone '" + std::string(bone->mName.C_Str()) +
+                           "' of mesh '" + m->mName.C_Str() + "' names no node");
+      auto [jt, fresh] =
+          joint_of_node.try_emplace(it->second, static_cast<int>(skin.joints.size()));
+      if (fresh) {
+        skin.joints.push_back(it->second);
+        skin.inverse_bind.push_back(to_mat4(bone->mOffsetMatrix));
+      } else if (!skin.inverse_bind[jt->second].isApprox(to_mat4(bone->mOffsetMatrix), 1e-6)) {
+        out_.warnings.push_back(path_.string() + ": bone '" + bone->mName.C_Str() +
+                                "' has different offset matrices in the meshes of node '" +
+                                skin.name + "'; the first is used");
+      }
+      for (unsigned w = 0; w < bone->mNumWeights; ++w) {
+        const aiVertexWeight& vw = bone->mWeights[w];
+        if (vw.mVertexId >= nv)
+          throw InvalidInput(path_.string() + ": bone '" + std::string(bone->mName.C_Str()) +
+                             "' weights vertex " + std::to_string(vw.mVertexId) +
+                             " of a mesh with " + std::to_string(nv));
+        rows[vw.mVertexId].emplace_back(jt->second, vw.mWeight);
+      }
+    }
+    std::size_t k = 0;
+    for (const auto& r : rows) k = std::max(k, r.size());
+    k = std::max<std::size_t>(4, (k + 3) / 4 * 4);  // whole JOINTS/WEIGHTS sets of four
+    p.influences_per_vertex = static_cast<int>(k);
+    p.joints.assign(nv * k, 0);
+    p.weights.assign(nv * k, 0.0f);
+    for (unsigned v = 0; v < nv; ++v)
+      for (std::size_t i = 0; i < rows[v].size(); ++i) {
+        p.joints[v * k + i] = rows[v][i].first;
+        p.weights[v * k + i] = rows[v][i].second;
+      }
   }
 
   //! Key times in seconds, strictly increasing: a repeated time keeps its last value.
@@ -294,85 +311,101 @@ class Converter {
       }
       Clip clip;
       clip.name = an->mName.length ? an->mName.C_Str() : "animation_" + std::to_string(a);
-      // Times are shifted so the clip starts at 0 (glTF forbids negative key times).
-      double t0 = std::numeric_limits<double>::infinity();
-      for (unsigned c = 0; c < an->mNumChannels; ++c) {
-        const aiNodeAnim* ch = an->mChannels[c];
-        if (ch->mNumPositionKeys) t0 = std::min(t0, ch->mPositionKeys[0].mTime);
-        if (ch->mNumRotationKeys) t0 = std::min(t0, ch->mRotationKeys[0].mTime);
-        if (ch->mNumScalingKeys) t0 = std::min(t0, ch->mScalingKeys[0].mTime);
-      }
-      t0 = std::isfinite(t0) ? std::min(t0, 0.0) : 0.0;
-      auto add = [&](int node, ChannelPath path, AnimationSampler&& s) {
-        if (s.input.empty()) return;
-        for (double& t : s.input) t -= t0 / tps;
-        clip.samplers.push_back(std::move(s));
-        clip.channels.push_back({node, path, static_cast<int>(clip.samplers.size()) - 1});
-        clip.duration = std::max(clip.duration, clip.samplers.back().input.back());
-      };
-      for (unsigned c = 0; c < an->mNumChannels; ++c) {
-        const aiNodeAnim* ch = an->mChannels[c];
-        auto it = by_name_.find(ch->mNodeName.C_Str());
-        if (it == by_name_.end()) {
-          out_.warnings.push_back(path_.string() + ": animation '" + clip.name + "' drives node '" +
-                                  ch->mNodeName.C_Str() + "' that does not exist; channel dropped");
-          continue;
-        }
-        const int node = it->second;
-        AnimationSampler tr, rot, sc;
-        keys_to_sampler(
-            ch->mPositionKeys, ch->mNumPositionKeys, tps, 3,
-            [](const aiVectorKey& k, std::vector<double>& o) {
-              o.insert(o.end(), {k.mValue.x, k.mValue.y, k.mValue.z});
-            },
-            tr);
-        keys_to_sampler(
-            ch->mRotationKeys, ch->mNumRotationKeys, tps, 4,
-            [](const aiQuatKey& k, std::vector<double>& o) {
-              o.insert(o.end(), {k.mValue.x, k.mValue.y, k.mValue.z, k.mValue.w});
-            },
-            rot);
-        keys_to_sampler(
-            ch->mScalingKeys, ch->mNumScalingKeys, tps, 3,
-            [](const aiVectorKey& k, std::vector<double>& o) {
-              o.insert(o.end(), {k.mValue.x, k.mValue.y, k.mValue.z});
-            },
-            sc);
-        add(node, ChannelPath::Translation, std::move(tr));
-        add(node, ChannelPath::Rotation, std::move(rot));
-        add(node, ChannelPath::Scale, std::move(sc));
-      }
-      for (unsigned c = 0; c < an->mNumMorphMeshChannels; ++c) {
-        const aiMeshMorphAnim* ch = an->mMorphMeshChannels[c];
-        // The channel names the node carrying the mesh (assimp may append "*<index>").
-        std::string name = ch->mName.C_Str();
-        if (auto star = name.rfind('*'); star != std::string::npos) name = name.substr(0, star);
-        auto it = by_name_.find(name);
-        if (it == by_name_.end() || out_.nodes[it->second].mesh < 0) {
-          out_.warnings.push_back(path_.string() + ": morph animation of '" + name +
-                                  "' names no mesh node; dropped");
-          continue;
-        }
-        const int node = it->second;
-        std::size_t targets = 0;
-        for (const Primitive& p : out_.meshes[out_.nodes[node].mesh].primitives)
-          targets = std::max(targets, p.targets.size());
-        if (targets == 0) continue;
-        AnimationSampler s;
-        const int comps = static_cast<int>(targets);
-        keys_to_sampler(
-            ch->mKeys, ch->mNumKeys, tps, comps,
-            [comps](const aiMeshMorphKey& k, std::vector<double>& o) {
-              const std::size_t at = o.size();
-              o.resize(at + comps, 0.0);
-              for (unsigned i = 0; i < k.mNumValuesAndWeights; ++i)
-                if (k.mValues[i] < static_cast<unsigned>(comps))
-                  o[at + k.mValues[i]] = k.mWeights[i];
-            },
-            s);
-        add(node, ChannelPath::Weights, std::move(s));
-      }
+      const double t0 = first_key_tick(an);
+      node_channels(an, tps, t0, clip);
+      morph_channels(an, tps, t0, clip);
       if (!clip.channels.empty()) out_.clips.push_back(std::move(clip));
+    }
+  }
+
+  //! The tick the clip starts from: times are shifted so the clip starts at 0 (glTF forbids
+  //! negative key times), and a clip with keys only after 0 keeps its lead-in.
+  static double first_key_tick(const aiAnimation* an) {
+    double t0 = std::numeric_limits<double>::infinity();
+    for (unsigned c = 0; c < an->mNumChannels; ++c) {
+      const aiNodeAnim* ch = an->mChannels[c];
+      if (ch->mNumPositionKeys) t0 = std::min(t0, ch->mPositionKeys[0].mTime);
+      if (ch->mNumRotationKeys) t0 = std::min(t0, ch->mRotationKeys[0].mTime);
+      if (ch->mNumScalingKeys) t0 = std::min(t0, ch->mScalingKeys[0].mTime);
+    }
+    return std::isfinite(t0) ? std::min(t0, 0.0) : 0.0;
+  }
+
+  //! A sampler with keys (shifted by t0 ticks) and its channel on `node`; empty ones are
+  //! dropped.
+  static void add_channel(Clip& clip, double t0, double tps, int node, ChannelPath path,
+                          AnimationSampler&& s) {
+    if (s.input.empty()) return;
+    for (double& t : s.input) t -= t0 / tps;
+    clip.samplers.push_back(std::move(s));
+    clip.channels.push_back({node, path, static_cast<int>(clip.samplers.size()) - 1});
+    clip.duration = std::max(clip.duration, clip.samplers.back().input.back());
+  }
+
+  //! Translation, rotation and scale keys of every node channel.
+  void node_channels(const aiAnimation* an, double tps, double t0, Clip& clip) {
+    for (unsigned c = 0; c < an->mNumChannels; ++c) {
+      const aiNodeAnim* ch = an->mChannels[c];
+      auto it = by_name_.find(ch->mNodeName.C_Str());
+      if (it == by_name_.end()) {
+        out_.warnings.push_back(path_.string() + ": animation '" + clip.name + "' drives node '" +
+                                ch->mNodeName.C_Str() + "' that does not exist; channel dropped");
+        continue;
+      }
+      const int node = it->second;
+      AnimationSampler tr, rot, sc;
+      keys_to_sampler(
+          ch->mPositionKeys, ch->mNumPositionKeys, tps, 3,
+          [](const aiVectorKey& k, std::vector<double>& o) {
+            o.insert(o.end(), {k.mValue.x, k.mValue.y, k.mValue.z});
+          },
+          tr);
+      keys_to_sampler(
+          ch->mRotationKeys, ch->mNumRotationKeys, tps, 4,
+          [](const aiQuatKey& k, std::vector<double>& o) {
+            o.insert(o.end(), {k.mValue.x, k.mValue.y, k.mValue.z, k.mValue.w});
+          },
+          rot);
+      keys_to_sampler(
+          ch->mScalingKeys, ch->mNumScalingKeys, tps, 3,
+          [](const aiVectorKey& k, std::vector<double>& o) {
+            o.insert(o.end(), {k.mValue.x, k.mValue.y, k.mValue.z});
+          },
+          sc);
+      add_channel(clip, t0, tps, node, ChannelPath::Translation, std::move(tr));
+      add_channel(clip, t0, tps, node, ChannelPath::Rotation, std::move(rot));
+      add_channel(clip, t0, tps, node, ChannelPath::Scale, std::move(sc));
+    }
+  }
+
+  //! Morph weight keys, one weight per target of the node's mesh.
+  void morph_channels(const aiAnimation* an, double tps, double t0, Clip& clip) {
+    for (unsigned c = 0; c < an->mNumMorphMeshChannels; ++c) {
+      const aiMeshMorphAnim* ch = an->mMorphMeshChannels[c];
+      // The channel names the node carrying the mesh (assimp may append "*<index>").
+      std::string name = ch->mName.C_Str();
+      if (auto star = name.rfind('*'); star != std::string::npos) name = name.substr(0, star);
+      auto it = by_name_.find(name);
+      if (it == by_name_.end() || out_.nodes[it->second].mesh < 0) {
+        out_.warnings.push_back(path_.string() + ": morph animation of '" + name +
+                                "' names no mesh node; dropped");
+        continue;
+      }
+      const int node = it->second;
+      const std::size_t targets = morph_target_count(out_.meshes[out_.nodes[node].mesh]);
+      if (targets == 0) continue;
+      AnimationSampler s;
+      const int comps = static_cast<int>(targets);
+      keys_to_sampler(
+          ch->mKeys, ch->mNumKeys, tps, comps,
+          [comps](const aiMeshMorphKey& k, std::vector<double>& o) {
+            const std::size_t at = o.size();
+            o.resize(at + comps, 0.0);
+            for (unsigned i = 0; i < k.mNumValuesAndWeights; ++i)
+              if (k.mValues[i] < static_cast<unsigned>(comps)) o[at + k.mValues[i]] = k.mWeights[i];
+          },
+          s);
+      add_channel(clip, t0, tps, node, ChannelPath::Weights, std::move(s));
     }
   }
 

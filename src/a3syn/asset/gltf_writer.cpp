@@ -309,12 +309,6 @@ class Writer {
     }
   }
 
-  static std::size_t target_count(const Mesh& mesh) {
-    std::size_t t = 0;
-    for (const Primitive& p : mesh.primitives) t = std::max(t, p.targets.size());
-    return t;
-  }
-
   //! One glTF primitive; positions overrides the vertex positions (baked meshes) and
   //! skinned = write JOINTS/WEIGHTS (with `joint_count` joints in the skin).
   json primitive_json(const Primitive& p, const std::vector<Vec3>& positions, bool skinned,
@@ -479,7 +473,7 @@ class Writer {
   }
 
   int add_mesh(const Mesh& mesh, int index, bool skinned, int joint_count) {
-    const std::size_t targets = target_count(mesh);
+    const std::size_t targets = morph_target_count(mesh);
     json prims = json::array();
     for (std::size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
       const Primitive& p = mesh.primitives[pi];
@@ -504,14 +498,27 @@ class Writer {
 
   void write_nodes() {
     const int n = static_cast<int>(asset_.nodes.size());
-    std::vector<std::vector<int>> children(n);
+    std::vector<std::vector<int>> children;
+    std::vector<int> roots;
+    node_hierarchy(children, roots);
+    mark_animated();
+    for (int i = 0; i < n; ++i) nodes_.push_back(node_json(i, children[i]));
+    parent_.resize(n);
+    for (int i = 0; i < n; ++i) parent_[i] = asset_.nodes[i].parent;
+    scene_roots(roots);
+  }
+
+  //! Children and roots as the parent links say, in the asset's order where the asset's
+  //! own lists agree with the links (each once).
+  void node_hierarchy(std::vector<std::vector<int>>& children, std::vector<int>& roots) const {
+    const int n = static_cast<int>(asset_.nodes.size());
+    children.assign(n, {});
     for (int i = 0; i < n; ++i) {
       for (int c : asset_.nodes[i].children)
         if (c >= 0 && c < n && asset_.nodes[c].parent == i &&
             std::find(children[i].begin(), children[i].end(), c) == children[i].end())
           children[i].push_back(c);
     }
-    std::vector<int> roots;
     for (int r : asset_.roots)
       if (r >= 0 && r < n && asset_.nodes[r].parent < 0 &&
           std::find(roots.begin(), roots.end(), r) == roots.end())
@@ -527,73 +534,89 @@ class Writer {
         children[p].push_back(i);
       }
     }
+  }
+
+  //! Nodes a clip moves (weights aside): glTF wants them as TRS.
+  void mark_animated() {
+    const int n = static_cast<int>(asset_.nodes.size());
     animated_.assign(n, false);
     for (const Clip& clip : asset_.clips)
       for (const AnimationChannel& ch : clip.channels)
         if (ch.node >= 0 && ch.node < n && ch.path != ChannelPath::Weights)
           animated_[ch.node] = true;
-    for (int i = 0; i < n; ++i) {
-      const Node& node = asset_.nodes[i];
-      json j = json::object();
-      if (!node.name.empty()) j["name"] = node.name;
-      put_extras(j, node.extras);
-      const Vec3 a = options_.rotations.empty() ? Vec3::Zero() : options_.rotations[i];
-      if (node.has_matrix) {
-        Mat4 M = node.matrix;
-        if (a.squaredNorm() > 0) {
-          Mat4 E = Mat4::Identity();
-          E.topLeftCorner<3, 3>() = rotation_from_axis_angle(a);
-          M = M * E;
-        }
-        Vec3 t, s;
-        Quat q;
-        // Animated nodes must be TRS in glTF; a shear-free matrix is written as TRS too.
-        const bool trs = decompose_trs(M, t, q, s);
-        if (!trs && animated_[i])
-          // A singular or sheared matrix has no TRS: writing one would be made up.
-          throw InvalidInput(
-              path_.string() + ": node " + std::to_string(i) +
-              (node.name.empty() ? "" : " (" + node.name + ")") +
-              " is animated but its matrix has no TRS decomposition (zero scale or shear)");
-        if (trs)
-          set_trs(j, t, q, s);
-        else if (!M.isIdentity(0.0))
-          j["matrix"] = matrix_json(M);
-      } else {
-        Quat q = node.rotation.normalized();
-        if (a.squaredNorm() > 0) q = q * Quat(Eigen::AngleAxisd(a.norm(), a.normalized()));
-        set_trs(j, node.translation, q, node.scale);
+  }
+
+  json node_json(int i, const std::vector<int>& children) const {
+    const Node& node = asset_.nodes[i];
+    json j = json::object();
+    if (!node.name.empty()) j["name"] = node.name;
+    put_extras(j, node.extras);
+    put_transform(j, i);
+    if (!children.empty()) j["children"] = children;
+    if (node.mesh >= 0) {
+      j["mesh"] = node.skin >= 0 ? mesh_index_[node.mesh] : plain_index_[node.mesh];
+      if (node.skin >= 0) j["skin"] = node.skin;
+      const std::size_t targets = morph_target_count(asset_.meshes[node.mesh]);
+      if (!node.weights.empty() && targets > 0) {
+        std::vector<double> w = node.weights;
+        w.resize(targets, 0.0);
+        j["weights"] = w;
       }
-      if (!children[i].empty()) j["children"] = children[i];
-      if (node.mesh >= 0) {
-        j["mesh"] = node.skin >= 0 ? mesh_index_[node.mesh] : plain_index_[node.mesh];
-        if (node.skin >= 0) j["skin"] = node.skin;
-        const std::size_t targets = target_count(asset_.meshes[node.mesh]);
-        if (!node.weights.empty() && targets > 0) {
-          std::vector<double> w = node.weights;
-          w.resize(targets, 0.0);
-          j["weights"] = w;
-        }
-      }
-      nodes_.push_back(std::move(j));
     }
-    parent_.resize(n);
-    for (int i = 0; i < n; ++i) parent_[i] = asset_.nodes[i].parent;
+    return j;
+  }
+
+  //! Node i's rest transform, turned by options_.rotations[i] (axis-angle, local frame).
+  void put_transform(json& j, int i) const {
+    const Node& node = asset_.nodes[i];
+    const Vec3 a = options_.rotations.empty() ? Vec3::Zero() : options_.rotations[i];
+    if (!node.has_matrix) {
+      Quat q = node.rotation.normalized();
+      if (a.squaredNorm() > 0) q = q * Quat(Eigen::AngleAxisd(a.norm(), a.normalized()));
+      set_trs(j, node.translation, q, node.scale);
+      return;
+    }
+    Mat4 M = node.matrix;
+    if (a.squaredNorm() > 0) {
+      Mat4 E = Mat4::Identity();
+      E.topLeftCorner<3, 3>() = rotation_from_axis_angle(a);
+      M = M * E;
+    }
     Vec3 t, s;
     Quat q;
-    if (!options_.global.isIdentity(0.0)) {
-      json root = {{"name", "a3syn_global"}, {"children", roots}};
-      if (decompose_trs(options_.global, t, q, s))
-        set_trs(root, t, q, s);
-      else
-        root["matrix"] = matrix_json(options_.global);
-      nodes_.push_back(std::move(root));
-      for (int r : roots) parent_[r] = n;
-      parent_.push_back(-1);
-      scene_nodes_.push_back(n);
-    } else {
+    // Animated nodes must be TRS in glTF; a shear-free matrix is written as TRS too.
+    const bool trs = decompose_trs(M, t, q, s);
+    if (!trs && animated_[i])
+      // A singular or sheared matrix has no TRS: writing one would be made up.
+      throw InvalidInput(
+          path_.string() + ": node " + std::to_string(i) +
+          (node.name.empty() ? "" : " (" + node.name + ")") +
+          " is animated but its matrix has no TRS decomposition (zero scale or shear)");
+    if (trs)
+      set_trs(j, t, q, s);
+    else if (!M.isIdentity(0.0))
+      j["matrix"] = matrix_json(M);
+  }
+
+  //! The scene's root nodes: the asset's roots, under one a3syn_global node when
+  //! options_.global moves them.
+  void scene_roots(const std::vector<int>& roots) {
+    const int n = static_cast<int>(asset_.nodes.size());
+    if (options_.global.isIdentity(0.0)) {
       for (int r : roots) scene_nodes_.push_back(r);
+      return;
     }
+    Vec3 t, s;
+    Quat q;
+    json root = {{"name", "a3syn_global"}, {"children", roots}};
+    if (decompose_trs(options_.global, t, q, s))
+      set_trs(root, t, q, s);
+    else
+      root["matrix"] = matrix_json(options_.global);
+    nodes_.push_back(std::move(root));
+    for (int r : roots) parent_[r] = n;
+    parent_.push_back(-1);
+    scene_nodes_.push_back(n);
   }
 
   bool is_ancestor_or_self(int a, int node) const {
@@ -644,7 +667,7 @@ class Writer {
         if (ch.path == ChannelPath::Weights) {
           const Node& node = asset_.nodes[ch.node];
           if (node.mesh < 0) continue;  // glTF forbids weights channels on nodes without morphs
-          targets = target_count(asset_.meshes[node.mesh]);
+          targets = morph_target_count(asset_.meshes[node.mesh]);
           if (targets == 0) continue;
         }
         if (!seen.emplace(std::pair(ch.node, static_cast<int>(ch.path)), true).second) continue;

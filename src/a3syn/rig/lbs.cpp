@@ -135,10 +135,7 @@ SkinningData prepare_skinning(const RiggedAsset& asset) {
     inst.skin = node.skin;
     inst.first_vertex = d.bind_positions.size();
     d.triangle_offset.push_back(static_cast<int>(d.triangles.size()));
-    std::size_t target_count = 0;
-    for (const Primitive& p : mesh.primitives)
-      target_count = std::max(target_count, p.targets.size());
-    inst.morph_deltas.assign(target_count, {});
+    inst.morph_deltas.assign(morph_target_count(mesh), {});
     for (const Primitive& p : mesh.primitives) {
       append_weights(slots, asset, inst, p);
       append_morphs(inst, p);
