@@ -29,16 +29,14 @@ std::vector<int> node_depths(const RiggedAsset& a) {
   return depth;
 }
 
-nlohmann::json describe(const RiggedAsset& a) {
-  const std::vector<int> node_depth = node_depths(a);
+// Vertices, triangles and morph targets per mesh; the totals are added to total_v, total_f.
+nlohmann::json describe_meshes(const RiggedAsset& a, std::size_t& total_v, std::size_t& total_f) {
   nlohmann::json meshes = nlohmann::json::array();
-  std::size_t total_v = 0, total_f = 0;
   for (std::size_t m = 0; m < a.meshes.size(); ++m) {
-    std::size_t v = 0, f = 0, targets = 0;
+    std::size_t v = 0, f = 0;
     for (const Primitive& p : a.meshes[m].primitives) {
       v += p.positions.size();
       f += p.triangles.size();
-      targets = std::max(targets, p.targets.size());
     }
     total_v += v;
     total_f += f;
@@ -47,30 +45,60 @@ nlohmann::json describe(const RiggedAsset& a) {
                       {"primitives", a.meshes[m].primitives.size()},
                       {"vertices", v},
                       {"triangles", f},
-                      {"morph_targets", targets}});
+                      {"morph_targets", morph_target_count(a.meshes[m])}});
   }
+  return meshes;
+}
+
+// Depth of a skin's joint tree: the most joints on one chain of parents. Joints are visited
+// parents first (by node depth), so each joint's count is its joint parent's plus one.
+int joint_tree_depth(const RiggedAsset& a, const Skin& skin, const std::vector<int>& node_depth) {
+  std::vector<char> is_joint(a.nodes.size(), 0);
+  for (int j : skin.joints) is_joint[j] = 1;
+  std::vector<int> joints(skin.joints.begin(), skin.joints.end());
+  std::sort(joints.begin(), joints.end(),
+            [&](int x, int y) { return node_depth[x] < node_depth[y]; });
+  std::vector<int> chain(a.nodes.size(), 0);
+  int depth = 0;
+  for (int j : joints) {
+    int p = a.nodes[j].parent;
+    while (p >= 0 && !is_joint[p]) p = a.nodes[p].parent;
+    chain[j] = (p >= 0 ? chain[p] : 0) + 1;
+    depth = std::max(depth, chain[j]);
+  }
+  return depth;
+}
+
+// Size of the rest pose in world space (what a scene sees), and the unit it suggests; null
+// for a rig that cannot be posed.
+nlohmann::json describe_size(const RiggedAsset& a) {
+  BoundingBox box;
+  try {
+    box = bounding_box(posed_mesh(a, rest_state(a)).vertices);
+  } catch (const std::exception&) {
+    // A rig that cannot be posed is `check`'s finding; inspect still lists the file.
+  }
+  if (box.empty()) return nullptr;
+  const Vec3 e = box.size();
+  return {{"min", {box.lo.x(), box.lo.y(), box.lo.z()}},
+          {"max", {box.hi.x(), box.hi.y(), box.hi.z()}},
+          {"extent", {e.x(), e.y(), e.z()}},
+          {"height", e.y()},
+          {"longest_side", e.maxCoeff()},
+          {"diagonal", box.diagonal()},
+          {"likely_unit", likely_unit(e.maxCoeff())}};
+}
+
+nlohmann::json describe(const RiggedAsset& a) {
+  const std::vector<int> node_depth = node_depths(a);
+  std::size_t total_v = 0, total_f = 0;
+  const nlohmann::json meshes = describe_meshes(a, total_v, total_f);
   nlohmann::json skins = nlohmann::json::array();
-  for (std::size_t s = 0; s < a.skins.size(); ++s) {
-    // Depth of the joint tree: the most joints on one chain of parents. Joints are visited
-    // parents first (by node depth), so each joint's count is its joint parent's plus one.
-    std::vector<char> is_joint(a.nodes.size(), 0);
-    for (int j : a.skins[s].joints) is_joint[j] = 1;
-    std::vector<int> joints(a.skins[s].joints.begin(), a.skins[s].joints.end());
-    std::sort(joints.begin(), joints.end(),
-              [&](int x, int y) { return node_depth[x] < node_depth[y]; });
-    std::vector<int> chain(a.nodes.size(), 0);
-    int depth = 0;
-    for (int j : joints) {
-      int p = a.nodes[j].parent;
-      while (p >= 0 && !is_joint[p]) p = a.nodes[p].parent;
-      chain[j] = (p >= 0 ? chain[p] : 0) + 1;
-      depth = std::max(depth, chain[j]);
-    }
+  for (std::size_t s = 0; s < a.skins.size(); ++s)
     skins.push_back({{"index", s},
                      {"name", a.skins[s].name},
                      {"joints", a.skins[s].joints.size()},
-                     {"depth", depth}});
-  }
+                     {"depth", joint_tree_depth(a, a.skins[s], node_depth)}});
   nlohmann::json clips = nlohmann::json::array();
   for (const Clip& c : a.clips)
     clips.push_back({{"name", c.name}, {"duration", c.duration}, {"channels", c.channels.size()}});
@@ -80,24 +108,6 @@ nlohmann::json describe(const RiggedAsset& a) {
         {{"name", t.name}, {"width", t.width}, {"height", t.height}, {"mime_type", t.mime_type}});
   const int depth =
       node_depth.empty() ? 0 : *std::max_element(node_depth.begin(), node_depth.end());
-  // Size of the rest pose in world space (what a scene sees), and the unit it suggests.
-  nlohmann::json size = nullptr;
-  BoundingBox box;
-  try {
-    box = bounding_box(posed_mesh(a, rest_state(a)).vertices);
-  } catch (const std::exception&) {
-    // A rig that cannot be posed is `check`'s finding; inspect still lists the file.
-  }
-  if (!box.empty()) {
-    const Vec3 e = box.size();
-    size = {{"min", {box.lo.x(), box.lo.y(), box.lo.z()}},
-            {"max", {box.hi.x(), box.hi.y(), box.hi.z()}},
-            {"extent", {e.x(), e.y(), e.z()}},
-            {"height", e.y()},
-            {"longest_side", e.maxCoeff()},
-            {"diagonal", box.diagonal()},
-            {"likely_unit", likely_unit(e.maxCoeff())}};
-  }
   return {{"file", a.source.string()},
           {"nodes", a.nodes.size()},
           {"node_tree_depth", depth},
@@ -108,7 +118,7 @@ nlohmann::json describe(const RiggedAsset& a) {
           {"materials", a.materials.size()},
           {"textures", textures},
           {"clips", clips},
-          {"bounding_box", size},
+          {"bounding_box", describe_size(a)},
           {"copyright", a.copyright},
           {"generator", a.generator},
           {"warnings", a.warnings}};

@@ -44,16 +44,16 @@ struct RenderArgs {
   std::string background = "255,255,255";
 };
 
-void run_render(const RenderArgs& a) {
+// Numbers, then output names: bad input is refused before any file is read.
+void check_flags(const RenderArgs& a, std::vector<double>& view, std::vector<double>& bg) {
   // 8192 px is 4x the paper's largest images; beyond it one view needs gigabytes.
   if (a.size <= 0 || a.size > 8192)
     throw InvalidInput("--image-size must be 1 to 8192 pixels, got " + std::to_string(a.size));
   if (a.thumb <= 0) throw InvalidInput("--thumb must be positive, got " + std::to_string(a.thumb));
-  // Numbers, then output names: bad input is refused before any file is read.
-  const std::vector<double> view = parse_numbers(a.view, 2, "--view");
+  view = parse_numbers(a.view, 2, "--view");
   if (std::abs(view[1]) > 90)
     throw InvalidInput("--view '" + a.view + "': elevation must be within -90..90 degrees");
-  const std::vector<double> bg = parse_numbers(a.background, 3, "--background");
+  bg = parse_numbers(a.background, 3, "--background");
   for (double v : bg)
     if (v < 0 || v > 255) throw InvalidInput("--background values must be 0..255");
   require_extension(a.out, ".png", "-o");
@@ -65,7 +65,14 @@ void run_render(const RenderArgs& a) {
   for (const auto& [flag, path] :
        {std::pair{"--vertex-visibility", &a.vertex_json}, {"--json-out", &a.json_out}})
     if (!path->empty()) require_extension(*path, ".json", flag);
-  std::filesystem::path object_path = a.object, scene_path = a.scene;
+}
+
+// The object, the scene and how the object is posed and placed: a case's, overridden by the
+// flags given.
+ObjectPlacement render_placement(const RenderArgs& a, std::filesystem::path& object_path,
+                                 std::filesystem::path& scene_path) {
+  object_path = a.object;
+  scene_path = a.scene;
   ObjectPlacement placement;
   if (!a.cases.empty()) {
     if (a.id.empty()) throw InvalidInput("--case needs --id");
@@ -92,80 +99,75 @@ void run_render(const RenderArgs& a) {
     po.yaw_deg = a.place.yaw.value_or(0.0);
     placement.drop = po;
   }
-  const TriangleMesh object = posed_object_mesh(object_path, placement);
-  std::unique_ptr<TriangleMesh> scene;
-  if (!scene_path.empty()) {
-    scene = std::make_unique<TriangleMesh>(load_scene(scene_path));
-    warn_size_mismatch(object.vertices, scene->vertices);
-  }
+  return placement;
+}
 
-  LayerOptions layer;
-  for (int k = 0; k < 3; ++k) {
-    if (bg[k] < 0 || bg[k] > 255) throw InvalidInput("--background values must be 0..255");
-    layer.shade.background[k] = static_cast<std::uint8_t>(bg[k]);
+// What the ring's JSON says: the framing, the sheet, the chosen views and every view's
+// visibility.
+nlohmann::json ring_json(const RenderArgs& a, const RingChoice& choice, const RingOptions& ring,
+                         const BoundingSphere& sphere) {
+  nlohmann::json jv = nlohmann::json::array();
+  for (std::size_t i = 0; i < choice.views.size(); ++i) {
+    const RingView& v = choice.views[i];
+    const ViewStats& st = choice.stats[i];
+    jv.push_back({{"index", i},
+                  {"azimuth_deg", v.azimuth_deg},
+                  {"elevation_deg", v.elevation_deg},
+                  {"object_pixels", st.object_pixels},
+                  {"visible_pixels", st.visible_pixels},
+                  {"visibility", st.visibility},
+                  {"occlusion", st.occlusion}});
   }
-  layer.supersample = a.supersample;
-  RingOptions ring;
-  ring.width = ring.height = a.size;
-  ring.fov_y_deg = a.fov;
-  ring.margin = a.margin;
-  const BoundingSphere sphere = bounding_sphere(object.vertices);
-  const bool quiet = common_flags().quiet;
+  return {{"size", a.size},
+          {"fov_y_deg", a.fov},
+          {"distance", fitting_distance(sphere, ring)},
+          {"center", {sphere.center.x(), sphere.center.y(), sphere.center.z()}},
+          {"radius", sphere.radius},
+          {"sheet",
+           {{"file", std::filesystem::path(a.out).filename().string()},
+            {"columns", ring.azimuths},
+            {"thumb", a.thumb},
+            {"order", "row = elevation, column = azimuth"}}},
+          {"stage1_view", choice.stage1},
+          {"stage2_views", choice.stage2},
+          {"seed", a.seed},
+          {"views", jv}};
+}
 
-  if (a.ring) {
-    const RingChoice choice = choose_ring_views(object, scene.get(), ring, {}, 4, a.seed);
-    const std::vector<RingView>& views = choice.views;
-    const std::vector<ViewStats>& stats = choice.stats;
-    // Thumbnails rendered at their own size (supersampled), not shrunk from full renders.
-    std::vector<Image> thumbs(views.size());
-    std::vector<const TriangleMesh*> meshes{&object};
-    if (scene) meshes.push_back(scene.get());
-    RingOptions small = ring;
-    small.width = small.height = a.thumb;
-    const std::vector<RingView> small_views = camera_ring(sphere, small);
-    parallel_for(views.size(), [&](std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i)
-        thumbs[i] = render_rgb(meshes, small_views[i].camera, layer.shade, a.supersample);
-    });
-    const int k0 = choice.stage1;
-    const std::vector<int>& k2 = choice.stage2;
-    write_png(a.out, ring_sheet(thumbs, views, ring.azimuths, k0, k2));
-    nlohmann::json jv = nlohmann::json::array();
-    for (std::size_t i = 0; i < views.size(); ++i)
-      jv.push_back({{"index", i},
-                    {"azimuth_deg", views[i].azimuth_deg},
-                    {"elevation_deg", views[i].elevation_deg},
-                    {"object_pixels", stats[i].object_pixels},
-                    {"visible_pixels", stats[i].visible_pixels},
-                    {"visibility", stats[i].visibility},
-                    {"occlusion", stats[i].occlusion}});
-    const nlohmann::json j = {{"size", a.size},
-                              {"fov_y_deg", a.fov},
-                              {"distance", fitting_distance(sphere, ring)},
-                              {"center", {sphere.center.x(), sphere.center.y(), sphere.center.z()}},
-                              {"radius", sphere.radius},
-                              {"sheet",
-                               {{"file", std::filesystem::path(a.out).filename().string()},
-                                {"columns", ring.azimuths},
-                                {"thumb", a.thumb},
-                                {"order", "row = elevation, column = azimuth"}}},
-                              {"stage1_view", k0},
-                              {"stage2_views", k2},
-                              {"seed", a.seed},
-                              {"views", jv}};
-    const std::filesystem::path json_path =
-        a.json_out.empty() ? std::filesystem::path(a.out).replace_extension(".json")
-                           : std::filesystem::path(a.json_out);
-    write_json_file(json_path, j);
-    if (!quiet)
-      std::printf(
-          "ring: %zu views, stage-1 view %d (azimuth %.0f, elevation %.0f, occlusion %.3f), sheet "
-          "%s, json %s\n",
-          views.size(), k0, views[k0].azimuth_deg, views[k0].elevation_deg, stats[k0].occlusion,
-          a.out.c_str(), json_path.string().c_str());
-    return;
-  }
+void render_ring(const RenderArgs& a, const TriangleMesh& object, const TriangleMesh* scene,
+                 const RingOptions& ring, const LayerOptions& layer, const BoundingSphere& sphere) {
+  const RingChoice choice = choose_ring_views(object, scene, ring, {}, 4, a.seed);
+  const std::vector<RingView>& views = choice.views;
+  const std::vector<ViewStats>& stats = choice.stats;
+  // Thumbnails rendered at their own size (supersampled), not shrunk from full renders.
+  std::vector<Image> thumbs(views.size());
+  std::vector<const TriangleMesh*> meshes{&object};
+  if (scene) meshes.push_back(scene);
+  RingOptions small = ring;
+  small.width = small.height = a.thumb;
+  const std::vector<RingView> small_views = camera_ring(sphere, small);
+  parallel_for(views.size(), [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i)
+      thumbs[i] = render_rgb(meshes, small_views[i].camera, layer.shade, a.supersample);
+  });
+  const int k0 = choice.stage1;
+  write_png(a.out, ring_sheet(thumbs, views, ring.azimuths, k0, choice.stage2));
+  const std::filesystem::path json_path =
+      a.json_out.empty() ? std::filesystem::path(a.out).replace_extension(".json")
+                         : std::filesystem::path(a.json_out);
+  write_json_file(json_path, ring_json(a, choice, ring, sphere));
+  if (!common_flags().quiet)
+    std::printf(
+        "ring: %zu views, stage-1 view %d (azimuth %.0f, elevation %.0f, occlusion %.3f), sheet "
+        "%s, json %s\n",
+        views.size(), k0, views[k0].azimuth_deg, views[k0].elevation_deg, stats[k0].occlusion,
+        a.out.c_str(), json_path.string().c_str());
+}
 
+// One view: the RGB image and whichever masks, depth and vertex visibility were asked for.
+void render_view(const RenderArgs& a, const std::vector<double>& view, const TriangleMesh& object,
+                 const TriangleMesh* scene, const RingOptions& ring, LayerOptions layer,
+                 const BoundingSphere& sphere) {
   const Camera cam = orbit_camera(sphere, view[0], view[1], fitting_distance(sphere, ring), ring);
   const Vec3 eye = cam.position();
   char where[200];
@@ -175,7 +177,7 @@ void run_render(const RenderArgs& a) {
                 cam.width, cam.height);
   detail(where);
   layer.vertex_visibility = !a.vertex_json.empty();
-  const ObjectLayers l = render_layers(object, scene.get(), cam, layer);
+  const ObjectLayers l = render_layers(object, scene, cam, layer);
   write_png(a.out, l.rgb);
   if (!a.mask.empty()) write_png(a.mask, l.visible_mask);
   if (!a.object_mask.empty()) write_png(a.object_mask, l.object_mask);
@@ -190,13 +192,39 @@ void run_render(const RenderArgs& a) {
                                     {"visible_count", seen},
                                     {"count", l.vertex_visible.size()}});
   }
-  if (!quiet) {
+  if (!common_flags().quiet) {
     const double vis = l.object_pixels ? double(l.visible_pixels) / l.object_pixels : 0.0;
     std::printf(
         "view azimuth %g elevation %g: object pixels %d, visible %d, visibility %.4f, occlusion "
         "%.4f -> %s\n",
         view[0], view[1], l.object_pixels, l.visible_pixels, vis, 1 - vis, a.out.c_str());
   }
+}
+
+void run_render(const RenderArgs& a) {
+  std::vector<double> view, bg;
+  check_flags(a, view, bg);
+  std::filesystem::path object_path, scene_path;
+  const ObjectPlacement placement = render_placement(a, object_path, scene_path);
+  const TriangleMesh object = posed_object_mesh(object_path, placement);
+  std::unique_ptr<TriangleMesh> scene;
+  if (!scene_path.empty()) {
+    scene = std::make_unique<TriangleMesh>(load_scene(scene_path));
+    warn_size_mismatch(object.vertices, scene->vertices);
+  }
+
+  LayerOptions layer;
+  for (int k = 0; k < 3; ++k) layer.shade.background[k] = static_cast<std::uint8_t>(bg[k]);
+  layer.supersample = a.supersample;
+  RingOptions ring;
+  ring.width = ring.height = a.size;
+  ring.fov_y_deg = a.fov;
+  ring.margin = a.margin;
+  const BoundingSphere sphere = bounding_sphere(object.vertices);
+  if (a.ring)
+    render_ring(a, object, scene.get(), ring, layer, sphere);
+  else
+    render_view(a, view, object, scene.get(), ring, layer, sphere);
 }
 
 }  // namespace
