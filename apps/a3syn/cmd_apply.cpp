@@ -4,10 +4,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "a3syn/asset/load.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
-#include "a3syn/examples/example_quadruped.h"
 #include "a3syn/optim/fit_pose.h"
 #include "a3syn/optim/targets_io.h"
 #include "a3syn/pipeline/posed_glb.h"
@@ -33,7 +31,7 @@ void run_apply(const ApplyArgs& a) {
   if (ext != ".glb" && ext != ".gltf")
     throw InvalidInput("-o " + a.out.string() + ": output must end in .glb or .gltf");
   check_output_differs(a.out, a.asset);
-  const RiggedAsset asset = a.asset == "example" ? make_example_quadruped() : load_asset(a.asset);
+  const RiggedAsset asset = load_object(a.asset);
   if (asset.skins.empty()) throw UnusableRig(a.asset + ": the asset has no skin, nothing to pose");
   const Articulation model(asset, rest_state(asset), degrees_of_freedom(asset, a.dof));
   const Pose pose = to_pose(model, parse_result(read_json_file(a.result), model, a.result));

@@ -13,15 +13,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "a3syn/asset/load.h"
 #include "a3syn/bench/recovery.h"
 #include "a3syn/bench/step_benchmark.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
-#include "a3syn/examples/example_quadruped.h"
 #include "a3syn/optim/presets.h"
 #include "a3syn/pipeline/posed_glb.h"
 #include "a3syn/rig/placement_json.h"
+#include "cli_util.h"
 #include "commands.h"
 #include "dof_flags.h"
 
@@ -42,11 +41,6 @@ struct SpeedArgs {
   int sdf_resolution = 64;
   DegreesOfFreedomOptions dof;
 };
-
-// "example" = the built-in procedural quadruped.
-RiggedAsset load_object(const std::string& path) {
-  return path == "example" ? make_example_quadruped() : load_asset(path);
-}
 
 void run_speed(const SpeedArgs& a) {
   if (a.iterations < 1) throw InvalidInput("--iterations must be at least 1");
@@ -114,93 +108,115 @@ struct RecoveryArgs {
   std::string write_posed;
 };
 
-void run_recovery_report(const RecoveryArgs& a) {
-  nlohmann::json report = nlohmann::json::array();
+RecoveryOptions recovery_options(const RecoveryArgs& a) {
+  RecoveryOptions o;
+  o.clip = a.clip;
+  o.time = a.time;
+  o.seed = a.seed;
+  o.views = a.views;
+  o.outlier_fraction = a.outliers;
+  o.mirrored_view = a.mirrored;
+  if (a.no_rp) o.fit.loss.lambda_rp = 0.0;
+  o.rotations_only = a.rotations_only;
+  o.dof = a.dof;
+  if (a.rotations_only) o.dof.translate = false;
+  if (a.lambda_tp >= 0.0) o.fit.loss.lambda_tp = a.lambda_tp;
+  if (a.visibility_window >= 0) o.visibility.window = a.visibility_window;
+  o.stage1_translations = a.stage1_translations;
+  if (a.lambda_seam >= 0.0) o.fit.loss.lambda_seam = a.lambda_seam;
+  const Preset preset = preset_from_name(a.preset);
+  o.correspondence = correspondence_options(preset);
+  o.view_filter = view_filter_options(preset);
+  if (a.passes) o.correspondence.filter_passes = *a.passes;
+  if (a.center)
+    o.correspondence.center = *a.center == "median" ? FilterCenter::median : FilterCenter::mean;
+  if (a.median_scale) o.correspondence.scale = FilterScale::median;
+  if (a.std_factor) o.correspondence.std_factor = *a.std_factor;
+  if (a.min_vertices) o.correspondence.min_vertices = *a.min_vertices;
+  if (a.keep_ratio) o.view_filter.keep_ratio = *a.keep_ratio;
+  o.stage1_steps = a.stage1;
+  o.stage2_steps = a.stage2;
+  return o;
+}
+
+// --write-targets and --write-posed of one case (the last object's when several are given).
+void write_case_files(const RecoveryArgs& a, const RiggedAsset& asset, const RecoveryOptions& o,
+                      const RecoveryResult& r) {
+  if (!a.write_targets.empty()) {
+    // Inputs for `a3syn fit` from this case.
+    const Articulation m(asset, rest_state(asset));
+    const std::filesystem::path dir = a.write_targets;
+    write_json_file(dir / "TARGETS.json", targets_to_json(r.targets, m), -1);
+    write_json_file(dir / "PLACEMENT.json", similarity_to_json(r.initial.T));
+  }
+  if (!a.write_posed.empty()) {
+    // The fitted pose, for `a3syn render`. Written as apply writes it (pipeline/posed_glb.h):
+    // the fitted asset's articulation and translations are in its nodes, the similarity on
+    // the armature root.
+    const Articulation m(asset, rest_state(asset), degrees_of_freedom(asset, o.dof));
+    const RiggedAsset fitted = fitted_asset(asset, m, r.stage2.parameters);
+    Pose placed;
+    placed.global = r.stage2.parameters.T;
+    write_posed_glb(fitted, rest_state(fitted), placed, a.write_posed);
+  }
+}
+
+void print_recovery_header() {
   std::printf("%-16s %6s %6s %5s %6s %8s %8s %8s %8s %8s %8s %8s  %s\n", "asset", "bones", "moved",
               "dofT", "vis0", "floor%", "init%", "1view%", "final%", "seam%", "leaf_deg",
               "leaf_tgt", "view L_BC at stage-2 start (kept?)");
+}
+
+void print_recovery_row(const std::string& name, const RecoveryResult& r) {
+  std::string views;
+  for (std::size_t c = 0; c < r.view_loss.size(); ++c) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " %.1f%s", r.view_loss[c], r.view_kept[c] ? "" : "(dropped)");
+    views += buf;
+  }
+  std::printf("%-16s %6zu %6d %5d %6d %8.3f %8.3f %8.3f %8.3f %8.3f %8.2f %8.2f %s%s%s\n",
+              name.c_str(), r.final_angle_deg.size(), r.translated_bones, r.translation_dofs,
+              r.visible_vertices, 100 * r.oracle_error, 100 * r.initial_error, 100 * r.stage1_error,
+              100 * r.final_error, 100 * r.seam_gap, r.mean_leaf_angle_deg,
+              r.mean_leaf_target_angle_deg, views.c_str(), r.stage2.diverged ? "  DIVERGED" : "",
+              r.view_filter.status == ViewFilterStatus::none_passed ? "  NO VIEW PASSED" : "");
+  std::fflush(stdout);
+}
+
+nlohmann::json recovery_row_json(const std::string& name, const RecoveryResult& r) {
+  return {{"asset", name},
+          {"bones", r.final_angle_deg.size()},
+          {"body_length", r.body_length},
+          {"initial_error", r.initial_error},
+          {"representable_floor_error", r.oracle_error},
+          {"translated_bones", r.translated_bones},
+          {"translation_dofs", r.translation_dofs},
+          {"counted_joints", r.counted_joints},
+          {"max_seam_gap", r.seam_gap},
+          {"representable_floor_seam_gap", r.oracle_seam_gap},
+          {"single_view_error", r.stage1_error},
+          {"final_error", r.final_error},
+          {"mean_leaf_angle_deg", r.mean_leaf_angle_deg},
+          {"mean_leaf_target_angle_deg", r.mean_leaf_target_angle_deg},
+          {"view_loss", r.view_loss},
+          {"view_kept", r.view_kept},
+          {"final_angle_deg", r.final_angle_deg},
+          {"target_angle_deg", r.target_angle_deg},
+          {"stage2_final_bc", r.stage2.terms.bc},
+          {"stage2_final_rp", r.stage2.terms.rp}};
+}
+
+void run_recovery_report(const RecoveryArgs& a) {
+  nlohmann::json report = nlohmann::json::array();
+  print_recovery_header();
   for (const std::string& path : a.objects) {
     const RiggedAsset asset = load_object(path);
-    RecoveryOptions o;
-    o.clip = a.clip;
-    o.time = a.time;
-    o.seed = a.seed;
-    o.views = a.views;
-    o.outlier_fraction = a.outliers;
-    o.mirrored_view = a.mirrored;
-    if (a.no_rp) o.fit.loss.lambda_rp = 0.0;
-    o.rotations_only = a.rotations_only;
-    o.dof = a.dof;
-    if (a.rotations_only) o.dof.translate = false;
-    if (a.lambda_tp >= 0.0) o.fit.loss.lambda_tp = a.lambda_tp;
-    if (a.visibility_window >= 0) o.visibility.window = a.visibility_window;
-    o.stage1_translations = a.stage1_translations;
-    if (a.lambda_seam >= 0.0) o.fit.loss.lambda_seam = a.lambda_seam;
-    const Preset preset = preset_from_name(a.preset);
-    o.correspondence = correspondence_options(preset);
-    o.view_filter = view_filter_options(preset);
-    if (a.passes) o.correspondence.filter_passes = *a.passes;
-    if (a.center)
-      o.correspondence.center = *a.center == "median" ? FilterCenter::median : FilterCenter::mean;
-    if (a.median_scale) o.correspondence.scale = FilterScale::median;
-    if (a.std_factor) o.correspondence.std_factor = *a.std_factor;
-    if (a.min_vertices) o.correspondence.min_vertices = *a.min_vertices;
-    if (a.keep_ratio) o.view_filter.keep_ratio = *a.keep_ratio;
-    o.stage1_steps = a.stage1;
-    o.stage2_steps = a.stage2;
+    const RecoveryOptions o = recovery_options(a);
     const RecoveryResult r = run_recovery(asset, o);
-    if (!a.write_targets.empty()) {
-      // Inputs for `a3syn fit` from this case (the last object's when several are given).
-      const Articulation m(asset, rest_state(asset));
-      const std::filesystem::path dir = a.write_targets;
-      write_json_file(dir / "TARGETS.json", targets_to_json(r.targets, m), -1);
-      write_json_file(dir / "PLACEMENT.json", similarity_to_json(r.initial.T));
-    }
-    if (!a.write_posed.empty()) {
-      // The fitted pose (the last object's when several are given), for `a3syn render`.
-      // Written as apply writes it (pipeline/posed_glb.h): the fitted asset's articulation and
-      // translations are in its nodes, the similarity on the armature root.
-      const Articulation m(asset, rest_state(asset), degrees_of_freedom(asset, o.dof));
-      const RiggedAsset fitted = fitted_asset(asset, m, r.stage2.parameters);
-      Pose placed;
-      placed.global = r.stage2.parameters.T;
-      write_posed_glb(fitted, rest_state(fitted), placed, a.write_posed);
-    }
-    const double leaf = r.mean_leaf_angle_deg, leaf_target = r.mean_leaf_target_angle_deg;
-    std::string views;
-    for (std::size_t c = 0; c < r.view_loss.size(); ++c) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, " %.1f%s", r.view_loss[c], r.view_kept[c] ? "" : "(dropped)");
-      views += buf;
-    }
+    write_case_files(a, asset, o, r);
     const std::string name = std::filesystem::path(path).stem().string();
-    std::printf("%-16s %6zu %6d %5d %6d %8.3f %8.3f %8.3f %8.3f %8.3f %8.2f %8.2f %s%s%s\n",
-                name.c_str(), r.final_angle_deg.size(), r.translated_bones, r.translation_dofs,
-                r.visible_vertices, 100 * r.oracle_error, 100 * r.initial_error,
-                100 * r.stage1_error, 100 * r.final_error, 100 * r.seam_gap, leaf, leaf_target,
-                views.c_str(), r.stage2.diverged ? "  DIVERGED" : "",
-                r.view_filter.status == ViewFilterStatus::none_passed ? "  NO VIEW PASSED" : "");
-    std::fflush(stdout);
-    report.push_back({{"asset", name},
-                      {"bones", r.final_angle_deg.size()},
-                      {"body_length", r.body_length},
-                      {"initial_error", r.initial_error},
-                      {"representable_floor_error", r.oracle_error},
-                      {"translated_bones", r.translated_bones},
-                      {"translation_dofs", r.translation_dofs},
-                      {"counted_joints", r.counted_joints},
-                      {"max_seam_gap", r.seam_gap},
-                      {"representable_floor_seam_gap", r.oracle_seam_gap},
-                      {"single_view_error", r.stage1_error},
-                      {"final_error", r.final_error},
-                      {"mean_leaf_angle_deg", leaf},
-                      {"mean_leaf_target_angle_deg", leaf_target},
-                      {"view_loss", r.view_loss},
-                      {"view_kept", r.view_kept},
-                      {"final_angle_deg", r.final_angle_deg},
-                      {"target_angle_deg", r.target_angle_deg},
-                      {"stage2_final_bc", r.stage2.terms.bc},
-                      {"stage2_final_rp", r.stage2.terms.rp}});
+    print_recovery_row(name, r);
+    report.push_back(recovery_row_json(name, r));
   }
   if (!a.json.empty()) write_json_file(a.json, report);
 }

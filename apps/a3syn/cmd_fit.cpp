@@ -9,12 +9,10 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "a3syn/asset/load.h"
 #include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
 #include "a3syn/core/png_io.h"
-#include "a3syn/examples/example_quadruped.h"
 #include "a3syn/optim/convergence_plot.h"
 #include "a3syn/optim/fit_check.h"
 #include "a3syn/optim/fit_pose.h"
@@ -124,12 +122,109 @@ std::string fit_problem_hint(FitProblem kind, const FitArgs& a) {
   return {};
 }
 
+// A scene mesh (not an .sdf grid) is kept for the size check and the posed GLB.
+std::unique_ptr<TriangleMesh> fit_scene_mesh(const FitArgs& a, const std::vector<Vec3>& rest,
+                                             const Similarity& T) {
+  if (a.scene.empty() || is_grid_file(a.scene)) return nullptr;
+  auto mesh = std::make_unique<TriangleMesh>(load_scene_mesh(a.scene));
+  std::vector<Vec3> placed;
+  for (const Vec3& v : rest) placed.push_back(T.apply(v));
+  warn_size_mismatch(placed, mesh->vertices);
+  return mesh;
+}
+
+FitOptions fit_options(const FitArgs& a, std::size_t view_count) {
+  FitOptions o;
+  o.steps = a.steps >= 0 ? a.steps : (view_count > 1 ? 100 : 200);
+  o.learning_rates.articulation = o.learning_rates.translation = o.learning_rates.rotation = a.lr;
+  o.learning_rates.log_scale = a.lr_scale;
+  o.loss.lambda_bc = a.lambda_bc;
+  o.loss.lambda_rp = a.lambda_rp;
+  o.loss.alpha = a.alpha;
+  o.loss.sdf.lambda_penetration = a.lambda_pen;
+  o.loss.sdf.lambda_contact = a.lambda_contact;
+  return o;
+}
+
+// Stage 2's epsilon filter over the views' starting losses (a single view, stage 1, is never
+// filtered), reported per view.
+std::optional<ViewFilterResult> filter_fit_views(const FitArgs& a, std::size_t view_count,
+                                                 const std::vector<double>& losses,
+                                                 const ViewFilterOptions& vo) {
+  std::optional<ViewFilterResult> filter;
+  if (view_count > 1 && !a.no_view_filter) {
+    filter = filter_views(losses, vo);
+    if (filter->status == ViewFilterStatus::none_passed)
+      throw SolverError(a.targets + ": " + filter->note +
+                        "; to fit anyway raise --epsilon above the smallest view loss, set "
+                        "--view-keep-ratio, or pass --no-view-filter (or start from an "
+                        "--initial placement nearer the targets)");
+  }
+  if (!common_flags().quiet && view_count > 1) {
+    for (std::size_t c = 0; c < losses.size(); ++c)
+      std::printf("view %zu: L_BC %.3f at the start%s\n", c, losses[c],
+                  !filter || filter->kept[c] ? "" : " >= epsilon, dropped");
+    if (filter && !filter->note.empty()) std::printf("%s\n", filter->note.c_str());
+  }
+  return filter;
+}
+
+// Every tenth of the steps (every step with -v) and the last.
+void print_steps(const FitResult& r, const Articulation& model, int steps) {
+  const int every = common_flags().verbose > 0 ? 1 : std::max(1, steps / 10);
+  for (const StepRecord& s : r.log)
+    if (s.step % every == 0 || s.step == r.log.back().step) {
+      char extra[96] = "";
+      if (model.translated_count() > 0)
+        std::snprintf(extra, sizeof extra, "  tp %.6g  seam gap %.3f%%", s.terms.tp,
+                      100 * s.terms.seam_gap);
+      std::printf("step %4d  total %.6g  bc %.6g  rp %.6g  sdf %.6g%s\n", s.step, s.terms.total,
+                  s.terms.bc, s.terms.rp, s.terms.sdf, extra);
+    }
+}
+
+// RESULT.json; `why` collects the check's problems with the flags to try.
+nlohmann::json fit_result_json(const FitArgs& a, const FitResult& r, const Articulation& model,
+                               const std::vector<double>& losses,
+                               const std::optional<ViewFilterResult>& filter,
+                               const nlohmann::json& corr, const FitCheck& check,
+                               std::string& why) {
+  nlohmann::json out = fit_result_to_json(r, model);
+  out["views"] = view_filter_to_json(losses, filter ? &*filter : nullptr);
+  if (filter && !filter->note.empty()) out["view_note"] = filter->note;
+  out["object"] = a.object;
+  out["correspondence"] = corr;
+  out["check"] = {{"error_px", check.error_px}, {"noise_px", check.noise_px}};
+  for (const FitCheck::Problem& p : check.problems) {
+    out["problems"].push_back(p.message);
+    why += (why.empty() ? "" : "; ") + p.message + fit_problem_hint(p.kind, a);
+  }
+  if (check.failed() && !r.diverged) out["status"] = "failed";
+  return out;
+}
+
+// --plot and --posed.
+void write_fit_extras(const FitArgs& a, const RiggedAsset& asset, const Articulation& model,
+                      const FitResult& r, std::size_t used_views, const TriangleMesh* scene_mesh) {
+  if (!a.plot.empty() && !r.log.empty()) {
+    PlotOptions po;
+    po.title = "a3syn fit: " + std::filesystem::path(a.object).filename().string() + ", " +
+               std::to_string(used_views) + " view(s), " + std::to_string(r.steps_done) + " steps";
+    po.bone_names = model.bone_name();
+    write_png(a.plot, plot_bone_angles(r.log, po));
+  }
+  if (!a.posed.empty()) {
+    PosedGlbOptions po;
+    po.scene = scene_mesh;
+    if (scene_mesh) po.scene_name = std::filesystem::path(a.scene).stem().string();
+    write_posed_glb(asset, rest_state(asset), to_pose(model, r.parameters), a.posed, po);
+  }
+}
+
 void run_fit(const FitArgs& a) {
   require_extension(a.output, ".json", "-o");
   if (!a.plot.empty()) require_extension(a.plot, ".png", "--plot");
-  const bool quiet = common_flags().quiet;
-  const int verbose = common_flags().verbose;
-  const RiggedAsset asset = a.object == "example" ? make_example_quadruped() : load_asset(a.object);
+  const RiggedAsset asset = load_object(a.object);
   if (asset.skins.empty())
     throw UnusableRig(a.object + ": the asset has no skin, nothing to articulate");
   const Articulation model(asset, rest_state(asset), degrees_of_freedom(asset, a.dof));
@@ -142,14 +237,7 @@ void run_fit(const FitArgs& a) {
     for (const Vec3& v : rest) b.extend(initial.T.apply(v));
     initial.T = placement_from_flags(a.place, rest, Vec3(b.center().x(), b.lo.y(), b.center().z()));
   }
-  // A scene mesh (not an .sdf grid) is kept for the size check and the posed GLB.
-  std::unique_ptr<TriangleMesh> scene_mesh;
-  if (!a.scene.empty() && !is_grid_file(a.scene)) {
-    scene_mesh = std::make_unique<TriangleMesh>(load_scene_mesh(a.scene));
-    std::vector<Vec3> placed;
-    for (const Vec3& v : rest) placed.push_back(initial.T.apply(v));
-    warn_size_mismatch(placed, scene_mesh->vertices);
-  }
+  const std::unique_ptr<TriangleMesh> scene_mesh = fit_scene_mesh(a, rest, initial.T);
   const std::vector<TargetView> targets =
       parse_targets(read_json_file(a.targets), model, a.targets);
 
@@ -165,32 +253,9 @@ void run_fit(const FitArgs& a) {
   SceneSdf scene_sdf;
   const std::unique_ptr<SdfField> field = scene_field(a, scene_sdf, scene_mesh.get());
 
-  FitOptions o;
-  o.steps = a.steps >= 0 ? a.steps : (views.size() > 1 ? 100 : 200);
-  o.learning_rates.articulation = o.learning_rates.translation = o.learning_rates.rotation = a.lr;
-  o.learning_rates.log_scale = a.lr_scale;
-  o.loss.lambda_bc = a.lambda_bc;
-  o.loss.lambda_rp = a.lambda_rp;
-  o.loss.alpha = a.alpha;
-  o.loss.sdf.lambda_penetration = a.lambda_pen;
-  o.loss.sdf.lambda_contact = a.lambda_contact;
-  // Stage 2's epsilon filter: a single view (stage 1) is never filtered.
+  const FitOptions o = fit_options(a, views.size());
   const std::vector<double> losses = view_losses(model, views, initial, o.loss);
-  std::optional<ViewFilterResult> filter;
-  if (views.size() > 1 && !a.no_view_filter) {
-    filter = filter_views(losses, vo);
-    if (filter->status == ViewFilterStatus::none_passed)
-      throw SolverError(a.targets + ": " + filter->note +
-                        "; to fit anyway raise --epsilon above the smallest view loss, set "
-                        "--view-keep-ratio, or pass --no-view-filter (or start from an "
-                        "--initial placement nearer the targets)");
-  }
-  if (!quiet && views.size() > 1) {
-    for (std::size_t c = 0; c < losses.size(); ++c)
-      std::printf("view %zu: L_BC %.3f at the start%s\n", c, losses[c],
-                  !filter || filter->kept[c] ? "" : " >= epsilon, dropped");
-    if (filter && !filter->note.empty()) std::printf("%s\n", filter->note.c_str());
-  }
+  const std::optional<ViewFilterResult> filter = filter_fit_views(a, views.size(), losses, vo);
   // Joint limits: the asset model carries none yet, so FitOptions::max_bone_angle stays empty.
   const std::vector<FitView> used = filter ? kept_views(views, filter->kept) : views;
   std::vector<TargetView> used_targets;
@@ -199,47 +264,13 @@ void run_fit(const FitArgs& a) {
   const FitResult r = fit(model, used, field.get(), initial, o);
   const FitCheck check = check_fit(model, used, used_targets, initial, r);
 
-  if (!quiet) {
-    const int every = verbose > 0 ? 1 : std::max(1, o.steps / 10);
-    for (const StepRecord& s : r.log)
-      if (s.step % every == 0 || s.step == r.log.back().step) {
-        char extra[96] = "";
-        if (model.translated_count() > 0)
-          std::snprintf(extra, sizeof extra, "  tp %.6g  seam gap %.3f%%", s.terms.tp,
-                        100 * s.terms.seam_gap);
-        std::printf("step %4d  total %.6g  bc %.6g  rp %.6g  sdf %.6g%s\n", s.step, s.terms.total,
-                    s.terms.bc, s.terms.rp, s.terms.sdf, extra);
-      }
-  }
-  nlohmann::json out = fit_result_to_json(r, model);
-  out["views"] = view_filter_to_json(losses, filter ? &*filter : nullptr);
-  if (filter && !filter->note.empty()) out["view_note"] = filter->note;
-  out["object"] = a.object;
-  out["correspondence"] = corr;
-  out["check"] = {{"error_px", check.error_px}, {"noise_px", check.noise_px}};
+  if (!common_flags().quiet) print_steps(r, model, o.steps);
   std::string why;
-  for (const FitCheck::Problem& p : check.problems) {
-    out["problems"].push_back(p.message);
-    why += (why.empty() ? "" : "; ") + p.message + fit_problem_hint(p.kind, a);
-  }
-  if (check.failed() && !r.diverged) out["status"] = "failed";
-  write_json_file(a.output, out);
-  if (!a.plot.empty() && !r.log.empty()) {
-    PlotOptions po;
-    po.title = "a3syn fit: " + std::filesystem::path(a.object).filename().string() + ", " +
-               std::to_string(used.size()) + " view(s), " + std::to_string(r.steps_done) + " steps";
-    po.bone_names = model.bone_name();
-    write_png(a.plot, plot_bone_angles(r.log, po));
-  }
-  if (!a.posed.empty()) {
-    PosedGlbOptions po;
-    po.scene = scene_mesh.get();
-    if (scene_mesh) po.scene_name = std::filesystem::path(a.scene).stem().string();
-    write_posed_glb(asset, rest_state(asset), to_pose(model, r.parameters), a.posed, po);
-  }
+  write_json_file(a.output, fit_result_json(a, r, model, losses, filter, corr, check, why));
+  write_fit_extras(a, asset, model, r, used.size(), scene_mesh.get());
   if (r.diverged) throw SolverError(r.message + " (written to " + a.output + ")");
   if (check.failed()) throw SolverError("fit failed: " + why + " (written to " + a.output + ")");
-  if (!quiet) std::printf("wrote %s\n", a.output.c_str());
+  if (!common_flags().quiet) std::printf("wrote %s\n", a.output.c_str());
 }
 
 }  // namespace
