@@ -33,13 +33,8 @@ void write_bench(const std::filesystem::path& out, const nlohmann::json& bench) 
   write_file_atomic(out / "bench.md", bench_markdown(bench));
 }
 
-void run_cases(CasesArgs& a) {
-  if (a.root.empty())
-    throw InvalidInput("bench cases needs --root (the folder case paths are relative to)");
-  if (a.jobs < 1) throw InvalidInput("--jobs must be at least 1");
-  a.options.preset = preset_from_name(a.preset);
-  a.options.ablation = ablation_from_name(a.ablation);
-  a.options.contact_sheet = !a.no_sheet;
+// The cases to run: all of the file's, or --ids (each checked), then this --shard's slice.
+std::vector<std::string> selected_ids(const CasesArgs& a) {
   std::vector<std::string> ids = case_ids(a.cases);
   if (!a.ids.empty()) {
     for (const std::string& id : a.ids)
@@ -47,28 +42,31 @@ void run_cases(CasesArgs& a) {
         throw InvalidInput("--ids: no case '" + id + "' in " + a.cases.string());
     ids = a.ids;
   }
-  if (!a.shard.empty()) {
-    const std::size_t slash = a.shard.find('/');
-    int i = 0, n = 0;
-    try {
-      if (slash == std::string::npos) throw std::invalid_argument("no slash");
-      i = std::stoi(a.shard.substr(0, slash));
-      n = std::stoi(a.shard.substr(slash + 1));
-    } catch (const std::exception&) {
-      throw InvalidInput("--shard " + a.shard + ": expected I/N, e.g. 1/4");
-    }
-    if (n < 1 || i < 1 || i > n)
-      throw InvalidInput("--shard " + a.shard + ": I/N needs 1 <= I <= N");
-    ids = shard_ids(ids, i, n);
+  if (a.shard.empty()) return ids;
+  const std::size_t slash = a.shard.find('/');
+  int i = 0, n = 0;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    i = std::stoi(a.shard.substr(0, slash));
+    n = std::stoi(a.shard.substr(slash + 1));
+  } catch (const std::exception&) {
+    throw InvalidInput("--shard " + a.shard + ": expected I/N, e.g. 1/4");
   }
-  check_output_differs(a.out, a.cases);
-  std::filesystem::create_directories(a.out);
-  info("bench cases: " + std::to_string(ids.size()) + " cases, " + std::to_string(a.jobs) +
-       " at a time, into " + a.out.string());
-  const auto t0 = std::chrono::steady_clock::now();
+  if (n < 1 || i < 1 || i > n) throw InvalidInput("--shard " + a.shard + ": I/N needs 1 <= I <= N");
+  return shard_ids(ids, i, n);
+}
+
+// Every case's score, or the exception it failed with, in the order of ids.
+struct CaseRuns {
+  std::vector<nlohmann::json> scores;
+  std::vector<std::exception_ptr> failed;
+};
+
+// --jobs workers take the next case until none is left; log lines do not interleave.
+CaseRuns run_all_cases(const CasesArgs& a, const std::vector<std::string>& ids) {
   std::mutex mu;
-  std::vector<nlohmann::json> scores(ids.size());
-  std::vector<std::exception_ptr> failed(ids.size());
+  CaseRuns runs{std::vector<nlohmann::json>(ids.size()),
+                std::vector<std::exception_ptr>(ids.size())};
   std::atomic<std::size_t> next{0};
   const auto log = [&](int level, const std::string& line) {
     std::lock_guard<std::mutex> lock(mu);
@@ -77,9 +75,9 @@ void run_cases(CasesArgs& a) {
   const auto worker = [&] {
     for (std::size_t k; (k = next++) < ids.size();) {
       try {
-        scores[k] = run_bench_case(a.cases, a.root, ids[k], a.out, a.options, log);
+        runs.scores[k] = run_bench_case(a.cases, a.root, ids[k], a.out, a.options, log);
       } catch (const std::exception& e) {
-        failed[k] = std::current_exception();
+        runs.failed[k] = std::current_exception();
         log(0, ids[k] + ": failed: " + e.what());
       }
     }
@@ -89,20 +87,10 @@ void run_cases(CasesArgs& a) {
     pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  nlohmann::json cases = nlohmann::json::array();
-  std::exception_ptr first;
-  int failures = 0;
-  for (std::size_t k = 0; k < ids.size(); ++k) {
-    if (failed[k]) {
-      ++failures;
-      if (!first) first = failed[k];
-    } else {
-      cases.push_back(scores[k]);
-    }
-  }
-  const nlohmann::json bench = bench_document(cases, bench_settings(a.options), wall);
-  write_bench(a.out, bench);
+  return runs;
+}
+
+void print_summary(const nlohmann::json& bench, double wall) {
   const nlohmann::json& s = bench["summary"];
   char line[256];
   std::snprintf(line, sizeof line,
@@ -112,6 +100,37 @@ void run_cases(CasesArgs& a) {
                 s["joint_error_pct_max"].get<double>(), s["non_collision"].get<double>(),
                 s["contact_grounded"].get<double>(), s["contact_airborne"].get<double>(), wall);
   info(line);
+}
+
+void run_cases(CasesArgs& a) {
+  if (a.root.empty())
+    throw InvalidInput("bench cases needs --root (the folder case paths are relative to)");
+  if (a.jobs < 1) throw InvalidInput("--jobs must be at least 1");
+  a.options.preset = preset_from_name(a.preset);
+  a.options.ablation = ablation_from_name(a.ablation);
+  a.options.contact_sheet = !a.no_sheet;
+  const std::vector<std::string> ids = selected_ids(a);
+  check_output_differs(a.out, a.cases);
+  std::filesystem::create_directories(a.out);
+  info("bench cases: " + std::to_string(ids.size()) + " cases, " + std::to_string(a.jobs) +
+       " at a time, into " + a.out.string());
+  const auto t0 = std::chrono::steady_clock::now();
+  const CaseRuns runs = run_all_cases(a, ids);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::json cases = nlohmann::json::array();
+  std::exception_ptr first;
+  int failures = 0;
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    if (runs.failed[k]) {
+      ++failures;
+      if (!first) first = runs.failed[k];
+    } else {
+      cases.push_back(runs.scores[k]);
+    }
+  }
+  const nlohmann::json bench = bench_document(cases, bench_settings(a.options), wall);
+  write_bench(a.out, bench);
+  print_summary(bench, wall);
   if (!common_flags().quiet) std::printf("%s\n", (a.out / "bench.md").string().c_str());
   if (first) {
     info(std::to_string(failures) + " of " + std::to_string(ids.size()) +

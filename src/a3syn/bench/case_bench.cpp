@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "a3syn/asset/load.h"
 #include "a3syn/bench/contact_sheet.h"
@@ -186,55 +187,101 @@ void stage_details(const PipelineResult& r, json& score) {
   score["stage_seconds"] = seconds;
 }
 
-}  // namespace
+// The score of an earlier run with the same settings, if one was written.
+std::optional<json> finished_score(const std::filesystem::path& score_file,
+                                   const std::string& settings_key) {
+  if (!std::filesystem::exists(score_file)) return std::nullopt;
+  json done = read_json_file(score_file);
+  if (done.value("settings_key", "") != settings_key) return std::nullopt;
+  return done;
+}
 
-json run_bench_case(const std::filesystem::path& cases_file, const std::filesystem::path& root,
-                    const std::string& id, const std::filesystem::path& out,
-                    const CaseBenchOptions& b,
-                    const std::function<void(int, const std::string&)>& log) {
-  const json settings = bench_settings(b);
-  const std::string settings_key = stable_hash(settings.dump());
-  const std::filesystem::path dir = out / id;
-  const std::filesystem::path score_file = dir / "score.json";
-  if (std::filesystem::exists(score_file)) {
-    json done = read_json_file(score_file);
-    if (done.value("settings_key", "") == settings_key) {
-      if (log) log(0, id + ": finished earlier, not run again");
-      return done;
-    }
-  }
-  const auto t0 = Clock::now();
-  const CaseInputs in = read_case(cases_file, root, id);
-  const RiggedAsset asset = load_asset(in.object);
-  if (asset.skins.empty()) throw UnusableRig(in.object.string() + ": the asset has no skin");
-  if (any_failed(check_rig(asset)))
-    throw UnusableRig(in.object.string() + ": rig checks failed (see a3syn check)");
-  const TriangleMesh scene = load_scene_mesh(in.scene);
-  const PipelineOptions o = effective_options(b);
+// What scoring reads of the case, after the solve and apart from it: the solver only ever
+// sees the oracle's renders of the target.
+struct CaseScoring {
+  Posed target_pose, initial_pose;
+  std::vector<int> counted;  //!< bones in the joint error
+  double body_length = 0;
+};
 
-  // Scoring reads the target too, after the solve and apart from it: the solver only ever
-  // sees the oracle's renders of it.
-  const CaseTarget target = read_case_target(cases_file, id);
-  const RigState rest = rest_state(asset);
-  const Articulation model(asset, rest);
+CaseScoring case_scoring(const RiggedAsset& asset, const Articulation& model,
+                         const CaseTarget& target, const CaseInputs& in) {
+  CaseScoring sc;
   const Articulation target_model(asset, sample_clip(asset, target.clip, target.time));
-  const Posed target_pose =
+  sc.target_pose =
       pose_of(target_model, rest_parameters(target_model.bone_count(), target.placement));
-  const std::vector<int> counted = weighted_bones(model);
-  const double body_length =
-      longest_box_side(pose_of(model, rest_parameters(model, Similarity{})).vertices) *
-      target.placement.scale();
-  const Posed initial_pose = pose_of(model, rest_parameters(model, in.initial));
+  sc.counted = weighted_bones(model);
+  sc.body_length = longest_box_side(pose_of(model, rest_parameters(model, Similarity{})).vertices) *
+                   target.placement.scale();
+  sc.initial_pose = pose_of(model, rest_parameters(model, in.initial));
+  return sc;
+}
 
-  MatchCorruption corruption = b.corruption;
-  corruption.seed = b.corruption.seed ^ id_hash(id);
+// The pipeline's services for one case: oracle renders of the target (optionally mirrored)
+// and exact ids (optionally corrupted). Built once the job has the scene's SDF, which the
+// physical metrics of the initial and the target pose read too.
+struct CaseServices {
+  CaseServices(const RiggedAsset& asset, const TriangleMesh& scene, const Articulation& model,
+               const CaseTarget& target, const CaseScoring& scoring, const CaseBenchOptions& b,
+               const MatchCorruption& corruption, const PipelineOptions& o, const json& settings)
+      : asset(asset),
+        scene(scene),
+        model(model),
+        target(target),
+        scoring(scoring),
+        b(b),
+        corruption(corruption),
+        o(o),
+        settings(settings) {}
+
+  PipelineServices prepare(const PreparedScene& job) {
+    initial_metrics = physical_metrics(job.sdf, scoring.initial_pose.vertices, o.metrics);
+    target_metrics = physical_metrics(job.sdf, scoring.target_pose.vertices, o.metrics);
+    target_min_psi = std::numeric_limits<double>::infinity();
+    for (const Vec3& v : scoring.target_pose.vertices)
+      target_min_psi = std::min(target_min_psi, job.sdf.sample(v));
+    oracle = std::make_unique<OracleProposalSource>(asset, scene, target, b.oracle_supersample);
+    ProposalSource* source = oracle.get();
+    if (corruption.mirror_views > 0) {
+      mirror = std::make_unique<MirroringProposalSource>(*oracle, model, corruption.mirror_views,
+                                                         corruption.seed);
+      source = mirror.get();
+    }
+    Correspondence* corr = &ids;
+    if (corruption.outliers > 0 || corruption.jitter_px > 0 || corruption.swap_limbs > 0) {
+      corrupted = std::make_unique<CorruptedCorrespondence>(ids, asset, model, corruption);
+      corr = corrupted.get();
+    }
+    return PipelineServices{source,
+                            corr,
+                            nullptr,
+                            nullptr,
+                            {},
+                            {{"proposals", {{"name", "oracle"}, {"settings", source->settings()}}},
+                             {"correspondence", {{"name", corr->name()}}},
+                             {"corruption", settings["corruption"]}}};
+  }
+
+  const RiggedAsset& asset;
+  const TriangleMesh& scene;
+  const Articulation& model;
+  const CaseTarget& target;
+  const CaseScoring& scoring;
+  const CaseBenchOptions& b;
+  const MatchCorruption& corruption;
+  const PipelineOptions& o;
+  const json& settings;
   std::unique_ptr<OracleProposalSource> oracle;
   std::unique_ptr<MirroringProposalSource> mirror;
   IdsCorrespondence ids;
   std::unique_ptr<CorruptedCorrespondence> corrupted;
   PhysicalMetrics initial_metrics, target_metrics;
   double target_min_psi = 0;
+};
 
+JobRequest case_request(const RiggedAsset& asset, const TriangleMesh& scene, const CaseInputs& in,
+                        const std::string& id, const std::filesystem::path& dir,
+                        const std::string& settings_key, const json& settings) {
   JobRequest req;
   req.asset = &asset;
   req.scene = &scene;
@@ -250,74 +297,95 @@ json run_bench_case(const std::filesystem::path& cases_file, const std::filesyst
                               {"correspondence", "ids"},
                               {"verifier", "none"},
                               {"corruption", settings["corruption"]}};
+  return req;
+}
+
+// The result's articulation: the pipeline's own (rotations, plus translations when it solved
+// some, which need the rig's translation degrees of freedom, kept in `translated`).
+const Articulation& result_articulation(const RiggedAsset& asset, const RigState& rest,
+                                        const Articulation& model, const PipelineResult& r,
+                                        const std::string& id,
+                                        std::unique_ptr<Articulation>& translated) {
+  if (r.parameters.D.empty()) return model;
+  translated = std::make_unique<Articulation>(asset, rest, degrees_of_freedom(asset));
+  if (translated->translated_count() != static_cast<int>(r.parameters.D.size()))
+    throw SolverError(id + ": the result has " + std::to_string(r.parameters.D.size()) +
+                      " bone translations, the rig's default degrees of freedom " +
+                      std::to_string(translated->translated_count()));
+  return *translated;
+}
+
+// score.json of the case but for settings_key.
+json case_score(const std::string& id, const CaseScoring& sc, const Posed& result_pose,
+                const PipelineResult& r, const CaseServices& svc, double seconds) {
+  json score = errors(result_pose, sc.target_pose, sc.counted, sc.body_length, r.metrics);
+  score["id"] = id;
+  score["seconds"] = seconds;
+  score["airborne"] = svc.target_min_psi > 0.02 * sc.body_length;
+  score["body_length_m"] = sc.body_length;
+  score["counted_joints"] = sc.counted.size();
+  score["initial"] =
+      errors(sc.initial_pose, sc.target_pose, sc.counted, sc.body_length, svc.initial_metrics);
+  score["target"] = {{"non_collision", svc.target_metrics.non_collision},
+                     {"contact", svc.target_metrics.contact},
+                     {"min_psi_m", svc.target_min_psi}};
+  stage_details(r, score);
+  if (svc.mirror) score["mirrored_views"] = svc.mirror->mirrored_views();
+  if (svc.corrupted) score["swapped_limb_pairs"] = svc.corrupted->swapped_pairs();
+  return score;
+}
+
+}  // namespace
+
+json run_bench_case(const std::filesystem::path& cases_file, const std::filesystem::path& root,
+                    const std::string& id, const std::filesystem::path& out,
+                    const CaseBenchOptions& b,
+                    const std::function<void(int, const std::string&)>& log) {
+  const json settings = bench_settings(b);
+  const std::string settings_key = stable_hash(settings.dump());
+  const std::filesystem::path dir = out / id;
+  const std::filesystem::path score_file = dir / "score.json";
+  if (std::optional<json> done = finished_score(score_file, settings_key)) {
+    if (log) log(0, id + ": finished earlier, not run again");
+    return *done;
+  }
+  const auto t0 = Clock::now();
+  const CaseInputs in = read_case(cases_file, root, id);
+  const RiggedAsset asset = load_asset(in.object);
+  if (asset.skins.empty()) throw UnusableRig(in.object.string() + ": the asset has no skin");
+  if (any_failed(check_rig(asset)))
+    throw UnusableRig(in.object.string() + ": rig checks failed (see a3syn check)");
+  const TriangleMesh scene = load_scene_mesh(in.scene);
+  const PipelineOptions o = effective_options(b);
+
+  const CaseTarget target = read_case_target(cases_file, id);
+  const RigState rest = rest_state(asset);
+  const Articulation model(asset, rest);
+  const CaseScoring scoring = case_scoring(asset, model, target, in);
+
+  MatchCorruption corruption = b.corruption;
+  corruption.seed = b.corruption.seed ^ id_hash(id);
+  CaseServices svc(asset, scene, model, target, scoring, b, corruption, o, settings);
   const auto prefixed = [&](int level, const std::string& line) {
     if (log) log(level, id + ": " + line);
   };
   const JobOutcome outcome = run_job(
-      req, o,
-      [&](const PreparedScene& job, const std::filesystem::path&) {
-        initial_metrics = physical_metrics(job.sdf, initial_pose.vertices, o.metrics);
-        target_metrics = physical_metrics(job.sdf, target_pose.vertices, o.metrics);
-        target_min_psi = std::numeric_limits<double>::infinity();
-        for (const Vec3& v : target_pose.vertices)
-          target_min_psi = std::min(target_min_psi, job.sdf.sample(v));
-        oracle = std::make_unique<OracleProposalSource>(asset, scene, target, b.oracle_supersample);
-        ProposalSource* source = oracle.get();
-        if (corruption.mirror_views > 0) {
-          mirror = std::make_unique<MirroringProposalSource>(
-              *oracle, model, corruption.mirror_views, corruption.seed);
-          source = mirror.get();
-        }
-        Correspondence* corr = &ids;
-        if (corruption.outliers > 0 || corruption.jitter_px > 0 || corruption.swap_limbs > 0) {
-          corrupted = std::make_unique<CorruptedCorrespondence>(ids, asset, model, corruption);
-          corr = corrupted.get();
-        }
-        return PipelineServices{
-            source,
-            corr,
-            nullptr,
-            nullptr,
-            {},
-            {{"proposals", {{"name", "oracle"}, {"settings", source->settings()}}},
-             {"correspondence", {{"name", corr->name()}}},
-             {"corruption", settings["corruption"]}}};
-      },
+      case_request(asset, scene, in, id, dir, settings_key, settings), o,
+      [&](const PreparedScene& job, const std::filesystem::path&) { return svc.prepare(job); },
       prefixed);
   const PipelineResult& r = outcome.result;
 
-  // The result's articulation: the pipeline's own (rotations, plus translations when it
-  // solved some, which need the rig's translation degrees of freedom).
   std::unique_ptr<Articulation> translated;
-  const Articulation* result_model = &model;
-  if (!r.parameters.D.empty()) {
-    translated = std::make_unique<Articulation>(asset, rest, degrees_of_freedom(asset));
-    if (translated->translated_count() != static_cast<int>(r.parameters.D.size()))
-      throw SolverError(id + ": the result has " + std::to_string(r.parameters.D.size()) +
-                        " bone translations, the rig's default degrees of freedom " +
-                        std::to_string(translated->translated_count()));
-    result_model = translated.get();
-  }
-  const Posed result_pose = pose_of(*result_model, r.parameters);
-
-  json score = errors(result_pose, target_pose, counted, body_length, r.metrics);
-  score["id"] = id;
-  score["seconds"] = std::chrono::duration<double>(Clock::now() - t0).count();
-  score["airborne"] = target_min_psi > 0.02 * body_length;
-  score["body_length_m"] = body_length;
-  score["counted_joints"] = counted.size();
-  score["initial"] = errors(initial_pose, target_pose, counted, body_length, initial_metrics);
-  score["target"] = {{"non_collision", target_metrics.non_collision},
-                     {"contact", target_metrics.contact},
-                     {"min_psi_m", target_min_psi}};
-  stage_details(r, score);
-  if (mirror) score["mirrored_views"] = mirror->mirrored_views();
-  if (corrupted) score["swapped_limb_pairs"] = corrupted->swapped_pairs();
-  if (b.contact_sheet && oracle) {
+  const Posed result_pose =
+      pose_of(result_articulation(asset, rest, model, r, id, translated), r.parameters);
+  json score = case_score(id, scoring, result_pose, r, svc,
+                          std::chrono::duration<double>(Clock::now() - t0).count());
+  if (b.contact_sheet && svc.oracle) {
     TriangleMesh result_mesh = posed_mesh(asset, rest);
     result_mesh.vertices = result_pose.vertices;
     write_png(dir / "contact_sheet.png",
-              contact_sheet(*oracle, result_mesh, scene, target_pose.vertices, target.placement));
+              contact_sheet(*svc.oracle, result_mesh, scene, scoring.target_pose.vertices,
+                            target.placement));
   }
   score["settings_key"] = settings_key;
   write_json_file(score_file, score);
