@@ -72,18 +72,10 @@ void frame(Image& img, Canvas& cv, const Panel& p, const std::string& y_title,
   draw_text(img, p.x0 - 40, p.y0 - 50, y_title, kBlack, 2);
 }
 
-}  // namespace
-
-Image plot_bone_angles(const std::vector<StepRecord>& log, const PlotOptions& o) {
-  if (log.empty()) throw InvalidInput("convergence plot: the log is empty");
-  Image img(o.width, o.height, 3, 255);
-  Canvas cv{img};
-  draw_text(img, o.width / 2 - text_width(o.title, 3) / 2, 10, o.title, kBlack, 3);
-  const double step_max = std::max(1, log.back().step);
-  const int top = 110, bottom = o.height - 60;
-  const int split = o.width * 2 / 5;
-
-  // Loss terms on a log scale: they span orders of magnitude and L_BC falls fastest.
+// Left panel: the loss terms on a log scale (they span orders of magnitude and L_BC falls
+// fastest), each where positive, with a legend of the terms drawn.
+void draw_loss_panel(Image& img, Canvas& cv, const std::vector<StepRecord>& log, int top,
+                     int bottom, int split, double step_max) {
   struct Term {
     const char* name;
     double LossTerms::*field;
@@ -128,47 +120,39 @@ Image plot_bone_angles(const std::vector<StepRecord>& log, const PlotOptions& o)
     draw_text(img, lx + 18, top - 24, t.name, kText, 2);
     lx += 28 + text_width(t.name, 2);
   }
+}
 
-  // Angles: every bone, the ones that moved most in colour with their names.
-  const std::size_t B = log.front().bone_angle_deg.size();
+// Top of the angle axis: four ticks of a round number of degrees covering every angle.
+double angle_axis_max(const std::vector<StepRecord>& log) {
   double max_angle = 1e-9;
   for (const StepRecord& r : log)
     for (double a : r.bone_angle_deg) max_angle = std::max(max_angle, a);
-  // Four ticks of a round number of degrees.
   double tick = 1;
   for (double t : {1.0, 2.0, 5.0, 10.0, 15.0, 20.0, 30.0, 45.0, 60.0, 90.0})
     if ((tick = t) * 4 >= max_angle) break;
   if (tick * 4 < max_angle) tick = std::ceil(max_angle / 4 / 90) * 90;
-  max_angle = 4 * tick;
-  const int legend_w = 210;
-  const Panel angles{split + 60, top, o.width - legend_w - 20, bottom, step_max, 0.0, max_angle};
-  frame(img, cv, angles, "bone rotation angle (deg)", fmt, 4);
+  return 4 * tick;
+}
+
+// Bones 0..B-1, the one that moved most from its first angle first (ties keep bone order).
+std::vector<std::size_t> bones_by_movement(const std::vector<StepRecord>& log, std::size_t B) {
   std::vector<std::size_t> order(B);
   std::iota(order.begin(), order.end(), 0);
-  const auto moved = [&](std::size_t b) {
-    double m = 0;
+  std::vector<double> movement(B, 0.0);
+  for (std::size_t b = 0; b < B; ++b)
     for (const StepRecord& r : log)
       if (b < r.bone_angle_deg.size())
-        m = std::max(m, std::abs(r.bone_angle_deg[b] - log.front().bone_angle_deg[b]));
-    return m;
-  };
-  std::vector<double> movement(B);
-  for (std::size_t b = 0; b < B; ++b) movement[b] = moved(b);
+        movement[b] =
+            std::max(movement[b], std::abs(r.bone_angle_deg[b] - log.front().bone_angle_deg[b]));
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return movement[a] > movement[b]; });
-  const std::size_t named = std::min<std::size_t>(
-      B, std::min<std::size_t>(static_cast<std::size_t>(std::max(o.legend_bones, 0)),
-                               std::size(kPalette)));
-  const auto draw_bone = [&](std::size_t b, const Rgb8& c, int thick) {
-    for (std::size_t i = 1; i < log.size(); ++i)
-      if (b < log[i].bone_angle_deg.size())
-        cv.line(angles.X(log[i - 1].step), angles.Y(log[i - 1].bone_angle_deg[b]),
-                angles.X(log[i].step), angles.Y(log[i].bone_angle_deg[b]), c, thick);
-  };
-  for (std::size_t k = named; k < B; ++k) draw_bone(order[k], kFaint, 1);
-  const int legend_x = o.width - legend_w;
-  draw_text(img, legend_x, top - 24, "most moved bones", kBlack, 2);
-  for (std::size_t k = named; k-- > 0;) draw_bone(order[k], kPalette[k], 2);
+  return order;
+}
+
+// The legend: the `named` most moved bones with their colours, then a count of the others.
+void draw_bone_legend(Image& img, Canvas& cv, const std::vector<std::size_t>& order,
+                      std::size_t named, const PlotOptions& o, int legend_x, int top) {
+  const std::size_t B = order.size();
   for (std::size_t k = 0; k < named; ++k) {
     const std::size_t b = order[k];
     std::string name = b < o.bone_names.size() && !o.bone_names[b].empty()
@@ -184,6 +168,45 @@ Image plot_bone_angles(const std::vector<StepRecord>& log, const PlotOptions& o)
     cv.line(legend_x, y + 7, legend_x + 14, y + 7, kFaint, 2);
     draw_text(img, legend_x + 20, y, std::to_string(B - named) + " others", kText, 2);
   }
+}
+
+// Right panel: every bone's angle, the ones that moved most in colour with their names.
+void draw_angle_panel(Image& img, Canvas& cv, const std::vector<StepRecord>& log,
+                      const PlotOptions& o, int top, int bottom, int split, double step_max) {
+  const std::size_t B = log.front().bone_angle_deg.size();
+  const int legend_w = 210;
+  const double max_angle = angle_axis_max(log);
+  const Panel angles{split + 60, top, o.width - legend_w - 20, bottom, step_max, 0.0, max_angle};
+  frame(img, cv, angles, "bone rotation angle (deg)", fmt, 4);
+  const std::vector<std::size_t> order = bones_by_movement(log, B);
+  const std::size_t named = std::min<std::size_t>(
+      B, std::min<std::size_t>(static_cast<std::size_t>(std::max(o.legend_bones, 0)),
+                               std::size(kPalette)));
+  const auto draw_bone = [&](std::size_t b, const Rgb8& c, int thick) {
+    for (std::size_t i = 1; i < log.size(); ++i)
+      if (b < log[i].bone_angle_deg.size())
+        cv.line(angles.X(log[i - 1].step), angles.Y(log[i - 1].bone_angle_deg[b]),
+                angles.X(log[i].step), angles.Y(log[i].bone_angle_deg[b]), c, thick);
+  };
+  for (std::size_t k = named; k < B; ++k) draw_bone(order[k], kFaint, 1);
+  const int legend_x = o.width - legend_w;
+  draw_text(img, legend_x, top - 24, "most moved bones", kBlack, 2);
+  for (std::size_t k = named; k-- > 0;) draw_bone(order[k], kPalette[k], 2);
+  draw_bone_legend(img, cv, order, named, o, legend_x, top);
+}
+
+}  // namespace
+
+Image plot_bone_angles(const std::vector<StepRecord>& log, const PlotOptions& o) {
+  if (log.empty()) throw InvalidInput("convergence plot: the log is empty");
+  Image img(o.width, o.height, 3, 255);
+  Canvas cv{img};
+  draw_text(img, o.width / 2 - text_width(o.title, 3) / 2, 10, o.title, kBlack, 3);
+  const double step_max = std::max(1, log.back().step);
+  const int top = 110, bottom = o.height - 60;
+  const int split = o.width * 2 / 5;
+  draw_loss_panel(img, cv, log, top, bottom, split, step_max);
+  draw_angle_panel(img, cv, log, o, top, bottom, split, step_max);
   return img;
 }
 
