@@ -33,6 +33,77 @@ std::vector<std::uint8_t> allowed_cells(const FeatureMap& t, const Image* region
   return ok;
 }
 
+// Source cells, each once however many points fall in it, and each point's cell.
+struct SourceCells {
+  std::vector<std::pair<int, int>> cells;
+  std::vector<int> cell_of_point;
+};
+
+SourceCells source_cells(const FeatureMap& source, const std::vector<Vec2>& points) {
+  SourceCells sc;
+  std::map<std::pair<int, int>, int> index;
+  sc.cell_of_point.resize(points.size());
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    int i = 0, j = 0;
+    cell_of(source, points[p], i, j);
+    const auto [it, fresh] = index.try_emplace({i, j}, static_cast<int>(sc.cells.size()));
+    if (fresh) sc.cells.push_back({i, j});
+    sc.cell_of_point[p] = it->second;
+  }
+  return sc;
+}
+
+// Each source column's best target column (and cosine), and each target's best source.
+struct BestCosines {
+  std::vector<int> best_t;
+  std::vector<float> best_ts;
+  std::vector<int> best_s;
+  std::vector<float> best_ss;
+};
+
+// Cosines block by block, so the ns x nt matrix is never held whole.
+BestCosines best_cosines(const MatF& S, const MatF& T) {
+  const int ns = static_cast<int>(S.cols()), nt = static_cast<int>(T.cols());
+  BestCosines b{
+      std::vector<int>(ns, -1), std::vector<float>(ns, -std::numeric_limits<float>::infinity()),
+      std::vector<int>(nt, -1), std::vector<float>(nt, -std::numeric_limits<float>::infinity())};
+  constexpr int block = 64;
+  for (int s0 = 0; s0 < ns; s0 += block) {
+    const int n = std::min(block, ns - s0);
+    const MatF C = S.middleCols(s0, n).transpose() * T;  // n x nt
+    for (int r = 0; r < n; ++r) {
+      Eigen::Index c = 0;
+      b.best_ts[s0 + r] = C.row(r).maxCoeff(&c);
+      b.best_t[s0 + r] = static_cast<int>(c);
+    }
+    for (int t = 0; t < nt; ++t) {
+      Eigen::Index r = 0;
+      const float v = C.col(t).maxCoeff(&r);
+      if (v > b.best_ss[t]) {
+        b.best_ss[t] = v;
+        b.best_s[t] = s0 + static_cast<int>(r);
+      }
+    }
+  }
+  return b;
+}
+
+// Sub-cell position of the match of descriptor q whose best cell is (ti, tj) with cosine
+// best: the softmax-weighted centre of the allowed cells in the window around it.
+Vec2 refine_match(const FeatureMap& target, const std::vector<std::uint8_t>& ok, const float* q,
+                  int ti, int tj, float best, const FeatureMatchOptions& o) {
+  Vec2 sum = Vec2::Zero();
+  double wsum = 0;
+  for (int j = std::max(tj - o.window, 0); j <= std::min(tj + o.window, target.height - 1); ++j)
+    for (int i = std::max(ti - o.window, 0); i <= std::min(ti + o.window, target.width - 1); ++i) {
+      if (!ok[static_cast<std::size_t>(j) * target.width + i]) continue;
+      const double w = std::exp((dot(q, target.at(i, j), target.dim) - best) / o.temperature);
+      sum += w * cell_center(target, i, j);
+      wsum += w;
+    }
+  return sum / wsum;  // the best cell itself is in the window with weight 1
+}
+
 }  // namespace
 
 std::vector<FeatureMatch> match_features(const FeatureMap& source, const std::vector<Vec2>& points,
@@ -48,17 +119,8 @@ std::vector<FeatureMatch> match_features(const FeatureMap& source, const std::ve
   const int D = source.dim;
   std::vector<FeatureMatch> out(points.size());
 
-  // Source cells, each once however many points fall in it.
-  std::map<std::pair<int, int>, int> index;
-  std::vector<std::pair<int, int>> cells;
-  std::vector<int> cell_of_point(points.size());
-  for (std::size_t p = 0; p < points.size(); ++p) {
-    int i = 0, j = 0;
-    cell_of(source, points[p], i, j);
-    const auto [it, fresh] = index.try_emplace({i, j}, static_cast<int>(cells.size()));
-    if (fresh) cells.push_back({i, j});
-    cell_of_point[p] = it->second;
-  }
+  const SourceCells sc = source_cells(source, points);
+  const std::vector<std::pair<int, int>>& cells = sc.cells;
   const std::vector<std::uint8_t> ok = allowed_cells(target, region);
   std::vector<int> tcells;
   for (std::size_t c = 0; c < ok.size(); ++c)
@@ -70,62 +132,29 @@ std::vector<FeatureMatch> match_features(const FeatureMap& source, const std::ve
   for (int s = 0; s < ns; ++s)
     std::copy_n(source.at(cells[s].first, cells[s].second), D, S.col(s).data());
   for (int t = 0; t < nt; ++t) std::copy_n(target.data.data() + tcells[t] * D, D, T.col(t).data());
-
-  // Cosines block by block: each source's best target, and each target's best source.
-  std::vector<int> best_t(ns, -1);
-  std::vector<float> best_ts(ns, -std::numeric_limits<float>::infinity());
-  std::vector<int> best_s(nt, -1);
-  std::vector<float> best_ss(nt, -std::numeric_limits<float>::infinity());
-  constexpr int block = 64;
-  for (int s0 = 0; s0 < ns; s0 += block) {
-    const int n = std::min(block, ns - s0);
-    const MatF C = S.middleCols(s0, n).transpose() * T;  // n x nt
-    for (int r = 0; r < n; ++r) {
-      Eigen::Index c = 0;
-      best_ts[s0 + r] = C.row(r).maxCoeff(&c);
-      best_t[s0 + r] = static_cast<int>(c);
-    }
-    for (int t = 0; t < nt; ++t) {
-      Eigen::Index r = 0;
-      const float v = C.col(t).maxCoeff(&r);
-      if (v > best_ss[t]) {
-        best_ss[t] = v;
-        best_s[t] = s0 + static_cast<int>(r);
-      }
-    }
-  }
+  const BestCosines b = best_cosines(S, T);
 
   // Refine each source cell's best target and check it both ways.
   std::vector<Vec2> at(ns);
   std::vector<std::uint8_t> kept(ns, 1);
-  parallel_for(static_cast<std::size_t>(ns), [&](std::size_t a, std::size_t b) {
-    for (std::size_t s = a; s < b; ++s) {
-      const int tc = tcells[best_t[s]];
+  parallel_for(static_cast<std::size_t>(ns), [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t s = lo; s < hi; ++s) {
+      const int tc = tcells[b.best_t[s]];
       const int ti = tc % target.width, tj = tc / target.width;
       if (o.mutual) {
-        const auto [bi, bj] = cells[best_s[best_t[s]]];
+        const auto [bi, bj] = cells[b.best_s[b.best_t[s]]];
         const Vec2 d =
             cell_center(source, bi, bj) - cell_center(source, cells[s].first, cells[s].second);
         kept[s] = d.norm() <= o.mutual_radius;
       }
       const float* q = S.col(static_cast<Eigen::Index>(s)).data();
-      Vec2 sum = Vec2::Zero();
-      double wsum = 0;
-      for (int j = std::max(tj - o.window, 0); j <= std::min(tj + o.window, target.height - 1); ++j)
-        for (int i = std::max(ti - o.window, 0); i <= std::min(ti + o.window, target.width - 1);
-             ++i) {
-          if (!ok[static_cast<std::size_t>(j) * target.width + i]) continue;
-          const double w = std::exp((dot(q, target.at(i, j), D) - best_ts[s]) / o.temperature);
-          sum += w * cell_center(target, i, j);
-          wsum += w;
-        }
-      at[s] = sum / wsum;  // the best cell itself is in the window with weight 1
+      at[s] = refine_match(target, ok, q, ti, tj, b.best_ts[s], o);
     }
   });
   for (std::size_t p = 0; p < points.size(); ++p) {
-    const int s = cell_of_point[p];
+    const int s = sc.cell_of_point[p];
     const Vec2 offset = points[p] - cell_center(source, cells[s].first, cells[s].second);
-    out[p] = {at[s] + offset, best_ts[s], static_cast<bool>(kept[s])};
+    out[p] = {at[s] + offset, b.best_ts[s], static_cast<bool>(kept[s])};
   }
   return out;
 }
