@@ -6,9 +6,7 @@
 #include <sstream>
 #include <system_error>
 
-#include "a3syn/asset/load.h"
 #include "a3syn/core/errors.h"
-#include "a3syn/examples/example_quadruped.h"
 
 namespace a3syn::cli {
 
@@ -19,10 +17,6 @@ void info(const std::string& line) {
 void detail(const std::string& line) {
   if (common_flags().verbose > 0 && !common_flags().quiet)
     std::fprintf(stderr, "%s\n", line.c_str());
-}
-
-RiggedAsset load_object(const std::string& path) {
-  return path == "example" ? make_example_quadruped() : load_asset(path);
 }
 
 std::vector<double> parse_numbers(const std::string& text, std::size_t n, const std::string& flag) {

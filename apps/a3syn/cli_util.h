@@ -7,7 +7,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include "a3syn/asset/asset.h"
 #include "commands.h"
 
 namespace a3syn::cli {
@@ -18,8 +17,6 @@ void info(const std::string& line);
 void detail(const std::string& line);
 //! "a,b,c" as exactly n numbers; InvalidInput naming the flag otherwise.
 std::vector<double> parse_numbers(const std::string& text, std::size_t n, const std::string& flag);
-//! The rigged asset at path (--object, apply's ASSET); "example" is the built-in quadruped.
-RiggedAsset load_object(const std::string& path);
 //! Refuses to write an output over one of the inputs (InvalidInput).
 void check_output_differs(const std::filesystem::path& out, const std::filesystem::path& in);
 

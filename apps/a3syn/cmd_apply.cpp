@@ -14,6 +14,7 @@
 #include "cli_util.h"
 #include "commands.h"
 #include "dof_flags.h"
+#include "load_object.h"
 #include "placement_flags.h"
 
 namespace a3syn::cli {

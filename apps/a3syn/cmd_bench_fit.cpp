@@ -20,9 +20,9 @@
 #include "a3syn/optim/presets.h"
 #include "a3syn/pipeline/posed_glb.h"
 #include "a3syn/rig/placement_json.h"
-#include "cli_util.h"
 #include "commands.h"
 #include "dof_flags.h"
+#include "load_object.h"
 
 namespace a3syn::cli {
 
