@@ -165,9 +165,9 @@ void render_ring(const RenderArgs& a, const TriangleMesh& object, const Triangle
 }
 
 // One view: the RGB image and whichever masks, depth and vertex visibility were asked for.
-void render_view(const RenderArgs& a, const std::vector<double>& view, const TriangleMesh& object,
-                 const TriangleMesh* scene, const RingOptions& ring, LayerOptions layer,
-                 const BoundingSphere& sphere) {
+void render_one_view(const RenderArgs& a, const std::vector<double>& view,
+                     const TriangleMesh& object, const TriangleMesh* scene, const RingOptions& ring,
+                     LayerOptions layer, const BoundingSphere& sphere) {
   const Camera cam = orbit_camera(sphere, view[0], view[1], fitting_distance(sphere, ring), ring);
   const Vec3 eye = cam.position();
   char where[200];
@@ -224,7 +224,7 @@ void run_render(const RenderArgs& a) {
   if (a.ring)
     render_ring(a, object, scene.get(), ring, layer, sphere);
   else
-    render_view(a, view, object, scene.get(), ring, layer, sphere);
+    render_one_view(a, view, object, scene.get(), ring, layer, sphere);
 }
 
 }  // namespace
