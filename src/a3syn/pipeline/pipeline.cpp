@@ -175,7 +175,13 @@ struct Run {
   }
 
   void stage1();
+  std::vector<BoneCluster> stage1_proposal(const ProposalView& view, const ViewRender& ours,
+                                           nlohmann::json& record, double& propose_s);
   void stage2_round(int round);
+  std::vector<FitView> stage2_attempt(int round, int attempt,
+                                      const std::vector<ProposalView>& views,
+                                      const std::vector<ViewRender>& ours, double gamma, double eps,
+                                      nlohmann::json& attempts, double& propose_s);
   void settle();
 };
 
@@ -213,27 +219,11 @@ void Run::settle() {
              (keep ? "" : " (reverted: it would penetrate)"));
 }
 
-void Run::stage1() {
-  const auto t0 = Clock::now();
-  double propose_s = 0;
+// Proposals for the stage-1 view until the verifier accepts one whose bones match; throws
+// SolverError after the attempt limit. Records every proposal tried.
+std::vector<BoneCluster> Run::stage1_proposal(const ProposalView& view, const ViewRender& ours,
+                                              nlohmann::json& record, double& propose_s) {
   const Stage1Config& c = o.stage1;
-  const RingChoice choice = choose(0, o.seed);
-  const RingView& rv = choice.views[choice.stage1];
-  const ViewRender ours = render_view(object, job.scene, rv.camera, o.supersample);
-  ProposalView view{rv.camera, ours.layers.rgb,
-                    dilate_mask(ours.layers.object_mask,
-                                default_dilation_radius(o.image_size, o.image_size, c.dilation))};
-  image("views/stage1_render.png", view.render);
-  image("views/stage1_mask.png", view.mask);
-  log(0, "stage 1: view " + std::to_string(choice.stage1) +
-             fmt(" (azimuth %.0f, elevation %.0f, occlusion %.3f)", rv.azimuth_deg,
-                 rv.elevation_deg, choice.stats[choice.stage1].occlusion));
-  nlohmann::json record = {{"view",
-                            {{"index", choice.stage1},
-                             {"azimuth_deg", rv.azimuth_deg},
-                             {"elevation_deg", rv.elevation_deg},
-                             {"occlusion", choice.stats[choice.stage1].occlusion},
-                             {"camera", to_json(rv.camera)}}}};
   nlohmann::json tried = nlohmann::json::array();
   std::vector<BoneCluster> kept;
   for (int attempt = 0; attempt < c.max_attempts && kept.empty(); ++attempt) {
@@ -286,6 +276,31 @@ void Run::stage1() {
                       " proposals over " + std::to_string(c.max_attempts) +
                       " attempts (the verifier rejected them or nothing matched); raise "
                       "--max-attempts or change the prompt");
+  return kept;
+}
+
+void Run::stage1() {
+  const auto t0 = Clock::now();
+  double propose_s = 0;
+  const Stage1Config& c = o.stage1;
+  const RingChoice choice = choose(0, o.seed);
+  const RingView& rv = choice.views[choice.stage1];
+  const ViewRender ours = render_view(object, job.scene, rv.camera, o.supersample);
+  ProposalView view{rv.camera, ours.layers.rgb,
+                    dilate_mask(ours.layers.object_mask,
+                                default_dilation_radius(o.image_size, o.image_size, c.dilation))};
+  image("views/stage1_render.png", view.render);
+  image("views/stage1_mask.png", view.mask);
+  log(0, "stage 1: view " + std::to_string(choice.stage1) +
+             fmt(" (azimuth %.0f, elevation %.0f, occlusion %.3f)", rv.azimuth_deg,
+                 rv.elevation_deg, choice.stats[choice.stage1].occlusion));
+  nlohmann::json record = {{"view",
+                            {{"index", choice.stage1},
+                             {"azimuth_deg", rv.azimuth_deg},
+                             {"elevation_deg", rv.elevation_deg},
+                             {"occlusion", choice.stats[choice.stage1].occlusion},
+                             {"camera", to_json(rv.camera)}}}};
+  const std::vector<BoneCluster> kept = stage1_proposal(view, ours, record, propose_s);
   const FitResult r =
       optimise({FitView{rv.camera, kept}}, c.steps, c.translate, pull_contact(true, record),
                c.fixed_depth ? rv.camera.viewing_direction() : Vec3::Zero());
@@ -296,6 +311,63 @@ void Run::stage1() {
              std::to_string(r.steps_done) + " steps" +
              fmt(", L_BC %.1f px^2, L_SDF %.4f, %.2f s", r.terms.bc, r.terms.sdf, since(t0)));
   finish("stage1", record);
+}
+
+// One stage-2 proposal for the round's views, matched per view and filtered by epsilon; the
+// views that pass (none: the caller asks again). Records the attempt.
+std::vector<FitView> Run::stage2_attempt(int round, int attempt,
+                                         const std::vector<ProposalView>& views,
+                                         const std::vector<ViewRender>& ours, double gamma,
+                                         double eps, nlohmann::json& attempts, double& propose_s) {
+  const Stage2Config& c = o.stage2;
+  const std::string tag = "views/stage2_r" + std::to_string(round + 1);
+  std::vector<FitView> kept;
+  ProposalRequest req{2,
+                      round,
+                      attempt,
+                      views,
+                      prompt,
+                      gamma,
+                      {o.seed + 1000 * static_cast<std::uint64_t>(round + 1) + attempt}};
+  const auto tp = Clock::now();
+  const std::vector<Proposal> props = svc.source->propose(req);
+  propose_s += since(tp);
+  const Proposal& p = props.at(0);
+  std::vector<FitView> fv;
+  std::vector<int> fv_index;
+  nlohmann::json per = nlohmann::json::array();
+  for (std::size_t k = 0; k < views.size(); ++k) {
+    image(tag + "_v" + std::to_string(k) + "_proposal.png", p.images.at(k));
+    nlohmann::json info = {{"view", k}};
+    const VertexPixels* exact = p.vertices.empty() ? nullptr : &p.vertices[k];
+    std::vector<BoneCluster> cl = clusters(views[k], ours[k], p.images[k], exact, info);
+    if (!cl.empty()) {
+      image(tag + "_v" + std::to_string(k) + "_overlay.png",
+            correspondence_overlay(views[k].render, p.images[k], cl, ours[k].pixels));
+      fv.push_back({views[k].camera, std::move(cl)});
+      fv_index.push_back(static_cast<int>(k));
+    }
+    per.push_back(info);
+  }
+  ViewFilterResult filt;
+  filt.status = ViewFilterStatus::none_passed;
+  if (!fv.empty()) {
+    const std::vector<double> losses = view_losses(model, fv, params, o.fit.loss);
+    filt = filter_views(losses, {eps, c.keep_ratio});
+    for (std::size_t i = 0; i < fv.size(); ++i) {
+      per[fv_index[i]]["loss"] = losses[i];
+      per[fv_index[i]]["kept"] = static_cast<bool>(filt.kept[i]);
+      if (filt.kept[i]) kept.push_back(fv[i]);
+    }
+  }
+  attempts.push_back({{"attempt", attempt},
+                      {"seed", p.seed},
+                      {"views", per},
+                      {"status", filt.status == ViewFilterStatus::ok ? "ok" : "none_passed"},
+                      {"note", filt.note}});
+  log(1, "stage 2 round " + std::to_string(round + 1) + ": attempt " + std::to_string(attempt) +
+             ", " + (filt.note.empty() ? "no view matched" : filt.note));
+  return kept;
 }
 
 void Run::stage2_round(int round) {
@@ -327,54 +399,8 @@ void Run::stage2_round(int round) {
                  static_cast<double>(views.size()), eps));
   std::vector<FitView> kept_views;
   nlohmann::json attempts = nlohmann::json::array();
-  for (int attempt = 0; attempt < c.max_attempts && kept_views.empty() && !views.empty();
-       ++attempt) {
-    ProposalRequest req{2,
-                        round,
-                        attempt,
-                        views,
-                        prompt,
-                        gamma,
-                        {o.seed + 1000 * static_cast<std::uint64_t>(round + 1) + attempt}};
-    const auto tp = Clock::now();
-    const std::vector<Proposal> props = svc.source->propose(req);
-    propose_s += since(tp);
-    const Proposal& p = props.at(0);
-    std::vector<FitView> fv;
-    std::vector<int> fv_index;
-    nlohmann::json per = nlohmann::json::array();
-    for (std::size_t k = 0; k < views.size(); ++k) {
-      image(tag + "_v" + std::to_string(k) + "_proposal.png", p.images.at(k));
-      nlohmann::json info = {{"view", k}};
-      const VertexPixels* exact = p.vertices.empty() ? nullptr : &p.vertices[k];
-      std::vector<BoneCluster> cl = clusters(views[k], ours[k], p.images[k], exact, info);
-      if (!cl.empty()) {
-        image(tag + "_v" + std::to_string(k) + "_overlay.png",
-              correspondence_overlay(views[k].render, p.images[k], cl, ours[k].pixels));
-        fv.push_back({views[k].camera, std::move(cl)});
-        fv_index.push_back(static_cast<int>(k));
-      }
-      per.push_back(info);
-    }
-    ViewFilterResult filt;
-    filt.status = ViewFilterStatus::none_passed;
-    if (!fv.empty()) {
-      const std::vector<double> losses = view_losses(model, fv, params, o.fit.loss);
-      filt = filter_views(losses, {eps, c.keep_ratio});
-      for (std::size_t i = 0; i < fv.size(); ++i) {
-        per[fv_index[i]]["loss"] = losses[i];
-        per[fv_index[i]]["kept"] = static_cast<bool>(filt.kept[i]);
-        if (filt.kept[i]) kept_views.push_back(fv[i]);
-      }
-    }
-    attempts.push_back({{"attempt", attempt},
-                        {"seed", p.seed},
-                        {"views", per},
-                        {"status", filt.status == ViewFilterStatus::ok ? "ok" : "none_passed"},
-                        {"note", filt.note}});
-    log(1, "stage 2 round " + std::to_string(round + 1) + ": attempt " + std::to_string(attempt) +
-               ", " + (filt.note.empty() ? "no view matched" : filt.note));
-  }
+  for (int attempt = 0; attempt < c.max_attempts && kept_views.empty() && !views.empty(); ++attempt)
+    kept_views = stage2_attempt(round, attempt, views, ours, gamma, eps, attempts, propose_s);
   record["attempts"] = attempts;
   if (kept_views.empty()) {
     record["status"] = "skipped";
