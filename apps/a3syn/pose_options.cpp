@@ -4,10 +4,10 @@
 
 namespace a3syn::cli {
 
-void add_pipeline_options(CLI::App& cmd, PipelineOptions& o) {
-  const auto pos = CLI::PositiveNumber;
-  const auto nonneg = CLI::NonNegativeNumber;
-  add_dof_flags(&cmd, o.dof);
+namespace {
+
+// Image size, sampling, seed and the scene SDF.
+void add_view_options(CLI::App& cmd, PipelineOptions& o) {
   cmd.add_option("--image-size", o.image_size, "side of every view in pixels")
       ->capture_default_str()
       ->check(CLI::Range(16, 4096));
@@ -19,6 +19,12 @@ void add_pipeline_options(CLI::App& cmd, PipelineOptions& o) {
   cmd.add_option("--sdf-resolution", o.sdf.resolution, "scene SDF samples along the grid's side")
       ->capture_default_str()
       ->check(CLI::Range(8, 1024));
+}
+
+// Stage 1: proposals, attempts, steps, mask.
+void add_stage1_options(CLI::App& cmd, PipelineOptions& o) {
+  const auto pos = CLI::PositiveNumber;
+  const auto nonneg = CLI::NonNegativeNumber;
   cmd.add_option("--proposals-per-attempt", o.stage1.proposals,
                  "stage 1: proposals (seeds) per attempt")
       ->capture_default_str()
@@ -33,6 +39,12 @@ void add_pipeline_options(CLI::App& cmd, PipelineOptions& o) {
   cmd.add_option("--dilate", o.stage1.dilation, "repaint mask dilation, fraction of the image side")
       ->capture_default_str()
       ->check(nonneg);
+}
+
+// Stage 2: rounds, views, steps, denoising, epsilon, attempts.
+void add_stage2_options(CLI::App& cmd, PipelineOptions& o) {
+  const auto pos = CLI::PositiveNumber;
+  const auto nonneg = CLI::NonNegativeNumber;
   cmd.add_option("--rounds", o.stage2.rounds, "stage 2: rounds")
       ->capture_default_str()
       ->check(nonneg);
@@ -61,6 +73,11 @@ void add_pipeline_options(CLI::App& cmd, PipelineOptions& o) {
                  "stage 2: proposals per round while no view passes epsilon")
       ->capture_default_str()
       ->check(pos);
+}
+
+// Settling, the loss weights and the contact rule.
+void add_loss_options(CLI::App& cmd, PipelineOptions& o) {
+  const auto nonneg = CLI::NonNegativeNumber;
   cmd.add_flag(
       "!--no-settle", o.settle_contact,
       "keep the optimiser's last pose even when it hovers above contact (the paper's output)");
@@ -90,6 +107,16 @@ void add_pipeline_options(CLI::App& cmd, PipelineOptions& o) {
   cmd.add_option("--lambda-contact", o.fit.loss.sdf.lambda_contact, "contact weight")
       ->capture_default_str()
       ->check(nonneg);
+}
+
+}  // namespace
+
+void add_pipeline_options(CLI::App& cmd, PipelineOptions& o) {
+  add_dof_flags(&cmd, o.dof);
+  add_view_options(cmd, o);
+  add_stage1_options(cmd, o);
+  add_stage2_options(cmd, o);
+  add_loss_options(cmd, o);
 }
 
 }  // namespace a3syn::cli

@@ -354,6 +354,8 @@ class GltfBuilder {
   void skins();
   void check_skinned_joints();
   void materials_and_textures();
+  void read_textures();
+  void read_materials();
   void animations();
   void scene();
 
@@ -672,7 +674,8 @@ bool GltfBuilder::image_bytes(int image, std::vector<std::uint8_t>& bytes, std::
   return true;
 }
 
-void GltfBuilder::materials_and_textures() {
+// Textures with their images, each image decoded once however many textures use it.
+void GltfBuilder::read_textures() {
   const json& textures = gltf::array_member(ctx_, doc_, "textures", "document");
   const std::size_t images = gltf::array_member(ctx_, doc_, "images", "document").size();
   std::map<int, Texture> decoded;  // image -> texture data, decoded once
@@ -717,6 +720,11 @@ void GltfBuilder::materials_and_textures() {
                                   "name", "", "image " + std::to_string(src))
             : own_name;
   }
+}
+
+// Materials after textures: a material names its base colour texture by index.
+void GltfBuilder::read_materials() {
+  const std::size_t textures = gltf::array_member(ctx_, doc_, "textures", "document").size();
   const json& materials = gltf::array_member(ctx_, doc_, "materials", "document");
   for (std::size_t m = 0; m < materials.size(); ++m) {
     const std::string where = "material " + std::to_string(m);
@@ -740,7 +748,7 @@ void GltfBuilder::materials_and_textures() {
       if (const json* bct = gltf::find(*pbr, "baseColorTexture")) {
         const std::string bwhere = where + ".baseColorTexture";
         mat.base_color_texture =
-            gltf::index_member(ctx_, *bct, "index", textures.size(), "textures", bwhere);
+            gltf::index_member(ctx_, *bct, "index", textures, "textures", bwhere);
         const std::int64_t set = gltf::int_member(ctx_, *bct, "texCoord", 0, bwhere);
         if (set < 0 || set > 255)
           ctx_.fail(bwhere + ".texCoord " + std::to_string(set) + " is not a TEXCOORD set");
@@ -752,6 +760,11 @@ void GltfBuilder::materials_and_textures() {
     }
     asset_.materials.push_back(std::move(mat));
   }
+}
+
+void GltfBuilder::materials_and_textures() {
+  read_textures();
+  read_materials();
 }
 
 void GltfBuilder::animations() {
