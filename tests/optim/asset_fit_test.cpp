@@ -120,6 +120,17 @@ TEST(AssetRecovery, ShibaInuOutliersAndMirroredView) {
   EXPECT_LE(mirrored.final_error, 0.02);
 }
 
+//! 30% of the matches at random pixels, the robust preset's filters and single-view depth.
+RecoveryResult robust_outlier_run(const RiggedAsset& asset, unsigned seed) {
+  RecoveryOptions o;
+  o.outlier_fraction = 0.3;
+  o.seed = seed;
+  o.correspondence = robust_correspondence_options();
+  o.view_filter = robust_view_filter_options();
+  o.stage1_fixed_depth = true;
+  return run_recovery(asset, o);
+}
+
 // 30% of the matches at random pixels, robust preset: the cases that fail with the paper's
 // filters (docs/presets.md), and one where the rescue rule keeps views epsilon drops
 // (RobotExpressive seed 6). `a3syn bench fit --outliers 0.3` runs all assets and seeds.
@@ -136,13 +147,7 @@ TEST(AssetRecovery, OutliersOnFormerFailures) {
   cases.push_back({make_example_quadruped(), 3, false});
   cases.push_back({load_asset(rigs / "RobotExpressive.glb"), 6, true});
   for (const Case& c : cases) {
-    RecoveryOptions o;
-    o.outlier_fraction = 0.3;
-    o.seed = c.seed;
-    o.correspondence = robust_correspondence_options();
-    o.view_filter = robust_view_filter_options();
-    o.stage1_fixed_depth = true;
-    const RecoveryResult r = run_recovery(c.asset, o);
+    const RecoveryResult r = robust_outlier_run(c.asset, c.seed);
     const std::string name = c.asset.source.stem().string() + " seed " + std::to_string(c.seed);
     EXPECT_LE(r.final_error, 0.05) << name << ", single view " << r.stage1_error;
     if (c.guard) {
@@ -167,13 +172,7 @@ TEST(AssetRecovery, OutliersCannotPushTheSingleViewInDepth) {
   if (test::shared_available())
     cases.push_back({load_asset(test::shared_dir() / "assets" / "rigs" / "Fox.glb"), 5});
   for (const Case& c : cases) {
-    RecoveryOptions o;
-    o.outlier_fraction = 0.3;
-    o.seed = c.seed;
-    o.correspondence = robust_correspondence_options();
-    o.view_filter = robust_view_filter_options();
-    o.stage1_fixed_depth = true;
-    const RecoveryResult r = run_recovery(c.asset, o);
+    const RecoveryResult r = robust_outlier_run(c.asset, c.seed);
     const std::string name = c.asset.source.stem().string() + " seed " + std::to_string(c.seed);
     EXPECT_LE(r.final_error, 0.05) << name << ", single view " << r.stage1_error;
     EXPECT_LE(r.stage1_error, 0.10) << name;

@@ -156,17 +156,24 @@ TEST(Rasterizer, NearPlaneClipsGeometryBehindTheCamera) {
   for (int id : up.mesh_id) ASSERT_EQ(id, -1);
 }
 
+//! Intersecting boxes and random triangles crossing the near plane, seen from above.
+struct BoxesAndSoup {
+  TriangleMesh boxes = make_box_mesh(Vec3(-1, -1, -1), Vec3(1, 0.5, 1));
+  TriangleMesh soup = test::make_random_triangles(300, Vec3(-2, -2, -2), Vec3(2, 2, 4.8), 1.5, 7);
+  Camera cam = camera_from_fov(120, 90, 60);
+  BoxesAndSoup() {
+    append_mesh(boxes, make_box_mesh(Vec3(0.3, -0.2, 0.2), Vec3(1.4, 1.3, 1.5)));
+    look_at(cam, Vec3(0.5, 1.0, 4.0), Vec3(0, 0, 0));
+    cam.near = 0.1;
+  }
+};
+
 TEST(Rasterizer, AgreesWithBruteForceRayCasting) {
   // Boxes and random triangles (intersecting, crossing the near plane): ids agree on at
   // least 99.5% of pixels, depth within 1e-4 relative where they agree.
-  TriangleMesh boxes = make_box_mesh(Vec3(-1, -1, -1), Vec3(1, 0.5, 1));
-  append_mesh(boxes, make_box_mesh(Vec3(0.3, -0.2, 0.2), Vec3(1.4, 1.3, 1.5)));
-  const TriangleMesh soup =
-      test::make_random_triangles(300, Vec3(-2, -2, -2), Vec3(2, 2, 4.8), 1.5, 7);
-  Camera cam = camera_from_fov(120, 90, 60);
-  look_at(cam, Vec3(0.5, 1.0, 4.0), Vec3(0, 0, 0));
-  cam.near = 0.1;
-  const std::vector<const TriangleMesh*> meshes{&boxes, &soup};
+  const BoxesAndSoup scene;
+  const Camera& cam = scene.cam;
+  const std::vector<const TriangleMesh*> meshes{&scene.boxes, &scene.soup};
   const RasterBuffers b = rasterize(meshes, cam);
   int agree = 0, hits = 0;
   double worst = 0;
@@ -188,14 +195,9 @@ TEST(Rasterizer, AgreesWithBruteForceRayCasting) {
 TEST(Rasterizer, WindowMatchesTheFullRenderInsideAndIsEmptyOutside) {
   // The same scene as above (intersecting boxes, random triangles crossing the near plane):
   // every buffer agrees bit for bit inside the window, and nothing is drawn outside it.
-  TriangleMesh boxes = make_box_mesh(Vec3(-1, -1, -1), Vec3(1, 0.5, 1));
-  append_mesh(boxes, make_box_mesh(Vec3(0.3, -0.2, 0.2), Vec3(1.4, 1.3, 1.5)));
-  const TriangleMesh soup =
-      test::make_random_triangles(300, Vec3(-2, -2, -2), Vec3(2, 2, 4.8), 1.5, 7);
-  Camera cam = camera_from_fov(120, 90, 60);
-  look_at(cam, Vec3(0.5, 1.0, 4.0), Vec3(0, 0, 0));
-  cam.near = 0.1;
-  const std::vector<const TriangleMesh*> meshes{&boxes, &soup};
+  const BoxesAndSoup scene;
+  const Camera& cam = scene.cam;
+  const std::vector<const TriangleMesh*> meshes{&scene.boxes, &scene.soup};
   RasterOptions full_opt;
   full_opt.barycentrics = true;
   const RasterBuffers full = rasterize(meshes, cam, full_opt);
