@@ -23,6 +23,7 @@
 #include "a3syn/pipeline/clip_source.h"
 #include "a3syn/pipeline/correspondence.h"
 #include "a3syn/pipeline/job.h"
+#include "a3syn/pipeline/pipeline_presets.h"
 #include "a3syn/scene/scene_mesh.h"
 #include "cli_util.h"
 #include "commands.h"
@@ -103,7 +104,7 @@ CaseTimes time_case(const std::filesystem::path& cases, const std::filesystem::p
   req.description.prompt = c.prompt;
   req.description.case_id = id;
   req.report.three_dir = three_js_dir();
-  const PipelineOptions options;
+  const PipelineOptions options = pipeline_options();  // as `pose` runs it
   IdsCorrespondence ids;
   std::unique_ptr<TimedSource> source;
   t.run.time([&] {

@@ -22,7 +22,7 @@ namespace {
 struct CasesArgs {
   std::filesystem::path cases, root, out = "bench-cases";
   std::vector<std::string> ids;
-  std::string preset = "paper", ablation = "none", shard;
+  std::string ablation = "none", shard;
   int jobs = 1;
   bool no_sheet = false;
   CaseBenchOptions options;
@@ -106,7 +106,6 @@ void run_cases(CasesArgs& a) {
   if (a.root.empty())
     throw InvalidInput("bench cases needs --root (the folder case paths are relative to)");
   if (a.jobs < 1) throw InvalidInput("--jobs must be at least 1");
-  a.options.preset = preset_from_name(a.preset);
   a.options.ablation = ablation_from_name(a.ablation);
   a.options.contact_sheet = !a.no_sheet;
   const std::vector<std::string> ids = selected_ids(a);
@@ -194,9 +193,6 @@ void register_bench_cases(CLI::App& bench) {
   cmd->add_option("--root", a->root, "folder the case paths are relative to")->required();
   cmd->add_option("-o,--output", a->out, "output directory")->capture_default_str();
   cmd->add_option("--ids", a->ids, "only these cases")->delimiter(',');
-  cmd->add_option("--preset", a->preset, "paper (the paper's filters) or robust (docs/presets.md)")
-      ->check(CLI::IsMember({"paper", "robust"}))
-      ->capture_default_str();
   cmd->add_option("--ablation", a->ablation,
                   "none (full method), no-rp (lambda_RP = 0), no-mv (one view per stage-2 "
                   "round), sv-only (stage 1 only), no-sdf (no SDF loss, no settling)")
@@ -230,6 +226,7 @@ void register_bench_cases(CLI::App& bench) {
       ->check(CLI::Range(1, 8))
       ->capture_default_str();
   cmd->add_flag("--no-contact-sheet", a->no_sheet, "skip OUT/<id>/contact_sheet.png");
+  a->options.pipeline = pipeline_options();
   add_pipeline_options(*cmd, a->options.pipeline);
   cmd->callback([a] { run_cases(*a); });
 

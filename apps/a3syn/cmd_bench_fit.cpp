@@ -91,7 +91,7 @@ struct RecoveryArgs {
   double outliers = 0.0;
   int mirrored = -1;
   bool no_rp = false;
-  std::string preset = "paper";
+  std::string preset{preset_name(default_preset)};
   // Unset: the preset's value.
   std::optional<int> passes, min_vertices;
   std::optional<std::string> center;
@@ -272,8 +272,8 @@ void register_bench_speed_fit(CLI::App& speed) {
   rcmd->add_option("--visibility-window", rec->visibility_window,
                    "visibility: depth-buffer neighbourhood radius in pixels (render's option)");
   rcmd->add_option("--preset", rec->preset,
-                   "paper (the paper's filters) or robust (our measured departures, "
-                   "docs/presets.md); the flags below override single values")
+                   "robust (the default: our measured departures, docs/presets.md) or paper (the "
+                   "paper's filters); the flags below override single values")
       ->check(CLI::IsMember({"paper", "robust"}))
       ->capture_default_str();
   rcmd->add_option("--stage1-depth", rec->stage1_depth,

@@ -20,7 +20,7 @@ struct DemoArgs {
   std::string scene = "meadow";
   std::string prompt = "a dog lowering its head to graze on the grass";
   PlacementFlags place{.at = {}, .size = {}, .yaw = {}, .default_yaw = 30, .default_at = "0,0,0"};
-  PipelineOptions options;
+  PipelineOptions options = pipeline_options();
 };
 
 void run_demo(const DemoArgs& a) {

@@ -52,7 +52,7 @@ struct FitArgs {
   double lambda_rp = 100.0, lambda_bc = 1.0, lambda_pen = 1000.0, lambda_contact = 1000.0,
          alpha = 1.2;
   double lr = 1e-2, lr_scale = 1e-5;
-  std::string preset = "paper";
+  std::string preset{preset_name(default_preset)};
   // Unset: the preset's value.
   std::optional<double> epsilon, tau, keep_ratio;
   std::optional<int> filter_passes;
@@ -329,8 +329,8 @@ void register_fit(CLI::App& app) {
       ->check(finite_in(0.0, 1e9))
       ->capture_default_str();
   cmd->add_option("--preset", a->preset,
-                  "paper (the paper's filters) or robust (our measured departures, "
-                  "docs/presets.md); the flags below override single values")
+                  "robust (the default: our measured departures, docs/presets.md) or paper (the "
+                  "paper's filters); the flags below override single values")
       ->check(CLI::IsMember({"paper", "robust"}))
       ->capture_default_str();
   cmd->add_option("--epsilon", a->epsilon,

@@ -27,7 +27,7 @@ struct PoseArgs {
   bool correspondence_given = false;
   bool resume = false;
   BackendChoice backends;
-  PipelineOptions options;
+  PipelineOptions options = pipeline_options();
 };
 
 //! Object, scene, prompt and placement from the flags or the cases file (never its target).

@@ -112,6 +112,15 @@ void add_loss_options(CLI::App& cmd, PipelineOptions& o) {
 }  // namespace
 
 void add_pipeline_options(CLI::App& cmd, PipelineOptions& o) {
+  // First: CLI11 runs the callbacks in the order the options were added, so the preset sets
+  // its fields and any later flag (--contact-pull, ...) overrides one of them.
+  cmd.add_option_function<std::string>(
+         "--preset", [&o](const std::string& name) { apply_preset(preset_from_name(name), o); },
+         "robust (the default: the benchmark's choice, docs/presets.md) or paper (every value "
+         "as the paper states it, and the SDF always pulling to contact); single-value flags "
+         "override it")
+      ->check(CLI::IsMember({"paper", "robust"}))
+      ->default_str(std::string(preset_name(o.preset)));
   add_dof_flags(&cmd, o.dof);
   add_view_options(cmd, o);
   add_stage1_options(cmd, o);

@@ -1,6 +1,7 @@
 // `bench cases` on a 3-case subset of the shared benchmark (loose bounds; the full table is a
 // benchmark command, docs/benchmark.md), plus the pieces that need no data: shards, merge.
 #include "a3syn/bench/case_bench.h"
+#include "a3syn/pipeline/pipeline_presets.h"
 
 #include <gtest/gtest.h>
 
@@ -32,8 +33,9 @@ TEST(CaseBench, AblationsChangeWhatTheyName) {
   EXPECT_EQ(effective_options(b).fit.loss.sdf.lambda_contact, 0.0);
   EXPECT_FALSE(effective_options(b).settle_contact);
   b.ablation = Ablation::none;
-  b.preset = Preset::robust;
+  b.pipeline = pipeline_options(Preset::robust);
   EXPECT_EQ(effective_options(b).correspondence.filter_passes, 2);
+  EXPECT_EQ(bench_settings(b)["preset"], "robust");
   EXPECT_THROW(ablation_from_name("no-such"), InvalidInput);
 }
 
@@ -80,6 +82,7 @@ TEST(CaseBench, ThreeSharedCasesComeCloseToTheirTargets) {
       std::filesystem::path(::testing::TempDir()) / "a3syn_bench_cases";
   std::filesystem::remove_all(out);
   CaseBenchOptions b;
+  b.pipeline = pipeline_options();  // the command line's default preset
   // Smaller views and SDF than the benchmark's defaults keep the test short.
   b.pipeline.image_size = 256;
   b.pipeline.sdf.resolution = 64;

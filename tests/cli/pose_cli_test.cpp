@@ -70,6 +70,8 @@ TEST(PoseCli, DemoWritesEveryOutputAndAReportWhoseImagesExist) {
   EXPECT_EQ(j["metrics"]["contact"].get<double>(), 1.0);
   EXPECT_GE(j["A"].size(), 15u);
   EXPECT_EQ(j["clip_choice"]["clip"], "graze");
+  EXPECT_EQ(j["options"]["preset"], "robust");  // the default (docs/presets.md)
+  EXPECT_EQ(j["options"]["loss"]["contact_pull"], "touching");
   // Wall times are in timings.json, so result.json replays byte for byte.
   EXPECT_FALSE(j.contains("seconds"));
   const auto t = nlohmann::json::parse(slurp(d / "timings.json"));
@@ -93,6 +95,22 @@ TEST(PoseCli, DemoWritesEveryOutputAndAReportWhoseImagesExist) {
   const auto q = run_cli("demo -q" + kSmall + "--rounds 0 -o '" + d.string() + "'");
   EXPECT_EQ(q.exit_code, 0) << q.err;
   EXPECT_EQ(q.out + q.err, "");
+  fs::remove_all(d.parent_path());
+}
+
+// --preset sets its fields first, wherever it stands; a single-value flag overrides one.
+TEST(PoseCli, PresetFirstThenSingleFlags) {
+  const fs::path d = temp_dir("a3syn_demo_preset") / "out";
+  const auto r =
+      run_cli("demo -q --rounds 0 --stage1-steps 5 --contact-pull touching --preset paper" +
+              kSmall + "-o '" + d.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto o = nlohmann::json::parse(slurp(d / "result.json"))["options"];
+  EXPECT_EQ(o["preset"], "paper");
+  EXPECT_EQ(o["loss"]["contact_pull"], "touching");
+  EXPECT_EQ(o["stage1"]["fixed_depth"], false);
+  EXPECT_EQ(o["correspondence"]["center"], "mean");
+  EXPECT_EQ(run_cli("demo --preset fast -o '" + d.string() + "'").exit_code, 2);
   fs::remove_all(d.parent_path());
 }
 

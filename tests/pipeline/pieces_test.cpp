@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 
 #include "a3syn/core/errors.h"
 #include "a3syn/examples/example_quadruped.h"
@@ -13,6 +14,7 @@
 #include "a3syn/pipeline/clip_choice.h"
 #include "a3syn/pipeline/correspondence.h"
 #include "a3syn/pipeline/pipeline.h"
+#include "a3syn/pipeline/pipeline_presets.h"
 #include "a3syn/pipeline/placement.h"
 #include "a3syn/rig/forward_kinematics.h"
 #include "a3syn/rig/posed_asset.h"
@@ -107,6 +109,31 @@ TEST(ViewFilter, StatusAndScaledEpsilon) {
   EXPECT_DOUBLE_EQ(round_gamma(c, 0), 0.8);
   EXPECT_DOUBLE_EQ(round_gamma(c, 1), 0.7);
   EXPECT_DOUBLE_EQ(round_gamma(c, 2), 0.6);
+}
+
+TEST(Presets, PaperIsTheStructDefaultsAndRobustChangesOnlyItsTableRows) {
+  const nlohmann::json paper = options_json(pipeline_options(Preset::paper));
+  EXPECT_EQ(paper, options_json(PipelineOptions{}));
+  const nlohmann::json robust = options_json(pipeline_options(Preset::robust));
+  std::set<std::string> changed;
+  for (const nlohmann::json& op : nlohmann::json::diff(paper, robust))
+    changed.insert(op["path"].get<std::string>());
+  const std::set<std::string> want = {"/preset",
+                                      "/correspondence/center",
+                                      "/correspondence/filter_passes",
+                                      "/correspondence/min_vertices",
+                                      "/stage2/keep_ratio",
+                                      "/stage1/fixed_depth",
+                                      "/loss/contact_pull"};
+  EXPECT_EQ(changed, want);
+  // Applying a preset sets every field it governs, whatever they were before.
+  PipelineOptions o = pipeline_options(Preset::robust);
+  o.image_size = 64;
+  apply_preset(Preset::paper, o);
+  EXPECT_EQ(o.contact.rule, ContactPull::always);
+  EXPECT_FALSE(o.stage1.fixed_depth);
+  EXPECT_EQ(o.image_size, 64);
+  EXPECT_EQ(pipeline_options().preset, default_preset);
 }
 
 TEST(FitPose, BoneOrderToNodeOrderAndTheSameMesh) {

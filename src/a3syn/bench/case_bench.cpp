@@ -72,9 +72,6 @@ std::string ablation_row(Ablation a) {
 
 PipelineOptions effective_options(const CaseBenchOptions& b) {
   PipelineOptions o = b.pipeline;
-  o.correspondence = correspondence_options(b.preset);
-  o.stage2.keep_ratio = view_filter_options(b.preset).keep_ratio;
-  o.stage1.fixed_depth = stage1_fixed_depth(b.preset);
   switch (b.ablation) {
     case Ablation::no_rp:
       o.fit.loss.lambda_rp = 0.0;
@@ -98,7 +95,7 @@ PipelineOptions effective_options(const CaseBenchOptions& b) {
 
 json bench_settings(const CaseBenchOptions& b) {
   const MatchCorruption& c = b.corruption;
-  return {{"preset", b.preset == Preset::robust ? "robust" : "paper"},
+  return {{"preset", preset_name(b.pipeline.preset)},
           {"ablation", ablation_name(b.ablation)},
           {"corruption",
            {{"label", c.label()},

@@ -34,15 +34,15 @@ std::string ablation_name(Ablation a);
 std::string ablation_row(Ablation a);
 
 struct CaseBenchOptions {
-  PipelineOptions pipeline;  //!< before preset and ablation
-  Preset preset = Preset::paper;
+  //! Before the ablation; its preset (pipeline_presets.h) is the caller's choice.
+  PipelineOptions pipeline;
   Ablation ablation = Ablation::none;
   MatchCorruption corruption;  //!< seed is mixed with each case's id
   int oracle_supersample = 1;  //!< the oracle's renders (the pipeline's own: pipeline.supersample)
   bool contact_sheet = true;
 };
 
-//! pipeline with the preset's correspondence and view-filter choices and the ablation applied.
+//! pipeline with the ablation applied.
 PipelineOptions effective_options(const CaseBenchOptions& options);
 
 //! The settings as JSON (bench.json's summary.settings; the resume key of a case).

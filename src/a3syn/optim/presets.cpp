@@ -12,6 +12,10 @@ Preset preset_from_name(std::string_view name) {
   throw InvalidInput("unknown preset \"" + std::string(name) + "\" (paper or robust)");
 }
 
+std::string_view preset_name(Preset preset) {
+  return preset == Preset::robust ? "robust" : "paper";
+}
+
 BoneCorrespondenceOptions correspondence_options(Preset preset) {
   return preset == Preset::robust ? robust_correspondence_options() : BoneCorrespondenceOptions{};
 }

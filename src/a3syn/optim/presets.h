@@ -10,8 +10,15 @@ namespace a3syn {
 
 enum class Preset { paper, robust };
 
+//! What the command line uses when no --preset is given: the preset the benchmark found
+//! better on the realistic corruptions (docs/presets.md, "The default"). The options structs
+//! keep the paper's values; `paper` names them.
+inline constexpr Preset default_preset = Preset::robust;
+
 //! "paper" or "robust"; InvalidInput naming the word otherwise.
 Preset preset_from_name(std::string_view name);
+//! "paper" or "robust".
+std::string_view preset_name(Preset preset);
 
 BoneCorrespondenceOptions correspondence_options(Preset preset);
 ViewFilterOptions view_filter_options(Preset preset);

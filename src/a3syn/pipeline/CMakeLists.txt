@@ -15,6 +15,7 @@ add_library(a3syn_pipeline
   records.cpp
   overlay.cpp
   pipeline.cpp
+  pipeline_presets.cpp
   run_directory.cpp
   outputs.cpp
   report_viewer.cpp

@@ -524,7 +524,8 @@ PipelineResult run_pipeline(const PreparedScene& job, const std::string& prompt,
 nlohmann::json options_json(const PipelineOptions& o) {
   const Stage1Config& a = o.stage1;
   const Stage2Config& b = o.stage2;
-  return {{"image_size", o.image_size},
+  return {{"preset", preset_name(o.preset)},
+          {"image_size", o.image_size},
           {"stats_size", o.stats_size},
           {"supersample", o.supersample},
           {"ring",
@@ -576,6 +577,8 @@ nlohmann::json options_json(const PipelineOptions& o) {
           {"correspondence",
            {{"tau", o.correspondence.tau},
             {"std_factor", o.correspondence.std_factor},
+            {"center", o.correspondence.center == FilterCenter::median ? "median" : "mean"},
+            {"scale", o.correspondence.scale == FilterScale::median ? "median" : "rms"},
             {"filter_passes", o.correspondence.filter_passes},
             {"min_vertices", o.correspondence.min_vertices}}},
           {"seed", o.seed},

@@ -14,6 +14,7 @@
 
 #include "a3syn/corr/bone_correspondence.h"
 #include "a3syn/optim/fit.h"
+#include "a3syn/optim/presets.h"
 #include "a3syn/pipeline/correspondence.h"
 #include "a3syn/pipeline/model_backends.h"
 #include "a3syn/pipeline/proposal_source.h"
@@ -80,6 +81,9 @@ ContactPull contact_pull_from_name(const std::string& name);
 std::string contact_pull_name(ContactPull rule);
 
 struct PipelineOptions {
+  //! The preset the preset-governed fields were last set from (pipeline_presets.h
+  //! apply_preset); a label for result.json and the benchmark, which also record every value.
+  Preset preset = Preset::paper;
   int image_size = 512;  //!< side of every view
   int supersample = 1;   //!< RGB renders (2 looks smoother and costs 4x the shading)
   RingOptions ring;      //!< elevations, azimuths, field of view (size set from image_size)
