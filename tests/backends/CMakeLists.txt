@@ -4,6 +4,11 @@ a3syn_add_test(a3syn_backends_tests
     pipeline_replay_test.cpp
   LIBS a3syn_backends a3syn_pipeline a3syn_examples PkgConfig::CPP_HTTPLIB)
 
+# CLIP's tokenizer against the reference ids of shared/models.
+a3syn_add_test(a3syn_clip_tokenizer_tests
+  SOURCES clip_tokenizer_test.cpp
+  LIBS a3syn_backends ZLIB::ZLIB nlohmann_json::nlohmann_json)
+
 # `a3syn backends` as a user runs it.
 a3syn_add_test(a3syn_backends_cli_tests
   SOURCES backends_cli_test.cpp

@@ -30,6 +30,8 @@ inline const std::vector<std::string>& shared_manifest() {
     for (const char* ref : {"Horse__Gallop@0.2", "KhronosFox__Survey@1", "KhronosFox__Walk@0.5",
                             "ShibaInu__Eating@0.5", "ShibaInu__Gallop_Jump@0.3"})
       f.push_back(std::string("reference/") + ref + ".json");
+    f.push_back("models/clip_bpe_simple_vocab_16e6.txt.gz");
+    f.push_back("models/clip_token_vectors.json");
     return f;
   }();
   return files;

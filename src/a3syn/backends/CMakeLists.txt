@@ -5,6 +5,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 find_package(OpenSSL REQUIRED)
+find_package(ZLIB REQUIRED)  # the CLIP merges file is gzipped
 
 # The built-in ComfyUI graphs are compiled in; editing a JSON file re-runs CMake.
 set(graph_dir ${CMAKE_CURRENT_SOURCE_DIR}/graphs)
@@ -29,7 +30,8 @@ add_library(a3syn_backends
   openai_verifier.cpp
   ask_verifier.cpp
   request_cache.cpp
+  clip_tokenizer.cpp
 )
 target_link_libraries(a3syn_backends
   PUBLIC a3syn_core
-  PRIVATE PkgConfig::CPP_HTTPLIB OpenSSL::Crypto a3syn_warnings)
+  PRIVATE PkgConfig::CPP_HTTPLIB OpenSSL::Crypto ZLIB::ZLIB a3syn_warnings)
