@@ -45,6 +45,15 @@ fs::path temp_dir(const std::string& name) {
   return d;
 }
 
+//! Removes a test's folder, or keeps it (and says where) when the test failed, so that the
+//! files Blender read can be looked at.
+void clean_up(const fs::path& dir) {
+  if (::testing::Test::HasFailure())
+    std::printf("kept %s for a look\n", dir.c_str());
+  else
+    fs::remove_all(dir);
+}
+
 std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
 //! Runs tests/blender/blender_check.py in Blender and returns its A3SYN_RESULT line's JSON.
@@ -145,20 +154,20 @@ TEST(BlenderRoundTrip, ApplyOfTheExampleQuadrupedOpensInThePose) {
   const fs::path glb = dir / "quadruped.glb";
   write_gltf(make_example_quadruped(), glb);
   check_apply_in_blender({glb, "example"}, dir);
-  fs::remove_all(dir);
+  clean_up(dir);
 }
 
-// DISABLED (open, reported to the lead): Blender shows the pose action and every bone, the
-// scene unparented, but its vertices are up to 0.016 (0.23% of the diagonal 6.94) from
-// a3syn's skinning, against 1.7e-7 for the example quadruped and 3.7e-7 for the FBX. Not yet
-// known whether a3syn's or Blender's reading of ShibaInu's skin (4 weighted IK skeleton roots)
-// is the one that differs. Run with --gtest_also_run_disabled_tests.
-TEST(BlenderRoundTrip, DISABLED_ApplyOfShibaInuOpensInThePose) {
+// ShibaInu's skeleton roots (Body and four weighted IK controllers) hang under AnimalArmature,
+// which is no joint: apply names it the skin's skeleton so that Blender's "guess original bind
+// pose" rebuilds every root's bind pose from the inverse bind matrices (pipeline/posed_glb.cpp).
+// Naming the armature root above it left those bind poses at the posed TRS: 0.23% of the
+// diagonal off.
+TEST(BlenderRoundTrip, ApplyOfShibaInuOpensInThePose) {
   REQUIRE_BLENDER();
   A3SYN_REQUIRE_SHARED("assets/rigs/ShibaInu.glb");
   const fs::path dir = temp_dir("a3syn_blender_shiba");
   check_apply_in_blender({test::shared_dir() / "assets/rigs/ShibaInu.glb", "ShibaInu"}, dir);
-  fs::remove_all(dir);
+  clean_up(dir);
 }
 
 // DISABLED (open): with the FBX unit scale applied (UnitScaleFactor / 100 on the root) this
@@ -182,7 +191,7 @@ TEST(BlenderRoundTrip, DISABLED_FbxInCentimetresReadsAtItsSizeAndAppliesInBlende
   // the unit scale the ratio is 100.
   EXPECT_NEAR(got / want, 1.0, 0.05) << "the FBX unit scale is not applied";
   check_apply_in_blender({fbx, "fbx"}, dir);
-  fs::remove_all(dir);
+  clean_up(dir);
 }
 
 }  // namespace

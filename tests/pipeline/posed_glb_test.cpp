@@ -3,6 +3,7 @@
 // and the Khronos validator accepts the file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -92,6 +93,36 @@ TEST(PosedGlb, SceneIsBesideTheRigNotUnderIt) {
   EXPECT_EQ(back.nodes[scene_node].parent, -1);
   EXPECT_GE(back.nodes[scene_node].mesh, 0);
   EXPECT_EQ(back.skins.at(0).skeleton, armature);
+}
+
+// Blender's importer rebuilds a bone's bind pose from the inverse bind matrices only where the
+// bone's parent is a joint or the skin's skeleton; elsewhere it takes the node's (posed) TRS.
+// A rig whose skeleton roots hang under a non-joint node (ShibaInu's Body and IK controllers
+// under AnimalArmature) must name that node, not the armature root above it.
+TEST(PosedGlb, SkeletonIsTheNodeAboveEverySkeletonRoot) {
+  RiggedAsset rig = test::two_bone_fixture();  // root (no joint) -> bone0 -> bone1
+  const int root = rig.roots.at(0), ik = static_cast<int>(rig.nodes.size());
+  Node controller;
+  controller.name = "ik";
+  controller.parent = root;
+  controller.translation = Vec3(0.3, 0.2, 0.1);
+  rig.nodes.push_back(controller);
+  rig.nodes[root].children.push_back(ik);
+  rig.skins[0].joints.push_back(ik);
+  rig.skins[0].inverse_bind.push_back(controller.local_matrix().inverse());
+  const fs::path file = out_dir() / "two_roots.glb";
+  write_posed_glb(rig, rest_state(rig), some_pose(rig), file);
+  const RiggedAsset back = load_asset(file);
+  ASSERT_EQ(back.nodes[back.roots.at(0)].name, "Armature");
+  const Skin& s = back.skins.at(0);
+  ASSERT_GE(s.skeleton, 0);
+  EXPECT_EQ(back.nodes[s.skeleton].name, "root");
+  for (int j : s.joints) {
+    const int parent = back.nodes[j].parent;
+    EXPECT_TRUE(parent == s.skeleton ||
+                std::find(s.joints.begin(), s.joints.end(), parent) != s.joints.end())
+        << back.nodes[j].name << "'s parent is neither a joint nor the skeleton";
+  }
 }
 
 TEST(PosedGlb, PassesTheKhronosValidator) {

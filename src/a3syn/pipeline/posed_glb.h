@@ -1,9 +1,11 @@
 #pragma once
 // The solved pose written back into the input asset (issue 11 item 1): the pose is the nodes'
 // TRS (the rig stays editable), the global similarity sits on an armature root node above the
-// rig that owns the skeleton, the first animation is a one-key action of the pose (Blender
-// makes the first action active, so it must not be a clip that moves the rig elsewhere), and
-// a scene can sit beside the rig in the same file without being parented to it.
+// rig, each skin's skeleton is the lowest non-joint node above its joints (so that Blender
+// rebuilds the bind pose from the inverse bind matrices, not from the posed TRS), the first
+// animation is a one-key action of the pose (Blender makes the first action active, so it must not
+// be a clip that moves the rig elsewhere), and a scene can sit beside the rig in the same file
+// without being parented to it.
 #include <filesystem>
 #include <string>
 
