@@ -9,7 +9,9 @@
 #include <assimp/Importer.hpp>
 #include <filesystem>
 #include <iostream>
+#include <map>
 
+#include "a3syn/asset/asset_edit.h"
 #include "a3syn/asset/assimp_reader.h"
 #include "a3syn/asset/gltf_reader.h"
 #include "a3syn/asset/gltf_writer.h"
@@ -220,6 +222,90 @@ TEST(AssimpReader, SkinnedMeshNodeTransformIsTakenFromTheOffsets) {
   EXPECT_LT(m.rest, 1e-4);
   EXPECT_LT(m.posed, 1e-4);
   EXPECT_EQ(m.unmatched_source, 0u);
+}
+
+//! An FBX as another tool writes it: the fixture under a root with `file_from_gltf` (the file's
+//! units and axes), exported by assimp as ASCII FBX, with the GlobalSettings properties in
+//! `settings` and, unless `creator` is empty, the Creator replaced (assimp's exporter always
+//! writes UnitScaleFactor 1 and Y up).
+fs::path foreign_fbx(const std::string& stem, const Mat4& file_from_gltf,
+                     const std::map<std::string, std::string>& settings,
+                     const std::string& creator) {
+  RiggedAsset a = exportable_fixture();
+  add_root_transform(a, file_from_gltf, "file_units");
+  // assimp's glTF importer makes a single root its scene root, whose transform its FBX
+  // exporter drops: the units node goes one level down.
+  add_root_transform(a, Mat4::Identity(), "scene");
+  const fs::path glb = out_dir() / (stem + "_source.glb"), file = out_dir() / (stem + ".fbx");
+  write_gltf(a, glb);
+  assimp_convert(glb, "fbxa", file, true);
+  std::string text = read_file_text(file);
+  // Replaces the rest of the line after `starts` (the value after the last comma of a
+  // property line, or a Creator's string).
+  const auto set = [&](const std::string& starts, const std::string& value, bool last_field) {
+    const std::size_t at = text.find(starts);
+    if (at == std::string::npos) {
+      ADD_FAILURE() << "no " << starts << " in " << file;
+      return;
+    }
+    const std::size_t end = text.find('\n', at);
+    const std::size_t from = last_field ? text.rfind(',', end) + 1 : at + starts.size();
+    text.replace(from, end - from, last_field ? " " + value : value);
+  };
+  for (const auto& [key, value] : settings) set("P: \"" + key + "\",", value, true);
+  if (!creator.empty()) set("Creator: ", "\"" + creator + "\"", false);
+  write_file_atomic(file, text);
+  return file;
+}
+
+//! Worst rest-pose distance of a read file from the fixture, over its diagonal.
+double rest_error(const fs::path& file) {
+  const RiggedAsset src = exportable_fixture(), got = read_with_assimp(file);
+  const Match m = compare(skin(got, rest_state(got)), skin(got, rest_state(got)),
+                          skin(src, rest_state(src)), skin(src, rest_state(src)));
+  EXPECT_EQ(m.unmatched_source, 0u) << file;
+  return m.rest;
+}
+
+// FBX coordinates are in UnitScaleFactor centimetres: Blender's exporter writes 1 and scales
+// its objects by 100, as this file does; Maya and the FBX SDK write the same.
+TEST(AssimpReader, FbxInCentimetresReadsInMetres) {
+  const Mat4 cm = Vec4(100, 100, 100, 1).asDiagonal();
+  const fs::path file = foreign_fbx("centimetres", cm, {{"UnitScaleFactor", "1"}},
+                                    "FBX SDK/FBX Plugins version 2020.2");
+  const double e = rest_error(file);
+  std::cout << "[ fbxa ] centimetres: rest " << e << " x diagonal\n";
+  EXPECT_LT(e, 1e-4);
+}
+
+// Inches (UnitScaleFactor 2.54) and Z up, front -Y (3ds Max's axes): the unit is the file's
+// factor, not a fixed 1/100, and the axes turn the file back to glTF's +Y up.
+TEST(AssimpReader, FbxInInchesWithZUpReadsInMetresWithYUp) {
+  Mat4 file = Mat4::Identity();
+  // glTF (x, y, z) is the file's (x, -z, y) in inches.
+  file.topLeftCorner<3, 3>() << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  file.topLeftCorner<3, 3>() *= 100.0 / 2.54;
+  const fs::path path = foreign_fbx("inches_z_up", file,
+                                    {{"UnitScaleFactor", "2.54"},
+                                     {"UpAxis", "2"},
+                                     {"FrontAxis", "1"},
+                                     {"FrontAxisSign", "-1"},
+                                     {"OriginalUnitScaleFactor", "2.54"}},
+                                    "FBX SDK/FBX Plugins version 2020.2");
+  const double e = rest_error(path);
+  std::cout << "[ fbxa ] inches, Z up: rest " << e << " x diagonal\n";
+  EXPECT_LT(e, 1e-4);
+}
+
+// assimp's exporter writes UnitScaleFactor 1 whatever the scene's units are (here metres, the
+// glTF it read), so its files are read as stored: the other tests' fixtures keep their size,
+// and this one keeps its factor 100.
+TEST(AssimpReader, FbxWrittenByAssimpIsReadAsStored) {
+  const Mat4 hundred = Vec4(100, 100, 100, 1).asDiagonal();
+  const fs::path file = foreign_fbx("assimp_hundred", hundred, {}, "");
+  const RiggedAsset src = exportable_fixture(), got = read_with_assimp(file);
+  EXPECT_NEAR(bbox_diagonal(skin(got, rest_state(got))) / bbox_diagonal(skin(src, rest_state(src))),
+              100.0, 1e-3);
 }
 
 int textured_materials(const RiggedAsset& a) {

@@ -170,11 +170,10 @@ TEST(BlenderRoundTrip, ApplyOfShibaInuOpensInThePose) {
   clean_up(dir);
 }
 
-// DISABLED (open): with the FBX unit scale applied (UnitScaleFactor / 100 on the root) this
-// passed (size ratio 0.98, Blender 3.7e-7 of the diagonal from a3syn's skinning), but the same
-// rule broke tests/asset/assimp_test.cpp's FBX fixtures written by assimp's exporter, so the
-// reader change is held back until the two are reconciled.
-TEST(BlenderRoundTrip, DISABLED_FbxInCentimetresReadsAtItsSizeAndAppliesInBlender) {
+// Blender's FBX says UnitScaleFactor 1 (centimetres) with its objects scaled by 100; assimp's
+// exporter writes the same settings for metres, so the reader applies the unit to every FBX
+// but assimp's (asset/fbx_units.h; tests/asset/assimp_test.cpp's fixtures keep their size).
+TEST(BlenderRoundTrip, FbxInCentimetresReadsAtItsSizeAndAppliesInBlender) {
   REQUIRE_BLENDER();
   const fs::path dir = temp_dir("a3syn_blender_fbx");
   const fs::path glb = dir / "quadruped.glb", fbx = dir / "quadruped.fbx";

@@ -5,12 +5,14 @@
 #include <assimp/scene.h>
 #include <algorithm>
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <string>
 #include <unordered_map>
 
 #include "a3syn/asset/assimp_textures.h"
+#include "a3syn/asset/fbx_units.h"
 #include "a3syn/core/errors.h"
 
 namespace a3syn {
@@ -437,6 +439,10 @@ RiggedAsset read_with_assimp(const std::filesystem::path& path) {
   RiggedAsset asset;
   asset.source = path;
   Converter(*scene, path, asset).run();
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".fbx") apply_fbx_units(*scene, asset);
   if (asset.meshes.empty())
     throw InvalidInput(path.string() + ": not a model (assimp found no triangle meshes)");
   return asset;
