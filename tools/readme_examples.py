@@ -4,7 +4,7 @@
 The clone (git clone of the source checkout's HEAD) sits in a temporary folder beside a link
 `shared` to the shared data, so the README's `../shared/...` paths resolve as they do beside
 a real checkout. `a3syn` / `./a3syn` is the already built binary (./a3syn would build the
-clone first). Commands that need a model server are skipped visibly, and so is everything
+clone first). Commands that need a model server or a model file are skipped visibly, and so is everything
 that reads ../shared when it is absent; every other command must exit 0.
 
 usage: readme_examples.py --binary A3SYN --source DIR [--shared DIR] [--only SUBSTRING]
@@ -71,8 +71,8 @@ def main():
             shown = " ".join(shlex.quote(x) for x in argv)
             if a.only and a.only not in shown:
                 continue
-            if any(x.endswith("-url") for x in argv):
-                print(f"SKIPPED README.md:{line}: needs a model server: {shown}")
+            if any(x.endswith("-url") or x in ("--feature-model", "--clip-model") for x in argv):
+                print(f"SKIPPED README.md:{line}: needs a model server or model file: {shown}")
                 skipped += 1
                 continue
             if not have_shared and any("../shared" in x for x in argv):

@@ -26,7 +26,7 @@ add_executable(a3syn
   placement_flags.cpp
 )
 target_link_libraries(a3syn PRIVATE
-  a3syn_asset a3syn_rig a3syn_scene a3syn_render a3syn_optim a3syn_pipeline a3syn_examples a3syn_bench_harness a3syn_backends
+  a3syn_asset a3syn_rig a3syn_scene a3syn_render a3syn_optim a3syn_pipeline a3syn_examples a3syn_bench_harness a3syn_backends a3syn_torch_backends
   CLI11::CLI11 a3syn_warnings)
 # The report's 3D viewer copies three.js from the npm package scripts/setup.sh installs here.
 target_compile_definitions(a3syn PRIVATE A3SYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -57,6 +57,31 @@ void add_backend_options(CLI::App& command, BackendConfig& config) {
               });
   option<std::string>(command, "--cache", "record/replay directory for backend answers",
                       [c](const std::string& v) { c->cache_dir = v; });
+  option<std::string>(command, "--feature-model",
+                      "TorchScript feature extractor for --correspondence torchscript (DINOv2 "
+                      "ViT-B/14; docs/features.md)",
+                      [c](const std::string& v) { c->feature_model = v; });
+  const auto positive = [](const char* flag, int& field) {
+    return [flag, &field](int v) {
+      if (v < 1) throw CLI::ValidationError(flag, "must be at least 1");
+      field = v;
+    };
+  };
+  option<int>(command, "--feature-image-size", "the feature model's square input side (518)",
+              positive("--feature-image-size", c->feature_image_size));
+  option<int>(command, "--feature-patch", "the feature model's patch size in pixels (14)",
+              positive("--feature-patch", c->feature_patch));
+  option<int>(command, "--feature-upsample", "patch grid upsampled by this factor (1)",
+              positive("--feature-upsample", c->feature_upsample));
+  option<std::string>(command, "--torch-device", "auto (CUDA when there), cpu or cuda",
+                      [c](const std::string& v) { c->torch_device = v; });
+  option<std::string>(command, "--clip-model",
+                      "TorchScript CLIP (encode_image, encode_text): the CLIP score of the "
+                      "result (docs/features.md)",
+                      [c](const std::string& v) { c->clip_model = v; });
+  option<std::string>(command, "--clip-vocab",
+                      "CLIP's merges file bpe_simple_vocab_16e6.txt(.gz), for --clip-model",
+                      [c](const std::string& v) { c->clip_vocab = v; });
 }
 
 }  // namespace a3syn::cli

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "a3syn/backends/backend_status.h"
+#include "a3syn/backends/torch_backends.h"
 #include "backend_options.h"
 #include "cli_util.h"
 
@@ -32,7 +33,20 @@ void register_backends(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->callback([] {
     detail("probing the configured servers (" + std::to_string(probe_timeout) + " s each)");
-    const std::vector<BackendStatus> list = list_backends(config, probe_timeout);
+    std::vector<BackendStatus> list = list_backends(config, probe_timeout);
+    // The TorchScript backends are a part of the build that may be missing.
+    const std::string torch = torch_build_info();
+    list.push_back({"torchscript", "correspondences", torch_built(),
+                    torch_built() && !config.feature_model.empty(),
+                    config.feature_model.empty() ? "needs --feature-model FILE (docs/features.md)"
+                                                 : "model " + config.feature_model.string(),
+                    std::nullopt, torch});
+    list.push_back({"clip-score", "metric", torch_built(),
+                    torch_built() && !config.clip_model.empty() && !config.clip_vocab.empty(),
+                    config.clip_model.empty()
+                        ? "needs --clip-model FILE and --clip-vocab FILE (docs/features.md)"
+                        : "model " + config.clip_model.string(),
+                    std::nullopt, torch});
     if (json) {
       nlohmann::json out = nlohmann::json::array();
       for (const BackendStatus& s : list)
@@ -46,14 +60,14 @@ void register_backends(CLI::App& app) {
       std::cout << out.dump(1) << "\n";
       return;
     }
-    std::cout << pad("name", 9) << pad("role", 17) << pad("built in", 10) << pad("configured", 12)
+    std::cout << pad("name", 13) << pad("role", 17) << pad("built in", 10) << pad("configured", 12)
               << pad("reachable", 11) << "settings\n";
     for (const BackendStatus& s : list) {
-      std::cout << pad(s.name, 9) << pad(s.role, 17) << pad(yes_no(s.built_in), 10)
+      std::cout << pad(s.name, 13) << pad(s.role, 17) << pad(yes_no(s.built_in), 10)
                 << pad(yes_no(s.configured), 12)
                 << pad(s.reachable ? yes_no(*s.reachable) : "-", 11) << s.settings << "\n";
-      if (s.reachable && (!*s.reachable || common_flags().verbose > 0))
-        std::cout << pad("", 9) << s.detail << "\n";
+      if ((s.reachable && !*s.reachable) || common_flags().verbose > 0 || !s.built_in)
+        std::cout << pad("", 13) << s.detail << "\n";
     }
   });
 }

@@ -167,8 +167,8 @@ void register_pose(CLI::App& app) {
       ->capture_default_str();
   CLI::Option* corr = cmd->add_option(
       "--correspondence", a->backends.correspondence,
-      "correspondence: ids (exact; clip and oracle) or classical (weight-free features; the "
-      "default for images and model backends)");
+      "correspondence: ids (exact; clip and oracle), classical (weight-free features; the "
+      "default for images and model backends) or torchscript (--feature-model, e.g. DINOv2)");
   corr->default_str("ids");
   cmd->add_flag("--resume", a->resume,
                 "go on with the interrupted run beside -o (e.g. once the images that "

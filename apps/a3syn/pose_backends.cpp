@@ -1,6 +1,7 @@
 #include "pose_backends.h"
 
 #include "a3syn/backends/backend_factory.h"
+#include "a3syn/backends/torch_backends.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/corr/classical_features.h"
 #include "a3syn/pipeline/clip_source.h"
@@ -24,6 +25,19 @@ std::unique_ptr<Verifier> make_model_verifier(const std::string& name, const Bac
                                               const std::filesystem::path& cache) {
   if (name == "none") return nullptr;
   return with_cache(make_verifier(name, config), cache);
+}
+
+std::unique_ptr<FeatureExtractor> torchscript_extractor(const BackendConfig& c) {
+  if (c.feature_model.empty())
+    throw InvalidInput(
+        "--correspondence torchscript needs --feature-model FILE (a TorchScript DINOv2; "
+        "docs/features.md shows how to export one)");
+  TorchFeatureOptions o;
+  o.image_size = c.feature_image_size;
+  o.patch = c.feature_patch;
+  o.upsample = c.feature_upsample;
+  o.device = c.torch_device;
+  return make_torchscript_extractor(c.feature_model, o);
 }
 
 }  // namespace
@@ -54,15 +68,25 @@ PoseServices make_pose_services(const BackendChoice& c, const PreparedScene& job
   else if (c.correspondence == "classical")
     s.correspondence =
         std::make_unique<FeatureCorrespondence>(std::make_unique<ClassicalFeatureExtractor>());
+  else if (c.correspondence == "torchscript")
+    s.correspondence = std::make_unique<FeatureCorrespondence>(torchscript_extractor(c.config));
   else
     throw InvalidInput("--correspondence " + c.correspondence +
-                       ": unknown (built in: ids, classical; learned feature extractors plug in "
-                       "later)");
+                       ": unknown (ids, classical or torchscript)");
+  if (!c.config.clip_model.empty()) {
+    if (c.config.clip_vocab.empty())
+      throw InvalidInput(
+          "--clip-model needs --clip-vocab FILE: CLIP's bpe_simple_vocab_16e6.txt.gz");
+    ClipScorerOptions co;
+    co.device = c.config.torch_device;
+    s.clip = make_clip_scorer(c.config.clip_model, c.config.clip_vocab, co);
+  }
   s.description = {{"proposals", {{"name", c.proposals}, {"settings", s.source->settings()}}},
                    {"verifier",
                     {{"name", c.verifier},
                      {"settings", s.verifier ? s.verifier->describe() : "accepts every proposal"}}},
                    {"correspondence", {{"name", c.correspondence}}},
+                   {"clip_score", s.clip ? s.clip->describe() : "none (no --clip-model)"},
                    {"cache", c.config.cache_dir.string()}};
   return s;
 }
@@ -87,7 +111,8 @@ void run_and_report(const JobRequest& req, const PipelineOptions& options,
                                 services.verifier.get(),
                                 nullptr,
                                 {},
-                                services.description};
+                                services.description,
+                                services.clip.get()};
       },
       [](int level, const std::string& line) { (level == 0 ? info : detail)(line); });
   const PhysicalMetrics& m = out.result.metrics;

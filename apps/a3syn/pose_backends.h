@@ -19,7 +19,7 @@ struct BackendChoice {
   std::string proposals = "clip";    //!< clip, oracle, images, or a model backend
   std::filesystem::path images_dir;  //!< for `images`: the folder of the user's proposals
   std::string verifier = "none";
-  std::string correspondence = "ids";  //!< ids or classical
+  std::string correspondence = "ids";  //!< ids, classical or torchscript
   //! Endpoints, time-outs and the record/replay directory (--cache; empty = inside the run
   //! directory), filled by add_backend_options.
   BackendConfig config;
@@ -30,7 +30,8 @@ struct PoseServices {
   std::unique_ptr<ProposalSource> source;
   std::unique_ptr<Verifier> verifier;
   std::unique_ptr<Correspondence> correspondence;
-  nlohmann::json description;  //!< for result.json
+  std::unique_ptr<ClipScorer> clip;  //!< null without --clip-model
+  nlohmann::json description;        //!< for result.json
 };
 
 //! \param target the case's target, needed by (and only read for) `oracle`

@@ -15,3 +15,32 @@ a3syn_add_test(a3syn_backends_cli_tests
   LIBS a3syn_core PkgConfig::CPP_HTTPLIB)
 target_compile_definitions(a3syn_backends_cli_tests PRIVATE A3SYN_CLI_PATH="$<TARGET_FILE:a3syn>")
 add_dependencies(a3syn_backends_cli_tests a3syn)
+
+# The TorchScript backends: with libtorch, against tiny models that
+# tools/make_tiny_torch_models.py makes at build time with Debian's python3-torch (the test
+# says so and skips those checks when that Python has no torch); without, their messages.
+a3syn_add_test(a3syn_torch_tests
+  SOURCES torch_backends_test.cpp
+  LIBS a3syn_torch_backends a3syn_examples nlohmann_json::nlohmann_json)
+set(tiny_models "")
+if(A3SYN_HAVE_TORCH)
+  execute_process(COMMAND /usr/bin/python3 -c "import torch" RESULT_VARIABLE torch_py
+    OUTPUT_QUIET ERROR_QUIET)
+  if(torch_py EQUAL 0)
+    set(tiny_models ${CMAKE_CURRENT_BINARY_DIR}/tiny_torch_models)
+    set(script ${PROJECT_SOURCE_DIR}/tools/make_tiny_torch_models.py)
+    add_custom_command(OUTPUT ${tiny_models}/expected.json
+      COMMAND /usr/bin/python3 ${script} ${tiny_models}
+        ${PROJECT_SOURCE_DIR}/../shared/models/clip_token_vectors.json
+      DEPENDS ${script}
+      COMMENT "tiny TorchScript models for the libtorch tests")
+    add_custom_target(a3syn_tiny_torch_models DEPENDS ${tiny_models}/expected.json)
+    add_dependencies(a3syn_torch_tests a3syn_tiny_torch_models)
+  else()
+    message(STATUS "a3syn: /usr/bin/python3 has no torch (python3-torch): libtorch tests skip")
+  endif()
+endif()
+target_compile_definitions(a3syn_torch_tests PRIVATE
+  A3SYN_TEST_HAVE_TORCH=$<BOOL:${A3SYN_HAVE_TORCH}> A3SYN_TINY_MODELS="${tiny_models}"
+  A3SYN_CLI_PATH="$<TARGET_FILE:a3syn>")
+add_dependencies(a3syn_torch_tests a3syn)

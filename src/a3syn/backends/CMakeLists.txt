@@ -35,3 +35,29 @@ add_library(a3syn_backends
 target_link_libraries(a3syn_backends
   PUBLIC a3syn_core
   PRIVATE PkgConfig::CPP_HTTPLIB OpenSSL::Crypto ZLIB::ZLIB a3syn_warnings)
+
+# TorchScript backends (issue 13), on when libtorch is found (Debian: libtorch-dev); only this
+# library sees torch's headers, so the rest builds the same with or without it.
+set(A3SYN_TORCH AUTO CACHE STRING "TorchScript backends: AUTO (when libtorch is found), ON, OFF")
+set_property(CACHE A3SYN_TORCH PROPERTY STRINGS AUTO ON OFF)
+set(A3SYN_HAVE_TORCH OFF)
+if(NOT A3SYN_TORCH STREQUAL "OFF")
+  find_package(Torch QUIET)
+  if(Torch_FOUND)
+    set(A3SYN_HAVE_TORCH ON)
+  elseif(A3SYN_TORCH STREQUAL "ON")
+    message(FATAL_ERROR "A3SYN_TORCH=ON but libtorch was not found (apt-get install libtorch-dev)")
+  endif()
+endif()
+set(A3SYN_HAVE_TORCH ${A3SYN_HAVE_TORCH} CACHE INTERNAL "libtorch linked")
+if(A3SYN_HAVE_TORCH)
+  message(STATUS "a3syn: libtorch found (${Torch_VERSION}): TorchScript backends on")
+  add_library(a3syn_torch_backends torch_backends.cpp)
+  target_link_libraries(a3syn_torch_backends PRIVATE ${TORCH_LIBRARIES})
+else()
+  message(STATUS "a3syn: libtorch not found or A3SYN_TORCH=OFF: TorchScript backends off")
+  add_library(a3syn_torch_backends torch_unavailable.cpp)
+endif()
+target_link_libraries(a3syn_torch_backends
+  PUBLIC a3syn_backends a3syn_corr a3syn_pipeline
+  PRIVATE a3syn_warnings)

@@ -64,6 +64,16 @@ const std::map<std::string, std::map<std::string, Setter>>& sections() {
         {"model", [](auto& r, auto& v, auto& k, auto& c) { c.verifier_model = r.text(v, k); }},
         {"key_env",
          [](auto& r, auto& v, auto& k, auto& c) { c.verifier_key_env = r.text(v, k); }}}},
+      {"features",
+       {{"model", [](auto& r, auto& v, auto& k, auto& c) { c.feature_model = r.path(v, k); }},
+        {"image_size",
+         [](auto& r, auto& v, auto& k, auto& c) { c.feature_image_size = r.integer(v, k, 1); }},
+        {"patch", [](auto& r, auto& v, auto& k, auto& c) { c.feature_patch = r.integer(v, k, 1); }},
+        {"upsample",
+         [](auto& r, auto& v, auto& k, auto& c) { c.feature_upsample = r.integer(v, k, 1); }}}},
+      {"clip",
+       {{"model", [](auto& r, auto& v, auto& k, auto& c) { c.clip_model = r.path(v, k); }},
+        {"vocab", [](auto& r, auto& v, auto& k, auto& c) { c.clip_vocab = r.path(v, k); }}}},
   };
   return s;
 }
@@ -78,6 +88,7 @@ const std::map<std::string, Setter>& top_level() {
       {"retry_delay_s",
        [](auto& r, auto& v, auto& k, auto& c) { c.retry_delay_s = r.number(v, k, 0); }},
       {"cache", [](auto& r, auto& v, auto& k, auto& c) { c.cache_dir = r.path(v, k); }},
+      {"torch_device", [](auto& r, auto& v, auto& k, auto& c) { c.torch_device = r.text(v, k); }},
   };
   return s;
 }

@@ -28,6 +28,15 @@ struct BackendConfig {
   std::string verifier_model = "gpt-4o";            //!< --verifier-model, verifier.model
   std::string verifier_key_env = "OPENAI_API_KEY";  //!< --verifier-key-env, verifier.key_env
 
+  // TorchScript models (backends/torch_backends.h; docs/features.md says how to export them).
+  std::filesystem::path feature_model;  //!< --feature-model, features.model: DINOv2 or similar
+  int feature_image_size = 518;         //!< --feature-image-size, features.image_size
+  int feature_patch = 14;               //!< --feature-patch, features.patch
+  int feature_upsample = 1;             //!< --feature-upsample, features.upsample
+  std::string torch_device = "auto";    //!< --torch-device, torch_device: auto, cpu or cuda
+  std::filesystem::path clip_model;     //!< --clip-model, clip.model: encode_image + encode_text
+  std::filesystem::path clip_vocab;  //!< --clip-vocab, clip.vocab: bpe_simple_vocab_16e6.txt(.gz)
+
   double timeout_s = 300;        //!< --backend-timeout, timeout_s: per request and per image
   double connect_timeout_s = 5;  //!< connect_timeout_s: to open a connection
   int retries = 2;               //!< --backend-retries, retries: extra tries on connection errors

@@ -92,6 +92,8 @@ std::vector<BackendStatus> list_backends(const BackendConfig& c, double probe_ti
       {"none", "verifier", true, true, "accepts every proposal", std::nullopt, "no server"});
   out.push_back({"ids", "correspondences", true, true,
                  "offline: exact, from our own renders (clip, oracle)", std::nullopt, "no server"});
+  out.push_back({"classical", "correspondences", true, true,
+                 "offline: weight-free features (docs/features.md)", std::nullopt, "no model"});
   return out;
 }
 

@@ -6,6 +6,7 @@ add_library(a3syn_core
   png_codec.cpp
   png_io.cpp
   image.cpp
+  image_resize.cpp
   camera.cpp
   base64.cpp
   bounding_box.cpp

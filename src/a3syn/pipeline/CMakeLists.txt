@@ -16,6 +16,7 @@ add_library(a3syn_pipeline
   overlay.cpp
   pipeline.cpp
   pipeline_presets.cpp
+  clip_score.cpp
   run_directory.cpp
   outputs.cpp
   report_viewer.cpp

@@ -1,9 +1,11 @@
 #pragma once
-// The learned parts of DESIGN.md 2 behind two small interfaces, so the pipeline never knows
-// which one runs: an Inpainter (image + mask + prompt + strength + seed -> images) and a
-// Verifier (image + prompt -> accept / reject). Implementations live in src/a3syn/backends/
-// (HTTP clients, offline ones) and are handed in from the command line. Failures of a server
-// or model are BackendError (endpoint + status); a rejected image is a normal answer.
+// The learned parts of DESIGN.md 2 behind small interfaces, so the pipeline never knows
+// which one runs: an Inpainter (image + mask + prompt + strength + seed -> images), a
+// Verifier (image + prompt -> accept / reject) and a ClipScorer (images + prompt -> CLIP
+// scores; the feature extractor's interface is corr/feature_map.h). Implementations live in
+// src/a3syn/backends/ (HTTP clients, offline ones) and are handed in from the command line.
+// Failures of a server or model are BackendError (endpoint + status); a rejected image is a normal
+// answer.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -43,6 +45,16 @@ class Verifier {
   virtual std::string describe() const = 0;
   //! Whether the object's posture and its interaction with the scene match the prompt.
   virtual Verdict verify(const Image& image, const std::string& prompt) = 0;
+};
+
+//! The CLIP score (DESIGN.md 5): cosine of an image's and the prompt's CLIP embeddings.
+class ClipScorer {
+ public:
+  virtual ~ClipScorer() = default;
+  virtual std::string describe() const = 0;
+  //! One cosine per image, in order.
+  virtual std::vector<double> score(const std::vector<Image>& images,
+                                    const std::string& prompt) = 0;
 };
 
 }  // namespace a3syn

@@ -150,6 +150,7 @@ struct PipelineServices {
   //! level 0: one line per stage and round; 1: details.
   std::function<void(int level, const std::string& line)> log;
   nlohmann::json description;  //!< the services and their settings, for result.json
+  ClipScorer* clip = nullptr;  //!< null: no CLIP score (pipeline/clip_score.h)
 };
 
 struct PipelineResult {
@@ -164,6 +165,7 @@ struct PipelineResult {
   std::vector<nlohmann::json> stages;  //!< the stage records (stage1, stage2_round1, ...)
   nlohmann::json proposal;             //!< info of the accepted stage-1 proposal
   nlohmann::json settle;               //!< what settle_contact did
+  nlohmann::json clip_score;           //!< pipeline/clip_score.h; null without a ClipScorer
   std::vector<std::string> warnings;
   double seconds_total = 0;
   //! Wall times by stage ("stage1", "stage1_proposals", "stage2_round1", ..., "pipeline");

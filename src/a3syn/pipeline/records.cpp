@@ -1,6 +1,7 @@
 #include "a3syn/pipeline/records.h"
 
 #include "a3syn/core/errors.h"
+#include "a3syn/optim/targets_io.h"
 
 namespace a3syn {
 namespace {
@@ -95,9 +96,10 @@ std::vector<StepRecord> log_from_json(const nlohmann::json& j, const std::string
 }
 
 nlohmann::json to_json(const Camera& c) {
-  const Vec3 eye = c.position();
-  return {{"width", c.width}, {"height", c.height}, {"fx", c.fx},         {"fy", c.fy},
-          {"cx", c.cx},       {"cy", c.cy},         {"position", v3(eye)}};
+  // The targets format's camera (camera_from_json reads it back), and where it stands.
+  nlohmann::json j = camera_to_json(c);
+  j["position"] = v3(c.position());
+  return j;
 }
 
 }  // namespace a3syn
