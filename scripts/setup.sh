@@ -12,6 +12,9 @@ packages=(
   python3 clang-format clang-tidy clang libclang-rt-dev nodejs npm chromium
   # Blender 3.4 headless: the acceptance tests import a3syn's GLBs and round-trip FBX with it.
   blender python3-numpy
+  # libtorch: the TorchScript backends (optional in CMake: -DA3SYN_TORCH=OFF builds without);
+  # python3-torch makes the tiny models their tests run.
+  libtorch-dev python3-torch
 )
 missing=()
 for p in "${packages[@]}"; do
