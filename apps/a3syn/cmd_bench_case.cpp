@@ -27,6 +27,7 @@
 #include "a3syn/scene/scene_mesh.h"
 #include "cli_util.h"
 #include "commands.h"
+#include "load_object.h"
 
 namespace a3syn::cli {
 namespace {
@@ -87,7 +88,7 @@ CaseTimes time_case(const std::filesystem::path& cases, const std::filesystem::p
   RiggedAsset asset;
   TriangleMesh scene;
   t.load.time([&] {
-    asset = load_asset(c.object);
+    asset = load_asset_logged(c.object);
     scene = load_scene_mesh(c.scene);
     return 0;
   });

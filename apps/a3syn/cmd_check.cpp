@@ -7,6 +7,7 @@
 #include "a3syn/rig/degrees_of_freedom.h"
 #include "a3syn/rig/rig_checks.h"
 #include "cli_util.h"
+#include "load_object.h"
 
 namespace a3syn::cli {
 
@@ -27,7 +28,7 @@ void register_check(CLI::App& app) {
     if (!std::filesystem::is_regular_file(path, ec))  // nothing to check: bad input (exit 2)
       throw IoError(path.string() + ": file not found");
     try {
-      a = load_asset(path);
+      a = load_asset_logged(path);
       loaded = true;
     } catch (const std::exception& e) {
       results.push_back({"load", CheckStatus::Fail, e.what()});

@@ -4,6 +4,7 @@
 #include "a3syn/core/errors.h"
 #include "a3syn/rig/rig_checks.h"
 #include "cli_util.h"
+#include "load_object.h"
 
 namespace a3syn::cli {
 
@@ -18,7 +19,7 @@ void register_convert(CLI::App& app) {
     if (ext != ".glb" && ext != ".gltf")
       throw InvalidInput("-o " + out.string() + ": output must end in .glb or .gltf");
     check_output_differs(out, in);
-    const RiggedAsset a = load_asset(in);
+    const RiggedAsset a = load_asset_logged(in);
     for (const std::string& w : a.warnings) detail("warning: " + w);
     // The writer keeps only finite positive weights; a rig that `check` FAILs for NaN or
     // infinite weights must not come out looking repaired without a word.

@@ -9,6 +9,7 @@
 #include "a3syn/pipeline/placement.h"
 #include "a3syn/rig/posed_mesh.h"
 #include "cli_util.h"
+#include "load_object.h"
 
 namespace a3syn::cli {
 
@@ -134,7 +135,7 @@ void register_inspect(CLI::App& app) {
   cmd->add_option("ASSET", path, "glTF/GLB, FBX or COLLADA file")->required();
   cmd->add_flag("--json", json, "print JSON instead of text");
   cmd->callback([] {
-    const RiggedAsset a = load_asset(path);
+    const RiggedAsset a = load_asset_logged(path);
     const nlohmann::json d = describe(a);
     if (json) {
       std::cout << d.dump(1) << "\n";

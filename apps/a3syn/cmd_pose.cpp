@@ -12,6 +12,7 @@
 #include "a3syn/scene/scene_mesh.h"
 #include "backend_options.h"
 #include "cli_util.h"
+#include "load_object.h"
 #include "placement_flags.h"
 #include "pose_backends.h"
 #include "pose_options.h"
@@ -90,7 +91,7 @@ void run_pose(PoseArgs& a) {
   if (a.cases.empty() && a.place.at.empty())
     throw InvalidInput("pose needs --at X,Y,Z (where the object stands in the scene)");
   info("loading " + in.object.string() + " and " + in.scene.string());
-  const RiggedAsset asset = load_asset(in.object);
+  const RiggedAsset asset = load_asset_logged(in.object);
   if (asset.skins.empty())
     throw UnusableRig(in.object.string() + ": the asset has no skin, nothing to pose");
   if (any_failed(check_rig(asset)))

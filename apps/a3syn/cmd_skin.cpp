@@ -10,6 +10,7 @@
 #include "a3syn/rig/lbs.h"
 #include "a3syn/rig/posed_asset.h"
 #include "cli_util.h"
+#include "load_object.h"
 
 namespace a3syn::cli {
 
@@ -28,7 +29,7 @@ void register_skin(CLI::App& app) {
   cmd->callback([] {
     require_extension(out, ".json", "-o");
     check_output_differs(out, path);
-    const RiggedAsset a = load_asset(path);
+    const RiggedAsset a = load_asset_logged(path);
     const RigState state = clip.empty() ? rest_state(a) : sample_clip(a, clip, time);
     const std::vector<int> order = topological_order(a);
     const SkinningData data = prepare_skinning(a);

@@ -11,11 +11,12 @@
 #include "a3syn/rig/clip_sampling.h"
 #include "a3syn/rig/posed_mesh.h"
 #include "a3syn/scene/scene_mesh.h"
+#include "load_object.h"
 
 namespace a3syn::cli {
 
 TriangleMesh posed_object_mesh(const std::filesystem::path& path, const ObjectPlacement& p) {
-  const RiggedAsset asset = load_asset(path);
+  const RiggedAsset asset = load_asset_logged(path);
   if (!p.result.empty() && !p.clip.empty())
     throw InvalidInput("--result is solved on the rest pose; drop --clip");
   const RigState state = p.clip.empty() ? rest_state(asset) : sample_clip(asset, p.clip, p.time);
