@@ -54,6 +54,31 @@ void BM_SdfLivingRoom(benchmark::State& state) {
 }
 BENCHMARK(BM_SdfLivingRoom)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The grids the two husky cases of shared/benchmark/cases.json build (a cube of half side
+// two bounding radii around the placed dog, 128 samples a side): most of the case's SDF time.
+void BM_SdfLivingRoomCase(benchmark::State& state) {
+  const a3syn::TriangleMesh* mesh = living_room();
+  if (!mesh) {
+    state.SkipWithError("shared living_room.glb not found");
+    return;
+  }
+  a3syn::SdfOptions o;
+  if (state.range(0) == 0) {  // husky_room_table: on the table
+    o.around = a3syn::Vec3(0.0, 1.2513, -0.2);
+    o.radius = 1.2581;
+  } else {  // husky_room_floor_lie: on the floor
+    o.around = a3syn::Vec3(1.5, 0.4513, -1.5);
+    o.radius = 1.2758;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(a3syn::build_scene_sdf(*mesh, o).values().data());
+}
+BENCHMARK(BM_SdfLivingRoomCase)
+    ->ArgName("floor")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 void BM_SdfLoadLivingRoom(benchmark::State& state) {
   const std::filesystem::path p =
       std::filesystem::path(A3SYN_SHARED_DIR) / "assets" / "scenes" / "living_room.glb";
