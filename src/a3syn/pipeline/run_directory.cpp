@@ -91,15 +91,18 @@ std::optional<nlohmann::json> RunDirectory::load(const std::string& name) {
 }
 
 void RunDirectory::save(const std::string& name, const nlohmann::json& record) {
+  images_.wait();
   write_json_file(work_ / "stages" / (name + ".json"), {{"key", key_}, {"record", record}});
 }
 
 void RunDirectory::write_image(const std::string& relative, const Image& image) {
-  // Views are intermediate pictures a run writes by the dozen: speed over file size.
-  write_png(work_ / relative, image, PngCompression::Fast);
+  // Views are intermediate pictures a run writes by the dozen: speed over file size, and
+  // encoded on the second core while the run goes on (about a sixth of a case's CPU time).
+  images_.post([path = work_ / relative, image] { write_png(path, image, PngCompression::Fast); });
 }
 
 void RunDirectory::discard_if_empty() {
+  images_.drain();  // a failing run: the error that brought it here is the one to report
   std::error_code ec;
   bool any = false;
   for (const auto& e : fs::directory_iterator(work_ / "stages", ec))
@@ -108,6 +111,7 @@ void RunDirectory::discard_if_empty() {
 }
 
 void RunDirectory::commit() {
+  images_.wait();
   std::error_code ec;
   fs::path old;
   if (fs::exists(out_)) {

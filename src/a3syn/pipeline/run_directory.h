@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "a3syn/core/serial_worker.h"
 #include "a3syn/pipeline/pipeline.h"
 
 namespace a3syn {
@@ -26,20 +27,24 @@ class RunDirectory : public StageStore {
   int resumable() const { return resumable_; }
 
   std::optional<nlohmann::json> load(const std::string& name) override;
+  //! Waits for the views written so far first, so that a saved stage always has its views.
   void save(const std::string& name, const nlohmann::json& record) override;
+  //! Encodes and writes in the background (the image is copied); an error surfaces at the
+  //! next save() or commit().
   void write_image(const std::string& relative, const Image& image) override;
 
   //! Removes the work folder when no stage has finished in it (a run that failed early
   //! leaves nothing behind; one with finished stages keeps them for the resume).
   void discard_if_empty();
 
-  //! Renames the work folder to out. IoError when that fails.
+  //! Renames the work folder to out (after the views). IoError when that fails.
   void commit();
 
  private:
   std::filesystem::path out_, work_;
   std::string key_;
   int resumable_ = 0;
+  SerialWorker images_;  //!< last: destroyed (and drained) before the paths it writes to
 };
 
 //! True when out has an interrupted run ("<out>.partial") started with this key.
