@@ -145,9 +145,11 @@ void register_bench_speed_case(CLI::App& speed) {
       ->capture_default_str();
   cmd->callback([args]() {
     std::vector<std::string> ids = args->ids;
-    if (ids.empty())
-      for (const auto& c : read_json_file(args->cases).at("cases"))
-        ids.push_back(c.at("id").get<std::string>());
+    if (ids.empty()) {
+      // Held in a local: a range-for over .at() of the temporary would read a dead object.
+      const nlohmann::json file = read_json_file(args->cases);
+      for (const auto& c : file.at("cases")) ids.push_back(c.at("id").get<std::string>());
+    }
     std::printf("%-24s %8s %8s %8s %8s %8s %8s %8s\n", "case", "geo_wall", "geo_cpu", "sdf",
                 "outputs", "model_w", "model_c", "load");
     double worst = 0, worst_cpu = 0;
