@@ -57,7 +57,6 @@ BoundaryEdges::BoundaryEdges(const std::vector<Vec3>& V, const std::vector<Vec3i
     p0_.push_back(a);
     p1_.push_back(b);
     weight_.push_back(std::abs(m) * (b - a).norm());
-    multiplicity_.push_back(std::abs(m));
   }
   if (!p0_.empty()) build(0, static_cast<int>(p0_.size()));
 }
@@ -71,7 +70,6 @@ int BoundaryEdges::build(int first, int count) {
     node.box.extend(p0_[static_cast<std::size_t>(i)]);
     node.box.extend(p1_[static_cast<std::size_t>(i)]);
     node.length += weight_[static_cast<std::size_t>(i)];
-    node.multiplicity += multiplicity_[static_cast<std::size_t>(i)];
   }
   if (count <= 4) {
     node.first = first;
@@ -89,17 +87,15 @@ int BoundaryEdges::build(int first, int count) {
            p0_[static_cast<std::size_t>(y)][axis] + p1_[static_cast<std::size_t>(y)][axis];
   });
   std::vector<Vec3> q0, q1;
-  std::vector<double> w, m;
+  std::vector<double> w;
   for (int i : order) {
     q0.push_back(p0_[static_cast<std::size_t>(i)]);
     q1.push_back(p1_[static_cast<std::size_t>(i)]);
     w.push_back(weight_[static_cast<std::size_t>(i)]);
-    m.push_back(multiplicity_[static_cast<std::size_t>(i)]);
   }
   std::copy(q0.begin(), q0.end(), p0_.begin() + first);
   std::copy(q1.begin(), q1.end(), p1_.begin() + first);
   std::copy(w.begin(), w.end(), weight_.begin() + first);
-  std::copy(m.begin(), m.end(), multiplicity_.begin() + first);
   nodes_[static_cast<std::size_t>(index)] = node;
   const int left = build(first, half);
   const int right = build(first + half, count - half);
@@ -110,13 +106,7 @@ int BoundaryEdges::build(int first, int count) {
 
 double BoundaryEdges::gradient_bound(const Eigen::AlignedBox3d& box, double cap) const {
   if (nodes_.empty()) return 0.0;
-  const double inv4pi = 1.0 / (4.0 * std::numbers::pi), invpi = 1.0 / std::numbers::pi;
-  const Vec3 centre = box.center();
-  const double half_diagonal = 0.5 * box.diagonal().norm();
-  // Edges of total multiplicity m and length l, all at least dist from the box.
-  auto field = [&](double length, double m, double dist) {
-    return std::min(length * inv4pi / (dist * dist), m * invpi / dist);
-  };
+  const double inv4pi = 1.0 / (4.0 * std::numbers::pi);
   double sum = 0;
   int stack[128];
   int top = 0;
@@ -125,26 +115,20 @@ double BoundaryEdges::gradient_bound(const Eigen::AlignedBox3d& box, double cap)
     const Node& node = nodes_[static_cast<std::size_t>(stack[--top])];
     const double dist = box.exteriorDistance(node.box);
     // A node far compared to its size is lumped: every edge in it is at least dist away.
-    if (dist > 0 && node.count == 0 && node.box.diagonal().norm() < dist) {
-      sum += field(node.length, node.multiplicity, dist);
+    if (dist > 0 && (node.count > 0 || node.box.diagonal().norm() < dist)) {
+      sum += node.length * inv4pi / (dist * dist);
       if (sum > cap) return std::numeric_limits<double>::infinity();
       continue;
     }
     if (node.count > 0) {
-      // Per edge, the distance from the box to the segment is at least both the distance
-      // between the box and the edge's own box and the centre's distance less half the
-      // box's diagonal.
+      // A leaf touching the box: per edge, segment-to-box distance is at least the distance
+      // between the box and the edge's own box.
       for (int e = node.first; e < node.first + node.count; ++e) {
-        const auto s = static_cast<std::size_t>(e);
-        Eigen::AlignedBox3d eb(p0_[s]);
-        eb.extend(p1_[s]);
-        const Vec3 v = p1_[s] - p0_[s];
-        const double len2 = v.squaredNorm();
-        const double t = len2 > 0 ? std::clamp((centre - p0_[s]).dot(v) / len2, 0.0, 1.0) : 0.0;
-        const double d =
-            std::max(box.exteriorDistance(eb), (centre - (p0_[s] + t * v)).norm() - half_diagonal);
+        Eigen::AlignedBox3d eb(p0_[static_cast<std::size_t>(e)]);
+        eb.extend(p1_[static_cast<std::size_t>(e)]);
+        const double d = box.exteriorDistance(eb);
         if (!(d > 0)) return std::numeric_limits<double>::infinity();
-        sum += field(weight_[s], multiplicity_[s], d);
+        sum += weight_[static_cast<std::size_t>(e)] * inv4pi / (d * d);
       }
       if (sum > cap) return std::numeric_limits<double>::infinity();
       continue;

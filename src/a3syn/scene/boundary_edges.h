@@ -4,8 +4,7 @@
 // self-intersecting) mesh has none, and then its winding number is an integer constant off
 // the surface; otherwise |grad w(x)| <= sum_e m_e len_e / (4 pi dist(x, e)^2) (the
 // Biot-Savart field of the boundary), which bounds how far w can drift over a region that
-// the surface does not cross. A straight edge also gives at most m / (pi dist) however long it
-// is (the integral of dl / |x - y|^2 along its line), which bounds long edges far tighter.
+// the surface does not cross.
 #include <limits>
 #include <vector>
 
@@ -32,14 +31,12 @@ class BoundaryEdges {
   struct Node {
     Eigen::AlignedBox3d box;
     double length = 0;                     //!< sum of multiplicity * length below
-    double multiplicity = 0;               //!< sum of multiplicities below
     int first = 0, count = 0, right = -1;  //!< leaf: edge range; inner: left = first
   };
   int build(int first, int count);
 
   std::vector<Vec3> p0_, p1_;
-  std::vector<double> weight_;        //!< multiplicity * length
-  std::vector<double> multiplicity_;  //!< |net uses| of the edge
+  std::vector<double> weight_;  //!< multiplicity * length
   std::vector<Node> nodes_;
 };
 

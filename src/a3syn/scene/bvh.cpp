@@ -1,9 +1,7 @@
 #include "a3syn/scene/bvh.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <cstdint>
 #include <numbers>
 
 #include "a3syn/scene/triangle_geometry.h"
@@ -83,19 +81,12 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3>& V, const std::vector<Vec3i>& F
   centroid_.resize(F.size());
   area_normal_.resize(F.size());
   radius2_.resize(F.size());
-  unit_normal_.resize(F.size());
   for (std::size_t t = 0; t < F.size(); ++t) {
     centroid_[t] = (a_[t] + b_[t] + c_[t]) / 3.0;
     area_normal_[t] = 0.5 * (b_[t] - a_[t]).cross(c_[t] - a_[t]);
     radius2_[t] =
         std::max({(a_[t] - centroid_[t]).squaredNorm(), (b_[t] - centroid_[t]).squaredNorm(),
                   (c_[t] - centroid_[t]).squaredNorm()});
-    // Only for well-shaped triangles (sine of the smallest angle above 1e-3), whose normal
-    // rounds to within about 1e-13 of its direction; zero (never prunes) for slivers.
-    const double len = area_normal_[t].norm();
-    const double longest2 = std::max({(b_[t] - a_[t]).squaredNorm(), (c_[t] - b_[t]).squaredNorm(),
-                                      (a_[t] - c_[t]).squaredNorm()});
-    unit_normal_[t] = len > 0.5e-3 * longest2 ? Vec3(area_normal_[t] / len) : Vec3::Zero();
   }
 }
 
@@ -225,25 +216,14 @@ TriangleBvh::ClosestHit TriangleBvh::closest_point(const Vec3& p, double max_dis
   double best2 = max_distance * max_distance;
   int best = -1;
   Vec3 best_point = Vec3::Zero();
-  // Each entry keeps its box distance, computed when its parent was opened.
-  struct Entry {
-    int node;
-    double d2;
-  };
-  Entry stack[256];
+  int stack[256];
   int top = 0;
-  stack[top++] = {0, box_distance2(nodes_[0].box, p)};
+  stack[top++] = 0;
   while (top > 0) {
-    const Entry e = stack[--top];
-    if (e.d2 > best2) continue;
-    const Node& node = nodes_[static_cast<std::size_t>(e.node)];
+    const Node& node = nodes_[static_cast<std::size_t>(stack[--top])];
+    if (box_distance2(node.box, p) > best2) continue;
     if (node.count > 0) {
       for (int t = node.first; t < node.first + node.count; ++t) {
-        // The distance to the triangle's plane is a lower bound; the slack (far above the
-        // normal's rounding) keeps a triangle whose two distances round apart from being
-        // skipped, so the hit is the one the plain loop finds.
-        const double plane = unit_normal_[static_cast<std::size_t>(t)].dot(p - a(t));
-        if (plane * plane > best2 * (1 + 1e-6)) continue;
         Vec3 q;
         const double d2 = closest_point_on_triangle(p, a(t), b(t), c(t), &q);
         if (d2 < best2 || (best < 0 && d2 <= best2)) {
@@ -258,11 +238,11 @@ TriangleBvh::ClosestHit TriangleBvh::closest_point(const Vec3& p, double max_dis
     const double dr = box_distance2(nodes_[static_cast<std::size_t>(node.right)].box, p);
     // Nearer child on top of the stack so it shrinks best2 first.
     if (dl < dr) {
-      stack[top++] = {node.right, dr};
-      stack[top++] = {node.first, dl};
+      stack[top++] = node.right;
+      stack[top++] = node.first;
     } else {
-      stack[top++] = {node.first, dl};
-      stack[top++] = {node.right, dr};
+      stack[top++] = node.first;
+      stack[top++] = node.right;
     }
   }
   if (best >= 0) {
@@ -321,73 +301,9 @@ void TriangleBvh::triangles_within(const Vec3& p, double radius, std::vector<int
   }
 }
 
-std::optional<int> TriangleBvh::sheet_crossings(const Vec3& from, const Vec3& to) const {
-  if (nodes_.empty()) return 0;
-  // Boxes are grown by a margin far above rounding so that a triangle the segment grazes is
-  // classified (and found ambiguous) rather than skipped.
-  const Vec3 lo = from.cwiseMin(to), hi = from.cwiseMax(to);
-  const double pad = 1e-9 * (1.0 + std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()));
-  const Vec3 dir = to - from;
-  const Vec3 inv_dir = dir.cwiseInverse();
-  int count = 0;
-  int stack[256];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& node = nodes_[static_cast<std::size_t>(stack[--top])];
-    const Eigen::AlignedBox3d box(node.box.min() - Vec3::Constant(pad),
-                                  node.box.max() + Vec3::Constant(pad));
-    if ((box.min().array() > hi.array()).any() || (box.max().array() < lo.array()).any()) continue;
-    if (!std::isfinite(ray_box(box, from, inv_dir, 0.0, 1.0))) continue;
-    if (node.count > 0) {
-      for (int t = node.first; t < node.first + node.count; ++t) {
-        const SegmentCrossing x = segment_crossing(from, to, a(t), b(t), c(t));
-        if (x == kAmbiguous) return std::nullopt;
-        count += x;
-      }
-      continue;
-    }
-    stack[top++] = node.first;
-    stack[top++] = node.right;
-  }
-  return count;
-}
-
-namespace {
-
-// A node's far-field term at p (d = centre - p, r2 = |d|^2): the integral of f(x).n with
-// f(x) = (x - p) / |x - p|^3 expanded at the centre: f(c).N + J_f(c) : M with
-// J_f = I / r^3 - 3 d d^T / r^5. One definition for the single and the packet traversal, so
-// both sum identical terms.
-inline double dipole_term(const TriangleBvh::Node& node, const Vec3& d, double r2) {
-  const double r = std::sqrt(r2);
-  const double inv3 = 1.0 / (r2 * r);
-  return d.dot(node.normal_area) * inv3 + node.moment.trace() * inv3 -
-         3.0 * d.dot(node.moment * d) * inv3 / r2;
-}
-
-}  // namespace
-
-// A leaf's triangles at p: exact solid angles near, each triangle's own dipole far (its
-// first moment about its centroid vanishes, so the dipole is second-order).
-// Added term by term into sum (not summed apart first) so that both traversals round alike.
-void TriangleBvh::add_leaf_solid_angles(const Node& node, const Vec3& p, double beta2,
-                                        double& sum) const {
-  for (int t = node.first; t < node.first + node.count; ++t) {
-    const auto s = static_cast<std::size_t>(t);
-    const Vec3 e = centroid_[s] - p;
-    const double e2 = e.squaredNorm();
-    if (e2 > beta2 * radius2_[s])
-      sum += e.dot(area_normal_[s]) / (e2 * std::sqrt(e2));
-    else
-      sum += triangle_solid_angle_fast(p, a(t), b(t), c(t));
-  }
-}
-
 double TriangleBvh::winding_number(const Vec3& p, double beta) const {
   if (nodes_.empty()) return 0.0;
   double sum = 0;  // of solid angles; dipoles enter as area integrals of (x - p).n / r^3
-  const double beta2 = beta * beta;
   int stack[256];
   int top = 0;
   stack[top++] = 0;
@@ -396,64 +312,32 @@ double TriangleBvh::winding_number(const Vec3& p, double beta) const {
     const Vec3 d = node.center - p;
     const double r2 = d.squaredNorm();
     if (r2 > beta * beta * node.radius * node.radius) {
-      sum += dipole_term(node, d, r2);
+      // integral of f(x).n with f(x) = (x - p) / |x - p|^3 expanded at the centre:
+      // f(c).N + J_f(c) : M with J_f = I / r^3 - 3 d d^T / r^5.
+      const double r = std::sqrt(r2);
+      const double inv3 = 1.0 / (r2 * r);
+      sum += d.dot(node.normal_area) * inv3 + node.moment.trace() * inv3 -
+             3.0 * d.dot(node.moment * d) * inv3 / r2;
       continue;
     }
     if (node.count > 0) {
-      add_leaf_solid_angles(node, p, beta2, sum);
+      const double beta2 = beta * beta;
+      for (int t = node.first; t < node.first + node.count; ++t) {
+        const auto s = static_cast<std::size_t>(t);
+        const Vec3 e = centroid_[s] - p;
+        const double e2 = e.squaredNorm();
+        // The first moment about its own centroid vanishes: the dipole is second-order.
+        if (e2 > beta2 * radius2_[s])
+          sum += e.dot(area_normal_[s]) / (e2 * std::sqrt(e2));
+        else
+          sum += triangle_solid_angle_fast(p, a(t), b(t), c(t));
+      }
       continue;
     }
     stack[top++] = node.first;
     stack[top++] = node.right;
   }
   return sum / (4.0 * std::numbers::pi);
-}
-
-void TriangleBvh::winding_numbers(std::span<const Vec3> points, std::span<double> w,
-                                  double beta) const {
-  constexpr std::size_t kPacket = 64;
-  const double beta2 = beta * beta;
-  for (std::size_t p0 = 0; p0 < points.size(); p0 += kPacket) {
-    const std::size_t n = std::min(kPacket, points.size() - p0);
-    double sum[kPacket] = {};
-    if (!nodes_.empty()) {
-      // Depth-first in the order winding_number visits, each entry with the points still
-      // descending (a point leaves a subtree where it takes the dipole).
-      struct Entry {
-        int node;
-        std::uint64_t active;
-      };
-      Entry stack[256];
-      int top = 0;
-      stack[top++] = {0, n == kPacket ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1};
-      while (top > 0) {
-        const Entry e = stack[--top];
-        const Node& node = nodes_[static_cast<std::size_t>(e.node)];
-        const double far2 = beta * beta * node.radius * node.radius;
-        std::uint64_t active = e.active;
-        for (std::uint64_t m = e.active; m; m &= m - 1) {
-          const int i = std::countr_zero(m);
-          const Vec3 d = node.center - points[p0 + static_cast<std::size_t>(i)];
-          const double r2 = d.squaredNorm();
-          if (r2 > far2) {
-            sum[i] += dipole_term(node, d, r2);
-            active &= ~(std::uint64_t{1} << i);
-          }
-        }
-        if (!active) continue;
-        if (node.count > 0) {
-          for (std::uint64_t m = active; m; m &= m - 1) {
-            const int i = std::countr_zero(m);
-            add_leaf_solid_angles(node, points[p0 + static_cast<std::size_t>(i)], beta2, sum[i]);
-          }
-          continue;
-        }
-        stack[top++] = {node.first, active};
-        stack[top++] = {node.right, active};
-      }
-    }
-    for (std::size_t i = 0; i < n; ++i) w[p0 + i] = sum[i] / (4.0 * std::numbers::pi);
-  }
 }
 
 }  // namespace a3syn

@@ -6,8 +6,6 @@
 // moments on the same tree, which Embree does not offer, and the scenes here are small
 // (tens of thousands of triangles) so a plain binary tree builds in milliseconds.
 #include <limits>
-#include <optional>
-#include <span>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -63,14 +61,6 @@ class TriangleBvh {
   //! mesh, 0 outside, jumps by 1 through any sheet from front to back). Nodes farther than
   //! beta * radius use their dipole; closer ones are summed exactly.
   double winding_number(const Vec3& p, double beta = 2.0) const;
-  //! winding_number at many points, bit for bit the same values: one traversal serves up to
-  //! 64 nearby points at a time (each point sums the same terms in the same order as alone).
-  void winding_numbers(std::span<const Vec3> points, std::span<double> w, double beta = 2.0) const;
-
-  //! Signed number of sheets the segment from -> to passes through (front to back +1, back
-  //! to front -1, segment_crossing in triangle_geometry.h), so that w(to) = w(from) + count
-  //! plus the smooth change; nullopt when any triangle's crossing is ambiguous.
-  std::optional<int> sheet_crossings(const Vec3& from, const Vec3& to) const;
 
   //! Triangle corners in tree order (index t in [0, triangle_count())).
   const Vec3& a(int t) const { return a_[static_cast<std::size_t>(t)]; }
@@ -81,7 +71,6 @@ class TriangleBvh {
 
  private:
   int build(int first, int count, int leaf_size, std::vector<Vec3>& centroids, int depth);
-  void add_leaf_solid_angles(const Node& node, const Vec3& p, double beta2, double& sum) const;
 
   std::vector<Node> nodes_;
   std::vector<int> order_;
@@ -90,7 +79,6 @@ class TriangleBvh {
   // centroid (a far triangle's solid angle is its dipole, exact to second order).
   std::vector<Vec3> centroid_, area_normal_;
   std::vector<double> radius2_;
-  std::vector<Vec3> unit_normal_;  //!< per tree-order triangle (closest_point's plane bound)
 };
 
 }  // namespace a3syn

@@ -6,7 +6,6 @@
 #include <atomic>
 #include <cmath>
 #include <mutex>
-#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -238,34 +237,18 @@ void sign_small_block(const SignContext& c, const Block& b) {
         const double dq = c.values[at];
         double w = 0;
         bool inherit = false;
-        auto gradient_bound = [&] {
-          if (gradient < 0)
-            gradient = c.edges.gradient_bound(
-                Eigen::AlignedBox3d(c.grid.point(b.lo[0], b.lo[1], b.lo[2]),
-                                    c.grid.point(b.hi[0] - 1, b.hi[1] - 1, b.hi[2] - 1)));
-          return gradient;
-        };
-        // First the sources whose segment to q misses the surface (d(p) + d(q) > |p - q|:
-        // the two empty balls cover it), then any source by counting the sheets between.
         for (int s = 0; s < n_sources && !inherit; ++s) {
           const double len = (q - sources[s].p).norm();
           // Distances are stored as float: a relative slack well above float rounding.
           if (!(sources[s].d + dq > len * (1 + 1e-5))) continue;
-          const double margin = gradient_bound() * len + kWindingMargin;
+          if (gradient < 0)
+            gradient = c.edges.gradient_bound(
+                Eigen::AlignedBox3d(c.grid.point(b.lo[0], b.lo[1], b.lo[2]),
+                                    c.grid.point(b.hi[0] - 1, b.hi[1] - 1, b.hi[2] - 1)));
+          const double margin = gradient * len + kWindingMargin;
           if (c.decided(sources[s].w, margin, at)) {
             inherit = true;
             w = sources[s].w;
-          }
-        }
-        for (int s = 0; s < n_sources && !inherit; ++s) {
-          const double g = gradient_bound();
-          if (!std::isfinite(g)) break;
-          const std::optional<int> crossed = c.bvh.sheet_crossings(sources[s].p, q);
-          if (!crossed) continue;
-          const double ws = sources[s].w + *crossed;
-          if (c.decided(ws, g * (q - sources[s].p).norm() + kWindingMargin, at)) {
-            inherit = true;
-            w = ws;
           }
         }
         if (!inherit) {
@@ -273,28 +256,6 @@ void sign_small_block(const SignContext& c, const Block& b) {
           sources[n_sources++] = Source{q, w, dq};
         }
         if (c.inside(w, at)) c.values[at] = -c.values[at];
-      }
-}
-
-// Points per packet winding-number traversal (TriangleBvh::winding_numbers' packet size).
-constexpr int kPacket = 64;
-
-// Every point of the block by its own winding number.
-void sign_points(const SignContext& c, const Block& b) {
-  Vec3 points[kPacket];
-  double w[kPacket];
-  int n = 0;
-  for (int k = b.lo[2]; k < b.hi[2]; ++k)
-    for (int j = b.lo[1]; j < b.hi[1]; ++j)
-      for (int i = b.lo[0]; i < b.hi[0]; ++i) points[n++] = c.grid.point(i, j, k);
-  c.bvh.winding_numbers(std::span<const Vec3>(points, static_cast<std::size_t>(n)),
-                        std::span<double>(w, static_cast<std::size_t>(n)), c.beta);
-  n = 0;
-  for (int k = b.lo[2]; k < b.hi[2]; ++k)
-    for (int j = b.lo[1]; j < b.hi[1]; ++j)
-      for (int i = b.lo[0]; i < b.hi[0]; ++i) {
-        const std::size_t at = c.grid.index(i, j, k);
-        if (c.inside(w[n++], at)) c.values[at] = -c.values[at];
       }
 }
 
@@ -330,14 +291,6 @@ void sign_block(const SignContext& c, const Block& b) {
               const std::size_t at = c.grid.index(i, j, k);
               if (c.inside(w, at)) c.values[at] = -c.values[at];
             }
-        return;
-      }
-      // Clear of the surface, yet w at the centre lies within the margin of a threshold:
-      // typically air where w is near 0 beside open furniture, where no point can take a
-      // neighbour's value. Splitting would only add centre evaluations; every point gets its
-      // own, in one packet traversal.
-      if (b.count() <= kPacket) {
-        sign_points(c, b);
         return;
       }
     }

@@ -80,28 +80,4 @@ double ray_triangle(const Vec3& origin, const Vec3& dir, const Vec3& a, const Ve
   return (t >= t_min && t <= t_max) ? t : -1.0;
 }
 
-SegmentCrossing segment_crossing(const Vec3& s, const Vec3& q, const Vec3& a, const Vec3& b,
-                                 const Vec3& c) {
-  // Every quantity below is a triple product of vectors no longer than 2L, so its rounding
-  // error is a few ulps of L^3; anything within tol of zero counts as zero (ambiguous).
-  const Vec3 as = a - s, bs = b - s, cs = c - s, d = q - s;
-  const double L =
-      std::sqrt(std::max({as.squaredNorm(), bs.squaredNorm(), cs.squaredNorm(), d.squaredNorm()}));
-  const double tol = 1e-12 * L * L * L;
-  auto sign = [tol](double v) { return v > tol ? 1 : (v < -tol ? -1 : 0); };
-  // Sides of the plane: n . (x - a) with n = (b - a) x (c - a).
-  const Vec3 n = (b - a).cross(c - a);
-  const int side_s = sign(-n.dot(as)), side_q = sign(n.dot(q - a));
-  if (side_s != 0 && side_s == side_q) return kNoCrossing;  // both ends on one side
-  // The line through s and q against the three edges (signed volumes): all of one sign when
-  // it passes through the interior, mixed when it misses.
-  const int e0 = sign(d.dot(as.cross(bs))), e1 = sign(d.dot(bs.cross(cs))),
-            e2 = sign(d.dot(cs.cross(as)));
-  const bool positive = e0 > 0 || e1 > 0 || e2 > 0, negative = e0 < 0 || e1 < 0 || e2 < 0;
-  if (positive && negative) return kNoCrossing;  // the line misses the triangle
-  if (side_s != 0 && side_q == -side_s && e0 != 0 && e0 == e1 && e1 == e2)
-    return side_s > 0 ? kFrontToBack : kBackToFront;
-  return kAmbiguous;
-}
-
 }  // namespace a3syn

@@ -15,14 +15,4 @@ double closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, co
 double ray_triangle(const Vec3& origin, const Vec3& dir, const Vec3& a, const Vec3& b,
                     const Vec3& c, double t_min, double t_max);
 
-//! How the segment from s to q meets triangle (a, b, c) as the winding number sees it:
-//! kFrontToBack (+1) or kBackToFront (-1) when it passes through the interior from the side
-//! (b - a) x (c - a) points to (the front) or from the back; 0 when it clearly misses;
-//! kAmbiguous when rounding cannot tell (an end on or near the triangle, the segment through
-//! or near an edge or a vertex, in or near its plane, or a degenerate triangle it is near).
-//! Crossing from front to back raises the winding number by exactly 1.
-enum SegmentCrossing : int { kBackToFront = -1, kNoCrossing = 0, kFrontToBack = 1, kAmbiguous = 2 };
-SegmentCrossing segment_crossing(const Vec3& s, const Vec3& q, const Vec3& a, const Vec3& b,
-                                 const Vec3& c);
-
 }  // namespace a3syn
