@@ -1,5 +1,6 @@
 #include "cli_util.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -7,6 +8,7 @@
 #include <system_error>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/core/output_batch.h"
 
 namespace a3syn::cli {
 
@@ -66,13 +68,58 @@ CLI::Validator finite_in(double min, double max) {
       "FINITE in [" + CLI::detail::to_string(min) + ", " + CLI::detail::to_string(max) + "]");
 }
 
-void require_extension(const std::filesystem::path& path, const std::string& ext,
-                       const std::string& flag) {
+namespace {
+
+bool has_extension(const std::filesystem::path& path, const std::string& ext) {
   std::string got = path.extension().string();
   for (char& c : got) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (got != ext)
+  return got == ext;
+}
+
+}  // namespace
+
+void require_extension(const std::filesystem::path& path, const std::string& ext,
+                       const std::string& flag) {
+  if (!has_extension(path, ext))
     throw InvalidInput(flag + " " + path.string() + ": this output is written as " + ext.substr(1) +
                        "; give a name ending in " + ext);
+}
+
+void check_outputs(const std::vector<OutputFlag>& outputs,
+                   const std::vector<std::filesystem::path>& inputs) {
+  namespace fs = std::filesystem;
+  std::vector<std::pair<std::string, fs::path>> seen;  // flag (empty for an input), path
+  for (const fs::path& in : inputs)
+    if (!in.empty()) seen.emplace_back("", in);
+  for (const OutputFlag& o : outputs) {
+    if (o.path.empty()) continue;
+    if (!o.extensions.empty() &&
+        std::none_of(o.extensions.begin(), o.extensions.end(),
+                     [&](const std::string& e) { return has_extension(o.path, e); })) {
+      std::string names, formats;
+      for (const std::string& e : o.extensions) {
+        names += (names.empty() ? "" : " or ") + e;
+        formats += (formats.empty() ? "" : " or ") + e.substr(1);
+      }
+      throw InvalidInput(o.flag + " " + o.path.string() + ": this output is written as " + formats +
+                         "; give a name ending in " + names);
+    }
+    check_output_path(o.path, o.flag,
+                      o.extensions.empty() ? OutputKind::directory : OutputKind::file);
+    std::error_code ec;
+    const fs::path canonical = fs::weakly_canonical(o.path, ec);
+    for (const auto& [flag, other] : seen) {
+      const bool same = flag.empty() ? fs::equivalent(o.path, other, ec)
+                                     : canonical == fs::weakly_canonical(other, ec);
+      if (!same) continue;
+      if (flag.empty())
+        throw InvalidInput(o.flag + " " + o.path.string() +
+                           ": output would overwrite the input; choose another path");
+      throw InvalidInput(o.flag + " " + o.path.string() + ": the same file as " + flag +
+                         "; give each output its own name");
+    }
+    seen.emplace_back(o.flag, o.path);
+  }
 }
 
 std::filesystem::path three_js_dir() {

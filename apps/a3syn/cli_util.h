@@ -25,6 +25,20 @@ void check_output_differs(const std::filesystem::path& out, const std::filesyste
 void require_extension(const std::filesystem::path& path, const std::string& ext,
                        const std::string& flag);
 
+//! One output a command may write: the flag that names it, its path (empty: not asked for) and
+//! the name endings its format allows (none: a directory).
+struct OutputFlag {
+  std::string flag;
+  std::filesystem::path path;
+  std::vector<std::string> extensions;
+};
+
+//! Every output checked before any work (core/output_batch.h: writable, right kind, right
+//! extension), none naming the same file as another output or an input. With an OutputBatch
+//! around the writing, a command's outputs then appear all or none.
+void check_outputs(const std::vector<OutputFlag>& outputs,
+                   const std::vector<std::filesystem::path>& inputs = {});
+
 //! three.js for the report's 3D viewer: $A3SYN_THREE_DIR, else the npm package that
 //! scripts/setup.sh installs under tools/viewer in the source tree.
 std::filesystem::path three_js_dir();

@@ -13,6 +13,7 @@
 #include "a3syn/bench/case_bench.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "a3syn/core/output_batch.h"
 #include "cli_util.h"
 #include "pose_options.h"
 
@@ -28,9 +29,12 @@ struct CasesArgs {
   CaseBenchOptions options;
 };
 
+// bench.json and bench.md, both or neither.
 void write_bench(const std::filesystem::path& out, const nlohmann::json& bench) {
+  OutputBatch outputs;
   write_json_file(out / "bench.json", bench);
   write_file_atomic(out / "bench.md", bench_markdown(bench));
+  outputs.commit();
 }
 
 // The cases to run: all of the file's, or --ids (each checked), then this --shard's slice.
@@ -110,7 +114,7 @@ void run_cases(CasesArgs& a) {
   a.options.ablation = ablation_from_name(a.ablation);
   a.options.contact_sheet = !a.no_sheet;
   const std::vector<std::string> ids = selected_ids(a);
-  check_output_differs(a.out, a.cases);
+  check_outputs({{"-o", a.out, {}}}, {a.cases});
   std::filesystem::create_directories(a.out);
   info("bench cases: " + std::to_string(ids.size()) + " cases, " + std::to_string(a.jobs) +
        " at a time, into " + a.out.string());

@@ -24,6 +24,7 @@ struct DemoArgs {
 };
 
 void run_demo(const DemoArgs& a) {
+  check_outputs({{"-o", a.out, {}}});
   info("building the example quadruped and the '" + a.scene + "' scene");
   const RiggedAsset rig = make_example_quadruped();
   if (any_failed(check_rig(rig))) throw UnusableRig("the built-in quadruped failed its rig checks");

@@ -12,6 +12,7 @@
 #include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "a3syn/core/output_batch.h"
 #include "a3syn/core/png_io.h"
 #include "a3syn/optim/convergence_plot.h"
 #include "a3syn/optim/fit_check.h"
@@ -223,8 +224,12 @@ void write_fit_extras(const FitArgs& a, const RiggedAsset& asset, const Articula
 }
 
 void run_fit(const FitArgs& a) {
-  require_extension(a.output, ".json", "-o");
-  if (!a.plot.empty()) require_extension(a.plot, ".png", "--plot");
+  check_outputs({{"-o", a.output, {".json"}},
+                 {"--plot", a.plot, {".png"}},
+                 {"--posed", a.posed, {".glb", ".gltf"}}},
+                {a.object == "example" ? "" : a.object, a.initial, a.targets, a.scene});
+  // RESULT.json, the plot and the GLB: all or none.
+  OutputBatch outputs;
   const RiggedAsset asset = load_object(a.object);
   if (asset.skins.empty())
     throw UnusableRig(a.object + ": the asset has no skin, nothing to articulate");
@@ -269,6 +274,8 @@ void run_fit(const FitArgs& a) {
   std::string why;
   write_json_file(a.output, fit_result_json(a, r, model, losses, filter, corr, check, why));
   write_fit_extras(a, asset, model, r, used.size(), scene_mesh.get());
+  // A fit that diverged or failed its check still leaves its outputs: they say why.
+  outputs.commit();
   if (r.diverged) throw SolverError(r.message + " (written to " + a.output + ")");
   if (check.failed()) throw SolverError("fit failed: " + why + " (written to " + a.output + ")");
   if (!common_flags().quiet) std::printf("wrote %s\n", a.output.c_str());

@@ -87,6 +87,7 @@ void resolve_backends(PoseArgs& a) {
 void run_pose(PoseArgs& a) {
   resolve_backends(a);
   Inputs in = gather(a);
+  check_outputs({{"-o", a.out, {}}}, {in.object, in.scene});
   if (a.cases.empty() && a.place.at.empty())
     throw InvalidInput("pose needs --at X,Y,Z (where the object stands in the scene)");
   info("loading " + in.object.string() + " and " + in.scene.string());

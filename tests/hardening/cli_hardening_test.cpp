@@ -1,17 +1,30 @@
-// Bad numbers on the command line: exit 2, one line naming the flag, nothing written.
+// Bad numbers on the command line: exit 2, one line naming the flag, nothing written. Commands
+// with several outputs check them all first and write all or none; a killed run leaves its
+// earlier output as it was and no temporary behind.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
+#include <thread>
 
 #include "../asset/gltf_fixture.h"
 
 #include "a3syn/asset/gltf_writer.h"
+#include "a3syn/core/camera.h"
+#include "a3syn/core/file_io.h"
 #include "a3syn/examples/example_quadruped.h"
 #include "a3syn/examples/example_scene.h"
+#include "a3syn/optim/targets_io.h"
+#include "a3syn/rig/posed_mesh.h"
 #include "support/run_cli.h"
 
 namespace fs = std::filesystem;
@@ -138,6 +151,151 @@ TEST(CliHardening, ConvertReportsTheNanWeightsItDrops) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("warning: " + in.string()), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("NaN or infinite"), std::string::npos) << r.err;
+}
+
+//! Every file under dir (relative path -> bytes).
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file())
+      files[fs::relative(e.path(), dir).string()] = a3syn::read_file_text(e.path());
+  return files;
+}
+
+std::vector<fs::path> temporaries(const fs::path& dir) {
+  std::vector<fs::path> found;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.path().filename().string().find(".tmp") != std::string::npos ||
+        e.path().filename().string().find(".old") != std::string::npos)
+      found.push_back(e.path());
+  return found;
+}
+
+//! The a3syn executable with args, in the background, output to /dev/null.
+pid_t spawn_cli(const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    std::vector<char*> argv{const_cast<char*>(A3SYN_CLI_PATH)};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(A3SYN_CLI_PATH, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+//! Waits until path exists while pid runs; false when pid ended first.
+bool appears_while_running(const fs::path& path, pid_t pid) {
+  for (;;) {
+    if (fs::exists(path)) return true;
+    int status = 0;
+    if (::waitpid(pid, &status, WNOHANG) == pid) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
+TEST(CliHardening, FitChecksEveryOutputFirstAndWritesAllOrNone) {
+  Files f;
+  const a3syn::RiggedAsset q = a3syn::make_example_quadruped();
+  const a3syn::Articulation model(q, a3syn::rest_state(q));
+  const std::vector<a3syn::Vec3> V = a3syn::posed_mesh(q, a3syn::rest_state(q)).vertices;
+  a3syn::TargetView view;
+  view.camera = a3syn::camera_from_fov(128, 128, 40.0);
+  a3syn::look_at(view.camera, a3syn::Vec3(0, 1, 4), a3syn::Vec3(0, 0.5, 0));
+  for (std::size_t i = 0; i < V.size(); i += 5) {
+    a3syn::VertexMatch m;
+    m.vertex = static_cast<int>(i);
+    m.pixel = a3syn::project(view.camera, V[i]);
+    view.matches.push_back(m);
+  }
+  const fs::path targets = f.dir / "T.json", placement = f.dir / "P.json";
+  a3syn::write_json_file(targets, a3syn::targets_to_json({view}, model));
+  a3syn::write_json_file(placement, {{"scale", 1}, {"yaw_deg", 0}, {"translation", {0, 0, 0}}});
+  const fs::path out = f.dir / "result.json", plot = f.dir / "plot.png", posed = f.dir / "p.glb";
+  const std::string fit = "fit --object '" + f.object.string() + "' --initial '" +
+                          placement.string() + "' --targets '" + targets.string() +
+                          "' --steps 20 -o '" + out.string() + "' ";
+  { std::ofstream(f.dir / "BAD") << "a file, so BAD/x cannot be created"; }
+  // Each bad output fails before the fit runs, and leaves the good ones unwritten.
+  expect_bad_input(fit + "--plot '" + (f.dir / "BAD" / "x.png").string() + "'", "--plot", out);
+  expect_bad_input(fit + "--posed '" + (f.dir / "BAD" / "x.glb").string() + "'", "--posed", out);
+  expect_bad_input(fit + "--posed '" + (f.dir / "p.obj").string() + "'", "--posed", out);
+  fs::create_directories(f.dir / "d.png");
+  expect_bad_input(fit + "--plot '" + (f.dir / "d.png").string() + "'", "is a directory", out);
+  expect_bad_input(fit + "--posed '" + f.object.string() + "'", "overwrite the input", out);
+  EXPECT_TRUE(temporaries(f.dir).empty()) << temporaries(f.dir).front();
+  // Good paths: all three.
+  const auto r = run_cli(fit + "--plot '" + plot.string() + "' --posed '" + posed.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const fs::path& p : {out, plot, posed}) EXPECT_TRUE(fs::exists(p)) << p;
+}
+
+TEST(CliHardening, DemoAndPoseCheckTheOutputDirectoryFirst) {
+  Files f;
+  { std::ofstream(f.dir / "BAD") << "a file"; }
+  expect_bad_input("demo -o '" + (f.dir / "BAD").string() + "'", "is not a directory",
+                   f.dir / "BAD.partial");
+  expect_bad_input("demo -o '" + (f.dir / "BAD" / "out").string() + "'", "-o",
+                   f.dir / "BAD" / "out.partial");
+  expect_bad_input("pose --object '" + f.object.string() + "' --scene '" + f.object.string() +
+                       "' --prompt sit --at 0,0,0 -o '" + (f.dir / "BAD" / "out").string() + "'",
+                   "-o", f.dir / "BAD" / "out.partial");
+}
+
+// A run killed mid-way (SIGTERM or Ctrl-C) leaves the earlier output in -o byte for byte, no
+// temporary file, and a work folder only when it holds finished stages (the resume point).
+TEST(CliHardening, KilledRunLeavesTheEarlierOutputAndNoTemporaries) {
+  Files f;
+  const fs::path out = f.dir / "out", work = f.dir / "out.partial";
+  const std::vector<std::string> small = {
+      "--image-size", "96", "--supersample", "1", "--sdf-resolution", "40", "-o", out.string()};
+  const auto demo = [&](const std::string& prompt, const std::string& verbosity = "-q") {
+    std::vector<std::string> args = {verbosity, "demo", "--prompt", prompt};
+    args.insert(args.end(), small.begin(), small.end());
+    return args;
+  };
+  const auto joined = [](const std::vector<std::string>& args) {
+    std::string s;
+    for (const std::string& a : args) s += "'" + a + "' ";
+    return s;
+  };
+  ASSERT_EQ(run_cli(joined(demo("a dog grazing"))).exit_code, 0);
+  const std::map<std::string, std::string> before = snapshot(out);
+  ASSERT_GT(before.size(), 10u);
+
+  struct Kill {
+    fs::path when;
+    int signal;
+  };
+  for (const Kill& k : {Kill{work / "a3syn-run.json", SIGTERM},
+                        Kill{work / "stages" / "stage2_round1.json", SIGINT}}) {
+    SCOPED_TRACE(k.when.string());
+    const pid_t pid = spawn_cli(demo("a dog walking"));
+    ASSERT_TRUE(appears_while_running(k.when, pid)) << "the run ended before " << k.when;
+    ::kill(pid, k.signal);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "exit " << WEXITSTATUS(status);
+    EXPECT_EQ(WTERMSIG(status), k.signal);
+    EXPECT_EQ(snapshot(out), before);
+    const std::vector<fs::path> tmp = temporaries(f.dir);
+    EXPECT_TRUE(tmp.empty()) << tmp.front();
+    bool finished_stage = false;
+    if (fs::exists(work / "stages"))
+      for (const auto& e : fs::directory_iterator(work / "stages"))
+        finished_stage = finished_stage || e.path().extension() == ".json";
+    EXPECT_EQ(fs::exists(work), finished_stage);
+  }
+  // The second kill left stage 1 and round 1: the same command resumes and replaces the output.
+  const auto resumed = run_cli(joined(demo("a dog walking", "-v")));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("resuming: 2 finished stage(s)"), std::string::npos) << resumed.err;
+  EXPECT_FALSE(fs::exists(work));
+  EXPECT_TRUE(temporaries(f.dir).empty());
+  EXPECT_NE(a3syn::read_file_text(out / "result.json").find("a dog walking"), std::string::npos);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -339,6 +340,65 @@ TEST(Hardening, SigtermRemovesTemporaryFiles) {
   ASSERT_TRUE(WIFSIGNALED(status)) << "exit " << WEXITSTATUS(status);
   EXPECT_EQ(WTERMSIG(status), SIGTERM);
   EXPECT_TRUE(entries(dir.path).empty()) << entries(dir.path).front();
+}
+
+TEST(Hardening, SigtermRemovesARegisteredTemporaryFolderTree) {
+  // A run's work folder registered while it holds nothing worth resuming: SIGTERM removes the
+  // whole tree (more entries than one read of the folder returns, nested folders, a link that
+  // must be removed, not followed), and nothing outside it.
+  TempDir dir;
+  const fs::path keep = dir.path / "keep";
+  fs::create_directories(keep);
+  { std::ofstream(keep / "k.txt") << "k"; }
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    remove_temp_files_on_signals();
+    const fs::path work = dir.path / "out.partial";
+    fs::create_directories(work / "views" / "a" / "b");
+    for (int i = 0; i < 300; ++i)
+      std::ofstream(work / "views" / ("view_with_a_long_name_" + std::to_string(i) + ".png")) << i;
+    { std::ofstream(work / "views" / "a" / "b" / "deep.json") << "{}"; }
+    fs::create_directory_symlink(keep, work / "link_to_keep");
+    if (register_temp_dir(work) < 0) _exit(3);
+    kill(getpid(), SIGTERM);
+    _exit(4);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "exit " << WEXITSTATUS(status);
+  EXPECT_EQ(WTERMSIG(status), SIGTERM);
+  EXPECT_EQ(entries(dir.path), std::vector<std::string>{"keep"});
+  EXPECT_TRUE(fs::exists(keep / "k.txt"));
+}
+
+TEST(Hardening, OutputPathsAreCheckedBeforeAnyWork) {
+  TempDir dir;
+  { std::ofstream(dir.path / "FILE") << "x"; }
+  fs::create_directories(dir.path / "DIR");
+  const auto message = [](const fs::path& p, OutputKind kind) -> std::string {
+    try {
+      check_output_path(p, "--flag", kind);
+      return "";
+    } catch (const InvalidInput& e) {
+      return e.what();
+    }
+  };
+  EXPECT_EQ(message(dir.path / "new" / "deeper" / "x.png", OutputKind::file), "");
+  EXPECT_EQ(message(dir.path / "FILE", OutputKind::file), "");  // replaced on commit
+  EXPECT_EQ(message(dir.path / "DIR", OutputKind::directory), "");
+  EXPECT_NE(message(dir.path / "DIR", OutputKind::file).find("is a directory"), std::string::npos);
+  EXPECT_NE(message(dir.path / "FILE", OutputKind::directory).find("is not a directory"),
+            std::string::npos);
+  const std::string in_file = message(dir.path / "FILE" / "x.png", OutputKind::file);
+  EXPECT_NE(in_file.find("--flag " + (dir.path / "FILE" / "x.png").string()), std::string::npos)
+      << in_file;
+  EXPECT_NE(in_file.find((dir.path / "FILE").string() + " is not a directory"), std::string::npos)
+      << in_file;
+  ASSERT_EQ(mkfifo((dir.path / "fifo").c_str(), 0600), 0);
+  EXPECT_NE(message(dir.path / "fifo", OutputKind::file).find("not a regular file"),
+            std::string::npos);
+  EXPECT_NE(message("", OutputKind::file).find("empty"), std::string::npos);
 }
 
 }  // namespace

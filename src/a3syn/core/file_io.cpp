@@ -1,5 +1,7 @@
 #include "a3syn/core/file_io.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -109,6 +111,31 @@ void write_file_atomic(const fs::path& path, const void* data, std::size_t size)
     throw;
   }
   unregister_temp_file(slot);
+}
+
+void check_output_path(const fs::path& path, const std::string& flag, OutputKind kind) {
+  const std::string where = flag + " " + path.string();
+  if (path.empty()) throw InvalidInput(flag + ": the output path is empty");
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (fs::exists(st)) {
+    if (kind == OutputKind::file && fs::is_directory(st))
+      throw InvalidInput(where + ": is a directory; give a file name");
+    if (kind == OutputKind::directory && !fs::is_directory(st))
+      throw InvalidInput(where + ": exists and is not a directory");
+    // Renaming over a device or a FIFO would replace it (as root, even /dev/null).
+    if (kind == OutputKind::file && !fs::is_regular_file(st))
+      throw InvalidInput(where + ": exists and is not a regular file (a pipe, socket or device)");
+  }
+  // The nearest folder that exists: the output's own folders are created below it.
+  fs::path parent = fs::absolute(path, ec).parent_path();
+  while (!parent.empty() && !fs::exists(parent, ec) && parent != parent.root_path())
+    parent = parent.parent_path();
+  if (!fs::is_directory(parent, ec))
+    throw InvalidInput(where + ": " + parent.string() + " is not a directory");
+  if (::access(parent.c_str(), W_OK | X_OK) != 0)
+    throw InvalidInput(where + ": cannot write in " + parent.string() + " (" +
+                       std::error_code(errno, std::generic_category()).message() + ")");
 }
 
 OutputBatch::OutputBatch() : previous_(t_active_batch) { t_active_batch = this; }

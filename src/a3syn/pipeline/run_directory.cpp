@@ -1,10 +1,16 @@
 #include "a3syn/pipeline/run_directory.h"
 
+#include <fcntl.h>
+#include <stdio.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <system_error>
 
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
 #include "a3syn/core/png_io.h"
+#include "a3syn/core/temp_cleanup.h"
 
 namespace a3syn {
 namespace fs = std::filesystem;
@@ -76,6 +82,14 @@ RunDirectory::RunDirectory(const fs::path& out, const std::string& key) : out_(o
   write_json_file(marker, {{"format", "a3syn-run/1"}, {"key", key_}});
   for (const auto& e : fs::directory_iterator(work_ / "stages"))
     if (e.path().extension() == ".json") ++resumable_;
+  if (resumable_ == 0) signal_slot_ = register_temp_dir(work_);
+}
+
+RunDirectory::~RunDirectory() { keep_on_signal(); }
+
+void RunDirectory::keep_on_signal() {
+  unregister_temp_file(signal_slot_);
+  signal_slot_ = -1;
 }
 
 std::optional<nlohmann::json> RunDirectory::load(const std::string& name) {
@@ -92,6 +106,7 @@ std::optional<nlohmann::json> RunDirectory::load(const std::string& name) {
 
 void RunDirectory::save(const std::string& name, const nlohmann::json& record) {
   write_json_file(work_ / "stages" / (name + ".json"), {{"key", key_}, {"record", record}});
+  keep_on_signal();  // now a resume point
 }
 
 void RunDirectory::write_image(const std::string& relative, const Image& image) {
@@ -105,24 +120,47 @@ void RunDirectory::discard_if_empty() {
   for (const auto& e : fs::directory_iterator(work_ / "stages", ec))
     any = any || e.path().extension() == ".json";
   if (!any) fs::remove_all(work_, ec);
+  keep_on_signal();
 }
 
 void RunDirectory::commit() {
   std::error_code ec;
-  fs::path old;
-  if (fs::exists(out_)) {
-    old = work_.string() + ".old";
+  // A signal from here on must not take the finished folder: it is about to be the output.
+  keep_on_signal();
+  if (!fs::exists(out_, ec)) {
+    fs::rename(work_, out_, ec);
+    if (ec)
+      throw IoError("cannot rename " + work_.string() + " to " + out_.string() + ": " +
+                    ec.message());
+    return;
+  }
+  // One exchange, not "move the old aside, move the new in": killed between those two, a run
+  // would leave no output at all. The earlier output comes back under the work folder's name
+  // and is removed under another, so no later run mistakes it for an interrupted one.
+  const fs::path old = work_.string() + ".old";
+  if (::renameat2(AT_FDCWD, work_.c_str(), AT_FDCWD, out_.c_str(), RENAME_EXCHANGE) != 0) {
+    const int err = errno;
+    // A file system without the exchange (EINVAL): two renames, the old output put back
+    // when the second fails.
+    if (err != EINVAL && err != ENOSYS)
+      throw IoError("cannot put " + work_.string() + " in the place of " + out_.string() + ": " +
+                    std::error_code(err, std::generic_category()).message());
     fs::remove_all(old, ec);
     fs::rename(out_, old, ec);
     if (ec)
       throw IoError("cannot move the earlier output " + out_.string() + " aside: " + ec.message());
+    fs::rename(work_, out_, ec);
+    if (ec) {
+      const std::string why = ec.message();
+      fs::rename(old, out_, ec);
+      throw IoError("cannot rename " + work_.string() + " to " + out_.string() + ": " + why);
+    }
+    fs::remove_all(old, ec);
+    return;
   }
-  fs::rename(work_, out_, ec);
-  if (ec) {
-    if (!old.empty()) fs::rename(old, out_, ec);
-    throw IoError("cannot rename " + work_.string() + " to " + out_.string() + ": " + ec.message());
-  }
-  if (!old.empty()) fs::remove_all(old, ec);
+  fs::remove_all(old, ec);
+  fs::rename(work_, old, ec);
+  fs::remove_all(ec ? work_ : old, ec);
 }
 
 }  // namespace a3syn

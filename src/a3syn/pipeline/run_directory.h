@@ -2,8 +2,11 @@
 // The output directory, all or nothing (issue 10 item 3). A run works in "<out>.partial"
 // beside <out>: stage results (stages/*.json), views and the backends' cache land there as
 // they finish, so an interrupted run leaves <out> untouched and a rerun with the same inputs
-// resumes from its last finished stage. commit() renames the work folder to <out>, replacing
-// an earlier a3syn output there.
+// resumes from its last finished stage. commit() swaps the work folder and <out> in one
+// rename, so an earlier a3syn output there stays whole until the new one has replaced it.
+// A work folder with no finished stage is worth nothing: a failure removes it
+// (discard_if_empty) and so does SIGINT/SIGTERM (core/temp_cleanup.h); one with finished
+// stages is the resume point and stays (its temporary files do not).
 #include <filesystem>
 #include <string>
 
@@ -17,6 +20,9 @@ class RunDirectory : public StageStore {
   //! InvalidInput when out exists and is not an a3syn output (a file, or a folder without
   //! result.json); IoError when the work folder cannot be created.
   RunDirectory(const std::filesystem::path& out, const std::string& key);
+  ~RunDirectory();
+  RunDirectory(const RunDirectory&) = delete;
+  RunDirectory& operator=(const RunDirectory&) = delete;
 
   const std::filesystem::path& out() const { return out_; }
   const std::filesystem::path& work() const { return work_; }
@@ -33,13 +39,18 @@ class RunDirectory : public StageStore {
   //! leaves nothing behind; one with finished stages keeps them for the resume).
   void discard_if_empty();
 
-  //! Renames the work folder to out. IoError when that fails.
+  //! Puts the work folder in out's place (an earlier output there is removed after). IoError
+  //! when that fails; out is then as it was.
   void commit();
 
  private:
+  //! The work folder is no longer removed by a signal (a stage finished, or it is gone).
+  void keep_on_signal();
+
   std::filesystem::path out_, work_;
   std::string key_;
   int resumable_ = 0;
+  int signal_slot_ = -1;  //!< core/temp_cleanup.h slot while a signal removes the work folder
 };
 
 //! True when out has an interrupted run ("<out>.partial") started with this key.
