@@ -12,6 +12,7 @@ function(a3syn_add_fuzzer name)
 endfunction()
 
 a3syn_add_fuzzer(fuzz_gltf a3syn_asset a3syn_rig)
+a3syn_add_fuzzer(fuzz_assimp a3syn_asset a3syn_rig)
 a3syn_add_fuzzer(fuzz_targets a3syn_optim a3syn_examples)
 a3syn_add_fuzzer(fuzz_sdf a3syn_scene)
 # The cases reader is one file of pipeline with no pipeline dependencies: compiled in here so
@@ -20,5 +21,6 @@ a3syn_add_fuzzer(fuzz_cases a3syn_rig)
 target_sources(fuzz_cases PRIVATE ${PROJECT_SOURCE_DIR}/src/a3syn/pipeline/cases.cpp)
 
 add_executable(fuzz_seeds fuzz_seeds.cpp)
+# assimp's exporter writes the example rigs (and ../shared's GLBs) as FBX, COLLADA, OBJ, PLY.
 target_link_libraries(fuzz_seeds PRIVATE a3syn_asset a3syn_scene a3syn_optim a3syn_examples
-  a3syn_warnings)
+  assimp::assimp a3syn_warnings)

@@ -1,10 +1,18 @@
 // Writes the seed corpora of the fuzz targets into OUTDIR/<target>/: files this program itself
 // writes (the example rigs as .glb and .gltf, a small SDF grid, a TARGETS.json, placements, a
-// cases file), so fuzzing starts from valid input without files from elsewhere.
-// scripts/fuzz.sh adds small assets from ../shared when present.
+// cases file), so fuzzing starts from valid input without files from elsewhere. The assimp
+// target's seeds are the example rigs and each GLB given after OUTDIR (scripts/fuzz.sh passes
+// ../shared's small ones) exported by assimp as OBJ, PLY, FBX (binary and ASCII) and COLLADA,
+// plus a few small hand-written OBJ and PLY files; each starts with the byte that tells
+// fuzz_assimp its format.
+#include <assimp/scene.h>
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "a3syn/asset/gltf_writer.h"
 #include "a3syn/core/camera.h"
@@ -20,9 +28,45 @@
 namespace fs = std::filesystem;
 using namespace a3syn;
 
+namespace {
+
+// fuzz_assimp.cpp's first byte: the index of the format in {obj, ply, fbx, dae}.
+void write_assimp_seed(const fs::path& file, char format, const std::string& bytes) {
+  write_file_atomic(file, std::string(1, format) + bytes);
+}
+
+// A GLB through assimp's glTF importer and its exporters; exports over 48 kB are left out
+// (a big seed slows every execution of its mutants more than it adds: COLLADA and ASCII FBX
+// of a whole scene parse at a few per second under ASan).
+void export_assimp_seeds(const fs::path& glb, const fs::path& dir) {
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(glb.string(), 0);
+  if (!scene) {
+    std::cerr << "fuzz_seeds: assimp cannot read " << glb << ": " << importer.GetErrorString()
+              << "\n";
+    return;
+  }
+  struct Format {
+    const char* id;
+    const char* ext;
+    char byte;
+  };
+  for (const Format& f :
+       {Format{"obj", "obj", 0}, Format{"plyb", "ply", 1}, Format{"ply", "ply", 1},
+        Format{"fbx", "fbx", 2}, Format{"fbxa", "fbx", 2}, Format{"collada", "dae", 3}}) {
+    Assimp::Exporter exporter;
+    const aiExportDataBlob* blob = exporter.ExportToBlob(scene, f.id);
+    if (!blob || blob->size > 48000) continue;
+    write_assimp_seed(dir / (glb.stem().string() + "." + f.id + "." + f.ext), f.byte,
+                      std::string(static_cast<const char*>(blob->data), blob->size));
+  }
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: fuzz_seeds OUTDIR\n";
+  if (argc < 2) {
+    std::cerr << "usage: fuzz_seeds OUTDIR [GLB...]\n";
     return 2;
   }
   const fs::path out = argv[1];
@@ -74,5 +118,30 @@ int main(int argc, char** argv) {
            {"clip", "Walk"},
            {"time", 0.5}}}}}}};
   write_json_file(out / "cases" / "cases.json", cases);
+
+  const fs::path assimp = out / "assimp";
+  export_assimp_seeds(out / "gltf" / "cylinder.glb", assimp);
+  export_assimp_seeds(out / "gltf" / "quadruped.glb", assimp);
+  for (int i = 2; i < argc; ++i) export_assimp_seeds(argv[i], assimp);
+  write_assimp_seed(assimp / "quad.obj", 0,
+                    "o quad\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\n"
+                    "vn 0 0 1\ng g\nusemtl m\ns 1\nf 1/1/1 2/2/1 3/3/1 4/1/1\nf -1 -2 -3\n");
+  write_assimp_seed(assimp / "tri.ply", 1,
+                    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                    "property float z\nproperty uchar red\nelement face 1\n"
+                    "property list uchar int vertex_indices\nend_header\n0 0 0 255\n2 0 0 0\n"
+                    "0 2 0 9\n3 0 1 2\n");
+  {
+    std::string ply =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+        "property float y\nproperty float z\nelement face 1\n"
+        "property list uchar int vertex_indices\nend_header\n";
+    const float v[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    ply.append(reinterpret_cast<const char*>(v), sizeof v);
+    ply.push_back(3);
+    const int f[3] = {0, 1, 2};
+    ply.append(reinterpret_cast<const char*>(f), sizeof f);
+    write_assimp_seed(assimp / "tri_binary.ply", 1, ply);
+  }
   return 0;
 }

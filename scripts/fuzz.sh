@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (fuzz/, clang + ASan + UBSan) in build-fuzz and runs them.
-#   scripts/fuzz.sh [TARGET|all] [SECONDS]    TARGET: gltf targets sdf cases (default all, 20 s)
-# Seeds: what fuzz_seeds writes, plus ../shared's small GLBs and the benchmark cases file when
-# present (copied into build-fuzz, never into the repository). The corpus grows across runs in
+#   scripts/fuzz.sh [TARGET|all] [SECONDS]    TARGET: gltf assimp targets sdf cases (default all, 60 s)
+# Seeds: what fuzz_seeds writes, plus ../shared's small GLBs (as they are for gltf, exported by
+# assimp as FBX/COLLADA/OBJ/PLY for assimp) and the benchmark cases file when present (copied
+# into build-fuzz, never into the repository). The corpus grows across runs in
 # build-fuzz/corpus/TARGET; a finding is written to build-fuzz/findings/ and fails the script.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-all=(gltf targets sdf cases)
+all=(gltf assimp targets sdf cases)
 target=${1:-all}
-seconds=${2:-20}
+seconds=${2:-60}
 if [ "$target" = all ]; then targets=("${all[@]}"); else targets=("$target"); fi
 for t in "${targets[@]}"; do
   [[ " ${all[*]} " == *" $t "* ]] || { echo "fuzz: unknown target '$t' (${all[*]})" >&2; exit 2; }
@@ -25,14 +26,15 @@ cmake --build "$build_dir" --target fuzz_seeds "${targets[@]/#/fuzz_}" -- -j"$(n
 
 seeds="$build_dir/seeds"
 rm -rf "$seeds"
-"$build_dir/fuzz/fuzz_seeds" "$seeds"
 shared=${A3SYN_SHARED:-../shared}
-if [ -d "$shared/assets" ]; then
-  find "$shared/assets" -name '*.glb' -size -300k -exec cp {} "$seeds/gltf/" \;
-fi
+small_glbs=()
+[ -d "$shared/assets" ] && mapfile -t small_glbs < <(find "$shared/assets" -name '*.glb' -size -300k | sort)
+"$build_dir/fuzz/fuzz_seeds" "$seeds" "${small_glbs[@]}"
+((${#small_glbs[@]})) && cp "${small_glbs[@]}" "$seeds/gltf/"
 [ -f "$shared/benchmark/cases.json" ] && cp "$shared/benchmark/cases.json" "$seeds/cases/shared.json"
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/fuzz/lsan.supp}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 mkdir -p "$build_dir/findings"
 failed=()

@@ -18,6 +18,7 @@
 
 #include "../asset/gltf_fixture.h"
 #include "../asset/writer_fixtures.h"
+#include "a3syn/asset/assimp_reader.h"
 #include "a3syn/asset/gltf_reader.h"
 #include "a3syn/asset/gltf_writer.h"
 #include "a3syn/asset/load.h"
@@ -399,6 +400,57 @@ TEST(Hardening, OutputPathsAreCheckedBeforeAnyWork) {
   EXPECT_NE(message(dir.path / "fifo", OutputKind::file).find("not a regular file"),
             std::string::npos);
   EXPECT_NE(message("", OutputKind::file).find("empty"), std::string::npos);
+}
+
+// fuzz_assimp's finding: assimp 5.2's PLY reader read past its buffer (SEGV) on a binary PLY
+// whose element count is not a number and whose header never ends; a count of 4e9 vertices
+// in a short file made it allocate 48 GB up front. The header is checked before assimp runs.
+TEST(Hardening, MalformedPlyHeadersAreRejectedBeforeAssimp) {
+  const auto bytes = [](const std::string& s) {
+    return std::vector<std::uint8_t>(s.begin(), s.end());
+  };
+  const auto message = [&](const std::string& ply) -> std::string {
+    try {
+      read_with_assimp_bytes(bytes(ply), "ply", "bad.ply");
+      return "";
+    } catch (const InvalidInput& e) {
+      return e.what();
+    }
+  };
+  const std::string crash = std::string(
+      "ply\nformat binary_little_endian 1.0\nelement tevrex alpha3\nproperty float x\n"
+      "property float y\nproperty float zemln\nee\0\0\0\1\0\0\0\2\0\0\0",
+      126);
+  EXPECT_NE(message(crash).find("bad.ply: PLY header: element 'tevrex' has no count"),
+            std::string::npos)
+      << message(crash);
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
+      "property float y\nproperty float z\nend_header\n";
+  EXPECT_NE(message(header + std::string(36, '\0')).find("need at least 48000000000 bytes"),
+            std::string::npos);
+  EXPECT_NE(
+      message("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n").find("no end_header"),
+      std::string::npos);
+  EXPECT_NE(message("ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n1\n")
+                .find("unknown property type 'quad'"),
+            std::string::npos);
+  // A well-formed binary PLY still loads, through memory and through a file.
+  std::string good =
+      "ply\r\nformat binary_little_endian 1.0\r\nelement vertex 3\r\nproperty float x\r\n"
+      "property float y\r\nproperty float z\r\nelement face 1\r\n"
+      "property list uchar int vertex_indices\r\nend_header\n";
+  const float v[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  good.append(reinterpret_cast<const char*>(v), sizeof v);
+  good.push_back(3);
+  const int f[3] = {0, 1, 2};
+  good.append(reinterpret_cast<const char*>(f), sizeof f);
+  EXPECT_EQ(message(good), "");
+  TempDir dir;
+  write_file_atomic(dir.path / "crash.ply", crash);
+  EXPECT_THROW(load_asset(dir.path / "crash.ply"), InvalidInput);
+  write_file_atomic(dir.path / "good.ply", good);
+  EXPECT_EQ(load_asset(dir.path / "good.ply").meshes.size(), 1u);
 }
 
 }  // namespace

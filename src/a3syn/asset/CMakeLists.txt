@@ -11,6 +11,7 @@ add_library(a3syn_asset
   gltf_reader.cpp
   assimp_reader.cpp
   assimp_textures.cpp
+  ply_header.cpp
   load.cpp
   gltf_writer.cpp
 )

@@ -5,13 +5,18 @@
 #include <assimp/scene.h>
 #include <algorithm>
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <string>
 #include <unordered_map>
+#include <utility>
+#include <vector>
 
 #include "a3syn/asset/assimp_textures.h"
+#include "a3syn/asset/ply_header.h"
 #include "a3syn/core/errors.h"
+#include "a3syn/core/file_io.h"
 
 namespace a3syn {
 
@@ -49,7 +54,7 @@ class Converter {
       : scene_(scene), path_(path), out_(out) {}
 
   void run() {
-    add_node(scene_.mRootNode, -1);
+    add_nodes(scene_.mRootNode);
     out_.roots = {0};
     materials();
     for (std::size_t i = 0; i < ai_nodes_.size(); ++i) meshes_of(static_cast<int>(i));
@@ -57,22 +62,26 @@ class Converter {
   }
 
  private:
-  int add_node(const aiNode* an, int parent) {
-    const int index = static_cast<int>(out_.nodes.size());
-    out_.nodes.emplace_back();
-    ai_nodes_.push_back(an);
-    Node& node = out_.nodes.back();
-    node.name = an->mName.C_Str();
-    node.parent = parent;
-    set_local_transform(node, to_mat4(an->mTransformation));
-    // First node of a name wins: bones and channels name nodes, and assimp keeps names unique
-    // for the nodes they can point at.
-    by_name_.try_emplace(node.name, index);
-    for (unsigned c = 0; c < an->mNumChildren; ++c) {
-      const int child = add_node(an->mChildren[c], index);
-      out_.nodes[index].children.push_back(child);
+  //! The node tree in depth-first order (a node before its children, children in order), with
+  //! a stack of its own: a file's nesting depth must not be the call stack's.
+  void add_nodes(const aiNode* root) {
+    std::vector<std::pair<const aiNode*, int>> todo{{root, -1}};  // node, parent index
+    while (!todo.empty()) {
+      const auto [an, parent] = todo.back();
+      todo.pop_back();
+      const int index = static_cast<int>(out_.nodes.size());
+      out_.nodes.emplace_back();
+      ai_nodes_.push_back(an);
+      Node& node = out_.nodes.back();
+      node.name = an->mName.C_Str();
+      node.parent = parent;
+      set_local_transform(node, to_mat4(an->mTransformation));
+      // First node of a name wins: bones and channels name nodes, and assimp keeps names
+      // unique for the nodes they can point at.
+      by_name_.try_emplace(node.name, index);
+      if (parent >= 0) out_.nodes[parent].children.push_back(index);
+      for (unsigned c = an->mNumChildren; c-- > 0;) todo.emplace_back(an->mChildren[c], index);
     }
-    return index;
   }
 
   void materials() {
@@ -419,16 +428,19 @@ class Converter {
 
 }  // namespace
 
-RiggedAsset read_with_assimp(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw IoError(path.string() + ": file not found");
-  Assimp::Importer importer;
-  // Pivot helper nodes ("$AssimpFbx$") would add joints the file does not have.
+namespace {
+
+// Pivot helper nodes ("$AssimpFbx$") would add joints the file does not have.
+void configure(Assimp::Importer& importer) {
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
-  // Vertex order stays the file's (no JoinIdenticalVertices); UVs flipped to glTF's top-left.
-  const unsigned flags =
-      aiProcess_Triangulate | aiProcess_FlipUVs | aiProcess_ValidateDataStructure;
-  const aiScene* scene = importer.ReadFile(path.string(), flags);
+}
+
+// Vertex order stays the file's (no JoinIdenticalVertices); UVs flipped to glTF's top-left.
+constexpr unsigned kFlags =
+    aiProcess_Triangulate | aiProcess_FlipUVs | aiProcess_ValidateDataStructure;
+
+RiggedAsset convert(const Assimp::Importer& importer, const aiScene* scene,
+                    const std::filesystem::path& path) {
   if (!scene || !scene->mRootNode)
     throw InvalidInput(path.string() + ": assimp cannot import it: " + importer.GetErrorString());
   if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
@@ -440,6 +452,33 @@ RiggedAsset read_with_assimp(const std::filesystem::path& path) {
   if (asset.meshes.empty())
     throw InvalidInput(path.string() + ": not a model (assimp found no triangle meshes)");
   return asset;
+}
+
+}  // namespace
+
+RiggedAsset read_with_assimp(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw IoError(path.string() + ": file not found");
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".ply") {
+    const std::vector<std::uint8_t> bytes = read_file_bytes(path);
+    check_ply_header(bytes.data(), bytes.size(), path.string());
+  }
+  Assimp::Importer importer;
+  configure(importer);
+  return convert(importer, importer.ReadFile(path.string(), kFlags), path);
+}
+
+RiggedAsset read_with_assimp_bytes(const std::vector<std::uint8_t>& bytes,
+                                   const std::string& extension, const std::string& name) {
+  if (bytes.empty()) throw InvalidInput(name + ": empty file");
+  if (extension == "ply") check_ply_header(bytes.data(), bytes.size(), name);
+  Assimp::Importer importer;
+  configure(importer);
+  return convert(importer,
+                 importer.ReadFileFromMemory(bytes.data(), bytes.size(), kFlags, extension.c_str()),
+                 name);
 }
 
 }  // namespace a3syn

@@ -100,10 +100,13 @@ GraphTemplate parse_graph_template(const std::string& text, const std::string& s
                          "' is not {\"class_type\": ..., \"inputs\": {...}}");
     for (const auto& [input, value] : node["inputs"].items()) {
       if (!value.is_string()) continue;
+      // Named copies: clang 14 (CI's sanitizer build) cannot capture structured bindings.
+      const std::string& node_id = id;
+      const std::string& input_name = input;
       each_placeholder(
           value.get<std::string>(), [&](const std::string& name, std::size_t, std::size_t) {
             if (!known(name))
-              throw InvalidInput(source + ": node '" + id + "' input '" + input +
+              throw InvalidInput(source + ": node '" + node_id + "' input '" + input_name +
                                  "': unknown placeholder {{" + name +
                                  "}} (known: image, mask, prompt, seed, denoise, width, height)");
             has_image = has_image || name == "image";
