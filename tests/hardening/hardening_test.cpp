@@ -435,6 +435,11 @@ TEST(Hardening, MalformedPlyHeadersAreRejectedBeforeAssimp) {
   EXPECT_NE(message("ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n1\n")
                 .find("unknown property type 'quad'"),
             std::string::npos);
+  // A vertical tab between two properties: assimp's triangulation aborted (fuzz_assimp).
+  EXPECT_NE(message("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\vproperty float "
+                    "y\nend_header\n1 2\n")
+                .find("a control character in line 4"),
+            std::string::npos);
   // A well-formed binary PLY still loads, through memory and through a file.
   std::string good =
       "ply\r\nformat binary_little_endian 1.0\r\nelement vertex 3\r\nproperty float x\r\n"

@@ -43,6 +43,11 @@ void check_ply_header(const std::uint8_t* data, std::size_t size, const std::str
   for (int n = 0; std::getline(in, line); ++n) {
     consumed += line.size() + (in.eof() ? 0 : 1);
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    // assimp splits header lines on its own terms: a vertical tab inside a line (fuzz_assimp)
+    // made its reader and ours see different properties, and its triangulation abort.
+    for (char c : line)
+      if (static_cast<unsigned char>(c) < 0x20 && c != '\t')
+        throw bad("a control character in line " + std::to_string(n + 1));
     std::istringstream words(line);
     std::string word;
     words >> word;
