@@ -11,12 +11,14 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
 
 #include "../asset/gltf_fixture.h"
 #include "../asset/writer_fixtures.h"
+#include "a3syn/asset/assimp_reader.h"
 #include "a3syn/asset/gltf_reader.h"
 #include "a3syn/asset/gltf_writer.h"
 #include "a3syn/asset/load.h"
@@ -339,6 +341,121 @@ TEST(Hardening, SigtermRemovesTemporaryFiles) {
   ASSERT_TRUE(WIFSIGNALED(status)) << "exit " << WEXITSTATUS(status);
   EXPECT_EQ(WTERMSIG(status), SIGTERM);
   EXPECT_TRUE(entries(dir.path).empty()) << entries(dir.path).front();
+}
+
+TEST(Hardening, SigtermRemovesARegisteredTemporaryFolderTree) {
+  // A run's work folder registered while it holds nothing worth resuming: SIGTERM removes the
+  // whole tree (more entries than one read of the folder returns, nested folders, a link that
+  // must be removed, not followed), and nothing outside it.
+  TempDir dir;
+  const fs::path keep = dir.path / "keep";
+  fs::create_directories(keep);
+  { std::ofstream(keep / "k.txt") << "k"; }
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    remove_temp_files_on_signals();
+    const fs::path work = dir.path / "out.partial";
+    fs::create_directories(work / "views" / "a" / "b");
+    for (int i = 0; i < 300; ++i)
+      std::ofstream(work / "views" / ("view_with_a_long_name_" + std::to_string(i) + ".png")) << i;
+    { std::ofstream(work / "views" / "a" / "b" / "deep.json") << "{}"; }
+    fs::create_directory_symlink(keep, work / "link_to_keep");
+    if (register_temp_dir(work) < 0) _exit(3);
+    kill(getpid(), SIGTERM);
+    _exit(4);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "exit " << WEXITSTATUS(status);
+  EXPECT_EQ(WTERMSIG(status), SIGTERM);
+  EXPECT_EQ(entries(dir.path), std::vector<std::string>{"keep"});
+  EXPECT_TRUE(fs::exists(keep / "k.txt"));
+}
+
+TEST(Hardening, OutputPathsAreCheckedBeforeAnyWork) {
+  TempDir dir;
+  { std::ofstream(dir.path / "FILE") << "x"; }
+  fs::create_directories(dir.path / "DIR");
+  const auto message = [](const fs::path& p, OutputKind kind) -> std::string {
+    try {
+      check_output_path(p, "--flag", kind);
+      return "";
+    } catch (const InvalidInput& e) {
+      return e.what();
+    }
+  };
+  EXPECT_EQ(message(dir.path / "new" / "deeper" / "x.png", OutputKind::file), "");
+  EXPECT_EQ(message(dir.path / "FILE", OutputKind::file), "");  // replaced on commit
+  EXPECT_EQ(message(dir.path / "DIR", OutputKind::directory), "");
+  EXPECT_NE(message(dir.path / "DIR", OutputKind::file).find("is a directory"), std::string::npos);
+  EXPECT_NE(message(dir.path / "FILE", OutputKind::directory).find("is not a directory"),
+            std::string::npos);
+  const std::string in_file = message(dir.path / "FILE" / "x.png", OutputKind::file);
+  EXPECT_NE(in_file.find("--flag " + (dir.path / "FILE" / "x.png").string()), std::string::npos)
+      << in_file;
+  EXPECT_NE(in_file.find((dir.path / "FILE").string() + " is not a directory"), std::string::npos)
+      << in_file;
+  ASSERT_EQ(mkfifo((dir.path / "fifo").c_str(), 0600), 0);
+  EXPECT_NE(message(dir.path / "fifo", OutputKind::file).find("not a regular file"),
+            std::string::npos);
+  EXPECT_NE(message("", OutputKind::file).find("empty"), std::string::npos);
+}
+
+// fuzz_assimp's finding: assimp 5.2's PLY reader read past its buffer (SEGV) on a binary PLY
+// whose element count is not a number and whose header never ends; a count of 4e9 vertices
+// in a short file made it allocate 48 GB up front. The header is checked before assimp runs.
+TEST(Hardening, MalformedPlyHeadersAreRejectedBeforeAssimp) {
+  const auto bytes = [](const std::string& s) {
+    return std::vector<std::uint8_t>(s.begin(), s.end());
+  };
+  const auto message = [&](const std::string& ply) -> std::string {
+    try {
+      read_with_assimp_bytes(bytes(ply), "ply", "bad.ply");
+      return "";
+    } catch (const InvalidInput& e) {
+      return e.what();
+    }
+  };
+  const std::string crash = std::string(
+      "ply\nformat binary_little_endian 1.0\nelement tevrex alpha3\nproperty float x\n"
+      "property float y\nproperty float zemln\nee\0\0\0\1\0\0\0\2\0\0\0",
+      126);
+  EXPECT_NE(message(crash).find("bad.ply: PLY header: element 'tevrex' has no count"),
+            std::string::npos)
+      << message(crash);
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
+      "property float y\nproperty float z\nend_header\n";
+  EXPECT_NE(message(header + std::string(36, '\0')).find("need at least 48000000000 bytes"),
+            std::string::npos);
+  EXPECT_NE(
+      message("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n").find("no end_header"),
+      std::string::npos);
+  EXPECT_NE(message("ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n1\n")
+                .find("unknown property type 'quad'"),
+            std::string::npos);
+  // A vertical tab between two properties: assimp's triangulation aborted (fuzz_assimp).
+  EXPECT_NE(message("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\vproperty float "
+                    "y\nend_header\n1 2\n")
+                .find("a control character in line 4"),
+            std::string::npos);
+  // A well-formed binary PLY still loads, through memory and through a file.
+  std::string good =
+      "ply\r\nformat binary_little_endian 1.0\r\nelement vertex 3\r\nproperty float x\r\n"
+      "property float y\r\nproperty float z\r\nelement face 1\r\n"
+      "property list uchar int vertex_indices\r\nend_header\n";
+  const float v[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  good.append(reinterpret_cast<const char*>(v), sizeof v);
+  good.push_back(3);
+  const int f[3] = {0, 1, 2};
+  good.append(reinterpret_cast<const char*>(f), sizeof f);
+  EXPECT_EQ(message(good), "");
+  TempDir dir;
+  write_file_atomic(dir.path / "crash.ply", crash);
+  EXPECT_THROW(load_asset(dir.path / "crash.ply"), InvalidInput);
+  write_file_atomic(dir.path / "good.ply", good);
+  EXPECT_EQ(load_asset(dir.path / "good.ply").meshes.size(), 1u);
 }
 
 }  // namespace

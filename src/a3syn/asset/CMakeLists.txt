@@ -12,6 +12,7 @@ add_library(a3syn_asset
   assimp_reader.cpp
   assimp_textures.cpp
   fbx_units.cpp
+  ply_header.cpp
   load.cpp
   gltf_writer.cpp
 )
