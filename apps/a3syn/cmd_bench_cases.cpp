@@ -2,7 +2,8 @@
 // (docs/benchmark.md); a3syn bench merge joins shards; a3syn bench table puts runs side by side.
 //   a3syn bench cases FILE.json --root DIR [-o OUT] [--ids ID,...] [--preset paper|robust]
 //     [--ablation none|no-rp|no-mv|sv-only|no-sdf] [--outliers F] [--jitter PX]
-//     [--swap-limbs F] [--mirror-views F] [--jobs N] [--shard I/N]
+//     [--swap-limbs F] [--mirror-views F] [--features ids|classical] [--relight]
+//     [--jobs N] [--shard I/N]
 #include <atomic>
 #include <chrono>
 #include <exception>
@@ -22,7 +23,7 @@ namespace {
 struct CasesArgs {
   std::filesystem::path cases, root, out = "bench-cases";
   std::vector<std::string> ids;
-  std::string ablation = "none", shard;
+  std::string ablation = "none", features = "ids", shard;
   int jobs = 1;
   bool no_sheet = false;
   CaseBenchOptions options;
@@ -107,6 +108,8 @@ void run_cases(CasesArgs& a) {
     throw InvalidInput("bench cases needs --root (the folder case paths are relative to)");
   if (a.jobs < 1) throw InvalidInput("--jobs must be at least 1");
   a.options.ablation = ablation_from_name(a.ablation);
+  a.options.features = case_features_from_name(a.features);
+  check_bench_options(a.options);
   a.options.contact_sheet = !a.no_sheet;
   const std::vector<std::string> ids = selected_ids(a);
   check_output_differs(a.out, a.cases);
@@ -187,8 +190,8 @@ void register_bench_cases(CLI::App& bench) {
   CLI::App* cmd = bench.add_subcommand(
       "cases",
       "the whole pipeline on every case of a cases file with the oracle proposal source and "
-      "exact (optionally corrupted) correspondences, scored against the targets; writes "
-      "OUT/bench.json, OUT/bench.md and OUT/<id>/ (docs/benchmark.md)");
+      "exact (optionally corrupted) or feature correspondences, scored against the targets; "
+      "writes OUT/bench.json, OUT/bench.md and OUT/<id>/ (docs/benchmark.md)");
   cmd->add_option("cases", a->cases, "cases file (a3syn-cases/1)")->required();
   cmd->add_option("--root", a->root, "folder the case paths are relative to")->required();
   cmd->add_option("-o,--output", a->out, "output directory")->capture_default_str();
@@ -215,8 +218,16 @@ void register_bench_cases(CLI::App& bench) {
       ->check(finite_in(0, 1))
       ->capture_default_str();
   cmd->add_option("--corruption-seed", a->options.corruption.seed,
-                  "seed of the corruptions (mixed with each case id)")
+                  "seed of the corruptions and of --relight (mixed with each case id)")
       ->capture_default_str();
+  cmd->add_option("--features", a->features,
+                  "ids (exact: every vertex's pixel in the oracle's render) or classical (the "
+                  "weight-free feature matcher on the images; refuses the match corruptions)")
+      ->check(CLI::IsMember({"ids", "classical"}))
+      ->capture_default_str();
+  cmd->add_flag("--relight", a->options.relight,
+                "the oracle renders each proposal view under its own light direction and "
+                "intensity, background colour and object tint (docs/benchmark.md)");
   cmd->add_option("--jobs", a->jobs, "cases run in parallel")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -17,7 +17,9 @@
 #include "a3syn/core/file_io.h"
 #include "a3syn/core/json_values.h"
 #include "a3syn/core/png_io.h"
+#include "a3syn/corr/classical_features.h"
 #include "a3syn/pipeline/cases.h"
+#include "a3syn/pipeline/feature_correspondence.h"
 #include "a3syn/pipeline/job.h"
 #include "a3syn/pipeline/oracle_source.h"
 #include "a3syn/rig/clip_sampling.h"
@@ -70,6 +72,32 @@ std::string ablation_row(Ablation a) {
   return "full";
 }
 
+CaseFeatures case_features_from_name(const std::string& n) {
+  if (n == "ids") return CaseFeatures::ids;
+  if (n == "classical") return CaseFeatures::classical;
+  throw InvalidInput("unknown features \"" + n + "\" (ids, classical)");
+}
+
+std::string case_features_name(CaseFeatures f) {
+  return f == CaseFeatures::classical ? "classical" : "ids";
+}
+
+void check_bench_options(const CaseBenchOptions& b) {
+  if (b.features == CaseFeatures::ids) return;
+  const MatchCorruption& c = b.corruption;
+  const auto refuse = [&](const char* flag) {
+    throw InvalidInput(std::string(flag) + " corrupts the exact id matches, which --features " +
+                       case_features_name(b.features) +
+                       " does not use (it matches the images); leave it out, or perturb the "
+                       "images with --relight");
+  };
+  if (c.outliers > 0) refuse("--outliers");
+  if (c.jitter_px > 0) refuse("--jitter");
+  if (c.swap_limbs > 0) refuse("--swap-limbs");
+  // Mirroring moves the oracle's vertex pixels, not its images: the matcher would not see it.
+  if (c.mirror_views > 0) refuse("--mirror-views");
+}
+
 PipelineOptions effective_options(const CaseBenchOptions& b) {
   PipelineOptions o = b.pipeline;
   switch (b.ablation) {
@@ -95,17 +123,29 @@ PipelineOptions effective_options(const CaseBenchOptions& b) {
 
 json bench_settings(const CaseBenchOptions& b) {
   const MatchCorruption& c = b.corruption;
-  return {{"preset", preset_name(b.pipeline.preset)},
-          {"ablation", ablation_name(b.ablation)},
-          {"corruption",
-           {{"label", c.label()},
-            {"outliers", c.outliers},
-            {"jitter_px", c.jitter_px},
-            {"swap_limbs", c.swap_limbs},
-            {"mirror_views", c.mirror_views},
-            {"seed", c.seed}}},
-          {"oracle_supersample", b.oracle_supersample},
-          {"pipeline", options_json(effective_options(b))}};
+  json settings = {{"preset", preset_name(b.pipeline.preset)},
+                   {"ablation", ablation_name(b.ablation)},
+                   {"corruption",
+                    {{"label", c.label()},
+                     {"outliers", c.outliers},
+                     {"jitter_px", c.jitter_px},
+                     {"swap_limbs", c.swap_limbs},
+                     {"mirror_views", c.mirror_views},
+                     {"seed", c.seed}}},
+                   {"oracle_supersample", b.oracle_supersample},
+                   {"pipeline", options_json(effective_options(b))}};
+  // Only when not the defaults, so the resume keys of earlier exact runs stay valid.
+  if (b.features != CaseFeatures::ids) settings["features"] = case_features_name(b.features);
+  if (b.relight) {
+    const RelightOptions& r = b.relighting;
+    settings["relight"] = {{"azimuth_spread_deg", r.azimuth_spread_deg},
+                           {"elevation_deg", {r.elevation_min_deg, r.elevation_max_deg}},
+                           {"diffuse_spread", r.diffuse_spread},
+                           {"ambient_spread", r.ambient_spread},
+                           {"tint_spread", r.tint_spread},
+                           {"background", r.background}};
+  }
+  return settings;
 }
 
 std::vector<std::string> case_ids(const std::filesystem::path& file) {
@@ -240,7 +280,10 @@ struct CaseServices {
     target_min_psi = std::numeric_limits<double>::infinity();
     for (const Vec3& v : scoring.target_pose.vertices)
       target_min_psi = std::min(target_min_psi, job.sdf.sample(v));
-    oracle = std::make_unique<OracleProposalSource>(asset, scene, target, b.oracle_supersample);
+    std::optional<OracleRelight> relight;
+    if (b.relight) relight = OracleRelight{b.relighting, corruption.seed};
+    oracle =
+        std::make_unique<OracleProposalSource>(asset, scene, target, b.oracle_supersample, relight);
     ProposalSource* source = oracle.get();
     if (corruption.mirror_views > 0) {
       mirror = std::make_unique<MirroringProposalSource>(*oracle, model, corruption.mirror_views,
@@ -248,6 +291,11 @@ struct CaseServices {
       source = mirror.get();
     }
     Correspondence* corr = &ids;
+    if (b.features == CaseFeatures::classical) {
+      features =
+          std::make_unique<FeatureCorrespondence>(std::make_unique<ClassicalFeatureExtractor>());
+      corr = features.get();
+    }
     if (corruption.outliers > 0 || corruption.jitter_px > 0 || corruption.swap_limbs > 0) {
       corrupted = std::make_unique<CorruptedCorrespondence>(ids, asset, model, corruption);
       corr = corrupted.get();
@@ -274,6 +322,7 @@ struct CaseServices {
   std::unique_ptr<OracleProposalSource> oracle;
   std::unique_ptr<MirroringProposalSource> mirror;
   IdsCorrespondence ids;
+  std::unique_ptr<FeatureCorrespondence> features;
   std::unique_ptr<CorruptedCorrespondence> corrupted;
   PhysicalMetrics initial_metrics, target_metrics;
   double target_min_psi = 0;
@@ -281,7 +330,8 @@ struct CaseServices {
 
 JobRequest case_request(const RiggedAsset& asset, const TriangleMesh& scene, const CaseInputs& in,
                         const std::string& id, const std::filesystem::path& dir,
-                        const std::string& settings_key, const json& settings) {
+                        const std::string& settings_key, const json& settings,
+                        const CaseBenchOptions& b) {
   JobRequest req;
   req.asset = &asset;
   req.scene = &scene;
@@ -294,9 +344,10 @@ JobRequest case_request(const RiggedAsset& asset, const TriangleMesh& scene, con
   req.description.case_id = id;
   req.description.placement = {{"from", "case"}, {"location", vec3_json(in.location)}};
   req.description.backends = {{"proposals", "oracle"},
-                              {"correspondence", "ids"},
+                              {"correspondence", case_features_name(b.features)},
                               {"verifier", "none"},
                               {"corruption", settings["corruption"]}};
+  if (b.relight) req.description.backends["relight"] = settings["relight"];
   return req;
 }
 
@@ -341,6 +392,7 @@ json run_bench_case(const std::filesystem::path& cases_file, const std::filesyst
                     const std::string& id, const std::filesystem::path& out,
                     const CaseBenchOptions& b,
                     const std::function<void(int, const std::string&)>& log) {
+  check_bench_options(b);
   const json settings = bench_settings(b);
   const std::string settings_key = stable_hash(settings.dump());
   const std::filesystem::path dir = out / id;
@@ -370,7 +422,7 @@ json run_bench_case(const std::filesystem::path& cases_file, const std::filesyst
     if (log) log(level, id + ": " + line);
   };
   const JobOutcome outcome = run_job(
-      case_request(asset, scene, in, id, dir, settings_key, settings), o,
+      case_request(asset, scene, in, id, dir, settings_key, settings, b), o,
       [&](const PreparedScene& job, const std::filesystem::path&) { return svc.prepare(job); },
       prefixed);
   const PipelineResult& r = outcome.result;
@@ -383,9 +435,11 @@ json run_bench_case(const std::filesystem::path& cases_file, const std::filesyst
   if (b.contact_sheet && svc.oracle) {
     TriangleMesh result_mesh = posed_mesh(asset, rest);
     result_mesh.vertices = result_pose.vertices;
-    write_png(dir / "contact_sheet.png",
-              contact_sheet(*svc.oracle, result_mesh, scene, scoring.target_pose.vertices,
-                            target.placement));
+    // The sheet compares poses: the target under the usual light, also when the run was relit.
+    OracleProposalSource plain(asset, scene, target, b.oracle_supersample);
+    write_png(
+        dir / "contact_sheet.png",
+        contact_sheet(plain, result_mesh, scene, scoring.target_pose.vertices, target.placement));
   }
   score["settings_key"] = settings_key;
   write_json_file(score_file, score);
@@ -454,10 +508,18 @@ const char* kHeader =
     "non-collision | contact (grounded) | contact (airborne) |\n"
     "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
 
+// "exact", "outliers 0.2", "classical", "classical, relit", ...
+std::string matches_label(const json& settings) {
+  std::string l = settings.contains("features") ? settings["features"].get<std::string>()
+                                                : settings["corruption"].value("label", "exact");
+  if (settings.contains("relight")) l += ", relit";
+  return l;
+}
+
 std::string run_label(const json& settings) {
   const Ablation a = ablation_from_name(settings.value("ablation", "none"));
   std::string l = ablation_row(a);
-  const std::string c = settings["corruption"].value("label", "exact");
+  const std::string c = matches_label(settings);
   if (c != "exact") l += ", " + c;
   if (settings.value("preset", "paper") != "paper") l += " (" + settings.value("preset", "") + ")";
   return l;
@@ -490,8 +552,7 @@ std::string bench_markdown(const json& bench) {
                    std::to_string(s["airborne_cases"].get<int>()) +
                    " airborne: contact reported apart), preset " +
                    s["settings"].value("preset", "paper") + ", correspondences " +
-                   s["settings"]["corruption"].value("label", "exact") + ", wall " +
-                   f2(s.value("wall_seconds", 0.0)) +
+                   matches_label(s["settings"]) + ", wall " + f2(s.value("wall_seconds", 0.0)) +
                    " s.\n\nJoint errors are mean world-space "
                    "joint position errors over the bones carrying skin weight, in % of the "
                    "target's body length.\n\n";

@@ -15,6 +15,7 @@
 #include "a3syn/bench/corrupted_services.h"
 #include "a3syn/optim/presets.h"
 #include "a3syn/pipeline/pipeline.h"
+#include "a3syn/render/relight.h"
 
 namespace a3syn {
 
@@ -33,14 +34,33 @@ std::string ablation_name(Ablation a);
 //! The row label of the paper-style table ("full", "single-view only", ...).
 std::string ablation_row(Ablation a);
 
+//! Where the pipeline's matches come from (docs/benchmark.md `--features`).
+enum class CaseFeatures {
+  ids,        //!< exact: every vertex's own pixel in the oracle's render
+  classical,  //!< the weight-free feature matcher on the images (corr/classical_features.h)
+};
+
+//! "ids", "classical"; InvalidInput naming the word otherwise.
+CaseFeatures case_features_from_name(const std::string& name);
+std::string case_features_name(CaseFeatures f);
+
 struct CaseBenchOptions {
   //! Before the ablation; its preset (pipeline_presets.h) is the caller's choice.
   PipelineOptions pipeline;
   Ablation ablation = Ablation::none;
   MatchCorruption corruption;  //!< seed is mixed with each case's id
+  CaseFeatures features = CaseFeatures::ids;
+  //! The oracle renders every proposal view under its own light, background and object tint
+  //! (render/relight.h), drawn from corruption.seed mixed with the case's id.
+  bool relight = false;
+  RelightOptions relighting;
   int oracle_supersample = 1;  //!< the oracle's renders (the pipeline's own: pipeline.supersample)
   bool contact_sheet = true;
 };
+
+//! InvalidInput when the options do not go together: the match corruptions (outliers, jitter,
+//! limb swaps, mirrored views) move exact id matches, so they are refused with features.
+void check_bench_options(const CaseBenchOptions& options);
 
 //! pipeline with the ablation applied.
 PipelineOptions effective_options(const CaseBenchOptions& options);

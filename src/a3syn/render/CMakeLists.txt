@@ -2,6 +2,7 @@ add_library(a3syn_render
   color.cpp
   rasterizer.cpp
   shading.cpp
+  relight.cpp
   layers.cpp
   camera_ring.cpp
   view_selection.cpp

@@ -104,7 +104,10 @@ std::vector<Vec3f> shade_linear(const RasterBuffers& buffers,
               const double b1 = -a.dot(pv) * inv, b2 = d.dot((-a).cross(e1)) * inv;
               b = Vec3(1 - b1 - b2, b1, b2);
             }
-            out[i] = light_factor[m][t] * surface_albedo(*meshes[m], t, b, options);
+            Vec3f albedo = surface_albedo(*meshes[m], t, b, options);
+            if (m < static_cast<int>(options.mesh_tint.size()))
+              albedo = albedo.cwiseProduct(options.mesh_tint[m].cast<float>());
+            out[i] = light_factor[m][t] * albedo;
           }
       },
       8);

@@ -22,6 +22,9 @@ struct ShadeOptions {
   double diffuse = 0.7;                                   //!< strength of the Lambert term
   std::array<std::uint8_t, 3> background{255, 255, 255};  //!< sRGB background colour
   Vec3 default_color = Vec3::Constant(0.7);  //!< linear albedo of triangles without a material
+  //! Per mesh (index into the meshes drawn), a linear factor on its albedo; meshes past the
+  //! end are not tinted. The benchmark's relit oracle tints the object this way.
+  std::vector<Vec3> mesh_tint;
 };
 
 //! Linear RGB radiance per pixel (#pixels), background included (decoded to linear).
