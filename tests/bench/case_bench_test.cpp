@@ -39,6 +39,42 @@ TEST(CaseBench, AblationsChangeWhatTheyName) {
   EXPECT_THROW(ablation_from_name("no-such"), InvalidInput);
 }
 
+TEST(CaseBench, FeaturesRefuseTheIdMatchCorruptions) {
+  CaseBenchOptions b;
+  b.corruption.outliers = 0.2;
+  EXPECT_NO_THROW(check_bench_options(b));  // ids: the corruptions act on them
+  b.features = CaseFeatures::classical;
+  for (auto set :
+       {+[](MatchCorruption& c) { c.outliers = 0.2; }, +[](MatchCorruption& c) { c.jitter_px = 2; },
+        +[](MatchCorruption& c) { c.swap_limbs = 0.1; },
+        +[](MatchCorruption& c) { c.mirror_views = 0.25; }}) {
+    b.corruption = {};
+    set(b.corruption);
+    EXPECT_THROW(check_bench_options(b), InvalidInput) << b.corruption.label();
+  }
+  b.corruption = {};
+  b.relight = true;
+  EXPECT_NO_THROW(check_bench_options(b));
+  EXPECT_EQ(case_features_from_name("classical"), CaseFeatures::classical);
+  EXPECT_THROW(case_features_from_name("dino"), InvalidInput);
+}
+
+TEST(CaseBench, FeaturesAndRelightAreInTheSettingsAndLabels) {
+  const nlohmann::json plain = bench_settings({});
+  EXPECT_FALSE(plain.contains("features"));  // earlier exact runs keep their resume keys
+  EXPECT_FALSE(plain.contains("relight"));
+  CaseBenchOptions b;
+  b.features = CaseFeatures::classical;
+  b.relight = true;
+  const nlohmann::json s = bench_settings(b);
+  EXPECT_EQ(s["features"], "classical");
+  EXPECT_EQ(s["relight"]["tint_spread"], b.relighting.tint_spread);
+  EXPECT_NE(s, plain);
+  const std::string md = bench_markdown(bench_document({}, s, 0));
+  EXPECT_NE(md.find("correspondences classical, relit"), std::string::npos) << md;
+  EXPECT_NE(md.find("| full, classical, relit"), std::string::npos) << md;
+}
+
 nlohmann::json fake_case(const std::string& id, double pct, bool airborne, double contact) {
   const nlohmann::json block = {{"joint_error_pct", pct},
                                 {"joint_error_m", pct / 100},
@@ -113,6 +149,31 @@ TEST(CaseBench, ThreeSharedCasesComeCloseToTheirTargets) {
   const nlohmann::json doc = bench_document(all, bench_settings(b), 0);
   EXPECT_LT(doc["summary"]["joint_error_pct"].get<double>(),
             doc["summary"]["initial"]["joint_error_pct"].get<double>());
+}
+
+TEST(CaseBench, ClassicalRelitCaseRunsOnTheImages) {
+  A3SYN_REQUIRE_SHARED("benchmark/cases.json", "assets/rigs/KhronosFox.glb",
+                       "assets/scenes/chair.glb");
+  const std::filesystem::path out =
+      std::filesystem::path(::testing::TempDir()) / "a3syn_bench_cases_classical";
+  std::filesystem::remove_all(out);
+  CaseBenchOptions b;
+  b.pipeline = pipeline_options();
+  b.pipeline.image_size = 256;
+  b.pipeline.sdf.resolution = 64;
+  b.contact_sheet = false;
+  b.features = CaseFeatures::classical;
+  b.relight = true;
+  const std::filesystem::path cases = test::shared_dir() / "benchmark/cases.json";
+  const nlohmann::json s = run_bench_case(cases, test::shared_dir(), "kfox_chair_stand", out, b);
+  std::printf("kfox_chair_stand, classical, relit, 256 px: joint error %.2f%% (initial %.2f%%)\n",
+              s["joint_error_pct"].get<double>(), s["initial"]["joint_error_pct"].get<double>());
+  // Loose: the wiring, not the matcher's quality (docs/benchmark.md has the table; this case
+  // went from 3.58% to 2.52% when the test was written).
+  EXPECT_LT(s["joint_error_pct"].get<double>(), s["initial"]["joint_error_pct"].get<double>());
+  const nlohmann::json result = read_json_file(out / "kfox_chair_stand" / "result.json");
+  EXPECT_NE(result.dump().find("\"classical\""), std::string::npos);
+  EXPECT_NE(result.dump().find("relight_seed"), std::string::npos);
 }
 
 }  // namespace

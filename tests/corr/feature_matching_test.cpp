@@ -52,7 +52,7 @@ TEST(ClassicalFeatures, ShapesAndUnitDescriptors) {
   EXPECT_EQ(m.width, 32);
   EXPECT_EQ(m.height, 32);
   EXPECT_EQ(m.dim, classical_feature_dim(o));
-  EXPECT_EQ(m.dim, 3 * 5 * 11);
+  EXPECT_EQ(m.dim, 4 * 5 * 11);  // scales x (cell + 4 ring samples) x (Lab + 8 bins)
   EXPECT_EQ(m.data.size(), m.cell_count() * m.dim);
   for (int j = 0; j < m.height; j += 7)
     for (int i = 0; i < m.width; i += 5) {

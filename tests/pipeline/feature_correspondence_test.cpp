@@ -159,7 +159,9 @@ TEST(FeatureCorrespondence, LargerPoseChangesMatchWorse) {
 
 TEST(FeatureCorrespondence, MutualNearestNeighboursKeepFewerButCloserMatches) {
   const Pair p;
-  FeatureCorrespondence plain(std::make_unique<ClassicalFeatureExtractor>());
+  FeatureMatchOptions all;
+  all.mutual = false;
+  FeatureCorrespondence plain(std::make_unique<ClassicalFeatureExtractor>(), all);
   FeatureMatchOptions mo;
   mo.mutual = true;
   FeatureCorrespondence mutual(std::make_unique<ClassicalFeatureExtractor>(), mo);

@@ -13,7 +13,10 @@ namespace a3syn {
 
 struct ClassicalFeatureOptions {
   //! Box radii of the scales, fractions of the image's shorter side (at least one pixel).
-  std::vector<double> scales = {0.008, 0.016, 0.032};
+  //! The coarse scales (6.4% and 12.8%: 33 and 66 px at 512) tell a head from a tail when a
+  //! pose change moves parts tens of pixels (docs/features.md: stage-1 pairs of the cases
+  //! benchmark, bone error 37.7 px with {0.008, 0.016, 0.032}, 26.7 px with these).
+  std::vector<double> scales = {0.016, 0.032, 0.064, 0.128};
   //! Distance of the four outer samples from the cell, in box radii of their scale.
   double ring = 1.5;
   int orientation_bins = 8;  //!< signed gradient directions over 360 degrees

@@ -11,7 +11,9 @@ namespace a3syn {
 struct FeatureMatchOptions {
   //! Keep a match only when the target cell's own nearest source cell lies within
   //! mutual_radius pixels of the source (the sources being the points asked for).
-  bool mutual = false;
+  //! On by default: on the cases benchmark's stage-1 pairs it took the bone error from
+  //! 26.7 px to 20.9 px (docs/features.md).
+  bool mutual = true;
   double mutual_radius = 4.0;
   //! Half side, in cells, of the soft-argmax window around the best cell; 0 = plain argmax.
   int window = 2;
