@@ -4,7 +4,10 @@
 # Seeds: what fuzz_seeds writes, plus ../shared's small GLBs (as they are for gltf, exported by
 # assimp as FBX/COLLADA/OBJ/PLY for assimp) and the benchmark cases file when present (copied
 # into build-fuzz, never into the repository). The corpus grows across runs in
-# build-fuzz/corpus/TARGET; a finding is written to build-fuzz/findings/ and fails the script.
+# build-fuzz/corpus/TARGET; a finding is written to build-fuzz/findings/ and fails the script,
+# except for the targets named in FUZZ_REPORT_ONLY (space-separated): their findings are
+# reported and kept but do not fail it (CI uses it for assimp, whose own parsers crash within
+# a minute; issue 14: isolating assimp in a child process is the fix).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 all=(gltf assimp targets sdf cases)
@@ -47,8 +50,12 @@ for t in "${targets[@]}"; do
   if ! "$build_dir/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$build_dir/findings/$t-" "$corpus" "$seeds/$t" \
     >"$build_dir/fuzz-$t.log" 2>&1; then
-    failed+=("$t")
     tail -40 "$build_dir/fuzz-$t.log" >&2
+    if [[ " ${FUZZ_REPORT_ONLY:-} " == *" $t "* ]]; then
+      echo "fuzz: $t: a finding (reported only: FUZZ_REPORT_ONLY), input in $build_dir/findings/" >&2
+    else
+      failed+=("$t")
+    fi
   fi
   grep -E '^(#[0-9]+.*DONE|stat::number_of_executed_units|stat::peak_rss_mb)' \
     "$build_dir/fuzz-$t.log" | sed "s/^/fuzz: $t: /" || true
