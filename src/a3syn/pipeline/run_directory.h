@@ -55,7 +55,7 @@ class RunDirectory : public StageStore {
   std::string key_;
   int resumable_ = 0;
   int signal_slot_ = -1;  //!< core/temp_cleanup.h slot while a signal removes the work folder
-  SerialWorker images_;  //!< last: destroyed (and drained) before the paths it writes to
+  SerialWorker images_;   //!< last: destroyed (and drained) before the paths it writes to
 };
 
 //! True when out has an interrupted run ("<out>.partial") started with this key.
