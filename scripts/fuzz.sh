@@ -41,6 +41,7 @@ export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/fuzz/lsan.supp}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 mkdir -p "$build_dir/findings"
 failed=()
+reported=()
 for t in "${targets[@]}"; do
   corpus="$build_dir/corpus/$t"
   mkdir -p "$corpus"
@@ -53,6 +54,7 @@ for t in "${targets[@]}"; do
     tail -40 "$build_dir/fuzz-$t.log" >&2
     if [[ " ${FUZZ_REPORT_ONLY:-} " == *" $t "* ]]; then
       echo "fuzz: $t: a finding (reported only: FUZZ_REPORT_ONLY), input in $build_dir/findings/" >&2
+      reported+=("$t")
     else
       failed+=("$t")
     fi
@@ -64,4 +66,8 @@ if ((${#failed[@]})); then
   echo "fuzz: findings in ${failed[*]} (inputs in $build_dir/findings/)" >&2
   exit 1
 fi
-echo "fuzz: ${targets[*]}: nothing found"
+if ((${#reported[@]})); then
+  echo "fuzz: ${targets[*]}: nothing found except the reported-only findings in ${reported[*]}"
+else
+  echo "fuzz: ${targets[*]}: nothing found"
+fi
