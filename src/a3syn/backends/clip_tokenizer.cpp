@@ -3,7 +3,7 @@
 #include <zlib.h>
 
 #include <algorithm>
-#include <cctype>
+#include <charconv>
 #include <climits>
 #include <cstdio>
 #include <fstream>
@@ -132,23 +132,13 @@ std::string html_unescape(std::string_view s) {
       }
     if (!done && !rest.empty() && rest[0] == '#') {
       const bool hex = rest.size() > 1 && (rest[1] == 'x' || rest[1] == 'X');
-      std::size_t k = hex ? 2 : 1;
-      char32_t v = 0;
-      const std::size_t digits_at = k;
-      while (k < rest.size() && k < digits_at + 7 &&
-             (hex ? std::isxdigit(static_cast<unsigned char>(rest[k]))
-                  : std::isdigit(static_cast<unsigned char>(rest[k])))) {
-        v = v * (hex ? 16 : 10) +
-            static_cast<char32_t>(std::isdigit(static_cast<unsigned char>(rest[k]))
-                                      ? rest[k] - '0'
-                                      : std::tolower(static_cast<unsigned char>(rest[k])) - 'a' +
-                                            10);
-        ++k;
-      }
-      if (k > digits_at && k < rest.size() && rest[k] == ';' && v > 0 && v <= 0x10FFFF &&
-          !in(v, 0xD800, 0xDFFF)) {
-        out += utf8(v);
-        i += k + 1;
+      const char* digits = rest.data() + (hex ? 2 : 1);
+      std::uint32_t v = 0;
+      const auto [end, ec] = std::from_chars(digits, rest.data() + rest.size(), v, hex ? 16 : 10);
+      if (ec == std::errc() && end != digits && end < rest.data() + rest.size() && *end == ';' &&
+          v > 0 && v <= 0x10FFFF && !in(v, 0xD800, 0xDFFF)) {
+        out += utf8(static_cast<char32_t>(v));
+        i += static_cast<std::size_t>(end - rest.data()) + 1;
         done = true;
       }
     }

@@ -15,6 +15,9 @@
 namespace a3syn {
 namespace {
 
+//! libtorch's messages carry a C++ backtrace after the first line.
+std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+
 torch::Device pick_device(const std::string& device, const std::string& flag) {
   if (device == "cpu") return torch::kCPU;
   if (device == "cuda") {
@@ -36,8 +39,7 @@ torch::jit::Module load_module(const std::filesystem::path& file, torch::Device 
   } catch (const c10::Error& e) {
     const std::string what = e.what_without_backtrace();
     throw InvalidInput(file.string() + ": not a TorchScript module libtorch " +
-                       std::string(TORCH_VERSION) + " can load (" +
-                       what.substr(0, what.find('\n')) + ")");
+                       std::string(TORCH_VERSION) + " can load (" + first_line(what) + ")");
   }
 }
 
@@ -118,8 +120,6 @@ class TorchScriptExtractor : public FeatureExtractor {
   }
 
  private:
-  static std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
-
   //! [C, g, g] from a map [1, C, g, g] or tokens [1, N, C] (leading extra tokens dropped).
   torch::Tensor to_grid(const torch::Tensor& out, int g) const {
     if (out.dim() == 4 && out.size(0) == 1 && out.size(2) == g && out.size(3) == g) return out[0];
@@ -165,8 +165,8 @@ class TorchClipScorer : public ClipScorer {
   std::vector<double> score(const std::vector<Image>& images, const std::string& prompt) override {
     if (images.empty()) return {};
     const std::vector<std::int32_t> ids = tokenizer_.context(prompt);
-    torch::Tensor text = torch::zeros({1, ClipTokenizer::context_length}, torch::kLong);
-    for (int k = 0; k < ClipTokenizer::context_length; ++k) text[0][k] = ids[k];
+    const torch::Tensor text =
+        torch::tensor(std::vector<int64_t>(ids.begin(), ids.end()), torch::kLong).reshape({1, -1});
     std::vector<torch::Tensor> batch;
     for (const Image& im : images) batch.push_back(preprocess(im));
     torch::NoGradGuard no_grad;
@@ -175,8 +175,8 @@ class TorchClipScorer : public ClipScorer {
       ti = module_.get_method("encode_image")({torch::cat(batch).to(device_)}).toTensor();
       tt = module_.get_method("encode_text")({text.to(device_)}).toTensor();
     } catch (const std::exception& e) {
-      const std::string w = e.what();
-      throw BackendError(file_.string(), 0, "CLIP encoders failed: " + w.substr(0, w.find('\n')));
+      throw BackendError(file_.string(), 0,
+                         std::string("CLIP encoders failed: ") + first_line(e.what()));
     }
     ti = ti.to(torch::kCPU, torch::kDouble).reshape({static_cast<int64_t>(images.size()), -1});
     tt = tt.to(torch::kCPU, torch::kDouble).reshape({1, -1});
