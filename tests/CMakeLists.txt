@@ -44,7 +44,9 @@ if(Python3_Interpreter_FOUND)
   # Every `a3syn ...` example of README.md, as written, in a fresh clone (issue 11 item 6).
   add_test(NAME readme_examples
     COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/readme_examples.py
-      --binary $<TARGET_FILE:a3syn> --source ${PROJECT_SOURCE_DIR} --shared ${A3SYN_SHARED_DIR})
+      --binary $<TARGET_FILE:a3syn> --source ${PROJECT_SOURCE_DIR} --shared ${A3SYN_SHARED_DIR}
+      --fake-servers $<TARGET_FILE:a3syn_fake_model_servers>
+      --tiny-models ${CMAKE_CURRENT_BINARY_DIR}/backends/tiny_torch_models)
   set_tests_properties(readme_examples PROPERTIES TIMEOUT 1800)
 else()
   message(STATUS "python3 not found: the module dependency check is not a test")

@@ -44,3 +44,9 @@ target_compile_definitions(a3syn_torch_tests PRIVATE
   A3SYN_TEST_HAVE_TORCH=$<BOOL:${A3SYN_HAVE_TORCH}> A3SYN_TINY_MODELS="${tiny_models}"
   A3SYN_CLI_PATH="$<TARGET_FILE:a3syn>")
 add_dependencies(a3syn_torch_tests a3syn)
+
+# The same stand-ins as a program on fixed ports, for the README's model-server examples
+# (tests/CMakeLists.txt readme_examples).
+add_executable(a3syn_fake_model_servers fake_model_servers.cpp)
+target_link_libraries(a3syn_fake_model_servers PRIVATE a3syn_backends a3syn_pipeline
+  PkgConfig::CPP_HTTPLIB)

@@ -125,6 +125,9 @@ class FakeComfyUi {
   bool never_finishes = false;
   bool execution_error = false;
   int answer_size_offset = 0;  //!< the "model" answers (w + offset) x h
+  //! The "model" answers its input image unchanged (the README's smoke runs: a proposal that
+  //! matches the render, so the pipeline has something sensible to fit).
+  bool echo = false;
   std::atomic<int> prompts{0};
 
   explicit FakeComfyUi(int port = 0) {
@@ -225,8 +228,9 @@ class FakeComfyUi {
     for (int y = 0; y < mask.height; ++y)
       for (int x = 0; x < mask.width; ++x) mask.at(x, y) = mask_rgb.at(x, y, 0);  // channel red
     const nlohmann::json sampler = node(graph, "KSampler")["inputs"];
-    Image out = painted(image, mask, sampler.at("seed").get<std::uint64_t>(),
-                        sampler.at("denoise").get<double>());
+    Image out = echo ? image
+                     : painted(image, mask, sampler.at("seed").get<std::uint64_t>(),
+                               sampler.at("denoise").get<double>());
     if (answer_size_offset != 0) out = Image(out.width + answer_size_offset, out.height, 3, 9);
     return out;
   }
@@ -293,7 +297,7 @@ class FakeChat {
   std::string content = "{\"is_valid\": true, \"reason\": \"the dog stands on the step\"}";
   int status = 200;
 
-  explicit FakeChat(const std::string& path = "/v1/chat/completions") {
+  explicit FakeChat(const std::string& path = "/v1/chat/completions", int port = 0) {
     http.post(path, [this](const httplib::Request&, httplib::Response& res) {
       if (status != 200) {
         res.status = status;
@@ -308,7 +312,7 @@ class FakeChat {
               .dump(),
           "application/json");
     });
-    http.start();
+    http.start(port);
   }
   ~FakeChat() { http.stop(); }
   std::string echoed_key;  //!< what a 401 answer echoes back (servers do)
