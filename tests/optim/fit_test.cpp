@@ -296,5 +296,28 @@ TEST_F(Creature, ConvergencePlotDrawsEveryBone) {
   EXPECT_THROW(plot_bone_angles({}), InvalidInput);
 }
 
+// A phase marks its first step with a dashed line in both panels: the plot with a phase at
+// step 15 differs from the one without it in two columns of short dark dashes, and only there
+// and in the labels above them.
+TEST_F(Creature, ConvergencePlotMarksPhases) {
+  FitOptions o;
+  o.steps = 30;
+  const FitResult r = fit(model, {views[0]}, nullptr, start(), o);
+  PlotOptions with;
+  with.phases = {{0, "stage 1"}, {15, "round 1"}};
+  const Image plain = plot_bone_angles(r.log), marked = plot_bone_angles(r.log, with);
+  std::vector<int> changed_in_column(plain.width, 0);
+  for (int y = 0; y < plain.height; ++y)
+    for (int x = 0; x < plain.width; ++x)
+      if (plain.at(x, y, 0) != marked.at(x, y, 0) || plain.at(x, y, 2) != marked.at(x, y, 2))
+        ++changed_in_column[x];
+  // Columns with a long run of changes: the dashed lines (two per phase, one per panel).
+  int lines = 0;
+  for (int x = 0; x < plain.width; ++x)
+    if (changed_in_column[x] > 100) ++lines;
+  EXPECT_GE(lines, 4);
+  EXPECT_LE(lines, 8);  // a line may round onto two columns, nothing else is that tall
+}
+
 }  // namespace
 }  // namespace a3syn

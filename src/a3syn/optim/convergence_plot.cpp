@@ -72,10 +72,25 @@ void frame(Image& img, Canvas& cv, const Panel& p, const std::string& y_title,
   draw_text(img, p.x0 - 40, p.y0 - 50, y_title, kBlack, 2);
 }
 
+// The phases' dashed lines over a panel, with their labels above its top edge (a label that
+// would run into the next one is left out; its line still marks the step).
+void draw_phases(Image& img, Canvas& cv, const Panel& p, const PlotOptions& o) {
+  int free_x = p.x0 - 1000;
+  for (const auto& [step, label] : o.phases) {
+    if (step < 0 || step > p.step_max) continue;
+    const double x = p.X(step);
+    for (int y = p.y0; y < p.y1; y += 8) cv.line(x, y, x, std::min(y + 3, p.y1), kText);
+    const int lx = static_cast<int>(x) + 3;
+    if (lx < free_x) continue;
+    draw_text(img, lx, p.y0 - 2, label, kText, 1);
+    free_x = lx + text_width(label, 1) + 6;
+  }
+}
+
 // Left panel: the loss terms on a log scale (they span orders of magnitude and L_BC falls
 // fastest), each where positive, with a legend of the terms drawn.
-void draw_loss_panel(Image& img, Canvas& cv, const std::vector<StepRecord>& log, int top,
-                     int bottom, int split, double step_max) {
+void draw_loss_panel(Image& img, Canvas& cv, const std::vector<StepRecord>& log,
+                     const PlotOptions& o, int top, int bottom, int split, double step_max) {
   struct Term {
     const char* name;
     double LossTerms::*field;
@@ -105,6 +120,7 @@ void draw_loss_panel(Image& img, Canvas& cv, const std::vector<StepRecord>& log,
         return std::string(s);
       },
       static_cast<int>(hi - lo));
+  draw_phases(img, cv, loss, o);
   int lx = loss.x0 + 10;
   for (const Term& t : terms) {
     bool any = false;
@@ -178,6 +194,7 @@ void draw_angle_panel(Image& img, Canvas& cv, const std::vector<StepRecord>& log
   const double max_angle = angle_axis_max(log);
   const Panel angles{split + 60, top, o.width - legend_w - 20, bottom, step_max, 0.0, max_angle};
   frame(img, cv, angles, "bone rotation angle (deg)", fmt, 4);
+  draw_phases(img, cv, angles, o);
   const std::vector<std::size_t> order = bones_by_movement(log, B);
   const std::size_t named = std::min<std::size_t>(
       B, std::min<std::size_t>(static_cast<std::size_t>(std::max(o.legend_bones, 0)),
@@ -205,7 +222,7 @@ Image plot_bone_angles(const std::vector<StepRecord>& log, const PlotOptions& o)
   const double step_max = std::max(1, log.back().step);
   const int top = 110, bottom = o.height - 60;
   const int split = o.width * 2 / 5;
-  draw_loss_panel(img, cv, log, top, bottom, split, step_max);
+  draw_loss_panel(img, cv, log, o, top, bottom, split, step_max);
   draw_angle_panel(img, cv, log, o, top, bottom, split, step_max);
   return img;
 }

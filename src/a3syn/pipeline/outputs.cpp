@@ -162,6 +162,14 @@ void write_outputs(const std::filesystem::path& dir, const PipelineResult& r,
     PlotOptions plot;
     plot.title = "convergence: stage 1, then the stage-2 rounds";
     for (int node : skin_joint_nodes(asset)) plot.bone_names.push_back(asset.nodes[node].name);
+    int first = 0;  // the stages' logs follow each other in r.log (pipeline.h)
+    for (const json& s : r.stages) {
+      std::string name = s.value("name", "");
+      if (name.rfind("stage2_round", 0) == 0) name = "round " + name.substr(12);
+      if (name == "stage1") name = "stage 1";
+      plot.phases.emplace_back(first, name);
+      first += s.value("steps_done", 0);
+    }
     write_png(dir / "convergence.png", plot_bone_angles(r.log, plot));
   }
   ReportViewerFiles files;
