@@ -118,6 +118,14 @@ void run_and_report(const JobRequest& req, const PipelineOptions& options,
   const PhysicalMetrics& m = out.result.metrics;
   info("non-collision " + std::to_string(m.non_collision) + ", contact " +
        std::to_string(m.contact));
+  if (!out.result.problems.empty()) {
+    // Written whole (result.json says "failed" and why), so the run can be looked at; the
+    // exit status says it is not a result.
+    std::string why;
+    for (const std::string& p : out.result.problems) why += (why.empty() ? "" : "; ") + p;
+    throw SolverError("the run failed: " + why + " (written to " + out.out.string() +
+                      "; look at the views' correspondences in " + out.report.string() + ")");
+  }
   if (!common_flags().quiet) std::printf("%s\n", out.report.string().c_str());
 }
 

@@ -70,6 +70,8 @@ TEST(PoseCli, DemoWritesEveryOutputAndAReportWhoseImagesExist) {
   EXPECT_EQ(j["metrics"]["contact"].get<double>(), 1.0);
   EXPECT_GE(j["A"].size(), 15u);
   EXPECT_EQ(j["clip_choice"]["clip"], "graze");
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_TRUE(j["problems"].empty());
   EXPECT_EQ(j["options"]["preset"], "robust");  // the default (docs/presets.md)
   EXPECT_EQ(j["options"]["loss"]["contact_pull"], "touching");
   // Wall times are in timings.json, so result.json replays byte for byte.

@@ -21,6 +21,7 @@ add_library(a3syn_pipeline
   outputs.cpp
   report_viewer.cpp
   job.cpp
+  result_check.cpp
 )
 target_link_libraries(a3syn_pipeline
   PUBLIC a3syn_optim a3syn_render a3syn_scene nlohmann_json::nlohmann_json

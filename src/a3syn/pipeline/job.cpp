@@ -5,6 +5,7 @@
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
 #include "a3syn/pipeline/clip_score.h"
+#include "a3syn/pipeline/result_check.h"
 
 namespace a3syn {
 
@@ -73,6 +74,7 @@ JobOutcome run_in(RunDirectory& dir, const JobRequest& req, const PipelineOption
   JobOutcome out;
   out.resumed_stages = dir.resumable();
   out.result = run_pipeline(job, req.description.prompt, svc, o);
+  out.result.problems = result_problems(job, out.result);
   if (svc.clip) {
     out.result.clip_score = clip_score(*svc.clip, out.result, job, req.description.prompt, o);
     if (log) log(0, "CLIP score " + out.result.clip_score["mean"].dump() + " (mean over views)");

@@ -109,6 +109,8 @@ json result_json(const PipelineResult& r, const PreparedScene& job, const JobDes
           {"scene", d.scene},
           {"prompt", d.prompt},
           {"case", d.case_id},
+          {"status", r.problems.empty() ? "ok" : "failed"},
+          {"problems", r.problems},
           {"placement", d.placement},
           {"A", A},
           {"A_bone_order", params["A"]},

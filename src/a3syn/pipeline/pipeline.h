@@ -167,6 +167,8 @@ struct PipelineResult {
   nlohmann::json settle;               //!< what settle_contact did
   nlohmann::json clip_score;           //!< pipeline/clip_score.h; null without a ClipScorer
   std::vector<std::string> warnings;
+  //! Why the run is a failure (pipeline/result_check.h, filled by run_job); empty: a result.
+  std::vector<std::string> problems;
   double seconds_total = 0;
   //! Wall times by stage ("stage1", "stage1_proposals", "stage2_round1", ..., "pipeline");
   //! kept out of the stage records so a replayed run's records are the same bytes.
