@@ -98,8 +98,10 @@ void check_outputs(const std::vector<OutputFlag>& outputs,
                      [&](const std::string& e) { return has_extension(o.path, e); })) {
       std::string names, formats;
       for (const std::string& e : o.extensions) {
-        names += (names.empty() ? "" : " or ") + e;
-        formats += (formats.empty() ? "" : " or ") + e.substr(1);
+        names += names.empty() ? "" : " or ";
+        names += e;
+        formats += formats.empty() ? "" : " or ";
+        formats += e.substr(1);
       }
       throw InvalidInput(o.flag + " " + o.path.string() + ": this output is written as " + formats +
                          "; give a name ending in " + names);

@@ -21,7 +21,7 @@ class RunDirectory : public StageStore {
   //! InvalidInput when out exists and is not an a3syn output (a file, or a folder without
   //! result.json); IoError when the work folder cannot be created.
   RunDirectory(const std::filesystem::path& out, const std::string& key);
-  ~RunDirectory();
+  ~RunDirectory() override;
   RunDirectory(const RunDirectory&) = delete;
   RunDirectory& operator=(const RunDirectory&) = delete;
 
