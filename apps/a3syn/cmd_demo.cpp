@@ -32,8 +32,7 @@ void run_demo(const DemoArgs& a) {
   const Vec3 p = placement_location(a.place).value_or(Vec3::Zero());
   const std::vector<Vec3> rest = posed_mesh(rig, rest_state(rig)).vertices;
   const Similarity placement = placement_from_flags(a.place, rest);
-  std::vector<Vec3> placed;
-  for (const Vec3& v : rest) placed.push_back(placement.apply(v));
+  const std::vector<Vec3> placed = placement.apply(rest);
   std::vector<std::string> warnings;
   if (auto w = warn_size_mismatch(placed, scene.vertices)) warnings.push_back(*w);
   JobRequest req;

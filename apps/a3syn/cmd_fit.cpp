@@ -129,9 +129,7 @@ std::unique_ptr<TriangleMesh> fit_scene_mesh(const FitArgs& a, const std::vector
                                              const Similarity& T) {
   if (a.scene.empty() || is_grid_file(a.scene)) return nullptr;
   auto mesh = std::make_unique<TriangleMesh>(load_scene_mesh(a.scene));
-  std::vector<Vec3> placed;
-  for (const Vec3& v : rest) placed.push_back(T.apply(v));
-  warn_size_mismatch(placed, mesh->vertices);
+  warn_size_mismatch(T.apply(rest), mesh->vertices);
   return mesh;
 }
 

@@ -116,8 +116,7 @@ void run_pose(PoseArgs& a) {
                        placement.translation.z()};
   pj["rotation"] = {placement.rotation.x(), placement.rotation.y(), placement.rotation.z()};
   pj["scale"] = placement.scale();
-  std::vector<Vec3> placed;
-  for (const Vec3& v : rest.vertices) placed.push_back(placement.apply(v));
+  const std::vector<Vec3> placed = placement.apply(rest.vertices);
   const PlacementCheck pc =
       check_placement(placed, scene, in.location, a.cases.empty() ? "--at" : "the case's location");
   for (const std::string& w : pc.warnings) {

@@ -139,6 +139,10 @@ TEST(Lbs, GlobalSimilarityAppliesAfterSkinning) {
     EXPECT_LT((placed[i] - (Vec3(1, 2, 3) + 2.0 * Ry * plain[i])).norm(), 1e-12);
   // R_y(90) maps +x to -z: x = (1, 0, 0) lands at (1, 2, 1).
   EXPECT_TRUE(pose.global.apply(Vec3(1, 0, 0)).isApprox(Vec3(1, 2, 1), 1e-12));
+  // The whole-array form gives the same bits as one point at a time.
+  const std::vector<Vec3> all = pose.global.apply(plain);
+  ASSERT_EQ(all.size(), plain.size());
+  for (std::size_t i = 0; i < plain.size(); ++i) EXPECT_EQ(all[i], pose.global.apply(plain[i]));
 }
 
 TEST(Lbs, RigidMeshRidesItsNode) {

@@ -18,6 +18,15 @@ Vec3 Similarity::apply(const Vec3& x) const {
   return translation + rotation_from_axis_angle(rotation) * (scale() * x);
 }
 
+std::vector<Vec3> Similarity::apply(const std::vector<Vec3>& points) const {
+  const Mat3 R = rotation_from_axis_angle(rotation);
+  const double s = scale();
+  std::vector<Vec3> out;
+  out.reserve(points.size());
+  for (const Vec3& x : points) out.push_back(translation + R * (s * x));  // as apply(x)
+  return out;
+}
+
 Similarity Similarity::from_yaw(double scale, double yaw_deg, const Vec3& translation) {
   Similarity s;
   s.translation = translation;

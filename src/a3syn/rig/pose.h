@@ -19,6 +19,7 @@ struct Similarity {
   double scale() const;
   Mat4 matrix() const;
   Vec3 apply(const Vec3& x) const;
+  std::vector<Vec3> apply(const std::vector<Vec3>& points) const;
   //! The benchmark cases' placement: translation + R_y(yaw) * scale * x.
   static Similarity from_yaw(double scale, double yaw_deg, const Vec3& translation);
 };
