@@ -109,6 +109,36 @@ void add_loss_options(CLI::App& cmd, PipelineOptions& o) {
       ->check(nonneg);
 }
 
+// The guards against fits that wrong matches pull off (docs/presets.md).
+void add_guard_options(CLI::App& cmd, PipelineOptions& o) {
+  const auto nonneg = CLI::NonNegativeNumber;
+  cmd.add_option("--trim-factor", o.trim.factor,
+                 "after a stage's fit, bones left farther from their targets than this many "
+                 "times the view's median bone (and --trim-min-residual) are taken out and the "
+                 "stage fits again; 0 = off (the paper)")
+      ->capture_default_str()
+      ->check(nonneg);
+  cmd.add_option("--trim-min-residual", o.trim.min_residual,
+                 "bone trimming: residuals below this many pixels (at --epsilon-size) are kept")
+      ->capture_default_str()
+      ->check(nonneg);
+  cmd.add_option("--refuse-ratio", o.refuse_ratio,
+                 "a stage whose fit ends with L_BC above this many epsilons keeps the pose it "
+                 "started from; 0 = off (the paper)")
+      ->capture_default_str()
+      ->check(nonneg);
+  cmd.add_option("--stage1-rematch", o.stage1.rematch,
+                 "stage 1: steps in this many blocks, each matching the proposal again from the "
+                 "pose reached; 1 = one match (the paper)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--stage2-rematch", o.stage2.rematch,
+                 "stage 2: per round, steps in this many blocks, each matching the round's "
+                 "proposal again and filtering by epsilon at the pose reached; 1 = the paper")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+}
+
 }  // namespace
 
 void add_pipeline_options(CLI::App& cmd, PipelineOptions& o) {
@@ -126,6 +156,7 @@ void add_pipeline_options(CLI::App& cmd, PipelineOptions& o) {
   add_stage1_options(cmd, o);
   add_stage2_options(cmd, o);
   add_loss_options(cmd, o);
+  add_guard_options(cmd, o);
 }
 
 }  // namespace a3syn::cli

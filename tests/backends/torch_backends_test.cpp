@@ -146,6 +146,32 @@ TEST(TorchBackends, TokensWithAClassTokenGiveTheSameMapAsAFeatureMap) {
             std::string::npos);
 }
 
+TEST(TorchBackends, ABatchGivesTheMapsOfOneByOne) {
+  REQUIRE_TINY_MODELS();
+  TorchFeatureOptions o;
+  o.image_size = 112;
+  for (const char* file : {"features_conv.pt", "features_tokens.pt"}) {
+    auto ex = make_torchscript_extractor(model(file), o);
+    // Images of different sizes: each keeps its own resize and padding inside the batch.
+    const Image a = pattern(90, 3), b = pattern(112, 40), c = pattern(60, 90);
+    const std::vector<FeatureMap> batch =
+        ex->extract_batch({&a, &b, &c}, {nullptr, nullptr, nullptr});
+    ASSERT_EQ(batch.size(), 3u);
+    const Image* one[3] = {&a, &b, &c};
+    for (int k = 0; k < 3; ++k) {
+      const FeatureMap m = ex->extract(*one[k], nullptr);
+      EXPECT_EQ(batch[k].width, m.width) << file << " image " << k;
+      EXPECT_EQ(batch[k].height, m.height);
+      EXPECT_DOUBLE_EQ(batch[k].cell_x, m.cell_x);
+      ASSERT_EQ(batch[k].data.size(), m.data.size());
+      for (std::size_t i = 0; i < m.data.size(); ++i)
+        EXPECT_NEAR(batch[k].data[i], m.data[i], 1e-5);
+    }
+    EXPECT_TRUE(ex->extract_batch({}, {}).empty());
+    EXPECT_THROW(ex->extract_batch({&a}, {}), InvalidInput);
+  }
+}
+
 TEST(TorchBackends, MatchingRecoversAKnownShift) {
   REQUIRE_TINY_MODELS();
   // Random texture and the same texture moved by (28, 14) px, two and one patches.

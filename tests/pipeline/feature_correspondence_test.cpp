@@ -215,3 +215,44 @@ TEST(FeatureCorrespondence, NeedsTheImages) {
   EXPECT_THROW(classical.match(in), InvalidInput);
   EXPECT_THROW(FeatureCorrespondence(nullptr), InvalidInput);
 }
+
+namespace {
+//! Classical features that count how they are asked for them.
+class CountingFeatures : public ClassicalFeatureExtractor {
+ public:
+  int batches = 0;
+  std::size_t batch_images = 0;
+  std::vector<FeatureMap> extract_batch(const std::vector<const Image*>& images,
+                                        const std::vector<const Image*>& masks) override {
+    ++batches;
+    batch_images += images.size();
+    return ClassicalFeatureExtractor::extract_batch(images, masks);
+  }
+};
+}  // namespace
+
+TEST(FeatureCorrespondence, SeveralViewsGoThroughOneBatchWithTheSameMatches) {
+  const Pair a(0.0, 0.12, 128), b(0.0, 0.3, 128);
+  auto counting = std::make_unique<CountingFeatures>();
+  CountingFeatures* seen = counting.get();
+  FeatureCorrespondence batched(std::move(counting));
+  FeatureCorrespondence single(std::make_unique<ClassicalFeatureExtractor>());
+  const std::vector<std::vector<VertexMatch>> m =
+      batched.match_views({a.input(false), b.input(false)});
+  EXPECT_EQ(seen->batches, 1);
+  EXPECT_EQ(seen->batch_images, 4u);  // both renders and both proposals
+  ASSERT_EQ(m.size(), 2u);
+  const std::vector<VertexMatch> one[2] = {single.match(a.input(false)),
+                                           single.match(b.input(false))};
+  for (int k = 0; k < 2; ++k) {
+    ASSERT_EQ(m[k].size(), one[k].size());
+    ASSERT_FALSE(m[k].empty());
+    for (std::size_t i = 0; i < m[k].size(); ++i) {
+      EXPECT_EQ(m[k][i].vertex, one[k][i].vertex);
+      EXPECT_EQ(m[k][i].pixel, one[k][i].pixel);
+    }
+  }
+  CorrespondenceInput broken = a.input(false);
+  broken.proposal = nullptr;
+  EXPECT_THROW(batched.match_views({a.input(false), broken}), InvalidInput);
+}

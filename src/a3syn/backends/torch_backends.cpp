@@ -71,25 +71,60 @@ class TorchScriptExtractor : public FeatureExtractor {
   std::string name() const override { return "torchscript"; }
 
   FeatureMap extract(const Image& image, const Image* mask) override {
-    (void)mask;  // a learned extractor needs no statistics of the region
-    if (image.empty()) throw InvalidInput("torchscript features of an empty image");
-    const Image rgb = to_rgb(image);
-    const int side = options_.image_size, p = options_.patch;
-    const double s = static_cast<double>(side) / std::max(rgb.width, rgb.height);
-    const int rw = std::clamp(static_cast<int>(std::lround(rgb.width * s)), 1, side);
-    const int rh = std::clamp(static_cast<int>(std::lround(rgb.height * s)), 1, side);
+    return extract_batch({&image}, {mask}).at(0);
+  }
+
+  //! One forward of [N, 3, S, S] for N images (the stage-2 views and their proposals at once).
+  std::vector<FeatureMap> extract_batch(const std::vector<const Image*>& images,
+                                        const std::vector<const Image*>& masks) override {
+    // Masks are not read: a learned extractor needs no statistics of the region.
+    if (images.size() != masks.size())
+      throw InvalidInput("torchscript features: " + std::to_string(images.size()) + " images and " +
+                         std::to_string(masks.size()) + " masks");
+    if (images.empty()) return {};
+    const int side = options_.image_size;
     static const float mean[3] = {0.485f, 0.456f, 0.406f}, sd[3] = {0.229f, 0.224f, 0.225f};
-    torch::Tensor input = normalised_input(resize_bilinear(rgb, rw, rh), side, mean, sd);
+    struct Fit {
+      int rw, rh;
+      double s;
+    };
+    std::vector<Fit> fits;
+    std::vector<torch::Tensor> inputs;
+    for (const Image* image : images) {
+      if (!image || image->empty()) throw InvalidInput("torchscript features of an empty image");
+      const Image rgb = to_rgb(*image);
+      const double s = static_cast<double>(side) / std::max(rgb.width, rgb.height);
+      const int rw = std::clamp(static_cast<int>(std::lround(rgb.width * s)), 1, side);
+      const int rh = std::clamp(static_cast<int>(std::lround(rgb.height * s)), 1, side);
+      fits.push_back({rw, rh, s});
+      inputs.push_back(normalised_input(resize_bilinear(rgb, rw, rh), side, mean, sd));
+    }
     torch::Tensor out;
     {
       torch::NoGradGuard no_grad;
       try {
-        out = module_.forward({input.to(device_)}).toTensor().to(torch::kCPU, torch::kFloat);
+        out = module_.forward({torch::cat(inputs, 0).to(device_)})
+                  .toTensor()
+                  .to(torch::kCPU, torch::kFloat);
       } catch (const std::exception& e) {
         throw BackendError(file_.string(), 0,
                            std::string("forward failed: ") + first_line(e.what()));
       }
     }
+    const auto n = static_cast<int64_t>(images.size());
+    if (out.dim() < 1 || out.size(0) != n)
+      throw InvalidInput(file_.string() + ": output " + shape_text(out) + " for a batch of " +
+                         std::to_string(n) + " images (the first dimension must be the batch)");
+    std::vector<FeatureMap> maps;
+    for (int64_t k = 0; k < n; ++k)
+      maps.push_back(to_map(out.slice(0, k, k + 1), fits[k].rw, fits[k].rh, fits[k].s));
+    return maps;
+  }
+
+ private:
+  //! One image's map from its slice [1, ...] of the output; rw x rh its size at the input.
+  FeatureMap to_map(const torch::Tensor& out, int rw, int rh, double s) const {
+    const int side = options_.image_size, p = options_.patch;
     const int g = side / p;
     torch::Tensor grid = to_grid(out, g);  // [C, g, g]
     // Only the cells that cover the image, not the padding.
@@ -119,7 +154,6 @@ class TorchScriptExtractor : public FeatureExtractor {
     return map;
   }
 
- private:
   //! [C, g, g] from a map [1, C, g, g] or tokens [1, N, C] (leading extra tokens dropped).
   torch::Tensor to_grid(const torch::Tensor& out, int g) const {
     if (out.dim() == 4 && out.size(0) == 1 && out.size(2) == g && out.size(3) == g) return out[0];

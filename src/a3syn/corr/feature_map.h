@@ -44,6 +44,11 @@ class FeatureExtractor {
   //!   extractor may use it for statistics (normalisation); cells outside still get features.
   //! InvalidInput for an empty image or a mask of another size.
   virtual FeatureMap extract(const Image& image, const Image* mask) = 0;
+  //! The maps of several images, in order (masks: one per image, each may be null). A learned
+  //! extractor runs them through its model as one batch (issue 13: the stage-2 views at once);
+  //! this default extracts them one by one. InvalidInput when the list sizes differ.
+  virtual std::vector<FeatureMap> extract_batch(const std::vector<const Image*>& images,
+                                                const std::vector<const Image*>& masks);
 };
 
 }  // namespace a3syn

@@ -7,6 +7,7 @@ add_library(a3syn_optim
   fit.cpp
   fit_check.cpp
   view_filter.cpp
+  bone_trim.cpp
   presets.cpp
   targets_io.cpp
   convergence_plot.cpp

@@ -4,6 +4,13 @@
 
 namespace a3syn {
 
+std::vector<std::vector<VertexMatch>> Correspondence::match_views(
+    const std::vector<CorrespondenceInput>& inputs) {
+  std::vector<std::vector<VertexMatch>> out;
+  for (const CorrespondenceInput& in : inputs) out.push_back(match(in));
+  return out;
+}
+
 std::vector<VertexMatch> IdsCorrespondence::match(const CorrespondenceInput& in) {
   if (!in.proposal_vertices || in.proposal_vertices->pixel.empty())
     throw InvalidInput(

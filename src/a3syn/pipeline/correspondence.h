@@ -32,6 +32,10 @@ class Correspondence {
   //! Matches of the vertices visible in our render. InvalidInput when the input lacks what
   //! this method needs.
   virtual std::vector<VertexMatch> match(const CorrespondenceInput& input) = 0;
+  //! The matches of several views, in order; a feature matcher extracts every image of them
+  //! in one batch (FeatureExtractor::extract_batch). This default calls match per view.
+  virtual std::vector<std::vector<VertexMatch>> match_views(
+      const std::vector<CorrespondenceInput>& inputs);
 };
 
 //! Exact: every vertex visible both in our render and in the proposal, matched to its pixel

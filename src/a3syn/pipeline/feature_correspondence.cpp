@@ -10,7 +10,7 @@ FeatureCorrespondence::FeatureCorrespondence(std::unique_ptr<FeatureExtractor> e
   if (!extractor_) throw InvalidInput("feature correspondence: no feature extractor");
 }
 
-std::vector<VertexMatch> FeatureCorrespondence::match(const CorrespondenceInput& in) {
+const Image* FeatureCorrespondence::checked_region(const CorrespondenceInput& in) const {
   const std::string who = name() + " correspondence: ";
   if (!in.render || !in.proposal || in.render->empty() || in.proposal->empty())
     throw InvalidInput(who + "needs our render and the proposal image");
@@ -24,10 +24,13 @@ std::vector<VertexMatch> FeatureCorrespondence::match(const CorrespondenceInput&
   const Image* region = in.region && !in.region->empty() ? in.region : nullptr;
   if (region && (region->width != in.proposal->width || region->height != in.proposal->height))
     throw InvalidInput(who + "the object region's size differs from the images'");
-  // The same region normalises both images: it holds our object in the render and, by the
-  // repaint contract, the proposed object in the proposal.
-  const FeatureMap ours = extractor_->extract(*in.render, region);
-  const FeatureMap theirs = extractor_->extract(*in.proposal, region);
+  return region;
+}
+
+std::vector<VertexMatch> FeatureCorrespondence::match_maps(const CorrespondenceInput& in,
+                                                           const Image* region,
+                                                           const FeatureMap& ours,
+                                                           const FeatureMap& theirs) const {
   std::vector<int> vertex;
   std::vector<Vec2> points;
   for (std::size_t v = 0; v < in.render_visible->size(); ++v)
@@ -39,6 +42,34 @@ std::vector<VertexMatch> FeatureCorrespondence::match(const CorrespondenceInput&
   std::vector<VertexMatch> out;
   for (std::size_t k = 0; k < m.size(); ++k)
     if (m[k].kept) out.push_back({vertex[k], m[k].pixel, m[k].score, -1});
+  return out;
+}
+
+std::vector<VertexMatch> FeatureCorrespondence::match(const CorrespondenceInput& in) {
+  const Image* region = checked_region(in);
+  // The same region normalises both images: it holds our object in the render and, by the
+  // repaint contract, the proposed object in the proposal.
+  const FeatureMap ours = extractor_->extract(*in.render, region);
+  const FeatureMap theirs = extractor_->extract(*in.proposal, region);
+  return match_maps(in, region, ours, theirs);
+}
+
+std::vector<std::vector<VertexMatch>> FeatureCorrespondence::match_views(
+    const std::vector<CorrespondenceInput>& inputs) {
+  std::vector<const Image*> images, masks, regions;
+  for (const CorrespondenceInput& in : inputs) regions.push_back(checked_region(in));
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    images.insert(images.end(), {inputs[k].render, inputs[k].proposal});
+    masks.insert(masks.end(), {regions[k], regions[k]});
+  }
+  const std::vector<FeatureMap> maps = extractor_->extract_batch(images, masks);
+  if (maps.size() != images.size())
+    throw InvalidInput(name() + " correspondence: the extractor gave " +
+                       std::to_string(maps.size()) + " maps for " + std::to_string(images.size()) +
+                       " images");
+  std::vector<std::vector<VertexMatch>> out;
+  for (std::size_t k = 0; k < inputs.size(); ++k)
+    out.push_back(match_maps(inputs[k], regions[k], maps[2 * k], maps[2 * k + 1]));
   return out;
 }
 

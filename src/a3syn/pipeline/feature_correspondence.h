@@ -22,9 +22,16 @@ class FeatureCorrespondence : public Correspondence {
   //! Needs render, proposal, render_pixels and render_visible; reads region when given.
   //! Scores are cosines, so BoneCorrespondenceOptions::tau filters them.
   std::vector<VertexMatch> match(const CorrespondenceInput& input) override;
+  //! As match per view, with every render and proposal extracted in one batch.
+  std::vector<std::vector<VertexMatch>> match_views(
+      const std::vector<CorrespondenceInput>& inputs) override;
   const FeatureMatchOptions& options() const { return options_; }
 
  private:
+  //! The input's region (null when none); InvalidInput naming what is missing.
+  const Image* checked_region(const CorrespondenceInput& input) const;
+  std::vector<VertexMatch> match_maps(const CorrespondenceInput& input, const Image* region,
+                                      const FeatureMap& ours, const FeatureMap& theirs) const;
   std::unique_ptr<FeatureExtractor> extractor_;
   FeatureMatchOptions options_;
 };

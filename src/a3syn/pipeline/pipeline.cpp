@@ -7,6 +7,7 @@
 
 #include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
+#include "a3syn/optim/bone_trim.h"
 #include "a3syn/optim/fit_pose.h"
 #include "a3syn/optim/view_filter.h"
 #include "a3syn/pipeline/overlay.h"
@@ -75,14 +76,38 @@ struct Run {
     object.vertices = std::move(st.y);
     return object;
   }
+  //! The fit of one stage from the current parameters; with PipelineOptions::trim, the bones
+  //! it left far from their targets are taken out and the stage fits again (noted in record).
   FitResult optimise(const std::vector<FitView>& views, int steps, bool translate, bool pull,
-                     const Vec3& fixed_direction = Vec3::Zero()) {
+                     nlohmann::json& record, const Vec3& fixed_direction = Vec3::Zero()) {
     FitOptions f = o.fit;
     f.steps = steps;
     if (!translate) f.learning_rates.bone_translation = 0.0;
     if (!pull) f.loss.sdf.lambda_contact = 0.0;
     f.fixed_translation_direction = fixed_direction;
-    return fit(model, views, &field, params, f);
+    FitResult r = fit(model, views, &field, params, f);
+    if (o.trim.factor <= 0) return r;
+    BoneTrimOptions t = o.trim;
+    t.min_residual *= static_cast<double>(o.image_size) / o.stage2.epsilon_image_size;
+    const BoneTrimResult trimmed = trim_bones(views, bone_residuals(model, views, r.parameters), t);
+    if (trimmed.trimmed == 0) return r;
+    record["trimmed"] = trimmed.note;
+    record["untrimmed_bc"] = r.terms.bc;
+    log(1, "bones " + trimmed.note + "; fitting again");
+    return fit(model, trimmed.views, &field, params, f);
+  }
+  //! PipelineOptions::refuse_ratio: a fit that ends with L_(MV)BC above refuse_ratio * epsilon
+  //! explains its own views no better than a wrong pose would, so the stage keeps the pose it
+  //! started from. Returns whether r is refused (and notes it in record).
+  bool refuse(const FitResult& r, nlohmann::json& record) {
+    const double limit = o.refuse_ratio * scaled_epsilon(o.stage2, o.image_size);
+    if (o.refuse_ratio <= 0 || !(r.terms.bc > limit)) return false;
+    record["refused"] =
+        fmt("the fit ended with L_BC %.0f px^2, above %.0f px^2; the pose is kept "
+            "as it was",
+            r.terms.bc, limit);
+    log(0, "  refused: " + record["refused"].get<std::string>());
+    return true;
   }
   //! The current pose's lowest vertex above the scene (psi, metres; negative inside).
   double lowest_gap() {
@@ -143,9 +168,8 @@ struct Run {
     result.stages.push_back(record);
   }
   //! Correspondence of one view -> its bone clusters (empty when nothing matched).
-  std::vector<BoneCluster> clusters(const ProposalView& view, const ViewRender& ours,
-                                    const Image& proposal, const VertexPixels* exact,
-                                    nlohmann::json& info) {
+  static CorrespondenceInput input_of(const ProposalView& view, const ViewRender& ours,
+                                      const Image& proposal, const VertexPixels* exact) {
     CorrespondenceInput in;
     in.camera = &view.camera;
     in.render = &view.render;
@@ -154,7 +178,15 @@ struct Run {
     in.render_visible = &ours.layers.vertex_visible;
     in.proposal_vertices = exact;
     in.region = &view.mask;
-    const std::vector<VertexMatch> m = svc.correspondence->match(in);
+    return in;
+  }
+  std::vector<BoneCluster> clusters(const ProposalView& view, const ViewRender& ours,
+                                    const Image& proposal, const VertexPixels* exact,
+                                    nlohmann::json& info) {
+    return clusters_of(svc.correspondence->match(input_of(view, ours, proposal, exact)), info);
+  }
+  //! One view's matches -> its bone clusters (empty when nothing matched).
+  std::vector<BoneCluster> clusters_of(const std::vector<VertexMatch>& m, nlohmann::json& info) {
     info["matches"] = m.size();
     if (m.empty()) return {};
     const BoneCorrespondence bc =
@@ -176,12 +208,19 @@ struct Run {
 
   void stage1();
   std::vector<BoneCluster> stage1_proposal(const ProposalView& view, const ViewRender& ours,
-                                           nlohmann::json& record, double& propose_s);
+                                           nlohmann::json& record, double& propose_s,
+                                           Proposal& accepted);
+  //! The views' matches against proposal p at the current pose (ours: its renders), filtered
+  //! by epsilon; per-view records go to per, the filter's result is returned.
+  ViewFilterResult match_views(const std::vector<ProposalView>& views,
+                               const std::vector<ViewRender>& ours, const Proposal& p, double eps,
+                               const std::string& tag, nlohmann::json& per,
+                               std::vector<FitView>& kept);
   void stage2_round(int round);
   std::vector<FitView> stage2_attempt(int round, int attempt,
                                       const std::vector<ProposalView>& views,
                                       const std::vector<ViewRender>& ours, double gamma, double eps,
-                                      nlohmann::json& attempts, double& propose_s);
+                                      nlohmann::json& attempts, double& propose_s, Proposal& used);
   void settle();
 };
 
@@ -222,7 +261,8 @@ void Run::settle() {
 // Proposals for the stage-1 view until the verifier accepts one whose bones match; throws
 // SolverError after the attempt limit. Records every proposal tried.
 std::vector<BoneCluster> Run::stage1_proposal(const ProposalView& view, const ViewRender& ours,
-                                              nlohmann::json& record, double& propose_s) {
+                                              nlohmann::json& record, double& propose_s,
+                                              Proposal& accepted) {
   const Stage1Config& c = o.stage1;
   nlohmann::json tried = nlohmann::json::array();
   std::vector<BoneCluster> kept;
@@ -260,6 +300,7 @@ std::vector<BoneCluster> Run::stage1_proposal(const ProposalView& view, const Vi
         if (kept.empty()) t["reason"] = v.reason + "; no bone correspondences, not used";
         if (!kept.empty()) {
           svc.source->accept(p.info);
+          accepted = p;
           result.proposal = p.info;
           record["proposal"] = t;
           record["proposal_info"] = p.info;
@@ -300,11 +341,48 @@ void Run::stage1() {
                              {"elevation_deg", rv.elevation_deg},
                              {"occlusion", choice.stats[choice.stage1].occlusion},
                              {"camera", to_json(rv.camera)}}}};
-  const std::vector<BoneCluster> kept = stage1_proposal(view, ours, record, propose_s);
-  const FitResult r =
-      optimise({FitView{rv.camera, kept}}, c.steps, c.translate, pull_contact(true, record),
-               c.fixed_depth ? rv.camera.viewing_direction() : Vec3::Zero());
-  take(r, record);
+  Proposal accepted;
+  std::vector<BoneCluster> kept = stage1_proposal(view, ours, record, propose_s, accepted);
+  const bool pull = pull_contact(true, record);
+  const Vec3 depth = c.fixed_depth ? rv.camera.viewing_direction() : Vec3::Zero();
+  // Stage1Config::rematch: the steps in blocks, each matching the accepted proposal again
+  // from the pose the previous block reached (block 0 is the paper's single match).
+  const int blocks = std::max(1, c.rematch);
+  nlohmann::json rematched = nlohmann::json::array();
+  FitResult r;
+  bool taken = false;
+  for (int b = 0; b < blocks; ++b) {
+    if (b > 0) {
+      const ViewRender now = render_view(posed(params), job.scene, rv.camera, o.supersample);
+      nlohmann::json info = {{"block", b}};
+      std::vector<BoneCluster> again =
+          clusters({rv.camera, now.layers.rgb, view.mask}, now, accepted.images.at(0),
+                   accepted.vertices.empty() ? nullptr : &accepted.vertices[0], info);
+      info["bones"] = again.size();
+      rematched.push_back(info);
+      if (again.empty()) break;
+      kept = std::move(again);
+    }
+    nlohmann::json block_record;
+    r = optimise({FitView{rv.camera, kept}}, c.steps * (b + 1) / blocks - c.steps * b / blocks,
+                 c.translate, pull, block_record, depth);
+    for (const char* k : {"trimmed", "untrimmed_bc"})
+      if (block_record.contains(k)) record[k] = block_record[k];
+    if (refuse(r, record)) {
+      record["refused_terms"] = to_json(r.terms);
+      record["refused_block"] = b;
+      break;
+    }
+    take(r, record);
+    taken = true;
+  }
+  if (!taken) {
+    FitResult same;
+    same.parameters = params;
+    same.terms = result.terms;
+    take(same, record);
+  }
+  if (blocks > 1) record["rematch"] = rematched;
   result.seconds["stage1"] = since(t0);
   result.seconds["stage1_proposals"] = propose_s;
   log(0, "stage 1: " + std::to_string(kept.size()) + " bones matched, " +
@@ -313,13 +391,55 @@ void Run::stage1() {
   finish("stage1", record);
 }
 
+ViewFilterResult Run::match_views(const std::vector<ProposalView>& views,
+                                  const std::vector<ViewRender>& ours, const Proposal& p,
+                                  double eps, const std::string& tag, nlohmann::json& per,
+                                  std::vector<FitView>& kept) {
+  std::vector<FitView> fv;
+  std::vector<int> fv_index;
+  // All views in one call: a learned extractor runs the images as one batch.
+  std::vector<CorrespondenceInput> inputs;
+  for (std::size_t k = 0; k < views.size(); ++k)
+    inputs.push_back(
+        input_of(views[k], ours[k], p.images.at(k), p.vertices.empty() ? nullptr : &p.vertices[k]));
+  const std::vector<std::vector<VertexMatch>> matches = svc.correspondence->match_views(inputs);
+  if (matches.size() != views.size())
+    throw InvalidInput(svc.correspondence->name() +
+                       " correspondence: " + std::to_string(matches.size()) + " match lists for " +
+                       std::to_string(views.size()) + " views");
+  for (std::size_t k = 0; k < views.size(); ++k) {
+    nlohmann::json info = {{"view", k}};
+    std::vector<BoneCluster> cl = clusters_of(matches[k], info);
+    if (!cl.empty()) {
+      if (!tag.empty())
+        image(tag + "_v" + std::to_string(k) + "_overlay.png",
+              correspondence_overlay(views[k].render, p.images[k], cl, ours[k].pixels));
+      fv.push_back({views[k].camera, std::move(cl)});
+      fv_index.push_back(static_cast<int>(k));
+    }
+    per.push_back(info);
+  }
+  ViewFilterResult filt;
+  filt.status = ViewFilterStatus::none_passed;
+  if (!fv.empty()) {
+    const std::vector<double> losses = view_losses(model, fv, params, o.fit.loss);
+    filt = filter_views(losses, {eps, o.stage2.keep_ratio});
+    for (std::size_t i = 0; i < fv.size(); ++i) {
+      per[fv_index[i]]["loss"] = losses[i];
+      per[fv_index[i]]["kept"] = static_cast<bool>(filt.kept[i]);
+      if (filt.kept[i]) kept.push_back(fv[i]);
+    }
+  }
+  return filt;
+}
+
 // One stage-2 proposal for the round's views, matched per view and filtered by epsilon; the
-// views that pass (none: the caller asks again). Records the attempt.
+// views that pass (none: the caller asks again). Records the attempt; used is the proposal.
 std::vector<FitView> Run::stage2_attempt(int round, int attempt,
                                          const std::vector<ProposalView>& views,
                                          const std::vector<ViewRender>& ours, double gamma,
-                                         double eps, nlohmann::json& attempts, double& propose_s) {
-  const Stage2Config& c = o.stage2;
+                                         double eps, nlohmann::json& attempts, double& propose_s,
+                                         Proposal& used) {
   const std::string tag = "views/stage2_r" + std::to_string(round + 1);
   std::vector<FitView> kept;
   ProposalRequest req{2,
@@ -332,34 +452,12 @@ std::vector<FitView> Run::stage2_attempt(int round, int attempt,
   const auto tp = Clock::now();
   const std::vector<Proposal> props = svc.source->propose(req);
   propose_s += since(tp);
-  const Proposal& p = props.at(0);
-  std::vector<FitView> fv;
-  std::vector<int> fv_index;
-  nlohmann::json per = nlohmann::json::array();
-  for (std::size_t k = 0; k < views.size(); ++k) {
+  used = props.at(0);
+  const Proposal& p = used;
+  for (std::size_t k = 0; k < views.size(); ++k)
     image(tag + "_v" + std::to_string(k) + "_proposal.png", p.images.at(k));
-    nlohmann::json info = {{"view", k}};
-    const VertexPixels* exact = p.vertices.empty() ? nullptr : &p.vertices[k];
-    std::vector<BoneCluster> cl = clusters(views[k], ours[k], p.images[k], exact, info);
-    if (!cl.empty()) {
-      image(tag + "_v" + std::to_string(k) + "_overlay.png",
-            correspondence_overlay(views[k].render, p.images[k], cl, ours[k].pixels));
-      fv.push_back({views[k].camera, std::move(cl)});
-      fv_index.push_back(static_cast<int>(k));
-    }
-    per.push_back(info);
-  }
-  ViewFilterResult filt;
-  filt.status = ViewFilterStatus::none_passed;
-  if (!fv.empty()) {
-    const std::vector<double> losses = view_losses(model, fv, params, o.fit.loss);
-    filt = filter_views(losses, {eps, c.keep_ratio});
-    for (std::size_t i = 0; i < fv.size(); ++i) {
-      per[fv_index[i]]["loss"] = losses[i];
-      per[fv_index[i]]["kept"] = static_cast<bool>(filt.kept[i]);
-      if (filt.kept[i]) kept.push_back(fv[i]);
-    }
-  }
+  nlohmann::json per = nlohmann::json::array();
+  const ViewFilterResult filt = match_views(views, ours, p, eps, tag, per, kept);
   attempts.push_back({{"attempt", attempt},
                       {"seed", p.seed},
                       {"views", per},
@@ -399,8 +497,9 @@ void Run::stage2_round(int round) {
                  static_cast<double>(views.size()), eps));
   std::vector<FitView> kept_views;
   nlohmann::json attempts = nlohmann::json::array();
+  Proposal used;
   for (int attempt = 0; attempt < c.max_attempts && kept_views.empty() && !views.empty(); ++attempt)
-    kept_views = stage2_attempt(round, attempt, views, ours, gamma, eps, attempts, propose_s);
+    kept_views = stage2_attempt(round, attempt, views, ours, gamma, eps, attempts, propose_s, used);
   record["attempts"] = attempts;
   if (kept_views.empty()) {
     record["status"] = "skipped";
@@ -413,8 +512,49 @@ void Run::stage2_round(int round) {
     log(0, "stage 2 round " + std::to_string(round + 1) + ": " + record["note"].get<std::string>());
   } else {
     record["status"] = "ok";
-    const FitResult r = optimise(kept_views, c.steps, true, pull_contact(false, record));
-    take(r, record);
+    const bool pull = pull_contact(false, record);
+    // Stage2Config::rematch: the steps in blocks; after each block the round's views are
+    // rendered at the pose reached, matched against the same proposal and filtered by epsilon
+    // again, so a view epsilon dropped from afar can join once the pose is closer.
+    const int blocks = std::max(1, c.rematch);
+    nlohmann::json rematched = nlohmann::json::array();
+    FitResult r;
+    bool taken = false;
+    for (int b = 0; b < blocks; ++b) {
+      if (b > 0) {
+        std::vector<ViewRender> now;
+        std::vector<ProposalView> again_views;
+        for (std::size_t k = 0; k < views.size(); ++k) {
+          now.push_back(render_view(posed(params), job.scene, views[k].camera, o.supersample));
+          again_views.push_back({views[k].camera, now.back().layers.rgb, views[k].mask});
+        }
+        nlohmann::json per = nlohmann::json::array();
+        std::vector<FitView> again;
+        const ViewFilterResult f = match_views(again_views, now, used, eps, "", per, again);
+        rematched.push_back({{"block", b}, {"views", per}, {"note", f.note}});
+        if (again.empty()) break;
+        kept_views = std::move(again);
+      }
+      nlohmann::json block_record;
+      r = optimise(kept_views, c.steps * (b + 1) / blocks - c.steps * b / blocks, true, pull,
+                   block_record);
+      for (const char* k : {"trimmed", "untrimmed_bc"})
+        if (block_record.contains(k)) record[k] = block_record[k];
+      if (refuse(r, record)) {
+        record["refused_terms"] = to_json(r.terms);
+        record["refused_block"] = b;
+        break;
+      }
+      take(r, record);
+      taken = true;
+    }
+    if (!taken) {
+      FitResult same;
+      same.parameters = params;
+      same.terms = result.terms;
+      take(same, record);
+    }
+    if (blocks > 1) record["rematch"] = rematched;
     log(0, "stage 2 round " + std::to_string(round + 1) + ": " + std::to_string(kept_views.size()) +
                " views kept" +
                fmt(", L_MVBC %.1f px^2, L_SDF %.4f, %.2f s", r.terms.bc, r.terms.sdf, since(t0)));
@@ -437,6 +577,7 @@ void check(const PipelineOptions& o) {
   need(o.stage1.steps >= 0 && o.stage2.steps >= 0, "step counts must not be negative");
   need(o.stage2.rounds >= 0, "stage-2 rounds must not be negative");
   need(o.stage2.views >= 1, "stage 2 needs at least one view");
+  need(o.stage1.rematch >= 1 && o.stage2.rematch >= 1, "match blocks (rematch) must be >= 1");
   need(o.stage2.epsilon > 0 && o.stage2.epsilon_image_size > 0, "epsilon must be positive");
   need(o.sdf_extent > 0, "the SDF extent must be positive");
   need(o.contact.margin >= 0, "the contact margin must not be negative");
@@ -541,7 +682,8 @@ nlohmann::json options_json(const PipelineOptions& o) {
             {"dilation", a.dilation},
             {"occlusion_tolerance", a.view.occlusion_tolerance},
             {"translate", a.translate},
-            {"fixed_depth", a.fixed_depth}}},
+            {"fixed_depth", a.fixed_depth},
+            {"rematch", a.rematch}}},
           {"stage2",
            {{"rounds", b.rounds},
             {"views", b.views},
@@ -553,7 +695,8 @@ nlohmann::json options_json(const PipelineOptions& o) {
             {"epsilon_scaled", scaled_epsilon(b, o.image_size)},
             {"keep_ratio", b.keep_ratio},
             {"max_attempts", b.max_attempts},
-            {"dilation", b.dilation}}},
+            {"dilation", b.dilation},
+            {"rematch", b.rematch}}},
           {"loss",
            {{"lambda_bc", o.fit.loss.lambda_bc},
             {"lambda_rp", o.fit.loss.lambda_rp},
@@ -581,6 +724,11 @@ nlohmann::json options_json(const PipelineOptions& o) {
             {"scale", o.correspondence.scale == FilterScale::median ? "median" : "rms"},
             {"filter_passes", o.correspondence.filter_passes},
             {"min_vertices", o.correspondence.min_vertices}}},
+          {"trim",
+           {{"factor", o.trim.factor},
+            {"min_residual", o.trim.min_residual},
+            {"min_bones", o.trim.min_bones}}},
+          {"refuse_ratio", o.refuse_ratio},
           {"seed", o.seed},
           {"settle_contact",
            {{"on", o.settle_contact},

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "a3syn/corr/bone_correspondence.h"
+#include "a3syn/optim/bone_trim.h"
 #include "a3syn/optim/fit.h"
 #include "a3syn/optim/presets.h"
 #include "a3syn/pipeline/correspondence.h"
@@ -42,6 +43,11 @@ struct Stage1Config {
   //! Keep the object's depth along the stage-1 camera's axis (optim/presets.h
   //! stage1_fixed_depth: the robust preset; the paper lets it move).
   bool fixed_depth = false;
+  //! Ours (1 = the paper: one match, then every step): the steps run in this many blocks and
+  //! each block after the first matches the accepted proposal again from the pose reached.
+  //! Image features match far better across a small pose change than a large one
+  //! (docs/features.md), so the targets improve as the pose approaches the proposal's.
+  int rematch = 1;
 };
 
 struct Stage2Config {
@@ -57,6 +63,9 @@ struct Stage2Config {
   double keep_ratio = 0.0;  //!< optim/view_filter.h; 0 = the paper's rule
   int max_attempts = 3;     //!< proposals per round while no view passes epsilon
   double dilation = 0.15;
+  //! As Stage1Config::rematch, per round: after each block the round's views are matched
+  //! against the same proposal again and filtered by epsilon at the pose reached.
+  int rematch = 1;
 };
 
 //! What the SDF term's pull to contact (optim/losses.h: min_v psi while no vertex penetrates)
@@ -99,6 +108,13 @@ struct PipelineOptions {
   //! Which bones also translate (rig/degrees_of_freedom.h); translate = false is the paper.
   DegreesOfFreedomOptions dof;
   BoneCorrespondenceOptions correspondence;
+  //! Bones a stage's fit leaves far from their targets are taken out and the stage fits again
+  //! (optim/bone_trim.h; min_residual in pixels at stage2.epsilon_image_size, scaled with the
+  //! view side). factor 0 = off, the paper.
+  BoneTrimOptions trim;
+  //! A stage whose fit ends with L_(MV)BC above refuse_ratio * epsilon keeps the pose it
+  //! started from (the paper takes every fit). 0 = off.
+  double refuse_ratio = 0.0;
   MetricOptions metrics;
   std::uint64_t seed = 0;
   //! Not in the paper: Adam's last steps leave an object pulled to contact hovering a little
