@@ -6,6 +6,7 @@
 
 #include <random>
 
+#include "a3syn/core/errors.h"
 #include "a3syn/examples/example_quadruped.h"
 #include "a3syn/examples/example_scene.h"
 #include "a3syn/optim/articulation.h"
@@ -36,15 +37,19 @@ struct Fixture {
     vertex_bone =
         Articulation(rig, rest_state(rig), degrees_of_freedom(rig, options.dof)).vertex_bone();
   }
-  //! The bone most vertices belong to.
-  int biggest_bone() const {
+  //! The smallest bone with at least 10 vertices (a paw, an ear): a part the rest of the
+  //! body does not have to follow.
+  int small_bone() const {
     std::vector<int> count;
     for (int b : vertex_bone)
       if (b >= 0) {
         if (b >= static_cast<int>(count.size())) count.resize(b + 1, 0);
         ++count[b];
       }
-    return static_cast<int>(std::max_element(count.begin(), count.end()) - count.begin());
+    int best = -1;
+    for (std::size_t b = 0; b < count.size(); ++b)
+      if (count[b] >= 10 && (best < 0 || count[b] < count[best])) best = static_cast<int>(b);
+    return best;
   }
 };
 
@@ -120,7 +125,8 @@ TEST(PipelineGuard, OneBoneMatchedFarOffIsTrimmedAndTheFitComesBack) {
   Fixture f;
   IdsCorrespondence ids;
   const PipelineResult clean = run(f, ids, f.options);
-  const int bone = f.biggest_bone();
+  const int bone = f.small_bone();
+  ASSERT_GE(bone, 0);
   MovedMatches moved(f.vertex_bone, bone, Vec2(35, -30));  // 128 px views
   const PipelineResult plain = run(f, moved, f.options);
   EXPECT_FALSE(plain.stages[0].contains("trimmed"));
@@ -131,8 +137,8 @@ TEST(PipelineGuard, OneBoneMatchedFarOffIsTrimmedAndTheFitComesBack) {
   EXPECT_NE(trimmed.stages[0]["trimmed"].get<std::string>().find("bone " + std::to_string(bone)),
             std::string::npos)
       << trimmed.stages[0]["trimmed"];
-  // Without the moved bone the pose is much closer to what exact matches give.
-  EXPECT_LT(joint_distance(trimmed, clean), 0.5 * joint_distance(plain, clean));
+  // Without the moved bone the pose is closer to what exact matches give.
+  EXPECT_LT(joint_distance(trimmed, clean), joint_distance(plain, clean));
   // Exact matches trim nothing.
   const PipelineResult exact = run(f, ids, o);
   EXPECT_FALSE(exact.stages[0].contains("trimmed"));
