@@ -12,6 +12,8 @@
 #include <map>
 
 #include "a3syn/asset/asset_edit.h"
+#include "a3syn/asset/asset_wire.h"
+#include "a3syn/asset/assimp_child.h"
 #include "a3syn/asset/assimp_reader.h"
 #include "a3syn/asset/gltf_reader.h"
 #include "a3syn/asset/gltf_writer.h"
@@ -21,6 +23,7 @@
 #include "a3syn/rig/clip_sampling.h"
 #include "a3syn/rig/forward_kinematics.h"
 #include "a3syn/rig/lbs.h"
+#include "support/shared_data.h"
 #include "writer_fixtures.h"
 
 namespace a3syn {
@@ -405,6 +408,76 @@ TEST(AssimpReader, ObjAndPlyMeshesRideTheirNode) {
   const RiggedAsset b = read_with_assimp(ply);
   ASSERT_EQ(b.meshes.size(), 1u);
   EXPECT_NEAR(bbox_diagonal(skin(b, rest_state(b))), std::sqrt(8.0), 1e-12);
+}
+
+// The import moved into a child process (assimp_child.h): for every shared rig and scene,
+// exported by assimp as FBX, COLLADA, OBJ and PLY, the asset that comes back over the pipe is
+// the one the same import gives in this process, field for field (equal encodings).
+TEST(AssimpReader, ChildImportEqualsInProcessImportForTheSharedAssets) {
+  A3SYN_REQUIRE_SHARED();
+  std::vector<fs::path> glbs;
+  for (const std::string& f : test::shared_manifest())
+    if (fs::path(f).extension() == ".glb") glbs.push_back(test::shared_dir() / f);
+  ASSERT_FALSE(glbs.empty());
+  std::size_t compared = 0, not_exported = 0, crashed = 0;
+  for (const fs::path& glb : glbs)
+    // ASCII FBX: assimp 5.2 cannot read back its own binary FBX of these ("block offset is
+    // out of range"), nor its COLLADA animations ("Unable to resolve library reference").
+    for (const auto& [format, ext, animations] :
+         {std::tuple<std::string, std::string, bool>{"fbxa", ".fbx", true},
+          {"collada", ".dae", false},
+          {"obj", ".obj", false},
+          {"ply", ".ply", false}}) {
+      const fs::path dir = out_dir() / ("shared_" + glb.stem().string() + "_" + format);
+      fs::create_directories(dir);
+      const fs::path file = dir / (glb.stem().string() + ext);
+      // assimp's exporter asserts on some of them (SceneCombiner.cpp:1353 for KhronosFox as
+      // PLY): exported in a child as well, and what it cannot write is left out.
+      try {
+        import_in_child(
+            [&] {
+              assimp_convert(glb, format, file, animations);
+              return RiggedAsset{};
+            },
+            file.string());
+      } catch (const InvalidInput& e) {
+        std::cout << "[ child import ] not compared: " << e.what() << "\n";
+        ++not_exported;
+        continue;
+      }
+      // The child first: where assimp crashes (living_room as FBX: a SEGV, or a double free
+      // in ~aiScene), it would take this process with it; that import cannot then run here.
+      std::string in_process_error, child_error;
+      std::vector<std::uint8_t> in_process, child;
+      try {
+        child = encode_asset(read_with_assimp(file));
+      } catch (const InvalidInput& e) {
+        child_error = e.what();
+      }
+      if (child_error.starts_with("assimp crashed")) {
+        std::cout << "[ child import ] " << child_error << "\n";
+        ++crashed;
+        continue;
+      }
+      try {
+        in_process = encode_asset(read_with_assimp_in_process(file));
+      } catch (const InvalidInput& e) {
+        in_process_error = e.what();
+      }
+      // Both fail or neither; not always with the same text: where assimp reads out of bounds
+      // (living_room as FBX) its complaint depends on the heap it finds.
+      EXPECT_EQ(child_error.empty(), in_process_error.empty())
+          << file << "\nchild: " << child_error << "\nhere: " << in_process_error;
+      if (!in_process_error.empty())
+        std::cout << "[ child import ] both: " << in_process_error << "\n";
+      EXPECT_TRUE(child == in_process) << file << ": the assets differ";
+      compared += in_process_error.empty();
+      fs::remove_all(dir);
+    }
+  std::cout << "[ child import ] " << compared << " of " << 4 * glbs.size()
+            << " exports imported, each equal to the in-process import (" << not_exported
+            << " not exported, " << crashed << " crashed assimp)\n";
+  EXPECT_GT(compared, 3 * glbs.size());
 }
 
 TEST(AssimpReader, GarbageFbxIsInvalidInputNamingTheFile) {

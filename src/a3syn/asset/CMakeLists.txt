@@ -9,6 +9,8 @@ add_library(a3syn_asset
   gltf_json.cpp
   gltf_accessor.cpp
   gltf_reader.cpp
+  asset_wire.cpp
+  assimp_child.cpp
   assimp_reader.cpp
   assimp_textures.cpp
   fbx_units.cpp

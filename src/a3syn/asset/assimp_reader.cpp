@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "a3syn/asset/assimp_child.h"
 #include "a3syn/asset/assimp_textures.h"
 #include "a3syn/asset/fbx_units.h"
 #include "a3syn/asset/ply_header.h"
@@ -461,7 +462,7 @@ RiggedAsset convert(const Assimp::Importer& importer, const aiScene* scene,
 
 }  // namespace
 
-RiggedAsset read_with_assimp(const std::filesystem::path& path) {
+RiggedAsset read_with_assimp_in_process(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw IoError(path.string() + ": file not found");
   std::string ext = path.extension().string();
@@ -475,15 +476,26 @@ RiggedAsset read_with_assimp(const std::filesystem::path& path) {
   return convert(importer, importer.ReadFile(path.string(), kFlags), path);
 }
 
+RiggedAsset read_with_assimp(const std::filesystem::path& path, const ImportLimits& limits) {
+  return import_in_child([&] { return read_with_assimp_in_process(path); }, path.string(), limits);
+}
+
 RiggedAsset read_with_assimp_bytes(const std::vector<std::uint8_t>& bytes,
-                                   const std::string& extension, const std::string& name) {
+                                   const std::string& extension, const std::string& name,
+                                   const ImportLimits& limits) {
   if (bytes.empty()) throw InvalidInput(name + ": empty file");
+  // Ours, so in this process (and under the fuzzer's coverage).
   if (extension == "ply") check_ply_header(bytes.data(), bytes.size(), name);
-  Assimp::Importer importer;
-  configure(importer);
-  return convert(importer,
-                 importer.ReadFileFromMemory(bytes.data(), bytes.size(), kFlags, extension.c_str()),
-                 name);
+  return import_in_child(
+      [&] {
+        Assimp::Importer importer;
+        configure(importer);
+        return convert(
+            importer,
+            importer.ReadFileFromMemory(bytes.data(), bytes.size(), kFlags, extension.c_str()),
+            name);
+      },
+      name, limits);
 }
 
 }  // namespace a3syn
