@@ -43,12 +43,6 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t n, const 
   return v;
 }
 
-void check_output_differs(const std::filesystem::path& out, const std::filesystem::path& in) {
-  std::error_code ec;
-  if (std::filesystem::exists(out, ec) && std::filesystem::equivalent(out, in, ec))
-    throw InvalidInput(out.string() + ": output would overwrite the input; choose another -o path");
-}
-
 CLI::Validator finite_in(double min, double max) {
   return CLI::Validator(
       [min, max](std::string& text) -> std::string {
@@ -77,13 +71,6 @@ bool has_extension(const std::filesystem::path& path, const std::string& ext) {
 }
 
 }  // namespace
-
-void require_extension(const std::filesystem::path& path, const std::string& ext,
-                       const std::string& flag) {
-  if (!has_extension(path, ext))
-    throw InvalidInput(flag + " " + path.string() + ": this output is written as " + ext.substr(1) +
-                       "; give a name ending in " + ext);
-}
 
 void check_outputs(const std::vector<OutputFlag>& outputs,
                    const std::vector<std::filesystem::path>& inputs) {

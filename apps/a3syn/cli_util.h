@@ -17,14 +17,6 @@ void info(const std::string& line);
 void detail(const std::string& line);
 //! "a,b,c" as exactly n numbers; InvalidInput naming the flag otherwise.
 std::vector<double> parse_numbers(const std::string& text, std::size_t n, const std::string& flag);
-//! Refuses to write an output over one of the inputs (InvalidInput).
-void check_output_differs(const std::filesystem::path& out, const std::filesystem::path& in);
-
-//! InvalidInput naming the flag unless path ends with ext (case-insensitive, e.g. ".png"):
-//! each output is written in one format, and a name promising another would lie.
-void require_extension(const std::filesystem::path& path, const std::string& ext,
-                       const std::string& flag);
-
 //! One output a command may write: the flag that names it, its path (empty: not asked for) and
 //! the name endings its format allows (none: a directory).
 struct OutputFlag {
@@ -34,7 +26,8 @@ struct OutputFlag {
 };
 
 //! Every output checked before any work (core/output_batch.h: writable, right kind, right
-//! extension), none naming the same file as another output or an input. With an OutputBatch
+//! extension: each output is written in one format, and a name promising another would lie),
+//! none naming the same file as another output or an input. With an OutputBatch
 //! around the writing, a command's outputs then appear all or none.
 void check_outputs(const std::vector<OutputFlag>& outputs,
                    const std::vector<std::filesystem::path>& inputs = {});

@@ -28,10 +28,7 @@ struct ApplyArgs {
 };
 
 void run_apply(const ApplyArgs& a) {
-  const std::string ext = a.out.extension().string();
-  if (ext != ".glb" && ext != ".gltf")
-    throw InvalidInput("-o " + a.out.string() + ": output must end in .glb or .gltf");
-  check_output_differs(a.out, a.asset);
+  check_outputs({{"-o", a.out, {".glb", ".gltf"}}}, {a.asset, a.result, a.scene});
   const RiggedAsset asset = load_object(a.asset);
   if (asset.skins.empty()) throw UnusableRig(a.asset + ": the asset has no skin, nothing to pose");
   const Articulation model(asset, rest_state(asset), degrees_of_freedom(asset, a.dof));

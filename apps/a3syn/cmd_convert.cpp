@@ -15,10 +15,7 @@ void register_convert(CLI::App& app) {
   cmd->add_option("IN", in, "input asset")->required();
   cmd->add_option("-o,--output", out, "output .glb or .gltf")->required();
   cmd->callback([] {
-    const std::string ext = out.extension().string();
-    if (ext != ".glb" && ext != ".gltf")
-      throw InvalidInput("-o " + out.string() + ": output must end in .glb or .gltf");
-    check_output_differs(out, in);
+    check_outputs({{"-o", out, {".glb", ".gltf"}}}, {in});
     const RiggedAsset a = load_asset_logged(in);
     for (const std::string& w : a.warnings) detail("warning: " + w);
     // The writer keeps only finite positive weights; a rig that `check` FAILs for NaN or

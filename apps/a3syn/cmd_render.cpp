@@ -44,6 +44,12 @@ struct RenderArgs {
   std::string background = "255,255,255";
 };
 
+// The ring's JSON: --json-out, else OUT with .json (empty for a single view).
+std::filesystem::path ring_json_path(const RenderArgs& a) {
+  if (!a.json_out.empty()) return a.json_out;
+  return a.ring ? std::filesystem::path(a.out).replace_extension(".json") : std::filesystem::path();
+}
+
 // Numbers, then output names: bad input is refused before any file is read.
 void check_flags(const RenderArgs& a, std::vector<double>& view, std::vector<double>& bg) {
   // 8192 px is 4x the paper's largest images; beyond it one view needs gigabytes.
@@ -56,15 +62,16 @@ void check_flags(const RenderArgs& a, std::vector<double>& view, std::vector<dou
   bg = parse_numbers(a.background, 3, "--background");
   for (double v : bg)
     if (v < 0 || v > 255) throw InvalidInput("--background values must be 0..255");
-  require_extension(a.out, ".png", "-o");
-  for (const auto& [flag, path] : {std::pair{"--mask", &a.mask},
-                                   {"--object-mask", &a.object_mask},
-                                   {"--dilated-mask", &a.dilated_mask},
-                                   {"--depth", &a.depth}})
-    if (!path->empty()) require_extension(*path, ".png", flag);
-  for (const auto& [flag, path] :
-       {std::pair{"--vertex-visibility", &a.vertex_json}, {"--json-out", &a.json_out}})
-    if (!path->empty()) require_extension(*path, ".json", flag);
+  // Every output before any file is read: writable, not a directory, its format's extension,
+  // none the same file as another or as an input.
+  check_outputs({{"-o", a.out, {".png"}},
+                 {"--mask", a.mask, {".png"}},
+                 {"--object-mask", a.object_mask, {".png"}},
+                 {"--dilated-mask", a.dilated_mask, {".png"}},
+                 {"--depth", a.depth, {".png"}},
+                 {"--vertex-visibility", a.vertex_json, {".json"}},
+                 {"--json-out", ring_json_path(a), {".json"}}},
+                {a.object, a.scene, a.cases, a.result});
 }
 
 // The object, the scene and how the object is posed and placed: a case's, overridden by the
@@ -152,9 +159,7 @@ void render_ring(const RenderArgs& a, const TriangleMesh& object, const Triangle
   });
   const int k0 = choice.stage1;
   write_png(a.out, ring_sheet(thumbs, views, ring.azimuths, k0, choice.stage2));
-  const std::filesystem::path json_path =
-      a.json_out.empty() ? std::filesystem::path(a.out).replace_extension(".json")
-                         : std::filesystem::path(a.json_out);
+  const std::filesystem::path json_path = ring_json_path(a);
   write_json_file(json_path, ring_json(a, choice, ring, sphere));
   if (!common_flags().quiet)
     std::printf(

@@ -74,8 +74,11 @@ void run_sdf(const SdfArgs& a) {
   const std::filesystem::path scene = a.scene;
   if (!a.query.empty() && a.output.empty())
     throw InvalidInput("sdf: --query needs -o OUT.json for the sampled values");
-  if (!a.query.empty()) require_extension(a.output, ".json", "-o");
-  if (!a.slice_png.empty()) require_extension(a.slice_png, ".png", "--slice-png");
+  // Every output before the (possibly long) build: writable, not a directory, its format's
+  // extension (a grid is .sdf, sampled values .json), none the same file as an input.
+  check_outputs({{"-o", a.output, {a.query.empty() ? ".sdf" : ".json"}},
+                 {"--slice-png", a.slice_png, {".png"}}},
+                {a.scene, a.query});
   // Check every input before the (possibly long) build, so bad input writes nothing.
   std::vector<Vec3> queries;
   if (!a.query.empty()) queries = read_query_points(a.query);
@@ -166,7 +169,8 @@ void register_sdf(CLI::App& app) {
   cmd->add_option("--radius", args->radius, "half-size of the grid around --around")
       ->check(finite_in(1e-9, 1e9))
       ->capture_default_str();
-  cmd->add_option("-o,--output", args->output, "grid file to write, or OUT.json with --query");
+  cmd->add_option("-o,--output", args->output,
+                  "grid file to write (.sdf), or OUT.json with --query");
   cmd->add_option("--query", args->query, "POINTS.json {\"points\": [[x,y,z],...]} to sample");
   cmd->add_option("--slice-png", args->slice_png, "write a PNG of one slice");
   cmd->add_option("--axis", args->axis, "slice axis: x, y or z")->capture_default_str();

@@ -27,8 +27,7 @@ void register_skin(CLI::App& app) {
       ->needs("--clip");
   cmd->add_option("-o,--output", out, "output JSON file")->required();
   cmd->callback([] {
-    require_extension(out, ".json", "-o");
-    check_output_differs(out, path);
+    check_outputs({{"-o", out, {".json"}}}, {path});
     const RiggedAsset a = load_asset_logged(path);
     const RigState state = clip.empty() ? rest_state(a) : sample_clip(a, clip, time);
     const std::vector<int> order = topological_order(a);

@@ -6,6 +6,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <assimp/scene.h>
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -26,6 +29,7 @@
 #include "a3syn/optim/targets_io.h"
 #include "a3syn/rig/posed_mesh.h"
 #include "support/run_cli.h"
+#include "support/shared_data.h"
 
 namespace fs = std::filesystem;
 using a3syn::test::line_count;
@@ -296,6 +300,74 @@ TEST(CliHardening, KilledRunLeavesTheEarlierOutputAndNoTemporaries) {
   EXPECT_FALSE(fs::exists(work));
   EXPECT_TRUE(temporaries(f.dir).empty());
   EXPECT_NE(a3syn::read_file_text(out / "result.json").find("a dog walking"), std::string::npos);
+}
+
+// render and sdf check every output before reading any input (a missing object is not what
+// they report): writable, not a directory, the format's extension, no output the same file as
+// another or as an input.
+TEST(CliHardening, RenderAndSdfCheckEveryOutputFirst) {
+  Files f;
+  const std::string missing = "'" + (f.dir / "missing.glb").string() + "'";
+  const fs::path ok = f.dir / "ok.png";
+  const std::string o = " -o '" + ok.string() + "'";
+  const std::string folder = "'" + f.dir.string() + "'";
+  expect_bad_input("render --object " + missing + o + " --depth " + folder, "--depth", ok);
+  expect_bad_input("render --object " + missing + o + " --vertex-visibility '" +
+                       (f.dir / "v.png").string() + "'",
+                   "--vertex-visibility", ok);
+  expect_bad_input("render --object " + missing + o + " --mask '" + ok.string() + "'",
+                   "the same file as -o", ok);
+  expect_bad_input("render --object " + missing + " --ring" + o + " --json-out " + folder,
+                   "--json-out", ok);
+  expect_bad_input("render --object '" + f.object.string() + "' -o '" + f.object.string() + "'",
+                   "-o", ok);
+  const fs::path grid = f.dir / "g.sdf";
+  expect_bad_input("sdf " + missing + " -o '" + (f.dir / "g.grid").string() + "'", ".sdf",
+                   f.dir / "g.grid");
+  expect_bad_input("sdf " + missing + " -o '" + grid.string() + "' --slice-png " + folder,
+                   "--slice-png", grid);
+  expect_bad_input(
+      "sdf " + missing + " --query '" + grid.string() + "' -o '" + (f.dir / "q.sdf").string() + "'",
+      ".json", f.dir / "q.sdf");
+  // A grid as the input and as -o: refused, the grid left as it was.
+  ASSERT_EQ(run_cli("sdf '" + f.object.string() + "' --resolution 8 -o '" + grid.string() + "'")
+                .exit_code,
+            0);
+  const std::string before = a3syn::test::slurp(grid);
+  const auto r = run_cli("sdf '" + grid.string() + "' -o '" + grid.string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("overwrite the input"), std::string::npos) << r.err;
+  EXPECT_EQ(a3syn::test::slurp(grid), before);
+}
+
+// assimp 5.2 crashes (a SEGV in its FBX importer; a3syn exited 139) on the ASCII FBX its own
+// exporter writes of the shared living room. The import runs in a child process
+// (asset/assimp_child.h), so the crash is bad input naming the file, for every command that
+// loads a model or a scene. (assimp reads out of bounds there: with another heap layout, as
+// under AddressSanitizer, it may refuse the file instead of crashing; that is bad input too.)
+TEST(CliHardening, AssimpCrashingOnAFileIsBadInputNamingIt) {
+  A3SYN_REQUIRE_SHARED("assets/scenes/living_room.glb");
+  Files f;
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(
+      (a3syn::test::shared_dir() / "assets" / "scenes" / "living_room.glb").string(), 0);
+  ASSERT_NE(scene, nullptr) << importer.GetErrorString();
+  const fs::path fbx = f.dir / "living_room.fbx";
+  Assimp::Exporter exporter;
+  ASSERT_EQ(exporter.Export(scene, "fbxa", fbx.string()), AI_SUCCESS) << exporter.GetErrorString();
+  for (const std::string& args :
+       {"inspect '" + fbx.string() + "'",
+        "sdf '" + fbx.string() + "' -o '" + (f.dir / "g.sdf").string() + "'"}) {
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    EXPECT_EQ(line_count(r.err), 1) << args << "\n" << r.err;
+    const bool crashed =
+        r.err.rfind("a3syn: error: assimp crashed reading " + fbx.string() + " (signal ", 0) == 0;
+    const bool refused =
+        r.err.rfind("a3syn: error: " + fbx.string() + ": assimp cannot import it", 0) == 0;
+    EXPECT_TRUE(crashed || refused) << args << "\n" << r.err;
+  }
+  EXPECT_FALSE(fs::exists(f.dir / "g.sdf"));
 }
 
 }  // namespace
