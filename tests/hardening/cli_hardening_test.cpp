@@ -361,8 +361,10 @@ TEST(CliHardening, AssimpCrashingOnAFileIsBadInputNamingIt) {
     const auto r = run_cli(args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
     EXPECT_EQ(line_count(r.err), 1) << args << "\n" << r.err;
+    // "(signal 11)"; "(exit status 1)" under AddressSanitizer, which reports assimp's double
+    // free there and exits.
     const bool crashed =
-        r.err.rfind("a3syn: error: assimp crashed reading " + fbx.string() + " (signal ", 0) == 0;
+        r.err.rfind("a3syn: error: assimp crashed reading " + fbx.string() + " (", 0) == 0;
     const bool refused =
         r.err.rfind("a3syn: error: " + fbx.string() + ": assimp cannot import it", 0) == 0;
     EXPECT_TRUE(crashed || refused) << args << "\n" << r.err;

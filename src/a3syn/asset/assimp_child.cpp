@@ -78,6 +78,14 @@ bool write_all(int fd, const std::uint8_t* p, std::size_t n) {
   for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT})
     std::signal(sig, SIG_DFL);
   if (__sanitizer_set_death_callback) __sanitizer_set_death_callback(nullptr);
+  // The child speaks through the pipe only: what a crash prints (glibc's "double free or
+  // corruption", a sanitizer's report of assimp's own errors) would break the parent's
+  // one-line error.
+  if (const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC); null >= 0) {
+    ::dup2(null, STDOUT_FILENO);
+    ::dup2(null, STDERR_FILENO);
+    ::close(null);
+  }
   if (limits.cpu_seconds > 0) {
     const rlim_t s = static_cast<rlim_t>(limits.cpu_seconds);
     const rlimit cpu{s, s + 1};  // SIGXCPU at the limit, SIGKILL a second later
