@@ -31,9 +31,11 @@ endif()
 # Warnings are a target property so every a3syn target opts in explicitly.
 add_library(a3syn_warnings INTERFACE)
 # -Wrestrict and -Wmaybe-uninitialized are off: GCC 12 reports false positives for them in
-# libstdc++ string code and Eigen at -O3 (GCC bugs 105329, 105651).
-target_compile_options(a3syn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-restrict
-  -Wno-maybe-uninitialized $<$<BOOL:${A3SYN_WERROR}>:-Werror>)
+# libstdc++ string code and Eigen at -O3 (GCC bugs 105329, 105651). Clang has neither option
+# (and -Werror makes an unknown one an error), so they are GCC's only.
+target_compile_options(a3syn_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict -Wno-maybe-uninitialized>
+  $<$<BOOL:${A3SYN_WERROR}>:-Werror>)
 target_compile_features(a3syn_warnings INTERFACE cxx_std_20)
 # Every a3syn target links a3syn_warnings, so the sanitizers ride on it too: our code is
 # instrumented, system libraries are not. UB is fatal (no recovery) so a finding fails the test

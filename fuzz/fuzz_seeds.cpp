@@ -3,8 +3,8 @@
 // cases file), so fuzzing starts from valid input without files from elsewhere. The assimp
 // target's seeds are the example rigs and each GLB given after OUTDIR (scripts/fuzz.sh passes
 // ../shared's small ones) exported by assimp as OBJ, PLY, FBX (binary and ASCII) and COLLADA,
-// plus a few small hand-written OBJ and PLY files; each starts with the byte that tells
-// fuzz_assimp its format.
+// plus a few small hand-written OBJ and PLY files and the two rigs as the import's answer over
+// the pipe (asset_wire.h); each starts with the byte that tells fuzz_assimp its format.
 #include <assimp/scene.h>
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "a3syn/asset/asset_wire.h"
 #include "a3syn/asset/gltf_writer.h"
 #include "a3syn/core/camera.h"
 #include "a3syn/core/file_io.h"
@@ -123,6 +124,14 @@ int main(int argc, char** argv) {
   export_assimp_seeds(out / "gltf" / "cylinder.glb", assimp);
   export_assimp_seeds(out / "gltf" / "quadruped.glb", assimp);
   for (int i = 2; i < argc; ++i) export_assimp_seeds(argv[i], assimp);
+  // fuzz_assimp's fifth format: the child's answer itself (asset_wire.h).
+  for (const auto& [name, asset] :
+       {std::pair<const char*, const RiggedAsset*>{"cylinder", &cylinder},
+        {"quadruped", &quadruped}}) {
+    const std::vector<std::uint8_t> wire = encode_asset(*asset);
+    write_assimp_seed(assimp / (std::string(name) + ".wire"), 4,
+                      std::string(wire.begin(), wire.end()));
+  }
   write_assimp_seed(assimp / "quad.obj", 0,
                     "o quad\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\n"
                     "vn 0 0 1\ng g\nusemtl m\ns 1\nf 1/1/1 2/2/1 3/3/1 4/1/1\nf -1 -2 -3\n");

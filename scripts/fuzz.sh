@@ -4,10 +4,9 @@
 # Seeds: what fuzz_seeds writes, plus ../shared's small GLBs (as they are for gltf, exported by
 # assimp as FBX/COLLADA/OBJ/PLY for assimp) and the benchmark cases file when present (copied
 # into build-fuzz, never into the repository). The corpus grows across runs in
-# build-fuzz/corpus/TARGET; a finding is written to build-fuzz/findings/ and fails the script,
-# except for the targets named in FUZZ_REPORT_ONLY (space-separated): their findings are
-# reported and kept but do not fail it (CI uses it for assimp, whose own parsers crash within
-# a minute; issue 14: isolating assimp in a child process is the fix).
+# build-fuzz/corpus/TARGET; a finding is written to build-fuzz/findings/ and fails the script.
+# FUZZ_BUILD_DIR names another build folder; one already configured (CI's sanitizer build of
+# the tests and the fuzz targets, configured with -DA3SYN_FUZZ=ON) is used as it is.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 all=(gltf assimp targets sdf cases)
@@ -41,7 +40,6 @@ export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/fuzz/lsan.supp}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 mkdir -p "$build_dir/findings"
 failed=()
-reported=()
 for t in "${targets[@]}"; do
   corpus="$build_dir/corpus/$t"
   mkdir -p "$corpus"
@@ -52,12 +50,7 @@ for t in "${targets[@]}"; do
     -print_final_stats=1 -artifact_prefix="$build_dir/findings/$t-" "$corpus" "$seeds/$t" \
     >"$build_dir/fuzz-$t.log" 2>&1; then
     tail -40 "$build_dir/fuzz-$t.log" >&2
-    if [[ " ${FUZZ_REPORT_ONLY:-} " == *" $t "* ]]; then
-      echo "fuzz: $t: a finding (reported only: FUZZ_REPORT_ONLY), input in $build_dir/findings/" >&2
-      reported+=("$t")
-    else
-      failed+=("$t")
-    fi
+    failed+=("$t")
   fi
   grep -E '^(#[0-9]+.*DONE|stat::number_of_executed_units|stat::peak_rss_mb)' \
     "$build_dir/fuzz-$t.log" | sed "s/^/fuzz: $t: /" || true
@@ -66,8 +59,4 @@ if ((${#failed[@]})); then
   echo "fuzz: findings in ${failed[*]} (inputs in $build_dir/findings/)" >&2
   exit 1
 fi
-if ((${#reported[@]})); then
-  echo "fuzz: ${targets[*]}: nothing found except the reported-only findings in ${reported[*]}"
-else
-  echo "fuzz: ${targets[*]}: nothing found"
-fi
+echo "fuzz: ${targets[*]}: nothing found"

@@ -268,7 +268,7 @@ void apply_sparse(const Source& s, const json& sparse, const Layout& l, Accessor
 
 AccessorReader::AccessorReader(const Context& ctx, const json& doc,
                                const std::vector<std::vector<std::uint8_t>>& buffers)
-    : ctx_(ctx), doc_(doc), buffers_(buffers) {
+    : ctx_(ctx), buffers_(buffers) {
   accessors_ = &array_member(ctx, doc, "accessors", "document");
   buffer_views_ = &array_member(ctx, doc, "bufferViews", "document");
   cache_.resize(accessors_->size());

@@ -39,7 +39,6 @@ class AccessorReader {
   AccessorValues decode(int index, const std::string& usage, bool force_normalized) const;
 
   const Context& ctx_;
-  const json& doc_;
   const json* accessors_;
   const json* buffer_views_;
   const std::vector<std::vector<std::uint8_t>>& buffers_;
