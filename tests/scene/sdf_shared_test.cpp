@@ -1,5 +1,6 @@
-// The eight shared scenes on 64^3 grids against brute force (a random subset of grid points
-// for the big scene), and the target poses of the benchmark cases through the metrics.
+// The eight shared scenes on 64^3 grids (32^3 under ASan) against brute force (a random subset
+// of grid points for the big scene), and the target poses of the benchmark cases through the
+// metrics.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include "a3syn/scene/scene_mesh.h"
 #include "a3syn/scene/scene_sdf.h"
 #include "fixtures.h"
+#include "support/sanitized.h"
 #include "support/shared_data.h"
 
 namespace a3syn {
@@ -30,12 +32,16 @@ TEST(SceneSdfShared, GridPointsMatchBruteForce) {
     const TriangleMesh mesh =
         load_scene_mesh(test::shared_dir() / "assets" / "scenes" / (std::string(name) + ".glb"));
     SdfOptions o;
-    o.resolution = 64;
+    // Under AddressSanitizer brute force runs about 10x slower (over 8 minutes for this test):
+    // a 32^3 grid and an eighth of the points keep every scene checked in CI's sanitizer run.
+    o.resolution = test::kSanitized ? 32 : 64;
     const SceneSdf sdf = build_scene_sdf(mesh, o);
     const SdfGrid& g = sdf.grid();
     const double diag = (g.max_corner() - g.origin).norm();
     // All points for small scenes; a few thousand random ones where brute force is slow.
-    const std::size_t budget = std::max<std::size_t>(3000, 12'000'000 / mesh.triangle_count());
+    const std::size_t budget =
+        test::kSanitized ? std::max<std::size_t>(400, 1'500'000 / mesh.triangle_count())
+                         : std::max<std::size_t>(3000, 12'000'000 / mesh.triangle_count());
     std::vector<std::size_t> picks;
     if (g.point_count() <= budget) {
       for (std::size_t n = 0; n < g.point_count(); ++n) picks.push_back(n);
