@@ -431,11 +431,12 @@ TEST(AssimpReader, ChildImportEqualsInProcessImportForTheSharedAssets) {
       const fs::path dir = out_dir() / ("shared_" + glb.stem().string() + "_" + format);
       fs::create_directories(dir);
       const fs::path file = dir / (glb.stem().string() + ext);
-      // assimp's exporter asserts on some of them (SceneCombiner.cpp:1353 for KhronosFox as
-      // PLY): exported in a child as well, and what it cannot write is left out.
+      // assimp's exporter asserts on some of them (SceneCombiner.cpp:1353 for RobotExpressive):
+      // exported in a child as well, and what it cannot write is left out.
       try {
         import_in_child(
-            [&] {
+            // Copies: clang 14 cannot capture structured bindings.
+            [&glb, &file, format = format, animations = animations] {
               assimp_convert(glb, format, file, animations);
               return RiggedAsset{};
             },
