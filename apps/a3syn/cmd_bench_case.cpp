@@ -3,9 +3,11 @@
 // the geometric work (scene SDF, view choice, renders of our views, correspondence, fitting,
 // settling, outputs) and the model calls (the proposal source: for `clip` its search over
 // clip times and yaws and its renders). Issue 10's speed line is about the first. Wall and
-// process CPU seconds (all threads) of both; loading the files is reported apart. One line
-// per case, then a line per column's worst case; the last line is "seconds X", the largest
-// geometric wall time over the cases.
+// process CPU seconds (all threads) of both; loading the files is reported apart. The scene
+// SDF is computed lazily: bricks the clip search reads first are computed inside it, and
+// that time (sdf_lazy) is counted as geometric work, not as a model call. One line per case,
+// then a line per column's worst case; the last line is "seconds X", the largest geometric
+// wall time over the cases.
 #include <time.h>
 
 #include <algorithm>
@@ -59,25 +61,43 @@ struct Spent {
   }
 };
 
+//! Time spent in model calls, and the part of it that computed bricks of the scene SDF.
+struct ModelSpent {
+  Spent spent;
+  double sdf = 0;  //!< brick seconds inside the calls (serial there, so wall = CPU)
+  template <class F>
+  auto time(const SceneSdf& field, F&& f) {
+    struct Guard {
+      ModelSpent& m;
+      const SceneSdf& field;
+      double s0 = field.brick_seconds();
+      ~Guard() { m.sdf += field.brick_seconds() - s0; }
+    } g{*this, field};
+    return spent.time(std::forward<F>(f));
+  }
+};
+
 //! The proposal source with the time spent in it counted (the model calls).
 class TimedSource : public ProposalSource {
  public:
-  TimedSource(std::unique_ptr<ProposalSource> inner, Spent& spent)
-      : inner_(std::move(inner)), spent_(spent) {}
+  TimedSource(std::unique_ptr<ProposalSource> inner, const SceneSdf& sdf, ModelSpent& spent)
+      : inner_(std::move(inner)), sdf_(sdf), spent_(spent) {}
   std::string name() const override { return inner_->name(); }
   nlohmann::json settings() const override { return inner_->settings(); }
   std::vector<Proposal> propose(const ProposalRequest& r) override {
-    return spent_.time([&] { return inner_->propose(r); });
+    return spent_.time(sdf_, [&] { return inner_->propose(r); });
   }
   void accept(const nlohmann::json& info) override { inner_->accept(info); }
 
  private:
   std::unique_ptr<ProposalSource> inner_;
-  Spent& spent_;
+  const SceneSdf& sdf_;
+  ModelSpent& spent_;
 };
 
 struct CaseTimes {
-  Spent load, run, model;
+  Spent load, run;
+  ModelSpent model;
   nlohmann::json stages;  //!< timings.json's wall seconds
 };
 
@@ -113,11 +133,11 @@ CaseTimes time_case(const std::filesystem::path& cases, const std::filesystem::p
       ClipSourceOptions o;
       o.supersample = options.supersample;
       // The clip search (times x yaws scored on the SDF) is the backend's own work.
-      std::unique_ptr<ProposalSource> clip = t.model.time([&] {
+      std::unique_ptr<ProposalSource> clip = t.model.time(job.sdf, [&] {
         return std::make_unique<ClipProposalSource>(*job.asset, *job.scene, job.sdf, job.placement,
                                                     c.prompt, o);
       });
-      source = std::make_unique<TimedSource>(std::move(clip), t.model);
+      source = std::make_unique<TimedSource>(std::move(clip), job.sdf, t.model);
       PipelineServices s;
       s.source = source.get();
       s.correspondence = &ids;
@@ -152,17 +172,19 @@ void register_bench_speed_case(CLI::App& speed) {
       const nlohmann::json file = read_json_file(args->cases);
       for (const auto& c : file.at("cases")) ids.push_back(c.at("id").get<std::string>());
     }
-    std::printf("%-24s %8s %8s %8s %8s %8s %8s %8s\n", "case", "geo_wall", "geo_cpu", "sdf",
-                "outputs", "model_w", "model_c", "load");
+    std::printf("%-24s %8s %8s %8s %8s %8s %8s %8s %8s\n", "case", "geo_wall", "geo_cpu", "sdf",
+                "sdf_lazy", "outputs", "model_w", "model_c", "load");
     double worst = 0, worst_cpu = 0;
     for (const std::string& id : ids) {
       const CaseTimes t = time_case(args->cases, args->root, id, args->out + "/" + id);
-      const double geo = t.run.wall - t.model.wall, geo_cpu = t.run.cpu - t.model.cpu;
+      const Spent& m = t.model.spent;
+      const double lazy = t.model.sdf;
+      const double geo = t.run.wall - m.wall + lazy, geo_cpu = t.run.cpu - m.cpu + lazy;
       worst = std::max(worst, geo);
       worst_cpu = std::max(worst_cpu, geo_cpu);
-      std::printf("%-24s %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f\n", id.c_str(), geo, geo_cpu,
-                  t.stages.value("sdf", 0.0), t.stages.value("outputs", 0.0), t.model.wall,
-                  t.model.cpu, t.load.wall);
+      std::printf("%-24s %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f\n", id.c_str(), geo,
+                  geo_cpu, t.stages.value("sdf", 0.0), lazy, t.stages.value("outputs", 0.0),
+                  m.wall - lazy, m.cpu - lazy, t.load.wall);
       std::fflush(stdout);
     }
     std::printf("worst geometric cpu_seconds %.3f\n", worst_cpu);

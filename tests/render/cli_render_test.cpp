@@ -135,16 +135,18 @@ TEST(RenderCli, BenchCaseSplitsGeometryFromModelCalls) {
       test::run_cli("bench speed case --case " + q(test::shared_dir() / "benchmark/cases.json") +
                     " --root " + q(test::shared_dir()) + " --id kfox_chair_stand -o " + q(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  // One row for the case: geometric wall and CPU, sdf, outputs, model wall and CPU, load.
+  // One row for the case: geometric wall and CPU, sdf, sdf bricks computed inside the model
+  // calls, outputs, model wall and CPU, load.
   const std::size_t row = r.out.find("\nkfox_chair_stand ");
   ASSERT_NE(row, std::string::npos) << r.out;
   std::istringstream cols(r.out.substr(row + 1));
   std::string id;
-  double v[7];
+  double v[8];
   cols >> id;
   for (double& x : v) ASSERT_TRUE(cols >> x) << r.out;
-  EXPECT_GT(v[0], v[2]);  // geometric work includes the SDF
-  EXPECT_GT(v[4], 0.0);   // the clip source's search and renders are counted apart
+  EXPECT_GT(v[0], v[2] + v[3]);  // geometric work includes the SDF, also its lazy part
+  EXPECT_GE(v[3], 0.0);
+  EXPECT_GT(v[5], 0.0);  // the clip source's search and renders are counted apart
   EXPECT_TRUE(fs::exists(out / "kfox_chair_stand" / "timings.json"));
   const std::string last = r.out.substr(r.out.rfind("seconds "));
   EXPECT_EQ(last.back(), '\n');

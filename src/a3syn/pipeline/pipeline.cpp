@@ -489,7 +489,13 @@ PreparedScene prepare_scene(const RiggedAsset& asset, const TriangleMesh& scene,
   SdfOptions sdf = o.sdf;
   sdf.around = s.center;
   sdf.radius = o.sdf_extent * s.radius;
+  // Lazy: a run samples only where the object goes (husky cases in the living room: 8-16%
+  // of the cube), so a brick is computed when first read, with the eager build's values.
+  // The ball of the rest pose's bounding sphere is read by nearly every run (the clip
+  // search's candidates, the first fits): computed now, on all cores.
+  sdf.lazy = true;
   job.sdf = build_scene_sdf(scene, sdf);
+  job.sdf.compute_ball(s.center, s.radius);
   job.seconds = since(t0);
   return job;
 }

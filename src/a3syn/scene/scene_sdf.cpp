@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -125,44 +128,6 @@ SdfGrid sdf_grid_for(const TriangleMesh& mesh, const SdfOptions& options) {
   return grid;
 }
 
-SceneSdf::SceneSdf(const SdfGrid& grid, std::vector<float> values)
-    : grid_(grid), values_(std::move(values)) {
-  if (values_.size() != grid_.point_count())
-    throw InvalidInput("sdf: " + std::to_string(values_.size()) + " values for a grid of " +
-                       std::to_string(grid_.point_count()) + " points");
-}
-
-TrilinearGrid<float> SceneSdf::sampler() const {
-  TrilinearGrid<float> g;
-  g.values = values_.data();
-  for (int a = 0; a < 3; ++a) {
-    g.dims[a] = grid_.dims[a];
-    g.inv_cell[a] = grid_.dims[a] > 1 ? 1.0 / grid_.voxel : 0.0;
-  }
-  g.lo = grid_.origin;
-  g.hi = grid_.max_corner();
-  return g;
-}
-
-double SceneSdf::sample(const Vec3& p) const {
-  if (values_.empty()) return std::numeric_limits<double>::infinity();
-  return trilinear_sample(sampler(), p, nullptr);
-}
-
-double SceneSdf::sample(const Vec3& p, Vec3& gradient) const {
-  gradient.setZero();
-  if (values_.empty()) return std::numeric_limits<double>::infinity();
-  return trilinear_sample(sampler(), p, &gradient);
-}
-
-void SceneSdf::values(std::span<const Vec3> points, std::span<double> values) const {
-  if (values_.empty()) {
-    std::fill(values.begin(), values.end(), std::numeric_limits<double>::infinity());
-    return;
-  }
-  trilinear_values(sampler(), points, values);
-}
-
 namespace {
 
 // Point-index block [lo, hi) of the grid.
@@ -175,7 +140,7 @@ struct SignContext {
   const SdfGrid& grid;
   const TriangleBvh& bvh;
   const BoundaryEdges& edges;
-  const std::vector<int>& nearest;  // tree-order triangle nearest each point
+  const int* nearest;  // tree-order triangle nearest each point (grid index)
   // Per tree-order triangle clamp(w at the centroid, 0, 1/2), computed on first use (< 0:
   // not yet); racing threads store the same value, so relaxed order suffices.
   std::vector<std::atomic<double>>& threshold;
@@ -317,81 +282,302 @@ void sign_block(const SignContext& c, const Block& b) {
 
 }  // namespace
 
-SceneSdf build_scene_sdf(const TriangleMesh& mesh, const SdfOptions& options,
-                         const ProgressFn& progress) {
-  const SdfGrid grid = sdf_grid_for(mesh, options);
-  const TriangleBvh bvh(mesh.vertices, mesh.triangles);
-  const BoundaryEdges edges(mesh.vertices, mesh.triangles);
-  const int F = static_cast<int>(bvh.triangle_count());
-  const double beta = options.winding_beta;
+// Everything a grid needs: its values and, until every brick is computed, what computes them.
+// A brick's values depend on its own points only (warm starts and sign blocks stay inside
+// it; the per-triangle thresholds are the same whoever computes them), so bricks may be
+// computed in any order, by any thread, with the values of an eager build.
+struct SceneSdf::Store {
+  SdfGrid grid;
+  std::vector<float> values;
+  // Lazy part: bricks of kBrick^3 points, x fastest.
+  Eigen::Vector3i bricks = Eigen::Vector3i::Zero();
+  TriangleBvh bvh;
+  BoundaryEdges edges;
+  double beta = 2.0;
+  std::unique_ptr<int[]> nearest;  // per point, written with its brick's distances
+  // Per tree-order triangle clamp(w at the centroid, 0, 1/2), computed on first use (< 0:
+  // not yet); racing threads store the same value, so relaxed order suffices.
+  std::vector<std::atomic<double>> threshold;
+  std::unique_ptr<std::atomic<bool>[]> ready;  // per brick
+  std::atomic<std::size_t> remaining{0};
+  std::atomic<std::int64_t> nanoseconds{0};  // spent in compute(), summed over threads
+  std::mutex locks[64];                      // a brick is computed under locks[brick % 64]
 
-  const int bx = (grid.dims[0] + kBrick - 1) / kBrick, by = (grid.dims[1] + kBrick - 1) / kBrick,
-            bz = (grid.dims[2] + kBrick - 1) / kBrick;
-  const std::size_t bricks = static_cast<std::size_t>(bx) * by * bz;
-  auto brick_block = [&](std::size_t brick) {
-    const int ib = static_cast<int>(brick % bx);
-    const int jb = static_cast<int>((brick / bx) % by);
-    const int kb = static_cast<int>(brick / (static_cast<std::size_t>(bx) * by));
+  std::size_t brick_count() const {
+    return static_cast<std::size_t>(bricks[0]) * static_cast<std::size_t>(bricks[1]) *
+           static_cast<std::size_t>(bricks[2]);
+  }
+  std::size_t brick_index(int bi, int bj, int bk) const {
+    return (static_cast<std::size_t>(bk) * static_cast<std::size_t>(bricks[1]) +
+            static_cast<std::size_t>(bj)) *
+               static_cast<std::size_t>(bricks[0]) +
+           static_cast<std::size_t>(bi);
+  }
+  Block block(std::size_t brick) const {
+    const std::size_t bx = static_cast<std::size_t>(bricks[0]);
+    const std::size_t by = static_cast<std::size_t>(bricks[1]);
     Block b;
-    b.lo = Eigen::Vector3i(ib, jb, kb) * kBrick;
+    b.lo = Eigen::Vector3i(static_cast<int>(brick % bx), static_cast<int>((brick / bx) % by),
+                           static_cast<int>(brick / (bx * by))) *
+           kBrick;
     b.hi = (b.lo + Eigen::Vector3i::Constant(kBrick)).cwiseMin(grid.dims);
     return b;
-  };
-  // Progress from the calling thread only (the callback need not be thread-safe); the
-  // distance pass is counted as the first half, the sign pass as the second.
+  }
+  bool is_ready(std::size_t brick) const { return ready[brick].load(std::memory_order_acquire); }
+  void ensure(std::size_t brick) {
+    if (is_ready(brick)) return;
+    std::lock_guard<std::mutex> lock(locks[brick % 64]);
+    if (ready[brick].load(std::memory_order_relaxed)) return;
+    const auto t0 = std::chrono::steady_clock::now();
+    compute(block(brick));
+    nanoseconds.fetch_add(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)
+            .count(),
+        std::memory_order_relaxed);
+    ready[brick].store(true, std::memory_order_release);
+    remaining.fetch_sub(1, std::memory_order_acq_rel);
+  }
+  //! The bricks holding the cell with this lowest corner (its upper corners may lie in the
+  //! next brick along an axis).
+  void ensure_cell(const int (&corner)[3], const std::size_t (&step)[3]) {
+    int lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = corner[a] / kBrick;
+      hi[a] = (corner[a] + (step[a] != 0 ? 1 : 0)) / kBrick;
+    }
+    for (int bk = lo[2]; bk <= hi[2]; ++bk)
+      for (int bj = lo[1]; bj <= hi[1]; ++bj)
+        for (int bi = lo[0]; bi <= hi[0]; ++bi) ensure(brick_index(bi, bj, bk));
+  }
+  void compute(const Block& b) {
+    // 1. Exact unsigned distance and nearest triangle at every point. Scanning the brick in
+    // order, the previous point's nearest triangle gives a tight starting bound.
+    int warm = -1;
+    for (int k = b.lo[2]; k < b.hi[2]; ++k)
+      for (int j = b.lo[1]; j < b.hi[1]; ++j)
+        for (int i = b.lo[0]; i < b.hi[0]; ++i) {
+          const Vec3 p = grid.point(i, j, k);
+          double bound = std::numeric_limits<double>::infinity();
+          if (warm >= 0)
+            bound = std::sqrt(closest_point_on_triangle(p, bvh.a(warm), bvh.b(warm), bvh.c(warm))) *
+                        (1 + 1e-12) +
+                    1e-300;
+          TriangleBvh::ClosestHit hit = bvh.closest_point(p, bound);
+          if (hit.tree_triangle < 0) hit = bvh.closest_point(p);
+          warm = hit.tree_triangle;
+          const std::size_t at = grid.index(i, j, k);
+          values[at] = static_cast<float>(hit.distance);
+          nearest[at] = hit.tree_triangle;
+        }
+    // 2. Signs, block by block (thresholds of the nearest triangles computed as needed).
+    const SignContext context{grid, bvh, edges, nearest.get(), threshold, beta, values};
+    sign_block(context, b);
+  }
+};
+
+SceneSdf::SceneSdf(const SdfGrid& grid, std::vector<float> values)
+    : grid_(grid), store_(std::make_shared<Store>()) {
+  if (values.size() != grid_.point_count())
+    throw InvalidInput("sdf: " + std::to_string(values.size()) + " values for a grid of " +
+                       std::to_string(grid_.point_count()) + " points");
+  store_->grid = grid;
+  store_->values = std::move(values);
+}
+
+SceneSdf::SceneSdf(std::shared_ptr<Store> store) : grid_(store->grid), store_(std::move(store)) {}
+
+bool SceneSdf::complete() const {
+  return !store_ || store_->remaining.load(std::memory_order_acquire) == 0;
+}
+
+std::size_t SceneSdf::brick_count() const {
+  if (!store_) return 0;
+  Eigen::Vector3i n;
+  for (int a = 0; a < 3; ++a) n[a] = (grid_.dims[a] + kBrick - 1) / kBrick;
+  return static_cast<std::size_t>(n[0]) * static_cast<std::size_t>(n[1]) *
+         static_cast<std::size_t>(n[2]);
+}
+
+std::size_t SceneSdf::computed_bricks() const {
+  return brick_count() - (store_ ? store_->remaining.load(std::memory_order_acquire) : 0);
+}
+
+double SceneSdf::brick_seconds() const {
+  return store_ ? 1e-9 * static_cast<double>(store_->nanoseconds.load(std::memory_order_relaxed))
+                : 0.0;
+}
+
+const std::vector<float>& SceneSdf::values() const {
+  static const std::vector<float> none;
+  if (!store_) return none;
+  if (!complete()) {
+    Store& s = *store_;
+    parallel_for(s.brick_count(), [&](std::size_t b0, std::size_t b1) {
+      for (std::size_t b = b0; b < b1; ++b) s.ensure(b);
+    });
+  }
+  return store_->values;
+}
+
+float SceneSdf::at(int i, int j, int k) const {
+  if (!complete()) store_->ensure(store_->brick_index(i / kBrick, j / kBrick, k / kBrick));
+  return store_->values[grid_.index(i, j, k)];
+}
+
+TrilinearGrid<float> SceneSdf::raw_sampler() const {
+  TrilinearGrid<float> g;
+  g.values = store_->values.data();
+  for (int a = 0; a < 3; ++a) {
+    g.dims[a] = grid_.dims[a];
+    g.inv_cell[a] = grid_.dims[a] > 1 ? 1.0 / grid_.voxel : 0.0;
+  }
+  g.lo = grid_.origin;
+  g.hi = grid_.max_corner();
+  return g;
+}
+
+TrilinearGrid<float> SceneSdf::sampler() const {
+  if (!store_) return {};
+  values();
+  return raw_sampler();
+}
+
+double SceneSdf::sample(const Vec3& p) const {
+  if (!store_ || store_->values.empty()) return std::numeric_limits<double>::infinity();
+  if (complete()) return trilinear_sample(raw_sampler(), p, nullptr);
+  Store& s = *store_;
+  return trilinear_sample(
+      raw_sampler(), p, nullptr,
+      [&s](const int(&c)[3], const std::size_t(&step)[3]) { s.ensure_cell(c, step); });
+}
+
+double SceneSdf::sample(const Vec3& p, Vec3& gradient) const {
+  gradient.setZero();
+  if (!store_ || store_->values.empty()) return std::numeric_limits<double>::infinity();
+  if (complete()) return trilinear_sample(raw_sampler(), p, &gradient);
+  Store& s = *store_;
+  return trilinear_sample(
+      raw_sampler(), p, &gradient,
+      [&s](const int(&c)[3], const std::size_t(&step)[3]) { s.ensure_cell(c, step); });
+}
+
+void SceneSdf::values(std::span<const Vec3> points, std::span<double> values) const {
+  if (!store_ || store_->values.empty()) {
+    std::fill(values.begin(), values.end(), std::numeric_limits<double>::infinity());
+    return;
+  }
+  if (complete()) return trilinear_values(raw_sampler(), points, values);
+  Store& s = *store_;
+  trilinear_values(raw_sampler(), points, values,
+                   [&s](const int(&c)[3], const std::size_t(&step)[3]) { s.ensure_cell(c, step); });
+}
+
+double SceneSdf::lipschitz_bound() const {
+  if (!store_ || store_->values.empty()) return 1.0;
+  if (complete()) return trilinear_lipschitz(raw_sampler());
+  // The largest sample difference along each axis (trilinear_lipschitz's edge slopes).
+  // Between two points a voxel h apart with the same sign it is at most h (distances are
+  // 1-Lipschitz); across a sign flip it is d(p) + d(q) <= 2 min(d(p), d(q)) + h. So an edge
+  // with a point in a brick not computed yet differs by at most 2 dmax + h, where dmax bounds
+  // the distance in that brick: d(centre) + half its diagonal.
+  const Store& s = *store_;
+  const double h = grid_.voxel;
+  double edge[3] = {0, 0, 0};
+  double pending = 0;  // bound of the edges that touch a brick not computed
+  const std::size_t nb = s.brick_count();
+  for (std::size_t brick = 0; brick < nb; ++brick) {
+    const Block b = s.block(brick);
+    if (!s.is_ready(brick)) {
+      const Vec3 pmin = grid_.point(b.lo[0], b.lo[1], b.lo[2]);
+      const Vec3 pmax = grid_.point(b.hi[0] - 1, b.hi[1] - 1, b.hi[2] - 1);
+      const double r = 0.5 * (pmax - pmin).norm();
+      const double dmax = s.bvh.closest_point(0.5 * (pmin + pmax)).distance + r;
+      pending = std::max(pending, 2 * dmax + h);
+      continue;
+    }
+    // Edges from this brick's points to their +axis neighbours in computed bricks.
+    for (int k = b.lo[2]; k < b.hi[2]; ++k)
+      for (int j = b.lo[1]; j < b.hi[1]; ++j)
+        for (int i = b.lo[0]; i < b.hi[0]; ++i) {
+          const double v = s.values[grid_.index(i, j, k)];
+          for (int a = 0; a < 3; ++a) {
+            int q[3] = {i, j, k};
+            if (++q[a] >= grid_.dims[a]) continue;
+            if (q[a] >= b.hi[a] &&
+                !s.is_ready(s.brick_index(q[0] / kBrick, q[1] / kBrick, q[2] / kBrick)))
+              continue;  // counted with that brick's bound
+            const double w = s.values[grid_.index(q[0], q[1], q[2])];
+            edge[a] = std::max(edge[a], std::abs(w - v));
+          }
+        }
+  }
+  // Float values: the bound's own slack for their rounding (relative, well above it).
+  pending *= 1 + 1e-6;
+  double sum = 0;
+  for (int a = 0; a < 3; ++a) {
+    const double L = (grid_.dims[a] > 1 ? 1.0 / h : 0.0) * std::max(edge[a], pending);
+    sum += L * L;
+  }
+  return std::sqrt(sum) * (1.0 + 1e-5) + 1.0;
+}
+
+void SceneSdf::compute_ball(const Vec3& centre, double radius) const {
+  if (complete()) return;
+  Store& s = *store_;
+  std::vector<std::size_t> todo;
+  for (std::size_t brick = 0; brick < s.brick_count(); ++brick) {
+    // Cells with a corner in the brick: its points' box grown by a voxel.
+    const Block b = s.block(brick);
+    const Vec3 grow = Vec3::Constant(grid_.voxel);
+    const Eigen::AlignedBox3d box(grid_.point(b.lo[0], b.lo[1], b.lo[2]) - grow,
+                                  grid_.point(b.hi[0] - 1, b.hi[1] - 1, b.hi[2] - 1) + grow);
+    if (!s.is_ready(brick) && box.squaredExteriorDistance(centre) <= radius * radius)
+      todo.push_back(brick);
+  }
+  parallel_for(todo.size(), [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t t = b0; t < b1; ++t) s.ensure(todo[t]);
+  });
+}
+
+SceneSdf build_scene_sdf(const TriangleMesh& mesh, const SdfOptions& options,
+                         const ProgressFn& progress) {
+  auto store = std::make_shared<SceneSdf::Store>();
+  SceneSdf::Store& s = *store;
+  s.grid = sdf_grid_for(mesh, options);
+  s.bvh = TriangleBvh(mesh.vertices, mesh.triangles);
+  s.edges = BoundaryEdges(mesh.vertices, mesh.triangles);
+  s.beta = options.winding_beta;
+  s.values.resize(s.grid.point_count());
+  s.nearest.reset(new int[s.grid.point_count()]);
+  s.threshold = std::vector<std::atomic<double>>(s.bvh.triangle_count());
+  for (auto& t : s.threshold) t.store(-1.0, std::memory_order_relaxed);
+  for (int a = 0; a < 3; ++a) s.bricks[a] = (s.grid.dims[a] + kBrick - 1) / kBrick;
+  const std::size_t bricks = s.brick_count();
+  s.ready.reset(new std::atomic<bool>[bricks]);
+  for (std::size_t b = 0; b < bricks; ++b) s.ready[b].store(false, std::memory_order_relaxed);
+  s.remaining.store(bricks, std::memory_order_release);
+  SceneSdf sdf(store);
+  if (options.lazy) return sdf;
+
+  // Progress from the calling thread only (the callback need not be thread-safe).
   std::atomic<std::size_t> done{0};
   const std::thread::id caller = std::this_thread::get_id();
-  auto tick = [&]() {
-    const std::size_t n = ++done;
-    if (progress && std::this_thread::get_id() == caller)
-      progress(0.5 * static_cast<double>(n) / static_cast<double>(bricks), "sdf");
-  };
   if (progress) progress(0.0, "sdf");
-
-  // 1. Exact unsigned distance and nearest triangle at every point. Scanning a brick in
-  // order, the previous point's nearest triangle gives a tight starting bound.
-  std::vector<float> values(grid.point_count());
-  std::vector<int> nearest(grid.point_count());
   parallel_for(bricks, [&](std::size_t b0, std::size_t b1) {
     for (std::size_t brick = b0; brick < b1; ++brick) {
-      const Block b = brick_block(brick);
-      int warm = -1;
-      for (int k = b.lo[2]; k < b.hi[2]; ++k)
-        for (int j = b.lo[1]; j < b.hi[1]; ++j)
-          for (int i = b.lo[0]; i < b.hi[0]; ++i) {
-            const Vec3 p = grid.point(i, j, k);
-            double bound = std::numeric_limits<double>::infinity();
-            if (warm >= 0)
-              bound =
-                  std::sqrt(closest_point_on_triangle(p, bvh.a(warm), bvh.b(warm), bvh.c(warm))) *
-                      (1 + 1e-12) +
-                  1e-300;
-            TriangleBvh::ClosestHit hit = bvh.closest_point(p, bound);
-            if (hit.tree_triangle < 0) hit = bvh.closest_point(p);
-            warm = hit.tree_triangle;
-            const std::size_t at = grid.index(i, j, k);
-            values[at] = static_cast<float>(hit.distance);
-            nearest[at] = hit.tree_triangle;
-          }
-      tick();
-    }
-  });
-
-  // 2. Thresholds clamp(w at the centroid, 0, 1/2) of the triangles nearest to points whose
-  // sign needs one, computed lazily by the sign pass.
-  std::vector<std::atomic<double>> threshold(static_cast<std::size_t>(F));
-  for (auto& t : threshold) t.store(-1.0, std::memory_order_relaxed);
-
-  // 3. Signs, block by block.
-  const SignContext context{grid, bvh, edges, nearest, threshold, beta, values};
-  parallel_for(bricks, [&](std::size_t b0, std::size_t b1) {
-    for (std::size_t brick = b0; brick < b1; ++brick) {
-      sign_block(context, brick_block(brick));
-      tick();
+      s.ensure(brick);
+      const std::size_t n = ++done;
+      if (progress && std::this_thread::get_id() == caller)
+        progress(static_cast<double>(n) / static_cast<double>(bricks), "sdf");
     }
   });
   if (progress) progress(1.0, "sdf");
-  return SceneSdf(grid, std::move(values));
+  // Complete: what computed the bricks is no longer needed.
+  s.nearest.reset();
+  std::vector<std::atomic<double>>().swap(s.threshold);
+  s.bvh = TriangleBvh();
+  s.edges = BoundaryEdges();
+  return sdf;
 }
 
 }  // namespace a3syn

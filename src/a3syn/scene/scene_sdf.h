@@ -24,7 +24,12 @@
 // cells across such a jump are not within a voxel of the exact field.
 // Trilinear sampling with its analytic gradient; outside the grid the value is the border
 // value at the clamped point plus the distance to the grid box (trilinear_grid.h).
+// The grid is computed in bricks of 8^3 points, each from its own points only, so a grid can
+// also be built lazily (SdfOptions::lazy): a brick is computed the first time a sample reads
+// it, with the same values an eager build gives. The pipeline samples only near the object,
+// which reaches a tenth of its cube or less.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -52,6 +57,8 @@ struct SdfOptions {
   //! Largest grid (values plus build work space) allowed, in bytes; 0 = half the machine's
   //! physical memory.
   std::uint64_t max_bytes = 0;
+  //! Compute each brick on first use instead of all at once (same values; no progress).
+  bool lazy = false;
 };
 
 //! Grid geometry: point (i, j, k) sits at origin + voxel * (i, j, k); x varies fastest.
@@ -84,6 +91,8 @@ SdfGrid sdf_grid_for(const TriangleMesh& mesh, const SdfOptions& options);
 //! Bytes the build needs per grid point (values plus work space), for the memory check.
 std::uint64_t sdf_bytes_per_point();
 
+//! Safe to use from several threads at once, also while a lazy grid fills in; copies share
+//! the values.
 class SceneSdf {
  public:
   SceneSdf() = default;
@@ -91,8 +100,9 @@ class SceneSdf {
   SceneSdf(const SdfGrid& grid, std::vector<float> values);
 
   const SdfGrid& grid() const { return grid_; }
-  const std::vector<float>& values() const { return values_; }
-  float at(int i, int j, int k) const { return values_[grid_.index(i, j, k)]; }
+  //! Every value (a lazy grid computes its missing bricks first, in parallel).
+  const std::vector<float>& values() const;
+  float at(int i, int j, int k) const;
 
   //! psi at any point: trilinear inside the grid, border value + distance to the box outside.
   double sample(const Vec3& p) const;
@@ -100,18 +110,41 @@ class SceneSdf {
   double sample(const Vec3& p, Vec3& gradient) const;
   //! sample(p) at every point (values.size() == points.size()).
   void values(std::span<const Vec3> points, std::span<double> values) const;
-  //! The grid as trilinear_grid.h samples it (valid while this SceneSdf lives unchanged).
+  //! The whole grid as trilinear_grid.h samples it (computed completely first; valid while
+  //! this SceneSdf lives).
   TrilinearGrid<float> sampler() const;
+  //! An upper bound of trilinear_lipschitz(sampler()) that leaves a lazy grid as it is: that
+  //! value itself once every brick is computed; otherwise exact over the computed bricks and,
+  //! for the others, the largest jump a sign flip could make there (twice a bound of the
+  //! distance plus a voxel), so mostly larger.
+  double lipschitz_bound() const;
+
+  //! Computes now, in parallel, the bricks of a lazy grid that samples at points of the ball
+  //! (inside the grid box) read: for a caller that knows it will sample there.
+  void compute_ball(const Vec3& centre, double radius) const;
+  //! Bricks of 8^3 points in all, and how many are computed (all of them unless lazy).
+  std::size_t brick_count() const;
+  std::size_t computed_bricks() const;
+  //! Seconds spent computing bricks so far, summed over threads (so that a caller timing
+  //! other work can tell how much of it a lazy grid took).
+  double brick_seconds() const;
 
  private:
+  struct Store;
+  explicit SceneSdf(std::shared_ptr<Store> store);
+  friend SceneSdf build_scene_sdf(const TriangleMesh&, const SdfOptions&, const ProgressFn&);
+  bool complete() const;
+  TrilinearGrid<float> raw_sampler() const;
+
   SdfGrid grid_;
-  std::vector<float> values_;
+  std::shared_ptr<Store> store_;
 };
 
 //! Builds the SDF of a world-space triangle set (see the sign rule above). Degenerate
 //! (zero-area) triangles are expected to be removed already (clean_scene_mesh); they do no
 //! harm to distances but carry no winding number. Parallel over all cores; progress gets
-//! fractions in [0, 1] with stage "sdf" from the calling thread.
+//! fractions in [0, 1] with stage "sdf" from the calling thread. With options.lazy only the
+//! grid is set up (a copy of the mesh's search trees; the mesh need not outlive the result).
 SceneSdf build_scene_sdf(const TriangleMesh& mesh, const SdfOptions& options = {},
                          const ProgressFn& progress = {});
 

@@ -25,11 +25,11 @@ struct TrilinearGrid {
 
 namespace detail {
 
-//! The cell of p: offset of its lowest corner, the corner strides (0 on flat axes), the
-//! fractions inside the cell and the vector from the box to p (zero inside).
+//! The cell of p: offset of its lowest corner, that corner's indices, the corner strides (0 on
+//! flat axes), the fractions inside the cell and the vector from the box to p (zero inside).
 template <class T>
-inline std::size_t trilinear_cell(const TrilinearGrid<T>& g, const Vec3& p, std::size_t (&step)[3],
-                                  double (&f)[3], double (&out)[3]) {
+inline std::size_t trilinear_cell(const TrilinearGrid<T>& g, const Vec3& p, int (&corner)[3],
+                                  std::size_t (&step)[3], double (&f)[3], double (&out)[3]) {
   const std::size_t nx = static_cast<std::size_t>(g.dims[0]);
   const std::size_t nxy = nx * static_cast<std::size_t>(g.dims[1]);
   const std::size_t full[3] = {1, nx, nxy};
@@ -48,6 +48,7 @@ inline std::size_t trilinear_cell(const TrilinearGrid<T>& g, const Vec3& p, std:
     const int top = g.dims[a] > 1 ? g.dims[a] - 2 : 0;
     int c = static_cast<int>(u);  // u >= 0, so truncation is floor
     c = c > top ? top : c;
+    corner[a] = c;
     f[a] = u - c;
     offset += static_cast<std::size_t>(c) * full[a];
     step[a] = g.dims[a] > 1 ? full[a] : 0;
@@ -55,15 +56,26 @@ inline std::size_t trilinear_cell(const TrilinearGrid<T>& g, const Vec3& p, std:
   return offset;
 }
 
+//! The hook that reads nothing extra (see trilinear_sample).
+struct NoCellHook {
+  void operator()(const int (&)[3], const std::size_t (&)[3]) const {}
+};
+
 }  // namespace detail
 
 //! Value at p; with gradient, also the exact gradient of the function evaluated (clamped
-//! axes contribute only the direction away from the box).
-template <class T>
-inline double trilinear_sample(const TrilinearGrid<T>& g, const Vec3& p, Vec3* gradient) {
+//! axes contribute only the direction away from the box). before_read(corner, step) is called
+//! with the cell's lowest corner (indices) and strides before its eight values are read: a
+//! grid computed on demand fills them there (scene_sdf.h).
+template <class T, class Hook = detail::NoCellHook>
+inline double trilinear_sample(const TrilinearGrid<T>& g, const Vec3& p, Vec3* gradient,
+                               const Hook& before_read = {}) {
+  int corner[3];
   std::size_t s[3];
   double f[3], out[3];
-  const T* b = g.values + detail::trilinear_cell(g, p, s, f, out);
+  const std::size_t offset = detail::trilinear_cell(g, p, corner, s, f, out);
+  before_read(corner, s);
+  const T* b = g.values + offset;
   const double c000 = b[0], c100 = b[s[0]], c010 = b[s[1]], c110 = b[s[1] + s[0]];
   const double c001 = b[s[2]], c101 = b[s[2] + s[0]], c011 = b[s[2] + s[1]],
                c111 = b[s[2] + s[1] + s[0]];
@@ -86,11 +98,11 @@ inline double trilinear_sample(const TrilinearGrid<T>& g, const Vec3& p, Vec3* g
 }
 
 //! trilinear_sample's value at every point (values.size() == points.size()).
-template <class T>
+template <class T, class Hook = detail::NoCellHook>
 inline void trilinear_values(const TrilinearGrid<T>& g, std::span<const Vec3> points,
-                             std::span<double> values) {
+                             std::span<double> values, const Hook& before_read = {}) {
   for (std::size_t i = 0; i < points.size(); ++i)
-    values[i] = trilinear_sample(g, points[i], static_cast<Vec3*>(nullptr));
+    values[i] = trilinear_sample(g, points[i], static_cast<Vec3*>(nullptr), before_read);
 }
 
 //! An upper bound of |gradient| of trilinear_sample everywhere: inside a cell the derivative
