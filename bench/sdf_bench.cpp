@@ -79,6 +79,39 @@ BENCHMARK(BM_SdfLivingRoomCase)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// What the pipeline computes of those grids before its stages: a lazy grid and the bricks of
+// the rest pose's bounding ball (radius half the cube's half side).
+void BM_SdfLivingRoomCaseLazyBall(benchmark::State& state) {
+  const a3syn::TriangleMesh* mesh = living_room();
+  if (!mesh) {
+    state.SkipWithError("shared living_room.glb not found");
+    return;
+  }
+  a3syn::SdfOptions o;
+  o.lazy = true;
+  if (state.range(0) == 0) {
+    o.around = a3syn::Vec3(0.0, 1.2513, -0.2);
+    o.radius = 1.2581;
+  } else {
+    o.around = a3syn::Vec3(1.5, 0.4513, -1.5);
+    o.radius = 1.2758;
+  }
+  std::size_t bricks = 0;
+  for (auto _ : state) {
+    const a3syn::SceneSdf sdf = a3syn::build_scene_sdf(*mesh, o);
+    sdf.compute_ball(*o.around, 0.5 * o.radius);
+    bricks = sdf.computed_bricks();
+    benchmark::DoNotOptimize(sdf.sample(*o.around));
+  }
+  state.counters["bricks"] = static_cast<double>(bricks);
+}
+BENCHMARK(BM_SdfLivingRoomCaseLazyBall)
+    ->ArgName("floor")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 void BM_SdfLoadLivingRoom(benchmark::State& state) {
   const std::filesystem::path p =
       std::filesystem::path(A3SYN_SHARED_DIR) / "assets" / "scenes" / "living_room.glb";
@@ -98,17 +131,22 @@ void BM_SdfBoxes(benchmark::State& state) {
 }
 BENCHMARK(BM_SdfBoxes)->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Trilinear value + gradient at random points (the optimiser's SDF loss reads these).
+// Trilinear value + gradient at random points (the optimiser's SDF loss reads these). Arg 0:
+// over the whole box; 1: over a quarter of it; 2: the same from a lazy grid of which only the
+// bricks those points read are computed (the cost of the check per sample that they are).
 void BM_SdfSample(benchmark::State& state) {
   const a3syn::TriangleMesh mesh = boxes_scene();
   a3syn::SdfOptions o;
   o.resolution = 64;
+  o.lazy = state.range(0) == 2;
   const a3syn::SceneSdf sdf = a3syn::build_scene_sdf(mesh, o);
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(0, 1);
   std::vector<a3syn::Vec3> points(4096);
   const a3syn::Vec3 lo = sdf.grid().origin, span = sdf.grid().max_corner() - lo;
-  for (auto& p : points) p = lo + span.cwiseProduct(a3syn::Vec3(u(rng), u(rng), u(rng)));
+  const double part = state.range(0) == 0 ? 1.0 : 0.25;  // a lazy grid stays incomplete
+  for (auto& p : points) p = lo + part * span.cwiseProduct(a3syn::Vec3(u(rng), u(rng), u(rng)));
+  for (const auto& p : points) benchmark::DoNotOptimize(sdf.sample(p));
   for (auto _ : state) {
     double sum = 0;
     a3syn::Vec3 g;
@@ -117,7 +155,7 @@ void BM_SdfSample(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(points.size()));
 }
-BENCHMARK(BM_SdfSample);
+BENCHMARK(BM_SdfSample)->ArgName("points")->Arg(0)->Arg(1)->Arg(2);
 
 }  // namespace
 

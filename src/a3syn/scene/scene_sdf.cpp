@@ -325,29 +325,29 @@ struct SceneSdf::Store {
   }
   bool is_ready(std::size_t brick) const { return ready[brick].load(std::memory_order_acquire); }
   void ensure(std::size_t brick) {
-    if (is_ready(brick)) return;
-    std::lock_guard<std::mutex> lock(locks[brick % 64]);
-    if (ready[brick].load(std::memory_order_relaxed)) return;
-    const auto t0 = std::chrono::steady_clock::now();
-    compute(block(brick));
-    nanoseconds.fetch_add(
-        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)
-            .count(),
-        std::memory_order_relaxed);
-    ready[brick].store(true, std::memory_order_release);
-    remaining.fetch_sub(1, std::memory_order_acq_rel);
+    if (!is_ready(brick)) fill(brick);
   }
-  //! The bricks holding the cell with this lowest corner (its upper corners may lie in the
-  //! next brick along an axis).
+  void fill(std::size_t brick);  // the slow path, out of line
+  //! The bricks holding the cell with this lowest corner (corner >= 0): its own, and where
+  //! the corner is a brick's last point along an axis, the next brick along it too.
   void ensure_cell(const int (&corner)[3], const std::size_t (&step)[3]) {
-    int lo[3], hi[3];
+    unsigned lo[3], hi[3];
+    bool one = true;
     for (int a = 0; a < 3; ++a) {
-      lo[a] = corner[a] / kBrick;
-      hi[a] = (corner[a] + (step[a] != 0 ? 1 : 0)) / kBrick;
+      const unsigned c = static_cast<unsigned>(corner[a]);
+      lo[a] = c / kBrick;
+      hi[a] = (c + (step[a] != 0 ? 1u : 0u)) / kBrick;
+      one = one && hi[a] == lo[a];
     }
-    for (int bk = lo[2]; bk <= hi[2]; ++bk)
-      for (int bj = lo[1]; bj <= hi[1]; ++bj)
-        for (int bi = lo[0]; bi <= hi[0]; ++bi) ensure(brick_index(bi, bj, bk));
+    if (one) {  // 7 cells in 8 along each axis
+      ensure(
+          brick_index(static_cast<int>(lo[0]), static_cast<int>(lo[1]), static_cast<int>(lo[2])));
+      return;
+    }
+    for (unsigned bk = lo[2]; bk <= hi[2]; ++bk)
+      for (unsigned bj = lo[1]; bj <= hi[1]; ++bj)
+        for (unsigned bi = lo[0]; bi <= hi[0]; ++bi)
+          ensure(brick_index(static_cast<int>(bi), static_cast<int>(bj), static_cast<int>(bk)));
   }
   void compute(const Block& b) {
     // 1. Exact unsigned distance and nearest triangle at every point. Scanning the brick in
@@ -374,6 +374,19 @@ struct SceneSdf::Store {
     sign_block(context, b);
   }
 };
+
+void SceneSdf::Store::fill(std::size_t brick) {
+  std::lock_guard<std::mutex> lock(locks[brick % 64]);
+  if (ready[brick].load(std::memory_order_relaxed)) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  compute(block(brick));
+  nanoseconds.fetch_add(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)
+          .count(),
+      std::memory_order_relaxed);
+  ready[brick].store(true, std::memory_order_release);
+  remaining.fetch_sub(1, std::memory_order_acq_rel);
+}
 
 SceneSdf::SceneSdf(const SdfGrid& grid, std::vector<float> values)
     : grid_(grid), store_(std::make_shared<Store>()) {
