@@ -395,12 +395,16 @@ SceneSdf::SceneSdf(const SdfGrid& grid, std::vector<float> values)
                        std::to_string(grid_.point_count()) + " points");
   store_->grid = grid;
   store_->values = std::move(values);
+  set_view();
 }
 
-SceneSdf::SceneSdf(std::shared_ptr<Store> store) : grid_(store->grid), store_(std::move(store)) {}
+SceneSdf::SceneSdf(std::shared_ptr<Store> store, bool lazy)
+    : grid_(store->grid), store_(std::move(store)), lazy_(lazy) {
+  set_view();
+}
 
 bool SceneSdf::complete() const {
-  return !store_ || store_->remaining.load(std::memory_order_acquire) == 0;
+  return !lazy_ || store_->remaining.load(std::memory_order_acquire) == 0;
 }
 
 std::size_t SceneSdf::brick_count() const {
@@ -437,57 +441,56 @@ float SceneSdf::at(int i, int j, int k) const {
   return store_->values[grid_.index(i, j, k)];
 }
 
-TrilinearGrid<float> SceneSdf::raw_sampler() const {
-  TrilinearGrid<float> g;
-  g.values = store_->values.data();
+void SceneSdf::set_view() {
+  if (store_->values.empty()) return;
+  view_.values = store_->values.data();
   for (int a = 0; a < 3; ++a) {
-    g.dims[a] = grid_.dims[a];
-    g.inv_cell[a] = grid_.dims[a] > 1 ? 1.0 / grid_.voxel : 0.0;
+    view_.dims[a] = grid_.dims[a];
+    view_.inv_cell[a] = grid_.dims[a] > 1 ? 1.0 / grid_.voxel : 0.0;
   }
-  g.lo = grid_.origin;
-  g.hi = grid_.max_corner();
-  return g;
+  view_.lo = grid_.origin;
+  view_.hi = grid_.max_corner();
 }
 
 TrilinearGrid<float> SceneSdf::sampler() const {
   if (!store_) return {};
   values();
-  return raw_sampler();
+  return view_;
 }
 
 double SceneSdf::sample(const Vec3& p) const {
-  if (!store_ || store_->values.empty()) return std::numeric_limits<double>::infinity();
-  if (complete()) return trilinear_sample(raw_sampler(), p, nullptr);
+  if (!view_.values) return std::numeric_limits<double>::infinity();
+  if (complete()) return trilinear_sample(view_, p, nullptr);
   Store& s = *store_;
-  return trilinear_sample(
-      raw_sampler(), p, nullptr,
-      [&s](const int(&c)[3], const std::size_t(&step)[3]) { s.ensure_cell(c, step); });
+  return trilinear_sample(view_, p, nullptr, [&s](const int(&c)[3], const std::size_t(&step)[3]) {
+    s.ensure_cell(c, step);
+  });
 }
 
 double SceneSdf::sample(const Vec3& p, Vec3& gradient) const {
   gradient.setZero();
-  if (!store_ || store_->values.empty()) return std::numeric_limits<double>::infinity();
-  if (complete()) return trilinear_sample(raw_sampler(), p, &gradient);
+  if (!view_.values) return std::numeric_limits<double>::infinity();
+  if (complete()) return trilinear_sample(view_, p, &gradient);
   Store& s = *store_;
-  return trilinear_sample(
-      raw_sampler(), p, &gradient,
-      [&s](const int(&c)[3], const std::size_t(&step)[3]) { s.ensure_cell(c, step); });
+  return trilinear_sample(view_, p, &gradient, [&s](const int(&c)[3], const std::size_t(&step)[3]) {
+    s.ensure_cell(c, step);
+  });
 }
 
 void SceneSdf::values(std::span<const Vec3> points, std::span<double> values) const {
-  if (!store_ || store_->values.empty()) {
+  if (!view_.values) {
     std::fill(values.begin(), values.end(), std::numeric_limits<double>::infinity());
     return;
   }
-  if (complete()) return trilinear_values(raw_sampler(), points, values);
+  if (complete()) return trilinear_values(view_, points, values);
   Store& s = *store_;
-  trilinear_values(raw_sampler(), points, values,
+  trilinear_values(view_, points, values,
                    [&s](const int(&c)[3], const std::size_t(&step)[3]) { s.ensure_cell(c, step); });
 }
 
 double SceneSdf::lipschitz_bound() const {
-  if (!store_ || store_->values.empty()) return 1.0;
-  if (complete()) return trilinear_lipschitz(raw_sampler());
+  if (!view_.values) return 1.0;
+  if (complete()) return trilinear_lipschitz(view_);
   // The largest sample difference along each axis (trilinear_lipschitz's edge slopes).
   // Between two points a voxel h apart with the same sign it is at most h (distances are
   // 1-Lipschitz); across a sign flip it is d(p) + d(q) <= 2 min(d(p), d(q)) + h. So an edge
@@ -569,8 +572,7 @@ SceneSdf build_scene_sdf(const TriangleMesh& mesh, const SdfOptions& options,
   s.ready.reset(new std::atomic<bool>[bricks]);
   for (std::size_t b = 0; b < bricks; ++b) s.ready[b].store(false, std::memory_order_relaxed);
   s.remaining.store(bricks, std::memory_order_release);
-  SceneSdf sdf(store);
-  if (options.lazy) return sdf;
+  if (options.lazy) return SceneSdf(store, true);
 
   // Progress from the calling thread only (the callback need not be thread-safe).
   std::atomic<std::size_t> done{0};
@@ -590,7 +592,7 @@ SceneSdf build_scene_sdf(const TriangleMesh& mesh, const SdfOptions& options,
   std::vector<std::atomic<double>>().swap(s.threshold);
   s.bvh = TriangleBvh();
   s.edges = BoundaryEdges();
-  return sdf;
+  return SceneSdf(store, false);
 }
 
 }  // namespace a3syn

@@ -131,13 +131,16 @@ class SceneSdf {
 
  private:
   struct Store;
-  explicit SceneSdf(std::shared_ptr<Store> store);
+  SceneSdf(std::shared_ptr<Store> store, bool lazy);
   friend SceneSdf build_scene_sdf(const TriangleMesh&, const SdfOptions&, const ProgressFn&);
   bool complete() const;
-  TrilinearGrid<float> raw_sampler() const;
+  void set_view();
 
   SdfGrid grid_;
   std::shared_ptr<Store> store_;
+  // What every sample asks, kept here to spare it a trip through store_.
+  TrilinearGrid<float> view_;  //!< the values as trilinear_grid.h reads them; null if empty
+  bool lazy_ = false;          //!< built lazily (maybe still incomplete)
 };
 
 //! Builds the SDF of a world-space triangle set (see the sign rule above). Degenerate
