@@ -3,7 +3,9 @@
 // several threads fill it at once; its Lipschitz bound holds throughout.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <thread>
 
@@ -177,6 +179,30 @@ TEST(SceneSdfLazy, ComputeBallComputesTheBricksItMeets) {
   // A ball around everything computes all of it.
   lazy.compute_ball(0.5 * (g.origin + g.max_corner()), (g.max_corner() - g.origin).norm());
   EXPECT_EQ(lazy.computed_bricks(), lazy.brick_count());
+}
+
+}  // namespace
+}  // namespace a3syn
+
+namespace a3syn {
+namespace {
+
+// A NaN coordinate reads the box's corner cell and gives NaN (before, the NaN became an index
+// through an int conversion: a read far outside the grid, or the brick flags of a lazy grid).
+TEST(SceneSdfLazy, ANanPointReadsInsideTheGridAndGivesNan) {
+  const TriangleMesh mesh = test::box_mesh(Vec3(-1, -0.5, -0.7), Vec3(1, 0.5, 0.7), true);
+  for (const bool lazy : {false, true}) {
+    SdfOptions o;
+    o.resolution = 24;
+    o.lazy = lazy;
+    const SceneSdf sdf = build_scene_sdf(mesh, o);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (const Vec3& p : {Vec3(nan, 0, 0), Vec3(0, nan, 0), Vec3(0, 0, nan), Vec3(nan, nan, nan)}) {
+      Vec3 g;
+      EXPECT_TRUE(std::isnan(sdf.sample(p))) << lazy;
+      EXPECT_TRUE(std::isnan(sdf.sample(p, g))) << lazy;
+    }
+  }
 }
 
 }  // namespace

@@ -37,7 +37,9 @@ inline std::size_t trilinear_cell(const TrilinearGrid<T>& g, const Vec3& p, int 
   for (int a = 0; a < 3; ++a) {
     double x = p[a];
     out[a] = 0.0;
-    if (x < g.lo[a]) {
+    // Written so that NaN takes this branch: it reads the box's corner cell (and the sample is
+    // NaN) instead of indexing with a NaN converted to int.
+    if (!(x >= g.lo[a])) {
       out[a] = x - g.lo[a];
       x = g.lo[a];
     } else if (x > g.hi[a]) {
