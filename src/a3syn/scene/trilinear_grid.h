@@ -86,7 +86,7 @@ inline double trilinear_sample(const TrilinearGrid<T>& g, const Vec3& p, Vec3* g
   const double c0 = c00 + f[1] * (c10 - c00), c1 = c01 + f[1] * (c11 - c01);
   const double value = c0 + f[2] * (c1 - c0);
   const double out2 = out[0] * out[0] + out[1] * out[1] + out[2] * out[2];
-  const double outside = out2 > 0.0 ? std::sqrt(out2) : 0.0;
+  const double outside = !(out2 <= 0.0) ? std::sqrt(out2) : 0.0;  // NaN stays NaN
   if (gradient) {
     const double dx0 = (c100 - c000) + f[1] * ((c110 - c010) - (c100 - c000));
     const double dx1 = (c101 - c001) + f[1] * ((c111 - c011) - (c101 - c001));
