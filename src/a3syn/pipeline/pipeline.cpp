@@ -145,6 +145,29 @@ struct Run {
     record["steps_done"] = r.steps_done;
     if (!r.message.empty()) record["fit_message"] = r.message;
   }
+  //! The pose as it is, recorded as the stage's result (a stage that kept no fit).
+  void keep_pose(nlohmann::json& record) {
+    FitResult same;
+    same.parameters = params;
+    same.terms = result.terms;
+    take(same, record);
+  }
+  //! One block of a stage's steps: fits into r, notes in the stage record what trimming did,
+  //! and takes r unless refuse() turns it down (then the block is noted). Returns whether taken.
+  bool fit_block(const std::vector<FitView>& views, int steps, bool translate, bool pull, int block,
+                 nlohmann::json& record, FitResult& r, const Vec3& fixed_direction = Vec3::Zero()) {
+    nlohmann::json block_record;
+    r = optimise(views, steps, translate, pull, block_record, fixed_direction);
+    for (const char* k : {"trimmed", "untrimmed_bc"})
+      if (block_record.contains(k)) record[k] = block_record[k];
+    if (refuse(r, record)) {
+      record["refused_terms"] = to_json(r.terms);
+      record["refused_block"] = block;
+      return false;
+    }
+    take(r, record);
+    return true;
+  }
   //! Restores a saved stage; false when there is none.
   bool resume(const std::string& name) {
     if (!svc.store) return false;
@@ -363,25 +386,12 @@ void Run::stage1() {
       if (again.empty()) break;
       kept = std::move(again);
     }
-    nlohmann::json block_record;
-    r = optimise({FitView{rv.camera, kept}}, c.steps * (b + 1) / blocks - c.steps * b / blocks,
-                 c.translate, pull, block_record, depth);
-    for (const char* k : {"trimmed", "untrimmed_bc"})
-      if (block_record.contains(k)) record[k] = block_record[k];
-    if (refuse(r, record)) {
-      record["refused_terms"] = to_json(r.terms);
-      record["refused_block"] = b;
+    if (!fit_block({FitView{rv.camera, kept}}, c.steps * (b + 1) / blocks - c.steps * b / blocks,
+                   c.translate, pull, b, record, r, depth))
       break;
-    }
-    take(r, record);
     taken = true;
   }
-  if (!taken) {
-    FitResult same;
-    same.parameters = params;
-    same.terms = result.terms;
-    take(same, record);
-  }
+  if (!taken) keep_pose(record);
   if (blocks > 1) record["rematch"] = rematched;
   result.seconds["stage1"] = since(t0);
   result.seconds["stage1_proposals"] = propose_s;
@@ -505,10 +515,7 @@ void Run::stage2_round(int round) {
     record["status"] = "skipped";
     record["note"] = "no view passed epsilon in " + std::to_string(c.max_attempts) +
                      " proposals; the pose is kept as it was";
-    FitResult same;
-    same.parameters = params;
-    same.terms = result.terms;
-    take(same, record);
+    keep_pose(record);
     log(0, "stage 2 round " + std::to_string(round + 1) + ": " + record["note"].get<std::string>());
   } else {
     record["status"] = "ok";
@@ -535,25 +542,12 @@ void Run::stage2_round(int round) {
         if (again.empty()) break;
         kept_views = std::move(again);
       }
-      nlohmann::json block_record;
-      r = optimise(kept_views, c.steps * (b + 1) / blocks - c.steps * b / blocks, true, pull,
-                   block_record);
-      for (const char* k : {"trimmed", "untrimmed_bc"})
-        if (block_record.contains(k)) record[k] = block_record[k];
-      if (refuse(r, record)) {
-        record["refused_terms"] = to_json(r.terms);
-        record["refused_block"] = b;
+      if (!fit_block(kept_views, c.steps * (b + 1) / blocks - c.steps * b / blocks, true, pull, b,
+                     record, r))
         break;
-      }
-      take(r, record);
       taken = true;
     }
-    if (!taken) {
-      FitResult same;
-      same.parameters = params;
-      same.terms = result.terms;
-      take(same, record);
-    }
+    if (!taken) keep_pose(record);
     if (blocks > 1) record["rematch"] = rematched;
     log(0, "stage 2 round " + std::to_string(round + 1) + ": " + std::to_string(kept_views.size()) +
                " views kept" +
