@@ -4,6 +4,7 @@
 
 #include "a3syn/asset/load.h"
 #include "a3syn/core/errors.h"
+#include "a3syn/core/file_io.h"
 #include "a3syn/rig/degrees_of_freedom.h"
 #include "a3syn/rig/rig_checks.h"
 #include "cli_util.h"
@@ -24,9 +25,7 @@ void register_check(CLI::App& app) {
     RiggedAsset a;
     std::vector<CheckResult> results;
     bool loaded = false;
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))  // nothing to check: bad input (exit 2)
-      throw IoError(path.string() + ": file not found");
+    require_regular_file(path);  // nothing to check (missing, a directory, a FIFO): exit 2
     try {
       a = load_asset_logged(path);
       loaded = true;

@@ -4,7 +4,6 @@
 // targets (docs/targets_format.md), with the rotation penalty and the scene SDF loss.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -34,14 +33,6 @@
 namespace a3syn::cli {
 
 namespace {
-
-// A grid written by `a3syn sdf -o` (magic "A3SYNSDF") instead of a mesh.
-bool is_grid_file(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  char magic[8] = {};
-  in.read(magic, 8);
-  return in && std::string(magic, 8) == "A3SYNSDF";
-}
 
 struct FitArgs {
   std::string object, scene, initial, targets, output, plot, posed;
@@ -97,7 +88,7 @@ std::unique_ptr<SdfField> scene_field(const FitArgs& a, SceneSdf& storage,
   if (!a.scene.empty() && a.floor_given)
     throw InvalidInput("fit: give --scene or --floor, not both");
   if (!a.scene.empty()) {
-    if (is_grid_file(a.scene)) {
+    if (is_scene_sdf_file(a.scene)) {
       storage = load_scene_sdf(a.scene);
     } else {
       SdfOptions so;
@@ -127,7 +118,7 @@ std::string fit_problem_hint(FitProblem kind, const FitArgs& a) {
 // A scene mesh (not an .sdf grid) is kept for the size check and the posed GLB.
 std::unique_ptr<TriangleMesh> fit_scene_mesh(const FitArgs& a, const std::vector<Vec3>& rest,
                                              const Similarity& T) {
-  if (a.scene.empty() || is_grid_file(a.scene)) return nullptr;
+  if (a.scene.empty() || is_scene_sdf_file(a.scene)) return nullptr;
   auto mesh = std::make_unique<TriangleMesh>(load_scene_mesh(a.scene));
   warn_size_mismatch(T.apply(rest), mesh->vertices);
   return mesh;

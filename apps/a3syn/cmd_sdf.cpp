@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "a3syn/core/errors.h"
@@ -36,13 +35,6 @@ struct SdfArgs {
   double at = 0;
   bool at_given = false;
 };
-
-bool is_grid_file(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  char magic[8] = {};
-  in.read(magic, 8);
-  return in && std::string(magic, 8) == "A3SYNSDF";
-}
 
 std::vector<Vec3> read_query_points(const std::filesystem::path& path) {
   const nlohmann::json j = read_json_file(path);
@@ -102,7 +94,7 @@ void run_sdf(const SdfArgs& a) {
     options.radius = a.radius;
   }
   SceneSdf sdf;
-  if (std::filesystem::exists(scene) && is_grid_file(scene)) {
+  if (is_scene_sdf_file(scene)) {
     sdf = load_scene_sdf(scene);
     if (axis >= 0) slice_at(a, sdf.grid(), axis);
   } else {

@@ -160,7 +160,7 @@ TEST(ReaderErrors, NotAModel) {
   expect_error<InvalidInput>([&] { read_gltf(empty); }, {empty.string(), "not a model", "empty"});
   expect_error<IoError>([&] { load_asset(dir.path / "nowhere.glb"); },
                         {"nowhere.glb", "not found"});
-  expect_error<InvalidInput>([&] { load_asset(dir.path); }, {dir.path.string(), "not a model"});
+  expect_error<InvalidInput>([&] { load_asset(dir.path); }, {dir.path.string(), "is a directory"});
 }
 
 TEST(ReaderErrors, UnknownClipName) {

@@ -3,6 +3,7 @@
 // earlier output as it was and no temporary behind.
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -77,6 +78,27 @@ TEST(CliHardening, NonFiniteAndOutOfRangeNumbersAreBadInput) {
     expect_bad_input("sdf " + obj + " --voxel " + v + o, "--voxel", out);
   expect_bad_input("sdf " + obj + " --around 0,0,0 --radius 1e308" + o, "--radius", out);
   expect_bad_input("sdf " + obj + " --around nan,0,0" + o, "--around", out);
+}
+
+TEST(CliHardening, FifoAsAnyInputIsBadInputAndDoesNotBlock) {
+  // `sdf` and `fit` opened a scene to look for the grid signature and blocked on a FIFO;
+  // `check` called a FIFO "file not found".
+  const Files f;
+  const fs::path fifo = f.dir / "scene.glb";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  const std::string q = "'" + fifo.string() + "'";
+  const fs::path placement = f.dir / "P.json";
+  a3syn::write_json_file(placement, {{"scale", 1}, {"yaw_deg", 0}, {"translation", {0, 0, 0}}});
+  for (const std::string& args :
+       {"inspect " + q, "check " + q, "sdf " + q + " -o '" + (f.dir / "g.sdf").string() + "'",
+        "fit --object '" + f.object.string() + "' --initial '" + placement.string() + "' --scene " +
+            q + " --targets " + q + " -o '" + (f.dir / "p.json").string() + "'"}) {
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    EXPECT_EQ(line_count(r.err), 1) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find("not a regular file"), std::string::npos) << args << "\n" << r.err;
+  }
+  EXPECT_FALSE(fs::exists(f.dir / "g.sdf"));
 }
 
 TEST(CliHardening, UnknownSubcommandAndParseErrorsAreOneLine) {

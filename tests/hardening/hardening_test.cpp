@@ -74,6 +74,27 @@ TEST(Hardening, FifoInputIsBadInputAndDoesNotBlock) {
             std::string::npos);
   EXPECT_NE(expect_throw<InvalidInput>([&] { load_asset(fifo); }).find("not a regular file"),
             std::string::npos);
+  // `sdf` and `fit` asked whether a scene is a saved grid by opening it: that blocked.
+  EXPECT_NE(expect_throw<InvalidInput>([&] { is_scene_sdf_file(fifo); }).find("not a regular file"),
+            std::string::npos);
+  EXPECT_NE(expect_throw<InvalidInput>([&] { read_file_head(fifo, 8); }).find("not a regular file"),
+            std::string::npos);
+}
+
+TEST(Hardening, SkinWithMoreJointsThanNodesIsBadInput) {
+  // A million joint entries naming the strip's two bones: joints are distinct nodes, so the
+  // list cannot be right; it was read whole and walked by every rig check.
+  TempDir dir;
+  test::GltfFixture f = test::two_joint_strip();
+  nlohmann::json d = f.with_data_uri();
+  d["skins"][0]["joints"] = std::vector<int>(1000000, 1);
+  d["skins"][0].erase("inverseBindMatrices");
+  const fs::path path = dir.write("skin.gltf", d.dump());
+  const std::string what = expect_throw<InvalidInput>([&] { read_gltf(path); });
+  EXPECT_NE(what.find("skin 0 lists 1000000 joints but the file has only 3 nodes"),
+            std::string::npos)
+      << what;
+  EXPECT_NE(what.find(path.string()), std::string::npos) << what;
 }
 
 TEST(Hardening, UnseekableRegularFilesAreReadWhole) {

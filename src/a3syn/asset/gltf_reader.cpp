@@ -575,6 +575,12 @@ void GltfBuilder::skins() {
     skin.extras = extras_text(skins[s]);
     const json& joints = gltf::array_member(ctx_, skins[s], "joints", where);
     if (joints.empty()) ctx_.fail(where + " has no joints");
+    // Joints are distinct nodes (glTF 2.0 5.28): more joints than nodes is bad input, caught
+    // before a million-entry list is walked. Fewer duplicates stay a rig check's warning.
+    if (joints.size() > nodes)
+      ctx_.fail(where + " lists " + std::to_string(joints.size()) +
+                " joints but the file has only " + std::to_string(nodes) +
+                " nodes (joints are distinct nodes)");
     for (const json& j : joints) {
       if (!j.is_number_integer() || j.get<std::int64_t>() < 0 ||
           static_cast<std::size_t>(j.get<std::int64_t>()) >= nodes)

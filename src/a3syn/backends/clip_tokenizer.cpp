@@ -10,6 +10,7 @@
 #include <iterator>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/core/file_io.h"
 
 namespace a3syn {
 namespace {
@@ -168,6 +169,7 @@ std::vector<int> vocabulary_byte_order() {
 }
 
 std::string read_merges_file(const std::filesystem::path& path) {
+  require_regular_file(path);  // gzopen of a FIFO would block
   std::ifstream probe(path, std::ios::binary);
   if (!probe) throw InvalidInput(path.string() + ": cannot open the CLIP merges file");
   unsigned char magic[2] = {0, 0};

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -17,14 +18,28 @@ namespace a3syn {
 
 namespace fs = std::filesystem;
 
-std::vector<std::uint8_t> read_file_bytes(const fs::path& path) {
+void require_regular_file(const fs::path& path) {
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (!fs::exists(st)) throw IoError(path.string() + ": file not found");
-  if (fs::is_directory(st)) throw IoError(path.string() + ": is a directory, not a file");
+  if (fs::is_directory(st)) throw InvalidInput(path.string() + ": is a directory, not a file");
   // A FIFO or a device would block or never end: inputs must be regular files.
   if (!fs::is_regular_file(st))
     throw InvalidInput(path.string() + ": not a regular file (a pipe, socket or device)");
+}
+
+std::string read_file_head(const fs::path& path, std::size_t n) {
+  require_regular_file(path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(path.string() + ": cannot open for reading");
+  std::string head(n, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(n));
+  head.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+  return head;
+}
+
+std::vector<std::uint8_t> read_file_bytes(const fs::path& path) {
+  require_regular_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path.string() + ": cannot open for reading");
   // Read in chunks rather than trusting the reported size (proc files report 0).

@@ -9,6 +9,14 @@
 
 namespace a3syn {
 
+//! Throws unless path is a regular file: IoError when it is missing, InvalidInput for a
+//! directory, a FIFO, a socket or a device (reading one would block or never end).
+void require_regular_file(const std::filesystem::path& path);
+
+//! Up to n bytes from the start of a regular file (fewer when it is shorter), for telling
+//! formats apart by their signature; the same errors as require_regular_file.
+std::string read_file_head(const std::filesystem::path& path, std::size_t n);
+
 //! Whole file as bytes; IoError naming the path when it cannot be read.
 std::vector<std::uint8_t> read_file_bytes(const std::filesystem::path& path);
 

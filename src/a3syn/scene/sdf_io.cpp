@@ -45,6 +45,10 @@ void save_scene_sdf(const std::filesystem::path& path, const SceneSdf& sdf,
   write_file_atomic(path, bytes.data(), bytes.size());
 }
 
+bool is_scene_sdf_file(const std::filesystem::path& path) {
+  return read_file_head(path, sizeof(kMagic)) == std::string(kMagic, sizeof(kMagic));
+}
+
 SceneSdf load_scene_sdf(const std::filesystem::path& path) {
   return parse_scene_sdf(read_file_bytes(path), path.string());
 }

@@ -16,6 +16,10 @@ namespace a3syn {
 void save_scene_sdf(const std::filesystem::path& path, const SceneSdf& sdf,
                     const std::string& source = "");
 
+//! Whether path starts with the grid signature (a grid, not a mesh); the errors of
+//! require_regular_file (core/file_io.h) when it is missing or not a regular file.
+bool is_scene_sdf_file(const std::filesystem::path& path);
+
 //! Reads a grid; IoError/InvalidInput naming the file for a missing, foreign, truncated or
 //! inconsistent file.
 SceneSdf load_scene_sdf(const std::filesystem::path& path);
