@@ -6,9 +6,13 @@
 #include "a3syn/backends/torch_backends.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
+#include <functional>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <random>
 
@@ -73,6 +77,51 @@ Image pattern(int side, int phase) {
       for (int c = 0; c < 3; ++c)
         im.at(x, y, c) = static_cast<std::uint8_t>((x * 7 + y * 13 + c * 50 + phase) % 256);
   return im;
+}
+
+//! Whether this process has libtorch mapped (/proc/self/maps).
+bool libtorch_mapped() {
+  std::ifstream maps("/proc/self/maps");
+  const std::string text{std::istreambuf_iterator<char>(maps), std::istreambuf_iterator<char>()};
+  return text.find("libtorch_cpu") != std::string::npos;
+}
+
+//! Runs f in a forked child (the plugin loads once per process) and returns its exit code.
+int in_child(const std::function<int()>& f) {
+  const pid_t pid = fork();
+  if (pid == 0) _exit(f());
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 100;
+}
+
+TEST(TorchBackends, LibtorchIsLoadedOnFirstUseOnly) {
+  // Linked into a3syn, libtorch cost every command 0.65 s and 170 MB at start; the plugin
+  // is loaded by the first TorchScript call.
+  if (!std::filesystem::exists("/proc/self/maps")) GTEST_SKIP() << "no /proc on this system";
+  EXPECT_EQ(in_child([] {
+              if (libtorch_mapped()) return 1;
+              if (torch_build_info().rfind("libtorch ", 0) != 0) return 2;
+              return libtorch_mapped() ? 0 : 3;
+            }),
+            0)
+      << "1: mapped before use, 2: the plugin did not load, 3: not mapped after";
+}
+
+TEST(TorchBackends, APluginThatDoesNotLoadIsNamed) {
+  const std::filesystem::path bogus =
+      std::filesystem::temp_directory_path() / ("a3syn_bogus_" + std::to_string(getpid()) + ".so");
+  std::ofstream(bogus) << "not a shared object";
+  EXPECT_EQ(in_child([&] {
+              setenv("A3SYN_TORCH_PLUGIN", bogus.c_str(), 1);
+              const std::string what = error_of([] { make_torchscript_extractor("m.pt"); });
+              const bool ok =
+                  what.find("cannot load the TorchScript backends") != std::string::npos &&
+                  what.find(bogus.string()) != std::string::npos;
+              return ok && torch_build_info().find(bogus.string()) != std::string::npos ? 0 : 1;
+            }),
+            0);
+  std::filesystem::remove(bogus);
 }
 
 TEST(TorchBackends, BuildSaysLibtorch) {

@@ -1,4 +1,5 @@
-// The TorchScript backends with libtorch (torch_backends.h). Models run without gradients,
+// The TorchScript backends with libtorch (torch_backends.h), built as the plugin
+// liba3syn_torch.so that torch_loader.cpp loads on first use. Models run without gradients,
 // in eval mode, on the device the options name.
 #include "a3syn/backends/torch_backends.h"
 
@@ -9,6 +10,7 @@
 #include <cmath>
 
 #include "a3syn/backends/clip_tokenizer.h"
+#include "a3syn/backends/torch_plugin_api.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/image_resize.h"
 
@@ -251,17 +253,13 @@ class TorchClipScorer : public ClipScorer {
   ClipTokenizer tokenizer_;
 };
 
-}  // namespace
-
-bool torch_built() { return true; }
-
-std::string torch_build_info() {
+std::string build_info() {
   return std::string("libtorch ") + TORCH_VERSION + ", CUDA " +
          (torch::cuda::is_available() ? "available" : "not available (CPU)");
 }
 
-std::unique_ptr<FeatureExtractor> make_torchscript_extractor(const std::filesystem::path& model,
-                                                             const TorchFeatureOptions& o) {
+std::unique_ptr<FeatureExtractor> make_extractor(const std::filesystem::path& model,
+                                                 const TorchFeatureOptions& o) {
   if (o.patch < 1 || o.image_size < o.patch || o.image_size % o.patch != 0)
     throw InvalidInput("--feature-image-size " + std::to_string(o.image_size) +
                        " must be a multiple of --feature-patch " + std::to_string(o.patch));
@@ -270,12 +268,19 @@ std::unique_ptr<FeatureExtractor> make_torchscript_extractor(const std::filesyst
   return std::make_unique<TorchScriptExtractor>(model, o);
 }
 
-std::unique_ptr<ClipScorer> make_clip_scorer(const std::filesystem::path& model,
-                                             const std::filesystem::path& merges,
-                                             const ClipScorerOptions& o) {
+std::unique_ptr<ClipScorer> make_clip(const std::filesystem::path& model,
+                                      const std::filesystem::path& merges,
+                                      const ClipScorerOptions& o) {
   if (o.image_size < 16 || o.image_size > 1024)
     throw InvalidInput("CLIP image size " + std::to_string(o.image_size) + ": use 16 to 1024");
   return std::make_unique<TorchClipScorer>(model, merges, o);
 }
 
+}  // namespace
 }  // namespace a3syn
+
+extern "C" const a3syn::TorchPluginApi* a3syn_torch_plugin_api() {
+  static const a3syn::TorchPluginApi api{a3syn::kTorchPluginApiVersion, a3syn::build_info,
+                                         a3syn::make_extractor, a3syn::make_clip};
+  return &api;
+}
