@@ -84,9 +84,12 @@ TEST(ClipTokenizer, BadFilesNameTheFileAndWhatIsWrong) {
       ClipTokenizer t(p);
     } catch (const InvalidInput& e) {
       return std::string(e.what());
+    } catch (const IoError& e) {  // a missing file (core/file_io.h)
+      return "IoError: " + std::string(e.what());
     }
     return std::string("no error");
   };
+  EXPECT_NE(message(dir / "missing.txt.gz").find("IoError: "), std::string::npos);
   EXPECT_NE(message(dir / "missing.txt.gz").find("missing.txt.gz"), std::string::npos);
   const std::filesystem::path few = dir / "few_merges.txt";
   std::ofstream(few) << "#version: 0.2\nc a\n";
