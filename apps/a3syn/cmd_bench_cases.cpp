@@ -232,6 +232,9 @@ void register_bench_cases(CLI::App& bench) {
   cmd->add_flag("--relight", a->options.relight,
                 "the oracle renders each proposal view under its own light direction and "
                 "intensity, background colour and object tint (docs/benchmark.md)");
+  cmd->add_flag("--audit-matches", a->options.audit_matches,
+                "with --features classical: compare every view's per-bone targets with the "
+                "exact ones into OUT/<id>/match_audit.json (the solve is unchanged)");
   cmd->add_option("--jobs", a->jobs, "cases run in parallel")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

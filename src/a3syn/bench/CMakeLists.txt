@@ -7,6 +7,7 @@ add_library(a3syn_bench_harness
   pose_error.cpp
   match_corruption.cpp
   corrupted_services.cpp
+  match_audit.cpp
   contact_sheet.cpp
   case_bench.cpp
 )

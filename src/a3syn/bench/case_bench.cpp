@@ -17,6 +17,7 @@
 #include "a3syn/core/file_io.h"
 #include "a3syn/core/json_values.h"
 #include "a3syn/core/png_io.h"
+#include "a3syn/bench/match_audit.h"
 #include "a3syn/corr/classical_features.h"
 #include "a3syn/pipeline/cases.h"
 #include "a3syn/pipeline/feature_correspondence.h"
@@ -83,7 +84,13 @@ std::string case_features_name(CaseFeatures f) {
 }
 
 void check_bench_options(const CaseBenchOptions& b) {
-  if (b.features == CaseFeatures::ids) return;
+  if (b.features == CaseFeatures::ids) {
+    if (b.audit_matches)
+      throw InvalidInput(
+          "--audit-matches compares a feature matcher with the exact matches: it needs "
+          "--features classical");
+    return;
+  }
   const MatchCorruption& c = b.corruption;
   const auto refuse = [&](const char* flag) {
     throw InvalidInput(std::string(flag) + " corrupts the exact id matches, which --features " +
@@ -136,6 +143,7 @@ json bench_settings(const CaseBenchOptions& b) {
                    {"pipeline", options_json(effective_options(b))}};
   // Only when not the defaults, so the resume keys of earlier exact runs stay valid.
   if (b.features != CaseFeatures::ids) settings["features"] = case_features_name(b.features);
+  if (b.audit_matches) settings["audit_matches"] = true;  // reruns a case finished without
   if (b.relight) {
     const RelightOptions& r = b.relighting;
     settings["relight"] = {{"azimuth_spread_deg", r.azimuth_spread_deg},
@@ -295,6 +303,14 @@ struct CaseServices {
       features =
           std::make_unique<FeatureCorrespondence>(std::make_unique<ClassicalFeatureExtractor>());
       corr = features.get();
+      if (b.audit_matches) {
+        std::vector<std::string> names;
+        for (int n : model.bone_node()) names.push_back(asset.nodes[n].name);
+        audit = std::make_unique<AuditingCorrespondence>(*features, model.vertex_bone(),
+                                                         model.bone_count(), names,
+                                                         o.correspondence);
+        corr = audit.get();
+      }
     }
     if (corruption.outliers > 0 || corruption.jitter_px > 0 || corruption.swap_limbs > 0) {
       corrupted = std::make_unique<CorruptedCorrespondence>(ids, asset, model, corruption);
@@ -323,6 +339,7 @@ struct CaseServices {
   std::unique_ptr<MirroringProposalSource> mirror;
   IdsCorrespondence ids;
   std::unique_ptr<FeatureCorrespondence> features;
+  std::unique_ptr<AuditingCorrespondence> audit;
   std::unique_ptr<CorruptedCorrespondence> corrupted;
   PhysicalMetrics initial_metrics, target_metrics;
   double target_min_psi = 0;
@@ -383,6 +400,7 @@ json case_score(const std::string& id, const CaseScoring& sc, const Posed& resul
   stage_details(r, score);
   if (svc.mirror) score["mirrored_views"] = svc.mirror->mirrored_views();
   if (svc.corrupted) score["swapped_limb_pairs"] = svc.corrupted->swapped_pairs();
+  if (svc.audit) score["match_audit"] = svc.audit->record()["summary"];
   return score;
 }
 
@@ -441,6 +459,7 @@ json run_bench_case(const std::filesystem::path& cases_file, const std::filesyst
         dir / "contact_sheet.png",
         contact_sheet(plain, result_mesh, scene, scoring.target_pose.vertices, target.placement));
   }
+  if (svc.audit) write_json_file(dir / "match_audit.json", svc.audit->record());
   score["settings_key"] = settings_key;
   write_json_file(score_file, score);
   if (log)

@@ -56,6 +56,9 @@ struct CaseBenchOptions {
   RelightOptions relighting;
   int oracle_supersample = 1;  //!< the oracle's renders (the pipeline's own: pipeline.supersample)
   bool contact_sheet = true;
+  //! With features: every view's per-bone targets are also compared with the exact ones
+  //! (bench/match_audit.h), into OUT/<id>/match_audit.json and the score's match_audit.
+  bool audit_matches = false;
 };
 
 //! InvalidInput when the options do not go together: the match corruptions (outliers, jitter,
