@@ -235,6 +235,18 @@ void register_bench_cases(CLI::App& bench) {
   cmd->add_flag("--audit-matches", a->options.audit_matches,
                 "with --features classical: compare every view's per-bone targets with the "
                 "exact ones into OUT/<id>/match_audit.json (the solve is unchanged)");
+  cmd->add_flag("--classical-unsigned{false}", a->options.classical.signed_orientation,
+                "classical features: gradient directions modulo 180 degrees (docs/features.md)");
+  cmd->add_option("--classical-background", a->options.classical.background_delta_e,
+                  "classical features: background suppression, a CIE Lab distance to the "
+                  "colours on the region's border (0 = off; docs/features.md)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--match-ratio", a->options.matching.ratio,
+                  "feature matching: ratio test, best match's descriptor distance at most this "
+                  "times the best one elsewhere (0 = off; docs/features.md)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cmd->add_option("--jobs", a->jobs, "cases run in parallel")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

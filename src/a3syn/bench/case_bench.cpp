@@ -11,13 +11,13 @@
 
 #include "a3syn/asset/load.h"
 #include "a3syn/bench/contact_sheet.h"
+#include "a3syn/bench/match_audit.h"
 #include "a3syn/bench/pose_error.h"
 #include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
 #include "a3syn/core/json_values.h"
 #include "a3syn/core/png_io.h"
-#include "a3syn/bench/match_audit.h"
 #include "a3syn/corr/classical_features.h"
 #include "a3syn/pipeline/cases.h"
 #include "a3syn/pipeline/feature_correspondence.h"
@@ -144,6 +144,18 @@ json bench_settings(const CaseBenchOptions& b) {
   // Only when not the defaults, so the resume keys of earlier exact runs stay valid.
   if (b.features != CaseFeatures::ids) settings["features"] = case_features_name(b.features);
   if (b.audit_matches) settings["audit_matches"] = true;  // reruns a case finished without
+  if (b.features == CaseFeatures::classical) {
+    // Only the departures from the defaults, so earlier runs' resume keys stay valid.
+    const ClassicalFeatureOptions dc;
+    const FeatureMatchOptions dm;
+    json f;
+    if (b.classical.signed_orientation != dc.signed_orientation)
+      f["signed_orientation"] = b.classical.signed_orientation;
+    if (b.classical.background_delta_e != dc.background_delta_e)
+      f["background_delta_e"] = b.classical.background_delta_e;
+    if (b.matching.ratio != dm.ratio) f["ratio"] = b.matching.ratio;
+    if (!f.empty()) settings["feature_options"] = f;
+  }
   if (b.relight) {
     const RelightOptions& r = b.relighting;
     settings["relight"] = {{"azimuth_spread_deg", r.azimuth_spread_deg},
@@ -300,15 +312,14 @@ struct CaseServices {
     }
     Correspondence* corr = &ids;
     if (b.features == CaseFeatures::classical) {
-      features =
-          std::make_unique<FeatureCorrespondence>(std::make_unique<ClassicalFeatureExtractor>());
+      features = std::make_unique<FeatureCorrespondence>(
+          std::make_unique<ClassicalFeatureExtractor>(b.classical), b.matching);
       corr = features.get();
       if (b.audit_matches) {
         std::vector<std::string> names;
         for (int n : model.bone_node()) names.push_back(asset.nodes[n].name);
-        audit = std::make_unique<AuditingCorrespondence>(*features, model.vertex_bone(),
-                                                         model.bone_count(), names,
-                                                         o.correspondence);
+        audit = std::make_unique<AuditingCorrespondence>(
+            *features, model.vertex_bone(), model.bone_count(), names, o.correspondence);
         corr = audit.get();
       }
     }

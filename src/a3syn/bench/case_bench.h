@@ -13,6 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "a3syn/bench/corrupted_services.h"
+#include "a3syn/corr/classical_features.h"
+#include "a3syn/corr/feature_matching.h"
 #include "a3syn/optim/presets.h"
 #include "a3syn/pipeline/pipeline.h"
 #include "a3syn/render/relight.h"
@@ -59,6 +61,8 @@ struct CaseBenchOptions {
   //! With features: every view's per-bone targets are also compared with the exact ones
   //! (bench/match_audit.h), into OUT/<id>/match_audit.json and the score's match_audit.
   bool audit_matches = false;
+  ClassicalFeatureOptions classical;  //!< features == classical: the extractor's options
+  FeatureMatchOptions matching;       //!< features == classical: the matcher's options
 };
 
 //! InvalidInput when the options do not go together: the match corruptions (outliers, jitter,

@@ -13,7 +13,8 @@ namespace {
 struct Occupancy {
   int w = 0, h = 0;
   std::vector<std::uint8_t> on;
-  Occupancy(const VertexPixels& p, int side, int r) : w(side), h(side), on(std::size_t(side) * side) {
+  Occupancy(const VertexPixels& p, int side, int r)
+      : w(side), h(side), on(std::size_t(side) * side) {
     for (std::size_t v = 0; v < p.pixel.size(); ++v) {
       if (!p.visible[v]) continue;
       const int cx = static_cast<int>(std::lround(p.pixel[v].x()));
@@ -44,14 +45,11 @@ double median_of(std::vector<double> v) {
 
 }  // namespace
 
-std::vector<BoneAudit> audit_bones(const std::vector<int>& vertex_bone, int bone_count,
-                                   const std::vector<int>& partner,
-                                   const std::vector<VertexMatch>& found,
-                                   const std::vector<VertexMatch>& exact,
-                                   const VertexPixels& proposal_vertices,
-                                   const std::vector<Vec2>& render_pixels, int side,
-                                   const BoneCorrespondenceOptions& options,
-                                   const MatchAuditOptions& audit) {
+std::vector<BoneAudit> audit_bones(
+    const std::vector<int>& vertex_bone, int bone_count, const std::vector<int>& partner,
+    const std::vector<VertexMatch>& found, const std::vector<VertexMatch>& exact,
+    const VertexPixels& proposal_vertices, const std::vector<Vec2>& render_pixels, int side,
+    const BoneCorrespondenceOptions& options, const MatchAuditOptions& audit) {
   if (found.empty() || exact.empty()) return {};
   const BoneCorrespondence f = bone_correspondence(vertex_bone, bone_count, found, options);
   const BoneCorrespondence e = bone_correspondence(vertex_bone, bone_count, exact, options);
@@ -93,8 +91,8 @@ std::vector<BoneAudit> audit_bones(const std::vector<int>& vertex_bone, int bone
 }
 
 AuditingCorrespondence::AuditingCorrespondence(Correspondence& inner,
-                                               const std::vector<int>& vertex_bone,
-                                               int bone_count, std::vector<std::string> bone_names,
+                                               const std::vector<int>& vertex_bone, int bone_count,
+                                               std::vector<std::string> bone_names,
                                                BoneCorrespondenceOptions options,
                                                MatchAuditOptions audit)
     : inner_(inner),

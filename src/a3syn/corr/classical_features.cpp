@@ -41,8 +41,9 @@ void lab(const Image& rgb, Planes& p) {
 }
 
 //! Sobel gradient of L, its magnitude split linearly between the two nearest direction bins.
-void orientation(Planes& p, int bins) {
+void orientation(Planes& p, int bins, bool signed_directions) {
   const float* L = p.plane(0);
+  const double turn = signed_directions ? 2 * std::numbers::pi : std::numbers::pi;
   const auto at = [&](int x, int y) {
     x = std::clamp(x, 0, p.w - 1);
     y = std::clamp(y, 0, p.h - 1);
@@ -56,9 +57,8 @@ void orientation(Planes& p, int bins) {
                         (at(x - 1, y - 1) + 2 * at(x, y - 1) + at(x + 1, y - 1));
       const double m = std::hypot(gx, gy);
       if (m == 0) continue;
-      double a = std::atan2(gy, gx);
-      if (a < 0) a += 2 * std::numbers::pi;
-      const double f = a / (2 * std::numbers::pi) * bins;
+      double a = std::fmod(std::atan2(gy, gx) + 2 * std::numbers::pi, turn);
+      const double f = a / turn * bins;
       const int lo = static_cast<int>(std::floor(f)) % bins;
       const double t = f - std::floor(f);
       const std::size_t i = static_cast<std::size_t>(y) * p.w + x;
@@ -70,15 +70,12 @@ void orientation(Planes& p, int bins) {
 //! Every channel to zero mean and unit deviation over the region: the descriptor then
 //! compares colour and structure relative to the object rather than absolute bytes, which
 //! also takes out a global brightness or tint change.
-void standardise(Planes& p, const Image* mask, double colour_weight) {
+//! Channels first to last - 1 only; background pixels (in[i] == 0 within the region) are set
+//! to 0 when zero_out.
+void standardise(Planes& p, const std::vector<std::uint8_t>& in, int first, int last,
+                 double colour_weight, const std::vector<std::uint8_t>* zero_out) {
   const std::size_t n = static_cast<std::size_t>(p.w) * p.h;
-  std::vector<std::uint8_t> in(n, 1);
-  if (mask) {
-    std::size_t set = 0;
-    for (std::size_t i = 0; i < n; ++i) set += in[i] = mask->data[i] >= 128;
-    if (set == 0) std::fill(in.begin(), in.end(), 1);
-  }
-  for (int c = 0; c < p.count; ++c) {
+  for (int c = first; c < last; ++c) {
     float* v = p.plane(c);
     double s = 0, s2 = 0, k = 0;
     for (std::size_t i = 0; i < n; ++i)
@@ -90,8 +87,67 @@ void standardise(Planes& p, const Image* mask, double colour_weight) {
     const double mean = s / k;
     const double sd = std::sqrt(std::max(s2 / k - mean * mean, 0.0));
     const double scale = (sd > 1e-6 ? 1.0 / sd : 0.0) * (c < 3 ? colour_weight : 1.0);
-    for (std::size_t i = 0; i < n; ++i) v[i] = static_cast<float>((v[i] - mean) * scale);
+    for (std::size_t i = 0; i < n; ++i)
+      v[i] = zero_out && (*zero_out)[i] ? 0.0f : static_cast<float>((v[i] - mean) * scale);
   }
+}
+
+//! The mask's pixels (all when null or empty of set pixels).
+std::vector<std::uint8_t> region_pixels(const Image* mask, std::size_t n) {
+  std::vector<std::uint8_t> in(n, 1);
+  if (!mask) return in;
+  std::size_t set = 0;
+  for (std::size_t i = 0; i < n; ++i) set += in[i] = mask->data[i] >= 128;
+  if (set == 0) std::fill(in.begin(), in.end(), 1);
+  return in;
+}
+
+//! Background pixels of the region: colour within about delta_e of a colour on the region's
+//! border (a region pixel next to an outside pixel or the image's edge). Colours are binned in
+//! cubes of side delta_e; a pixel is background when its cube or a neighbouring one holds a
+//! border colour (so the tolerance is delta_e to twice that).
+std::vector<std::uint8_t> background_pixels(Planes& p, const std::vector<std::uint8_t>& in,
+                                            double delta_e) {
+  const int w = p.w, h = p.h;
+  const float *L = p.plane(0), *A = p.plane(1), *B = p.plane(2);
+  // L in [0, 100], a and b within [-128, 128) for sRGB.
+  const int nl = static_cast<int>(std::ceil(101 / delta_e)) + 2;
+  const int na = static_cast<int>(std::ceil(256 / delta_e)) + 2;
+  const auto cube = [&](std::size_t i, int& l, int& a, int& b) {
+    l = std::clamp(static_cast<int>(L[i] / delta_e) + 1, 0, nl - 1);
+    a = std::clamp(static_cast<int>((A[i] + 128) / delta_e) + 1, 0, na - 1);
+    b = std::clamp(static_cast<int>((B[i] + 128) / delta_e) + 1, 0, na - 1);
+  };
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(nl) * na * na, 0);
+  const auto idx = [&](int l, int a, int b) {
+    return (static_cast<std::size_t>(l) * na + a) * na + b;
+  };
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * w + x;
+      if (!in[i]) continue;
+      bool border = x == 0 || y == 0 || x == w - 1 || y == h - 1;
+      for (int k = 0; k < 4 && !border; ++k) {
+        const int dx = k == 0 ? -1 : k == 1 ? 1 : 0, dy = k == 2 ? -1 : k == 3 ? 1 : 0;
+        border = !in[static_cast<std::size_t>(y + dy) * w + x + dx];
+      }
+      if (!border) continue;
+      int l = 0, a = 0, b = 0;
+      cube(i, l, a, b);
+      for (int dl = -1; dl <= 1; ++dl)
+        for (int da = -1; da <= 1; ++da)
+          for (int db = -1; db <= 1; ++db)
+            seen[idx(std::clamp(l + dl, 0, nl - 1), std::clamp(a + da, 0, na - 1),
+                     std::clamp(b + db, 0, na - 1))] = 1;
+    }
+  std::vector<std::uint8_t> bg(in.size(), 0);
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    if (!in[i]) continue;
+    int l = 0, a = 0, b = 0;
+    cube(i, l, a, b);
+    bg[i] = seen[idx(l, a, b)];
+  }
+  return bg;
 }
 
 //! Summed-area table of one plane, (w + 1) x (h + 1).
@@ -120,10 +176,10 @@ FeatureMap classical_features(const Image& image, const Image* mask,
   if (mask && (mask->width != image.width || mask->height != image.height || mask->channels != 1))
     throw InvalidInput("classical features: the mask must be one channel of the image's size");
   if (o.scales.empty() || o.orientation_bins < 1 || o.stride < 1 || !(o.ring >= 0) ||
-      !(o.colour_weight >= 0))
+      !(o.colour_weight >= 0) || !(o.background_delta_e >= 0))
     throw InvalidInput(
         "classical features: need at least one scale, one orientation bin, stride >= 1 and "
-        "non-negative ring and colour weight");
+        "non-negative ring, colour weight and background distance");
   for (double s : o.scales)
     if (!(s > 0)) throw InvalidInput("classical features: scales must be positive");
   const Image rgb = to_rgb(image);
@@ -133,8 +189,32 @@ FeatureMap classical_features(const Image& image, const Image* mask,
   p.count = 3 + o.orientation_bins;
   p.v.assign(static_cast<std::size_t>(p.count) * p.w * p.h, 0.0f);
   lab(rgb, p);
-  orientation(p, o.orientation_bins);
-  standardise(p, mask, o.colour_weight);
+  const std::size_t n = static_cast<std::size_t>(p.w) * p.h;
+  std::vector<std::uint8_t> in = region_pixels(mask, n);
+  std::vector<std::uint8_t> bg;
+  if (o.background_delta_e > 0) {
+    bg = background_pixels(p, in, o.background_delta_e);
+    std::vector<std::uint8_t> object(n);
+    std::size_t left = 0;
+    for (std::size_t i = 0; i < n; ++i) left += object[i] = in[i] && !bg[i];
+    // Nearly all background (a blank proposal): as without suppression.
+    if (left >= 64)
+      in.swap(object);
+    else
+      bg.clear();
+  }
+  const std::vector<std::uint8_t>* zero = bg.empty() ? nullptr : &bg;
+  if (zero) {
+    // Colour first, background to the mean; the gradients then see the object against 0.
+    standardise(p, in, 0, 3, 1.0, zero);
+    orientation(p, o.orientation_bins, o.signed_orientation);
+    for (int c = 0; c < 3; ++c)
+      for (std::size_t i = 0; i < n; ++i) p.plane(c)[i] *= static_cast<float>(o.colour_weight);
+    standardise(p, in, 3, p.count, 1.0, zero);
+  } else {
+    orientation(p, o.orientation_bins, o.signed_orientation);
+    standardise(p, in, 0, p.count, o.colour_weight, nullptr);
+  }
   std::vector<std::vector<double>> sat(p.count);
   for (int c = 0; c < p.count; ++c) sat[c] = integral(p.plane(c), p.w, p.h);
 
@@ -168,6 +248,7 @@ FeatureMap classical_features(const Image& image, const Image* mask,
             const int cx = std::min(i * o.stride + o.stride / 2, p.w - 1);
             const int cy = std::min(j * o.stride + o.stride / 2, p.h - 1);
             float* d = m.at(i, j);
+            if (!bg.empty() && bg[static_cast<std::size_t>(cy) * p.w + cx]) continue;  // zero
             for (std::size_t s = 0; s < radius.size(); ++s) {
               const int r = radius[s];
               const int off = static_cast<int>(std::lround(o.ring * r));

@@ -19,7 +19,19 @@ struct ClassicalFeatureOptions {
   std::vector<double> scales = {0.016, 0.032, 0.064, 0.128};
   //! Distance of the four outer samples from the cell, in box radii of their scale.
   double ring = 1.5;
-  int orientation_bins = 8;  //!< signed gradient directions over 360 degrees
+  int orientation_bins = 8;  //!< gradient directions, over 360 degrees (signed) or 180
+  //! Signed directions tell a dark-to-bright edge from a bright-to-dark one; off (the
+  //! direction modulo 180 degrees) a silhouette edge reads the same whether the background
+  //! behind it is brighter or darker than the object (a relit proposal's sky).
+  bool signed_orientation = true;
+  //! Background suppression, a CIE Lab distance (0 = off: every pixel of the mask counts as
+  //! the object's). When positive, pixels whose colour lies within about this distance of a
+  //! colour on the mask's border (the region's background: sky or scene, never the object,
+  //! which the dilated mask holds well inside) are background: the standardising statistics
+  //! skip them, their channels are set to the mean (0), the gradients are taken after that
+  //! (a silhouette edge then reads "object against nothing" in both images), and cells whose
+  //! centre is background get a zero descriptor, which never matches (cosine 0).
+  double background_delta_e = 0.0;
   //! Weight of the three colour channels against the gradient channels (all standardised).
   double colour_weight = 1.0;
   int stride = 2;  //!< cell side in pixels
@@ -29,7 +41,8 @@ struct ClassicalFeatureOptions {
 int classical_feature_dim(const ClassicalFeatureOptions& options);
 
 //! The feature map of an image. \param mask as FeatureExtractor::extract; the standardising
-//! statistics are taken over its pixels (all pixels when null or empty of set pixels).
+//! statistics are taken over its pixels (all pixels when null or empty of set pixels), less
+//! the background ones when options.background_delta_e > 0.
 //! InvalidInput for an empty image, a mask of another size or options out of range.
 FeatureMap classical_features(const Image& image, const Image* mask,
                               const ClassicalFeatureOptions& options = {});

@@ -57,16 +57,21 @@ SourceCells source_cells(const FeatureMap& source, const std::vector<Vec2>& poin
 struct BestCosines {
   std::vector<int> best_t;
   std::vector<float> best_ts;
+  std::vector<float> second_ts;  //!< best cosine beyond the ratio radius (with the ratio test)
   std::vector<int> best_s;
   std::vector<float> best_ss;
 };
 
 // Cosines block by block, so the ns x nt matrix is never held whole.
-BestCosines best_cosines(const MatF& S, const MatF& T) {
+//! \param centres the target cells' centres when the ratio test's second best is wanted
+BestCosines best_cosines(const MatF& S, const MatF& T, const std::vector<Vec2>* centres,
+                         double radius) {
   const int ns = static_cast<int>(S.cols()), nt = static_cast<int>(T.cols());
-  BestCosines b{
-      std::vector<int>(ns, -1), std::vector<float>(ns, -std::numeric_limits<float>::infinity()),
-      std::vector<int>(nt, -1), std::vector<float>(nt, -std::numeric_limits<float>::infinity())};
+  constexpr float lowest = -std::numeric_limits<float>::infinity();
+  BestCosines b{std::vector<int>(ns, -1), std::vector<float>(ns, lowest),
+                std::vector<float>(centres ? ns : 0, lowest), std::vector<int>(nt, -1),
+                std::vector<float>(nt, lowest)};
+  const double r2 = radius * radius;
   constexpr int block = 64;
   for (int s0 = 0; s0 < ns; s0 += block) {
     const int n = std::min(block, ns - s0);
@@ -75,6 +80,13 @@ BestCosines best_cosines(const MatF& S, const MatF& T) {
       Eigen::Index c = 0;
       b.best_ts[s0 + r] = C.row(r).maxCoeff(&c);
       b.best_t[s0 + r] = static_cast<int>(c);
+      if (!centres) continue;
+      const Vec2 at = (*centres)[static_cast<std::size_t>(c)];
+      float second = lowest;
+      for (int t = 0; t < nt; ++t)
+        if (C(r, t) > second && ((*centres)[static_cast<std::size_t>(t)] - at).squaredNorm() > r2)
+          second = C(r, t);
+      b.second_ts[s0 + r] = second;
     }
     for (int t = 0; t < nt; ++t) {
       Eigen::Index r = 0;
@@ -114,8 +126,11 @@ std::vector<FeatureMatch> match_features(const FeatureMap& source, const std::ve
                        std::to_string(source.dim) + " and " + std::to_string(target.dim) + ")");
   if (region && (region->channels != 1 || region->empty()))
     throw InvalidInput("feature matching: the region must be a one-channel mask");
-  if (o.window < 0 || !(o.temperature > 0) || !(o.mutual_radius >= 0))
-    throw InvalidInput("feature matching: window >= 0, temperature > 0 and mutual radius >= 0");
+  if (o.window < 0 || !(o.temperature > 0) || !(o.mutual_radius >= 0) || !(o.ratio >= 0) ||
+      !(o.ratio_radius >= 0))
+    throw InvalidInput(
+        "feature matching: window >= 0, temperature > 0, mutual radius, ratio and ratio radius "
+        ">= 0");
   const int D = source.dim;
   std::vector<FeatureMatch> out(points.size());
 
@@ -132,7 +147,10 @@ std::vector<FeatureMatch> match_features(const FeatureMap& source, const std::ve
   for (int s = 0; s < ns; ++s)
     std::copy_n(source.at(cells[s].first, cells[s].second), D, S.col(s).data());
   for (int t = 0; t < nt; ++t) std::copy_n(target.data.data() + tcells[t] * D, D, T.col(t).data());
-  const BestCosines b = best_cosines(S, T);
+  std::vector<Vec2> centres;
+  if (o.ratio > 0)
+    for (int t : tcells) centres.push_back(cell_center(target, t % target.width, t / target.width));
+  const BestCosines b = best_cosines(S, T, o.ratio > 0 ? &centres : nullptr, o.ratio_radius);
 
   // Refine each source cell's best target and check it both ways.
   std::vector<Vec2> at(ns);
@@ -146,6 +164,11 @@ std::vector<FeatureMatch> match_features(const FeatureMap& source, const std::ve
         const Vec2 d =
             cell_center(source, bi, bj) - cell_center(source, cells[s].first, cells[s].second);
         kept[s] = d.norm() <= o.mutual_radius;
+      }
+      if (o.ratio > 0 && b.second_ts[s] > -std::numeric_limits<float>::infinity()) {
+        const double best = std::sqrt(std::max(0.0, 2.0 - 2.0 * b.best_ts[s]));
+        const double second = std::sqrt(std::max(0.0, 2.0 - 2.0 * b.second_ts[s]));
+        kept[s] = kept[s] && best <= o.ratio * second;
       }
       const float* q = S.col(static_cast<Eigen::Index>(s)).data();
       at[s] = refine_match(target, ok, q, ti, tj, b.best_ts[s], o);

@@ -15,6 +15,11 @@ struct FeatureMatchOptions {
   //! 26.7 px to 20.9 px (docs/features.md).
   bool mutual = true;
   double mutual_radius = 4.0;
+  //! Lowe's ratio test (0 = off): keep a match only when its descriptor distance
+  //! sqrt(2 - 2 cos) is at most ratio times that of the best cell farther than ratio_radius
+  //! pixels from it: a part that looks like another part elsewhere (the mirror leg) is dropped.
+  double ratio = 0.0;
+  double ratio_radius = 8.0;
   //! Half side, in cells, of the soft-argmax window around the best cell; 0 = plain argmax.
   int window = 2;
   //! Softmax temperature on cosines in the window (smaller: closer to the argmax).
