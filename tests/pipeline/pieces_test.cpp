@@ -124,10 +124,7 @@ TEST(Presets, PaperIsTheStructDefaultsAndRobustChangesOnlyItsTableRows) {
                                       "/correspondence/min_vertices",
                                       "/stage2/keep_ratio",
                                       "/stage1/fixed_depth",
-                                      "/loss/contact_pull",
-                                      "/trim/factor",
-                                      "/trim/min_residual",
-                                      "/refuse_ratio"};
+                                      "/loss/contact_pull"};
   EXPECT_EQ(changed, want);
   // Applying a preset sets every field it governs, whatever they were before.
   PipelineOptions o = pipeline_options(Preset::robust);
@@ -135,8 +132,6 @@ TEST(Presets, PaperIsTheStructDefaultsAndRobustChangesOnlyItsTableRows) {
   apply_preset(Preset::paper, o);
   EXPECT_EQ(o.contact.rule, ContactPull::always);
   EXPECT_FALSE(o.stage1.fixed_depth);
-  EXPECT_EQ(o.trim.factor, 0.0);
-  EXPECT_EQ(o.refuse_ratio, 0.0);
   EXPECT_EQ(o.image_size, 64);
   EXPECT_EQ(pipeline_options().preset, default_preset);
 }

@@ -8,8 +8,7 @@ namespace a3syn {
 
 //! Sets every field a preset governs (docs/presets.md's table) to that preset's value, and
 //! options.preset: the correspondence filter, the view filter's rescue rule, stage 1's depth
-//! the contact rule (paper: always; robust: touching), bone trimming (robust: factor 3 above
-//! 64 px) and the refusal ratio (robust: 2). Other fields are left alone.
+//! and the contact rule (paper: always; robust: touching). Other fields are left alone.
 void apply_preset(Preset preset, PipelineOptions& options);
 
 //! PipelineOptions{} (the paper's values) with apply_preset(preset).
