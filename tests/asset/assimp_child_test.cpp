@@ -2,15 +2,21 @@
 // (asset_wire.h): every field arrives; a crash, an abort, a limit or a malformed answer in the
 // child is InvalidInput naming the file, and the child's own errors keep their type and text.
 #include <gtest/gtest.h>
+#include <pthread.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "a3syn/asset/asset_wire.h"
 #include "a3syn/asset/assimp_child.h"
 #include "a3syn/core/errors.h"
+#include "a3syn/core/temp_cleanup.h"
 #include "support/sanitized.h"
 #include "writer_fixtures.h"
 
@@ -174,6 +180,66 @@ TEST(AssimpChild, TheCpuTimeLimitEndsASpin) {
                   "spin.fbx", limits);
             }),
             "assimp ran past its CPU-time limit (1 s) reading spin.fbx");
+}
+
+TEST(AssimpChild, ASignalInTheChildLeavesTheParentsTemporaryFilesAlone) {
+  // The parent's SIGTERM handler removes its registered temporary files; a SIGTERM that ends
+  // the child (Ctrl-C or a kill during an import) must not run it there. In a forked process
+  // of its own, so this test binary keeps its default handlers.
+  namespace fs = std::filesystem;
+  const fs::path tmp =
+      fs::temp_directory_path() / ("a3syn_child_signal_" + std::to_string(::getpid()) + ".tmp");
+  { std::ofstream(tmp) << "the parent is still writing this"; }
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    remove_temp_files_on_signals();
+    if (register_temp_file(tmp) < 0) ::_exit(3);
+    try {
+      import_in_child(
+          []() -> RiggedAsset {
+            std::raise(SIGTERM);
+            return {};
+          },
+          "/data/term.fbx");
+      ::_exit(4);  // the child came back with an asset: SIGTERM stayed blocked there
+    } catch (const InvalidInput& e) {
+      const std::string want = "assimp crashed reading /data/term.fbx (signal 15)";
+      ::_exit(e.what() == want ? 0 : 5);
+    }
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_TRUE(fs::exists(tmp)) << "the child's SIGTERM removed the parent's temporary file";
+  fs::remove(tmp);
+}
+
+TEST(AssimpChild, TheCallersSignalMaskHoldsInTheChildAndAfter) {
+  // Signals are blocked only across fork(): the child imports with the caller's mask (here
+  // SIGUSR1 blocked, SIGTERM not), and the caller has its own mask back afterwards.
+  sigset_t usr1, before;
+  sigemptyset(&usr1);
+  sigaddset(&usr1, SIGUSR1);
+  ASSERT_EQ(::pthread_sigmask(SIG_BLOCK, &usr1, &before), 0);
+  const std::string child_mask = invalid_input_message([] {
+    import_in_child(
+        []() -> RiggedAsset {
+          sigset_t m;
+          ::pthread_sigmask(SIG_SETMASK, nullptr, &m);
+          throw InvalidInput(std::string("usr1 ") +
+                             (sigismember(&m, SIGUSR1) ? "blocked" : "open") + ", term " +
+                             (sigismember(&m, SIGTERM) ? "blocked" : "open"));
+        },
+        "mask.fbx");
+  });
+  sigset_t after;
+  ::pthread_sigmask(SIG_SETMASK, &before, &after);
+  EXPECT_EQ(child_mask, "usr1 blocked, term open");
+  EXPECT_TRUE(sigismember(&after, SIGUSR1));
+  EXPECT_FALSE(sigismember(&after, SIGTERM));
+  EXPECT_FALSE(sigismember(&after, SIGINT));
 }
 
 TEST(AssimpChild, TheAddressSpaceLimitIsOutOfMemory) {

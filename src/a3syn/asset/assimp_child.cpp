@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <pthread.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -71,12 +72,16 @@ bool write_all(int fd, const std::uint8_t* p, std::size_t n) {
 }
 
 [[noreturn]] void child_main(int fd, const std::function<RiggedAsset()>& import,
-                             const ImportLimits& limits) {
+                             const ImportLimits& limits, const sigset_t& caller_mask) {
   // The parent's handlers remove its temporary files (core/temp_cleanup.h): not the child's.
   // A crash ends the child by its signal, which the parent reports, rather than through a
   // sanitizer's or libFuzzer's handler (which would record the parent's input as theirs).
+  // Every signal is blocked since before fork(), so none reaches those handlers here; the
+  // caller's mask comes back once they are gone (a Ctrl-C that arrived meanwhile is pending
+  // and ends the child by its default action).
   for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT})
     std::signal(sig, SIG_DFL);
+  ::pthread_sigmask(SIG_SETMASK, &caller_mask, nullptr);
   if (__sanitizer_set_death_callback) __sanitizer_set_death_callback(nullptr);
   // The child speaks through the pipe only: what a crash prints (glibc's "double free or
   // corruption", a sanitizer's report of assimp's own errors) would break the parent's
@@ -159,16 +164,31 @@ RiggedAsset import_in_child(const std::function<RiggedAsset()>& import, const st
   // What this process buffered must not be written twice, once by the child (assimp's assert
   // handler writes to std::cerr, which flushes std::cout first).
   std::fflush(nullptr);
+  // All signals blocked across fork(): a SIGINT or SIGTERM between fork() and the child's reset
+  // of its handlers would run the parent's temporary-file cleanup in the child (removing files
+  // the parent is still writing). The parent's mask is restored right after.
+  //
+  // fork() in a process with threads (TBB's workers, a caller's own): the child has only this
+  // thread, and a lock another thread held at the fork stays locked in it (glibc's malloc
+  // and stdio take theirs across fork(); a library's own do not). The import runs on this one
+  // thread, but a child that waits on such a lock forever is ended by limits.wall_seconds:
+  // the parent kills it and the file is bad input naming that limit (RLIMIT_CPU does not see
+  // a wait).
+  sigset_t all, caller_mask;
+  sigfillset(&all);
+  ::pthread_sigmask(SIG_SETMASK, &all, &caller_mask);
   const pid_t pid = ::fork();
+  const int fork_errno = errno;
+  if (pid == 0) {
+    ::close(fds[0]);
+    child_main(fds[1], import, limits, caller_mask);
+  }
+  ::pthread_sigmask(SIG_SETMASK, &caller_mask, nullptr);
   if (pid < 0) {
-    const int err = errno;
+    const int err = fork_errno;
     ::close(fds[0]);
     ::close(fds[1]);
     throw IoError(name + ": cannot start the assimp import (fork: " + std::strerror(err) + ")");
-  }
-  if (pid == 0) {
-    ::close(fds[0]);
-    child_main(fds[1], import, limits);
   }
   ::close(fds[1]);
   std::vector<std::uint8_t> answer;
