@@ -23,6 +23,7 @@
 #include "a3syn/rig/clip_sampling.h"
 #include "a3syn/rig/forward_kinematics.h"
 #include "a3syn/rig/lbs.h"
+#include "support/sanitized.h"
 #include "support/shared_data.h"
 #include "writer_fixtures.h"
 
@@ -357,7 +358,11 @@ TEST(AssimpReader, MaterialsAndTexturesSurviveFbxAndCollada) {
 
 TEST(AssimpReader, SharedFoxAsFbxSkinsLikeTheSource) {
   A3SYN_REQUIRE_SHARED();
-  const RiggedAsset src = read_gltf(test::shared_dir() / "assets" / "rigs" / "Fox.glb");
+  // Sanitized (CI's ASan + UBSan build), the brute-force vertex matching of Fox (5544 x 3778
+  // vertices, three passes) took 138 s: the Khronos sample fox (about a third of the
+  // vertices, also skinned with clips) goes the same way through FBX.
+  const RiggedAsset src = read_gltf(test::shared_dir() / "assets" / "rigs" /
+                                    (test::kSanitized ? "KhronosFox.glb" : "Fox.glb"));
   ASSERT_FALSE(src.clips.empty());
   // A key time of the first clip (Fox's channels share their key times).
   const auto& input = src.clips[0].samplers[0].input;
@@ -418,6 +423,10 @@ TEST(AssimpReader, ChildImportEqualsInProcessImportForTheSharedAssets) {
   std::vector<fs::path> glbs;
   for (const std::string& f : test::shared_manifest())
     if (fs::path(f).extension() == ".glb") glbs.push_back(test::shared_dir() / f);
+  // Sanitized, every shared GLB in four formats, each imported twice, ran past ctest's 600 s:
+  // the GLBs under 400 kB there (the small scenes and two rigs, KhronosFox and Dragon).
+  if (test::kSanitized)
+    std::erase_if(glbs, [](const fs::path& p) { return fs::file_size(p) >= 400'000; });
   ASSERT_FALSE(glbs.empty());
   std::size_t compared = 0, not_exported = 0, crashed = 0;
   for (const fs::path& glb : glbs)
