@@ -15,6 +15,7 @@
 #include "a3syn/rig/clip_sampling.h"
 #include "a3syn/rig/forward_kinematics.h"
 #include "a3syn/rig/lbs.h"
+#include "support/sanitized.h"
 #include "writer_fixtures.h"
 
 namespace a3syn {
@@ -121,7 +122,12 @@ TEST(GltfRoundTrip, SharedRigsReloadToTheSameVertices) {
     if (e.path().extension() == ".glb") rigs.push_back(e.path());
   std::sort(rigs.begin(), rigs.end());
   EXPECT_EQ(rigs.size(), 13u);
-  for (const fs::path& rig : rigs) {
+  // Sanitized (CI's ASan + UBSan build) all 13 took 113 s: every third there (sorted, so the
+  // same five each run: Alpaca, Donkey, Horse, RobotExpressive, Wolf).
+  std::vector<fs::path> checked;
+  for (std::size_t i = 0; i < rigs.size(); i += test::kSanitized ? 3 : 1)
+    checked.push_back(rigs[i]);
+  for (const fs::path& rig : checked) {
     SCOPED_TRACE(rig.filename().string());
     const RiggedAsset src = read_gltf(rig);
     const RoundTrip r = round_trip(src, rig.stem().string());
