@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <numeric>
+#include <vector>
 
 #include "a3syn/asset/load.h"
 #include "a3syn/bench/recovery.h"
@@ -12,6 +13,7 @@
 #include "a3syn/core/bounding_box.h"
 #include "a3syn/examples/example_quadruped.h"
 #include "a3syn/optim/objective.h"
+#include "support/sanitized.h"
 #include "support/shared_data.h"
 #include "test_rig.h"
 
@@ -92,7 +94,11 @@ TEST(AssetRecovery, ProceduralQuadrupedExactTargets) {
 
 TEST(AssetRecovery, ShibaInuAndHorseExactTargets) {
   A3SYN_REQUIRE_SHARED();
-  for (const char* name : {"ShibaInu.glb", "Horse.glb"}) {
+  // Sanitized (CI's ASan + UBSan build) the two fits took 89 s: Horse alone there (ShibaInu
+  // is fitted sanitized by the outlier and mirrored-view tests below).
+  std::vector<const char*> names = {"ShibaInu.glb", "Horse.glb"};
+  if (test::kSanitized) names.erase(names.begin());
+  for (const char* name : names) {
     const RiggedAsset asset = load_asset(test::shared_dir() / "assets" / "rigs" / name);
     const RecoveryResult r = run_recovery(asset, {});
     EXPECT_GT(r.initial_error, 0.05) << name;
