@@ -128,13 +128,23 @@ inline RiggedAsset make_test_creature(bool raw_matrix_joint = true) {
 }
 
 //! Random parameters with angles up to max_angle per bone.
+//! Three draws in a fixed order. Vec3(u(rng), u(rng), u(rng)) evaluates its arguments in an
+//! unspecified order (GCC right to left, clang left to right), so the two compilers drew
+//! different fixtures and LossFixture.SdfPushOutOfAPlaneAndASphere failed in CI's clang build
+//! only. GCC's order, so the Release build's fixtures are the ones the tests were tuned on.
+inline Vec3 random_vec3(std::uniform_real_distribution<double>& u, std::mt19937& rng) {
+  const double z = u(rng);
+  const double y = u(rng);
+  const double x = u(rng);
+  return Vec3(x, y, z);
+}
+
 inline FitParameters random_parameters(int bones, std::mt19937& rng, double max_angle = 0.6) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   FitParameters p;
-  for (int b = 0; b < bones; ++b)
-    p.A.push_back(max_angle / std::sqrt(3.0) * Vec3(u(rng), u(rng), u(rng)));
-  p.T.translation = Vec3(u(rng), u(rng), u(rng)) * 0.3;
-  p.T.rotation = Vec3(u(rng), u(rng), u(rng)) * 0.5;
+  for (int b = 0; b < bones; ++b) p.A.push_back(max_angle / std::sqrt(3.0) * random_vec3(u, rng));
+  p.T.translation = random_vec3(u, rng) * 0.3;
+  p.T.rotation = random_vec3(u, rng) * 0.5;
   p.T.log_scale = 0.2 * u(rng);
   return p;
 }
