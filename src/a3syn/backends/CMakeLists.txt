@@ -50,19 +50,21 @@ if(NOT A3SYN_TORCH STREQUAL "OFF")
   endif()
 endif()
 set(A3SYN_HAVE_TORCH ${A3SYN_HAVE_TORCH} CACHE INTERNAL "libtorch linked")
+# The TorchScript plugin links objects of these three; they are position-independent in every
+# build, so a build without libtorch compiles them with the same command line (ccache hits).
+set_target_properties(a3syn_core a3syn_corr a3syn_backends PROPERTIES
+  POSITION_INDEPENDENT_CODE ON)
 if(A3SYN_HAVE_TORCH)
   message(STATUS "a3syn: libtorch found (${Torch_VERSION}): TorchScript backends on")
   # libtorch lives in a plugin loaded on first use (torch_loader.cpp): linked into a3syn it
   # cost every command about 0.65 s of CPU and 170 MB before main(). The plugin carries its
-  # own copies of the few objects it needs from core, corr and backends, so those three are
-  # compiled position-independent.
+  # own copies of the few objects it needs from core, corr and backends (position-independent,
+  # below).
   add_library(a3syn_torch_plugin MODULE torch_backends.cpp)
   set_target_properties(a3syn_torch_plugin PROPERTIES OUTPUT_NAME a3syn_torch)
   target_link_libraries(a3syn_torch_plugin PRIVATE ${TORCH_LIBRARIES} a3syn_backends a3syn_corr
     a3syn_core a3syn_warnings)
   target_link_options(a3syn_torch_plugin PRIVATE -Wl,--no-undefined)
-  set_target_properties(a3syn_core a3syn_corr a3syn_backends PROPERTIES
-    POSITION_INDEPENDENT_CODE ON)
   add_library(a3syn_torch_backends torch_loader.cpp)
   target_compile_definitions(a3syn_torch_backends
     PRIVATE A3SYN_TORCH_PLUGIN_PATH="$<TARGET_FILE:a3syn_torch_plugin>")
