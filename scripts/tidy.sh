@@ -14,7 +14,8 @@ cd "$(dirname "$0")/.."
 build_dir=${BUILD_DIR:-build}
 db=$build_dir/compile_commands.json
 [ -f "$db" ] || { echo "tidy: $db missing (configure first)" >&2; exit 2; }
-if (($#)); then files=("$@"); else
+given=$#
+if ((given)); then files=("$@"); else
   # torch_backends.cpp is left out: clang 14 cannot parse libtorch's headers against GCC 12's
   # libstdc++ (std::vector<c10::IValue> is instantiated while IValue is still incomplete,
   # ATen/core/ivalue_inl.h), so it reports only errors inside those headers, never about our
@@ -28,15 +29,20 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 # One job line per file: index, file, its compile directory and the command that
-# preprocesses it (the compile command run by clang++ with -E -C in place of -c/-o).
-python3 - "$db" "$work/jobs" "${files[@]}" <<'EOF' || exit 2
+# preprocesses it (the compile command run by clang++ with -E -C in place of -c/-o). Of the
+# default files, those this configuration does not build (torch_unavailable.cpp beside
+# A3SYN_TORCH=ON) are left out; a file named on the command line must be built.
+python3 - "$db" "$work/jobs" "$given" "${files[@]}" <<'EOF' || exit 2
 import json, os, shlex, sys
-db, jobs, files = sys.argv[1], sys.argv[2], sys.argv[3:]
+db, jobs, given, files = sys.argv[1], sys.argv[2], sys.argv[3] != "0", sys.argv[4:]
 entries = {os.path.realpath(os.path.join(e["directory"], e["file"])): e
            for e in json.load(open(db))}
 with open(jobs, "w") as out:
-    for i, f in enumerate(files):
+    i = 0
+    for f in files:
         e = entries.get(os.path.realpath(f))
+        if e is None and not given:
+            continue
         if e is None:
             sys.exit(f"tidy: {f} is not in {db} (not a built source, or configure again)")
         args = shlex.split(e["command"]) if "command" in e else e["arguments"]
@@ -47,6 +53,7 @@ with open(jobs, "w") as out:
             elif a != "-c": pp.append(a)
         pp += ["-E", "-C"]
         print(i, f, e["directory"], shlex.join(pp), sep="\t", file=out)
+        i += 1
 EOF
 
 # The build's GCC-only warning flags (-Wno-maybe-uninitialized, -Wno-restrict) are unknown to
@@ -81,13 +88,14 @@ export -f tidy_one
 xargs -d '\n' -n 1 -P "$(nproc)" bash -c 'tidy_one "$1"' _ <"$work/jobs"
 
 # In the files' order; a finding in a header shows once, not once for each file including it.
-out=$(for ((i = 0; i < ${#files[@]}; ++i)); do
+count=$(wc -l <"$work/jobs")
+out=$(for ((i = 0; i < count; ++i)); do
   [ -f "$work/$i.out" ] && cat "$work/$i.out"
 done | awk '!seen[$0]++')
 cached=$(find "$work" -name '*.cached' | wc -l)
 if [ -n "$out" ]; then
   echo "$out"
-  echo "tidy: $(echo "$out" | wc -l) findings in ${#files[@]} files ($cached clean from the cache)"
+  echo "tidy: $(echo "$out" | wc -l) findings in $count files ($cached clean from the cache)"
   exit 1
 fi
-echo "tidy: ${#files[@]} files clean ($cached from the cache)"
+echo "tidy: $count files clean ($cached from the cache)"
