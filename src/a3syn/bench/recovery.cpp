@@ -110,9 +110,9 @@ std::vector<FitView> target_views(const Articulation& model, const std::vector<V
 // can express at best (clips also move and scale joints, which A cannot).
 FitParameters oracle_parameters(const RiggedAsset& asset, const Articulation& model,
                                 const DegreesOfFreedom& dof, const RigState& rest,
-                                const RigState& target_state, const Similarity& target_T,
+                                const RigState& target_state, const Similarity& target_placement,
                                 double scale, const RecoveryOptions& o) {
-  FitParameters oracle = rest_parameters(model, target_T);
+  FitParameters oracle = rest_parameters(model, target_placement);
   for (int b = 0; b < model.bone_count(); ++b) {
     const Eigen::AngleAxisd aa(relative_rotation(rest, target_state, model.bone_node()[b]));
     oracle.A[b] = aa.axis() * aa.angle();
@@ -130,7 +130,7 @@ FitParameters oracle_parameters(const RiggedAsset& asset, const Articulation& mo
   if (o.dof.translate && o.dof.translate_bones.empty() && main_root >= 0) {
     shift = parent_linear(main_root) *
             (target_state.locals[main_root].translation - rest.locals[main_root].translation);
-    oracle.T.translation += scale * rotation_from_axis_angle(target_T.rotation) * shift;
+    oracle.T.translation += scale * rotation_from_axis_angle(target_placement.rotation) * shift;
   }
   for (int k = 0; k < model.translated_count(); ++k) {
     const int n = model.bone_node()[model.translated_bone()[k]];
@@ -220,7 +220,7 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
   const double scale = (0.8 + 0.4 * uni(rng)) / native;
   const double yaw = 360.0 * uni(rng);
   const Vec3 trans(uni(rng) - 0.5, 0.2 * uni(rng), uni(rng) - 0.5);
-  const Similarity target_T = Similarity::from_yaw(scale, yaw, trans);
+  const Similarity target_placement = Similarity::from_yaw(scale, yaw, trans);
 
   RecoveryResult res;
   res.body_length = native * scale;
@@ -228,9 +228,9 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
   res.translation_dofs = model.translated_count();
   const std::vector<int> counted = weighted_bones(model);
   res.counted_joints = static_cast<int>(counted.size());
-  // Target: clip state, no extra articulation, under target_T.
+  // Target: clip state, no extra articulation, under target_placement.
   ChainState tst;
-  chain_forward_matrices(target_model, rest_parameters(B, target_T), tst);
+  chain_forward_matrices(target_model, rest_parameters(B, target_placement), tst);
   chain_forward_vertices(target_model, tst);
   const std::vector<Vec3> target_joints = bone_positions(target_model, tst);
   for (int b = 0; b < B; ++b) {
@@ -239,7 +239,7 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
   }
   // Head-to-tail axis: the longer horizontal side of the rest box, turned by the target yaw.
   const Vec3 native_axis = rest_size.x() >= rest_size.z() ? Vec3::UnitX() : Vec3::UnitZ();
-  const Vec3 body_axis = rotation_from_axis_angle(target_T.rotation) * native_axis;
+  const Vec3 body_axis = rotation_from_axis_angle(target_placement.rotation) * native_axis;
   const std::vector<FitView> views = target_views(model, tst.y, body_axis, o, rng, uni, res);
 
   const FitParameters initial =
@@ -252,7 +252,7 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
   res.initial_error = joint_error(initial);
   res.initial = initial;
   const FitParameters oracle =
-      oracle_parameters(asset, model, dof, rest, target_state, target_T, scale, o);
+      oracle_parameters(asset, model, dof, rest, target_state, target_placement, scale, o);
   res.oracle_error = joint_error(oracle);
   ChainState os;
   chain_forward_matrices(model, oracle, os);

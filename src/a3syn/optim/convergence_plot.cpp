@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <numeric>
 #include <string>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/core/format.h"
 #include "a3syn/core/text.h"
 
 namespace a3syn {
@@ -38,33 +38,29 @@ const Rgb8 kPalette[] = {{31, 119, 180},  {255, 127, 14}, {44, 160, 44},   {214,
                          {148, 103, 189}, {140, 86, 75},  {227, 119, 194}, {127, 127, 127},
                          {188, 189, 34},  {23, 190, 207}};
 
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, std::abs(v) >= 10 || v == 0 ? "%.0f" : "%.1f", v);
-  return buf;
-}
+std::string fmt(double v) { return format(std::abs(v) >= 10 || v == 0 ? "%.0f" : "%.1f", v); }
 
 //! One panel: a frame at [x0, x1] x [y0, y1] in pixels with data ranges and axis titles.
 struct Panel {
   int x0, y0, x1, y1;
   double step_max, lo, hi;
-  double X(double s) const { return x0 + (x1 - x0) * s / step_max; }
-  double Y(double v) const { return y1 - (y1 - y0) * (v - lo) / (hi - lo); }
+  double x_px(double s) const { return x0 + (x1 - x0) * s / step_max; }
+  double y_px(double v) const { return y1 - (y1 - y0) * (v - lo) / (hi - lo); }
 };
 
 void frame(Image& img, Canvas& cv, const Panel& p, const std::string& y_title,
            const std::function<std::string(double)>& y_label, int y_ticks) {
   for (int k = 0; k <= y_ticks; ++k) {
     const double v = p.lo + (p.hi - p.lo) * k / y_ticks;
-    cv.line(p.x0, p.Y(v), p.x1, p.Y(v), kGrid);
+    cv.line(p.x0, p.y_px(v), p.x1, p.y_px(v), kGrid);
     const std::string s = y_label(v);
-    draw_text(img, p.x0 - 8 - text_width(s, 2), static_cast<int>(p.Y(v)) - 7, s, kText, 2);
+    draw_text(img, p.x0 - 8 - text_width(s, 2), static_cast<int>(p.y_px(v)) - 7, s, kText, 2);
   }
   for (int k = 0; k <= 4; ++k) {
     const double s = p.step_max * k / 4;
-    cv.line(p.X(s), p.y1, p.X(s), p.y1 + 5, kBlack);
+    cv.line(p.x_px(s), p.y1, p.x_px(s), p.y1 + 5, kBlack);
     const std::string t = fmt(std::round(s));
-    draw_text(img, static_cast<int>(p.X(s)) - text_width(t, 2) / 2, p.y1 + 10, t, kText, 2);
+    draw_text(img, static_cast<int>(p.x_px(s)) - text_width(t, 2) / 2, p.y1 + 10, t, kText, 2);
   }
   cv.line(p.x0, p.y1, p.x1, p.y1, kBlack);
   cv.line(p.x0, p.y0, p.x0, p.y1, kBlack);
@@ -78,7 +74,7 @@ void draw_phases(Image& img, Canvas& cv, const Panel& p, const PlotOptions& o) {
   int free_x = p.x0 - 1000;
   for (const auto& [step, label] : o.phases) {
     if (step < 0 || step > p.step_max) continue;
-    const double x = p.X(step);
+    const double x = p.x_px(step);
     for (int y = p.y0; y < p.y1; y += 8) cv.line(x, y, x, std::min(y + 3, p.y1), kText);
     const int lx = static_cast<int>(x) + 3;
     if (lx < free_x) continue;
@@ -113,12 +109,7 @@ void draw_loss_panel(Image& img, Canvas& cv, const std::vector<StepRecord>& log,
   lo = std::max(lo, hi - 8);  // eight decades; a term that touches 0 would squash the rest
   const Panel loss{90, top, split - 30, bottom, step_max, lo, hi};
   frame(
-      img, cv, loss, "loss (log scale)",
-      [](double v) {
-        char s[16];
-        std::snprintf(s, sizeof s, "1e%.0f", v);
-        return std::string(s);
-      },
+      img, cv, loss, "loss (log scale)", [](double v) { return format("1e%.0f", v); },
       static_cast<int>(hi - lo));
   draw_phases(img, cv, loss, o);
   int lx = loss.x0 + 10;
@@ -127,8 +118,8 @@ void draw_loss_panel(Image& img, Canvas& cv, const std::vector<StepRecord>& log,
     for (std::size_t i = 1; i < log.size(); ++i) {
       const double a = log[i - 1].terms.*t.field, b = log[i].terms.*t.field;
       if (!(a > 0 && b > 0 && std::isfinite(a) && std::isfinite(b))) continue;
-      cv.line(loss.X(log[i - 1].step), loss.Y(std::max(std::log10(a), lo)), loss.X(log[i].step),
-              loss.Y(std::max(std::log10(b), lo)), t.colour, 2);
+      cv.line(loss.x_px(log[i - 1].step), loss.y_px(std::max(std::log10(a), lo)),
+              loss.x_px(log[i].step), loss.y_px(std::max(std::log10(b), lo)), t.colour, 2);
       any = true;
     }
     if (!any) continue;
@@ -202,8 +193,8 @@ void draw_angle_panel(Image& img, Canvas& cv, const std::vector<StepRecord>& log
   const auto draw_bone = [&](std::size_t b, const Rgb8& c, int thick) {
     for (std::size_t i = 1; i < log.size(); ++i)
       if (b < log[i].bone_angle_deg.size())
-        cv.line(angles.X(log[i - 1].step), angles.Y(log[i - 1].bone_angle_deg[b]),
-                angles.X(log[i].step), angles.Y(log[i].bone_angle_deg[b]), c, thick);
+        cv.line(angles.x_px(log[i - 1].step), angles.y_px(log[i - 1].bone_angle_deg[b]),
+                angles.x_px(log[i].step), angles.y_px(log[i].bone_angle_deg[b]), c, thick);
   };
   for (std::size_t k = named; k < B; ++k) draw_bone(order[k], kFaint, 1);
   const int legend_x = o.width - legend_w;

@@ -25,8 +25,8 @@ std::array<Mat3, 3> rotation_derivatives(const Vec3& a) {
   }
   const Mat3 R = rotation_from_axis_angle(a);
   const Mat3 A = skew(a);
-  const Mat3 IR = Mat3::Identity() - R;
-  for (int k = 0; k < 3; ++k) d[k] = (a[k] * A + skew(a.cross(IR.col(k)))) * R / n2;
+  // Gallego and Yezzi's dR/da_k = (a_k [a] + [a x (I - R) e_k]) R / |a|^2.
+  for (int k = 0; k < 3; ++k) d[k] = (a[k] * A + skew(a.cross(Vec3::Unit(k) - R.col(k)))) * R / n2;
   return d;
 }
 
