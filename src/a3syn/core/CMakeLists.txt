@@ -14,6 +14,7 @@ add_library(a3syn_core
   solid_angle.cpp
   json_values.cpp
   text.cpp
+  format.cpp
 )
 target_include_directories(a3syn_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # stb_easy_font (text.cpp) is header-only.
