@@ -4,7 +4,6 @@
 #include <cmath>
 #include <map>
 
-#include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/rig/forward_kinematics.h"
 #include "a3syn/rig/posed_asset.h"
@@ -48,10 +47,11 @@ Articulation::Articulation(const RiggedAsset& asset, const RigState& state)
 Articulation::Articulation(const RiggedAsset& asset, const RigState& state,
                            const DegreesOfFreedom& dof)
     : Articulation(asset, state) {
-  setup_translations(dof);
+  setup_translations(asset, state, dof);
 }
 
-void Articulation::setup_translations(const DegreesOfFreedom& dof) {
+void Articulation::setup_translations(const RiggedAsset& asset, const RigState& state,
+                                      const DegreesOfFreedom& dof) {
   const std::size_t n = node_count();
   node_translation_.assign(n, -1);
   for (int node : dof.translated_nodes())
@@ -61,13 +61,10 @@ void Articulation::setup_translations(const DegreesOfFreedom& dof) {
   translated_bone_.erase(std::unique(translated_bone_.begin(), translated_bone_.end()),
                          translated_bone_.end());
   if (translated_bone_.empty()) return;
-  // Zero articulation: world matrices and the body length.
-  std::vector<Mat34> local, world, slots;
+  body_length_ = rest_body_length(asset, skinning_, state);
+  // Zero articulation: the parents' scales turn body lengths into local units.
+  std::vector<Mat34> local, world;
   forward_kinematics(tree_, NodeArticulation{}, local, world);
-  slot_matrices(skinning_, world, nullptr, slots);
-  std::vector<Vec3> y;
-  lbs(influences_, slots, y);
-  if (const double l = bounding_box(y).longest_side(); l > 0.0) body_length_ = l;
   for (std::size_t m = 0; m < translated_bone_.size(); ++m) {
     const int node = bone_node_[translated_bone_[m]];
     node_translation_[node] = static_cast<int>(m);

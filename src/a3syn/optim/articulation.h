@@ -97,7 +97,8 @@ class Articulation {
   std::vector<double> translation_unit_;
   double body_length_ = 1.0;
   std::vector<Seam> seams_;
-  void setup_translations(const DegreesOfFreedom& dof);
+  void setup_translations(const RiggedAsset& asset, const RigState& state,
+                          const DegreesOfFreedom& dof);
 };
 
 //! unpack / rest_parameters / parameter_groups with the model's bone and translation counts.

@@ -6,11 +6,18 @@
 
 #include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
+#include "a3syn/core/format.h"
 #include "a3syn/rig/forward_kinematics.h"
 #include "a3syn/rig/lbs.h"
 #include "a3syn/rig/posed_asset.h"
 
 namespace a3syn {
+
+double rest_body_length(const RiggedAsset& asset, const SkinningData& data, const RigState& state) {
+  const std::vector<Vec3> v = skin_asset(asset, data, topological_order(asset), state, Pose{});
+  const double l = bounding_box(v).longest_side();
+  return l > 0.0 ? l : 1.0;
+}
 
 std::vector<int> DegreesOfFreedom::translated_nodes() const {
   std::vector<int> out;
@@ -19,14 +26,6 @@ std::vector<int> DegreesOfFreedom::translated_nodes() const {
 }
 
 namespace {
-
-// Largest extent of the skinned rest pose.
-double rest_body_length(const RiggedAsset& asset, const SkinningData& data) {
-  const std::vector<Vec3> v =
-      skin_asset(asset, data, topological_order(asset), rest_state(asset), Pose{});
-  const double l = bounding_box(v).longest_side();
-  return l > 0.0 ? l : 1.0;
-}
 
 // Largest distance of a translation channel's values from the rest offset, local units.
 double channel_deviation(const AnimationSampler& s, const Vec3& rest) {
@@ -54,6 +53,7 @@ std::vector<TranslatedBone> requested_bones(const RiggedAsset& asset, const std:
     chosen.insert(found);
   }
   std::vector<TranslatedBone> out;
+  out.reserve(chosen.size());
   for (int b : chosen) out.push_back({b, TranslationReason::Requested});
   return out;
 }
@@ -121,7 +121,8 @@ DegreesOfFreedom degrees_of_freedom(const RiggedAsset& asset, const DegreesOfFre
   for (int b : bones) is_bone[b] = true;
   const SkinningData data = prepare_skinning(asset);
   const std::vector<int> clips = translating_clips(
-      asset, is_bone, o.clip_translation_tolerance * rest_body_length(asset, data));
+      asset, is_bone,
+      o.clip_translation_tolerance * rest_body_length(asset, data, rest_state(asset)));
   const std::vector<double> subtree = subtree_weights(asset, data);
   const std::vector<int> roots = skeleton_roots(asset, bones, is_bone);
   // The main skeleton is the root whose subtree carries the most weight.
@@ -154,14 +155,13 @@ DegreesOfFreedom degrees_of_freedom(const RiggedAsset& asset, const DegreesOfFre
 std::vector<std::string> describe(const RiggedAsset& asset, const DegreesOfFreedom& dof) {
   std::vector<std::string> lines;
   lines.push_back(std::to_string(dof.bones) + " joints rotate");
-  // Group by (reason, root, weighted) with the largest clip count of the group.
+  // Group by what the bones are, with the largest clip count of the group.
   struct Group {
     int count = 0, clips = 0;
     std::vector<std::string> names;
   };
   std::map<std::string, Group> groups;
   for (const TranslatedBone& t : dof.translated) {
-    const std::string kind = "deforming joint";
     std::string what;
     if (t.reason == TranslationReason::Requested)
       what = "chosen with --translate";
@@ -171,21 +171,22 @@ std::vector<std::string> describe(const RiggedAsset& asset, const DegreesOfFreed
       what = "separate skeleton roots moved by translation in the clips (IK controllers)";
     else
       what = "moved by translation in the clips (root motion, stretching)";
-    Group& g = groups[kind + "|" + what];
+    Group& g = groups[what];
     ++g.count;
     g.clips = std::max(g.clips, t.clips);
     g.names.push_back(asset.nodes[t.node].name);
   }
   for (const auto& [key, g] : groups) {
-    const std::string kind = key.substr(0, key.find('|'));
-    std::string what = key.substr(key.find('|') + 1);
-    const std::string clips =
-        " in " + std::to_string(g.clips) + " of " + std::to_string(dof.clips) + " clips";
+    std::string what = key;
     if (const auto at = what.find(" in the clips"); at != std::string::npos)
-      what.replace(at, 13, clips);
-    std::string line = std::to_string(g.count) + " " + kind + (g.count == 1 ? " is " : "s are ") +
-                       what + ": " + (g.count == 1 ? "it gets" : "they get") + " translation (";
-    for (std::size_t i = 0; i < g.names.size(); ++i) line += (i ? ", " : "") + g.names[i];
+      what.replace(at, 13, format(" in %d of %d clips", g.clips, dof.clips));
+    std::string line =
+        format("%d deforming joint%s %s: %s translation (", g.count, g.count == 1 ? " is" : "s are",
+               what.c_str(), g.count == 1 ? "it gets" : "they get");
+    for (std::size_t i = 0; i < g.names.size(); ++i) {
+      if (i) line += ", ";
+      line += g.names[i];
+    }
     lines.push_back(line + ")");
   }
   if (dof.main_root >= 0 && dof.main_root_clips > 0)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "a3syn/asset/asset.h"
+#include "a3syn/rig/lbs.h"
 
 namespace a3syn {
 
@@ -47,6 +48,10 @@ struct DegreesOfFreedom {
 //! InvalidInput when translate_bones names a node that is not a skin joint.
 DegreesOfFreedom degrees_of_freedom(const RiggedAsset& asset,
                                     const DegreesOfFreedomOptions& options = {});
+
+//! The length unit of bone translations and of the clip tolerance: the largest extent of the
+//! asset skinned in `state` with no articulation (world units), 1 for one without extent.
+double rest_body_length(const RiggedAsset& asset, const SkinningData& data, const RigState& state);
 
 //! One line per kind for `a3syn check` ("4 deforming joints are separate skeleton roots
 //! moved by translation in 12 clips (IK controllers): they get translation").
