@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/core/format.h"
 #include "a3syn/core/output_batch.h"
 
 namespace a3syn::cli {
@@ -102,10 +103,10 @@ void check_outputs(const std::vector<OutputFlag>& outputs,
                                      : canonical == fs::weakly_canonical(other, ec);
       if (!same) continue;
       if (flag.empty())
-        throw InvalidInput(o.flag + " " + o.path.string() +
-                           ": output would overwrite the input; choose another path");
-      throw InvalidInput(o.flag + " " + o.path.string() + ": the same file as " + flag +
-                         "; give each output its own name");
+        throw InvalidInput(format("%s %s: output would overwrite the input; choose another path",
+                                  o.flag.c_str(), o.path.c_str()));
+      throw InvalidInput(format("%s %s: the same file as %s; give each output its own name",
+                                o.flag.c_str(), o.path.c_str(), flag.c_str()));
     }
     seen.emplace_back(o.flag, o.path);
   }

@@ -14,6 +14,7 @@
 #include "a3syn/bench/case_bench.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "a3syn/core/format.h"
 #include "a3syn/core/output_batch.h"
 #include "cli_util.h"
 #include "pose_options.h"
@@ -97,14 +98,12 @@ CaseRuns run_all_cases(const CasesArgs& a, const std::vector<std::string>& ids) 
 
 void print_summary(const nlohmann::json& bench, double wall) {
   const nlohmann::json& s = bench["summary"];
-  char line[256];
-  std::snprintf(line, sizeof line,
-                "joint error %.2f%% (median %.2f%%, worst %.2f%%), non-collision %.4f, contact "
-                "%.2f grounded / %.2f airborne, wall %.1f s",
-                s["joint_error_pct"].get<double>(), s["joint_error_pct_median"].get<double>(),
-                s["joint_error_pct_max"].get<double>(), s["non_collision"].get<double>(),
-                s["contact_grounded"].get<double>(), s["contact_airborne"].get<double>(), wall);
-  info(line);
+  info(
+      format("joint error %.2f%% (median %.2f%%, worst %.2f%%), non-collision %.4f, contact "
+             "%.2f grounded / %.2f airborne, wall %.1f s",
+             s["joint_error_pct"].get<double>(), s["joint_error_pct_median"].get<double>(),
+             s["joint_error_pct_max"].get<double>(), s["non_collision"].get<double>(),
+             s["contact_grounded"].get<double>(), s["contact_airborne"].get<double>(), wall));
 }
 
 void run_cases(CasesArgs& a) {

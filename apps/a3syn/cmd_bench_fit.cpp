@@ -17,6 +17,7 @@
 #include "a3syn/bench/step_benchmark.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "a3syn/core/format.h"
 #include "a3syn/optim/presets.h"
 #include "a3syn/pipeline/posed_glb.h"
 #include "a3syn/rig/placement_json.h"
@@ -171,11 +172,8 @@ void print_recovery_header() {
 
 void print_recovery_row(const std::string& name, const RecoveryResult& r) {
   std::string views;
-  for (std::size_t c = 0; c < r.view_loss.size(); ++c) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, " %.1f%s", r.view_loss[c], r.view_kept[c] ? "" : "(dropped)");
-    views += buf;
-  }
+  for (std::size_t c = 0; c < r.view_loss.size(); ++c)
+    views += format(" %.1f%s", r.view_loss[c], r.view_kept[c] ? "" : "(dropped)");
   std::printf("%-16s %6zu %6d %5d %6d %8.3f %8.3f %8.3f %8.3f %8.3f %8.2f %8.2f %s%s%s\n",
               name.c_str(), r.final_angle_deg.size(), r.translated_bones, r.translation_dofs,
               r.visible_vertices, 100 * r.oracle_error, 100 * r.initial_error, 100 * r.stage1_error,

@@ -12,6 +12,7 @@
 #include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "a3syn/core/format.h"
 #include "a3syn/core/output_batch.h"
 #include "a3syn/core/png_io.h"
 #include "a3syn/optim/convergence_plot.h"
@@ -67,14 +68,15 @@ std::vector<FitView> correspondence_views(const Articulation& model,
                                           const BoneCorrespondenceOptions& co,
                                           const std::string& where, nlohmann::json& corr) {
   std::vector<FitView> views;
+  views.reserve(targets.size());
   for (std::size_t c = 0; c < targets.size(); ++c) {
     const BoneCorrespondence bc =
         bone_correspondence(model.vertex_bone(), model.bone_count(), targets[c].matches, co);
     if (bc.clusters.empty())
-      throw InvalidInput(
-          where + ": view " + std::to_string(c) + ": no bone keeps a match after the filters (" +
-          std::to_string(bc.dropped_score) + " below tau, " + std::to_string(bc.dropped_outlier) +
-          " outliers, " + std::to_string(bc.unassigned) + " on no bone)");
+      throw InvalidInput(format(
+          "%s: view %zu: no bone keeps a match after the filters (%d below tau, %d outliers, %d "
+          "on no bone)",
+          where.c_str(), c, bc.dropped_score, bc.dropped_outlier, bc.unassigned));
     if (!common_flags().quiet)
       std::printf(
           "view %zu: %d matches -> %zu bones (%d below tau, %d beyond one standard deviation, %d "
@@ -174,12 +176,12 @@ void print_steps(const FitResult& r, const Articulation& model, int steps) {
   const int every = common_flags().verbose > 0 ? 1 : std::max(1, steps / 10);
   for (const StepRecord& s : r.log)
     if (s.step % every == 0 || s.step == r.log.back().step) {
-      char extra[96] = "";
-      if (model.translated_count() > 0)
-        std::snprintf(extra, sizeof extra, "  tp %.6g  seam gap %.3f%%", s.terms.tp,
-                      100 * s.terms.seam_gap);
+      const std::string extra =
+          model.translated_count() > 0
+              ? format("  tp %.6g  seam gap %.3f%%", s.terms.tp, 100 * s.terms.seam_gap)
+              : "";
       std::printf("step %4d  total %.6g  bc %.6g  rp %.6g  sdf %.6g%s\n", s.step, s.terms.total,
-                  s.terms.bc, s.terms.rp, s.terms.sdf, extra);
+                  s.terms.bc, s.terms.rp, s.terms.sdf, extra.c_str());
     }
 }
 

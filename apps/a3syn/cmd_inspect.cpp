@@ -6,6 +6,7 @@
 
 #include "a3syn/asset/load.h"
 #include "a3syn/core/bounding_box.h"
+#include "a3syn/core/format.h"
 #include "a3syn/pipeline/placement.h"
 #include "a3syn/rig/posed_mesh.h"
 #include "cli_util.h"
@@ -159,9 +160,8 @@ void register_inspect(CLI::App& app) {
                 << s["joints"] << " joints, depth " << s["depth"] << "\n";
     std::cout << "  clips      " << a.clips.size() << "\n";
     for (const auto& c : d["clips"]) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "%.3f s", c["duration"].get<double>());
-      std::cout << "    " << c["name"].get<std::string>() << "  " << buf << "\n";
+      std::cout << "    " << c["name"].get<std::string>() << "  "
+                << format("%.3f s", c["duration"].get<double>()) << "\n";
     }
     std::cout << "  materials  " << a.materials.size() << "\n";
     std::cout << "  textures   " << a.textures.size() << "\n";
@@ -170,10 +170,8 @@ void register_inspect(CLI::App& app) {
                 << " " << t["mime_type"].get<std::string>() << "\n";
     if (const nlohmann::json& b = d["bounding_box"]; b.is_object()) {
       const auto v3 = [](const nlohmann::json& v) {
-        char s[96];
-        std::snprintf(s, sizeof s, "%.4g, %.4g, %.4g", v[0].get<double>(), v[1].get<double>(),
+        return format("%.4g, %.4g, %.4g", v[0].get<double>(), v[1].get<double>(),
                       v[2].get<double>());
-        return std::string(s);
       };
       const std::string unit = b["likely_unit"];
       char line[160];

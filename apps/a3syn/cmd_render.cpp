@@ -8,6 +8,7 @@
 
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "a3syn/core/format.h"
 #include "a3syn/core/output_batch.h"
 #include "a3syn/core/parallel.h"
 #include "a3syn/core/png_io.h"
@@ -175,12 +176,9 @@ void render_one_view(const RenderArgs& a, const std::vector<double>& view,
                      LayerOptions layer, const BoundingSphere& sphere) {
   const Camera cam = orbit_camera(sphere, view[0], view[1], fitting_distance(sphere, ring), ring);
   const Vec3 eye = cam.position();
-  char where[200];
-  std::snprintf(where, sizeof where,
-                "camera at %.4g %.4g %.4g looking at %.4g %.4g %.4g, fov %g deg, %dx%d px", eye.x(),
+  detail(format("camera at %.4g %.4g %.4g looking at %.4g %.4g %.4g, fov %g deg, %dx%d px", eye.x(),
                 eye.y(), eye.z(), sphere.center.x(), sphere.center.y(), sphere.center.z(), a.fov,
-                cam.width, cam.height);
-  detail(where);
+                cam.width, cam.height));
   layer.vertex_visibility = !a.vertex_json.empty();
   const ObjectLayers l = render_layers(object, scene, cam, layer);
   write_png(a.out, l.rgb);

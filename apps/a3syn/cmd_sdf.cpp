@@ -9,6 +9,7 @@
 
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "a3syn/core/format.h"
 #include "a3syn/core/json_values.h"
 #include "a3syn/core/output_batch.h"
 #include "a3syn/scene/scene_mesh.h"
@@ -61,10 +62,8 @@ double slice_at(const SdfArgs& a, const SdfGrid& g, int axis) {
   const double lo = g.origin[axis], hi = g.max_corner()[axis];
   const double at = a.at_given ? a.at : 0.5 * (lo + hi);
   if (at < lo || at > hi) {
-    char s[200];
-    std::snprintf(s, sizeof s, "--at %.6g is outside the grid, whose %s runs from %.6g to %.6g", at,
-                  a.axis.c_str(), lo, hi);
-    throw InvalidInput(s);
+    throw InvalidInput(format("--at %.6g is outside the grid, whose %s runs from %.6g to %.6g", at,
+                              a.axis.c_str(), lo, hi));
   }
   return at;
 }

@@ -1,11 +1,11 @@
 #pragma once
 // Loading the rigged asset a command works on, with a -v line saying what was read.
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <string>
 
 #include "a3syn/asset/load.h"
+#include "a3syn/core/format.h"
 #include "a3syn/examples/example_quadruped.h"
 #include "cli_util.h"
 
@@ -18,14 +18,12 @@ inline RiggedAsset load_asset_logged(const std::filesystem::path& path) {
   std::size_t vertices = 0;
   for (const Mesh& m : a.meshes)
     for (const Primitive& p : m.primitives) vertices += p.positions.size();
-  char line[160];
-  std::snprintf(line, sizeof line,
-                ": %zu nodes, %zu meshes (%zu vertices), %zu skins, %zu clips, %zu warnings, "
-                "%.3f s",
-                a.nodes.size(), a.meshes.size(), vertices, a.skins.size(), a.clips.size(),
-                a.warnings.size(),
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  detail("loaded " + path.string() + line);
+  detail(
+      "loaded " + path.string() +
+      format(": %zu nodes, %zu meshes (%zu vertices), %zu skins, %zu clips, %zu warnings, %.3f s",
+             a.nodes.size(), a.meshes.size(), vertices, a.skins.size(), a.clips.size(),
+             a.warnings.size(),
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()));
   return a;
 }
 

@@ -35,8 +35,10 @@ std::string unknown_subcommand(const CLI::App& app, int argc, char** argv) {
     for (const CLI::App* sub : app.get_subcommands({}))
       if (sub->get_name() == arg) return {};
     std::string names;
-    for (const CLI::App* sub : app.get_subcommands({}))
-      names += (names.empty() ? "" : ", ") + sub->get_name();
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      if (!names.empty()) names += ", ";
+      names += sub->get_name();
+    }
     return "unknown subcommand '" + arg + "' (subcommands: " + names + "; see a3syn --help)";
   }
   return {};

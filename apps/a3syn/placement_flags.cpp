@@ -1,7 +1,6 @@
 #include "placement_flags.h"
 
-#include <cstdio>
-
+#include "a3syn/core/format.h"
 #include "cli_util.h"
 
 namespace a3syn::cli {
@@ -12,9 +11,7 @@ void add_placement_flags(CLI::App& cmd, PlacementFlags& f, const std::string& at
       "X,Y,Z " + at_help + (f.default_at.empty() ? std::string() : " [" + f.default_at + "]"));
   cmd.add_option("--size", f.size, "the object's longest side in metres (default: its own size)")
       ->check(finite_in(1e-6, 1e6));
-  char dflt[32];
-  std::snprintf(dflt, sizeof dflt, "%g", f.default_yaw);
-  cmd.add_option("--yaw", f.yaw, std::string("turn about +Y in degrees [") + dflt + "]")
+  cmd.add_option("--yaw", f.yaw, format("turn about +Y in degrees [%g]", f.default_yaw))
       ->check(finite_in(-36000, 36000));
 }
 

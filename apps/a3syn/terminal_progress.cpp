@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -16,7 +17,7 @@ ProgressFn terminal_progress(bool quiet, bool force) {
   };
   auto state = std::make_shared<State>();
   return [state](double fraction, const std::string& stage) {
-    const int percent = static_cast<int>(fraction * 100.0 + 0.5);
+    const int percent = static_cast<int>(std::lround(fraction * 100.0));
     if (percent == state->last_percent && stage == state->last_stage) return;
     state->last_percent = percent;
     state->last_stage = stage;

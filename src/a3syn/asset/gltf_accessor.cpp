@@ -184,7 +184,8 @@ Layout accessor_layout(const Source& s, const json& acc, bool force_normalized,
   const std::int64_t count = int_member(s.ctx, acc, "count", -1, s.where);
   if (count < 0) s.fail("count is missing or negative");
   // Matrix columns start on 4-byte boundaries (glTF 2.0 section 3.6.2.4).
-  const std::size_t col_bytes = static_cast<std::size_t>(l.rows * l.csize);
+  const std::size_t col_bytes =
+      static_cast<std::size_t>(l.rows) * static_cast<std::size_t>(l.csize);
   l.col_stride = l.cols > 1 ? (col_bytes + 3) / 4 * 4 : col_bytes;
   l.elem_size = l.col_stride * static_cast<std::size_t>(l.cols);
   out.count = static_cast<std::size_t>(count);

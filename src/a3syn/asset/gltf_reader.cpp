@@ -16,6 +16,7 @@
 #include "a3syn/core/base64.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "a3syn/core/format.h"
 
 namespace a3syn {
 
@@ -458,14 +459,15 @@ void GltfBuilder::skin_influences(const json& attrs, const std::string& where, P
     }
     auto j = attribute(attrs, jk, where, 4, nv);
     if (j->component_type == 5126 || j->normalized)
-      ctx_.fail(where + ": " + jk + " must be unsigned integers (componentType " +
-                std::to_string(j->component_type) + ")");
+      ctx_.fail(format("%s: %s must be unsigned integers (componentType %d)", where.c_str(),
+                       jk.c_str(), j->component_type));
     const int wi =
         gltf::index_member(ctx_, attrs, wk.c_str(), reader_.accessor_count(), "accessors", where);
     const json& wacc = (*gltf::find(doc_, "accessors"))[static_cast<std::size_t>(wi)];
     const bool w_int = gltf::int_member(ctx_, wacc, "componentType", 5126, wk) != 5126;
     if (w_int && !gltf::bool_member(ctx_, wacc, "normalized", false, wk))
-      ctx_.warn(where + ": " + wk + " is integer without normalized: true; read as normalised");
+      ctx_.warn(format("%s: %s is integer without normalized: true; read as normalised",
+                       where.c_str(), wk.c_str()));
     auto w = attribute(attrs, wk, where, 4, nv, w_int);
     jsets.push_back(std::move(j));
     wsets.push_back(std::move(w));
@@ -687,7 +689,8 @@ void GltfBuilder::read_textures() {
       if (const json* ext = gltf::find(textures[t], "extensions"))
         for (const auto& [name, e] : ext->items())
           if (src < 0 && gltf::find(e, "source"))
-            src = gltf::index_member(ctx_, e, "source", images, "images", where + " " + name);
+            src = gltf::index_member(ctx_, e, "source", images, "images",
+                                     format("%s %s", where.c_str(), name.c_str()));
     Texture& tex = asset_.textures[t];
     tex.name = gltf::string_member(ctx_, textures[t], "name", "", where);
     if (src < 0) {

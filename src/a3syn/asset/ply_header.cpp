@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/core/format.h"
 
 namespace a3syn {
 namespace {
@@ -38,7 +39,7 @@ void check_ply_header(const std::uint8_t* data, std::size_t size, const std::str
   std::string line;
   std::size_t consumed = 0;
   std::vector<Element> elements;
-  std::string format;
+  std::string ply_format;
   bool ended = false;
   for (int n = 0; std::getline(in, line); ++n) {
     consumed += line.size() + (in.eof() ? 0 : 1);
@@ -61,15 +62,17 @@ void check_ply_header(const std::uint8_t* data, std::size_t size, const std::str
     }
     if (word == "comment" || word == "obj_info" || word.empty()) continue;
     if (word == "format") {
-      words >> format;
-      if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
-        throw bad("unknown format '" + format + "'");
+      words >> ply_format;
+      if (ply_format != "ascii" && ply_format != "binary_little_endian" &&
+          ply_format != "binary_big_endian")
+        throw bad("unknown format '" + ply_format + "'");
     } else if (word == "element") {
       std::string element_name, count;
       words >> element_name >> count;
       if (count.empty() || count.size() > 10 ||
           count.find_first_not_of("0123456789") != std::string::npos)
-        throw bad("element '" + element_name + "' has no count (a whole number): '" + count + "'");
+        throw bad(format("element '%s' has no count (a whole number): '%s'", element_name.c_str(),
+                         count.c_str()));
       elements.push_back({std::stoull(count), 0, 0});
     } else if (word == "property") {
       if (elements.empty()) throw bad("a property before any element");
@@ -79,7 +82,7 @@ void check_ply_header(const std::uint8_t* data, std::size_t size, const std::str
         std::string count_type, item_type;
         words >> count_type >> item_type;
         if (!type_size(count_type) || !type_size(item_type))
-          throw bad("unknown list types '" + count_type + " " + item_type + "'");
+          throw bad(format("unknown list types '%s %s'", count_type.c_str(), item_type.c_str()));
         type = count_type;
       } else if (!type_size(type)) {
         throw bad("unknown property type '" + type + "'");
@@ -91,9 +94,9 @@ void check_ply_header(const std::uint8_t* data, std::size_t size, const std::str
     }
   }
   if (!ended) throw bad("no end_header");
-  if (format.empty()) throw bad("no format line");
+  if (ply_format.empty()) throw bad("no format line");
   const std::uint64_t body = size - std::min(size, consumed);
-  const bool ascii = format == "ascii";
+  const bool ascii = ply_format == "ascii";
   // 64-bit: counts below 10^10 times at most a few hundred bytes cannot overflow.
   std::uint64_t need = 0;
   for (const Element& e : elements) need += e.count * (ascii ? e.values : e.min_bytes);

@@ -6,6 +6,7 @@
 
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "a3syn/core/format.h"
 
 namespace a3syn {
 
@@ -108,7 +109,7 @@ BackendConfig read_backend_config(const std::filesystem::path& file, BackendConf
     if (section == sections().end()) reader.fail(key, "unknown key (see docs/backends.md)");
     if (!value.is_object()) reader.fail(key, "expected an object");
     for (const auto& [sub, v] : value.items()) {
-      const std::string name = key + "." + sub;
+      const std::string name = format("%s.%s", key.c_str(), sub.c_str());
       const auto it = section->second.find(sub);
       if (it == section->second.end()) reader.fail(name, "unknown key (see docs/backends.md)");
       it->second(reader, v, name, base);

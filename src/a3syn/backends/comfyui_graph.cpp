@@ -7,6 +7,7 @@
 #include "a3syn/backends/content_hash.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "a3syn/core/format.h"
 
 namespace a3syn {
 
@@ -96,8 +97,8 @@ GraphTemplate parse_graph_template(const std::string& text, const std::string& s
   for (const auto& [id, node] : t.graph.items()) {
     if (!node.is_object() || !node.contains("class_type") || !node["class_type"].is_string() ||
         !node.contains("inputs") || !node["inputs"].is_object())
-      throw InvalidInput(source + ": node '" + id +
-                         "' is not {\"class_type\": ..., \"inputs\": {...}}");
+      throw InvalidInput(format("%s: node '%s' is not {\"class_type\": ..., \"inputs\": {...}}",
+                                source.c_str(), id.c_str()));
     for (const auto& [input, value] : node["inputs"].items()) {
       if (!value.is_string()) continue;
       // Named copies: clang 14 (CI's sanitizer build) cannot capture structured bindings.
@@ -106,9 +107,10 @@ GraphTemplate parse_graph_template(const std::string& text, const std::string& s
       each_placeholder(
           value.get<std::string>(), [&](const std::string& name, std::size_t, std::size_t) {
             if (!known(name))
-              throw InvalidInput(source + ": node '" + node_id + "' input '" + input_name +
-                                 "': unknown placeholder {{" + name +
-                                 "}} (known: image, mask, prompt, seed, denoise, width, height)");
+              throw InvalidInput(
+                  format("%s: node '%s' input '%s': unknown placeholder {{%s}} "
+                         "(known: image, mask, prompt, seed, denoise, width, height)",
+                         source.c_str(), node_id.c_str(), input_name.c_str(), name.c_str()));
             has_image = has_image || name == "image";
           });
     }

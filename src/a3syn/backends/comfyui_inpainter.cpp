@@ -1,5 +1,6 @@
 #include "a3syn/backends/comfyui_inpainter.h"
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -94,7 +95,7 @@ std::string ComfyUiInpainter::queue(const json& graph) {
                                    "nodes against the server (docs/backends.md). ") +
                            e.what());
   }
-  const std::string id = string_field(answer, "prompt_id");
+  std::string id = string_field(answer, "prompt_id");
   if (id.empty())
     throw BackendError(http_->endpoint("/prompt"), 200, "the answer has no \"prompt_id\"");
   return id;
@@ -157,11 +158,13 @@ std::vector<Image> ComfyUiInpainter::inpaint(const InpaintRequest& request) {
   values.width = request.image.width;
   values.height = request.image.height;
   std::vector<std::string> ids;
+  ids.reserve(static_cast<std::size_t>(std::max(request.count, 0)));
   for (int i = 0; i < request.count; ++i) {
     values.seed = request.seed + static_cast<std::uint64_t>(i);
     ids.push_back(queue(fill_graph(graph, values)));
   }
   std::vector<Image> images;
+  images.reserve(ids.size());
   for (const std::string& id : ids)
     images.push_back(wait_and_download(id, request.image.width, request.image.height));
   return images;

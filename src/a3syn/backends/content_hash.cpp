@@ -1,8 +1,7 @@
 #include "a3syn/backends/content_hash.h"
+#include "a3syn/core/format.h"
 
 #include <openssl/evp.h>
-
-#include <cstdio>
 
 namespace a3syn {
 
@@ -11,11 +10,7 @@ std::string sha256_hex(std::string_view bytes) {
   unsigned int size = 0;
   EVP_Digest(bytes.data(), bytes.size(), digest, &size, EVP_sha256(), nullptr);
   std::string hex;
-  char buf[3];
-  for (unsigned int i = 0; i < size; ++i) {
-    std::snprintf(buf, sizeof(buf), "%02x", digest[i]);
-    hex += buf;
-  }
+  for (unsigned int i = 0; i < size; ++i) hex += format("%02x", digest[i]);
   return hex;
 }
 

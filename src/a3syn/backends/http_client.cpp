@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/core/format.h"
 
 namespace a3syn {
 
@@ -20,11 +21,7 @@ void set_timeout(double seconds, const std::function<void(time_t, time_t)>& set)
   set(whole, static_cast<time_t>(std::lround((s - static_cast<double>(whole)) * 1e6)));
 }
 
-std::string seconds_text(double s) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%g s", s);
-  return buf;
-}
+std::string seconds_text(double s) { return format("%g s", s); }
 
 std::string excerpt(const std::string& body) {
   std::string e = body.substr(0, 300);

@@ -1,12 +1,12 @@
 #include "a3syn/backends/request_cache.h"
 
-#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "a3syn/backends/content_hash.h"
 #include "a3syn/core/base64.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "a3syn/core/format.h"
 #include "a3syn/core/png_io.h"
 
 namespace a3syn {
@@ -27,11 +27,7 @@ std::string image_shape(const Image& image) {
 }
 
 //! Exact text of a double, so 0.8 and 0.8000000001 are different keys.
-std::string exact(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof(buf), "%.17g", x);
-  return buf;
-}
+std::string exact(double x) { return format("%.17g", x); }
 
 json read_entry(const std::filesystem::path& file) {
   json j = read_json_file(file);
@@ -131,7 +127,7 @@ Verdict CachedVerifier::verify(const Image& image, const std::string& prompt) {
       bad_entry(file, "expected \"valid\" and \"reason\"");
     return {entry["valid"].get<bool>(), entry["reason"].get<std::string>()};
   }
-  const Verdict verdict = inner_->verify(image, prompt);
+  Verdict verdict = inner_->verify(image, prompt);
   const json entry = {
       {"format", kFormat},
       {"backend", backend},

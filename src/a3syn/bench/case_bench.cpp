@@ -15,6 +15,7 @@
 #include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "a3syn/core/format.h"
 #include "a3syn/core/json_values.h"
 #include "a3syn/core/png_io.h"
 #include "a3syn/corr/classical_features.h"
@@ -484,16 +485,8 @@ json block_summary(const json& cases, const std::string& block) {
   return s;
 }
 
-std::string f3(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3f", v);
-  return b;
-}
-std::string f2(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f", v);
-  return b;
-}
+std::string f3(double v) { return format("%.3f", v); }
+std::string f2(double v) { return format("%.2f", v); }
 
 std::string row(const std::string& name, const json& s) {
   return "| " + name + " | " + f2(s["joint_error_pct"]) + "% | " + f2(s["joint_error_pct_median"]) +
@@ -579,6 +572,7 @@ std::string bench_table_markdown(const std::vector<json>& benches) {
   const std::map<std::string, int> order = {
       {"sv-only", 0}, {"no-mv", 1}, {"no-rp", 2}, {"no-sdf", 3}, {"none", 4}};
   std::vector<const json*> runs;
+  runs.reserve(benches.size());
   for (const json& b : benches) runs.push_back(&b);
   std::stable_sort(runs.begin(), runs.end(), [&](const json* a, const json* b) {
     return order.at((*a)["summary"]["settings"].value("ablation", "none")) <

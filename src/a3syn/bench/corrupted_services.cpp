@@ -1,9 +1,8 @@
 #include "a3syn/bench/corrupted_services.h"
 
-#include <cstdio>
-
 #include "a3syn/bench/match_corruption.h"
 #include "a3syn/core/bounding_box.h"
+#include "a3syn/core/format.h"
 
 namespace a3syn {
 
@@ -11,9 +10,7 @@ std::string MatchCorruption::label() const {
   std::string s;
   const auto add = [&](const char* name, double v) {
     if (v <= 0) return;
-    char b[64];
-    std::snprintf(b, sizeof b, "%s%s %g", s.empty() ? "" : ", ", name, v);
-    s += b;
+    s += format("%s%s %g", s.empty() ? "" : ", ", name, v);
   };
   add("outliers", outliers);
   add("jitter", jitter_px);

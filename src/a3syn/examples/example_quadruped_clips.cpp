@@ -188,6 +188,7 @@ Clip to_clip(const std::string& name, const Skeleton& s, double duration, double
 Clip keyed_clip(const std::string& name, const Skeleton& s, const std::vector<KeyPose>& keys,
                 double scale, double dy) {
   std::vector<Frame> solved;
+  solved.reserve(keys.size());
   for (const KeyPose& k : keys) solved.push_back(resolve(s, k.body, k.legs));
   return to_clip(name, s, keys.back().t, scale, dy,
                  [&](double t) { return keyed_frame(s, keys, solved, t); });

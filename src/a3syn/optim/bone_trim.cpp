@@ -1,10 +1,10 @@
 #include "a3syn/optim/bone_trim.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <numeric>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/core/format.h"
 
 namespace a3syn {
 
@@ -61,19 +61,15 @@ BoneTrimResult trim_bones(const std::vector<FitView>& views,
         kept.push_back(views[c].clusters[k]);
         continue;
       }
-      char s[96];
-      std::snprintf(s, sizeof s, "%sview %zu bone %d (%.0f px)", out.note.empty() ? "" : ", ", c,
-                    views[c].clusters[k].bone, r[k]);
-      out.note += s;
+      out.note += format("%sview %zu bone %d (%.0f px)", out.note.empty() ? "" : ", ", c,
+                         views[c].clusters[k].bone, r[k]);
       ++out.trimmed;
     }
     out.views[c].clusters = std::move(kept);
   }
   if (out.trimmed > 0) {
-    char s[96];
-    std::snprintf(s, sizeof s, " trimmed (residual above max(%.1f x median, %.0f px))", o.factor,
-                  o.min_residual);
-    out.note += s;
+    out.note +=
+        format(" trimmed (residual above max(%.1f x median, %.0f px))", o.factor, o.min_residual);
   }
   return out;
 }

@@ -2,22 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <unordered_map>
 
 #include "a3syn/core/camera.h"
+#include "a3syn/core/format.h"
 #include "a3syn/optim/articulation.h"
 
 namespace a3syn {
-namespace {
-
-std::string format(const char* f, auto... args) {
-  char s[320];
-  std::snprintf(s, sizeof s, f, args...);
-  return s;
-}
-
-}  // namespace
 
 FitCheck check_fit(const Articulation& model, const std::vector<FitView>& views,
                    const std::vector<TargetView>& targets, const FitParameters& initial,

@@ -28,6 +28,7 @@ nlohmann::json clip_score(ClipScorer& scorer, const PipelineResult& r, const Pre
     }
   const TriangleMesh solved = posed_mesh(*job.asset, rest_state(*job.asset), r.pose);
   std::vector<Image> images;
+  images.reserve(views.size());
   for (const nlohmann::json& v : views)
     images.push_back(render_rgb({&solved, job.scene}, camera_from_json(v["camera"], "view camera"),
                                 {}, o.supersample));

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
+#include "a3syn/core/format.h"
 #include "a3syn/pipeline/view_render.h"
 #include "a3syn/rig/clip_sampling.h"
 #include "a3syn/rig/forward_kinematics.h"
@@ -118,12 +118,11 @@ TriangleMesh ClipProposalSource::candidate_mesh(const ClipCandidate& c) const {
 
 nlohmann::json ClipProposalSource::describe(const ClipCandidate& c) const {
   const std::string clip = pick_.clip >= 0 ? asset_.clips[pick_.clip].name : std::string();
-  char why[256];
-  std::snprintf(why, sizeof why,
-                "rank %d of %zu: time %.3f s, yaw %+.0f deg; lowest psi %.4f m, mean "
-                "penetration %.5f m, scene score %.4f, away from rest %.3f",
-                c.rank + 1, candidates_.size(), c.time, c.yaw_offset_deg, c.min_psi,
-                c.mean_penetration, c.score, c.action);
+  const std::string why = format(
+      "rank %d of %zu: time %.3f s, yaw %+.0f deg; lowest psi %.4f m, mean penetration %.5f m, "
+      "scene score %.4f, away from rest %.3f",
+      c.rank + 1, candidates_.size(), c.time, c.yaw_offset_deg, c.min_psi, c.mean_penetration,
+      c.score, c.action);
   return {{"clip", clip},
           {"rule", pick_.rule},
           {"fallback", pick_.fallback},

@@ -7,6 +7,7 @@ namespace a3syn {
 std::vector<std::vector<VertexMatch>> Correspondence::match_views(
     const std::vector<CorrespondenceInput>& inputs) {
   std::vector<std::vector<VertexMatch>> out;
+  out.reserve(inputs.size());
   for (const CorrespondenceInput& in : inputs) out.push_back(match(in));
   return out;
 }

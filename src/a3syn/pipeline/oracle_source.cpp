@@ -9,7 +9,7 @@ namespace a3syn {
 OracleProposalSource::OracleProposalSource(const RiggedAsset& asset, const TriangleMesh& scene,
                                            const CaseTarget& target, int supersample,
                                            std::optional<OracleRelight> relight)
-    : scene_(scene), target_(target), supersample_(supersample), relight_(std::move(relight)) {
+    : scene_(scene), target_(target), supersample_(supersample), relight_(relight) {
   Pose pose;
   pose.global = target.placement;
   const RigState state =

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "a3syn/core/file_io.h"
+#include "a3syn/core/format.h"
 #include "a3syn/core/png_io.h"
 #include "a3syn/optim/convergence_plot.h"
 #include "a3syn/pipeline/posed_glb.h"
@@ -46,9 +47,7 @@ std::string img(const std::string& src, const std::string& caption, int width = 
 
 std::string num(const json& j, const char* key, const char* f = "%.4g") {
   if (!j.contains(key) || !j[key].is_number()) return "-";
-  char s[64];
-  std::snprintf(s, sizeof s, f, j[key].get<double>());
-  return s;
+  return format(f, j[key].get<double>());
 }
 
 }  // namespace
@@ -268,10 +267,10 @@ void report_rotations(std::ostringstream& h, const json& res) {
        "(deg)</th><th>axis-angle</th></tr>\n";
   for (const auto& [bone, a] : res["A"].items()) {
     const Vec3 v(a[0].get<double>(), a[1].get<double>(), a[2].get<double>());
-    char s[128];
-    std::snprintf(s, sizeof s, "%.1f</td><td>%.3f %.3f %.3f", v.norm() * 180 / std::numbers::pi,
-                  v.x(), v.y(), v.z());
-    h << "<tr><td>" << esc(bone) << "</td><td>" << s << "</td></tr>\n";
+    h << "<tr><td>" << esc(bone) << "</td><td>"
+      << format("%.1f</td><td>%.3f %.3f %.3f", v.norm() * 180 / std::numbers::pi, v.x(), v.y(),
+                v.z())
+      << "</td></tr>\n";
   }
   h << "</table>\n";
 }
@@ -279,9 +278,7 @@ void report_rotations(std::ostringstream& h, const json& res) {
 void report_run(std::ostringstream& h, const json& res, const json& secs) {
   h << "<h2>Run</h2>\n<table>";
   for (const auto& [k, v] : secs.items()) {
-    char s[64];
-    std::snprintf(s, sizeof s, "%.3f s", v.get<double>());
-    h << "<tr><td>" << esc(k) << "</td><td>" << s << "</td></tr>";
+    h << "<tr><td>" << esc(k) << "</td><td>" << format("%.3f s", v.get<double>()) << "</td></tr>";
   }
   h << "</table>\n<p>backends: <code>" << esc(res["backends"].dump()) << "</code></p>\n"
     << "<p>placement: <code>" << esc(res["placement"].dump()) << "</code></p>\n"

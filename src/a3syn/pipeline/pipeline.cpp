@@ -7,6 +7,7 @@
 
 #include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
+#include "a3syn/core/format.h"
 #include "a3syn/optim/bone_trim.h"
 #include "a3syn/optim/fit_pose.h"
 #include "a3syn/optim/view_filter.h"
@@ -25,12 +26,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
-std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0) {
-  char s[256];
-  std::snprintf(s, sizeof s, f, a, b, c, d);
-  return s;
 }
 
 //! Everything one run shares: the model, the scene field, the current parameters.
@@ -103,9 +98,8 @@ struct Run {
     const double limit = o.refuse_ratio * scaled_epsilon(o.stage2, o.image_size);
     if (o.refuse_ratio <= 0 || !(r.terms.bc > limit)) return false;
     record["refused"] =
-        fmt("the fit ended with L_BC %.0f px^2, above %.0f px^2; the pose is kept "
-            "as it was",
-            r.terms.bc, limit);
+        format("the fit ended with L_BC %.0f px^2, above %.0f px^2; the pose is kept as it was",
+               r.terms.bc, limit);
     log(0, "  refused: " + record["refused"].get<std::string>());
     return true;
   }
@@ -277,8 +271,9 @@ void Run::settle() {
   const bool keep = m.contact > 0 && m.non_collision >= 0.99;
   result.settle["moved"] = keep;
   if (keep) params = moved;
-  log(1, fmt("settle: lowest vertex %.4f m above the scene, dropped %.4f m", before, -shift.y()) +
-             (keep ? "" : " (reverted: it would penetrate)"));
+  log(1,
+      format("settle: lowest vertex %.4f m above the scene, dropped %.4f m", before, -shift.y()) +
+          (keep ? "" : " (reverted: it would penetrate)"));
 }
 
 // Proposals for the stage-1 view until the verifier accepts one whose bones match; throws
@@ -356,8 +351,8 @@ void Run::stage1() {
   image("views/stage1_render.png", view.render);
   image("views/stage1_mask.png", view.mask);
   log(0, "stage 1: view " + std::to_string(choice.stage1) +
-             fmt(" (azimuth %.0f, elevation %.0f, occlusion %.3f)", rv.azimuth_deg,
-                 rv.elevation_deg, choice.stats[choice.stage1].occlusion));
+             format(" (azimuth %.0f, elevation %.0f, occlusion %.3f)", rv.azimuth_deg,
+                    rv.elevation_deg, choice.stats[choice.stage1].occlusion));
   nlohmann::json record = {{"view",
                             {{"index", choice.stage1},
                              {"azimuth_deg", rv.azimuth_deg},
@@ -397,7 +392,7 @@ void Run::stage1() {
   result.seconds["stage1_proposals"] = propose_s;
   log(0, "stage 1: " + std::to_string(kept.size()) + " bones matched, " +
              std::to_string(r.steps_done) + " steps" +
-             fmt(", L_BC %.1f px^2, L_SDF %.4f, %.2f s", r.terms.bc, r.terms.sdf, since(t0)));
+             format(", L_BC %.1f px^2, L_SDF %.4f, %.2f s", r.terms.bc, r.terms.sdf, since(t0)));
   finish("stage1", record);
 }
 
@@ -503,8 +498,8 @@ void Run::stage2_round(int round) {
   }
   nlohmann::json record = {{"round", round + 1}, {"gamma", gamma}, {"epsilon", eps}, {"views", vj}};
   log(0, "stage 2 round " + std::to_string(round + 1) +
-             fmt(": gamma %.2f, %.0f views, epsilon %.0f px^2", gamma,
-                 static_cast<double>(views.size()), eps));
+             format(": gamma %.2f, %.0f views, epsilon %.0f px^2", gamma,
+                    static_cast<double>(views.size()), eps));
   std::vector<FitView> kept_views;
   nlohmann::json attempts = nlohmann::json::array();
   Proposal used;
@@ -549,9 +544,10 @@ void Run::stage2_round(int round) {
     }
     if (!taken) keep_pose(record);
     if (blocks > 1) record["rematch"] = rematched;
-    log(0, "stage 2 round " + std::to_string(round + 1) + ": " + std::to_string(kept_views.size()) +
-               " views kept" +
-               fmt(", L_MVBC %.1f px^2, L_SDF %.4f, %.2f s", r.terms.bc, r.terms.sdf, since(t0)));
+    log(0,
+        "stage 2 round " + std::to_string(round + 1) + ": " + std::to_string(kept_views.size()) +
+            " views kept" +
+            format(", L_MVBC %.1f px^2, L_SDF %.4f, %.2f s", r.terms.bc, r.terms.sdf, since(t0)));
   }
   const std::string name = "stage2_round" + std::to_string(round + 1);
   result.seconds[name] = since(t0);

@@ -1,18 +1,13 @@
 #include "a3syn/pipeline/placement.h"
 
-#include <cstdio>
-
 #include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
+#include "a3syn/core/format.h"
 
 namespace a3syn {
 namespace {
 
-std::string xyz(const Vec3& v) {
-  char s[96];
-  std::snprintf(s, sizeof s, "%.3g,%.3g,%.3g", v.x(), v.y(), v.z());
-  return s;
-}
+std::string xyz(const Vec3& v) { return format("%.3g,%.3g,%.3g", v.x(), v.y(), v.z()); }
 
 }  // namespace
 
@@ -52,12 +47,10 @@ std::optional<std::string> size_mismatch(const std::vector<Vec3>& placed,
                                          const std::vector<Vec3>& scene, double ratio) {
   const double a = bounding_box(placed).longest_side(), b = bounding_box(scene).longest_side();
   if (!(a >= ratio * b || b >= ratio * ratio * a)) return std::nullopt;
-  char w[256];
-  std::snprintf(w, sizeof w,
-                "the object (longest side %.3g) and the scene (%.3g) differ in size by %.0fx; "
-                "check the units or set --size METRES",
-                a, b, a > b ? a / b : b / a);
-  return std::string(w);
+  return format(
+      "the object (longest side %.3g) and the scene (%.3g) differ in size by %.0fx; check the "
+      "units or set --size METRES",
+      a, b, a > b ? a / b : b / a);
 }
 
 std::string likely_unit(double longest_side) {

@@ -1,7 +1,7 @@
 #include "a3syn/pipeline/result_check.h"
+#include "a3syn/core/format.h"
 
 #include <cmath>
-#include <cstdio>
 
 namespace a3syn {
 
@@ -27,11 +27,10 @@ std::vector<std::string> result_problems(const PreparedScene& job, const Pipelin
   }
   const double change = std::exp(r.parameters.T.log_scale - job.placement.log_scale);
   if (!(change <= o.max_scale_change && change >= 1.0 / o.max_scale_change)) {
-    char s[200];
-    std::snprintf(s, sizeof s, "the object's scale went from %.4g to %.4g (x%.3g)",
-                  job.placement.scale(), r.parameters.T.scale(), change);
-    problems.push_back(std::string(s) +
-                       ": the kept views' matches cannot belong to one pose of this object");
+    problems.push_back(
+        format("the object's scale went from %.4g to %.4g (x%.3g): the kept views' "
+               "matches cannot belong to one pose of this object",
+               job.placement.scale(), r.parameters.T.scale(), change));
   }
   return problems;
 }

@@ -9,6 +9,7 @@
 
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "a3syn/core/format.h"
 #include "a3syn/core/png_io.h"
 #include "a3syn/core/temp_cleanup.h"
 
@@ -23,11 +24,7 @@ std::uint64_t fnv(const void* data, std::size_t n, std::uint64_t h = 14695981039
   return h;
 }
 
-std::string hex(std::uint64_t h) {
-  char s[17];
-  std::snprintf(s, sizeof s, "%016llx", static_cast<unsigned long long>(h));
-  return s;
-}
+std::string hex(std::uint64_t h) { return format("%016llx", static_cast<unsigned long long>(h)); }
 
 bool is_a3syn_output(const fs::path& dir) {
   return fs::exists(dir / "result.json") || fs::exists(dir / "a3syn-run.json");

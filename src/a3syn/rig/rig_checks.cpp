@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
 
 #include "a3syn/core/bounding_box.h"
+#include "a3syn/core/format.h"
 #include "a3syn/rig/forward_kinematics.h"
 #include "a3syn/rig/lbs.h"
 
@@ -16,11 +16,7 @@ namespace a3syn {
 
 namespace {
 
-std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", x);
-  return buf;
-}
+std::string num(double x) { return format("%.3g", x); }
 
 std::string node_label(const RiggedAsset& a, int i) {
   return "node " + std::to_string(i) +

@@ -57,7 +57,8 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3>& V, const std::vector<Vec3i>& F
     c = V[static_cast<std::size_t>(f[2])];
   };
   if (n == 0) return;
-  nodes_.reserve(static_cast<std::size_t>(2 * n / std::max(1, leaf_size) + 2));
+  nodes_.reserve(
+      2 * static_cast<std::size_t>(n) / static_cast<std::size_t>(std::max(1, leaf_size)) + 2);
   // Corners first (build reads them for boxes and moments), then reorder with the tree.
   std::vector<Vec3> A(F.size()), B(F.size()), C(F.size());
   for (int i = 0; i < n; ++i)

@@ -34,14 +34,11 @@ void save_scene_sdf(const std::filesystem::path& path, const SceneSdf& sdf,
   const std::uint64_t length = text.size();
   const std::size_t data_bytes = sdf.values().size() * sizeof(float);
   std::string bytes;
-  bytes.resize(sizeof(kMagic) + sizeof(length) + text.size() + data_bytes);
-  char* out = bytes.data();
-  std::memcpy(out, kMagic, sizeof(kMagic));
-  std::memcpy(out + sizeof(kMagic), &length, sizeof(length));
-  std::memcpy(out + sizeof(kMagic) + sizeof(length), text.data(), text.size());
-  if (data_bytes > 0)
-    std::memcpy(out + sizeof(kMagic) + sizeof(length) + text.size(), sdf.values().data(),
-                data_bytes);
+  bytes.reserve(sizeof(kMagic) + sizeof(length) + text.size() + data_bytes);
+  bytes.append(kMagic, sizeof(kMagic));
+  bytes.append(reinterpret_cast<const char*>(&length), sizeof(length));
+  bytes += text;
+  bytes.append(reinterpret_cast<const char*>(sdf.values().data()), data_bytes);
   write_file_atomic(path, bytes.data(), bytes.size());
 }
 

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <string>
 #include <vector>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/core/format.h"
 #include "a3syn/core/png_io.h"
 #include "a3syn/core/text.h"
 
@@ -23,11 +23,7 @@ Vec3 diverging(double t) {
   return t < 0 ? white + (-t) * (blue - white) : white + t * (red - white);
 }
 
-std::string number(double v) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%.3g", std::abs(v) < 1e-12 ? 0.0 : v);
-  return s;
-}
+std::string number(double v) { return format("%.3g", std::abs(v) < 1e-12 ? 0.0 : v); }
 
 void paint(Image& img, int x, int y, const Vec3& c) {
   for (int k = 0; k < 3; ++k)
