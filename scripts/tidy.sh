@@ -90,7 +90,7 @@ xargs -d '\n' -n 1 -P "$(nproc)" bash -c 'tidy_one "$1"' _ <"$work/jobs"
 # In the files' order; a finding in a header shows once, not once for each file including it.
 count=$(wc -l <"$work/jobs")
 out=$(for ((i = 0; i < count; ++i)); do
-  [ -f "$work/$i.out" ] && cat "$work/$i.out"
+  if [ -f "$work/$i.out" ]; then cat "$work/$i.out"; fi
 done | awk '!seen[$0]++')
 cached=$(find "$work" -name '*.cached' | wc -l)
 if [ -n "$out" ]; then

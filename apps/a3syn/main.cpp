@@ -5,6 +5,7 @@
 #include <string>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/core/format.h"
 #include "a3syn/core/temp_cleanup.h"
 #include "a3syn/pipeline/proposal_source.h"
 #include "commands.h"
@@ -39,7 +40,8 @@ std::string unknown_subcommand(const CLI::App& app, int argc, char** argv) {
       if (!names.empty()) names += ", ";
       names += sub->get_name();
     }
-    return "unknown subcommand '" + arg + "' (subcommands: " + names + "; see a3syn --help)";
+    return a3syn::format("unknown subcommand '%s' (subcommands: %s; see a3syn --help)", arg.c_str(),
+                         names.c_str());
   }
   return {};
 }
