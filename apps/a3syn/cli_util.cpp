@@ -91,8 +91,8 @@ void check_outputs(const std::vector<OutputFlag>& outputs,
         formats += formats.empty() ? "" : " or ";
         formats += e.substr(1);
       }
-      throw InvalidInput(o.flag + " " + o.path.string() + ": this output is written as " + formats +
-                         "; give a name ending in " + names);
+      throw InvalidInput(format("%s %s: this output is written as %s; give a name ending in %s",
+                                o.flag.c_str(), o.path.c_str(), formats.c_str(), names.c_str()));
     }
     check_output_path(o.path, o.flag,
                       o.extensions.empty() ? OutputKind::directory : OutputKind::file);

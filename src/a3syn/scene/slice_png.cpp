@@ -27,7 +27,7 @@ std::string number(double v) { return format("%.3g", std::abs(v) < 1e-12 ? 0.0 :
 
 void paint(Image& img, int x, int y, const Vec3& c) {
   for (int k = 0; k < 3; ++k)
-    img.at(x, y, k) = static_cast<std::uint8_t>(std::clamp(c[k], 0.0, 255.0) + 0.5);
+    img.at(x, y, k) = static_cast<std::uint8_t>(std::lround(std::clamp(c[k], 0.0, 255.0)));
 }
 
 // Where things go: the slice's image axes (u to the right, v up), the field's size in pixels
