@@ -301,7 +301,9 @@ struct SceneSdf::Store {
   std::unique_ptr<std::atomic<bool>[]> ready;  // per brick
   std::atomic<std::size_t> remaining{0};
   std::atomic<std::int64_t> nanoseconds{0};  // spent in compute(), summed over threads
-  std::mutex locks[64];                      // a brick is computed under locks[brick % 64]
+  // One lock per brick: with 64 striped locks (brick % 64), the two halves of a parallel_for
+  // over 4096 bricks met on the same lock at every step and the eager build ran at ~1.1 cores.
+  std::unique_ptr<std::mutex[]> locks;
 
   std::size_t brick_count() const {
     return static_cast<std::size_t>(bricks[0]) * static_cast<std::size_t>(bricks[1]) *
@@ -376,7 +378,7 @@ struct SceneSdf::Store {
 };
 
 void SceneSdf::Store::fill(std::size_t brick) {
-  std::lock_guard<std::mutex> lock(locks[brick % 64]);
+  std::lock_guard<std::mutex> lock(locks[brick]);
   if (ready[brick].load(std::memory_order_relaxed)) return;
   const auto t0 = std::chrono::steady_clock::now();
   compute(block(brick));
@@ -571,6 +573,7 @@ SceneSdf build_scene_sdf(const TriangleMesh& mesh, const SdfOptions& options,
   const std::size_t bricks = s.brick_count();
   s.ready.reset(new std::atomic<bool>[bricks]);
   for (std::size_t b = 0; b < bricks; ++b) s.ready[b].store(false, std::memory_order_relaxed);
+  s.locks.reset(new std::mutex[bricks]);
   s.remaining.store(bricks, std::memory_order_release);
   if (options.lazy) return SceneSdf(store, true);
 
