@@ -39,6 +39,8 @@ constexpr bool kAddressSanitizer = false;
 
 // The sanitizers' runtime (when linked): libFuzzer registers a callback that saves the current
 // input as a crash when a sanitizer reports; a report in the child is the parent's to judge.
+// The runtime's own name, declared weak so the call is skipped without a sanitizer.
+// NOLINTNEXTLINE(bugprone-reserved-identifier,readability-identifier-naming)
 extern "C" void __sanitizer_set_death_callback(void (*)()) __attribute__((weak));
 
 namespace a3syn {
