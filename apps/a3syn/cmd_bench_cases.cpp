@@ -186,6 +186,26 @@ void run_table(const TableArgs& a) {
     write_file_atomic(a.out, md);
 }
 
+void register_bench_merge(CLI::App& bench) {
+  auto m = std::make_shared<MergeArgs>();
+  CLI::App* merge = bench.add_subcommand(
+      "merge", "join the outputs of `bench cases` shards (same settings) into one");
+  merge->add_option("inputs", m->inputs, "output directories of the shards")->required();
+  merge->add_option("-o,--output", m->out, "merged output directory")->required();
+  merge->callback([m] { run_merge(*m); });
+}
+
+void register_bench_table(CLI::App& bench) {
+  auto t = std::make_shared<TableArgs>();
+  CLI::App* table = bench.add_subcommand(
+      "table",
+      "one paper-style table (Initial, single-view only, without rotation penalty, without "
+      "SDF, full) from several `bench cases` outputs");
+  table->add_option("inputs", t->inputs, "output directories of the runs")->required();
+  table->add_option("-o,--output", t->out, "write the table here (default: standard output)");
+  table->callback([t] { run_table(*t); });
+}
+
 }  // namespace
 
 void register_bench_cases(CLI::App& bench) {
@@ -259,21 +279,8 @@ void register_bench_cases(CLI::App& bench) {
   add_pipeline_options(*cmd, a->options.pipeline);
   cmd->callback([a] { run_cases(*a); });
 
-  auto m = std::make_shared<MergeArgs>();
-  CLI::App* merge = bench.add_subcommand(
-      "merge", "join the outputs of `bench cases` shards (same settings) into one");
-  merge->add_option("inputs", m->inputs, "output directories of the shards")->required();
-  merge->add_option("-o,--output", m->out, "merged output directory")->required();
-  merge->callback([m] { run_merge(*m); });
-
-  auto t = std::make_shared<TableArgs>();
-  CLI::App* table = bench.add_subcommand(
-      "table",
-      "one paper-style table (Initial, single-view only, without rotation penalty, without "
-      "SDF, full) from several `bench cases` outputs");
-  table->add_option("inputs", t->inputs, "output directories of the runs")->required();
-  table->add_option("-o,--output", t->out, "write the table here (default: standard output)");
-  table->callback([t] { run_table(*t); });
+  register_bench_merge(bench);
+  register_bench_table(bench);
 }
 
 }  // namespace a3syn::cli
