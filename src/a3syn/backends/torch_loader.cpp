@@ -3,10 +3,8 @@
 // Linking libtorch into a3syn itself cost every command, `a3syn inspect` included, about
 // 0.65 s of CPU and 170 MB before main() (libtorch's static initialisers).
 #include <dlfcn.h>
-#include <unistd.h>
 
 #include <cstdlib>
-#include <mutex>
 #include <system_error>
 #include <vector>
 
@@ -20,8 +18,8 @@ constexpr const char* kPluginName = "liba3syn_torch.so";
 
 //! Where to look, in order: $A3SYN_TORCH_PLUGIN, beside the running program, the build tree.
 std::vector<std::filesystem::path> plugin_candidates() {
-  std::vector<std::filesystem::path> out;
   if (const char* env = std::getenv("A3SYN_TORCH_PLUGIN"); env && *env) return {env};
+  std::vector<std::filesystem::path> out;
   std::error_code ec;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (!ec) out.push_back(exe.parent_path() / kPluginName);
@@ -57,9 +55,7 @@ Loaded load_plugin() {
 }
 
 const Loaded& plugin() {
-  static std::once_flag once;
-  static Loaded loaded;
-  std::call_once(once, [] { loaded = load_plugin(); });
+  static const Loaded loaded = load_plugin();  // once per process, thread-safe
   return loaded;
 }
 
