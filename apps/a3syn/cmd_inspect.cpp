@@ -174,13 +174,11 @@ void register_inspect(CLI::App& app) {
                       v[2].get<double>());
       };
       const std::string unit = b["likely_unit"];
-      char line[160];
-      std::snprintf(line, sizeof line, "  height     %.4g (longest side %.4g, likely in %s%s)\n",
-                    b["height"].get<double>(), b["longest_side"].get<double>(), unit.c_str(),
-                    unit == "m" ? "" : "; a3syn pose --size METRES sets the size");
       std::cout << "  bbox       (" << v3(b["min"]) << ") to (" << v3(b["max"]) << "), extent ("
                 << v3(b["extent"]) << ")\n"
-                << line;
+                << format("  height     %.4g (longest side %.4g, likely in %s%s)\n",
+                          b["height"].get<double>(), b["longest_side"].get<double>(), unit.c_str(),
+                          unit == "m" ? "" : "; a3syn pose --size METRES sets the size");
     }
     if (!a.copyright.empty()) std::cout << "  copyright  " << a.copyright << "\n";
     std::cout << "  warnings   " << a.warnings.size() << "\n";
