@@ -197,3 +197,48 @@ TEST(PipelineRun, ClipRetryOfTheSameViewsGivesTheSameRenderWithItsOwnSeed) {
   EXPECT_NE(other.images.at(0).data, first.images.at(0).data);
   EXPECT_EQ(other.images.at(0).data, fresh.propose(r).at(0).images.at(0).data);
 }
+
+// Stage1Config/Stage2Config::rematch: the steps in blocks, each after the first matched again
+// at the pose reached; the blocks' steps add up to the stage's and each re-match is recorded.
+TEST(PipelineRun, RematchBlocksSplitTheStepsAndRecordEachMatch) {
+  const std::string prompt = "a dog lowering its head to graze";
+  const auto run = [&](int stage1_blocks, int stage2_blocks) {
+    Fixture f;
+    f.options.stage1.rematch = stage1_blocks;
+    f.options.stage2.rematch = stage2_blocks;
+    f.options.stage2.rounds = 1;
+    f.options.stage2.epsilon = 1e6;  // every view passes: the round fits whatever it matched
+    ClipProposalSource clip(f.rig, f.scene, f.job.sdf, f.job.placement, prompt);
+    IdsCorrespondence ids;
+    PipelineServices svc{&clip, &ids, nullptr, nullptr, {}, {}};
+    return std::make_pair(run_pipeline(f.job, prompt, svc, f.options), f.options);
+  };
+  const auto [r1, o1] = run(3, 1);
+  const nlohmann::json& s1 = r1.stages.at(0);
+  ASSERT_TRUE(s1.contains("rematch")) << s1.dump();
+  ASSERT_EQ(s1["rematch"].size(), 2u);
+  for (int b = 0; b < 2; ++b) {
+    EXPECT_EQ(s1["rematch"][b]["block"].get<int>(), b + 1);
+    EXPECT_GT(s1["rematch"][b]["bones"].get<int>(), 0);
+  }
+  // No block refused, so the record holds the three blocks' steps, numbered through (each
+  // block logs its start and every step: a block's start is the step the previous one ended on).
+  EXPECT_FALSE(s1.contains("refused_block"));
+  EXPECT_EQ(s1["steps_done"].get<int>(), o1.stage1.steps);
+  ASSERT_EQ(s1["log"].size(), static_cast<std::size_t>(o1.stage1.steps + 3));
+  for (std::size_t i = 1; i < s1["log"].size(); ++i)
+    EXPECT_GE(s1["log"][i]["step"].get<int>(), s1["log"][i - 1]["step"].get<int>());
+  EXPECT_EQ(s1["log"].back()["step"].get<int>(), o1.stage1.steps);
+  EXPECT_FALSE(r1.stages.at(1).contains("rematch"));
+
+  const auto [r2, o2] = run(1, 3);
+  EXPECT_FALSE(r2.stages.at(0).contains("rematch"));
+  const nlohmann::json& s2 = r2.stages.at(1);
+  ASSERT_EQ(s2.value("status", ""), "ok") << s2.dump();
+  ASSERT_TRUE(s2.contains("rematch")) << s2.dump();
+  ASSERT_EQ(s2["rematch"].size(), 2u);
+  EXPECT_EQ(s2["rematch"][1]["block"].get<int>(), 2);
+  EXPECT_EQ(s2["rematch"][1]["views"].size(), static_cast<std::size_t>(o2.stage2.views));
+  EXPECT_EQ(s2["steps_done"].get<int>(), o2.stage2.steps);
+  EXPECT_GE(r2.metrics.non_collision, 0.99);
+}

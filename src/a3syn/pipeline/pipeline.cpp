@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 
 #include "a3syn/core/bounding_box.h"
@@ -161,6 +162,47 @@ struct Run {
     }
     take(r, record);
     return true;
+  }
+  //! A stage's steps in `blocks` blocks (the stage config's rematch; 1 is the paper's single
+  //! match). Before each block after the first, rematch(block, rematched) matches again at the
+  //! pose reached, appends its record and returns the views to fit (none: stop). views ends as
+  //! the last views fitted; with no block taken the stage keeps the pose it started from.
+  FitResult fit_blocks(int blocks, int steps, std::vector<FitView>& views, bool translate,
+                       bool pull, nlohmann::json& record,
+                       const std::function<std::vector<FitView>(int, nlohmann::json&)>& rematch,
+                       const Vec3& fixed_direction = Vec3::Zero()) {
+    blocks = std::max(1, blocks);
+    nlohmann::json rematched = nlohmann::json::array();
+    FitResult r;
+    // The stage record holds every taken block's steps (numbered within the stage), so a
+    // resumed run restores the same log as the run that saved it.
+    std::vector<StepRecord> stage_log;
+    int stage_steps = 0;
+    bool taken = false;
+    for (int b = 0; b < blocks; ++b) {
+      if (b > 0) {
+        std::vector<FitView> again = rematch(b, rematched);
+        if (again.empty()) break;
+        views = std::move(again);
+      }
+      if (!fit_block(views, steps * (b + 1) / blocks - steps * b / blocks, translate, pull, b,
+                     record, r, fixed_direction))
+        break;
+      for (StepRecord s : r.log) {
+        s.step += stage_steps;
+        stage_log.push_back(std::move(s));
+      }
+      stage_steps += r.steps_done;
+      taken = true;
+    }
+    if (taken) {
+      record["log"] = to_json(stage_log);
+      record["steps_done"] = stage_steps;
+    } else {
+      keep_pose(record);
+    }
+    if (blocks > 1) record["rematch"] = rematched;
+    return r;
   }
   //! Restores a saved stage; false when there is none.
   bool resume(const std::string& name) {
@@ -363,34 +405,26 @@ void Run::stage1() {
   std::vector<BoneCluster> kept = stage1_proposal(view, ours, record, propose_s, accepted);
   const bool pull = pull_contact(true, record);
   const Vec3 depth = c.fixed_depth ? rv.camera.viewing_direction() : Vec3::Zero();
-  // Stage1Config::rematch: the steps in blocks, each matching the accepted proposal again
-  // from the pose the previous block reached (block 0 is the paper's single match).
-  const int blocks = std::max(1, c.rematch);
-  nlohmann::json rematched = nlohmann::json::array();
-  FitResult r;
-  bool taken = false;
-  for (int b = 0; b < blocks; ++b) {
-    if (b > 0) {
-      const ViewRender now = render_view(posed(params), job.scene, rv.camera, o.supersample);
-      nlohmann::json info = {{"block", b}};
-      std::vector<BoneCluster> again =
-          clusters({rv.camera, now.layers.rgb, view.mask}, now, accepted.images.at(0),
-                   accepted.vertices.empty() ? nullptr : &accepted.vertices[0], info);
-      info["bones"] = again.size();
-      rematched.push_back(info);
-      if (again.empty()) break;
-      kept = std::move(again);
-    }
-    if (!fit_block({FitView{rv.camera, kept}}, c.steps * (b + 1) / blocks - c.steps * b / blocks,
-                   c.translate, pull, b, record, r, depth))
-      break;
-    taken = true;
-  }
-  if (!taken) keep_pose(record);
-  if (blocks > 1) record["rematch"] = rematched;
+  // Stage1Config::rematch: each block after the first matches the accepted proposal again from
+  // the pose the previous block reached (block 0 is the paper's single match).
+  std::vector<FitView> fit_views = {FitView{rv.camera, std::move(kept)}};
+  const FitResult r = fit_blocks(
+      c.rematch, c.steps, fit_views, c.translate, pull, record,
+      [&](int b, nlohmann::json& rematched) -> std::vector<FitView> {
+        const ViewRender now = render_view(posed(params), job.scene, rv.camera, o.supersample);
+        nlohmann::json info = {{"block", b}};
+        std::vector<BoneCluster> again =
+            clusters({rv.camera, now.layers.rgb, view.mask}, now, accepted.images.at(0),
+                     accepted.vertices.empty() ? nullptr : &accepted.vertices[0], info);
+        info["bones"] = again.size();
+        rematched.push_back(info);
+        if (again.empty()) return {};
+        return {FitView{rv.camera, std::move(again)}};
+      },
+      depth);
   result.seconds["stage1"] = since(t0);
   result.seconds["stage1_proposals"] = propose_s;
-  log(0, "stage 1: " + std::to_string(kept.size()) + " bones matched, " +
+  log(0, "stage 1: " + std::to_string(fit_views[0].clusters.size()) + " bones matched, " +
              std::to_string(r.steps_done) + " steps" +
              format(", L_BC %.1f px^2, L_SDF %.4f, %.2f s", r.terms.bc, r.terms.sdf, since(t0)));
   finish("stage1", record);
@@ -515,35 +549,24 @@ void Run::stage2_round(int round) {
   } else {
     record["status"] = "ok";
     const bool pull = pull_contact(false, record);
-    // Stage2Config::rematch: the steps in blocks; after each block the round's views are
-    // rendered at the pose reached, matched against the same proposal and filtered by epsilon
-    // again, so a view epsilon dropped from afar can join once the pose is closer.
-    const int blocks = std::max(1, c.rematch);
-    nlohmann::json rematched = nlohmann::json::array();
-    FitResult r;
-    bool taken = false;
-    for (int b = 0; b < blocks; ++b) {
-      if (b > 0) {
-        std::vector<ViewRender> now;
-        std::vector<ProposalView> again_views;
-        for (std::size_t k = 0; k < views.size(); ++k) {
-          now.push_back(render_view(posed(params), job.scene, views[k].camera, o.supersample));
-          again_views.push_back({views[k].camera, now.back().layers.rgb, views[k].mask});
-        }
-        nlohmann::json per = nlohmann::json::array();
-        std::vector<FitView> again;
-        const ViewFilterResult f = match_views(again_views, now, used, eps, "", per, again);
-        rematched.push_back({{"block", b}, {"views", per}, {"note", f.note}});
-        if (again.empty()) break;
-        kept_views = std::move(again);
-      }
-      if (!fit_block(kept_views, c.steps * (b + 1) / blocks - c.steps * b / blocks, true, pull, b,
-                     record, r))
-        break;
-      taken = true;
-    }
-    if (!taken) keep_pose(record);
-    if (blocks > 1) record["rematch"] = rematched;
+    // Stage2Config::rematch: after each block the round's views are rendered at the pose
+    // reached, matched against the same proposal and filtered by epsilon again, so a view
+    // epsilon dropped from afar can join once the pose is closer.
+    const FitResult r = fit_blocks(
+        c.rematch, c.steps, kept_views, true, pull, record,
+        [&](int b, nlohmann::json& rematched) -> std::vector<FitView> {
+          std::vector<ViewRender> now;
+          std::vector<ProposalView> again_views;
+          for (const ProposalView& v : views) {
+            now.push_back(render_view(posed(params), job.scene, v.camera, o.supersample));
+            again_views.push_back({v.camera, now.back().layers.rgb, v.mask});
+          }
+          nlohmann::json per = nlohmann::json::array();
+          std::vector<FitView> again;
+          const ViewFilterResult f = match_views(again_views, now, used, eps, "", per, again);
+          rematched.push_back({{"block", b}, {"views", per}, {"note", f.note}});
+          return again;
+        });
     log(0,
         "stage 2 round " + std::to_string(round + 1) + ": " + std::to_string(kept_views.size()) +
             " views kept" +
