@@ -63,27 +63,25 @@ void export_assimp_seeds(const fs::path& glb, const fs::path& dir) {
   }
 }
 
-}  // namespace
+// fuzz_gltf's seeds: the example rigs as GLB and as glTF with its buffer inline.
+void write_gltf_seeds(const fs::path& dir, const RiggedAsset& cylinder,
+                      const RiggedAsset& quadruped) {
+  write_gltf(cylinder, dir / "cylinder.glb");
+  write_gltf(cylinder, dir / "cylinder.gltf");
+  write_gltf(quadruped, dir / "quadruped.glb");
+}
 
-int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::cerr << "usage: fuzz_seeds OUTDIR [GLB...]\n";
-    return 2;
-  }
-  const fs::path out = argv[1];
-  const RiggedAsset cylinder = make_two_bone_cylinder();
-  QuadrupedOptions small;
-  const RiggedAsset quadruped = make_example_quadruped(small);
-  write_gltf(cylinder, out / "gltf" / "cylinder.glb");
-  write_gltf(cylinder, out / "gltf" / "cylinder.gltf");
-  write_gltf(quadruped, out / "gltf" / "quadruped.glb");
-
+// fuzz_sdf's seed: a small saved grid.
+void write_sdf_seeds(const fs::path& dir) {
   SdfOptions so;
   so.resolution = 6;
-  save_scene_sdf(out / "sdf" / "box.sdf",
+  save_scene_sdf(dir / "box.sdf",
                  build_scene_sdf(make_box(Vec3(0, 0, 0), Vec3(1, 1, 1), Vec4(1, 1, 1, 1)), so),
                  "fuzz seed");
+}
 
+// fuzz_targets' seeds: a TARGETS file of the quadruped, a placement and a similarity.
+void write_targets_seeds(const fs::path& dir, const RiggedAsset& quadruped) {
   const Articulation model(quadruped, rest_state(quadruped));
   TargetView view;
   view.camera = camera_from_fov(64, 48, 40.0);
@@ -96,13 +94,16 @@ int main(int argc, char** argv) {
     m.bone = i == 3 ? 1 : -1;
     view.matches.push_back(m);
   }
-  write_json_file(out / "targets" / "targets.json", targets_to_json({view}, model));
+  write_json_file(dir / "targets.json", targets_to_json({view}, model));
   nlohmann::json placement = {{"scale", 1.5}, {"yaw_deg", 30}, {"translation", {0, 0, 1}}};
   placement["bones"][model.bone_name()[1]] = {0.1, 0.0, -0.2};
-  write_json_file(out / "targets" / "placement.json", placement);
-  write_json_file(out / "targets" / "similarity.json",
+  write_json_file(dir / "placement.json", placement);
+  write_json_file(dir / "similarity.json",
                   similarity_to_json(Similarity::from_yaw(2.0, 45.0, Vec3(1, 2, 3))));
+}
 
+// fuzz_cases' seed: a cases file of one case.
+void write_cases_seeds(const fs::path& dir) {
   const nlohmann::json cases = {
       {"format", "a3syn-cases/1"},
       {"cases",
@@ -118,7 +119,46 @@ int main(int argc, char** argv) {
            {"translation", {1, 0, 0}},
            {"clip", "Walk"},
            {"time", 0.5}}}}}}};
-  write_json_file(out / "cases" / "cases.json", cases);
+  write_json_file(dir / "cases.json", cases);
+}
+
+// fuzz_assimp's hand-written seeds: an OBJ quad, an ASCII and a binary PLY triangle.
+void write_small_assimp_seeds(const fs::path& dir) {
+  write_assimp_seed(dir / "quad.obj", 0,
+                    "o quad\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\n"
+                    "vn 0 0 1\ng g\nusemtl m\ns 1\nf 1/1/1 2/2/1 3/3/1 4/1/1\nf -1 -2 -3\n");
+  write_assimp_seed(dir / "tri.ply", 1,
+                    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                    "property float z\nproperty uchar red\nelement face 1\n"
+                    "property list uchar int vertex_indices\nend_header\n0 0 0 255\n2 0 0 0\n"
+                    "0 2 0 9\n3 0 1 2\n");
+  std::string ply =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 1\n"
+      "property list uchar int vertex_indices\nend_header\n";
+  const float v[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  ply.append(reinterpret_cast<const char*>(v), sizeof v);
+  ply.push_back(3);
+  const int f[3] = {0, 1, 2};
+  ply.append(reinterpret_cast<const char*>(f), sizeof f);
+  write_assimp_seed(dir / "tri_binary.ply", 1, ply);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << "usage: fuzz_seeds OUTDIR [GLB...]\n";
+    return 2;
+  }
+  const fs::path out = argv[1];
+  const RiggedAsset cylinder = make_two_bone_cylinder();
+  QuadrupedOptions small;
+  const RiggedAsset quadruped = make_example_quadruped(small);
+  write_gltf_seeds(out / "gltf", cylinder, quadruped);
+  write_sdf_seeds(out / "sdf");
+  write_targets_seeds(out / "targets", quadruped);
+  write_cases_seeds(out / "cases");
 
   const fs::path assimp = out / "assimp";
   export_assimp_seeds(out / "gltf" / "cylinder.glb", assimp);
@@ -132,25 +172,6 @@ int main(int argc, char** argv) {
     write_assimp_seed(assimp / (std::string(name) + ".wire"), 4,
                       std::string(wire.begin(), wire.end()));
   }
-  write_assimp_seed(assimp / "quad.obj", 0,
-                    "o quad\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\n"
-                    "vn 0 0 1\ng g\nusemtl m\ns 1\nf 1/1/1 2/2/1 3/3/1 4/1/1\nf -1 -2 -3\n");
-  write_assimp_seed(assimp / "tri.ply", 1,
-                    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                    "property float z\nproperty uchar red\nelement face 1\n"
-                    "property list uchar int vertex_indices\nend_header\n0 0 0 255\n2 0 0 0\n"
-                    "0 2 0 9\n3 0 1 2\n");
-  {
-    std::string ply =
-        "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
-        "property float y\nproperty float z\nelement face 1\n"
-        "property list uchar int vertex_indices\nend_header\n";
-    const float v[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-    ply.append(reinterpret_cast<const char*>(v), sizeof v);
-    ply.push_back(3);
-    const int f[3] = {0, 1, 2};
-    ply.append(reinterpret_cast<const char*>(f), sizeof f);
-    write_assimp_seed(assimp / "tri_binary.ply", 1, ply);
-  }
+  write_small_assimp_seeds(assimp);
   return 0;
 }
