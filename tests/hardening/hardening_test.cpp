@@ -214,6 +214,21 @@ TEST(Hardening, MillionNodeChainIsBadInputNamingTheLimit) {
   EXPECT_NE(what.find(path.string()), std::string::npos) << what;
 }
 
+// The node count before the parse (gltf_reader.cpp) counts the top-level "nodes" array's
+// elements only: objects elsewhere, or nested in a node, do not count towards the limit.
+TEST(Hardening, NodeLimitCountsOnlyTheNodes) {
+  TempDir dir;
+  std::string many;
+  for (int i = 0; i < 300000; ++i) many += i ? ",{}" : "{}";
+  const std::string text = "{\"asset\":{\"version\":\"2.0\"},\"extras\":[" + many +
+                           "],\"nodes\":[{\"name\":\"a\",\"extras\":{\"nodes\":[" + many +
+                           "]}},{\"name\":\"b\"}]}";
+  const fs::path path = dir.write("extras.gltf", text);
+  const RiggedAsset a = read_gltf(path);
+  ASSERT_EQ(a.nodes.size(), 2u);
+  EXPECT_EQ(a.nodes[1].name, "b");
+}
+
 TEST(Hardening, AccessorOfTwoToThe31ElementsIsRejectedBeforeAllocating) {
   // 2^31 VEC3 elements would be 48 GiB of doubles: the count must be checked against the
   // bufferView's bytes (or the no-bufferView limit) before anything is allocated.

@@ -51,9 +51,63 @@ struct Container {
   std::vector<std::uint8_t> bin;
 };
 
+// Real rigs and scenes have thousands of nodes at most; every later pass (hierarchy checks,
+// skins, forward kinematics) is linear, but a file must not make them run for minutes.
+constexpr std::size_t kMaxNodes = 200000;
+
+// Counts the elements of the top-level "nodes" array and stops at the first past the limit;
+// everything else is read and dropped. (nlohmann's parser callback would do it in the DOM
+// parse itself, but it is quadratic in an array's length: 50,000 nodes took 1.3 s.)
+class NodeCounter : public nlohmann::json_sax<json> {
+ public:
+  bool over() const { return count_ > kMaxNodes; }
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return open(); }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override { return open(); }
+  bool end_array() override { return close(); }
+  bool key(string_t& k) override {
+    if (depth_ == 1) in_nodes_ = k == "nodes";
+    return true;
+  }
+  // A parse error is left to the DOM parse, whose message says where.
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+    return false;
+  }
+
+ private:
+  bool open() {
+    if (in_nodes_ && depth_ == 2) ++count_;
+    ++depth_;
+    return !over();
+  }
+  bool close() {
+    --depth_;
+    return true;
+  }
+  int depth_ = 0;
+  bool in_nodes_ = false;
+  std::size_t count_ = 0;
+};
+
 json parse_json(const Context& ctx, const char* begin, const char* end, bool in_glb) {
   // A UTF-8 byte order mark is not JSON but some writers put one in front.
   if (end - begin >= 3 && std::memcmp(begin, "\xEF\xBB\xBF", 3) == 0) begin += 3;
+  // A text that could hold more nodes than the limit (each at least "{}," ) is counted first,
+  // so a file of a million nodes stops at the limit instead of being built whole (a 24 MB chain
+  // took 0.9 s of CPU and 300 MB before read_nodes saw its size). Rigs' JSON is smaller.
+  if (static_cast<std::size_t>(end - begin) > 3 * kMaxNodes) {
+    NodeCounter counter;
+    json::sax_parse(begin, end, &counter);
+    if (counter.over())
+      ctx.fail("the file has more nodes than the limit of " + std::to_string(kMaxNodes));
+  }
   try {
     return json::parse(begin, end);
   } catch (const json::exception& e) {
@@ -236,10 +290,7 @@ void read_nodes(const Context& ctx, const json& doc, RiggedAsset& asset) {
   const json& nodes = gltf::array_member(ctx, doc, "nodes", "document");
   const std::size_t meshes = gltf::array_member(ctx, doc, "meshes", "document").size();
   const std::size_t skins = gltf::array_member(ctx, doc, "skins", "document").size();
-  // Real rigs and scenes have thousands of nodes at most; every later pass (hierarchy checks,
-  // skins, forward kinematics) is linear, but a file must not make them run for minutes.
-  constexpr std::size_t kMaxNodes = 200000;
-  if (nodes.size() > kMaxNodes)
+  if (nodes.size() > kMaxNodes)  // parse_json stops sooner; this holds for any document
     ctx.fail("the file has " + std::to_string(nodes.size()) + " nodes, more than the limit of " +
              std::to_string(kMaxNodes));
   asset.nodes.resize(nodes.size());
