@@ -137,6 +137,28 @@ void add_guard_options(CLI::App& cmd, PipelineOptions& o) {
                  "proposal again and filtering by epsilon at the pose reached; 1 = the paper")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  BoneVerificationOptions& v = o.correspondence.verify;
+  cmd.add_option("--verify-px", v.inlier_px,
+                 "geometric verification: per bone, keep only the matches a 2D similarity from "
+                 "our render to the proposal maps within this many pixels (RANSAC), and drop "
+                 "bones whose matches agree on none; 0 = off (the paper; docs/features.md)")
+      ->capture_default_str()
+      ->check(nonneg);
+  cmd.add_option("--verify-min-fraction", v.min_fraction,
+                 "geometric verification: a bone needs at least this fraction of its matches "
+                 "as inliers")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd.add_option("--verify-min-inliers", v.min_inliers,
+                 "geometric verification: a bone needs at least this many inliers")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 1000000));
+  cmd.add_option("--verify-joint-px", v.joint_px,
+                 "geometric verification, joint check: a bone and its parent are joined when "
+                 "their similarities put the bone's joint within this many pixels; only the "
+                 "largest joined set of bones is kept; 0 = off (needs --verify-px)")
+      ->capture_default_str()
+      ->check(nonneg);
 }
 
 }  // namespace

@@ -45,14 +45,22 @@ double median_of(std::vector<double> v) {
 
 }  // namespace
 
-std::vector<BoneAudit> audit_bones(
-    const std::vector<int>& vertex_bone, int bone_count, const std::vector<int>& partner,
-    const std::vector<VertexMatch>& found, const std::vector<VertexMatch>& exact,
-    const VertexPixels& proposal_vertices, const std::vector<Vec2>& render_pixels, int side,
-    const BoneCorrespondenceOptions& options, const MatchAuditOptions& audit) {
+std::vector<BoneAudit> audit_bones(const std::vector<int>& vertex_bone, int bone_count,
+                                   const std::vector<int>& partner,
+                                   const std::vector<VertexMatch>& found,
+                                   const std::vector<VertexMatch>& exact,
+                                   const VertexPixels& proposal_vertices,
+                                   const std::vector<Vec2>& render_pixels, int side,
+                                   const BoneCorrespondenceOptions& options,
+                                   const MatchAuditOptions& audit, const BoneJoints2D* skeleton) {
   if (found.empty() || exact.empty()) return {};
-  const BoneCorrespondence f = bone_correspondence(vertex_bone, bone_count, found, options);
-  const BoneCorrespondence e = bone_correspondence(vertex_bone, bone_count, exact, options);
+  const BoneCorrespondence f =
+      bone_correspondence(vertex_bone, bone_count, found, options, {&render_pixels, skeleton});
+  // The reference is the exact matches through the bone filter alone: verification is a
+  // guard against wrong matches and has nothing to drop there.
+  BoneCorrespondenceOptions plain = options;
+  plain.verify.inlier_px = 0;
+  const BoneCorrespondence e = bone_correspondence(vertex_bone, bone_count, exact, plain);
   const std::vector<const BoneCluster*> fb = by_bone(f, bone_count), eb = by_bone(e, bone_count);
   const int r = std::max(1, static_cast<int>(std::lround(audit.off_object_px * side / 512.0)));
   const Occupancy object(proposal_vertices, side, r);
@@ -110,7 +118,7 @@ void AuditingCorrespondence::audit(const CorrespondenceInput& in,
   const int side = std::max(in.render->width, in.render->height);
   const std::vector<BoneAudit> bones =
       audit_bones(vertex_bone_, bone_count_, partner_, found, exact, *in.proposal_vertices,
-                  *in.render_pixels, side, options_, audit_);
+                  *in.render_pixels, side, options_, audit_, in.skeleton);
   nlohmann::json list = nlohmann::json::array();
   for (const BoneAudit& a : bones)
     list.push_back({{"bone", names_[static_cast<std::size_t>(a.bone)]},

@@ -37,11 +37,13 @@ struct MatchAuditOptions {
 //! \param partner #B left/right counterpart per bone (-1 none; left_right_partners)
 //! \param proposal_vertices the proposal's exact vertex pixels (visibility included)
 //! \param render_pixels #V our render's vertex pixels  \param side the image's side
+//! \param skeleton our render's joints, for options.verify's joint check
 std::vector<BoneAudit> audit_bones(
     const std::vector<int>& vertex_bone, int bone_count, const std::vector<int>& partner,
     const std::vector<VertexMatch>& found, const std::vector<VertexMatch>& exact,
     const VertexPixels& proposal_vertices, const std::vector<Vec2>& render_pixels, int side,
-    const BoneCorrespondenceOptions& options, const MatchAuditOptions& audit = {});
+    const BoneCorrespondenceOptions& options, const MatchAuditOptions& audit = {},
+    const BoneJoints2D* skeleton = nullptr);
 
 //! Wraps a matcher; every call also matches exactly (ids) and keeps the audit of each view.
 //! The pipeline runs on the inner matcher's matches, unchanged.

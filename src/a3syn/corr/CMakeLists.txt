@@ -1,5 +1,6 @@
 add_library(a3syn_corr
   bone_correspondence.cpp
+  bone_verification.cpp
   feature_map.cpp
   classical_features.cpp
   feature_matching.cpp

@@ -30,6 +30,47 @@ Vec2 median_pixel(const std::vector<const VertexMatch*>& list) {
   return Vec2(median(x), median(y));
 }
 
+//! The bone's best similarity from source to matched pixels (verify; its outliers counted in
+//! out); the inliers are left in list (none when the bone has no map).
+SimilarityFit verify_bone(int bone, std::vector<const VertexMatch*>& list,
+                          const std::vector<Vec2>& source_pixels, const BoneVerificationOptions& o,
+                          BoneCorrespondence& out) {
+  std::vector<Vec2> s, t;
+  for (const VertexMatch* m : list) {
+    s.push_back(source_pixels[static_cast<std::size_t>(m->vertex)]);
+    t.push_back(m->pixel);
+  }
+  SimilarityFit f = similarity_inliers(s, t, o, static_cast<unsigned>(bone));
+  std::vector<const VertexMatch*> keep;
+  for (int i : f.inliers) keep.push_back(list[static_cast<std::size_t>(i)]);
+  out.dropped_geometry += static_cast<int>(list.size() - keep.size());
+  list.swap(keep);
+  return f;
+}
+
+//! Per bone, verify (when on) and keep the bones of the largest joined set (joint check).
+void verify_bones(std::map<int, std::vector<const VertexMatch*>>& per_bone, int bone_count,
+                  const BoneVerificationOptions& o, const MatchSource& src,
+                  BoneCorrespondence& out) {
+  std::vector<SimilarityFit> fits(static_cast<std::size_t>(bone_count));
+  for (auto& [bone, list] : per_bone)
+    fits[static_cast<std::size_t>(bone)] = verify_bone(bone, list, *src.pixels, o, out);
+  if (!(o.joint_px > 0)) return;
+  std::vector<const Similarity2D*> maps(static_cast<std::size_t>(bone_count), nullptr);
+  std::vector<int> weight(static_cast<std::size_t>(bone_count), 0);
+  for (std::size_t b = 0; b < fits.size(); ++b)
+    if (fits[b].found) {
+      maps[b] = &fits[b].map;
+      weight[b] = static_cast<int>(fits[b].inliers.size());
+    }
+  const std::vector<bool> keep = joined_bones(*src.skeleton, maps, weight, o.joint_px);
+  for (auto& [bone, list] : per_bone)
+    if (!keep[static_cast<std::size_t>(bone)]) {
+      out.dropped_joints += static_cast<int>(list.size());
+      list.clear();
+    }
+}
+
 //! One bone's matches through the deviation filter (counting what it drops in out); the
 //! cluster's target is the sum of the survivors' pixels (the caller divides).
 BoneCluster filter_bone(int bone, const std::vector<const VertexMatch*>& list,
@@ -79,9 +120,15 @@ BoneCluster filter_bone(int bone, const std::vector<const VertexMatch*>& list,
 
 BoneCorrespondence bone_correspondence(const std::vector<int>& vertex_bone, int bone_count,
                                        const std::vector<VertexMatch>& matches,
-                                       const BoneCorrespondenceOptions& o) {
+                                       const BoneCorrespondenceOptions& o,
+                                       const MatchSource& source) {
   if (matches.empty())
     throw InvalidInput("view has no matches (no visible vertex with a target pixel)");
+  if (o.verify.inlier_px > 0 && (!source.pixels || source.pixels->size() != vertex_bone.size()))
+    throw InvalidInput(
+        "bone verification needs every vertex's source pixel (our render's projections)");
+  if (o.verify.inlier_px > 0 && o.verify.joint_px > 0 && !source.skeleton)
+    throw InvalidInput("the bone joint check needs the skeleton's joints in our render");
   BoneCorrespondence out;
   out.matches = static_cast<int>(matches.size());
   const int nv = static_cast<int>(vertex_bone.size());
@@ -116,7 +163,9 @@ BoneCorrespondence bone_correspondence(const std::vector<int>& vertex_bone, int 
     }
     per_bone[b].push_back(&m);
   }
+  if (o.verify.inlier_px > 0) verify_bones(per_bone, bone_count, o.verify, source, out);
   for (auto& [bone, list] : per_bone) {
+    if (list.empty()) continue;
     BoneCluster c = filter_bone(bone, list, o, out);
     if (static_cast<int>(c.vertices.size()) < std::max(o.min_vertices, 1)) {
       out.dropped_small += static_cast<int>(c.vertices.size());

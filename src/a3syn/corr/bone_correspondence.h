@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "a3syn/core/math.h"
+#include "a3syn/corr/bone_verification.h"
 
 namespace a3syn {
 
@@ -46,6 +47,10 @@ struct BoneCorrespondenceOptions {
   int filter_passes = 1;
   //! Bones with fewer surviving matches are left out of the loss.
   int min_vertices = 1;
+  //! Geometric verification of each bone's matches before the deviation filter (off by
+  //! default; needs the matches' source pixels): only the inliers of the bone's best
+  //! similarity go on, and a bone whose matches agree on none is left out.
+  BoneVerificationOptions verify;
 };
 
 //! Median centre, two passes, two matches per bone (docs/presets.md says why).
@@ -65,15 +70,26 @@ struct BoneCorrespondence {
   int dropped_score = 0;              //!< below tau
   int dropped_outlier = 0;            //!< beyond one standard deviation
   int dropped_small = 0;              //!< in bones with fewer than min_vertices matches
+  int dropped_geometry = 0;           //!< outliers of their bone's similarity (verify)
+  int dropped_joints = 0;             //!< in bones the joint check left out (verify)
 };
 
 //! \param vertex_bone #V argmax-weight bone per vertex (-1 none), Articulation::vertex_bone
 //! \param bone_count number of bones (a match's explicit bone must be below it)
 //! \param matches one view's matches
 //! InvalidInput (naming the match) for a vertex out of range, a bone that does not exist, a
-//! non-finite pixel or score, or a vertex listed twice; an empty list is InvalidInput too.
+//! What options.verify reads of the image the matches start from (our render).
+struct MatchSource {
+  const std::vector<Vec2>* pixels = nullptr;  //!< #V the vertices' pixels
+  const BoneJoints2D* skeleton = nullptr;     //!< the bones' joints (verify.joint_px)
+};
+
+//! \param source options.verify needs its pixels, and its skeleton for the joint check
+//! non-finite pixel or score, or a vertex listed twice; an empty list is InvalidInput too, and
+//! so is verification without what it needs of the source.
 BoneCorrespondence bone_correspondence(const std::vector<int>& vertex_bone, int bone_count,
                                        const std::vector<VertexMatch>& matches,
-                                       const BoneCorrespondenceOptions& options = {});
+                                       const BoneCorrespondenceOptions& options = {},
+                                       const MatchSource& source = {});
 
 }  // namespace a3syn

@@ -23,6 +23,9 @@ struct CorrespondenceInput {
   //! Where the proposal's object may be: the view's dilated (repaint) mask, one channel of the
   //! image's size, 255 = inside; null = anywhere.
   const Image* region = nullptr;
+  //! The skeleton of the current pose in our render, or null (given when the bone joint check
+  //! is on: BoneVerificationOptions::joint_px; an audit reads it).
+  const BoneJoints2D* skeleton = nullptr;
 };
 
 class Correspondence {

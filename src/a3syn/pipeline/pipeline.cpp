@@ -242,16 +242,44 @@ struct Run {
   std::vector<BoneCluster> clusters(const ProposalView& view, const ViewRender& ours,
                                     const Image& proposal, const VertexPixels* exact,
                                     nlohmann::json& info) {
-    return clusters_of(svc.correspondence->match(input_of(view, ours, proposal, exact)), info);
+    const BoneJoints2D skeleton = skeleton_in(view.camera);
+    CorrespondenceInput in = input_of(view, ours, proposal, exact);
+    in.skeleton = skeleton.joint.empty() ? nullptr : &skeleton;
+    return clusters_of(svc.correspondence->match(in), ours, in.skeleton, info);
   }
-  //! One view's matches -> its bone clusters (empty when nothing matched).
-  std::vector<BoneCluster> clusters_of(const std::vector<VertexMatch>& m, nlohmann::json& info) {
+  //! joints_in(camera) when the bone joint check is on, else empty.
+  BoneJoints2D skeleton_in(const Camera& camera) const {
+    const BoneVerificationOptions& v = o.correspondence.verify;
+    return v.inlier_px > 0 && v.joint_px > 0 ? joints_in(camera) : BoneJoints2D{};
+  }
+  //! The skeleton of the current pose as camera sees it (the bone joint check).
+  BoneJoints2D joints_in(const Camera& camera) const {
+    BoneJoints2D k;
+    const std::vector<int>& node_parent = model.parent();
+    for (int b = 0; b < model.bone_count(); ++b) {
+      int n = node_parent[static_cast<std::size_t>(model.bone_node()[static_cast<std::size_t>(b)])];
+      while (n >= 0 && model.node_bone()[static_cast<std::size_t>(n)] < 0)
+        n = node_parent[static_cast<std::size_t>(n)];
+      k.parent.push_back(n >= 0 ? model.node_bone()[static_cast<std::size_t>(n)] : -1);
+    }
+    ChainState st;
+    chain_forward_matrices(model, params, st);
+    for (const Vec3& j : bone_positions(model, st)) k.joint.push_back(project(camera, j));
+    return k;
+  }
+  //! One view's matches -> its bone clusters (empty when nothing matched); ours: the render
+  //! the matches start from, skeleton: its joints (skeleton_in).
+  std::vector<BoneCluster> clusters_of(const std::vector<VertexMatch>& m, const ViewRender& ours,
+                                       const BoneJoints2D* skeleton, nlohmann::json& info) {
     info["matches"] = m.size();
     if (m.empty()) return {};
-    const BoneCorrespondence bc =
-        bone_correspondence(model.vertex_bone(), model.bone_count(), m, o.correspondence);
+    const BoneVerificationOptions& v = o.correspondence.verify;
+    const BoneCorrespondence bc = bone_correspondence(model.vertex_bone(), model.bone_count(), m,
+                                                      o.correspondence, {&ours.pixels, skeleton});
     info["bones"] = bc.clusters.size();
     info["dropped_outlier"] = bc.dropped_outlier;
+    if (v.inlier_px > 0) info["dropped_geometry"] = bc.dropped_geometry;
+    if (v.inlier_px > 0 && v.joint_px > 0) info["dropped_joints"] = bc.dropped_joints;
     return bc.clusters;
   }
 
@@ -438,9 +466,13 @@ ViewFilterResult Run::match_views(const std::vector<ProposalView>& views,
   std::vector<int> fv_index;
   // All views in one call: a learned extractor runs the images as one batch.
   std::vector<CorrespondenceInput> inputs;
-  for (std::size_t k = 0; k < views.size(); ++k)
+  std::vector<BoneJoints2D> skeletons;
+  for (const ProposalView& v : views) skeletons.push_back(skeleton_in(v.camera));
+  for (std::size_t k = 0; k < views.size(); ++k) {
     inputs.push_back(
         input_of(views[k], ours[k], p.images.at(k), p.vertices.empty() ? nullptr : &p.vertices[k]));
+    if (!skeletons[k].joint.empty()) inputs.back().skeleton = &skeletons[k];
+  }
   const std::vector<std::vector<VertexMatch>> matches = svc.correspondence->match_views(inputs);
   if (matches.size() != views.size())
     throw InvalidInput(svc.correspondence->name() +
@@ -448,7 +480,7 @@ ViewFilterResult Run::match_views(const std::vector<ProposalView>& views,
                        std::to_string(views.size()) + " views");
   for (std::size_t k = 0; k < views.size(); ++k) {
     nlohmann::json info = {{"view", k}};
-    std::vector<BoneCluster> cl = clusters_of(matches[k], info);
+    std::vector<BoneCluster> cl = clusters_of(matches[k], ours[k], inputs[k].skeleton, info);
     if (!cl.empty()) {
       if (!tag.empty())
         image(tag + "_v" + std::to_string(k) + "_overlay.png",
@@ -681,7 +713,10 @@ PipelineResult run_pipeline(const PreparedScene& job, const std::string& prompt,
   return res;
 }
 
-nlohmann::json options_json(const PipelineOptions& o) {
+namespace {
+
+//! Every option but the bone verification.
+nlohmann::json base_options_json(const PipelineOptions& o) {
   const Stage1Config& a = o.stage1;
   const Stage2Config& b = o.stage2;
   return {{"preset", preset_name(o.preset)},
@@ -753,6 +788,21 @@ nlohmann::json options_json(const PipelineOptions& o) {
            {{"on", o.settle_contact},
             {"limit_radii", o.settle_limit},
             {"depth_radii", o.settle_depth}}}};
+}
+
+}  // namespace
+
+nlohmann::json options_json(const PipelineOptions& o) {
+  nlohmann::json j = base_options_json(o);
+  // Only when on, so that the records (and the bench's settings keys) of runs without it
+  // stay as they were.
+  const BoneVerificationOptions& v = o.correspondence.verify;
+  if (v.inlier_px > 0)
+    j["correspondence"]["verify"] = {
+        {"inlier_px", v.inlier_px},     {"iterations", v.iterations},
+        {"max_scale", v.max_scale},     {"min_fraction", v.min_fraction},
+        {"min_inliers", v.min_inliers}, {"joint_px", v.joint_px}};
+  return j;
 }
 
 }  // namespace a3syn
