@@ -242,3 +242,28 @@ TEST(PipelineRun, RematchBlocksSplitTheStepsAndRecordEachMatch) {
   EXPECT_EQ(s2["steps_done"].get<int>(), o2.stage2.steps);
   EXPECT_GE(r2.metrics.non_collision, 0.99);
 }
+
+// BoneCorrespondenceOptions::verify: the pipeline hands the bone filter our render's pixels and
+// joints; each match's record counts what the checks dropped, the options record them, and the
+// joint check alone (without the per-bone maps it compares) is refused.
+TEST(PipelineRun, BoneVerificationIsRecordedAndTheJointCheckNeedsIt) {
+  const std::string prompt = "a dog lowering its head to graze";
+  Fixture f;
+  f.options.stage2.rounds = 0;
+  f.options.correspondence.verify.joint_px = 25;
+  ClipProposalSource clip(f.rig, f.scene, f.job.sdf, f.job.placement, prompt);
+  IdsCorrespondence ids;
+  PipelineServices svc{&clip, &ids, nullptr, nullptr, {}, {}};
+  EXPECT_THROW(run_pipeline(f.job, prompt, svc, f.options), InvalidInput);
+  f.options.correspondence.verify.inlier_px = 10;
+  const PipelineResult r = run_pipeline(f.job, prompt, svc, f.options);
+  const nlohmann::json& t = r.stages.at(0).at("proposal");
+  ASSERT_TRUE(t.contains("dropped_geometry")) << t.dump();
+  ASSERT_TRUE(t.contains("dropped_joints")) << t.dump();
+  EXPECT_GT(t["bones"].get<int>(), 0);
+  const nlohmann::json o = options_json(f.options);
+  EXPECT_EQ(o["correspondence"]["verify"]["joint_px"].get<double>(), 25.0);
+  f.options.correspondence.verify = {};
+  EXPECT_FALSE(options_json(f.options)["correspondence"].contains("verify"))
+      << "off: the record is as before the option existed";
+}

@@ -623,6 +623,8 @@ void check(const PipelineOptions& o) {
   need(o.stage2.rounds >= 0, "stage-2 rounds must not be negative");
   need(o.stage2.views >= 1, "stage 2 needs at least one view");
   need(o.stage1.rematch >= 1 && o.stage2.rematch >= 1, "match blocks (rematch) must be >= 1");
+  need(!(o.correspondence.verify.joint_px > 0) || o.correspondence.verify.inlier_px > 0,
+       "the bone joint check (--verify-joint-px) compares verified bones: it needs --verify-px");
   need(o.stage2.epsilon > 0 && o.stage2.epsilon_image_size > 0, "epsilon must be positive");
   need(o.sdf_extent > 0, "the SDF extent must be positive");
   need(o.contact.margin >= 0, "the contact margin must not be negative");
