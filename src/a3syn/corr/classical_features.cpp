@@ -16,6 +16,7 @@ struct Planes {
   int w = 0, h = 0, count = 0;
   std::vector<float> v;  //!< count * w * h
   float* plane(int c) { return v.data() + static_cast<std::size_t>(c) * w * h; }
+  const float* plane(int c) const { return v.data() + static_cast<std::size_t>(c) * w * h; }
 };
 
 double lab_f(double t) {
@@ -164,14 +165,7 @@ std::vector<double> integral(const float* v, int w, int h) {
   return s;
 }
 
-}  // namespace
-
-int classical_feature_dim(const ClassicalFeatureOptions& o) {
-  return static_cast<int>(o.scales.size()) * 5 * (3 + o.orientation_bins);
-}
-
-FeatureMap classical_features(const Image& image, const Image* mask,
-                              const ClassicalFeatureOptions& o) {
+void check_inputs(const Image& image, const Image* mask, const ClassicalFeatureOptions& o) {
   if (image.empty()) throw InvalidInput("classical features: empty image");
   if (mask && (mask->width != image.width || mask->height != image.height || mask->channels != 1))
     throw InvalidInput("classical features: the mask must be one channel of the image's size");
@@ -182,6 +176,12 @@ FeatureMap classical_features(const Image& image, const Image* mask,
         "non-negative ring, colour weight and background distance");
   for (double s : o.scales)
     if (!(s > 0)) throw InvalidInput("classical features: scales must be positive");
+}
+
+//! The per-pixel planes (Lab colour, then the orientation histogram) standardised over the
+//! region; bg gets the suppressed background pixels (empty: none suppressed).
+Planes feature_planes(const Image& image, const Image* mask, const ClassicalFeatureOptions& o,
+                      std::vector<std::uint8_t>& bg) {
   const Image rgb = to_rgb(image);
   Planes p;
   p.w = rgb.width;
@@ -191,7 +191,7 @@ FeatureMap classical_features(const Image& image, const Image* mask,
   lab(rgb, p);
   const std::size_t n = static_cast<std::size_t>(p.w) * p.h;
   std::vector<std::uint8_t> in = region_pixels(mask, n);
-  std::vector<std::uint8_t> bg;
+  bg.clear();
   if (o.background_delta_e > 0) {
     bg = background_pixels(p, in, o.background_delta_e);
     std::vector<std::uint8_t> object(n);
@@ -203,18 +203,31 @@ FeatureMap classical_features(const Image& image, const Image* mask,
     else
       bg.clear();
   }
-  const std::vector<std::uint8_t>* zero = bg.empty() ? nullptr : &bg;
-  if (zero) {
+  if (!bg.empty()) {
     // Colour first, background to the mean; the gradients then see the object against 0.
-    standardise(p, in, 0, 3, 1.0, zero);
+    standardise(p, in, 0, 3, 1.0, &bg);
     orientation(p, o.orientation_bins, o.signed_orientation);
     for (int c = 0; c < 3; ++c)
       for (std::size_t i = 0; i < n; ++i) p.plane(c)[i] *= static_cast<float>(o.colour_weight);
-    standardise(p, in, 3, p.count, 1.0, zero);
+    standardise(p, in, 3, p.count, 1.0, &bg);
   } else {
     orientation(p, o.orientation_bins, o.signed_orientation);
     standardise(p, in, 0, p.count, o.colour_weight, nullptr);
   }
+  return p;
+}
+
+}  // namespace
+
+int classical_feature_dim(const ClassicalFeatureOptions& o) {
+  return static_cast<int>(o.scales.size()) * 5 * (3 + o.orientation_bins);
+}
+
+FeatureMap classical_features(const Image& image, const Image* mask,
+                              const ClassicalFeatureOptions& o) {
+  check_inputs(image, mask, o);
+  std::vector<std::uint8_t> bg;
+  const Planes p = feature_planes(image, mask, o, bg);
   std::vector<std::vector<double>> sat(p.count);
   for (int c = 0; c < p.count; ++c) sat[c] = integral(p.plane(c), p.w, p.h);
 
