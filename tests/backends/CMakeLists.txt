@@ -47,6 +47,8 @@ add_dependencies(a3syn_torch_tests a3syn)
 
 # The same stand-ins as a program on fixed ports, for the README's model-server examples
 # (tests/CMakeLists.txt readme_examples).
+# a3syn_warnings like every a3syn target: C++20 (clang 14's default is C++14, so CI's clang
+# build failed here), our warnings, and the sanitizers of a sanitized build.
 add_executable(a3syn_fake_model_servers fake_model_servers.cpp)
 target_link_libraries(a3syn_fake_model_servers PRIVATE a3syn_backends a3syn_pipeline
-  PkgConfig::CPP_HTTPLIB)
+  PkgConfig::CPP_HTTPLIB a3syn_warnings)
