@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <random>
 
+#include "a3syn/core/random_vec.h"
 #include "a3syn/scene/scene_mesh.h"
 #include "a3syn/scene/scene_sdf.h"
 
@@ -145,7 +146,7 @@ void BM_SdfSample(benchmark::State& state) {
   std::vector<a3syn::Vec3> points(4096);
   const a3syn::Vec3 lo = sdf.grid().origin, span = sdf.grid().max_corner() - lo;
   const double part = state.range(0) == 0 ? 1.0 : 0.25;  // a lazy grid stays incomplete
-  for (auto& p : points) p = lo + part * span.cwiseProduct(a3syn::Vec3(u(rng), u(rng), u(rng)));
+  for (auto& p : points) p = lo + part * span.cwiseProduct(a3syn::random_vec3(u, rng));
   for (const auto& p : points) benchmark::DoNotOptimize(sdf.sample(p));
   for (auto _ : state) {
     double sum = 0;

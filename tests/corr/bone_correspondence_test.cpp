@@ -5,6 +5,7 @@
 #include <random>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/core/random_vec.h"
 #include "a3syn/corr/bone_correspondence.h"
 
 namespace a3syn {
@@ -72,7 +73,7 @@ TEST(BoneCorrespondence, MedianCentreResistsRandomPixels) {
   std::uniform_real_distribution<double> uni(0.0, 512.0);
   std::vector<VertexMatch> m;
   for (int v = 0; v < 70; ++v) m.push_back({v, Vec2(60 + n(rng), 60 + n(rng)), 1.0, -1});
-  for (int v = 70; v < 100; ++v) m.push_back({v, Vec2(uni(rng), uni(rng)), 1.0, -1});
+  for (int v = 70; v < 100; ++v) m.push_back({v, random_vec2(uni, rng), 1.0, -1});
   BoneCorrespondenceOptions mean;
   mean.center = FilterCenter::mean;
   mean.filter_passes = 1;

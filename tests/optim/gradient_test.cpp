@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "a3syn/bench/synthetic_targets.h"
+#include "a3syn/core/random_vec.h"
 #include "a3syn/optim/adam.h"
 #include "a3syn/optim/losses.h"
 #include "a3syn/optim/objective.h"
@@ -20,8 +21,8 @@ constexpr double kTol = 1e-5;
 TEST(RotationGradient, MatchesFiniteDifferences) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(-2.0, 2.0);
-  for (const Vec3& a : {Vec3(u(rng), u(rng), u(rng)), Vec3(0.3, -0.1, 0.2), Vec3(1e-9, 0, 2e-9),
-                        Vec3::Zero().eval()}) {
+  for (const Vec3& a :
+       {random_vec3(u, rng), Vec3(0.3, -0.1, 0.2), Vec3(1e-9, 0, 2e-9), Vec3::Zero().eval()}) {
     Mat3 G;
     G.setRandom();
     const VecX x = a;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "a3syn/asset/asset.h"
+#include "a3syn/core/random_vec.h"
 #include "a3syn/optim/articulation.h"
 #include "a3syn/rig/forward_kinematics.h"
 #include "a3syn/rig/pose.h"
@@ -127,18 +128,8 @@ inline RiggedAsset make_test_creature(bool raw_matrix_joint = true) {
   return a;
 }
 
-//! Random parameters with angles up to max_angle per bone.
-//! Three draws in a fixed order. Vec3(u(rng), u(rng), u(rng)) evaluates its arguments in an
-//! unspecified order (GCC right to left, clang left to right), so the two compilers drew
-//! different fixtures and LossFixture.SdfPushOutOfAPlaneAndASphere failed in CI's clang build
-//! only. GCC's order, so the Release build's fixtures are the ones the tests were tuned on.
-inline Vec3 random_vec3(std::uniform_real_distribution<double>& u, std::mt19937& rng) {
-  const double z = u(rng);
-  const double y = u(rng);
-  const double x = u(rng);
-  return Vec3(x, y, z);
-}
-
+//! Random parameters with angles up to max_angle per bone (random_vec3: the same draws from
+//! GCC and clang).
 inline FitParameters random_parameters(int bones, std::mt19937& rng, double max_angle = 0.6) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   FitParameters p;

@@ -106,7 +106,7 @@ struct TranslationFixture : ::testing::Test {
     std::mt19937 rng(4);
     p = test::random_parameters(model.bone_count(), rng, 0.3);
     std::uniform_real_distribution<double> u(-0.1, 0.1);
-    for (int k = 0; k < model.translated_count(); ++k) p.D.push_back(Vec3(u(rng), u(rng), u(rng)));
+    for (int k = 0; k < model.translated_count(); ++k) p.D.push_back(random_vec3(u, rng));
     FitParameters target = test::random_parameters(model.bone_count(), rng, 0.5);
     target.D.assign(model.translated_count(), Vec3(0.05, -0.02, 0.03));
     ChainState st;

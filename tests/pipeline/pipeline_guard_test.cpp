@@ -7,6 +7,7 @@
 #include <random>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/core/random_vec.h"
 #include "a3syn/examples/example_quadruped.h"
 #include "a3syn/examples/example_scene.h"
 #include "a3syn/optim/articulation.h"
@@ -67,7 +68,7 @@ class MovedMatches : public Correspondence {
       if (bone_ >= 0) continue;
       std::mt19937 rng(static_cast<unsigned>(x.vertex));
       std::uniform_real_distribution<double> u(0, in.render->width);
-      x.pixel = Vec2(u(rng), u(rng));
+      x.pixel = random_vec2(u, rng);
     }
     return m;
   }

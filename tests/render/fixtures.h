@@ -3,6 +3,7 @@
 #include <random>
 
 #include "a3syn/asset/triangle_mesh.h"
+#include "a3syn/core/random_vec.h"
 
 namespace a3syn::test {
 
@@ -61,12 +62,11 @@ inline TriangleMesh make_random_triangles(int n, const Vec3& lo, const Vec3& hi,
   std::uniform_real_distribution<double> u(0, 1), s(-size, size);
   TriangleMesh m;
   for (int i = 0; i < n; ++i) {
-    const Vec3 p(lo.x() + u(rng) * (hi.x() - lo.x()), lo.y() + u(rng) * (hi.y() - lo.y()),
-                 lo.z() + u(rng) * (hi.z() - lo.z()));
+    const Vec3 p = lo + random_vec3(u, rng).cwiseProduct(hi - lo);
     const int b = static_cast<int>(m.vertices.size());
     m.vertices.push_back(p);
-    m.vertices.push_back(p + Vec3(s(rng), s(rng), s(rng)));
-    m.vertices.push_back(p + Vec3(s(rng), s(rng), s(rng)));
+    m.vertices.push_back(p + random_vec3(s, rng));
+    m.vertices.push_back(p + random_vec3(s, rng));
     m.triangles.emplace_back(b, b + 1, b + 2);
   }
   m.triangle_material.assign(m.triangles.size(), -1);

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/core/random_vec.h"
 #include "a3syn/rig/forward_kinematics.h"
 
 namespace a3syn {
@@ -45,7 +46,8 @@ RiggedAsset chain_asset() {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int v = 0; v < 30; ++v) {
-    p.positions.emplace_back(u(rng), 1.5 + 1.5 * u(rng), u(rng));
+    const Vec3 r = random_vec3(u, rng);
+    p.positions.emplace_back(r.x(), 1.5 + 1.5 * r.y(), r.z());
     // Two or three joints per vertex, weights not summing to one (the rig normalises).
     const float w0 = static_cast<float>(0.2 + 0.5 * (u(rng) + 1)),
                 w1 = static_cast<float>(0.1 + 0.3 * (u(rng) + 1));

@@ -6,6 +6,7 @@
 
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "a3syn/core/random_vec.h"
 #include "a3syn/scene/bvh.h"
 #include "a3syn/scene/metrics.h"
 #include "a3syn/scene/scene_mesh.h"
@@ -148,7 +149,7 @@ TEST(SceneBvh, QueriesMatchBruteForce) {
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> u(-3, 3);
   for (int s = 0; s < 300; ++s) {
-    const Vec3 p(u(rng), u(rng), u(rng));
+    const Vec3 p = random_vec3(u, rng);
     const test::BruteSample r = test::brute_force(m, p);
     const TriangleBvh::ClosestHit hit = bvh.closest_point(p);
     EXPECT_NEAR(hit.distance, r.distance, 1e-12);
@@ -157,7 +158,7 @@ TEST(SceneBvh, QueriesMatchBruteForce) {
     // beta huge: every triangle summed exactly, up to the polynomial atan2 (1e-5 rad each).
     EXPECT_NEAR(bvh.winding_number(p, 1e9), r.winding, 2e-4);
     // Ray towards a random direction: first hit equals the brute-force first hit.
-    const Vec3 dir = Vec3(u(rng), u(rng), u(rng)).normalized();
+    const Vec3 dir = random_vec3(u, rng).normalized();
     double best = -1;
     for (const Vec3i& f : m.triangles) {
       const double t = ray_triangle(p, dir, m.vertices[static_cast<std::size_t>(f[0])],

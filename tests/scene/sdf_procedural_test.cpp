@@ -4,6 +4,7 @@
 
 #include "a3syn/asset/triangle_mesh.h"
 #include "a3syn/core/errors.h"
+#include "a3syn/core/random_vec.h"
 #include "a3syn/scene/scene_sdf.h"
 #include "fixtures.h"
 
@@ -103,8 +104,7 @@ TEST(SceneSdfProcedural, SamplesBetweenGridPoints) {
     int jumps = 0, tested = 0;
     const double diag = std::sqrt(3.0) * g.voxel;
     for (int s = 0; s < 2000; ++s) {
-      const Vec3 p =
-          g.origin + (g.max_corner() - g.origin).cwiseProduct(Vec3(u(rng), u(rng), u(rng)));
+      const Vec3 p = g.origin + (g.max_corner() - g.origin).cwiseProduct(random_vec3(u, rng));
       const test::BruteSample r = test::brute_force(c.mesh, p);
       if (r.sign == 0) continue;
       const Eigen::Vector3i cell = ((p - g.origin) / g.voxel)
@@ -145,7 +145,8 @@ TEST(SceneSdfProcedural, GradientMatchesFiniteDifferences) {
   const double eps = 1e-6 * g.voxel;
   for (int s = 0; s < 500; ++s) {
     // Inside and well outside the grid; skip points within eps of a cell face (kinks).
-    const Vec3 p(u(rng) * 1.5, u(rng), u(rng) * 1.2);
+    const Vec3 r = random_vec3(u, rng);
+    const Vec3 p(r.x() * 1.5, r.y(), r.z() * 1.2);
     Vec3 grad;
     sdf.sample(p, grad);
     const Vec3 cell = (p - g.origin) / g.voxel;
@@ -176,8 +177,7 @@ TEST(SceneSdfProcedural, GradientUnitLengthAwayFromSurface) {
     std::uniform_real_distribution<double> u(0, 1);
     int tested = 0;
     for (int s = 0; s < 4000; ++s) {
-      const Vec3 p =
-          g.origin + (g.max_corner() - g.origin).cwiseProduct(Vec3(u(rng), u(rng), u(rng)));
+      const Vec3 p = g.origin + (g.max_corner() - g.origin).cwiseProduct(random_vec3(u, rng));
       Vec3 grad;
       const double v = sdf.sample(p, grad);
       if (which == 0 ? v < 2 * g.voxel : std::abs(v) < 2 * g.voxel) continue;

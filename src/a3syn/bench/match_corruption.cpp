@@ -4,6 +4,7 @@
 #include <map>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/core/random_vec.h"
 
 namespace a3syn {
 
@@ -14,7 +15,7 @@ void move_to_random_pixels(std::vector<VertexMatch>& matches, double fraction, i
   for (VertexMatch& m : matches) {
     if (!(uni(rng) < fraction)) continue;
     if (pool.empty()) {
-      m.pixel = Vec2(uni(rng) * width, uni(rng) * height);
+      m.pixel = random_vec2(uni, rng).cwiseProduct(Vec2(width, height));
     } else {
       const std::size_t i =
           std::min(pool.size() - 1, static_cast<std::size_t>(uni(rng) * pool.size()));

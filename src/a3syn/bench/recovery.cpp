@@ -9,6 +9,7 @@
 #include "a3syn/bench/synthetic_targets.h"
 #include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
+#include "a3syn/core/random_vec.h"
 #include "a3syn/optim/fit_pose.h"
 #include "a3syn/rig/clip_sampling.h"
 #include "a3syn/rig/forward_kinematics.h"
@@ -219,7 +220,8 @@ RecoveryResult run_recovery(const RiggedAsset& asset, const RecoveryOptions& o) 
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   const double scale = (0.8 + 0.4 * uni(rng)) / native;
   const double yaw = 360.0 * uni(rng);
-  const Vec3 trans(uni(rng) - 0.5, 0.2 * uni(rng), uni(rng) - 0.5);
+  const Vec3 draw = random_vec3(uni, rng);
+  const Vec3 trans(draw.x() - 0.5, 0.2 * draw.y(), draw.z() - 0.5);
   const Similarity target_placement = Similarity::from_yaw(scale, yaw, trans);
 
   RecoveryResult res;

@@ -6,6 +6,7 @@
 #include "a3syn/bench/synthetic_targets.h"
 #include "a3syn/core/bounding_box.h"
 #include "a3syn/core/errors.h"
+#include "a3syn/core/random_vec.h"
 
 namespace a3syn {
 
@@ -26,8 +27,8 @@ StepBenchmark::StepBenchmark(const RiggedAsset& asset, double visible_fraction, 
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-0.2, 0.2);
   FitParameters target = rest_parameters(*model_, T);
-  for (Vec3& a : target.A) a = Vec3(u(rng), u(rng), u(rng));
-  for (Vec3& d : target.D) d = 0.1 * Vec3(u(rng), u(rng), u(rng));
+  for (Vec3& a : target.A) a = random_vec3(u, rng);
+  for (Vec3& d : target.D) d = 0.1 * random_vec3(u, rng);
   chain_forward_matrices(*model_, target, st);
   chain_forward_vertices(*model_, st);
   const BoundingBox box = bounding_box(st.y);
