@@ -14,6 +14,7 @@
 #include "a3syn/pipeline/placement.h"
 #include "a3syn/rig/posed_mesh.h"
 #include "small_options.h"
+#include "support/sanitized.h"
 
 using namespace a3syn;
 using a3syn::test::small_pipeline_options;
@@ -124,6 +125,12 @@ TEST(PipelineRun, VerifierThatRejectsEverythingStopsAtTheLimit) {
 TEST(PipelineRun, InterruptedRunResumesToTheSameResult) {
   Fixture f;
   f.options.stage2.rounds = 2;
+  if (test::kSanitized) {
+    // Three runs (whole, dying, resumed) took 178 s under ASan (load 6-22); what is checked,
+    // that the resumed run equals the whole one stage by stage, needs stages, not steps.
+    f.options.stage1.steps = 50;
+    f.options.stage2.steps = 25;
+  }
   const std::string prompt = "a dog walking";
   IdsCorrespondence ids;
   ClipProposalSource clean(f.rig, f.scene, f.job.sdf, f.job.placement, prompt);
