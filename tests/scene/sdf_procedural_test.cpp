@@ -7,6 +7,7 @@
 #include "a3syn/core/random_vec.h"
 #include "a3syn/scene/scene_sdf.h"
 #include "fixtures.h"
+#include "support/sanitized.h"
 
 namespace a3syn {
 namespace {
@@ -42,16 +43,20 @@ std::vector<Case> procedural_cases() {
 }
 
 // Every grid point against brute force: magnitude, and the sign farther than half a voxel.
+// Sanitized, every second point along each axis (an eighth of them, on the same grids): the
+// brute force over all of them ran over 4 minutes under ASan (load 14; ctest allows 10).
 TEST(SceneSdfProcedural, GridPointsMatchBruteForce) {
+  const int stride = test::kSanitized ? 2 : 1;
   for (const Case& c : procedural_cases()) {
     const SceneSdf sdf = build_scene_sdf(c.mesh, c.options);
     const SdfGrid& g = sdf.grid();
     const double diag = (g.max_corner() - g.origin).norm();
     double worst = 0;
-    std::size_t wrong_sign = 0, checked_sign = 0;
-    for (int k = 0; k < g.dims[2]; ++k)
-      for (int j = 0; j < g.dims[1]; ++j)
-        for (int i = 0; i < g.dims[0]; ++i) {
+    std::size_t wrong_sign = 0, checked_sign = 0, points = 0;
+    for (int k = 0; k < g.dims[2]; k += stride)
+      for (int j = 0; j < g.dims[1]; j += stride)
+        for (int i = 0; i < g.dims[0]; i += stride) {
+          ++points;
           const test::BruteSample r = test::brute_force(c.mesh, g.point(i, j, k));
           const double v = sdf.at(i, j, k);
           worst = std::max(worst, std::abs(std::abs(v) - r.distance));
@@ -67,7 +72,7 @@ TEST(SceneSdfProcedural, GridPointsMatchBruteForce) {
         c.name, g.dims[0], g.dims[1], g.dims[2], worst, worst / diag, checked_sign, wrong_sign);
     EXPECT_LE(worst, 1e-5 * diag) << c.name;
     EXPECT_EQ(wrong_sign, 0u) << c.name << " of " << checked_sign;
-    EXPECT_GT(checked_sign, g.point_count() / 2) << c.name;
+    EXPECT_GT(checked_sign, points / 2) << c.name;
   }
 }
 
