@@ -33,14 +33,16 @@ TEST(SceneSdfShared, GridPointsMatchBruteForce) {
         load_scene_mesh(test::shared_dir() / "assets" / "scenes" / (std::string(name) + ".glb"));
     SdfOptions o;
     // Under AddressSanitizer brute force runs about 10x slower (over 8 minutes for this test):
-    // a 32^3 grid and an eighth of the points keep every scene checked in CI's sanitizer run.
+    // a 32^3 grid and a third of the points below keep every scene checked in CI's sanitizer
+    // run (with 1'500'000 / triangles points: 527 s wall niced at load 13; with a third, 26 s
+    // and 17 CPU-s at load 8).
     o.resolution = test::kSanitized ? 32 : 64;
     const SceneSdf sdf = build_scene_sdf(mesh, o);
     const SdfGrid& g = sdf.grid();
     const double diag = (g.max_corner() - g.origin).norm();
     // All points for small scenes; a few thousand random ones where brute force is slow.
     const std::size_t budget =
-        test::kSanitized ? std::max<std::size_t>(400, 1'500'000 / mesh.triangle_count())
+        test::kSanitized ? std::max<std::size_t>(200, 500'000 / mesh.triangle_count())
                          : std::max<std::size_t>(3000, 12'000'000 / mesh.triangle_count());
     std::vector<std::size_t> picks;
     if (g.point_count() <= budget) {
