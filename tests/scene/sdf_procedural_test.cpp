@@ -4,8 +4,10 @@
 
 #include "a3syn/asset/triangle_mesh.h"
 #include "a3syn/core/errors.h"
+#include "a3syn/core/random_vec.h"
 #include "a3syn/scene/scene_sdf.h"
 #include "fixtures.h"
+#include "support/sanitized.h"
 
 namespace a3syn {
 namespace {
@@ -41,16 +43,20 @@ std::vector<Case> procedural_cases() {
 }
 
 // Every grid point against brute force: magnitude, and the sign farther than half a voxel.
+// Sanitized, every second point along each axis (an eighth of them, on the same grids): the
+// brute force over all of them ran over 4 minutes under ASan (load 14; ctest allows 10).
 TEST(SceneSdfProcedural, GridPointsMatchBruteForce) {
+  const int stride = test::kSanitized ? 2 : 1;
   for (const Case& c : procedural_cases()) {
     const SceneSdf sdf = build_scene_sdf(c.mesh, c.options);
     const SdfGrid& g = sdf.grid();
     const double diag = (g.max_corner() - g.origin).norm();
     double worst = 0;
-    std::size_t wrong_sign = 0, checked_sign = 0;
-    for (int k = 0; k < g.dims[2]; ++k)
-      for (int j = 0; j < g.dims[1]; ++j)
-        for (int i = 0; i < g.dims[0]; ++i) {
+    std::size_t wrong_sign = 0, checked_sign = 0, points = 0;
+    for (int k = 0; k < g.dims[2]; k += stride)
+      for (int j = 0; j < g.dims[1]; j += stride)
+        for (int i = 0; i < g.dims[0]; i += stride) {
+          ++points;
           const test::BruteSample r = test::brute_force(c.mesh, g.point(i, j, k));
           const double v = sdf.at(i, j, k);
           worst = std::max(worst, std::abs(std::abs(v) - r.distance));
@@ -66,7 +72,7 @@ TEST(SceneSdfProcedural, GridPointsMatchBruteForce) {
         c.name, g.dims[0], g.dims[1], g.dims[2], worst, worst / diag, checked_sign, wrong_sign);
     EXPECT_LE(worst, 1e-5 * diag) << c.name;
     EXPECT_EQ(wrong_sign, 0u) << c.name << " of " << checked_sign;
-    EXPECT_GT(checked_sign, g.point_count() / 2) << c.name;
+    EXPECT_GT(checked_sign, points / 2) << c.name;
   }
 }
 
@@ -103,8 +109,7 @@ TEST(SceneSdfProcedural, SamplesBetweenGridPoints) {
     int jumps = 0, tested = 0;
     const double diag = std::sqrt(3.0) * g.voxel;
     for (int s = 0; s < 2000; ++s) {
-      const Vec3 p =
-          g.origin + (g.max_corner() - g.origin).cwiseProduct(Vec3(u(rng), u(rng), u(rng)));
+      const Vec3 p = g.origin + (g.max_corner() - g.origin).cwiseProduct(random_vec3(u, rng));
       const test::BruteSample r = test::brute_force(c.mesh, p);
       if (r.sign == 0) continue;
       const Eigen::Vector3i cell = ((p - g.origin) / g.voxel)
@@ -145,7 +150,8 @@ TEST(SceneSdfProcedural, GradientMatchesFiniteDifferences) {
   const double eps = 1e-6 * g.voxel;
   for (int s = 0; s < 500; ++s) {
     // Inside and well outside the grid; skip points within eps of a cell face (kinks).
-    const Vec3 p(u(rng) * 1.5, u(rng), u(rng) * 1.2);
+    const Vec3 r = random_vec3(u, rng);
+    const Vec3 p(r.x() * 1.5, r.y(), r.z() * 1.2);
     Vec3 grad;
     sdf.sample(p, grad);
     const Vec3 cell = (p - g.origin) / g.voxel;
@@ -176,8 +182,7 @@ TEST(SceneSdfProcedural, GradientUnitLengthAwayFromSurface) {
     std::uniform_real_distribution<double> u(0, 1);
     int tested = 0;
     for (int s = 0; s < 4000; ++s) {
-      const Vec3 p =
-          g.origin + (g.max_corner() - g.origin).cwiseProduct(Vec3(u(rng), u(rng), u(rng)));
+      const Vec3 p = g.origin + (g.max_corner() - g.origin).cwiseProduct(random_vec3(u, rng));
       Vec3 grad;
       const double v = sdf.sample(p, grad);
       if (which == 0 ? v < 2 * g.voxel : std::abs(v) < 2 * g.voxel) continue;
