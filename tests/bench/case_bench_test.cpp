@@ -92,8 +92,10 @@ nlohmann::json fake_case(const std::string& id, double pct, bool airborne, doubl
 TEST(CaseBench, MergeJoinsShardsAndRefusesOverlaps) {
   const nlohmann::json settings = bench_settings({});
   const nlohmann::json a = bench_document(
-      {fake_case("x", 1.0, false, 1.0), fake_case("z", 3.0, true, 0.0)}, settings, 5);
-  const nlohmann::json b = bench_document({fake_case("y", 2.0, false, 0.0)}, settings, 7);
+      nlohmann::json::array({fake_case("x", 1.0, false, 1.0), fake_case("z", 3.0, true, 0.0)}),
+      settings, 5);
+  const nlohmann::json b =
+      bench_document(nlohmann::json::array({fake_case("y", 2.0, false, 0.0)}), settings, 7);
   const nlohmann::json m = merge_benches({a, b});
   ASSERT_EQ(m["cases"].size(), 3u);
   EXPECT_EQ(m["cases"][1]["id"], "y");
@@ -102,6 +104,8 @@ TEST(CaseBench, MergeJoinsShardsAndRefusesOverlaps) {
   EXPECT_DOUBLE_EQ(m["summary"]["contact_airborne"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(m["summary"]["wall_seconds"].get<double>(), 7.0);
   EXPECT_THROW(merge_benches({a, a}), InvalidInput);
+  // One case that is not in an array (what a braced {case} is under clang) is refused.
+  EXPECT_THROW(bench_document(fake_case("q", 1.0, false, 1.0), settings, 1), InvalidInput);
   CaseBenchOptions other;
   other.ablation = Ablation::no_rp;
   EXPECT_THROW(merge_benches({a, bench_document({}, bench_settings(other), 1)}), InvalidInput);

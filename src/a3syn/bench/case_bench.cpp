@@ -561,6 +561,10 @@ json bench_summary(const json& cases) {
 }
 
 json bench_document(json cases, const json& settings, double wall_seconds) {
+  // A braced list of one case, bench_document({c}, ...), is that case itself under clang (a
+  // copy) and an array of it under GCC: say so rather than sort an object's members.
+  if (cases.is_null()) cases = json::array();
+  if (!cases.is_array()) throw InvalidInput("bench document: the cases must be a JSON array");
   std::sort(cases.begin(), cases.end(),
             [](const json& a, const json& b) { return a["id"] < b["id"]; });
   json s = bench_summary(cases);
