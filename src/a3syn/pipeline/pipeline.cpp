@@ -467,6 +467,7 @@ ViewFilterResult Run::match_views(const std::vector<ProposalView>& views,
   // All views in one call: a learned extractor runs the images as one batch.
   std::vector<CorrespondenceInput> inputs;
   std::vector<BoneJoints2D> skeletons;
+  skeletons.reserve(views.size());
   for (const ProposalView& v : views) skeletons.push_back(skeleton_in(v.camera));
   for (std::size_t k = 0; k < views.size(); ++k) {
     inputs.push_back(
