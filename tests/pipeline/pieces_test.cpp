@@ -191,6 +191,16 @@ TEST(Cases, ReaderNeverReturnsTheTargetAndNamesBadFields) {
   std::filesystem::remove(f);
 }
 
+// Found by fuzz_cases: a 'format' that is no string made nlohmann's value() throw its own
+// type_error out of the reader (an uncaught exception under the fuzzer).
+TEST(Cases, AFormatThatIsNoStringIsBadInput) {
+  for (const char* format : {"[1]", "{}", "2", "null"}) {
+    const nlohmann::json j =
+        nlohmann::json::parse(std::string(R"({"format":)") + format + R"(,"cases":[]})");
+    EXPECT_THROW(case_from_json(j, "c.json", "/root", "a"), InvalidInput) << format;
+  }
+}
+
 TEST(IdsCorrespondence, MatchesVerticesSeenInBothImages) {
   const std::vector<std::uint8_t> seen{1, 1, 0, 1};
   VertexPixels prop{{{1, 1}, {2, 2}, {3, 3}, {4, 4}}, {1, 0, 1, 1}};
