@@ -4,13 +4,16 @@ include(GoogleTest)
 # at run time. Tests that need it skip with the reason when it is absent.
 set(A3SYN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "shared test data")
 
-add_library(a3syn_test_support INTERFACE)
-target_include_directories(a3syn_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(a3syn_test_support INTERFACE
+# The paths are compiled into support/test_paths.cpp alone (never a -D on every test file), so
+# test objects are the same in every clone and ccache hits across checkouts.
+add_library(a3syn_test_support STATIC support/test_paths.cpp)
+target_include_directories(a3syn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(a3syn_test_support PRIVATE
   A3SYN_SHARED_DIR="${A3SYN_SHARED_DIR}"
   A3SYN_BINARY_DIR="${PROJECT_BINARY_DIR}"
-  A3SYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(a3syn_test_support INTERFACE GTest::gtest GTest::gtest_main a3syn_warnings)
+  A3SYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  A3SYN_CLI_PATH="$<TARGET_FILE:a3syn>")
+target_link_libraries(a3syn_test_support PUBLIC GTest::gtest GTest::gtest_main a3syn_warnings)
 
 # a3syn_add_test(name SOURCES ... LIBS ...): one GoogleTest executable per module.
 function(a3syn_add_test name)

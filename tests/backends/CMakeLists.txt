@@ -13,7 +13,6 @@ a3syn_add_test(a3syn_clip_tokenizer_tests
 a3syn_add_test(a3syn_backends_cli_tests
   SOURCES backends_cli_test.cpp
   LIBS a3syn_core PkgConfig::CPP_HTTPLIB)
-target_compile_definitions(a3syn_backends_cli_tests PRIVATE A3SYN_CLI_PATH="$<TARGET_FILE:a3syn>")
 add_dependencies(a3syn_backends_cli_tests a3syn)
 
 # The TorchScript backends: with libtorch, against tiny models that
@@ -41,8 +40,7 @@ if(A3SYN_HAVE_TORCH)
   endif()
 endif()
 target_compile_definitions(a3syn_torch_tests PRIVATE
-  A3SYN_TEST_HAVE_TORCH=$<BOOL:${A3SYN_HAVE_TORCH}> A3SYN_TINY_MODELS="${tiny_models}"
-  A3SYN_CLI_PATH="$<TARGET_FILE:a3syn>")
+  A3SYN_TEST_HAVE_TORCH=$<BOOL:${A3SYN_HAVE_TORCH}> A3SYN_TINY_MODELS="${tiny_models}")
 add_dependencies(a3syn_torch_tests a3syn)
 
 # The same stand-ins as a program on fixed ports, for the README's model-server examples

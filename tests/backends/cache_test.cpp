@@ -189,6 +189,15 @@ TEST(RequestCache, FailuresAreNotStoredAndCorruptEntriesSayWhichFile) {
   } catch (const InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find(entry.string()), std::string::npos);
   }
+  // A format that is no string is the same bad entry (j.value("format", "") threw nlohmann's
+  // type_error out of the cache).
+  std::ofstream(entry) << "{\"format\": [1], \"images\": []}";
+  try {
+    inpainter->inpaint(r);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("not an a3syn backend cache entry"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -5,8 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "support/sanitized.h"
 #include "support/shared_data.h"
 
 namespace a3syn {
@@ -129,14 +133,17 @@ TEST(CaseBench, ThreeSharedCasesComeCloseToTheirTargets) {
   b.contact_sheet = true;
   const std::filesystem::path cases = test::shared_dir() / "benchmark/cases.json";
   nlohmann::json all = nlohmann::json::array();
-  for (const char* id : {"kfox_chair_stand", "fox_meadow_walk", "robot_stairs_stand"}) {
+  std::vector<std::string> ids = {"fox_meadow_walk", "kfox_chair_stand", "robot_stairs_stand"};
+  // Sanitized (CI's ASan build, several times slower) one case shows the same wiring.
+  if (test::kSanitized) ids.resize(1);
+  for (const std::string& id : ids) {
     const nlohmann::json s = run_bench_case(cases, test::shared_dir(), id, out, b);
     std::printf(
         "%s: joint error %.2f%% (initial %.2f%%), vertex %.2f%%, non-collision %.4f, "
         "contact %.0f, %.1f s\n",
-        id, s["joint_error_pct"].get<double>(), s["initial"]["joint_error_pct"].get<double>(),
-        s["vertex_error_pct"].get<double>(), s["non_collision"].get<double>(),
-        s["contact"].get<double>(), s["seconds"].get<double>());
+        id.c_str(), s["joint_error_pct"].get<double>(),
+        s["initial"]["joint_error_pct"].get<double>(), s["vertex_error_pct"].get<double>(),
+        s["non_collision"].get<double>(), s["contact"].get<double>(), s["seconds"].get<double>());
     EXPECT_LT(s["joint_error_pct"].get<double>(), 10.0) << id;
     EXPECT_LT(s["joint_error_pct"].get<double>(), s["initial"]["joint_error_pct"].get<double>())
         << id;
@@ -149,7 +156,7 @@ TEST(CaseBench, ThreeSharedCasesComeCloseToTheirTargets) {
   }
   // A finished case is read back, not run again.
   const nlohmann::json again = run_bench_case(cases, test::shared_dir(), "fox_meadow_walk", out, b);
-  EXPECT_EQ(again["seconds"], all[1]["seconds"]);
+  EXPECT_EQ(again["seconds"], all[0]["seconds"]);
   const nlohmann::json doc = bench_document(all, bench_settings(b), 0);
   EXPECT_LT(doc["summary"]["joint_error_pct"].get<double>(),
             doc["summary"]["initial"]["joint_error_pct"].get<double>());

@@ -3,5 +3,4 @@
 a3syn_add_test(a3syn_blender_tests
   SOURCES blender_roundtrip_test.cpp
   LIBS a3syn_optim a3syn_examples a3syn_asset a3syn_rig)
-target_compile_definitions(a3syn_blender_tests PRIVATE A3SYN_CLI_PATH="$<TARGET_FILE:a3syn>")
 add_dependencies(a3syn_blender_tests a3syn)

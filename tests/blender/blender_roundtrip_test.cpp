@@ -60,8 +60,8 @@ std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 json run_blender(const std::string& args, const fs::path& dir) {
   const fs::path log = dir / "blender.log";
   const std::string cmd = "blender -b --factory-startup --python " +
-                          q(fs::path(A3SYN_SOURCE_DIR) / "tests/blender/blender_check.py") +
-                          " -- " + args + " >" + q(log) + " 2>&1 </dev/null";
+                          q(test::source_dir() / "tests/blender/blender_check.py") + " -- " + args +
+                          " >" + q(log) + " 2>&1 </dev/null";
   const int status = std::system(cmd.c_str());
   const std::string out = test::slurp(log);
   EXPECT_EQ(status, 0) << out;

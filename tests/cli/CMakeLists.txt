@@ -2,11 +2,9 @@
 a3syn_add_test(a3syn_cli_tests
   SOURCES cli_errors_test.cpp cli_commands_test.cpp convert_lossless_test.cpp apply_cli_test.cpp
   LIBS a3syn_asset a3syn_rig a3syn_optim a3syn_examples)
-target_compile_definitions(a3syn_cli_tests PRIVATE A3SYN_CLI_PATH="$<TARGET_FILE:a3syn>")
 add_dependencies(a3syn_cli_tests a3syn)
 
 a3syn_add_test(a3syn_pose_cli_tests
   SOURCES pose_cli_test.cpp
   LIBS a3syn_asset a3syn_examples)
-target_compile_definitions(a3syn_pose_cli_tests PRIVATE A3SYN_CLI_PATH="$<TARGET_FILE:a3syn>")
 add_dependencies(a3syn_pose_cli_tests a3syn)

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <string>
+#include <vector>
 
 #include "a3syn/asset/asset_edit.h"
 #include "a3syn/asset/gltf_writer.h"
@@ -13,6 +15,7 @@
 #include "a3syn/examples/example_scene.h"
 #include "asset/writer_fixtures.h"
 #include "support/run_cli.h"
+#include "support/sanitized.h"
 #include "support/shared_data.h"
 
 namespace fs = std::filesystem;
@@ -164,7 +167,10 @@ TEST(PoseCli, SharedCasesRunWithClipProposals) {
   A3SYN_REQUIRE_SHARED();
   const fs::path root = a3syn::test::shared_dir();
   const fs::path d = temp_dir("a3syn_pose_shared");
-  for (const char* id : {"shiba_meadow_graze", "fox_tree_rest", "husky_room_table"}) {
+  std::vector<std::string> ids = {"shiba_meadow_graze", "fox_tree_rest", "husky_room_table"};
+  // Sanitized (CI's ASan build, several times slower) one case shows the same wiring.
+  if (a3syn::test::kSanitized) ids.resize(1);
+  for (const std::string& id : ids) {
     const fs::path out = d / id;
     const auto r =
         run_cli("pose -q --case '" + (root / "benchmark" / "cases.json").string() + "' --root '" +

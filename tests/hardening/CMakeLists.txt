@@ -6,5 +6,4 @@ a3syn_add_test(a3syn_hardening_tests
 a3syn_add_test(a3syn_cli_hardening_tests
   SOURCES cli_hardening_test.cpp
   LIBS a3syn_asset a3syn_examples a3syn_optim assimp::assimp)
-target_compile_definitions(a3syn_cli_hardening_tests PRIVATE A3SYN_CLI_PATH="$<TARGET_FILE:a3syn>")
 add_dependencies(a3syn_cli_hardening_tests a3syn)

@@ -33,6 +33,7 @@
 #include "support/shared_data.h"
 
 namespace fs = std::filesystem;
+using a3syn::test::cli_path;
 using a3syn::test::line_count;
 using a3syn::test::run_cli;
 
@@ -204,10 +205,10 @@ pid_t spawn_cli(const std::vector<std::string>& args) {
     const int null = ::open("/dev/null", O_WRONLY);
     ::dup2(null, 1);
     ::dup2(null, 2);
-    std::vector<char*> argv{const_cast<char*>(A3SYN_CLI_PATH)};
+    std::vector<char*> argv{const_cast<char*>(cli_path().c_str())};
     for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
-    ::execv(A3SYN_CLI_PATH, argv.data());
+    ::execv(cli_path().c_str(), argv.data());
     _exit(127);
   }
   return pid;

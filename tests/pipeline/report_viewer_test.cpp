@@ -19,13 +19,14 @@
 #include "a3syn/pipeline/placement.h"
 #include "a3syn/render/layers.h"
 #include "a3syn/rig/posed_mesh.h"
+#include "support/test_paths.h"
 
 using namespace a3syn;
 namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kViewerTools = fs::path(A3SYN_SOURCE_DIR) / "tools" / "viewer";
+const fs::path kViewerTools = a3syn::test::source_dir() / "tools" / "viewer";
 
 //! Why the browser test cannot run here, or empty.
 std::string missing_browser() {

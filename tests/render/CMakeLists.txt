@@ -12,5 +12,4 @@ a3syn_add_test(a3syn_render_shared_tests
 a3syn_add_test(a3syn_render_cli_tests
   SOURCES cli_render_test.cpp
   LIBS a3syn_render)
-target_compile_definitions(a3syn_render_cli_tests PRIVATE A3SYN_CLI_PATH="$<TARGET_FILE:a3syn>")
 add_dependencies(a3syn_render_cli_tests a3syn)

@@ -18,6 +18,7 @@
 #include "a3syn/rig/posed_asset.h"
 #include "a3syn/scene/bvh.h"
 #include "a3syn/scene/scene_mesh.h"
+#include "support/sanitized.h"
 #include "support/shared_data.h"
 
 namespace a3syn {
@@ -114,7 +115,10 @@ TEST(SharedScenes, TriangleIdsAgreeWithBvhRayCasting) {
     ring.width = ring.height = 160;
     const std::vector<RingView> views = camera_ring(bounding_sphere(object.vertices), ring);
     Agreement total;
-    for (int v : {3, 31, 58, 86}) {
+    // Sanitized (CI's ASan build) the BVH reference is the slow part: two views of four.
+    const std::vector<int> picked =
+        test::kSanitized ? std::vector<int>{3, 58} : std::vector<int>{3, 31, 58, 86};
+    for (int v : picked) {
       const Agreement a = compare_with_bvh(object, scene, views[v].camera);
       total.pixels += a.pixels;
       total.agree += a.agree;

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include "support/test_paths.h"
+
 namespace a3syn::test {
 
 struct CliResult {
@@ -30,8 +32,8 @@ inline CliResult run_cli(const std::string& args) {
   const auto tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
   const auto out = dir / ("a3syn_cli_out_" + tag);
   const auto err = dir / ("a3syn_cli_err_" + tag);
-  const std::string cmd = std::string("'") + A3SYN_CLI_PATH + "' " + args + " >'" + out.string() +
-                          "' 2>'" + err.string() + "' </dev/null";
+  const std::string cmd = "'" + cli_path() + "' " + args + " >'" + out.string() + "' 2>'" +
+                          err.string() + "' </dev/null";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

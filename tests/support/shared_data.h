@@ -9,11 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "support/test_paths.h"
+
 namespace a3syn::test {
 
 inline std::filesystem::path shared_dir() {
   if (const char* env = std::getenv("A3SYN_SHARED")) return env;
-  return A3SYN_SHARED_DIR;
+  return configured_shared_dir();
 }
 
 //! Every file under shared/ that a test reads, relative to shared_dir(). Tests that walk a
@@ -48,9 +50,6 @@ inline std::string missing_shared_file(std::initializer_list<std::string> files 
 }
 
 inline bool shared_available() { return missing_shared_file().empty(); }
-
-inline std::filesystem::path binary_dir() { return A3SYN_BINARY_DIR; }
-inline std::filesystem::path source_dir() { return A3SYN_SOURCE_DIR; }
 
 }  // namespace a3syn::test
 

@@ -7,6 +7,7 @@
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
 #include "a3syn/core/format.h"
+#include "a3syn/core/json_values.h"
 #include "a3syn/core/png_io.h"
 
 namespace a3syn {
@@ -31,7 +32,7 @@ std::string exact(double x) { return format("%.17g", x); }
 
 json read_entry(const std::filesystem::path& file) {
   json j = read_json_file(file);
-  if (!j.is_object() || j.value("format", "") != kFormat)
+  if (!json_string_is(j, "format", kFormat))
     throw InvalidInput(file.string() + ": not an a3syn backend cache entry (" + kFormat +
                        "); delete it to ask the backend again");
   return j;

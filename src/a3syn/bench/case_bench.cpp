@@ -171,7 +171,7 @@ json bench_settings(const CaseBenchOptions& b) {
 
 std::vector<std::string> case_ids(const std::filesystem::path& file) {
   const json j = read_json_file(file);
-  if (!j.is_object() || j.value("format", "") != "a3syn-cases/1" || !j.contains("cases") ||
+  if (!json_string_is(j, "format", "a3syn-cases/1") || !j.contains("cases") ||
       !j["cases"].is_array())
     throw InvalidInput(file.string() + ": not an a3syn-cases/1 file with a 'cases' array");
   std::vector<std::string> ids;

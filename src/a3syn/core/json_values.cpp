@@ -28,4 +28,10 @@ Vec3 json_vec3(const nlohmann::json& j, const std::string& what) {
 
 nlohmann::json vec3_json(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
 
+bool json_string_is(const nlohmann::json& j, const std::string& key, const std::string& expected) {
+  if (!j.is_object()) return false;
+  const auto it = j.find(key);
+  return it != j.end() && it->is_string() && it->get_ref<const std::string&>() == expected;
+}
+
 }  // namespace a3syn

@@ -17,4 +17,9 @@ Vec3 json_vec3(const nlohmann::json& j, const std::string& what);
 
 nlohmann::json vec3_json(const Vec3& v);
 
+//! Whether j is an object whose j[key] is the string `expected` (a format tag, a run key).
+//! Never throws: j.value(key, "") throws nlohmann's type_error when j[key] is no string, which
+//! readers of damaged files must not let out.
+bool json_string_is(const nlohmann::json& j, const std::string& key, const std::string& expected);
+
 }  // namespace a3syn

@@ -4,6 +4,7 @@
 
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "a3syn/core/json_values.h"
 
 namespace a3syn {
 namespace {
@@ -36,8 +37,7 @@ std::string text(const json& j, const char* key, const std::string& where) {
 //! The case object with this id; `where` gets "<file>: case '<id>'".
 const json& find_case(const json& j, const std::filesystem::path& file, const std::string& id) {
   const std::string f = file.string();
-  // Not j.value("format", ""): it throws nlohmann's type_error when 'format' is no string.
-  if (!j.is_object() || !j.contains("format") || j["format"] != "a3syn-cases/1")
+  if (!json_string_is(j, "format", "a3syn-cases/1"))
     throw InvalidInput(f + ": not an a3syn-cases/1 file (missing or wrong 'format')");
   if (!j.contains("cases") || !j["cases"].is_array())
     throw InvalidInput(f + ": 'cases' must be an array");

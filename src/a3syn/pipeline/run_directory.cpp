@@ -10,6 +10,7 @@
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
 #include "a3syn/core/format.h"
+#include "a3syn/core/json_values.h"
 #include "a3syn/core/png_io.h"
 #include "a3syn/core/temp_cleanup.h"
 
@@ -39,7 +40,7 @@ fs::path work_folder(const fs::path& out) {
 bool same_key(const fs::path& work, const std::string& key) {
   try {
     const fs::path marker = work / "a3syn-run.json";
-    return fs::exists(marker) && read_json_file(marker).value("key", "") == key;
+    return fs::exists(marker) && json_string_is(read_json_file(marker), "key", key);
   } catch (const std::exception&) {
     return false;
   }
@@ -94,7 +95,7 @@ std::optional<nlohmann::json> RunDirectory::load(const std::string& name) {
   if (!fs::exists(p)) return std::nullopt;
   try {
     nlohmann::json j = read_json_file(p);
-    if (j.value("key", "") != key_) return std::nullopt;
+    if (!json_string_is(j, "key", key_) || !j.contains("record")) return std::nullopt;
     return j["record"];
   } catch (const InvalidInput&) {
     return std::nullopt;  // a damaged record is redone, not trusted
