@@ -86,7 +86,10 @@ TEST(SceneSdfShared, BenchmarkTargetPosesMetrics) {
   const nlohmann::json cases = read_json_file(test::shared_dir() / "benchmark" / "cases.json");
   std::map<std::string, TriangleMesh> scenes;
   std::vector<PhysicalMetrics> all;
+  std::size_t index = 0;
   for (const nlohmann::json& c : cases.at("cases")) {
+    // Sanitized (CI's ASan build) every fourth case: the 20 took 485 s there, 22 s in Release.
+    if (test::kSanitized && index++ % 4 != 0) continue;
     const std::string id = c.at("id").get<std::string>();
     const std::string scene = c.at("scene").get<std::string>();
     if (!scenes.count(scene)) scenes[scene] = load_scene_mesh(test::shared_dir() / scene);
