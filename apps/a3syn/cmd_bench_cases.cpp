@@ -25,7 +25,7 @@ namespace {
 struct CasesArgs {
   std::filesystem::path cases, root, out = "bench-cases";
   std::vector<std::string> ids;
-  std::string ablation = "none", features = "ids", shard;
+  std::string ablation = "none", features = "ids", search_centre = "median", shard;
   int jobs = 1;
   bool no_sheet = false;
   CaseBenchOptions options;
@@ -112,6 +112,7 @@ void run_cases(CasesArgs& a) {
   if (a.jobs < 1) throw InvalidInput("--jobs must be at least 1");
   a.options.ablation = ablation_from_name(a.ablation);
   a.options.features = case_features_from_name(a.features);
+  a.options.matching.search_centre = search_centre_from_name(a.search_centre);
   check_bench_options(a.options);
   a.options.contact_sheet = !a.no_sheet;
   const std::vector<std::string> ids = selected_ids(a);
@@ -265,6 +266,22 @@ void register_bench_cases(CLI::App& bench) {
                   "feature matching: ratio test, best match's descriptor distance at most this "
                   "times the best one elsewhere (0 = off; docs/features.md)")
       ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--match-search-px", a->options.matching.search_px,
+                  "feature matching: guided search, each point's match sought only within this "
+                  "many pixels of its predicted position (0 = off; docs/features.md)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--match-rematch-search-px", a->options.matching.rematch_search_px,
+                  "feature matching: the guided search radius of the re-match blocks' calls "
+                  "(--stage1-rematch, --stage2-rematch; 0 = as --match-search-px)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--match-search-centre", a->search_centre,
+                  "the guided search's predicted position: the source pixel plus nothing "
+                  "(source), the median displacement of an unguided pass (median) or the "
+                  "region's centroid shift (region)")
+      ->check(CLI::IsMember({"source", "median", "region"}))
       ->capture_default_str();
   cmd->add_option("--jobs", a->jobs, "cases run in parallel")
       ->check(CLI::PositiveNumber)

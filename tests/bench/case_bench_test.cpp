@@ -77,6 +77,12 @@ TEST(CaseBench, FeaturesAndRelightAreInTheSettingsAndLabels) {
   const std::string md = bench_markdown(bench_document({}, s, 0));
   EXPECT_NE(md.find("correspondences classical, relit"), std::string::npos) << md;
   EXPECT_NE(md.find("| full, classical, relit"), std::string::npos) << md;
+  EXPECT_FALSE(s.contains("feature_options"));  // the matcher's defaults: earlier keys stay
+  b.matching.rematch_search_px = 24;  // a guided re-match is another run: its own resume key
+  const nlohmann::json g = bench_settings(b);
+  EXPECT_EQ(g["feature_options"]["rematch_search_px"], 24.0);
+  EXPECT_EQ(g["feature_options"]["search_centre"], "median");
+  EXPECT_NE(g, s);
 }
 
 nlohmann::json fake_case(const std::string& id, double pct, bool airborne, double contact) {

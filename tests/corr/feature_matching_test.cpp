@@ -23,6 +23,7 @@ Image blobs(int size, int dx, int dy) {
     double x, y, s, r, g, b;
   };
   std::vector<Blob> bs;
+  bs.reserve(300);
   for (int k = 0; k < 300; ++k)
     bs.push_back({u(rng) * size * 1.4 - 0.2 * size, u(rng) * size * 1.4 - 0.2 * size,
                   2 + 6 * u(rng), u(rng), u(rng), u(rng)});
@@ -103,4 +104,87 @@ TEST(FeatureMatching, RegionRestrictsTheTargets) {
   FeatureMap other = f;
   other.dim = 3;
   EXPECT_THROW(match_features(f, pts, other, nullptr), InvalidInput);
+}
+
+namespace {
+
+std::vector<Vec2> grid_points(int lo, int hi, int step) {
+  std::vector<Vec2> pts;
+  for (int y = lo; y < hi; y += step)
+    for (int x = lo; x < hi; x += step) pts.push_back(Vec2(x + 0.5, y + 0.5));
+  return pts;
+}
+
+int near_shift(const std::vector<FeatureMatch>& m, const std::vector<Vec2>& pts, const Vec2& d,
+               double tol) {
+  int n = 0;
+  for (std::size_t k = 0; k < pts.size(); ++k)
+    n += m[k].kept && (m[k].pixel - (pts[k] + d)).norm() < tol;
+  return n;
+}
+
+}  // namespace
+
+// A decoy: the target holds an exact copy of the source's patch 56 px to the right, and the
+// patch itself, in place, under noise. Unguided, the copy wins; a search within 10 px of the
+// source pixel finds the noisy original.
+TEST(FeatureMatching, GuidedSearchDropsAFarDecoy) {
+  const Image a = blobs(128, 0, 0);
+  Image b = a;
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> noise(-24, 24);
+  for (int y = 4; y < 60; ++y)
+    for (int x = 4; x < 60; ++x)
+      for (int k = 0; k < 3; ++k) {
+        b.at(x + 56, y, k) = a.at(x, y, k);
+        b.at(x, y, k) = static_cast<std::uint8_t>(std::clamp(a.at(x, y, k) + noise(rng), 0, 255));
+      }
+  ClassicalFeatureOptions fo;
+  fo.stride = 1;
+  const FeatureMap fa = classical_features(a, nullptr, fo), fb = classical_features(b, nullptr, fo);
+  const std::vector<Vec2> pts = grid_points(22, 42, 4);
+  FeatureMatchOptions o;
+  o.mutual = false;
+  const std::vector<FeatureMatch> off = match_features(fa, pts, fb, nullptr, o);
+  const int n = static_cast<int>(pts.size());
+  EXPECT_GT(near_shift(off, pts, Vec2(56, 0), 1.5), n / 2);  // the decoy draws them
+  o.search_px = 10;
+  o.search_centre = SearchCentre::source;
+  const std::vector<FeatureMatch> on = match_features(fa, pts, fb, nullptr, o);
+  EXPECT_GT(near_shift(on, pts, Vec2(0, 0), 1.5), 9 * n / 10);
+  for (const FeatureMatch& f : on) EXPECT_LE(f.pixel.x(), 56.0);
+}
+
+// The whole object moved 24 px: a search of 6 px around the source pixel cannot reach it,
+// around the median displacement of an unguided pass, or the region's centroid shift, it does.
+TEST(FeatureMatching, GuidedSearchFollowsAGlobalShift) {
+  const int dx = 24, dy = 8;
+  const Image a = blobs(112, 0, 0), b = blobs(112, dx, dy);
+  ClassicalFeatureOptions fo;
+  fo.stride = 1;
+  const FeatureMap fa = classical_features(a, nullptr, fo), fb = classical_features(b, nullptr, fo);
+  const std::vector<Vec2> pts = grid_points(30, 62, 4);
+  const int n = static_cast<int>(pts.size());
+  FeatureMatchOptions o;
+  o.search_px = 6;
+  o.search_centre = SearchCentre::source;
+  const std::vector<FeatureMatch> near = match_features(fa, pts, fb, nullptr, o);
+  EXPECT_EQ(near_shift(near, pts, Vec2(dx, dy), 1.5), 0);
+  for (std::size_t k = 0; k < pts.size(); ++k)
+    EXPECT_LE((near[k].pixel - pts[k]).norm(), 6 + 2 * std::sqrt(2.0) + 0.5);  // + the window
+  o.search_centre = SearchCentre::median;
+  EXPECT_GT(near_shift(match_features(fa, pts, fb, nullptr, o), pts, Vec2(dx, dy), 1.5),
+            9 * n / 10);
+  // The region: the source points' square, moved by the shift.
+  Image region(112, 112, 1, 0);
+  for (int y = 30 + dy; y < 62 + dy; ++y)
+    for (int x = 30 + dx; x < 62 + dx; ++x) region.at(x, y) = 255;
+  o.search_centre = SearchCentre::region;
+  EXPECT_GT(near_shift(match_features(fa, pts, fb, &region, o), pts, Vec2(dx, dy), 1.5),
+            9 * n / 10);
+  o.search_px = -1;
+  EXPECT_THROW(match_features(fa, pts, fb, nullptr, o), InvalidInput);
+  EXPECT_EQ(search_centre_from_name(search_centre_name(SearchCentre::region)),
+            SearchCentre::region);
+  EXPECT_THROW(search_centre_from_name("elsewhere"), InvalidInput);
 }

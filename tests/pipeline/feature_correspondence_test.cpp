@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <random>
 #include <unordered_map>
@@ -255,4 +256,31 @@ TEST(FeatureCorrespondence, SeveralViewsGoThroughOneBatchWithTheSameMatches) {
   CorrespondenceInput broken = a.input(false);
   broken.proposal = nullptr;
   EXPECT_THROW(batched.match_views({a.input(false), broken}), InvalidInput);
+}
+
+TEST(FeatureCorrespondence, RematchCallsSearchNearTheirSourcePixel) {
+  // The graze clip all the way down moves the head far; a re-match call (the pose is the last
+  // block's fit) with rematch_search_px 4 around the source pixel keeps every match within 4
+  // px plus the soft-argmax window (2 cells of 2 px) and the carried offset of it; a first
+  // call of the same matcher does not.
+  const Pair p(0.0, 1.0, 256, "graze");
+  FeatureMatchOptions o;
+  o.rematch_search_px = 4;
+  o.search_centre = SearchCentre::source;
+  FeatureCorrespondence classical(std::make_unique<ClassicalFeatureExtractor>(), o);
+  const double bound = 4 + 4 * std::sqrt(2.0) + 1.5;
+  const auto farthest = [&](const std::vector<VertexMatch>& ms) {
+    double d = 0;
+    for (const VertexMatch& m : ms) d = std::max(d, (m.pixel - p.ours.pixels[m.vertex]).norm());
+    return d;
+  };
+  const std::vector<VertexMatch> first = classical.match(p.input(false));
+  CorrespondenceInput in = p.input(false);
+  in.rematch = true;
+  const std::vector<VertexMatch> again = classical.match(in);
+  std::printf("first call: %zu matches, farthest %.1f px; re-match: %zu, farthest %.1f px\n",
+              first.size(), farthest(first), again.size(), farthest(again));
+  ASSERT_FALSE(again.empty());
+  EXPECT_GT(farthest(first), 2 * bound);
+  EXPECT_LE(farthest(again), bound);
 }

@@ -53,7 +53,18 @@ SourceCells source_cells(const FeatureMap& source, const std::vector<Vec2>& poin
   return sc;
 }
 
-// Each source column's best target column (and cosine), and each target's best source.
+// Which (source cell, target cell) pairs the guided search admits: the target's centre within
+// r of the source's centre plus shift; every pair when r is 0.
+struct Guide {
+  double r = 0;
+  Vec2 shift = Vec2::Zero();
+  bool admits(const Vec2& source, const Vec2& target) const {
+    return r <= 0 || (target - source - shift).squaredNorm() <= r * r;
+  }
+};
+
+// Each source column's best target column (and cosine), and each target's best source; a
+// source with no admitted target keeps -infinity (no match), a target with none keeps -1.
 struct BestCosines {
   std::vector<int> best_t;
   std::vector<float> best_ts;
@@ -62,29 +73,41 @@ struct BestCosines {
   std::vector<float> best_ss;
 };
 
+// The cells' centres, and the guide that says which of their pairs may match.
+struct Candidates {
+  std::vector<Vec2> sources;
+  std::vector<Vec2> targets;
+  Guide guide;
+};
+
+constexpr float lowest = -std::numeric_limits<float>::infinity();
+
 // Cosines block by block, so the ns x nt matrix is never held whole.
-//! \param centres the target cells' centres when the ratio test's second best is wanted
-BestCosines best_cosines(const MatF& S, const MatF& T, const std::vector<Vec2>* centres,
+//! \param ratio whether the ratio test's second best (beyond radius) is wanted
+BestCosines best_cosines(const MatF& S, const MatF& T, const Candidates& cand, bool ratio,
                          double radius) {
   const int ns = static_cast<int>(S.cols()), nt = static_cast<int>(T.cols());
-  constexpr float lowest = -std::numeric_limits<float>::infinity();
-  BestCosines b{std::vector<int>(ns, -1), std::vector<float>(ns, lowest),
-                std::vector<float>(centres ? ns : 0, lowest), std::vector<int>(nt, -1),
+  BestCosines b{std::vector<int>(ns, 0), std::vector<float>(ns, lowest),
+                std::vector<float>(ratio ? ns : 0, lowest), std::vector<int>(nt, -1),
                 std::vector<float>(nt, lowest)};
   const double r2 = radius * radius;
   constexpr int block = 64;
   for (int s0 = 0; s0 < ns; s0 += block) {
     const int n = std::min(block, ns - s0);
-    const MatF C = S.middleCols(s0, n).transpose() * T;  // n x nt
+    MatF C = S.middleCols(s0, n).transpose() * T;  // n x nt
+    if (cand.guide.r > 0)
+      for (int r = 0; r < n; ++r)
+        for (int t = 0; t < nt; ++t)
+          if (!cand.guide.admits(cand.sources[s0 + r], cand.targets[t])) C(r, t) = lowest;
     for (int r = 0; r < n; ++r) {
       Eigen::Index c = 0;
       b.best_ts[s0 + r] = C.row(r).maxCoeff(&c);
       b.best_t[s0 + r] = static_cast<int>(c);
-      if (!centres) continue;
-      const Vec2 at = (*centres)[static_cast<std::size_t>(c)];
+      if (!ratio) continue;
+      const Vec2 at = cand.targets[static_cast<std::size_t>(c)];
       float second = lowest;
       for (int t = 0; t < nt; ++t)
-        if (C(r, t) > second && ((*centres)[static_cast<std::size_t>(t)] - at).squaredNorm() > r2)
+        if (C(r, t) > second && (cand.targets[static_cast<std::size_t>(t)] - at).squaredNorm() > r2)
           second = C(r, t);
       b.second_ts[s0 + r] = second;
     }
@@ -116,7 +139,93 @@ Vec2 refine_match(const FeatureMap& target, const std::vector<std::uint8_t>& ok,
   return sum / wsum;  // the best cell itself is in the window with weight 1
 }
 
+// Per source cell: its refined target pixel, cosine and whether it passed the checks.
+struct CellMatches {
+  std::vector<Vec2> at;
+  std::vector<float> score;
+  std::vector<std::uint8_t> kept;
+};
+
+// The data one pass of the matcher reads.
+struct Pass {
+  const FeatureMap& source;
+  const FeatureMap& target;
+  const SourceCells& sc;
+  const std::vector<int>& tcells;
+  const std::vector<std::uint8_t>& ok;
+  const MatF& S;
+  const MatF& T;
+};
+
+// Each source cell's best admitted target, refined and checked both ways.
+CellMatches match_cells(const Pass& p, const Candidates& cand, const FeatureMatchOptions& o) {
+  const BestCosines b = best_cosines(p.S, p.T, cand, o.ratio > 0, o.ratio_radius);
+  const int ns = static_cast<int>(p.sc.cells.size());
+  CellMatches m{std::vector<Vec2>(ns, Vec2::Zero()), b.best_ts, std::vector<std::uint8_t>(ns, 0)};
+  parallel_for(static_cast<std::size_t>(ns), [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t s = lo; s < hi; ++s) {
+      if (b.best_ts[s] == lowest) continue;  // guided: no region cell near the prediction
+      const int tc = p.tcells[b.best_t[s]];
+      const int ti = tc % p.target.width, tj = tc / p.target.width;
+      bool keep = true;
+      if (o.mutual) {
+        const Vec2 d = cand.sources[b.best_s[b.best_t[s]]] - cand.sources[s];
+        keep = d.norm() <= o.mutual_radius;
+      }
+      if (o.ratio > 0 && b.second_ts[s] > lowest) {
+        const double best = std::sqrt(std::max(0.0, 2.0 - 2.0 * b.best_ts[s]));
+        const double second = std::sqrt(std::max(0.0, 2.0 - 2.0 * b.second_ts[s]));
+        keep = keep && best <= o.ratio * second;
+      }
+      m.kept[s] = keep;
+      const float* q = p.S.col(static_cast<Eigen::Index>(s)).data();
+      m.at[s] = refine_match(p.target, p.ok, q, ti, tj, b.best_ts[s], o);
+    }
+  });
+  return m;
+}
+
+double median_of(std::vector<double> v) {
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+// The guided search's global shift (FeatureMatchOptions::search_centre).
+Vec2 search_shift(const Pass& p, const Candidates& unguided, const FeatureMatchOptions& o) {
+  if (o.search_centre == SearchCentre::source) return Vec2::Zero();
+  if (o.search_centre == SearchCentre::region) {
+    Vec2 s = Vec2::Zero(), t = Vec2::Zero();
+    for (const Vec2& c : unguided.sources) s += c;
+    for (const Vec2& c : unguided.targets) t += c;
+    return t / static_cast<double>(unguided.targets.size()) -
+           s / static_cast<double>(unguided.sources.size());
+  }
+  const CellMatches first = match_cells(p, unguided, o);
+  std::vector<double> dx, dy;
+  for (std::size_t s = 0; s < first.at.size(); ++s)
+    if (first.kept[s]) {
+      dx.push_back(first.at[s].x() - unguided.sources[s].x());
+      dy.push_back(first.at[s].y() - unguided.sources[s].y());
+    }
+  if (dx.empty()) return Vec2::Zero();  // nothing agreed: predict no motion
+  return {median_of(dx), median_of(dy)};
+}
+
 }  // namespace
+
+SearchCentre search_centre_from_name(const std::string& name) {
+  if (name == "source") return SearchCentre::source;
+  if (name == "median") return SearchCentre::median;
+  if (name == "region") return SearchCentre::region;
+  throw InvalidInput("feature matching: unknown search centre '" + name +
+                     "' (source, median, region)");
+}
+
+std::string search_centre_name(SearchCentre c) {
+  if (c == SearchCentre::source) return "source";
+  return c == SearchCentre::median ? "median" : "region";
+}
 
 std::vector<FeatureMatch> match_features(const FeatureMap& source, const std::vector<Vec2>& points,
                                          const FeatureMap& target, const Image* region,
@@ -127,10 +236,10 @@ std::vector<FeatureMatch> match_features(const FeatureMap& source, const std::ve
   if (region && (region->channels != 1 || region->empty()))
     throw InvalidInput("feature matching: the region must be a one-channel mask");
   if (o.window < 0 || !(o.temperature > 0) || !(o.mutual_radius >= 0) || !(o.ratio >= 0) ||
-      !(o.ratio_radius >= 0))
+      !(o.ratio_radius >= 0) || !(o.search_px >= 0))
     throw InvalidInput(
-        "feature matching: window >= 0, temperature > 0, mutual radius, ratio and ratio radius "
-        ">= 0");
+        "feature matching: window >= 0, temperature > 0, mutual radius, ratio, ratio radius and "
+        "search radius >= 0");
   const int D = source.dim;
   std::vector<FeatureMatch> out(points.size());
 
@@ -144,40 +253,23 @@ std::vector<FeatureMatch> match_features(const FeatureMap& source, const std::ve
 
   const int ns = static_cast<int>(cells.size()), nt = static_cast<int>(tcells.size());
   MatF S(D, ns), T(D, nt);
-  for (int s = 0; s < ns; ++s)
+  Candidates cand;
+  for (int s = 0; s < ns; ++s) {
     std::copy_n(source.at(cells[s].first, cells[s].second), D, S.col(s).data());
-  for (int t = 0; t < nt; ++t) std::copy_n(target.data.data() + tcells[t] * D, D, T.col(t).data());
-  std::vector<Vec2> centres;
-  if (o.ratio > 0)
-    for (int t : tcells) centres.push_back(cell_center(target, t % target.width, t / target.width));
-  const BestCosines b = best_cosines(S, T, o.ratio > 0 ? &centres : nullptr, o.ratio_radius);
-
-  // Refine each source cell's best target and check it both ways.
-  std::vector<Vec2> at(ns);
-  std::vector<std::uint8_t> kept(ns, 1);
-  parallel_for(static_cast<std::size_t>(ns), [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t s = lo; s < hi; ++s) {
-      const int tc = tcells[b.best_t[s]];
-      const int ti = tc % target.width, tj = tc / target.width;
-      if (o.mutual) {
-        const auto [bi, bj] = cells[b.best_s[b.best_t[s]]];
-        const Vec2 d =
-            cell_center(source, bi, bj) - cell_center(source, cells[s].first, cells[s].second);
-        kept[s] = d.norm() <= o.mutual_radius;
-      }
-      if (o.ratio > 0 && b.second_ts[s] > -std::numeric_limits<float>::infinity()) {
-        const double best = std::sqrt(std::max(0.0, 2.0 - 2.0 * b.best_ts[s]));
-        const double second = std::sqrt(std::max(0.0, 2.0 - 2.0 * b.second_ts[s]));
-        kept[s] = kept[s] && best <= o.ratio * second;
-      }
-      const float* q = S.col(static_cast<Eigen::Index>(s)).data();
-      at[s] = refine_match(target, ok, q, ti, tj, b.best_ts[s], o);
-    }
-  });
+    cand.sources.push_back(cell_center(source, cells[s].first, cells[s].second));
+  }
+  for (int t = 0; t < nt; ++t) {
+    std::copy_n(target.data.data() + tcells[t] * D, D, T.col(t).data());
+    cand.targets.push_back(cell_center(target, tcells[t] % target.width, tcells[t] / target.width));
+  }
+  const Pass pass{source, target, sc, tcells, ok, S, T};
+  if (o.search_px > 0) cand.guide = {o.search_px, search_shift(pass, cand, o)};
+  const CellMatches m = match_cells(pass, cand, o);
   for (std::size_t p = 0; p < points.size(); ++p) {
     const int s = sc.cell_of_point[p];
-    const Vec2 offset = points[p] - cell_center(source, cells[s].first, cells[s].second);
-    out[p] = {at[s] + offset, b.best_ts[s], static_cast<bool>(kept[s])};
+    const Vec2 offset = points[p] - cand.sources[static_cast<std::size_t>(s)];
+    const double score = m.score[s] == lowest ? 0.0 : m.score[s];  // guided: no candidate
+    out[p] = {m.at[s] + offset, score, static_cast<bool>(m.kept[s])};
   }
   return out;
 }

@@ -2,11 +2,25 @@
 // Dense matching of two feature maps (issue 13): cosine nearest neighbour restricted to a
 // region of the target (the proposal's object: the dilated mask), with GeoAware-SC's
 // zero-shot options: mutual nearest neighbours and a window soft-argmax around the best cell.
+#include <string>
 #include <vector>
 
 #include "a3syn/corr/feature_map.h"
 
 namespace a3syn {
+
+//! Where the guided search (FeatureMatchOptions::search_px) expects a source point's match.
+enum class SearchCentre {
+  source,  //!< at the source pixel itself: the pose is already near the target
+  median,  //!< the source pixel plus the median displacement of an unguided first pass's kept
+           //!< matches (per axis): the whole object moved, most matches still agree
+  region,  //!< the source pixel plus the shift from the source cells' centroid to the region
+           //!< cells' centroid (our object against the proposal's dilated mask)
+};
+
+//! "source", "median", "region"; InvalidInput for another name.
+SearchCentre search_centre_from_name(const std::string& name);
+std::string search_centre_name(SearchCentre c);
 
 struct FeatureMatchOptions {
   //! Keep a match only when the target cell's own nearest source cell lies within
@@ -24,6 +38,16 @@ struct FeatureMatchOptions {
   int window = 2;
   //! Softmax temperature on cosines in the window (smaller: closer to the argmax).
   double temperature = 0.02;
+  //! Guided search (0 = off): a source point's best cell is sought only among the region's
+  //! cells within search_px pixels of its predicted position (search_centre), and the mutual
+  //! and ratio checks see the same pairs. A correct match of a pose near the target moves a
+  //! pixel little, so the far wrong ones (the mirror leg, another part) are never candidates.
+  double search_px = 0.0;
+  SearchCentre search_centre = SearchCentre::median;
+  //! The guided search radius of the re-match blocks' calls instead of search_px (0 = as
+  //! search_px); FeatureCorrespondence applies it (CorrespondenceInput::rematch), the matcher
+  //! itself reads search_px only.
+  double rematch_search_px = 0.0;
 };
 
 struct FeatureMatch {

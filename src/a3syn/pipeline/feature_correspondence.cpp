@@ -38,7 +38,9 @@ std::vector<VertexMatch> FeatureCorrespondence::match_maps(const CorrespondenceI
       vertex.push_back(static_cast<int>(v));
       points.push_back((*in.render_pixels)[v]);
     }
-  const std::vector<FeatureMatch> m = match_features(ours, points, theirs, region, options_);
+  FeatureMatchOptions o = options_;
+  if (in.rematch && o.rematch_search_px > 0) o.search_px = o.rematch_search_px;
+  const std::vector<FeatureMatch> m = match_features(ours, points, theirs, region, o);
   std::vector<VertexMatch> out;
   for (std::size_t k = 0; k < m.size(); ++k)
     if (m[k].kept) out.push_back({vertex[k], m[k].pixel, m[k].score, -1});

@@ -228,8 +228,10 @@ struct Run {
   }
   //! Correspondence of one view -> its bone clusters (empty when nothing matched).
   static CorrespondenceInput input_of(const ProposalView& view, const ViewRender& ours,
-                                      const Image& proposal, const VertexPixels* exact) {
+                                      const Image& proposal, const VertexPixels* exact,
+                                      bool rematch) {
     CorrespondenceInput in;
+    in.rematch = rematch;
     in.camera = &view.camera;
     in.render = &view.render;
     in.proposal = &proposal;
@@ -241,9 +243,9 @@ struct Run {
   }
   std::vector<BoneCluster> clusters(const ProposalView& view, const ViewRender& ours,
                                     const Image& proposal, const VertexPixels* exact,
-                                    nlohmann::json& info) {
+                                    nlohmann::json& info, bool rematch = false) {
     const BoneJoints2D skeleton = skeleton_in(view.camera);
-    CorrespondenceInput in = input_of(view, ours, proposal, exact);
+    CorrespondenceInput in = input_of(view, ours, proposal, exact, rematch);
     in.skeleton = skeleton.joint.empty() ? nullptr : &skeleton;
     return clusters_of(svc.correspondence->match(in), ours, in.skeleton, info);
   }
@@ -302,7 +304,7 @@ struct Run {
   ViewFilterResult match_views(const std::vector<ProposalView>& views,
                                const std::vector<ViewRender>& ours, const Proposal& p, double eps,
                                const std::string& tag, nlohmann::json& per,
-                               std::vector<FitView>& kept);
+                               std::vector<FitView>& kept, bool rematch = false);
   void stage2_round(int round);
   std::vector<FitView> stage2_attempt(int round, int attempt,
                                       const std::vector<ProposalView>& views,
@@ -443,7 +445,7 @@ void Run::stage1() {
         nlohmann::json info = {{"block", b}};
         std::vector<BoneCluster> again =
             clusters({rv.camera, now.layers.rgb, view.mask}, now, accepted.images.at(0),
-                     accepted.vertices.empty() ? nullptr : &accepted.vertices[0], info);
+                     accepted.vertices.empty() ? nullptr : &accepted.vertices[0], info, true);
         info["bones"] = again.size();
         rematched.push_back(info);
         if (again.empty()) return {};
@@ -461,7 +463,7 @@ void Run::stage1() {
 ViewFilterResult Run::match_views(const std::vector<ProposalView>& views,
                                   const std::vector<ViewRender>& ours, const Proposal& p,
                                   double eps, const std::string& tag, nlohmann::json& per,
-                                  std::vector<FitView>& kept) {
+                                  std::vector<FitView>& kept, bool rematch) {
   std::vector<FitView> fv;
   std::vector<int> fv_index;
   // All views in one call: a learned extractor runs the images as one batch.
@@ -470,8 +472,8 @@ ViewFilterResult Run::match_views(const std::vector<ProposalView>& views,
   skeletons.reserve(views.size());
   for (const ProposalView& v : views) skeletons.push_back(skeleton_in(v.camera));
   for (std::size_t k = 0; k < views.size(); ++k) {
-    inputs.push_back(
-        input_of(views[k], ours[k], p.images.at(k), p.vertices.empty() ? nullptr : &p.vertices[k]));
+    inputs.push_back(input_of(views[k], ours[k], p.images.at(k),
+                              p.vertices.empty() ? nullptr : &p.vertices[k], rematch));
     if (!skeletons[k].joint.empty()) inputs.back().skeleton = &skeletons[k];
   }
   const std::vector<std::vector<VertexMatch>> matches = svc.correspondence->match_views(inputs);
@@ -596,7 +598,7 @@ void Run::stage2_round(int round) {
           }
           nlohmann::json per = nlohmann::json::array();
           std::vector<FitView> again;
-          const ViewFilterResult f = match_views(again_views, now, used, eps, "", per, again);
+          const ViewFilterResult f = match_views(again_views, now, used, eps, "", per, again, true);
           rematched.push_back({{"block", b}, {"views", per}, {"note", f.note}});
           return again;
         });
