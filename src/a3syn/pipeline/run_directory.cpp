@@ -71,16 +71,27 @@ RunDirectory::RunDirectory(const fs::path& out, const std::string& key) : out_(o
                          "choose another path");
   }
   work_ = work_folder(out_);
-  const fs::path marker = work_ / "a3syn-run.json";
   if (fs::exists(work_, ec) && !same_key(work_, key_)) fs::remove_all(work_, ec);
-  fs::create_directories(work_ / "stages", ec);
-  if (ec || !fs::is_directory(work_ / "stages"))
-    throw IoError("-o " + out_.string() + ": cannot create the work folder " + work_.string() +
-                  (ec ? " (" + ec.message() + ")" : std::string()));
-  write_json_file(marker, {{"format", "a3syn-run/1"}, {"key", key_}});
-  for (const auto& e : fs::directory_iterator(work_ / "stages"))
-    if (e.path().extension() == ".json") ++resumable_;
+  if (fs::is_directory(work_ / "stages", ec))
+    for (const auto& e : fs::directory_iterator(work_ / "stages", ec))
+      if (e.path().extension() == ".json") ++resumable_;
+  // A work folder without a finished stage is registered for removal before it is made: a
+  // SIGTERM between making it and registering it left it behind (seen under ASan, where the
+  // window is wider: CliHardening.KilledRunLeavesTheEarlierOutputAndNoTemporaries).
   if (resumable_ == 0) signal_slot_ = register_temp_dir(work_);
+  try {
+    fs::create_directories(work_ / "stages", ec);
+    if (ec || !fs::is_directory(work_ / "stages"))
+      throw IoError("-o " + out_.string() + ": cannot create the work folder " + work_.string() +
+                    (ec ? " (" + ec.message() + ")" : std::string()));
+    write_json_file(work_ / "a3syn-run.json", {{"format", "a3syn-run/1"}, {"key", key_}});
+  } catch (...) {
+    // No destructor runs for a constructor that throws: release the slot here, and the
+    // folder when it holds nothing worth resuming.
+    if (resumable_ == 0) fs::remove_all(work_, ec);
+    keep_on_signal();
+    throw;
+  }
 }
 
 RunDirectory::~RunDirectory() { keep_on_signal(); }
