@@ -155,14 +155,11 @@ json bench_settings(const CaseBenchOptions& b) {
     if (b.classical.background_delta_e != dc.background_delta_e)
       f["background_delta_e"] = b.classical.background_delta_e;
     if (b.matching.ratio != dm.ratio) f["ratio"] = b.matching.ratio;
-    if (b.matching.search_px != dm.search_px) {
-      f["search_px"] = b.matching.search_px;
-      f["search_centre"] = search_centre_name(b.matching.search_centre);
-    }
-    if (b.matching.rematch_search_px != dm.rematch_search_px) {
+    if (b.matching.search_px != dm.search_px) f["search_px"] = b.matching.search_px;
+    if (b.matching.rematch_search_px != dm.rematch_search_px)
       f["rematch_search_px"] = b.matching.rematch_search_px;
+    if (f.contains("search_px") || f.contains("rematch_search_px"))
       f["search_centre"] = search_centre_name(b.matching.search_centre);
-    }
     if (!f.empty()) settings["feature_options"] = f;
   }
   if (b.relight) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "a3syn/bench/match_corruption.h"
+#include "a3syn/core/median.h"
 
 namespace a3syn {
 namespace {
@@ -35,12 +36,6 @@ std::vector<const BoneCluster*> by_bone(const BoneCorrespondence& bc, int bone_c
   std::vector<const BoneCluster*> out(static_cast<std::size_t>(bone_count), nullptr);
   for (const BoneCluster& c : bc.clusters) out[static_cast<std::size_t>(c.bone)] = &c;
   return out;
-}
-
-double median_of(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
 }
 
 }  // namespace
@@ -181,8 +176,8 @@ nlohmann::json audit_summary(const nlohmann::json& views, const MatchAuditOption
           {"gross_swapped", swapped},
           {"gross_off_object", off_object},
           {"error_px_mean", bones ? sum / bones : 0.0},
-          {"error_px_median", median_of(all)},
-          {"fine_error_px_median", median_of(fine)},
+          {"error_px_median", upper_median(all)},
+          {"fine_error_px_median", upper_median(fine)},
           {"motion_px_mean", bones ? motion / bones : 0.0}};
 }
 

@@ -13,6 +13,7 @@ add_library(a3syn_core
   bounding_box.cpp
   solid_angle.cpp
   json_values.cpp
+  median.cpp
   text.cpp
   format.cpp
 )

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/core/median.h"
 #include "a3syn/core/parallel.h"
 
 namespace a3syn {
@@ -185,12 +186,6 @@ CellMatches match_cells(const Pass& p, const Candidates& cand, const FeatureMatc
   return m;
 }
 
-double median_of(std::vector<double> v) {
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
-
 // The guided search's global shift (FeatureMatchOptions::search_centre).
 Vec2 search_shift(const Pass& p, const Candidates& unguided, const FeatureMatchOptions& o) {
   if (o.search_centre == SearchCentre::source) return Vec2::Zero();
@@ -209,7 +204,7 @@ Vec2 search_shift(const Pass& p, const Candidates& unguided, const FeatureMatchO
       dy.push_back(first.at[s].y() - unguided.sources[s].y());
     }
   if (dx.empty()) return Vec2::Zero();  // nothing agreed: predict no motion
-  return {median_of(dx), median_of(dy)};
+  return {upper_median(dx), upper_median(dy)};
 }
 
 }  // namespace
