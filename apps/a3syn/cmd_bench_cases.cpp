@@ -283,6 +283,12 @@ void register_bench_cases(CLI::App& bench) {
                   "region's centroid shift (region)")
       ->check(CLI::IsMember({"source", "median", "region"}))
       ->capture_default_str();
+  // Bound before add_pipeline_options below sets the struct's values: the member stays put.
+  cmd->add_option("--stage2-guided-from", a->options.pipeline.stage2.guided_from_round,
+                  "stage 2: rounds from this one on (1-based) match their first proposal with "
+                  "the re-match blocks' guided search (--match-rematch-search-px); 0 = never")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--jobs", a->jobs, "cases run in parallel")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

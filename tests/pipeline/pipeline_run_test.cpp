@@ -3,6 +3,7 @@
 // at the limit, an interrupted run resumes from its last finished stage to the same result.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 
 #include "a3syn/core/errors.h"
@@ -248,6 +249,53 @@ TEST(PipelineRun, RematchBlocksSplitTheStepsAndRecordEachMatch) {
   EXPECT_EQ(s2["rematch"][1]["views"].size(), static_cast<std::size_t>(o2.stage2.views));
   EXPECT_EQ(s2["steps_done"].get<int>(), o2.stage2.steps);
   EXPECT_GE(r2.metrics.non_collision, 0.99);
+}
+
+//! Exact matches that note, per call, whether the pipeline asked for a re-match.
+class RematchRecorder : public IdsCorrespondence {
+ public:
+  std::vector<bool> rematch;
+  std::vector<VertexMatch> match(const CorrespondenceInput& in) override {
+    rematch.push_back(in.rematch);
+    return IdsCorrespondence::match(in);
+  }
+};
+
+// CorrespondenceInput::rematch marks the calls whose pose is a fit to the same kind of
+// proposal: the re-match blocks of both stages, and with Stage2Config::guided_from_round the
+// first match of every stage-2 round from that round on (one call per view).
+TEST(PipelineRun, ReMatchesAndLaterStage2RoundsAskForANearMatch) {
+  const std::string prompt = "a dog lowering its head to graze";
+  const auto run = [&](int guided_from_round) {
+    Fixture f;
+    f.options.stage1.rematch = 2;
+    f.options.stage2.rematch = 1;
+    f.options.stage2.rounds = 2;
+    f.options.stage2.epsilon = 1e6;  // every view passes: one proposal per round
+    f.options.stage2.guided_from_round = guided_from_round;
+    ClipProposalSource clip(f.rig, f.scene, f.job.sdf, f.job.placement, prompt);
+    RematchRecorder rec;
+    PipelineServices svc{&clip, &rec, nullptr, nullptr, {}, {}};
+    const PipelineResult r = run_pipeline(f.job, prompt, svc, f.options);
+    EXPECT_EQ(options_json(f.options)["stage2"]["guided_from_round"].get<int>(), guided_from_round);
+    EXPECT_FALSE(r.stages.empty());
+    return std::make_pair(rec.rematch, f.options.stage2.views);
+  };
+  const auto count = [](const std::vector<bool>& v) {
+    return static_cast<int>(std::count(v.begin(), v.end(), true));
+  };
+  const auto [never, views] = run(0);
+  ASSERT_FALSE(never.empty());
+  EXPECT_FALSE(never.front());  // stage 1's first match
+  EXPECT_EQ(count(never), 1);   // stage 1's second block; stage 2 has no re-match block
+  const auto [second, v2] = run(2);
+  ASSERT_EQ(second.size(), never.size());
+  EXPECT_EQ(count(second), 1 + views);  // round 2's views
+  EXPECT_TRUE(second.back());
+  EXPECT_FALSE(second[second.size() - 1 - views]);  // round 1's last view
+  const auto [all, v1] = run(1);
+  ASSERT_EQ(all.size(), never.size());
+  EXPECT_EQ(count(all), 1 + 2 * views);
 }
 
 // BoneCorrespondenceOptions::verify: the pipeline hands the bone filter our render's pixels and

@@ -1,5 +1,6 @@
 #pragma once
-// One robust centre for the modules that need it (the matcher's guided shift, the match audit).
+// One robust centre for the modules that need it (the matcher's guided shift, the match audit,
+// bone trimming, the bone filter's median scale).
 #include <vector>
 
 namespace a3syn {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/core/median.h"
 
 namespace a3syn {
 
@@ -89,8 +90,7 @@ BoneCluster filter_bone(int bone, const std::vector<const VertexMatch*>& list,
       std::vector<double> d;
       d.reserve(keep.size());
       for (const VertexMatch* m : keep) d.push_back((m->pixel - centre).norm());
-      std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
-      sigma = d[d.size() / 2];
+      sigma = upper_median(std::move(d));
     } else {
       double var = 0.0;
       for (const VertexMatch* m : keep) var += (m->pixel - centre).squaredNorm();

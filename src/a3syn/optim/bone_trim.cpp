@@ -5,6 +5,7 @@
 
 #include "a3syn/core/errors.h"
 #include "a3syn/core/format.h"
+#include "a3syn/core/median.h"
 
 namespace a3syn {
 
@@ -39,9 +40,7 @@ BoneTrimResult trim_bones(const std::vector<FitView>& views,
                          std::to_string(views[c].clusters.size()) + " bones and " +
                          std::to_string(n) + " residuals");
     if (n <= static_cast<std::size_t>(std::max(o.min_bones, 0))) continue;
-    std::vector<double> sorted = r;
-    std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
-    const double limit = std::max(o.factor * sorted[n / 2], o.min_residual);
+    const double limit = std::max(o.factor * upper_median(r), o.min_residual);
     // Largest residuals first, so min_bones keeps the best-explained ones.
     std::vector<std::size_t> order(n);
     std::iota(order.begin(), order.end(), 0);

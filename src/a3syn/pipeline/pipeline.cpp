@@ -531,7 +531,8 @@ std::vector<FitView> Run::stage2_attempt(int round, int attempt,
   for (std::size_t k = 0; k < views.size(); ++k)
     image(tag + "_v" + std::to_string(k) + "_proposal.png", p.images.at(k));
   nlohmann::json per = nlohmann::json::array();
-  const ViewFilterResult filt = match_views(views, ours, p, eps, tag, per, kept);
+  const bool near = o.stage2.guided_from_round > 0 && round + 1 >= o.stage2.guided_from_round;
+  const ViewFilterResult filt = match_views(views, ours, p, eps, tag, per, kept, near);
   attempts.push_back({{"attempt", attempt},
                       {"seed", p.seed},
                       {"views", per},
@@ -626,6 +627,7 @@ void check(const PipelineOptions& o) {
   need(o.stage2.rounds >= 0, "stage-2 rounds must not be negative");
   need(o.stage2.views >= 1, "stage 2 needs at least one view");
   need(o.stage1.rematch >= 1 && o.stage2.rematch >= 1, "match blocks (rematch) must be >= 1");
+  need(o.stage2.guided_from_round >= 0, "the first guided stage-2 round must be >= 0");
   need(!(o.correspondence.verify.joint_px > 0) || o.correspondence.verify.inlier_px > 0,
        "the bone joint check (--verify-joint-px) compares verified bones: it needs --verify-px");
   need(o.stage2.epsilon > 0 && o.stage2.epsilon_image_size > 0, "epsilon must be positive");
@@ -755,7 +757,8 @@ nlohmann::json base_options_json(const PipelineOptions& o) {
             {"keep_ratio", b.keep_ratio},
             {"max_attempts", b.max_attempts},
             {"dilation", b.dilation},
-            {"rematch", b.rematch}}},
+            {"rematch", b.rematch},
+            {"guided_from_round", b.guided_from_round}}},
           {"loss",
            {{"lambda_bc", o.fit.loss.lambda_bc},
             {"lambda_rp", o.fit.loss.lambda_rp},

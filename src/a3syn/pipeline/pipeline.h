@@ -66,6 +66,11 @@ struct Stage2Config {
   //! As Stage1Config::rematch, per round: after each block the round's views are matched
   //! against the same proposal again and filtered by epsilon at the pose reached.
   int rematch = 1;
+  //! Rounds from this one on (1-based) match their first proposal as a re-match block does
+  //! (CorrespondenceInput::rematch: a guided search, FeatureMatchOptions::rematch_search_px):
+  //! the pose they start from is the previous round's fit to the same prompt, so the proposal
+  //! lies near it. 0 = never (the paper).
+  int guided_from_round = 0;
 };
 
 //! What the SDF term's pull to contact (optim/losses.h: min_v psi while no vertex penetrates)
