@@ -277,6 +277,12 @@ void register_bench_cases(CLI::App& bench) {
                   "(--stage1-rematch, --stage2-rematch; 0 = as --match-search-px)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_option("--match-rematch-shrink", a->options.matching.rematch_shrink,
+                  "feature matching: a stage's k-th re-match searches within "
+                  "--match-rematch-search-px times this to the power k-1, never below the "
+                  "mutual radius (4 px); 1 = the same radius every time")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cmd->add_option("--match-search-centre", a->search_centre,
                   "the guided search's predicted position: the source pixel plus nothing "
                   "(source), the median displacement of an unguided pass (median) or the "

@@ -82,7 +82,12 @@ TEST(CaseBench, FeaturesAndRelightAreInTheSettingsAndLabels) {
   const nlohmann::json g = bench_settings(b);
   EXPECT_EQ(g["feature_options"]["rematch_search_px"], 24.0);
   EXPECT_EQ(g["feature_options"]["search_centre"], "median");
+  EXPECT_FALSE(g["feature_options"].contains("rematch_shrink"));
   EXPECT_NE(g, s);
+  b.matching.rematch_shrink = 0.5;
+  const nlohmann::json h = bench_settings(b);
+  EXPECT_EQ(h["feature_options"]["rematch_shrink"], 0.5);
+  EXPECT_NE(h, g);
 }
 
 nlohmann::json fake_case(const std::string& id, double pct, bool airborne, double contact) {

@@ -276,11 +276,39 @@ TEST(FeatureCorrespondence, RematchCallsSearchNearTheirSourcePixel) {
   };
   const std::vector<VertexMatch> first = classical.match(p.input(false));
   CorrespondenceInput in = p.input(false);
-  in.rematch = true;
+  in.rematch = 1;
   const std::vector<VertexMatch> again = classical.match(in);
   std::printf("first call: %zu matches, farthest %.1f px; re-match: %zu, farthest %.1f px\n",
               first.size(), farthest(first), again.size(), farthest(again));
   ASSERT_FALSE(again.empty());
   EXPECT_GT(farthest(first), 2 * bound);
   EXPECT_LE(farthest(again), bound);
+}
+
+TEST(FeatureCorrespondence, LaterRematchesShrinkTheirSearchDownToTheMutualRadius) {
+  // rematch_search_px 16 halved per re-match: the first searches 16 px, the third 4 px, the
+  // fifth 1 px raised to the mutual radius (4 px): the bound of each is its radius plus the
+  // soft-argmax window (2 cells of 2 px) and the carried offset.
+  const Pair p(0.0, 1.0, 256, "graze");
+  FeatureMatchOptions o;
+  o.rematch_search_px = 16;
+  o.rematch_shrink = 0.5;
+  o.search_centre = SearchCentre::source;
+  FeatureCorrespondence classical(std::make_unique<ClassicalFeatureExtractor>(), o);
+  const auto bound = [](double radius) { return radius + 4 * std::sqrt(2.0) + 1.5; };
+  const auto farthest = [&](int k) {
+    CorrespondenceInput in = p.input(false);
+    in.rematch = k;
+    const std::vector<VertexMatch> ms = classical.match(in);
+    EXPECT_FALSE(ms.empty());
+    double d = 0;
+    for (const VertexMatch& m : ms) d = std::max(d, (m.pixel - p.ours.pixels[m.vertex]).norm());
+    return d;
+  };
+  const double d1 = farthest(1), d3 = farthest(3), d5 = farthest(5);
+  std::printf("farthest match: re-match 1 %.1f px, 3 %.1f px, 5 %.1f px\n", d1, d3, d5);
+  EXPECT_LE(d1, bound(16));
+  EXPECT_GT(d1, bound(4));
+  EXPECT_LE(d3, bound(4));
+  EXPECT_LE(d5, bound(4));
 }

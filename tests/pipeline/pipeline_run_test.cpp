@@ -254,7 +254,7 @@ TEST(PipelineRun, RematchBlocksSplitTheStepsAndRecordEachMatch) {
 //! Exact matches that note, per call, whether the pipeline asked for a re-match.
 class RematchRecorder : public IdsCorrespondence {
  public:
-  std::vector<bool> rematch;
+  std::vector<int> rematch;
   std::vector<VertexMatch> match(const CorrespondenceInput& in) override {
     rematch.push_back(in.rematch);
     return IdsCorrespondence::match(in);
@@ -266,10 +266,10 @@ class RematchRecorder : public IdsCorrespondence {
 // first match of every stage-2 round from that round on (one call per view).
 TEST(PipelineRun, ReMatchesAndLaterStage2RoundsAskForANearMatch) {
   const std::string prompt = "a dog lowering its head to graze";
-  const auto run = [&](int guided_from_round) {
+  const auto run = [&](int guided_from_round, int stage2_blocks = 1) {
     Fixture f;
     f.options.stage1.rematch = 2;
-    f.options.stage2.rematch = 1;
+    f.options.stage2.rematch = stage2_blocks;
     f.options.stage2.rounds = 2;
     f.options.stage2.epsilon = 1e6;  // every view passes: one proposal per round
     f.options.stage2.guided_from_round = guided_from_round;
@@ -281,8 +281,8 @@ TEST(PipelineRun, ReMatchesAndLaterStage2RoundsAskForANearMatch) {
     EXPECT_FALSE(r.stages.empty());
     return std::make_pair(rec.rematch, f.options.stage2.views);
   };
-  const auto count = [](const std::vector<bool>& v) {
-    return static_cast<int>(std::count(v.begin(), v.end(), true));
+  const auto count = [](const std::vector<int>& v) {
+    return static_cast<int>(std::count_if(v.begin(), v.end(), [](int k) { return k > 0; }));
   };
   const auto [never, views] = run(0);
   ASSERT_FALSE(never.empty());
@@ -290,12 +290,16 @@ TEST(PipelineRun, ReMatchesAndLaterStage2RoundsAskForANearMatch) {
   EXPECT_EQ(count(never), 1);   // stage 1's second block; stage 2 has no re-match block
   const auto [second, v2] = run(2);
   ASSERT_EQ(second.size(), never.size());
-  EXPECT_EQ(count(second), 1 + views);  // round 2's views
-  EXPECT_TRUE(second.back());
-  EXPECT_FALSE(second[second.size() - 1 - views]);  // round 1's last view
+  EXPECT_EQ(count(second), 1 + views);              // round 2's views
+  EXPECT_EQ(second.back(), 1);                      // round 2's first match: its first re-match
+  EXPECT_EQ(second[second.size() - 1 - views], 0);  // round 1's last view
   const auto [all, v1] = run(1);
   ASSERT_EQ(all.size(), never.size());
   EXPECT_EQ(count(all), 1 + 2 * views);
+  // A guided round's re-match blocks count on from its first match: block 1 is re-match 2.
+  const auto [blocks, vb] = run(1, 2);
+  EXPECT_EQ(blocks.back(), 2);
+  EXPECT_EQ(*std::max_element(blocks.begin(), blocks.end()), 2);
 }
 
 // BoneCorrespondenceOptions::verify: the pipeline hands the bone filter our render's pixels and

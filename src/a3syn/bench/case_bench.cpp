@@ -158,6 +158,8 @@ json bench_settings(const CaseBenchOptions& b) {
     if (b.matching.search_px != dm.search_px) f["search_px"] = b.matching.search_px;
     if (b.matching.rematch_search_px != dm.rematch_search_px)
       f["rematch_search_px"] = b.matching.rematch_search_px;
+    if (b.matching.rematch_shrink != dm.rematch_shrink)
+      f["rematch_shrink"] = b.matching.rematch_shrink;
     if (f.contains("search_px") || f.contains("rematch_search_px"))
       f["search_centre"] = search_centre_name(b.matching.search_centre);
     if (!f.empty()) settings["feature_options"] = f;

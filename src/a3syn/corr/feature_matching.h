@@ -48,6 +48,9 @@ struct FeatureMatchOptions {
   //! search_px); FeatureCorrespondence applies it (CorrespondenceInput::rematch), the matcher
   //! itself reads search_px only.
   double rematch_search_px = 0.0;
+  //! Coarse to fine: a stage's k-th re-match searches within rematch_search_px *
+  //! rematch_shrink^(k-1), but never below mutual_radius (1 = the same radius every time).
+  double rematch_shrink = 1.0;
 };
 
 struct FeatureMatch {

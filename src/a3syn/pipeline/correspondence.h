@@ -26,11 +26,12 @@ struct CorrespondenceInput {
   //! The skeleton of the current pose in our render, or null (given when the bone joint check
   //! is on: BoneVerificationOptions::joint_px; an audit reads it).
   const BoneJoints2D* skeleton = nullptr;
-  //! A re-match block's call (Stage1Config::rematch, Stage2Config::rematch: the current pose
-  //! is the previous block's fit to this same proposal) or a later stage-2 round's first call
-  //! (Stage2Config::guided_from_round: the pose is the last round's fit), so a good match
-  //! moves a pixel little (FeatureMatchOptions::rematch_search_px reads it).
-  bool rematch = false;
+  //! 0: a stage's first match. k >= 1: the stage's k-th match of a pose already fitted, so a
+  //! good match moves a pixel little: re-match blocks (Stage1Config::rematch,
+  //! Stage2Config::rematch: the pose is the previous block's fit to this same proposal) and a
+  //! later stage-2 round's first match (Stage2Config::guided_from_round: the pose is the last
+  //! round's fit). FeatureMatchOptions::rematch_search_px and rematch_shrink read it.
+  int rematch = 0;
 };
 
 class Correspondence {

@@ -1,5 +1,8 @@
 #include "a3syn/pipeline/feature_correspondence.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "a3syn/core/errors.h"
 
 namespace a3syn {
@@ -39,7 +42,9 @@ std::vector<VertexMatch> FeatureCorrespondence::match_maps(const CorrespondenceI
       points.push_back((*in.render_pixels)[v]);
     }
   FeatureMatchOptions o = options_;
-  if (in.rematch && o.rematch_search_px > 0) o.search_px = o.rematch_search_px;
+  if (in.rematch > 0 && o.rematch_search_px > 0)
+    o.search_px =
+        std::max(o.rematch_search_px * std::pow(o.rematch_shrink, in.rematch - 1), o.mutual_radius);
   const std::vector<FeatureMatch> m = match_features(ours, points, theirs, region, o);
   std::vector<VertexMatch> out;
   for (std::size_t k = 0; k < m.size(); ++k)

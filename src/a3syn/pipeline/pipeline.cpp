@@ -229,7 +229,7 @@ struct Run {
   //! Correspondence of one view -> its bone clusters (empty when nothing matched).
   static CorrespondenceInput input_of(const ProposalView& view, const ViewRender& ours,
                                       const Image& proposal, const VertexPixels* exact,
-                                      bool rematch) {
+                                      int rematch) {
     CorrespondenceInput in;
     in.rematch = rematch;
     in.camera = &view.camera;
@@ -243,7 +243,7 @@ struct Run {
   }
   std::vector<BoneCluster> clusters(const ProposalView& view, const ViewRender& ours,
                                     const Image& proposal, const VertexPixels* exact,
-                                    nlohmann::json& info, bool rematch = false) {
+                                    nlohmann::json& info, int rematch = 0) {
     const BoneJoints2D skeleton = skeleton_in(view.camera);
     CorrespondenceInput in = input_of(view, ours, proposal, exact, rematch);
     in.skeleton = skeleton.joint.empty() ? nullptr : &skeleton;
@@ -299,12 +299,18 @@ struct Run {
   std::vector<BoneCluster> stage1_proposal(const ProposalView& view, const ViewRender& ours,
                                            nlohmann::json& record, double& propose_s,
                                            Proposal& accepted);
+  //! CorrespondenceInput::rematch of a stage-2 round's first match: 1 from
+  //! Stage2Config::guided_from_round on (its re-match blocks count on from there), else 0.
+  int guided_offset(int round) const {
+    const int g = o.stage2.guided_from_round;
+    return g > 0 && round + 1 >= g ? 1 : 0;
+  }
   //! The views' matches against proposal p at the current pose (ours: its renders), filtered
   //! by epsilon; per-view records go to per, the filter's result is returned.
   ViewFilterResult match_views(const std::vector<ProposalView>& views,
                                const std::vector<ViewRender>& ours, const Proposal& p, double eps,
                                const std::string& tag, nlohmann::json& per,
-                               std::vector<FitView>& kept, bool rematch = false);
+                               std::vector<FitView>& kept, int rematch = 0);
   void stage2_round(int round);
   std::vector<FitView> stage2_attempt(int round, int attempt,
                                       const std::vector<ProposalView>& views,
@@ -445,7 +451,7 @@ void Run::stage1() {
         nlohmann::json info = {{"block", b}};
         std::vector<BoneCluster> again =
             clusters({rv.camera, now.layers.rgb, view.mask}, now, accepted.images.at(0),
-                     accepted.vertices.empty() ? nullptr : &accepted.vertices[0], info, true);
+                     accepted.vertices.empty() ? nullptr : &accepted.vertices[0], info, b);
         info["bones"] = again.size();
         rematched.push_back(info);
         if (again.empty()) return {};
@@ -463,7 +469,7 @@ void Run::stage1() {
 ViewFilterResult Run::match_views(const std::vector<ProposalView>& views,
                                   const std::vector<ViewRender>& ours, const Proposal& p,
                                   double eps, const std::string& tag, nlohmann::json& per,
-                                  std::vector<FitView>& kept, bool rematch) {
+                                  std::vector<FitView>& kept, int rematch) {
   std::vector<FitView> fv;
   std::vector<int> fv_index;
   // All views in one call: a learned extractor runs the images as one batch.
@@ -531,8 +537,8 @@ std::vector<FitView> Run::stage2_attempt(int round, int attempt,
   for (std::size_t k = 0; k < views.size(); ++k)
     image(tag + "_v" + std::to_string(k) + "_proposal.png", p.images.at(k));
   nlohmann::json per = nlohmann::json::array();
-  const bool near = o.stage2.guided_from_round > 0 && round + 1 >= o.stage2.guided_from_round;
-  const ViewFilterResult filt = match_views(views, ours, p, eps, tag, per, kept, near);
+  const ViewFilterResult filt =
+      match_views(views, ours, p, eps, tag, per, kept, guided_offset(round));
   attempts.push_back({{"attempt", attempt},
                       {"seed", p.seed},
                       {"views", per},
@@ -599,7 +605,8 @@ void Run::stage2_round(int round) {
           }
           nlohmann::json per = nlohmann::json::array();
           std::vector<FitView> again;
-          const ViewFilterResult f = match_views(again_views, now, used, eps, "", per, again, true);
+          const ViewFilterResult f =
+              match_views(again_views, now, used, eps, "", per, again, guided_offset(round) + b);
           rematched.push_back({{"block", b}, {"views", per}, {"note", f.note}});
           return again;
         });
