@@ -24,3 +24,9 @@ target_compile_definitions(a3syn_bench_fit PRIVATE A3SYN_SHARED_DIR="${A3SYN_BEN
 add_executable(a3syn_bench_sdf sdf_bench.cpp)
 target_link_libraries(a3syn_bench_sdf PRIVATE a3syn_scene a3syn_asset benchmark::benchmark a3syn_warnings)
 target_compile_definitions(a3syn_bench_sdf PRIVATE A3SYN_SHARED_DIR="${A3SYN_BENCH_SHARED_DIR}")
+
+# Feature matching (issue 13): the classical extractor and match_features, unguided and
+# guided, on the built-in quadruped's walk pair at 256 and 512 px.
+add_executable(a3syn_bench_match match_bench.cpp)
+target_link_libraries(a3syn_bench_match PRIVATE a3syn_pipeline a3syn_corr a3syn_examples
+  benchmark::benchmark a3syn_warnings)
