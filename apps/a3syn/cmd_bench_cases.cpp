@@ -283,6 +283,16 @@ void register_bench_cases(CLI::App& bench) {
                   "mutual radius (4 px); 1 = the same radius every time")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  cmd->add_option("--match-kinematic-px", a->options.matching.kinematic_px,
+                  "feature matching: kinematic repair, a bone whose matches no 2D similarity "
+                  "explains is matched again within this many pixels of where its nearest "
+                  "explained ancestor carries it (0 = off; docs/features.md)")
+      ->check(finite_in(0, 1e4))
+      ->capture_default_str();
+  cmd->add_option("--match-kinematic-inlier-px", a->options.matching.kinematic_inlier_px,
+                  "feature matching: the kinematic repair's similarity inlier distance")
+      ->check(finite_in(0.1, 1e4))
+      ->capture_default_str();
   cmd->add_option("--match-search-centre", a->search_centre,
                   "the guided search's predicted position: the source pixel plus nothing "
                   "(source), the median displacement of an unguided pass (median) or the "

@@ -217,6 +217,30 @@ TEST(FeatureCorrespondence, NeedsTheImages) {
   EXPECT_THROW(FeatureCorrespondence(nullptr), InvalidInput);
 }
 
+// The kinematic repair reads each vertex's bone and the skeleton; without them the call is
+// refused, and with no vertex on a bone it has nothing to repair: the matches are the plain ones.
+TEST(FeatureCorrespondence, KinematicRepairNeedsTheBones) {
+  const Pair p(0.0, 0.12, 64);
+  FeatureMatchOptions o;
+  o.kinematic_px = 8;
+  FeatureCorrespondence repairing(std::make_unique<ClassicalFeatureExtractor>(), o);
+  FeatureCorrespondence plain(std::make_unique<ClassicalFeatureExtractor>());
+  CorrespondenceInput in = p.input(false);
+  EXPECT_THROW(repairing.match(in), InvalidInput);
+  const std::vector<int> no_bone(p.ours.pixels.size(), -1);
+  const BoneJoints2D skeleton{{-1}, {Vec2(32, 32)}};
+  in.vertex_bone = &no_bone;
+  EXPECT_THROW(repairing.match(in), InvalidInput);  // still no skeleton
+  in.skeleton = &skeleton;
+  const std::vector<VertexMatch> a = repairing.match(in), b = plain.match(in);
+  ASSERT_FALSE(a.empty());
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k].pixel, b[k].pixel);
+  const std::vector<int> short_list(3, -1);
+  in.vertex_bone = &short_list;
+  EXPECT_THROW(repairing.match(in), InvalidInput);
+}
+
 namespace {
 //! Classical features that count how they are asked for them.
 class CountingFeatures : public ClassicalFeatureExtractor {

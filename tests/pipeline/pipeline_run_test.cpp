@@ -302,6 +302,37 @@ TEST(PipelineRun, ReMatchesAndLaterStage2RoundsAskForANearMatch) {
   EXPECT_EQ(*std::max_element(blocks.begin(), blocks.end()), 2);
 }
 
+//! Counts the calls that come with the bones of the vertices and the skeleton.
+class BonesRecorder : public IdsCorrespondence {
+ public:
+  int calls = 0, with_bones = 0;
+  std::size_t bones = 0;
+  std::vector<VertexMatch> match(const CorrespondenceInput& in) override {
+    ++calls;
+    if (in.skeleton && in.vertex_bone && in.vertex_bone->size() == in.render_visible->size() &&
+        in.skeleton->parent.size() == in.skeleton->joint.size()) {
+      ++with_bones;
+      bones = in.skeleton->parent.size();
+    }
+    return IdsCorrespondence::match(in);
+  }
+};
+
+// Every match call, both stages, gets what the kinematic repair reads
+// (FeatureMatchOptions::kinematic_px): each vertex's bone and the skeleton in our render.
+TEST(PipelineRun, EveryMatchGetsTheVerticesBonesAndTheSkeleton) {
+  Fixture f;
+  f.options.stage2.rounds = 1;
+  const std::string prompt = "a dog lowering its head to graze";
+  ClipProposalSource clip(f.rig, f.scene, f.job.sdf, f.job.placement, prompt);
+  BonesRecorder rec;
+  PipelineServices svc{&clip, &rec, nullptr, nullptr, {}, {}};
+  run_pipeline(f.job, prompt, svc, f.options);
+  EXPECT_GT(rec.calls, 1);
+  EXPECT_EQ(rec.with_bones, rec.calls);
+  EXPECT_GT(rec.bones, 4u);
+}
+
 // BoneCorrespondenceOptions::verify: the pipeline hands the bone filter our render's pixels and
 // joints; each match's record counts what the checks dropped, the options record them, and the
 // joint check alone (without the per-bone maps it compares) is refused.

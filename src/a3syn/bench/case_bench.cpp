@@ -160,6 +160,10 @@ json bench_settings(const CaseBenchOptions& b) {
       f["rematch_search_px"] = b.matching.rematch_search_px;
     if (b.matching.rematch_shrink != dm.rematch_shrink)
       f["rematch_shrink"] = b.matching.rematch_shrink;
+    if (b.matching.kinematic_px != dm.kinematic_px) {
+      f["kinematic_px"] = b.matching.kinematic_px;
+      f["kinematic_inlier_px"] = b.matching.kinematic_inlier_px;
+    }
     if (f.contains("search_px") || f.contains("rematch_search_px"))
       f["search_centre"] = search_centre_name(b.matching.search_centre);
     if (!f.empty()) settings["feature_options"] = f;

@@ -55,12 +55,12 @@ SourceCells source_cells(const FeatureMap& source, const std::vector<Vec2>& poin
 }
 
 // Which (source cell, target cell) pairs the guided search admits: the target's centre within
-// r of the source's centre plus shift; every pair when r is 0.
+// r of the source cell's expected match; every pair when r is 0.
 struct Guide {
   double r = 0;
-  Vec2 shift = Vec2::Zero();
-  bool admits(const Vec2& source, const Vec2& target) const {
-    return r <= 0 || (target - source - shift).squaredNorm() <= r * r;
+  std::vector<Vec2> expected;  //!< per source cell (with r > 0)
+  bool admits(int source, const Vec2& target) const {
+    return r <= 0 || (target - expected[static_cast<std::size_t>(source)]).squaredNorm() <= r * r;
   }
 };
 
@@ -99,7 +99,7 @@ BestCosines best_cosines(const MatF& S, const MatF& T, const Candidates& cand, b
     if (cand.guide.r > 0)
       for (int r = 0; r < n; ++r)
         for (int t = 0; t < nt; ++t)
-          if (!cand.guide.admits(cand.sources[s0 + r], cand.targets[t])) C(r, t) = lowest;
+          if (!cand.guide.admits(s0 + r, cand.targets[t])) C(r, t) = lowest;
     for (int r = 0; r < n; ++r) {
       Eigen::Index c = 0;
       b.best_ts[s0 + r] = C.row(r).maxCoeff(&c);
@@ -207,6 +207,28 @@ Vec2 search_shift(const Pass& p, const Candidates& unguided, const FeatureMatchO
   return {upper_median(dx), upper_median(dy)};
 }
 
+// Each source cell's expected match: the mean over its points of their expected targets less
+// their offsets from the cell's centre, or the cell's centre plus the search_centre shift.
+std::vector<Vec2> expected_cells(const Pass& p, const Candidates& unguided,
+                                 const FeatureMatchOptions& o, const std::vector<Vec2>& points,
+                                 const std::vector<Vec2>* expected) {
+  const std::size_t ns = unguided.sources.size();
+  std::vector<Vec2> e(ns, Vec2::Zero());
+  if (!expected) {
+    const Vec2 shift = search_shift(p, unguided, o);
+    for (std::size_t s = 0; s < ns; ++s) e[s] = unguided.sources[s] + shift;
+    return e;
+  }
+  std::vector<int> n(ns, 0);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const auto s = static_cast<std::size_t>(p.sc.cell_of_point[k]);
+    e[s] += (*expected)[k] - (points[k] - unguided.sources[s]);
+    ++n[s];
+  }
+  for (std::size_t s = 0; s < ns; ++s) e[s] /= n[s];  // every cell holds a point
+  return e;
+}
+
 }  // namespace
 
 SearchCentre search_centre_from_name(const std::string& name) {
@@ -224,7 +246,8 @@ std::string search_centre_name(SearchCentre c) {
 
 std::vector<FeatureMatch> match_features(const FeatureMap& source, const std::vector<Vec2>& points,
                                          const FeatureMap& target, const Image* region,
-                                         const FeatureMatchOptions& o) {
+                                         const FeatureMatchOptions& o,
+                                         const std::vector<Vec2>* expected) {
   if (source.dim != target.dim || source.dim <= 0)
     throw InvalidInput("feature matching: descriptor lengths differ (" +
                        std::to_string(source.dim) + " and " + std::to_string(target.dim) + ")");
@@ -235,6 +258,12 @@ std::vector<FeatureMatch> match_features(const FeatureMap& source, const std::ve
     throw InvalidInput(
         "feature matching: window >= 0, temperature > 0, mutual radius, ratio, ratio radius and "
         "search radius >= 0");
+  if (expected && expected->size() != points.size())
+    throw InvalidInput("feature matching: " + std::to_string(expected->size()) +
+                       " expected targets for " + std::to_string(points.size()) + " points");
+  if (expected)
+    for (const Vec2& e : *expected)
+      if (!e.allFinite()) throw InvalidInput("feature matching: an expected target is not finite");
   const int D = source.dim;
   std::vector<FeatureMatch> out(points.size());
 
@@ -258,7 +287,7 @@ std::vector<FeatureMatch> match_features(const FeatureMap& source, const std::ve
     cand.targets.push_back(cell_center(target, tcells[t] % target.width, tcells[t] / target.width));
   }
   const Pass pass{source, target, sc, tcells, ok, S, T};
-  if (o.search_px > 0) cand.guide = {o.search_px, search_shift(pass, cand, o)};
+  if (o.search_px > 0) cand.guide = {o.search_px, expected_cells(pass, cand, o, points, expected)};
   const CellMatches m = match_cells(pass, cand, o);
   for (std::size_t p = 0; p < points.size(); ++p) {
     const int s = sc.cell_of_point[p];

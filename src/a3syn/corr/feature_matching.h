@@ -51,6 +51,13 @@ struct FeatureMatchOptions {
   //! Coarse to fine: a stage's k-th re-match searches within rematch_search_px *
   //! rematch_shrink^(k-1), but never below mutual_radius (1 = the same radius every time).
   double rematch_shrink = 1.0;
+  //! Kinematic repair (0 = off; FeatureCorrespondence applies it, corr/kinematic_matching.h):
+  //! the points of a bone whose matches no 2D similarity explains are matched again within
+  //! kinematic_px of where the nearest explained ancestor bone's similarity carries them.
+  double kinematic_px = 0.0;
+  //! A bone's matches are explained when at least 3 of them, and 30%, lie within this many
+  //! pixels of their best similarity's image (BoneVerificationOptions::inlier_px).
+  double kinematic_inlier_px = 10.0;
 };
 
 struct FeatureMatch {
@@ -66,9 +73,14 @@ struct FeatureMatch {
 //! \param region null (every target cell), or one channel of the target image's size
 //!   (cells of size target.cell_x x target.cell_y), 255 = allowed; a cell is allowed when the
 //!   pixel under its centre is set
-//! InvalidInput for maps of different descriptor length or a bad region.
+//! \param expected null, or per source point where its match is expected: with
+//!   options.search_px > 0 the guided search is centred there instead of at search_centre's
+//!   prediction (the kinematic repair, corr/kinematic_matching.h)
+//! InvalidInput for maps of different descriptor length, a bad region, or expected targets
+//! that are not one finite pixel per point.
 std::vector<FeatureMatch> match_features(const FeatureMap& source, const std::vector<Vec2>& sources,
                                          const FeatureMap& target, const Image* region,
-                                         const FeatureMatchOptions& options = {});
+                                         const FeatureMatchOptions& options = {},
+                                         const std::vector<Vec2>* expected = nullptr);
 
 }  // namespace a3syn

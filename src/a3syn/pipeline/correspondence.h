@@ -23,9 +23,12 @@ struct CorrespondenceInput {
   //! Where the proposal's object may be: the view's dilated (repaint) mask, one channel of the
   //! image's size, 255 = inside; null = anywhere.
   const Image* region = nullptr;
-  //! The skeleton of the current pose in our render, or null (given when the bone joint check
-  //! is on: BoneVerificationOptions::joint_px; an audit reads it).
+  //! The skeleton of the current pose in our render, or null (the bone joint check,
+  //! BoneVerificationOptions::joint_px, and the kinematic repair read it; an audit too).
   const BoneJoints2D* skeleton = nullptr;
+  //! #V each vertex's argmax-weight bone (-1 none), or null: the kinematic repair
+  //! (FeatureMatchOptions::kinematic_px) reads it.
+  const std::vector<int>* vertex_bone = nullptr;
   //! 0: a stage's first match. k >= 1: the stage's k-th match of a pose already fitted, so a
   //! good match moves a pixel little: re-match blocks (Stage1Config::rematch,
   //! Stage2Config::rematch: the pose is the previous block's fit to this same proposal) and a

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/corr/kinematic_matching.h"
 
 namespace a3syn {
 
@@ -45,7 +46,19 @@ std::vector<VertexMatch> FeatureCorrespondence::match_maps(const CorrespondenceI
   if (in.rematch > 0 && o.rematch_search_px > 0)
     o.search_px =
         std::max(o.rematch_search_px * std::pow(o.rematch_shrink, in.rematch - 1), o.mutual_radius);
-  const std::vector<FeatureMatch> m = match_features(ours, points, theirs, region, o);
+  std::vector<FeatureMatch> m = match_features(ours, points, theirs, region, o);
+  if (o.kinematic_px > 0) {
+    if (!in.skeleton || !in.vertex_bone || in.vertex_bone->size() != in.render_visible->size())
+      throw InvalidInput(name() +
+                         " correspondence: the kinematic repair needs the skeleton and every "
+                         "vertex's bone");
+    std::vector<int> point_bone;
+    point_bone.reserve(vertex.size());
+    for (const int v : vertex) point_bone.push_back((*in.vertex_bone)[static_cast<std::size_t>(v)]);
+    m = kinematic_repair(ours, points, {point_bone, in.skeleton->parent}, theirs, region, o,
+                         std::move(m))
+            .matches;
+  }
   std::vector<VertexMatch> out;
   for (std::size_t k = 0; k < m.size(); ++k)
     if (m[k].kept) out.push_back({vertex[k], m[k].pixel, m[k].score, -1});

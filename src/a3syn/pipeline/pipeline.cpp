@@ -227,9 +227,10 @@ struct Run {
     result.stages.push_back(record);
   }
   //! Correspondence of one view -> its bone clusters (empty when nothing matched).
-  static CorrespondenceInput input_of(const ProposalView& view, const ViewRender& ours,
-                                      const Image& proposal, const VertexPixels* exact,
-                                      int rematch) {
+  CorrespondenceInput input_of(const ProposalView& view, const ViewRender& ours,
+                               const Image& proposal, const VertexPixels* exact,
+                               int rematch) const {
+    const std::vector<int>* vertex_bone = &model.vertex_bone();
     CorrespondenceInput in;
     in.rematch = rematch;
     in.camera = &view.camera;
@@ -239,6 +240,7 @@ struct Run {
     in.render_visible = &ours.layers.vertex_visible;
     in.proposal_vertices = exact;
     in.region = &view.mask;
+    in.vertex_bone = vertex_bone;
     return in;
   }
   std::vector<BoneCluster> clusters(const ProposalView& view, const ViewRender& ours,
@@ -249,11 +251,9 @@ struct Run {
     in.skeleton = skeleton.joint.empty() ? nullptr : &skeleton;
     return clusters_of(svc.correspondence->match(in), ours, in.skeleton, info);
   }
-  //! joints_in(camera) when the bone joint check is on, else empty.
-  BoneJoints2D skeleton_in(const Camera& camera) const {
-    const BoneVerificationOptions& v = o.correspondence.verify;
-    return v.inlier_px > 0 && v.joint_px > 0 ? joints_in(camera) : BoneJoints2D{};
-  }
+  //! joints_in(camera): every correspondence gets the skeleton (the bone joint check and a
+  //! matcher's kinematic repair read it; projecting the joints costs little beside a match).
+  BoneJoints2D skeleton_in(const Camera& camera) const { return joints_in(camera); }
   //! The skeleton of the current pose as camera sees it (the bone joint check).
   BoneJoints2D joints_in(const Camera& camera) const {
     BoneJoints2D k;
