@@ -119,7 +119,10 @@ TEST(KinematicRepair, ChildrenFollowTheirParentsDownTheChain) {
       kinematic_repair(c.source, c.points, {c.bone, flat}, c.target, &c.region, o, first);
   EXPECT_EQ(s.recovered, 1);
   EXPECT_EQ(c.near_truth(s.matches, 1), 32);
-  EXPECT_EQ(c.near_truth(s.matches, 2), 0);
+  int moved = 0;  // bone 2 is not explained: its first matches stay
+  for (std::size_t k = 0; k < first.size(); ++k)
+    moved += c.bone[k] == 2 && s.matches[k].pixel != first[k].pixel;
+  EXPECT_EQ(moved, 0);
 }
 
 TEST(KinematicRepair, NothingToCarryFromWithoutAnExplainedAncestor) {

@@ -54,7 +54,7 @@ std::optional<Similarity2D> explain(const std::vector<int>& pts, const std::vect
 KinematicRepair kinematic_repair(const FeatureMap& source, const std::vector<Vec2>& points,
                                  const PointBones& bones, const FeatureMap& target,
                                  const Image* region, const FeatureMatchOptions& options,
-                                 std::vector<FeatureMatch> first) {
+                                 const std::vector<FeatureMatch>& first) {
   if (!(options.kinematic_px > 0) || !std::isfinite(options.kinematic_px) ||
       !(options.kinematic_inlier_px > 0) || !std::isfinite(options.kinematic_inlier_px))
     throw InvalidInput("kinematic repair: the search radius and inlier distance must be > 0");
@@ -70,7 +70,7 @@ KinematicRepair kinematic_repair(const FeatureMap& source, const std::vector<Vec
 
   BoneVerificationOptions v;
   v.inlier_px = options.kinematic_inlier_px;
-  KinematicRepair r{std::move(first)};
+  KinematicRepair r{first};
   std::vector<std::optional<Similarity2D>> map(count);
   for (std::size_t b = 0; b < count; ++b)
     if (!of[b].empty()) {
@@ -114,9 +114,15 @@ KinematicRepair kinematic_repair(const FeatureMap& source, const std::vector<Vec
     for (std::size_t b = 0; b < count; ++b)
       if (now[b]) map[b] = explain(of[b], points, r.matches, v, static_cast<unsigned>(b));
   }
+  // A repair that no similarity explains is no better evidence than the first match (a
+  // search confined to a disc finds something in it whatever the features say): those bones
+  // keep their first matches, so the bone filter judges them as without the repair.
   for (std::size_t b = 0; b < count; ++b) {
     r.repaired += repaired[b];
     r.recovered += repaired[b] && map[b];
+    if (repaired[b] && !map[b])
+      for (const int k : of[b])
+        r.matches[static_cast<std::size_t>(k)] = first[static_cast<std::size_t>(k)];
   }
   return r;
 }

@@ -4,7 +4,8 @@
 // matches no 2D similarity explains (a thin leg matched to scattered cells of the other leg,
 // the ground or the sky) is matched again, each of its points sought only within a radius of
 // where its nearest explained ancestor's similarity carries it; a repaired bone that is then
-// explained carries its own children (docs/features.md, "Kinematic repair").
+// explained carries its own children, one that is not keeps its first matches
+// (docs/features.md, "Kinematic repair").
 #include <vector>
 
 #include "a3syn/corr/feature_matching.h"
@@ -18,10 +19,11 @@ struct PointBones {
 };
 
 struct KinematicRepair {
-  std::vector<FeatureMatch> matches;  //!< the input's, with the repaired bones' points replaced
-  int explained = 0;                  //!< bones with points whose first matches were explained
-  int repaired = 0;                   //!< bones whose points were matched again
-  int recovered = 0;                  //!< of those, bones explained after the repair
+  //! the input's, with the points of the bones the repair explained replaced
+  std::vector<FeatureMatch> matches;
+  int explained = 0;  //!< bones with points whose first matches were explained
+  int repaired = 0;   //!< bones whose points were matched again
+  int recovered = 0;  //!< of those, bones explained after the repair
 };
 
 //! \param first match_features(source, points, target, region, options), one per point
@@ -32,6 +34,6 @@ struct KinematicRepair {
 KinematicRepair kinematic_repair(const FeatureMap& source, const std::vector<Vec2>& points,
                                  const PointBones& bones, const FeatureMap& target,
                                  const Image* region, const FeatureMatchOptions& options,
-                                 std::vector<FeatureMatch> first);
+                                 const std::vector<FeatureMatch>& first);
 
 }  // namespace a3syn

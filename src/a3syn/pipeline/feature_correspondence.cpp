@@ -55,8 +55,7 @@ std::vector<VertexMatch> FeatureCorrespondence::match_maps(const CorrespondenceI
     std::vector<int> point_bone;
     point_bone.reserve(vertex.size());
     for (const int v : vertex) point_bone.push_back((*in.vertex_bone)[static_cast<std::size_t>(v)]);
-    m = kinematic_repair(ours, points, {point_bone, in.skeleton->parent}, theirs, region, o,
-                         std::move(m))
+    m = kinematic_repair(ours, points, {point_bone, in.skeleton->parent}, theirs, region, o, m)
             .matches;
   }
   std::vector<VertexMatch> out;
