@@ -11,6 +11,7 @@
 #include <mutex>
 #include <thread>
 
+#include "a3syn/backends/torch_backends.h"
 #include "a3syn/bench/case_bench.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
@@ -29,7 +30,23 @@ struct CasesArgs {
   int jobs = 1;
   bool no_sheet = false;
   CaseBenchOptions options;
+  std::filesystem::path feature_model;  //!< --features torchscript
+  TorchFeatureOptions torch;
 };
+
+// --features torchscript: the model loads once here, so a bad file fails before any case runs,
+// and then once per case (each case its own module: cases run in parallel).
+void learned_extractor(CasesArgs& a) {
+  if (a.options.features != CaseFeatures::torchscript) return;
+  if (a.feature_model.empty()) return;  // check_bench_options says what is missing
+  make_torchscript_extractor(a.feature_model, a.torch);
+  const std::filesystem::path file = a.feature_model;
+  const TorchFeatureOptions o = a.torch;
+  a.options.make_extractor = [file, o] { return make_torchscript_extractor(file, o); };
+  a.options.feature_model =
+      format("%s (image %d, patch %d, upsample %d)",
+             std::filesystem::absolute(file).string().c_str(), o.image_size, o.patch, o.upsample);
+}
 
 // bench.json and bench.md, both or neither.
 void write_bench(const std::filesystem::path& out, const nlohmann::json& bench) {
@@ -113,6 +130,7 @@ void run_cases(CasesArgs& a) {
   a.options.ablation = ablation_from_name(a.ablation);
   a.options.features = case_features_from_name(a.features);
   a.options.matching.search_centre = search_centre_from_name(a.search_centre);
+  learned_extractor(a);
   check_bench_options(a.options);
   a.options.contact_sheet = !a.no_sheet;
   const std::vector<std::string> ids = selected_ids(a);
@@ -245,16 +263,35 @@ void register_bench_cases(CLI::App& bench) {
                   "seed of the corruptions and of --relight (mixed with each case id)")
       ->capture_default_str();
   cmd->add_option("--features", a->features,
-                  "ids (exact: every vertex's pixel in the oracle's render) or classical (the "
-                  "weight-free feature matcher on the images; refuses the match corruptions)")
-      ->check(CLI::IsMember({"ids", "classical"}))
+                  "ids (exact: every vertex's pixel in the oracle's render), classical (the "
+                  "weight-free feature matcher on the images; refuses the match corruptions) "
+                  "or torchscript (the same matcher on --feature-model's maps)")
+      ->check(CLI::IsMember({"ids", "classical", "torchscript"}))
+      ->capture_default_str();
+  cmd->add_option("--feature-model", a->feature_model,
+                  "TorchScript feature extractor for --features torchscript (DINOv2 ViT-B/14; "
+                  "docs/features.md)");
+  cmd->add_option("--feature-image-size", a->torch.image_size,
+                  "the feature model's square input side")
+      ->check(CLI::Range(1, 8192))
+      ->capture_default_str();
+  cmd->add_option("--feature-patch", a->torch.patch, "the feature model's patch size in pixels")
+      ->check(CLI::Range(1, 8192))
+      ->capture_default_str();
+  cmd->add_option("--feature-upsample", a->torch.upsample,
+                  "the feature model's patch grid upsampled by this factor")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  cmd->add_option("--torch-device", a->torch.device, "auto (CUDA when there), cpu or cuda")
+      ->check(CLI::IsMember({"auto", "cpu", "cuda"}))
       ->capture_default_str();
   cmd->add_flag("--relight", a->options.relight,
                 "the oracle renders each proposal view under its own light direction and "
                 "intensity, background colour and object tint (docs/benchmark.md)");
-  cmd->add_flag("--audit-matches", a->options.audit_matches,
-                "with --features classical: compare every view's per-bone targets with the "
-                "exact ones into OUT/<id>/match_audit.json (the solve is unchanged)");
+  cmd->add_flag(
+      "--audit-matches", a->options.audit_matches,
+      "with --features classical or torchscript: compare every view's per-bone targets with the "
+      "exact ones into OUT/<id>/match_audit.json (the solve is unchanged)");
   cmd->add_flag("--classical-unsigned{false}", a->options.classical.signed_orientation,
                 "classical features: gradient directions modulo 180 degrees (docs/features.md)");
   cmd->add_option("--classical-background", a->options.classical.background_delta_e,

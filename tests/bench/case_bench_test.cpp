@@ -5,11 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
+#include "a3syn/corr/classical_features.h"
 #include "support/sanitized.h"
 #include "support/shared_data.h"
 
@@ -88,6 +91,29 @@ TEST(CaseBench, FeaturesAndRelightAreInTheSettingsAndLabels) {
   const nlohmann::json h = bench_settings(b);
   EXPECT_EQ(h["feature_options"]["rematch_shrink"], 0.5);
   EXPECT_NE(h, g);
+}
+
+TEST(CaseBench, TorchscriptFeaturesNeedTheirExtractorAndNameTheModel) {
+  CaseBenchOptions b;
+  b.features = case_features_from_name("torchscript");
+  EXPECT_EQ(case_features_name(b.features), "torchscript");
+  EXPECT_THROW(check_bench_options(b), InvalidInput);  // no --feature-model
+  b.make_extractor = [] { return std::make_unique<ClassicalFeatureExtractor>(); };
+  b.feature_model = "/models/dinov2.pt (image 518, patch 14, upsample 1)";
+  EXPECT_NO_THROW(check_bench_options(b));
+  b.audit_matches = true;
+  EXPECT_NO_THROW(check_bench_options(b));
+  b.audit_matches = false;
+  b.corruption.jitter_px = 2;
+  EXPECT_THROW(check_bench_options(b), InvalidInput);  // moves exact matches it does not use
+  b.corruption = {};
+  const nlohmann::json s = bench_settings(b);
+  EXPECT_EQ(s["features"], "torchscript");
+  EXPECT_EQ(s["feature_model"], b.feature_model);
+  b.feature_model = "/models/dinov2.pt (image 448, patch 14, upsample 1)";
+  EXPECT_NE(bench_settings(b), s);  // another model's case is not resumed as this one's
+  b.matching.rematch_search_px = 24;
+  EXPECT_EQ(bench_settings(b)["feature_options"]["rematch_search_px"], 24.0);
 }
 
 nlohmann::json fake_case(const std::string& id, double pct, bool airborne, double contact) {
@@ -196,6 +222,54 @@ TEST(CaseBench, ClassicalRelitCaseRunsOnTheImages) {
   const nlohmann::json result = read_json_file(out / "kfox_chair_stand" / "result.json");
   EXPECT_NE(result.dump().find("\"classical\""), std::string::npos);
   EXPECT_NE(result.dump().find("relight_seed"), std::string::npos);
+}
+
+namespace {
+//! Classical features under another name, counting their images.
+class CountingExtractor : public ClassicalFeatureExtractor {
+ public:
+  explicit CountingExtractor(int* images) : images_(images) {}
+  std::string name() const override { return "counting"; }
+  FeatureMap extract(const Image& image, const Image* mask) override {
+    ++*images_;
+    return ClassicalFeatureExtractor::extract(image, mask);
+  }
+
+ private:
+  int* images_;
+};
+}  // namespace
+
+// --features torchscript: the case's matcher runs on the extractor make_extractor makes, one per
+// case (a stand-in here: the classical features under another name).
+TEST(CaseBench, LearnedFeaturesComeFromTheirFactory) {
+  A3SYN_REQUIRE_SHARED("benchmark/cases.json", "assets/rigs/KhronosFox.glb",
+                       "assets/scenes/chair.glb");
+  const std::filesystem::path out =
+      std::filesystem::path(::testing::TempDir()) / "a3syn_bench_cases_torchscript";
+  std::filesystem::remove_all(out);
+  CaseBenchOptions b;
+  b.pipeline = pipeline_options();
+  b.pipeline.image_size = 256;
+  b.pipeline.sdf.resolution = 64;
+  b.pipeline.stage2.rounds = 1;
+  b.contact_sheet = false;
+  b.features = CaseFeatures::torchscript;
+  b.relight = true;
+  int made = 0, images = 0;
+  b.make_extractor = [&] {
+    ++made;
+    return std::make_unique<CountingExtractor>(&images);
+  };
+  b.feature_model = "counting";
+  const std::filesystem::path cases = test::shared_dir() / "benchmark/cases.json";
+  const nlohmann::json s = run_bench_case(cases, test::shared_dir(), "kfox_chair_stand", out, b);
+  EXPECT_EQ(made, 1);
+  EXPECT_GE(images, 2 * (1 + 4));  // stage 1's view and round 1's four, ours and the proposal
+  // The wiring, not the extractor (the classical features: 3.58% to 2.56% when written).
+  EXPECT_LT(s["joint_error_pct"].get<double>(), s["initial"]["joint_error_pct"].get<double>());
+  const nlohmann::json saved = read_json_file(out / "kfox_chair_stand" / "score.json");
+  EXPECT_EQ(saved["settings_key"], s["settings_key"]);
 }
 
 }  // namespace

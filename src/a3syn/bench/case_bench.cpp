@@ -77,10 +77,12 @@ std::string ablation_row(Ablation a) {
 CaseFeatures case_features_from_name(const std::string& n) {
   if (n == "ids") return CaseFeatures::ids;
   if (n == "classical") return CaseFeatures::classical;
-  throw InvalidInput("unknown features \"" + n + "\" (ids, classical)");
+  if (n == "torchscript") return CaseFeatures::torchscript;
+  throw InvalidInput("unknown features \"" + n + "\" (ids, classical, torchscript)");
 }
 
 std::string case_features_name(CaseFeatures f) {
+  if (f == CaseFeatures::torchscript) return "torchscript";
   return f == CaseFeatures::classical ? "classical" : "ids";
 }
 
@@ -89,9 +91,13 @@ void check_bench_options(const CaseBenchOptions& b) {
     if (b.audit_matches)
       throw InvalidInput(
           "--audit-matches compares a feature matcher with the exact matches: it needs "
-          "--features classical");
+          "--features classical or torchscript");
     return;
   }
+  if (b.features == CaseFeatures::torchscript && !b.make_extractor)
+    throw InvalidInput(
+        "--features torchscript needs --feature-model FILE (a TorchScript DINOv2; "
+        "docs/features.md shows how to export one)");
   const MatchCorruption& c = b.corruption;
   const auto refuse = [&](const char* flag) {
     throw InvalidInput(std::string(flag) + " corrupts the exact id matches, which --features " +
@@ -145,15 +151,18 @@ json bench_settings(const CaseBenchOptions& b) {
   // Only when not the defaults, so the resume keys of earlier exact runs stay valid.
   if (b.features != CaseFeatures::ids) settings["features"] = case_features_name(b.features);
   if (b.audit_matches) settings["audit_matches"] = true;  // reruns a case finished without
-  if (b.features == CaseFeatures::classical) {
+  if (b.features == CaseFeatures::torchscript) settings["feature_model"] = b.feature_model;
+  if (b.features != CaseFeatures::ids) {
     // Only the departures from the defaults, so earlier runs' resume keys stay valid.
     const ClassicalFeatureOptions dc;
     const FeatureMatchOptions dm;
     json f;
-    if (b.classical.signed_orientation != dc.signed_orientation)
-      f["signed_orientation"] = b.classical.signed_orientation;
-    if (b.classical.background_delta_e != dc.background_delta_e)
-      f["background_delta_e"] = b.classical.background_delta_e;
+    if (b.features == CaseFeatures::classical) {
+      if (b.classical.signed_orientation != dc.signed_orientation)
+        f["signed_orientation"] = b.classical.signed_orientation;
+      if (b.classical.background_delta_e != dc.background_delta_e)
+        f["background_delta_e"] = b.classical.background_delta_e;
+    }
     if (b.matching.ratio != dm.ratio) f["ratio"] = b.matching.ratio;
     if (b.matching.search_px != dm.search_px) f["search_px"] = b.matching.search_px;
     if (b.matching.rematch_search_px != dm.rematch_search_px)
@@ -323,9 +332,12 @@ struct CaseServices {
       source = mirror.get();
     }
     Correspondence* corr = &ids;
-    if (b.features == CaseFeatures::classical) {
-      features = std::make_unique<FeatureCorrespondence>(
-          std::make_unique<ClassicalFeatureExtractor>(b.classical), b.matching);
+    if (b.features != CaseFeatures::ids) {
+      std::unique_ptr<FeatureExtractor> extractor =
+          b.features == CaseFeatures::classical
+              ? std::make_unique<ClassicalFeatureExtractor>(b.classical)
+              : b.make_extractor();
+      features = std::make_unique<FeatureCorrespondence>(std::move(extractor), b.matching);
       corr = features.get();
       if (b.audit_matches) {
         std::vector<std::string> names;

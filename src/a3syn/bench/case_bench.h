@@ -7,6 +7,7 @@
 // case with a score.json of the same settings is not run again.
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,9 +41,12 @@ std::string ablation_row(Ablation a);
 enum class CaseFeatures {
   ids,        //!< exact: every vertex's own pixel in the oracle's render
   classical,  //!< the weight-free feature matcher on the images (corr/classical_features.h)
+  //! the same matcher on a learned extractor's maps (the user's TorchScript file, DINOv2):
+  //! CaseBenchOptions::make_extractor makes it
+  torchscript,
 };
 
-//! "ids", "classical"; InvalidInput naming the word otherwise.
+//! "ids", "classical", "torchscript"; InvalidInput naming the word otherwise.
 CaseFeatures case_features_from_name(const std::string& name);
 std::string case_features_name(CaseFeatures f);
 
@@ -62,11 +66,18 @@ struct CaseBenchOptions {
   //! (bench/match_audit.h), into OUT/<id>/match_audit.json and the score's match_audit.
   bool audit_matches = false;
   ClassicalFeatureOptions classical;  //!< features == classical: the extractor's options
-  FeatureMatchOptions matching;       //!< features == classical: the matcher's options
+  FeatureMatchOptions matching;       //!< with features: the matcher's options
+  //! features == torchscript: makes the extractor, once per case. The app opens the user's
+  //! --feature-model through backends/torch_backends.h (bench does not see backends).
+  std::function<std::unique_ptr<FeatureExtractor>()> make_extractor;
+  //! features == torchscript: the model as the settings name it (file and input options), so
+  //! a case finished with another model is not taken for this one's on --resume.
+  std::string feature_model;
 };
 
 //! InvalidInput when the options do not go together: the match corruptions (outliers, jitter,
-//! limb swaps, mirrored views) move exact id matches, so they are refused with features.
+//! limb swaps, mirrored views) move exact id matches, so they are refused with features;
+//! torchscript features need make_extractor.
 void check_bench_options(const CaseBenchOptions& options);
 
 //! pipeline with the ablation applied.
