@@ -13,6 +13,28 @@ void option(CLI::App& command, const std::string& name, const std::string& help,
 
 }  // namespace
 
+void add_feature_model_options(CLI::App& command, BackendConfig& config) {
+  BackendConfig* c = &config;
+  option<std::string>(command, "--feature-model",
+                      "TorchScript feature extractor for the torchscript correspondences (DINOv2 "
+                      "ViT-B/14; docs/features.md)",
+                      [c](const std::string& v) { c->feature_model = v; });
+  const auto positive = [](const char* flag, int& field) {
+    return [flag, &field](int v) {
+      if (v < 1) throw CLI::ValidationError(flag, "must be at least 1");
+      field = v;
+    };
+  };
+  option<int>(command, "--feature-image-size", "the feature model's square input side (518)",
+              positive("--feature-image-size", c->feature_image_size));
+  option<int>(command, "--feature-patch", "the feature model's patch size in pixels (14)",
+              positive("--feature-patch", c->feature_patch));
+  option<int>(command, "--feature-upsample", "patch grid upsampled by this factor (1)",
+              positive("--feature-upsample", c->feature_upsample));
+  option<std::string>(command, "--torch-device", "auto (CUDA when there), cpu or cuda",
+                      [c](const std::string& v) { c->torch_device = v; });
+}
+
 void add_backend_options(CLI::App& command, BackendConfig& config) {
   BackendConfig* c = &config;
   // Read while parsing, before the other options' values are stored, so they override it.
@@ -57,24 +79,7 @@ void add_backend_options(CLI::App& command, BackendConfig& config) {
               });
   option<std::string>(command, "--cache", "record/replay directory for backend answers",
                       [c](const std::string& v) { c->cache_dir = v; });
-  option<std::string>(command, "--feature-model",
-                      "TorchScript feature extractor for --correspondence torchscript (DINOv2 "
-                      "ViT-B/14; docs/features.md)",
-                      [c](const std::string& v) { c->feature_model = v; });
-  const auto positive = [](const char* flag, int& field) {
-    return [flag, &field](int v) {
-      if (v < 1) throw CLI::ValidationError(flag, "must be at least 1");
-      field = v;
-    };
-  };
-  option<int>(command, "--feature-image-size", "the feature model's square input side (518)",
-              positive("--feature-image-size", c->feature_image_size));
-  option<int>(command, "--feature-patch", "the feature model's patch size in pixels (14)",
-              positive("--feature-patch", c->feature_patch));
-  option<int>(command, "--feature-upsample", "patch grid upsampled by this factor (1)",
-              positive("--feature-upsample", c->feature_upsample));
-  option<std::string>(command, "--torch-device", "auto (CUDA when there), cpu or cuda",
-                      [c](const std::string& v) { c->torch_device = v; });
+  add_feature_model_options(command, config);
   option<std::string>(command, "--clip-model",
                       "TorchScript CLIP (encode_image, encode_text): the CLIP score of the "
                       "result (docs/features.md)",

@@ -14,4 +14,8 @@ namespace a3syn::cli {
 //! the parse.
 void add_backend_options(CLI::App& command, BackendConfig& config);
 
+//! The learned extractor's flags alone (add_backend_options registers them too):
+//! --feature-model, --feature-image-size, --feature-patch, --feature-upsample, --torch-device.
+void add_feature_model_options(CLI::App& command, BackendConfig& config);
+
 }  // namespace a3syn::cli

@@ -11,13 +11,14 @@
 #include <mutex>
 #include <thread>
 
-#include "a3syn/backends/torch_backends.h"
 #include "a3syn/bench/case_bench.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
 #include "a3syn/core/format.h"
 #include "a3syn/core/output_batch.h"
+#include "backend_options.h"
 #include "cli_util.h"
+#include "pose_backends.h"
 #include "pose_options.h"
 
 namespace a3syn::cli {
@@ -30,22 +31,20 @@ struct CasesArgs {
   int jobs = 1;
   bool no_sheet = false;
   CaseBenchOptions options;
-  std::filesystem::path feature_model;  //!< --features torchscript
-  TorchFeatureOptions torch;
+  BackendConfig torch;  //!< --features torchscript: --feature-model and its input options
 };
 
 // --features torchscript: the model loads once here, so a bad file fails before any case runs,
 // and then once per case (each case its own module: cases run in parallel).
 void learned_extractor(CasesArgs& a) {
   if (a.options.features != CaseFeatures::torchscript) return;
-  if (a.feature_model.empty()) return;  // check_bench_options says what is missing
-  make_torchscript_extractor(a.feature_model, a.torch);
-  const std::filesystem::path file = a.feature_model;
-  const TorchFeatureOptions o = a.torch;
-  a.options.make_extractor = [file, o] { return make_torchscript_extractor(file, o); };
-  a.options.feature_model =
-      format("%s (image %d, patch %d, upsample %d)",
-             std::filesystem::absolute(file).string().c_str(), o.image_size, o.patch, o.upsample);
+  if (a.torch.feature_model.empty()) return;  // check_bench_options says what is missing
+  torchscript_extractor(a.torch);
+  const BackendConfig c = a.torch;
+  a.options.make_extractor = [c] { return torchscript_extractor(c); };
+  a.options.feature_model = format("%s (image %d, patch %d, upsample %d)",
+                                   std::filesystem::absolute(c.feature_model).string().c_str(),
+                                   c.feature_image_size, c.feature_patch, c.feature_upsample);
 }
 
 // bench.json and bench.md, both or neither.
@@ -268,23 +267,7 @@ void register_bench_cases(CLI::App& bench) {
                   "or torchscript (the same matcher on --feature-model's maps)")
       ->check(CLI::IsMember({"ids", "classical", "torchscript"}))
       ->capture_default_str();
-  cmd->add_option("--feature-model", a->feature_model,
-                  "TorchScript feature extractor for --features torchscript (DINOv2 ViT-B/14; "
-                  "docs/features.md)");
-  cmd->add_option("--feature-image-size", a->torch.image_size,
-                  "the feature model's square input side")
-      ->check(CLI::Range(1, 8192))
-      ->capture_default_str();
-  cmd->add_option("--feature-patch", a->torch.patch, "the feature model's patch size in pixels")
-      ->check(CLI::Range(1, 8192))
-      ->capture_default_str();
-  cmd->add_option("--feature-upsample", a->torch.upsample,
-                  "the feature model's patch grid upsampled by this factor")
-      ->check(CLI::Range(1, 64))
-      ->capture_default_str();
-  cmd->add_option("--torch-device", a->torch.device, "auto (CUDA when there), cpu or cuda")
-      ->check(CLI::IsMember({"auto", "cpu", "cuda"}))
-      ->capture_default_str();
+  add_feature_model_options(*cmd, a->torch);
   cmd->add_flag("--relight", a->options.relight,
                 "the oracle renders each proposal view under its own light direction and "
                 "intensity, background colour and object tint (docs/benchmark.md)");

@@ -27,6 +27,8 @@ std::unique_ptr<Verifier> make_model_verifier(const std::string& name, const Bac
   return with_cache(make_verifier(name, config), cache);
 }
 
+}  // namespace
+
 std::unique_ptr<FeatureExtractor> torchscript_extractor(const BackendConfig& c) {
   if (c.feature_model.empty())
     throw InvalidInput(
@@ -39,8 +41,6 @@ std::unique_ptr<FeatureExtractor> torchscript_extractor(const BackendConfig& c) 
   o.device = c.torch_device;
   return make_torchscript_extractor(c.feature_model, o);
 }
-
-}  // namespace
 
 PoseServices make_pose_services(const BackendChoice& c, const PreparedScene& job,
                                 const std::string& prompt, const std::optional<CaseTarget>& target,

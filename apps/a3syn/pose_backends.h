@@ -9,6 +9,7 @@
 #include <string>
 
 #include "a3syn/backends/backend_config.h"
+#include "a3syn/corr/feature_map.h"
 #include "a3syn/pipeline/cases.h"
 #include "a3syn/pipeline/job.h"
 #include "a3syn/pipeline/pipeline.h"
@@ -33,6 +34,10 @@ struct PoseServices {
   std::unique_ptr<ClipScorer> clip;  //!< null without --clip-model
   nlohmann::json description;        //!< for result.json
 };
+
+//! The TorchScript extractor of config's --feature-model and input options; InvalidInput
+//! without a model file (naming the flag), or as make_torchscript_extractor.
+std::unique_ptr<FeatureExtractor> torchscript_extractor(const BackendConfig& config);
 
 //! \param target the case's target, needed by (and only read for) `oracle`
 PoseServices make_pose_services(const BackendChoice& choice, const PreparedScene& job,

@@ -199,19 +199,25 @@ TEST(CaseBench, ThreeSharedCasesComeCloseToTheirTargets) {
             doc["summary"]["initial"]["joint_error_pct"].get<double>());
 }
 
+//! One case at 256 px, relit, matched on the images with these features, no contact sheet.
+CaseBenchOptions small_relit_case(CaseFeatures features) {
+  CaseBenchOptions b;
+  b.pipeline = pipeline_options();
+  b.pipeline.image_size = 256;
+  b.pipeline.sdf.resolution = 64;
+  b.contact_sheet = false;
+  b.features = features;
+  b.relight = true;
+  return b;
+}
+
 TEST(CaseBench, ClassicalRelitCaseRunsOnTheImages) {
   A3SYN_REQUIRE_SHARED("benchmark/cases.json", "assets/rigs/KhronosFox.glb",
                        "assets/scenes/chair.glb");
   const std::filesystem::path out =
       std::filesystem::path(::testing::TempDir()) / "a3syn_bench_cases_classical";
   std::filesystem::remove_all(out);
-  CaseBenchOptions b;
-  b.pipeline = pipeline_options();
-  b.pipeline.image_size = 256;
-  b.pipeline.sdf.resolution = 64;
-  b.contact_sheet = false;
-  b.features = CaseFeatures::classical;
-  b.relight = true;
+  const CaseBenchOptions b = small_relit_case(CaseFeatures::classical);
   const std::filesystem::path cases = test::shared_dir() / "benchmark/cases.json";
   const nlohmann::json s = run_bench_case(cases, test::shared_dir(), "kfox_chair_stand", out, b);
   std::printf("kfox_chair_stand, classical, relit, 256 px: joint error %.2f%% (initial %.2f%%)\n",
@@ -248,14 +254,8 @@ TEST(CaseBench, LearnedFeaturesComeFromTheirFactory) {
   const std::filesystem::path out =
       std::filesystem::path(::testing::TempDir()) / "a3syn_bench_cases_torchscript";
   std::filesystem::remove_all(out);
-  CaseBenchOptions b;
-  b.pipeline = pipeline_options();
-  b.pipeline.image_size = 256;
-  b.pipeline.sdf.resolution = 64;
+  CaseBenchOptions b = small_relit_case(CaseFeatures::torchscript);
   b.pipeline.stage2.rounds = 1;
-  b.contact_sheet = false;
-  b.features = CaseFeatures::torchscript;
-  b.relight = true;
   int made = 0, images = 0;
   b.make_extractor = [&] {
     ++made;

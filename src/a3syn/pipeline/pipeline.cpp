@@ -230,7 +230,6 @@ struct Run {
   CorrespondenceInput input_of(const ProposalView& view, const ViewRender& ours,
                                const Image& proposal, const VertexPixels* exact,
                                int rematch) const {
-    const std::vector<int>* vertex_bone = &model.vertex_bone();
     CorrespondenceInput in;
     in.rematch = rematch;
     in.camera = &view.camera;
@@ -240,21 +239,20 @@ struct Run {
     in.render_visible = &ours.layers.vertex_visible;
     in.proposal_vertices = exact;
     in.region = &view.mask;
-    in.vertex_bone = vertex_bone;
+    in.vertex_bone = &model.vertex_bone();
     return in;
   }
   std::vector<BoneCluster> clusters(const ProposalView& view, const ViewRender& ours,
                                     const Image& proposal, const VertexPixels* exact,
                                     nlohmann::json& info, int rematch = 0) {
-    const BoneJoints2D skeleton = skeleton_in(view.camera);
+    const BoneJoints2D skeleton = joints_in(view.camera);
     CorrespondenceInput in = input_of(view, ours, proposal, exact, rematch);
     in.skeleton = skeleton.joint.empty() ? nullptr : &skeleton;
     return clusters_of(svc.correspondence->match(in), ours, in.skeleton, info);
   }
-  //! joints_in(camera): every correspondence gets the skeleton (the bone joint check and a
-  //! matcher's kinematic repair read it; projecting the joints costs little beside a match).
-  BoneJoints2D skeleton_in(const Camera& camera) const { return joints_in(camera); }
-  //! The skeleton of the current pose as camera sees it (the bone joint check).
+  //! The skeleton of the current pose as camera sees it. Every correspondence gets it (the
+  //! bone joint check and a matcher's kinematic repair read it; projecting the joints costs
+  //! little beside a match).
   BoneJoints2D joints_in(const Camera& camera) const {
     BoneJoints2D k;
     const std::vector<int>& node_parent = model.parent();
@@ -270,7 +268,7 @@ struct Run {
     return k;
   }
   //! One view's matches -> its bone clusters (empty when nothing matched); ours: the render
-  //! the matches start from, skeleton: its joints (skeleton_in).
+  //! the matches start from, skeleton: its joints (joints_in).
   std::vector<BoneCluster> clusters_of(const std::vector<VertexMatch>& m, const ViewRender& ours,
                                        const BoneJoints2D* skeleton, nlohmann::json& info) {
     info["matches"] = m.size();
@@ -476,7 +474,7 @@ ViewFilterResult Run::match_views(const std::vector<ProposalView>& views,
   std::vector<CorrespondenceInput> inputs;
   std::vector<BoneJoints2D> skeletons;
   skeletons.reserve(views.size());
-  for (const ProposalView& v : views) skeletons.push_back(skeleton_in(v.camera));
+  for (const ProposalView& v : views) skeletons.push_back(joints_in(v.camera));
   for (std::size_t k = 0; k < views.size(); ++k) {
     inputs.push_back(input_of(views[k], ours[k], p.images.at(k),
                               p.vertices.empty() ? nullptr : &p.vertices[k], rematch));
