@@ -282,6 +282,20 @@ void register_bench_cases(CLI::App& bench) {
                   "colours on the region's border (0 = off; docs/features.md)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_flag("--classical-log-chroma", a->options.classical.log_chroma,
+                "classical features: lightness and log-chromaticity instead of CIE Lab (shading "
+                "invariant colour; docs/features.md)");
+  cmd->add_flag("--classical-chroma-gradients", a->options.classical.chroma_gradients,
+                "classical features: orientation histograms of the two chroma channels too");
+  cmd->add_option("--classical-lightness-weight", a->options.classical.lightness_weight,
+                  "classical features: weight of lightness and its orientation histogram")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--classical-rematch-scales", a->options.rematch_scales,
+                  "classical features: box scales (fractions of the image side) of the guided "
+                  "re-match calls' maps (default: the first match's)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--match-ratio", a->options.matching.ratio,
                   "feature matching: ratio test, best match's descriptor distance at most this "
                   "times the best one elsewhere (0 = off; docs/features.md)")

@@ -62,3 +62,39 @@ TEST(MatchAudit, TellsABiasFromASwapAndFromMatchesOffTheObject) {
   EXPECT_EQ(s["gross_swapped"], 2);
   EXPECT_EQ(s["gross_off_object"], 1);
 }
+
+TEST(MatchAudit, FitErrorIsOverTheMatchersOwnVertices) {
+  // One long bone of 20 vertices along x; the matcher keeps (and matches exactly) only the
+  // front half: its target is off the exact filter's (over all 20) by half the bone, but the
+  // fit, which moves the mean projection of the same 10 vertices, sees no error.
+  std::vector<int> vertex_bone(20, 0);
+  VertexPixels proposal;
+  std::vector<Vec2> ours;
+  std::vector<VertexMatch> exact, found;
+  for (int v = 0; v < 20; ++v) {
+    const Vec2 p(100 + 10 * v, 200);
+    proposal.pixel.push_back(p);
+    proposal.visible.push_back(1);
+    ours.push_back(p - Vec2(0, 8));
+    exact.push_back({v, p, 1.0, -1});
+    if (v < 10) found.push_back({v, p, 1.0, -1});
+  }
+  BoneCorrespondenceOptions keep_all;
+  keep_all.std_factor = 1e9;  // no deviation filter: the halves stay as given
+  const std::vector<BoneAudit> a =
+      audit_bones(vertex_bone, 1, {}, found, exact, proposal, ours, 512, keep_all);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_NEAR(a[0].error, 50.0, 1e-9);  // mean x 145 against 195
+  EXPECT_NEAR(a[0].fit_error, 0.0, 1e-9);
+  EXPECT_NEAR((a[0].ours - Vec2(145, 192)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((a[0].truth - Vec2(145, 200)).norm(), 0.0, 1e-9);
+  // A shift of the found matches shows in both; none of its vertices visible: no fit error.
+  for (VertexMatch& m : found) m.pixel += Vec2(0, 6);
+  EXPECT_NEAR(
+      audit_bones(vertex_bone, 1, {}, found, exact, proposal, ours, 512, keep_all)[0].fit_error,
+      6.0, 1e-9);
+  for (int v = 0; v < 10; ++v) proposal.visible[static_cast<std::size_t>(v)] = 0;
+  EXPECT_EQ(
+      audit_bones(vertex_bone, 1, {}, found, exact, proposal, ours, 512, keep_all)[0].fit_error,
+      -1.0);
+}

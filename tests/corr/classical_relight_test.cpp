@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <random>
 
+#include "a3syn/core/errors.h"
 #include "a3syn/corr/classical_features.h"
 #include "a3syn/corr/feature_matching.h"
+#include "a3syn/render/color.h"
 
 using namespace a3syn;
 
@@ -180,4 +183,81 @@ TEST(ClassicalRelight, RatioTestDropsMatchesWithATwinElsewhere) {
   EXPECT_TRUE(on[2].kept);
   EXPECT_TRUE(on[3].kept);
   EXPECT_LT((on[2].pixel - pts[2]).norm(), 1.0);
+}
+
+namespace {
+//! The object in place, its linear albedo (the texture read as sRGB) times a per-pixel
+//! Lambert-like shading and a per-channel tint, on white: what a light change does to a render.
+Image shaded(const std::function<double(int, int)>& shading, const double tint[3]) {
+  const Texture tex(kSize);
+  Image im(kSize, kSize, 3, 255);
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      if (!inside(x, y)) continue;
+      double c[3];
+      tex.at(x, y, c);
+      for (int k = 0; k < 3; ++k) {
+        const double albedo = srgb8_to_linear(static_cast<std::uint8_t>(c[k] * 255));
+        im.at(x, y, k) = linear_to_srgb8(std::min(1.0, albedo * shading(x, y) * tint[k]));
+      }
+    }
+  return im;
+}
+
+//! Mean cosine of the two maps' descriptors over the object's cells.
+double mean_cosine(const FeatureMap& a, const FeatureMap& b) {
+  double sum = 0;
+  int n = 0;
+  for (int j = 0; j < a.height; ++j)
+    for (int i = 0; i < a.width; ++i) {
+      const Vec2 c = cell_center(a, i, j);
+      if (!inside(c.x(), c.y())) continue;
+      double d = 0;
+      for (int k = 0; k < a.dim; ++k) d += a.at(i, j)[k] * b.at(i, j)[k];
+      sum += d;
+      ++n;
+    }
+  return sum / n;
+}
+}  // namespace
+
+TEST(ClassicalRelight, LogChromaticityIgnoresALightChange) {
+  // The same flat-shaded object (facets of 6 px, each its own normal) under a light from the
+  // left and, tinted, from the right: lightness and its gradients change at every facet edge,
+  // the chromaticity nowhere. With lightness weighted out, the log-chromaticity descriptor of
+  // every cell stays (nearly) what it was; CIE Lab's does not.
+  std::mt19937 rng(9);
+  std::normal_distribution<double> g(0, 1);
+  std::vector<Vec3> normal;
+  for (int k = 0; k < 16 * 16; ++k) normal.push_back(Vec3(g(rng), g(rng), 2.0).normalized());
+  const auto lambert = [&](const Vec3& light) {
+    return [&normal, light](int x, int y) {
+      const Vec3& n = normal[static_cast<std::size_t>(y / 6 * 16 + x / 6)];
+      return 0.35 + 0.7 * std::max(0.0, n.dot(light.normalized()));
+    };
+  };
+  const double plain[3] = {1, 1, 1}, tint[3] = {1.2, 0.95, 0.8};
+  const Image a = shaded(lambert(Vec3(-1, 0.3, 0.6)), plain);
+  const Image b = shaded(lambert(Vec3(1, -0.2, 0.6)), tint);
+  const Image region = region_of();
+  ClassicalFeatureOptions lab, chroma;
+  lab.scales = chroma.scales = {0.04, 0.08};
+  chroma.log_chroma = true;
+  chroma.chroma_gradients = true;
+  chroma.lightness_weight = 0;
+  const double c_lab =
+      mean_cosine(classical_features(a, &region, lab), classical_features(b, &region, lab));
+  const FeatureMap ca = classical_features(a, &region, chroma);
+  const double c_chroma = mean_cosine(ca, classical_features(b, &region, chroma));
+  std::printf("mean cosine of a cell with itself relit: CIE Lab %.3f, log-chromaticity %.3f\n",
+              c_lab, c_chroma);
+  EXPECT_EQ(ca.dim, 2 * 5 * (3 + 3 * 8));
+  EXPECT_GT(c_chroma, 0.98);
+  EXPECT_LT(1 - c_chroma, 0.5 * (1 - c_lab));  // less than half the dissimilarity
+  ClassicalFeatureOptions both = chroma;
+  both.background_delta_e = 3;  // its colour distances are CIE Lab's
+  EXPECT_THROW(classical_features(a, &region, both), InvalidInput);
+  both = chroma;
+  both.lightness_weight = -1;
+  EXPECT_THROW(classical_features(a, &region, both), InvalidInput);
 }

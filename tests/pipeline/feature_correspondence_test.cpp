@@ -336,3 +336,48 @@ TEST(FeatureCorrespondence, LaterRematchesShrinkTheirSearchDownToTheMutualRadius
   EXPECT_LE(d3, bound(4));
   EXPECT_LE(d5, bound(4));
 }
+
+namespace {
+//! Classical features that count the images they are asked for.
+class TallyingFeatures : public ClassicalFeatureExtractor {
+ public:
+  explicit TallyingFeatures(int& images) : images_(images) {}
+  FeatureMap extract(const Image& image, const Image* mask) override {
+    ++images_;
+    return ClassicalFeatureExtractor::extract(image, mask);
+  }
+
+ private:
+  int& images_;
+};
+}  // namespace
+
+TEST(FeatureCorrespondence, GuidedRematchCallsTakeTheRematchExtractor) {
+  const Pair p(0.0, 0.12, 128);
+  int first = 0, fine = 0;
+  FeatureMatchOptions o;
+  o.rematch_search_px = 8;
+  FeatureCorrespondence guided(std::make_unique<TallyingFeatures>(first), o,
+                               std::make_unique<TallyingFeatures>(fine));
+  CorrespondenceInput in = p.input(false);
+  EXPECT_FALSE(guided.match(in).empty());
+  EXPECT_EQ(first, 2);  // our render and the proposal
+  EXPECT_EQ(fine, 0);
+  in.rematch = 1;
+  EXPECT_FALSE(guided.match(in).empty());
+  EXPECT_EQ(first, 2);
+  EXPECT_EQ(fine, 2);
+  EXPECT_EQ(guided.match_views({in, in}).size(), 2u);
+  EXPECT_EQ(fine, 6);
+  // A batch of a first call and a re-match: each view on its own extractor.
+  EXPECT_EQ(guided.match_views({p.input(false), in}).size(), 2u);
+  EXPECT_EQ(first, 4);
+  EXPECT_EQ(fine, 8);
+  // Without a guided re-match radius a re-match call is an ordinary one.
+  int plain_first = 0, plain_fine = 0;
+  FeatureCorrespondence unguided(std::make_unique<TallyingFeatures>(plain_first), {},
+                                 std::make_unique<TallyingFeatures>(plain_fine));
+  EXPECT_FALSE(unguided.match(in).empty());
+  EXPECT_EQ(plain_first, 2);
+  EXPECT_EQ(plain_fine, 0);
+}

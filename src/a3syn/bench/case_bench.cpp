@@ -162,6 +162,12 @@ json bench_settings(const CaseBenchOptions& b) {
         f["signed_orientation"] = b.classical.signed_orientation;
       if (b.classical.background_delta_e != dc.background_delta_e)
         f["background_delta_e"] = b.classical.background_delta_e;
+      if (b.classical.log_chroma != dc.log_chroma) f["log_chroma"] = b.classical.log_chroma;
+      if (!b.rematch_scales.empty()) f["rematch_scales"] = b.rematch_scales;
+      if (b.classical.chroma_gradients != dc.chroma_gradients)
+        f["chroma_gradients"] = b.classical.chroma_gradients;
+      if (b.classical.lightness_weight != dc.lightness_weight)
+        f["lightness_weight"] = b.classical.lightness_weight;
     }
     if (b.matching.ratio != dm.ratio) f["ratio"] = b.matching.ratio;
     if (b.matching.search_px != dm.search_px) f["search_px"] = b.matching.search_px;
@@ -337,7 +343,14 @@ struct CaseServices {
           b.features == CaseFeatures::classical
               ? std::make_unique<ClassicalFeatureExtractor>(b.classical)
               : b.make_extractor();
-      features = std::make_unique<FeatureCorrespondence>(std::move(extractor), b.matching);
+      std::unique_ptr<FeatureExtractor> fine;
+      if (b.features == CaseFeatures::classical && !b.rematch_scales.empty()) {
+        ClassicalFeatureOptions f = b.classical;
+        f.scales = b.rematch_scales;
+        fine = std::make_unique<ClassicalFeatureExtractor>(f);
+      }
+      features = std::make_unique<FeatureCorrespondence>(std::move(extractor), b.matching,
+                                                         std::move(fine));
       corr = features.get();
       if (b.audit_matches) {
         std::vector<std::string> names;

@@ -66,7 +66,11 @@ struct CaseBenchOptions {
   //! (bench/match_audit.h), into OUT/<id>/match_audit.json and the score's match_audit.
   bool audit_matches = false;
   ClassicalFeatureOptions classical;  //!< features == classical: the extractor's options
-  FeatureMatchOptions matching;       //!< with features: the matcher's options
+  //! features == classical: the box scales of the guided re-match calls' extractor
+  //! (FeatureCorrespondence's rematch_extractor; classical's other options as above); empty:
+  //! the same extractor for every call.
+  std::vector<double> rematch_scales;
+  FeatureMatchOptions matching;  //!< with features: the matcher's options
   //! features == torchscript: makes the extractor, once per case. The app opens the user's
   //! --feature-model through backends/torch_backends.h (bench does not see backends).
   std::function<std::unique_ptr<FeatureExtractor>()> make_extractor;

@@ -81,6 +81,20 @@ std::vector<BoneAudit> audit_bones(const std::vector<int>& vertex_bone, int bone
     for (int v : ec->vertices) ours += render_pixels[static_cast<std::size_t>(v)];
     a.motion = (a.exact - ours / static_cast<double>(ec->vertices.size())).norm();
     a.vertices = static_cast<int>(fc->vertices.size());
+    Vec2 theirs = Vec2::Zero();
+    int seen = 0;
+    for (int v : fc->vertices) {
+      a.ours += render_pixels[static_cast<std::size_t>(v)];
+      if (proposal_vertices.visible[static_cast<std::size_t>(v)]) {
+        theirs += proposal_vertices.pixel[static_cast<std::size_t>(v)];
+        ++seen;
+      }
+    }
+    a.ours /= static_cast<double>(std::max<std::size_t>(1, fc->vertices.size()));
+    if (seen > 0) {
+      a.truth = theirs / static_cast<double>(seen);
+      a.fit_error = (a.found - a.truth).norm();
+    }
     a.off_object = matched[static_cast<std::size_t>(b)] > 0
                        ? static_cast<double>(off[static_cast<std::size_t>(b)]) /
                              matched[static_cast<std::size_t>(b)]
@@ -120,6 +134,9 @@ void AuditingCorrespondence::audit(const CorrespondenceInput& in,
                     {"exact", {a.exact.x(), a.exact.y()}},
                     {"found", {a.found.x(), a.found.y()}},
                     {"error_px", a.error},
+                    {"fit_error_px", a.fit_error},
+                    {"ours", {a.ours.x(), a.ours.y()}},
+                    {"truth", {a.truth.x(), a.truth.y()}},
                     {"motion_px", a.motion},
                     {"vertices", a.vertices},
                     {"off_object", a.off_object},
@@ -153,7 +170,7 @@ nlohmann::json AuditingCorrespondence::record() const {
 nlohmann::json audit_summary(const nlohmann::json& views, const MatchAuditOptions& audit) {
   int bones = 0, gross = 0, swapped = 0, off_object = 0;
   double sum = 0, motion = 0;
-  std::vector<double> all, fine;
+  std::vector<double> all, fine, fit;
   for (const nlohmann::json& v : views) {
     const double g = audit.gross_px * v.at("side").get<double>() / 512.0;
     for (const nlohmann::json& b : v.at("bones")) {
@@ -162,6 +179,7 @@ nlohmann::json audit_summary(const nlohmann::json& views, const MatchAuditOption
       sum += e;
       motion += b.at("motion_px").get<double>();
       all.push_back(e);
+      if (const double f = b.value("fit_error_px", -1.0); f >= 0) fit.push_back(f);
       if (e > g) {
         ++gross;
         swapped += b.at("swapped").get<bool>();
@@ -178,6 +196,7 @@ nlohmann::json audit_summary(const nlohmann::json& views, const MatchAuditOption
           {"error_px_mean", bones ? sum / bones : 0.0},
           {"error_px_median", upper_median(all)},
           {"fine_error_px_median", upper_median(fine)},
+          {"fit_error_px_median", upper_median(fit)},
           {"motion_px_mean", bones ? motion / bones : 0.0}};
 }
 

@@ -17,6 +17,15 @@ struct BoneAudit {
   Vec2 exact = Vec2::Zero();  //!< u*_b from the exact matches
   Vec2 found = Vec2::Zero();  //!< u*_b from the matcher
   double error = 0;           //!< |found - exact|, pixels
+  //! |found - the mean proposal pixel of the matcher's own surviving vertices (those visible
+  //! in the proposal)|: the error the fit sees, since it moves those vertices' mean projection
+  //! to found; error also counts the two filters keeping different vertices of a large bone.
+  //! -1 when none of them is visible in the proposal.
+  double fit_error = -1;
+  //! The matcher's surviving vertices: their mean pixel in our render and, when fit_error is
+  //! set, in the proposal (found - truth against ours - truth: whether the matches stick).
+  Vec2 ours = Vec2::Zero();
+  Vec2 truth = Vec2::Zero();
   //! |exact - our render's mean pixel of the same vertices|: how far the bone must move.
   double motion = 0;
   int vertices = 0;  //!< matcher's surviving vertices of the bone
@@ -78,7 +87,8 @@ class AuditingCorrespondence : public Correspondence {
 
 //! Counts of a list of view audits' bones: bones, gross (error above gross_px at 512),
 //! swapped among the gross, mostly off-object (> half) among the gross, mean and median error,
-//! median error of the others (the bias), mean motion.
+//! median error of the others (the bias), median fit error (of the bones that have one), mean
+//! motion.
 nlohmann::json audit_summary(const nlohmann::json& views, const MatchAuditOptions& audit = {});
 
 }  // namespace a3syn

@@ -41,9 +41,27 @@ void lab(const Image& rgb, Planes& p) {
     }
 }
 
-//! Sobel gradient of L, its magnitude split linearly between the two nearest direction bins.
-void orientation(Planes& p, int bins, bool signed_directions) {
-  const float* L = p.plane(0);
+//! sRGB bytes -> CIE L (as lab) and the log-chromaticities log(R/G), log(B/G) of linear RGB.
+//! The small offset keeps black pixels finite (at chromaticity 0) and damps the quantisation
+//! noise of dark ones.
+void lightness_log_chroma(const Image& rgb, Planes& p) {
+  constexpr double offset = 0.005;  // linear radiance, about one 8-bit step at sRGB 20
+  for (int y = 0; y < rgb.height; ++y)
+    for (int x = 0; x < rgb.width; ++x) {
+      const double r = srgb8_to_linear(rgb.at(x, y, 0)), g = srgb8_to_linear(rgb.at(x, y, 1)),
+                   b = srgb8_to_linear(rgb.at(x, y, 2));
+      const double Y = 0.2126 * r + 0.7152 * g + 0.0722 * b;
+      const std::size_t i = static_cast<std::size_t>(y) * p.w + x;
+      p.plane(0)[i] = static_cast<float>(116.0 * lab_f(Y) - 16.0);
+      p.plane(1)[i] = static_cast<float>(std::log((r + offset) / (g + offset)));
+      p.plane(2)[i] = static_cast<float>(std::log((b + offset) / (g + offset)));
+    }
+}
+
+//! Sobel gradient of plane source, its magnitude split linearly between the two nearest of
+//! the direction bins in planes first to first + bins - 1.
+void orientation(Planes& p, int source, int first, int bins, bool signed_directions) {
+  const float* L = p.plane(source);
   const double turn = signed_directions ? 2 * std::numbers::pi : std::numbers::pi;
   const auto at = [&](int x, int y) {
     x = std::clamp(x, 0, p.w - 1);
@@ -63,18 +81,20 @@ void orientation(Planes& p, int bins, bool signed_directions) {
       const int lo = static_cast<int>(std::floor(f)) % bins;
       const double t = f - std::floor(f);
       const std::size_t i = static_cast<std::size_t>(y) * p.w + x;
-      p.plane(3 + lo)[i] += static_cast<float>(m * (1 - t));
-      p.plane(3 + (lo + 1) % bins)[i] += static_cast<float>(m * t);
+      p.plane(first + lo)[i] += static_cast<float>(m * (1 - t));
+      p.plane(first + (lo + 1) % bins)[i] += static_cast<float>(m * t);
     }
 }
 
 //! Every channel to zero mean and unit deviation over the region: the descriptor then
 //! compares colour and structure relative to the object rather than absolute bytes, which
 //! also takes out a global brightness or tint change.
-//! Channels first to last - 1 only; background pixels (in[i] == 0 within the region) are set
-//! to 0 when zero_out.
+//! Channels first to last - 1 only, channel c then times weight[c]; a deviation below
+//! floor[c] counts as floor[c] (0: a constant channel becomes 0). Background pixels (in[i] ==
+//! 0 within the region) are set to 0 when zero_out.
 void standardise(Planes& p, const std::vector<std::uint8_t>& in, int first, int last,
-                 double colour_weight, const std::vector<std::uint8_t>* zero_out) {
+                 const std::vector<double>& weight, const std::vector<double>& floor,
+                 const std::vector<std::uint8_t>* zero_out) {
   const std::size_t n = static_cast<std::size_t>(p.w) * p.h;
   for (int c = first; c < last; ++c) {
     float* v = p.plane(c);
@@ -87,7 +107,8 @@ void standardise(Planes& p, const std::vector<std::uint8_t>& in, int first, int 
       }
     const double mean = s / k;
     const double sd = std::sqrt(std::max(s2 / k - mean * mean, 0.0));
-    const double scale = (sd > 1e-6 ? 1.0 / sd : 0.0) * (c < 3 ? colour_weight : 1.0);
+    const double unit = floor[c] > 0 ? 1.0 / std::max(sd, floor[c]) : (sd > 1e-6 ? 1.0 / sd : 0.0);
+    const double scale = unit * weight[c];
     for (std::size_t i = 0; i < n; ++i)
       v[i] = zero_out && (*zero_out)[i] ? 0.0f : static_cast<float>((v[i] - mean) * scale);
   }
@@ -170,25 +191,53 @@ void check_inputs(const Image& image, const Image* mask, const ClassicalFeatureO
   if (mask && (mask->width != image.width || mask->height != image.height || mask->channels != 1))
     throw InvalidInput("classical features: the mask must be one channel of the image's size");
   if (o.scales.empty() || o.orientation_bins < 1 || o.stride < 1 || !(o.ring >= 0) ||
-      !(o.colour_weight >= 0) || !(o.background_delta_e >= 0))
+      !(o.colour_weight >= 0) || !(o.background_delta_e >= 0) || !(o.lightness_weight >= 0))
     throw InvalidInput(
         "classical features: need at least one scale, one orientation bin, stride >= 1 and "
-        "non-negative ring, colour weight and background distance");
+        "non-negative ring, colour and lightness weights and background distance");
+  if (o.log_chroma && o.background_delta_e > 0)
+    throw InvalidInput(
+        "classical features: background suppression measures CIE Lab distances, not with "
+        "log-chromaticity colour");
   for (double s : o.scales)
     if (!(s > 0)) throw InvalidInput("classical features: scales must be positive");
 }
 
-//! The per-pixel planes (Lab colour, then the orientation histogram) standardised over the
-//! region; bg gets the suppressed background pixels (empty: none suppressed).
+//! Planes: colour (L, a, b or L and the two log-chromaticities), the orientation histogram of
+//! L, then with chroma_gradients those of the two chroma channels.
+int plane_count(const ClassicalFeatureOptions& o) {
+  return 3 + o.orientation_bins * (o.chroma_gradients ? 3 : 1);
+}
+
+//! The per-pixel planes standardised over the region; bg gets the suppressed background
+//! pixels (empty: none suppressed).
 Planes feature_planes(const Image& image, const Image* mask, const ClassicalFeatureOptions& o,
                       std::vector<std::uint8_t>& bg) {
   const Image rgb = to_rgb(image);
   Planes p;
   p.w = rgb.width;
   p.h = rgb.height;
-  p.count = 3 + o.orientation_bins;
+  p.count = plane_count(o);
   p.v.assign(static_cast<std::size_t>(p.count) * p.w * p.h, 0.0f);
-  lab(rgb, p);
+  if (o.log_chroma)
+    lightness_log_chroma(rgb, p);
+  else
+    lab(rgb, p);
+  const int bins = o.orientation_bins;
+  // Per channel: weight and deviation floor. Chromaticity's floor (0.05 in log, about five
+  // 8-bit steps) keeps a grey object's quantisation noise from being blown up to unit size.
+  std::vector<double> weight(p.count, 1.0), floor(p.count, 0.0), ones(p.count, 1.0);
+  for (int c = 0; c < 3; ++c) weight[c] = o.colour_weight;
+  weight[0] *= o.lightness_weight;
+  for (int c = 3; c < 3 + bins; ++c) weight[c] = o.lightness_weight;
+  if (o.log_chroma) floor[1] = floor[2] = 0.05;
+  const auto histograms = [&] {
+    orientation(p, 0, 3, bins, o.signed_orientation);
+    if (o.chroma_gradients) {
+      orientation(p, 1, 3 + bins, bins, o.signed_orientation);
+      orientation(p, 2, 3 + 2 * bins, bins, o.signed_orientation);
+    }
+  };
   const std::size_t n = static_cast<std::size_t>(p.w) * p.h;
   std::vector<std::uint8_t> in = region_pixels(mask, n);
   bg.clear();
@@ -205,14 +254,14 @@ Planes feature_planes(const Image& image, const Image* mask, const ClassicalFeat
   }
   if (!bg.empty()) {
     // Colour first, background to the mean; the gradients then see the object against 0.
-    standardise(p, in, 0, 3, 1.0, &bg);
-    orientation(p, o.orientation_bins, o.signed_orientation);
+    standardise(p, in, 0, 3, ones, floor, &bg);
+    histograms();
     for (int c = 0; c < 3; ++c)
-      for (std::size_t i = 0; i < n; ++i) p.plane(c)[i] *= static_cast<float>(o.colour_weight);
-    standardise(p, in, 3, p.count, 1.0, &bg);
+      for (std::size_t i = 0; i < n; ++i) p.plane(c)[i] *= static_cast<float>(weight[c]);
+    standardise(p, in, 3, p.count, weight, floor, &bg);
   } else {
-    orientation(p, o.orientation_bins, o.signed_orientation);
-    standardise(p, in, 0, p.count, o.colour_weight, nullptr);
+    histograms();
+    standardise(p, in, 0, p.count, weight, floor, nullptr);
   }
   return p;
 }
@@ -220,7 +269,7 @@ Planes feature_planes(const Image& image, const Image* mask, const ClassicalFeat
 }  // namespace
 
 int classical_feature_dim(const ClassicalFeatureOptions& o) {
-  return static_cast<int>(o.scales.size()) * 5 * (3 + o.orientation_bins);
+  return static_cast<int>(o.scales.size()) * 5 * plane_count(o);
 }
 
 FeatureMap classical_features(const Image& image, const Image* mask,

@@ -34,10 +34,23 @@ struct ClassicalFeatureOptions {
   double background_delta_e = 0.0;
   //! Weight of the three colour channels against the gradient channels (all standardised).
   double colour_weight = 1.0;
+  //! Shading-invariant colour: lightness plus the log-chromaticities log(R/G) and log(B/G)
+  //! of linear RGB instead of CIE Lab. Lambert shading under a white light scales a pixel's
+  //! three channels alike, so its chromaticity is the albedo's whatever the light; a tint
+  //! multiplies each channel by a constant, which standardising takes out (an added constant
+  //! in log). Not with background suppression (its distances are CIE Lab).
+  bool log_chroma = false;
+  //! Orientation histograms of the two chroma channels too (edges between albedos, which a
+  //! light change does not move or flip); 2 x orientation_bins more channels.
+  bool chroma_gradients = false;
+  //! Weight of the lightness channel and its orientation histogram (the shading-dependent
+  //! part of the descriptor) against the others.
+  double lightness_weight = 1.0;
   int stride = 2;  //!< cell side in pixels
 };
 
-//! Descriptor length: scales x 5 samples x (3 + orientation_bins).
+//! Descriptor length: scales x 5 samples x (3 + orientation_bins), plus 2 x orientation_bins
+//! per sample with chroma_gradients.
 int classical_feature_dim(const ClassicalFeatureOptions& options);
 
 //! The feature map of an image. \param mask as FeatureExtractor::extract; the standardising

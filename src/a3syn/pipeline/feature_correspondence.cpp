@@ -9,9 +9,17 @@
 namespace a3syn {
 
 FeatureCorrespondence::FeatureCorrespondence(std::unique_ptr<FeatureExtractor> extractor,
-                                             FeatureMatchOptions options)
-    : extractor_(std::move(extractor)), options_(options) {
+                                             FeatureMatchOptions options,
+                                             std::unique_ptr<FeatureExtractor> rematch_extractor)
+    : extractor_(std::move(extractor)),
+      options_(options),
+      rematch_extractor_(std::move(rematch_extractor)) {
   if (!extractor_) throw InvalidInput("feature correspondence: no feature extractor");
+}
+
+FeatureExtractor& FeatureCorrespondence::extractor_for(const CorrespondenceInput& in) const {
+  const bool guided_rematch = in.rematch > 0 && options_.rematch_search_px > 0;
+  return guided_rematch && rematch_extractor_ ? *rematch_extractor_ : *extractor_;
 }
 
 const Image* FeatureCorrespondence::checked_region(const CorrespondenceInput& in) const {
@@ -68,8 +76,9 @@ std::vector<VertexMatch> FeatureCorrespondence::match(const CorrespondenceInput&
   const Image* region = checked_region(in);
   // The same region normalises both images: it holds our object in the render and, by the
   // repaint contract, the proposed object in the proposal.
-  const FeatureMap ours = extractor_->extract(*in.render, region);
-  const FeatureMap theirs = extractor_->extract(*in.proposal, region);
+  FeatureExtractor& extractor = extractor_for(in);
+  const FeatureMap ours = extractor.extract(*in.render, region);
+  const FeatureMap theirs = extractor.extract(*in.proposal, region);
   return match_maps(in, region, ours, theirs);
 }
 
@@ -77,11 +86,19 @@ std::vector<std::vector<VertexMatch>> FeatureCorrespondence::match_views(
     const std::vector<CorrespondenceInput>& inputs) {
   std::vector<const Image*> images, masks, regions;
   for (const CorrespondenceInput& in : inputs) regions.push_back(checked_region(in));
+  if (inputs.empty()) return {};
+  FeatureExtractor& extractor = extractor_for(inputs[0]);
+  for (const CorrespondenceInput& in : inputs)
+    if (&extractor_for(in) != &extractor) {  // views of mixed calls: each on its own
+      std::vector<std::vector<VertexMatch>> out;
+      for (const CorrespondenceInput& one : inputs) out.push_back(match(one));
+      return out;
+    }
   for (std::size_t k = 0; k < inputs.size(); ++k) {
     images.insert(images.end(), {inputs[k].render, inputs[k].proposal});
     masks.insert(masks.end(), {regions[k], regions[k]});
   }
-  const std::vector<FeatureMap> maps = extractor_->extract_batch(images, masks);
+  const std::vector<FeatureMap> maps = extractor.extract_batch(images, masks);
   if (maps.size() != images.size())
     throw InvalidInput(name() + " correspondence: the extractor gave " +
                        std::to_string(maps.size()) + " maps for " + std::to_string(images.size()) +

@@ -15,8 +15,13 @@ namespace a3syn {
 class FeatureCorrespondence : public Correspondence {
  public:
   //! InvalidInput for a null extractor.
+  //! \param rematch_extractor the maps of the guided re-match calls (CorrespondenceInput::
+  //!   rematch > 0 with options.rematch_search_px > 0); null: extractor's. A guided search
+  //!   holds each match within its radius, so these maps can trade the coarse context that
+  //!   tells far parts apart for finer localisation.
   explicit FeatureCorrespondence(std::unique_ptr<FeatureExtractor> extractor,
-                                 FeatureMatchOptions options = {});
+                                 FeatureMatchOptions options = {},
+                                 std::unique_ptr<FeatureExtractor> rematch_extractor = nullptr);
   //! The extractor's name ("classical", ...).
   std::string name() const override { return extractor_->name(); }
   //! Needs render, proposal, render_pixels and render_visible; reads region when given.
@@ -32,8 +37,11 @@ class FeatureCorrespondence : public Correspondence {
   const Image* checked_region(const CorrespondenceInput& input) const;
   std::vector<VertexMatch> match_maps(const CorrespondenceInput& input, const Image* region,
                                       const FeatureMap& ours, const FeatureMap& theirs) const;
+  //! The extractor for a call: rematch_extractor_ on guided re-match calls when there is one.
+  FeatureExtractor& extractor_for(const CorrespondenceInput& input) const;
   std::unique_ptr<FeatureExtractor> extractor_;
   FeatureMatchOptions options_;
+  std::unique_ptr<FeatureExtractor> rematch_extractor_;
 };
 
 }  // namespace a3syn
