@@ -90,8 +90,8 @@ std::vector<std::vector<VertexMatch>> FeatureCorrespondence::match_views(
   FeatureExtractor& extractor = extractor_for(inputs[0]);
   for (const CorrespondenceInput& in : inputs)
     if (&extractor_for(in) != &extractor) {  // views of mixed calls: each on its own
-      std::vector<std::vector<VertexMatch>> out;
-      for (const CorrespondenceInput& one : inputs) out.push_back(match(one));
+      std::vector<std::vector<VertexMatch>> out(inputs.size());
+      for (std::size_t k = 0; k < inputs.size(); ++k) out[k] = match(inputs[k]);
       return out;
     }
   for (std::size_t k = 0; k < inputs.size(); ++k) {
