@@ -32,7 +32,25 @@ struct CasesArgs {
   bool no_sheet = false;
   CaseBenchOptions options;
   BackendConfig torch;  //!< --features torchscript: --feature-model and its input options
+  //! The re-match extractor's departures from the first match's classical options.
+  std::vector<double> rematch_scales;
+  bool rematch_log_chroma = false, rematch_chroma_gradients = false;
+  double rematch_lightness_weight = -1;  // -1: the first match's
 };
+
+// --classical-rematch-*: the re-match calls get their own classical extractor, the first
+// match's options with the ones given changed.
+void rematch_extractor(CasesArgs& a) {
+  if (a.rematch_scales.empty() && !a.rematch_log_chroma && !a.rematch_chroma_gradients &&
+      a.rematch_lightness_weight < 0)
+    return;
+  ClassicalFeatureOptions o = a.options.classical;
+  if (!a.rematch_scales.empty()) o.scales = a.rematch_scales;
+  o.log_chroma = o.log_chroma || a.rematch_log_chroma;
+  o.chroma_gradients = o.chroma_gradients || a.rematch_chroma_gradients;
+  if (a.rematch_lightness_weight >= 0) o.lightness_weight = a.rematch_lightness_weight;
+  a.options.rematch_classical = o;
+}
 
 // --features torchscript: the model loads once here, so a bad file fails before any case runs,
 // and then once per case (each case its own module: cases run in parallel).
@@ -130,6 +148,7 @@ void run_cases(CasesArgs& a) {
   a.options.features = case_features_from_name(a.features);
   a.options.matching.search_centre = search_centre_from_name(a.search_centre);
   learned_extractor(a);
+  rematch_extractor(a);
   check_bench_options(a.options);
   a.options.contact_sheet = !a.no_sheet;
   const std::vector<std::string> ids = selected_ids(a);
@@ -291,11 +310,18 @@ void register_bench_cases(CLI::App& bench) {
                   "classical features: weight of lightness and its orientation histogram")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_option("--classical-rematch-scales", a->options.rematch_scales,
+  cmd->add_option("--classical-rematch-scales", a->rematch_scales,
                   "classical features: box scales (fractions of the image side) of the guided "
-                  "re-match calls' maps (default: the first match's)")
+                  "re-match calls' own extractor (default: the first match's)")
       ->delimiter(',')
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("--classical-rematch-log-chroma", a->rematch_log_chroma,
+                "classical features: the re-match calls' extractor uses log-chromaticity");
+  cmd->add_flag("--classical-rematch-chroma-gradients", a->rematch_chroma_gradients,
+                "classical features: the re-match calls' extractor has chroma histograms");
+  cmd->add_option("--classical-rematch-lightness-weight", a->rematch_lightness_weight,
+                  "classical features: the re-match calls' lightness weight")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--match-ratio", a->options.matching.ratio,
                   "feature matching: ratio test, best match's descriptor distance at most this "
                   "times the best one elsewhere (0 = off; docs/features.md)")

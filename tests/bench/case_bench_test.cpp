@@ -91,6 +91,21 @@ TEST(CaseBench, FeaturesAndRelightAreInTheSettingsAndLabels) {
   const nlohmann::json h = bench_settings(b);
   EXPECT_EQ(h["feature_options"]["rematch_shrink"], 0.5);
   EXPECT_NE(h, g);
+  b.classical.chroma_gradients = true;  // the extractor's options are part of the key too
+  const nlohmann::json c = bench_settings(b);
+  EXPECT_EQ(c["feature_options"]["chroma_gradients"], true);
+  EXPECT_FALSE(c["feature_options"].contains("log_chroma"));
+  ClassicalFeatureOptions fine = b.classical;
+  fine.scales = {0.008, 0.016};
+  fine.log_chroma = true;
+  b.rematch_classical = fine;
+  const nlohmann::json r = bench_settings(b);
+  EXPECT_EQ(r["feature_options"]["rematch_classical"]["scales"], fine.scales);
+  EXPECT_EQ(r["feature_options"]["rematch_classical"]["log_chroma"], true);
+  EXPECT_EQ(r["feature_options"]["rematch_classical"]["chroma_gradients"], true);
+  EXPECT_NO_THROW(check_bench_options(b));
+  b.features = CaseFeatures::ids;  // a re-match extractor is classical's
+  EXPECT_THROW(check_bench_options(b), InvalidInput);
 }
 
 TEST(CaseBench, TorchscriptFeaturesNeedTheirExtractorAndNameTheModel) {

@@ -87,6 +87,10 @@ std::string case_features_name(CaseFeatures f) {
 }
 
 void check_bench_options(const CaseBenchOptions& b) {
+  if (b.rematch_classical && b.features != CaseFeatures::classical)
+    throw InvalidInput(
+        "--classical-rematch-* give the classical extractor of the re-match calls: they need "
+        "--features classical");
   if (b.features == CaseFeatures::ids) {
     if (b.audit_matches)
       throw InvalidInput(
@@ -135,6 +139,21 @@ PipelineOptions effective_options(const CaseBenchOptions& b) {
   return o;
 }
 
+namespace {
+// A classical extractor's options where they depart from the defaults (the box scales aside),
+// so earlier runs' resume keys stay valid.
+json classical_departures(const ClassicalFeatureOptions& o) {
+  const ClassicalFeatureOptions d;
+  json f = json::object();
+  if (o.signed_orientation != d.signed_orientation) f["signed_orientation"] = o.signed_orientation;
+  if (o.background_delta_e != d.background_delta_e) f["background_delta_e"] = o.background_delta_e;
+  if (o.log_chroma != d.log_chroma) f["log_chroma"] = o.log_chroma;
+  if (o.chroma_gradients != d.chroma_gradients) f["chroma_gradients"] = o.chroma_gradients;
+  if (o.lightness_weight != d.lightness_weight) f["lightness_weight"] = o.lightness_weight;
+  return f;
+}
+}  // namespace
+
 json bench_settings(const CaseBenchOptions& b) {
   const MatchCorruption& c = b.corruption;
   json settings = {{"preset", preset_name(b.pipeline.preset)},
@@ -154,20 +173,15 @@ json bench_settings(const CaseBenchOptions& b) {
   if (b.features == CaseFeatures::torchscript) settings["feature_model"] = b.feature_model;
   if (b.features != CaseFeatures::ids) {
     // Only the departures from the defaults, so earlier runs' resume keys stay valid.
-    const ClassicalFeatureOptions dc;
     const FeatureMatchOptions dm;
     json f;
     if (b.features == CaseFeatures::classical) {
-      if (b.classical.signed_orientation != dc.signed_orientation)
-        f["signed_orientation"] = b.classical.signed_orientation;
-      if (b.classical.background_delta_e != dc.background_delta_e)
-        f["background_delta_e"] = b.classical.background_delta_e;
-      if (b.classical.log_chroma != dc.log_chroma) f["log_chroma"] = b.classical.log_chroma;
-      if (!b.rematch_scales.empty()) f["rematch_scales"] = b.rematch_scales;
-      if (b.classical.chroma_gradients != dc.chroma_gradients)
-        f["chroma_gradients"] = b.classical.chroma_gradients;
-      if (b.classical.lightness_weight != dc.lightness_weight)
-        f["lightness_weight"] = b.classical.lightness_weight;
+      f.update(classical_departures(b.classical));
+      if (b.rematch_classical) {
+        json r = classical_departures(*b.rematch_classical);
+        r["scales"] = b.rematch_classical->scales;
+        f["rematch_classical"] = r;
+      }
     }
     if (b.matching.ratio != dm.ratio) f["ratio"] = b.matching.ratio;
     if (b.matching.search_px != dm.search_px) f["search_px"] = b.matching.search_px;
@@ -344,11 +358,8 @@ struct CaseServices {
               ? std::make_unique<ClassicalFeatureExtractor>(b.classical)
               : b.make_extractor();
       std::unique_ptr<FeatureExtractor> fine;
-      if (b.features == CaseFeatures::classical && !b.rematch_scales.empty()) {
-        ClassicalFeatureOptions f = b.classical;
-        f.scales = b.rematch_scales;
-        fine = std::make_unique<ClassicalFeatureExtractor>(f);
-      }
+      if (b.features == CaseFeatures::classical && b.rematch_classical)
+        fine = std::make_unique<ClassicalFeatureExtractor>(*b.rematch_classical);
       features = std::make_unique<FeatureCorrespondence>(std::move(extractor), b.matching,
                                                          std::move(fine));
       corr = features.get();

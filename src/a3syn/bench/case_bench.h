@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -66,10 +67,10 @@ struct CaseBenchOptions {
   //! (bench/match_audit.h), into OUT/<id>/match_audit.json and the score's match_audit.
   bool audit_matches = false;
   ClassicalFeatureOptions classical;  //!< features == classical: the extractor's options
-  //! features == classical: the box scales of the guided re-match calls' extractor
-  //! (FeatureCorrespondence's rematch_extractor; classical's other options as above); empty:
-  //! the same extractor for every call.
-  std::vector<double> rematch_scales;
+  //! features == classical: the options of the guided re-match calls' extractor
+  //! (FeatureCorrespondence's rematch_extractor); none: the first match's extractor for every
+  //! call.
+  std::optional<ClassicalFeatureOptions> rematch_classical;
   FeatureMatchOptions matching;  //!< with features: the matcher's options
   //! features == torchscript: makes the extractor, once per case. The app opens the user's
   //! --feature-model through backends/torch_backends.h (bench does not see backends).
