@@ -3,6 +3,7 @@
 // pair with a known answer.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <random>
@@ -197,7 +198,8 @@ Image shaded(const std::function<double(int, int)>& shading, const double tint[3
       double c[3];
       tex.at(x, y, c);
       for (int k = 0; k < 3; ++k) {
-        const double albedo = srgb8_to_linear(static_cast<std::uint8_t>(c[k] * 255));
+        const double albedo =
+            srgb8_to_linear(static_cast<std::uint8_t>(std::clamp(c[k], 0.0, 1.0) * 255));
         im.at(x, y, k) = linear_to_srgb8(std::min(1.0, albedo * shading(x, y) * tint[k]));
       }
     }
