@@ -174,9 +174,7 @@ TEST(CaseBench, ThreeSharedCasesComeCloseToTheirTargets) {
   A3SYN_REQUIRE_SHARED("benchmark/cases.json", "assets/rigs/KhronosFox.glb", "assets/rigs/Fox.glb",
                        "assets/rigs/RobotExpressive.glb", "assets/scenes/chair.glb",
                        "assets/scenes/meadow.glb", "assets/scenes/stairs.glb");
-  const std::filesystem::path out =
-      std::filesystem::path(::testing::TempDir()) / "a3syn_bench_cases";
-  std::filesystem::remove_all(out);
+  const std::filesystem::path out = test::temp_dir("a3syn_bench_cases");
   CaseBenchOptions b;
   b.pipeline = pipeline_options();  // the command line's default preset
   // Smaller views and SDF than the benchmark's defaults keep the test short.
@@ -229,9 +227,7 @@ CaseBenchOptions small_relit_case(CaseFeatures features) {
 TEST(CaseBench, ClassicalRelitCaseRunsOnTheImages) {
   A3SYN_REQUIRE_SHARED("benchmark/cases.json", "assets/rigs/KhronosFox.glb",
                        "assets/scenes/chair.glb");
-  const std::filesystem::path out =
-      std::filesystem::path(::testing::TempDir()) / "a3syn_bench_cases_classical";
-  std::filesystem::remove_all(out);
+  const std::filesystem::path out = test::temp_dir("a3syn_bench_cases_classical");
   const CaseBenchOptions b = small_relit_case(CaseFeatures::classical);
   const std::filesystem::path cases = test::shared_dir() / "benchmark/cases.json";
   const nlohmann::json s = run_bench_case(cases, test::shared_dir(), "kfox_chair_stand", out, b);
@@ -266,9 +262,7 @@ class CountingExtractor : public ClassicalFeatureExtractor {
 TEST(CaseBench, LearnedFeaturesComeFromTheirFactory) {
   A3SYN_REQUIRE_SHARED("benchmark/cases.json", "assets/rigs/KhronosFox.glb",
                        "assets/scenes/chair.glb");
-  const std::filesystem::path out =
-      std::filesystem::path(::testing::TempDir()) / "a3syn_bench_cases_torchscript";
-  std::filesystem::remove_all(out);
+  const std::filesystem::path out = test::temp_dir("a3syn_bench_cases_torchscript");
   CaseBenchOptions b = small_relit_case(CaseFeatures::torchscript);
   b.pipeline.stage2.rounds = 1;
   int made = 0, images = 0;

@@ -38,12 +38,7 @@ bool have_blender() { return std::system("command -v blender >/dev/null 2>&1") =
       GTEST_SKIP() << "blender not found (Debian's blender 3.4; scripts/setup.sh installs it)"; \
   } while (0)
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using test::temp_dir;
 
 //! Removes a test's folder, or keeps it (and says where) when the test failed, so that the
 //! files Blender read can be looked at.

@@ -13,12 +13,7 @@ using a3syn::test::run_cli;
 
 namespace {
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using a3syn::test::temp_dir;
 
 double max_vertex_error(const nlohmann::json& a, const nlohmann::json& b, double* diagonal) {
   double err = 0.0;

@@ -247,6 +247,11 @@ class CountingFeatures : public ClassicalFeatureExtractor {
  public:
   int batches = 0;
   std::size_t batch_images = 0;
+  int extracted = 0;  //!< every image extracted, one by one or in a batch
+  FeatureMap extract(const Image& image, const Image* mask) override {
+    ++extracted;
+    return ClassicalFeatureExtractor::extract(image, mask);
+  }
   std::vector<FeatureMap> extract_batch(const std::vector<const Image*>& images,
                                         const std::vector<const Image*>& masks) override {
     ++batches;
@@ -337,47 +342,36 @@ TEST(FeatureCorrespondence, LaterRematchesShrinkTheirSearchDownToTheMutualRadius
   EXPECT_LE(d5, bound(4));
 }
 
-namespace {
-//! Classical features that count the images they are asked for.
-class TallyingFeatures : public ClassicalFeatureExtractor {
- public:
-  explicit TallyingFeatures(int& images) : images_(images) {}
-  FeatureMap extract(const Image& image, const Image* mask) override {
-    ++images_;
-    return ClassicalFeatureExtractor::extract(image, mask);
-  }
-
- private:
-  int& images_;
-};
-}  // namespace
-
 TEST(FeatureCorrespondence, GuidedRematchCallsTakeTheRematchExtractor) {
   const Pair p(0.0, 0.12, 128);
-  int first = 0, fine = 0;
+  // Counters of the images each extractor is asked for (the correspondence owns them).
+  const auto counting = [](CountingFeatures*& seen) {
+    auto e = std::make_unique<CountingFeatures>();
+    seen = e.get();
+    return e;
+  };
+  CountingFeatures *first = nullptr, *fine = nullptr;
   FeatureMatchOptions o;
   o.rematch_search_px = 8;
-  FeatureCorrespondence guided(std::make_unique<TallyingFeatures>(first), o,
-                               std::make_unique<TallyingFeatures>(fine));
+  FeatureCorrespondence guided(counting(first), o, counting(fine));
   CorrespondenceInput in = p.input(false);
   EXPECT_FALSE(guided.match(in).empty());
-  EXPECT_EQ(first, 2);  // our render and the proposal
-  EXPECT_EQ(fine, 0);
+  EXPECT_EQ(first->extracted, 2);  // our render and the proposal
+  EXPECT_EQ(fine->extracted, 0);
   in.rematch = 1;
   EXPECT_FALSE(guided.match(in).empty());
-  EXPECT_EQ(first, 2);
-  EXPECT_EQ(fine, 2);
+  EXPECT_EQ(first->extracted, 2);
+  EXPECT_EQ(fine->extracted, 2);
   EXPECT_EQ(guided.match_views({in, in}).size(), 2u);
-  EXPECT_EQ(fine, 6);
+  EXPECT_EQ(fine->extracted, 6);
   // A batch of a first call and a re-match: each view on its own extractor.
   EXPECT_EQ(guided.match_views({p.input(false), in}).size(), 2u);
-  EXPECT_EQ(first, 4);
-  EXPECT_EQ(fine, 8);
+  EXPECT_EQ(first->extracted, 4);
+  EXPECT_EQ(fine->extracted, 8);
   // Without a guided re-match radius a re-match call is an ordinary one.
-  int plain_first = 0, plain_fine = 0;
-  FeatureCorrespondence unguided(std::make_unique<TallyingFeatures>(plain_first), {},
-                                 std::make_unique<TallyingFeatures>(plain_fine));
+  CountingFeatures *plain_first = nullptr, *plain_fine = nullptr;
+  FeatureCorrespondence unguided(counting(plain_first), {}, counting(plain_fine));
   EXPECT_FALSE(unguided.match(in).empty());
-  EXPECT_EQ(plain_first, 2);
-  EXPECT_EQ(plain_fine, 0);
+  EXPECT_EQ(plain_first->extracted, 2);
+  EXPECT_EQ(plain_fine->extracted, 0);
 }

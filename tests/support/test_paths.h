@@ -13,5 +13,8 @@ std::filesystem::path binary_dir();
 std::filesystem::path source_dir();
 //! The a3syn executable of this build.
 const std::string& cli_path();
+//! An empty folder for one test's files: name plus this process's id under the system's
+//! temporary folder, emptied and created anew on every call.
+std::filesystem::path temp_dir(const std::string& name);
 
 }  // namespace a3syn::test

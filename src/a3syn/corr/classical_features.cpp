@@ -24,6 +24,9 @@ double lab_f(double t) {
   return t > e ? std::cbrt(t) : (k * t + 16.0) / 116.0;
 }
 
+//! CIE L* from lab_f of the relative luminance.
+double lightness(double f_of_y) { return 116.0 * f_of_y - 16.0; }
+
 //! sRGB bytes -> CIE Lab (D65).
 void lab(const Image& rgb, Planes& p) {
   for (int y = 0; y < rgb.height; ++y)
@@ -35,7 +38,7 @@ void lab(const Image& rgb, Planes& p) {
       const double Z = (0.0193 * r + 0.1192 * g + 0.9505 * b) / 1.08883;
       const double fx = lab_f(X), fy = lab_f(Y), fz = lab_f(Z);
       const std::size_t i = static_cast<std::size_t>(y) * p.w + x;
-      p.plane(0)[i] = static_cast<float>(116.0 * fy - 16.0);
+      p.plane(0)[i] = static_cast<float>(lightness(fy));
       p.plane(1)[i] = static_cast<float>(500.0 * (fx - fy));
       p.plane(2)[i] = static_cast<float>(200.0 * (fy - fz));
     }
@@ -52,7 +55,7 @@ void lightness_log_chroma(const Image& rgb, Planes& p) {
                    b = srgb8_to_linear(rgb.at(x, y, 2));
       const double Y = 0.2126 * r + 0.7152 * g + 0.0722 * b;
       const std::size_t i = static_cast<std::size_t>(y) * p.w + x;
-      p.plane(0)[i] = static_cast<float>(116.0 * lab_f(Y) - 16.0);
+      p.plane(0)[i] = static_cast<float>(lightness(lab_f(Y)));
       p.plane(1)[i] = static_cast<float>(std::log((r + offset) / (g + offset)));
       p.plane(2)[i] = static_cast<float>(std::log((b + offset) / (g + offset)));
     }
