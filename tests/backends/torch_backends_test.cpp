@@ -313,6 +313,13 @@ TEST(TorchBackends, BadModelFilesAreNamed) {
   EXPECT_NE(error_of([&] { make_torchscript_extractor(dir / "missing.pt"); }).find("missing.pt"),
             std::string::npos);
   if (std::string(A3SYN_TINY_MODELS).empty()) return;
+  // A bad device names the flag that sets it.
+  TorchFeatureOptions gpu;
+  gpu.device = "gpu";
+  EXPECT_NE(error_of([&] {
+              make_torchscript_extractor(model("features_pool.pt"), gpu);
+            }).find("--torch-device gpu: use auto, cpu or cuda"),
+            std::string::npos);
   A3SYN_REQUIRE_SHARED("models/clip_bpe_simple_vocab_16e6.txt.gz");
   EXPECT_NE(error_of([&] {
               make_clip_scorer(model("features_pool.pt"),

@@ -20,7 +20,9 @@ namespace {
 //! libtorch's messages carry a C++ backtrace after the first line.
 std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 
-torch::Device pick_device(const std::string& device, const std::string& flag) {
+// Both models take the command line's one --torch-device.
+torch::Device pick_device(const std::string& device) {
+  const std::string flag = "--torch-device";
   if (device == "cpu") return torch::kCPU;
   if (device == "cuda") {
     if (!torch::cuda::is_available())
@@ -67,7 +69,7 @@ class TorchScriptExtractor : public FeatureExtractor {
   TorchScriptExtractor(const std::filesystem::path& file, const TorchFeatureOptions& o)
       : file_(file),
         options_(o),
-        device_(pick_device(o.device, "--feature-device")),
+        device_(pick_device(o.device)),
         module_(load_module(file, device_)) {}
 
   std::string name() const override { return "torchscript"; }
@@ -183,7 +185,7 @@ class TorchClipScorer : public ClipScorer {
                   const ClipScorerOptions& o)
       : file_(file),
         options_(o),
-        device_(pick_device(o.device, "--clip-device")),
+        device_(pick_device(o.device)),
         module_(load_module(file, device_)),
         tokenizer_(merges) {
     for (const char* m : {"encode_image", "encode_text"})
