@@ -23,6 +23,7 @@ add_executable(a3syn
   pose_backends.cpp
   pose_options.cpp
   cmd_apply.cpp
+  matching_flags.cpp
   placement_flags.cpp
 )
 target_link_libraries(a3syn PRIVATE

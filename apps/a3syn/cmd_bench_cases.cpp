@@ -1,8 +1,9 @@
 // a3syn bench cases: the pipeline on every case of a cases file, scored against the targets
 // (docs/benchmark.md); a3syn bench merge joins shards; a3syn bench table puts runs side by side.
-//   a3syn bench cases FILE.json --root DIR [-o OUT] [--ids ID,...] [--preset paper|robust]
-//     [--ablation none|no-rp|no-mv|sv-only|no-sdf] [--outliers F] [--jitter PX]
-//     [--swap-limbs F] [--mirror-views F] [--features ids|classical] [--relight]
+//   a3syn bench cases FILE.json --root DIR [-o OUT] [--ids ID,...]
+//     [--preset paper|robust|features] [--ablation none|no-rp|no-mv|sv-only|no-sdf]
+//     [--outliers F] [--jitter PX] [--swap-limbs F] [--mirror-views F] [--features ids|classical]
+//     [--relight]
 //     [--jobs N] [--shard I/N]
 #include <atomic>
 #include <chrono>
@@ -18,6 +19,7 @@
 #include "a3syn/core/output_batch.h"
 #include "backend_options.h"
 #include "cli_util.h"
+#include "matching_flags.h"
 #include "pose_backends.h"
 #include "pose_options.h"
 
@@ -27,7 +29,8 @@ namespace {
 struct CasesArgs {
   std::filesystem::path cases, root, out = "bench-cases";
   std::vector<std::string> ids;
-  std::string ablation = "none", features = "ids", search_centre = "median", shard;
+  std::string ablation = "none", features = "ids", shard;
+  MatchingFlags matching;  //!< resolved against the preset into options.matching
   int jobs = 1;
   bool no_sheet = false;
   CaseBenchOptions options;
@@ -146,7 +149,7 @@ void run_cases(CasesArgs& a) {
   if (a.jobs < 1) throw InvalidInput("--jobs must be at least 1");
   a.options.ablation = ablation_from_name(a.ablation);
   a.options.features = case_features_from_name(a.features);
-  a.options.matching.search_centre = search_centre_from_name(a.search_centre);
+  a.options.matching = matching_options(a.matching, a.options.pipeline.preset);
   learned_extractor(a);
   rematch_extractor(a);
   check_bench_options(a.options);
@@ -322,43 +325,7 @@ void register_bench_cases(CLI::App& bench) {
   cmd->add_option("--classical-rematch-lightness-weight", a->rematch_lightness_weight,
                   "classical features: the re-match calls' lightness weight")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--match-ratio", a->options.matching.ratio,
-                  "feature matching: ratio test, best match's descriptor distance at most this "
-                  "times the best one elsewhere (0 = off; docs/features.md)")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
-  cmd->add_option("--match-search-px", a->options.matching.search_px,
-                  "feature matching: guided search, each point's match sought only within this "
-                  "many pixels of its predicted position (0 = off; docs/features.md)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  cmd->add_option("--match-rematch-search-px", a->options.matching.rematch_search_px,
-                  "feature matching: the guided search radius of the re-match blocks' calls "
-                  "(--stage1-rematch, --stage2-rematch; 0 = as --match-search-px)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  cmd->add_option("--match-rematch-shrink", a->options.matching.rematch_shrink,
-                  "feature matching: a stage's k-th re-match searches within "
-                  "--match-rematch-search-px times this to the power k-1, never below the "
-                  "mutual radius (4 px); 1 = the same radius every time")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
-  cmd->add_option("--match-kinematic-px", a->options.matching.kinematic_px,
-                  "feature matching: kinematic repair, a bone whose matches no 2D similarity "
-                  "explains is matched again within this many pixels of where its nearest "
-                  "explained ancestor carries it (0 = off; docs/features.md)")
-      ->check(finite_in(0, 1e4))
-      ->capture_default_str();
-  cmd->add_option("--match-kinematic-inlier-px", a->options.matching.kinematic_inlier_px,
-                  "feature matching: the kinematic repair's similarity inlier distance")
-      ->check(finite_in(0.1, 1e4))
-      ->capture_default_str();
-  cmd->add_option("--match-search-centre", a->search_centre,
-                  "the guided search's predicted position: the source pixel plus nothing "
-                  "(source), the median displacement of an unguided pass (median) or the "
-                  "region's centroid shift (region)")
-      ->check(CLI::IsMember({"source", "median", "region"}))
-      ->capture_default_str();
+  add_matching_flags(*cmd, a->matching);
   // Bound before add_pipeline_options below sets the struct's values: the member stays put.
   cmd->add_option("--stage2-guided-from", a->options.pipeline.stage2.guided_from_round,
                   "stage 2: rounds from this one on (1-based) match their first proposal with "

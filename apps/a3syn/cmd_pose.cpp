@@ -13,6 +13,7 @@
 #include "backend_options.h"
 #include "cli_util.h"
 #include "load_object.h"
+#include "matching_flags.h"
 #include "placement_flags.h"
 #include "pose_backends.h"
 #include "pose_options.h"
@@ -28,6 +29,7 @@ struct PoseArgs {
   bool correspondence_given = false;
   bool resume = false;
   BackendChoice backends;
+  MatchingFlags matching;  //!< resolved against the preset into backends.matching
   PipelineOptions options = pipeline_options();
 };
 
@@ -87,6 +89,12 @@ void resolve_backends(PoseArgs& a) {
 
 void run_pose(PoseArgs& a) {
   resolve_backends(a);
+  a.backends.matching = matching_options(a.matching, a.options.preset);
+  if (a.backends.correspondence != "ids" && a.options.preset != Preset::features)
+    info(
+        "a3syn: note: --preset features carries the guards that feature matches need (on the "
+        "cases benchmark with classical features: 4.05% joint error against 19.14% with "
+        "robust; docs/presets.md)");
   Inputs in = gather(a);
   check_outputs({{"-o", a.out, {}}}, {in.object, in.scene});
   if (a.cases.empty() && a.place.at.empty())
@@ -177,6 +185,7 @@ void register_pose(CLI::App& app) {
   // Endpoints, --config, --cache (default: in the output directory) and the rest.
   add_backend_options(*cmd, a->backends.config);
   add_pipeline_options(*cmd, a->options);
+  add_matching_flags(*cmd, a->matching);
   cmd->callback([a, corr] {
     a->correspondence_given = corr->count() > 0;
     run_pose(*a);

@@ -27,6 +27,26 @@ std::unique_ptr<Verifier> make_model_verifier(const std::string& name, const Bac
   return with_cache(make_verifier(name, config), cache);
 }
 
+// The correspondence's name and, for feature matches, every matcher option.
+nlohmann::json correspondence_json(const BackendChoice& c) {
+  nlohmann::json j = {{"name", c.correspondence}};
+  if (c.correspondence == "ids") return j;
+  const FeatureMatchOptions& m = c.matching;
+  j["matching"] = {{"mutual", m.mutual},
+                   {"mutual_radius", m.mutual_radius},
+                   {"ratio", m.ratio},
+                   {"ratio_radius", m.ratio_radius},
+                   {"window", m.window},
+                   {"temperature", m.temperature},
+                   {"search_px", m.search_px},
+                   {"search_centre", search_centre_name(m.search_centre)},
+                   {"rematch_search_px", m.rematch_search_px},
+                   {"rematch_shrink", m.rematch_shrink},
+                   {"kinematic_px", m.kinematic_px},
+                   {"kinematic_inlier_px", m.kinematic_inlier_px}};
+  return j;
+}
+
 }  // namespace
 
 std::unique_ptr<FeatureExtractor> torchscript_extractor(const BackendConfig& c) {
@@ -66,10 +86,11 @@ PoseServices make_pose_services(const BackendChoice& c, const PreparedScene& job
   if (c.correspondence == "ids")
     s.correspondence = std::make_unique<IdsCorrespondence>();
   else if (c.correspondence == "classical")
-    s.correspondence =
-        std::make_unique<FeatureCorrespondence>(std::make_unique<ClassicalFeatureExtractor>());
+    s.correspondence = std::make_unique<FeatureCorrespondence>(
+        std::make_unique<ClassicalFeatureExtractor>(), c.matching);
   else if (c.correspondence == "torchscript")
-    s.correspondence = std::make_unique<FeatureCorrespondence>(torchscript_extractor(c.config));
+    s.correspondence =
+        std::make_unique<FeatureCorrespondence>(torchscript_extractor(c.config), c.matching);
   else
     throw InvalidInput("--correspondence " + c.correspondence +
                        ": unknown (ids, classical or torchscript)");
@@ -85,7 +106,7 @@ PoseServices make_pose_services(const BackendChoice& c, const PreparedScene& job
                    {"verifier",
                     {{"name", c.verifier},
                      {"settings", s.verifier ? s.verifier->describe() : "accepts every proposal"}}},
-                   {"correspondence", {{"name", c.correspondence}}},
+                   {"correspondence", correspondence_json(c)},
                    {"clip_score", s.clip ? s.clip->describe() : "none (no --clip-model)"},
                    {"cache", c.config.cache_dir.string()}};
   return s;

@@ -10,6 +10,7 @@
 
 #include "a3syn/backends/backend_config.h"
 #include "a3syn/corr/feature_map.h"
+#include "a3syn/corr/feature_matching.h"
 #include "a3syn/pipeline/cases.h"
 #include "a3syn/pipeline/job.h"
 #include "a3syn/pipeline/pipeline.h"
@@ -21,6 +22,7 @@ struct BackendChoice {
   std::filesystem::path images_dir;  //!< for `images`: the folder of the user's proposals
   std::string verifier = "none";
   std::string correspondence = "ids";  //!< ids, classical or torchscript
+  FeatureMatchOptions matching;        //!< classical and torchscript's matcher
   //! Endpoints, time-outs and the record/replay directory (--cache; empty = inside the run
   //! directory), filled by add_backend_options.
   BackendConfig config;

@@ -168,10 +168,11 @@ void add_pipeline_options(CLI::App& cmd, PipelineOptions& o) {
   // its fields and any later flag (--contact-pull, ...) overrides one of them.
   cmd.add_option_function<std::string>(
          "--preset", [&o](const std::string& name) { apply_preset(preset_from_name(name), o); },
-         "robust (the default: the benchmark's choice, docs/presets.md) or paper (every value "
-         "as the paper states it, and the SDF always pulling to contact); single-value flags "
-         "override it")
-      ->check(CLI::IsMember({"paper", "robust"}))
+         "robust (the default: the benchmark's choice, docs/presets.md), paper (every value "
+         "as the paper states it, and the SDF always pulling to contact) or features (robust "
+         "with the guards that matches from images need: trimming, refusal, re-matching, "
+         "verification, epsilon 3000); single-value flags override it")
+      ->check(CLI::IsMember({"paper", "robust", "features"}))
       ->default_str(std::string(preset_name(o.preset)));
   add_dof_flags(&cmd, o.dof);
   add_view_options(cmd, o);

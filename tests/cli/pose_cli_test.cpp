@@ -189,8 +189,9 @@ TEST(PoseCli, OwnProposalImagesWaitWithStatus4AndResume) {
   const Files f;
   const fs::path out = f.dir / "out", mine = f.dir / "mine";
   const std::string cmd = f.args("a dog walking") +
-                          "-q --at 0,0,0 --rounds 0 --proposals images '" + mine.string() +
-                          "' -o '" + out.string() + "'";
+                          "-q --at 0,0,0 --rounds 0 --preset features --match-rematch-search-px 12 "
+                          "--proposals images '" +
+                          mine.string() + "' -o '" + out.string() + "'";
   const auto early = run_cli(cmd + " --resume");
   EXPECT_EQ(early.exit_code, 2) << early.err;
   EXPECT_NE(early.err.find("--resume"), std::string::npos) << early.err;
@@ -210,6 +211,13 @@ TEST(PoseCli, OwnProposalImagesWaitWithStatus4AndResume) {
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   const nlohmann::json result = nlohmann::json::parse(slurp(out / "result.json"));
   EXPECT_EQ(result["backends"]["correspondence"]["name"], "classical") << result["backends"];
+  // The preset's matcher part, a --match-* flag overriding one field of it.
+  EXPECT_EQ(result["options"]["preset"], "features");
+  EXPECT_EQ(result["options"]["stage1"]["rematch"], 4);
+  const nlohmann::json& m = result["backends"]["correspondence"]["matching"];
+  EXPECT_EQ(m["rematch_search_px"], 12.0) << m;
+  EXPECT_EQ(m["search_px"], 0.0) << m;
+  EXPECT_EQ(m["mutual"], true) << m;
   EXPECT_FALSE(fs::exists(out / "WAITING.txt"));
 
   const auto no_dir = run_cli(f.args("a dog walking") + "--at 0,0,0 --proposals images -o '" +

@@ -136,6 +136,34 @@ TEST(Presets, PaperIsTheStructDefaultsAndRobustChangesOnlyItsTableRows) {
   EXPECT_EQ(pipeline_options().preset, default_preset);
 }
 
+// features = robust plus the guards against wrong matches; any preset applied after it takes
+// them off again.
+TEST(Presets, FeaturesIsRobustWithTheGuards) {
+  const nlohmann::json robust = options_json(pipeline_options(Preset::robust));
+  const nlohmann::json features = options_json(pipeline_options(Preset::features));
+  std::set<std::string> changed;
+  for (const nlohmann::json& op : nlohmann::json::diff(robust, features))
+    changed.insert(op["path"].get<std::string>());
+  const std::set<std::string> want = {
+      "/preset",         "/trim/factor",    "/refuse_ratio",          "/stage1/rematch",
+      "/stage2/rematch", "/stage2/epsilon", "/stage2/epsilon_scaled", "/correspondence/verify"};
+  EXPECT_EQ(changed, want);
+  EXPECT_EQ(features["preset"], "features");
+  EXPECT_EQ(features["trim"]["factor"], 3.0);
+  EXPECT_EQ(features["refuse_ratio"], 2.0);
+  EXPECT_EQ(features["stage1"]["rematch"], 4);
+  EXPECT_EQ(features["stage2"]["rematch"], 2);
+  EXPECT_EQ(features["stage2"]["epsilon"], 3000.0);
+  EXPECT_EQ(features["correspondence"]["verify"]["inlier_px"], 10.0);
+  EXPECT_EQ(feature_match_options(Preset::features).rematch_search_px, 24.0);
+  EXPECT_EQ(feature_match_options(Preset::robust).rematch_search_px, 0.0);
+  EXPECT_EQ(preset_from_name("features"), Preset::features);
+  EXPECT_EQ(preset_name(Preset::features), "features");
+  PipelineOptions o = pipeline_options(Preset::features);
+  apply_preset(Preset::robust, o);
+  EXPECT_EQ(options_json(o), robust);
+}
+
 TEST(FitPose, BoneOrderToNodeOrderAndTheSameMesh) {
   const RiggedAsset rig = make_example_quadruped();
   const Articulation model(rig, rest_state(rig));

@@ -9,21 +9,33 @@ namespace a3syn {
 Preset preset_from_name(std::string_view name) {
   if (name == "paper") return Preset::paper;
   if (name == "robust") return Preset::robust;
-  throw InvalidInput("unknown preset \"" + std::string(name) + "\" (paper or robust)");
+  if (name == "features") return Preset::features;
+  throw InvalidInput("unknown preset \"" + std::string(name) + "\" (paper, robust or features)");
 }
 
 std::string_view preset_name(Preset preset) {
+  if (preset == Preset::features) return "features";
   return preset == Preset::robust ? "robust" : "paper";
 }
 
 BoneCorrespondenceOptions correspondence_options(Preset preset) {
-  return preset == Preset::robust ? robust_correspondence_options() : BoneCorrespondenceOptions{};
+  if (preset == Preset::paper) return {};
+  BoneCorrespondenceOptions o = robust_correspondence_options();
+  // A wrong match's bone rarely agrees with one 2D similarity (docs/presets.md, "features").
+  if (preset == Preset::features) o.verify.inlier_px = 10.0;
+  return o;
 }
 
 ViewFilterOptions view_filter_options(Preset preset) {
-  return preset == Preset::robust ? robust_view_filter_options() : ViewFilterOptions{};
+  return preset == Preset::paper ? ViewFilterOptions{} : robust_view_filter_options();
 }
 
-bool stage1_fixed_depth(Preset preset) { return preset == Preset::robust; }
+bool stage1_fixed_depth(Preset preset) { return preset != Preset::paper; }
+
+FeatureMatchOptions feature_match_options(Preset preset) {
+  FeatureMatchOptions o;
+  if (preset == Preset::features) o.rematch_search_px = 24.0;
+  return o;
+}
 
 }  // namespace a3syn
