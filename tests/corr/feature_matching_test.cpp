@@ -188,3 +188,116 @@ TEST(FeatureMatching, GuidedSearchFollowsAGlobalShift) {
             SearchCentre::region);
   EXPECT_THROW(search_centre_from_name("elsewhere"), InvalidInput);
 }
+
+// The guided search against a brute force over every admitted pair. The descriptors are
+// small integers, so every cosine is exact and ties are many: the matcher must keep the lowest
+// target of a source's best and the lowest source of a target's best, as the full product
+// does, with sources at scattered expected positions (the kinematic repair's), a region with
+// holes, and cells of 2 px.
+TEST(FeatureMatching, GuidedSearchIsTheBruteForceOverTheAdmittedPairs) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> value(-1, 1);
+  auto random_map = [&](int w, int h) {
+    FeatureMap m;
+    m.width = w;
+    m.height = h;
+    m.dim = 3;
+    m.cell_x = m.cell_y = 2;
+    m.data.resize(m.cell_count() * 3);
+    for (float& v : m.data) v = static_cast<float>(value(rng));
+    return m;
+  };
+  const FeatureMap source = random_map(40, 30), target = random_map(40, 30);
+  Image region(80, 60, 1, 0);
+  for (int y = 0; y < 60; ++y)
+    for (int x = 0; x < 80; ++x) region.at(x, y) = (x / 6 + y / 10) % 4 == 3 ? 0 : 255;
+  std::uniform_real_distribution<double> px(0, 80), py(0, 60), jitter(-9, 9);
+  std::vector<Vec2> pts, expected;
+  for (int k = 0; k < 300; ++k) {
+    pts.emplace_back(px(rng), py(rng));
+    expected.push_back(pts.back() + Vec2(jitter(rng), jitter(rng)));
+  }
+  FeatureMatchOptions o;
+  o.window = 0;  // the best cell's centre itself
+  o.search_px = 7;
+  const std::vector<FeatureMatch> m = match_features(source, pts, target, &region, o, &expected);
+
+  // The brute force, per source cell (the matcher's unit: a cell's points share its match).
+  auto cell_index = [](const FeatureMap& f, const Vec2& p) {
+    int i = 0, j = 0;
+    cell_of(f, p, i, j);
+    return j * f.width + i;
+  };
+  auto cosine = [](const FeatureMap& a, int ca, const FeatureMap& b, int cb) {
+    float s = 0;
+    for (int d = 0; d < a.dim; ++d)
+      s += a.data[static_cast<std::size_t>(ca) * a.dim + d] *
+           b.data[static_cast<std::size_t>(cb) * b.dim + d];
+    return s;
+  };
+  std::vector<int> cells;  // distinct source cells, in order of first point
+  std::vector<Vec2> cell_expected;
+  std::vector<int> points_in;
+  std::vector<int> cell_of_point;
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    const int c = cell_index(source, pts[k]);
+    auto it = std::find(cells.begin(), cells.end(), c);
+    if (it == cells.end()) {
+      cells.push_back(c);
+      cell_expected.push_back(Vec2::Zero());
+      points_in.push_back(0);
+      it = cells.end() - 1;
+    }
+    const auto s = static_cast<std::size_t>(it - cells.begin());
+    const Vec2 centre = cell_center(source, c % source.width, c / source.width);
+    cell_expected[s] += expected[k] - (pts[k] - centre);
+    ++points_in[s];
+    cell_of_point.push_back(static_cast<int>(s));
+  }
+  for (std::size_t s = 0; s < cells.size(); ++s) cell_expected[s] /= points_in[s];
+  auto admitted = [&](std::size_t s, int t) {
+    const Vec2 c = cell_center(target, t % target.width, t / target.width);
+    const Vec2 at(std::clamp(static_cast<int>(c.x()), 0, 79),
+                  std::clamp(static_cast<int>(c.y()), 0, 59));
+    return region.at(static_cast<int>(at.x()), static_cast<int>(at.y())) >= 128 &&
+           (c - cell_expected[s]).squaredNorm() <= o.search_px * o.search_px;
+  };
+  const int nt = static_cast<int>(target.cell_count());
+  int kept = 0, checked = 0;
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    const auto s = static_cast<std::size_t>(cell_of_point[k]);
+    int best = -1;
+    float best_cos = 0;
+    for (int t = 0; t < nt; ++t)
+      if (admitted(s, t) && (best < 0 || cosine(source, cells[s], target, t) > best_cos)) {
+        best = t;
+        best_cos = cosine(source, cells[s], target, t);
+      }
+    if (best < 0) {
+      EXPECT_FALSE(m[k].kept) << k;
+      continue;
+    }
+    // The target's own best source among the sources that admit it.
+    int back = -1;
+    float back_cos = 0;
+    for (std::size_t r = 0; r < cells.size(); ++r)
+      if (admitted(r, best) && (back < 0 || cosine(source, cells[r], target, best) > back_cos)) {
+        back = static_cast<int>(r);
+        back_cos = cosine(source, cells[r], target, best);
+      }
+    const auto centre = [](const FeatureMap& f, int c) {
+      return cell_center(f, c % f.width, c / f.width);
+    };
+    const bool mutual =
+        (centre(source, cells[static_cast<std::size_t>(back)]) - centre(source, cells[s])).norm() <=
+        o.mutual_radius;
+    const Vec2 want = centre(target, best) + (pts[k] - centre(source, cells[s]));
+    EXPECT_EQ(m[k].kept, mutual) << k;
+    EXPECT_LT((m[k].pixel - want).norm(), 1e-9) << k;
+    EXPECT_EQ(m[k].score, best_cos) << k;
+    kept += m[k].kept;
+    ++checked;
+  }
+  EXPECT_GT(checked, 250);  // nearly every point has an admitted target
+  EXPECT_GT(kept, 30);      // and the mutual check keeps some
+}

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 
 #include "a3syn/core/errors.h"
 #include "a3syn/core/median.h"
@@ -83,44 +84,157 @@ struct Candidates {
 
 constexpr float lowest = -std::numeric_limits<float>::infinity();
 
-// Cosines block by block, so the ns x nt matrix is never held whole.
+BestCosines no_matches(int ns, int nt, bool ratio) {
+  return {std::vector<int>(ns, 0), std::vector<float>(ns, lowest),
+          std::vector<float>(ratio ? ns : 0, lowest), std::vector<int>(nt, -1),
+          std::vector<float>(nt, lowest)};
+}
+
+// Each target column's best cosine in one block and the source it came from.
+struct ColumnMaxima {
+  std::vector<float> best;
+  std::vector<int> source;
+};
+
+// One block C of the cosine matrix, rows the sources src, columns the targets tgt (both in
+// increasing order; pairs the guide does not admit already at -infinity): each row's best
+// (the first on ties: the lowest target) and, with the ratio test, its best beyond radius
+// into b; each column's best (the lowest source on ties) returned for merge_columns.
+ColumnMaxima block_maxima(const MatF& C, const std::vector<int>& src, const std::vector<int>& tgt,
+                          const Candidates& cand, bool ratio, double radius, BestCosines& b) {
+  const double r2 = radius * radius;
+  const auto n = static_cast<Eigen::Index>(src.size()), m = static_cast<Eigen::Index>(tgt.size());
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const int s = src[static_cast<std::size_t>(k)];
+    Eigen::Index c = 0;
+    b.best_ts[s] = C.row(k).maxCoeff(&c);
+    b.best_t[s] = tgt[static_cast<std::size_t>(c)];
+    if (!ratio) continue;
+    const Vec2 at = cand.targets[static_cast<std::size_t>(b.best_t[s])];
+    float second = lowest;
+    for (Eigen::Index q = 0; q < m; ++q)
+      if (C(k, q) > second &&
+          (cand.targets[static_cast<std::size_t>(tgt[static_cast<std::size_t>(q)])] - at)
+                  .squaredNorm() > r2)
+        second = C(k, q);
+    b.second_ts[s] = second;
+  }
+  ColumnMaxima cols{std::vector<float>(static_cast<std::size_t>(m)),
+                    std::vector<int>(static_cast<std::size_t>(m))};
+  for (Eigen::Index c = 0; c < m; ++c) {
+    Eigen::Index k = 0;
+    cols.best[static_cast<std::size_t>(c)] = C.col(c).maxCoeff(&k);
+    cols.source[static_cast<std::size_t>(c)] = src[static_cast<std::size_t>(k)];
+  }
+  return cols;
+}
+
+// A block's column maxima into b: a higher cosine wins, an equal one the lower source.
+void merge_columns(const ColumnMaxima& cols, const std::vector<int>& tgt, BestCosines& b) {
+  for (std::size_t c = 0; c < tgt.size(); ++c) {
+    const int t = tgt[c];
+    const float v = cols.best[c];
+    if (v > b.best_ss[t] || (v == b.best_ss[t] && v > lowest && cols.source[c] < b.best_s[t])) {
+      b.best_ss[t] = v;
+      b.best_s[t] = cols.source[c];
+    }
+  }
+}
+
+// Unguided cosines block by block, so the ns x nt matrix is never held whole.
 //! \param ratio whether the ratio test's second best (beyond radius) is wanted
 BestCosines best_cosines(const MatF& S, const MatF& T, const Candidates& cand, bool ratio,
                          double radius) {
   const int ns = static_cast<int>(S.cols()), nt = static_cast<int>(T.cols());
-  BestCosines b{std::vector<int>(ns, 0), std::vector<float>(ns, lowest),
-                std::vector<float>(ratio ? ns : 0, lowest), std::vector<int>(nt, -1),
-                std::vector<float>(nt, lowest)};
-  const double r2 = radius * radius;
+  BestCosines b = no_matches(ns, nt, ratio);
+  std::vector<int> tgt(static_cast<std::size_t>(nt));
+  std::iota(tgt.begin(), tgt.end(), 0);
   constexpr int block = 64;
   for (int s0 = 0; s0 < ns; s0 += block) {
     const int n = std::min(block, ns - s0);
-    MatF C = S.middleCols(s0, n).transpose() * T;  // n x nt
-    if (cand.guide.r > 0)
-      for (int r = 0; r < n; ++r)
-        for (int t = 0; t < nt; ++t)
-          if (!cand.guide.admits(s0 + r, cand.targets[t])) C(r, t) = lowest;
-    for (int r = 0; r < n; ++r) {
-      Eigen::Index c = 0;
-      b.best_ts[s0 + r] = C.row(r).maxCoeff(&c);
-      b.best_t[s0 + r] = static_cast<int>(c);
-      if (!ratio) continue;
-      const Vec2 at = cand.targets[static_cast<std::size_t>(c)];
-      float second = lowest;
-      for (int t = 0; t < nt; ++t)
-        if (C(r, t) > second && (cand.targets[static_cast<std::size_t>(t)] - at).squaredNorm() > r2)
-          second = C(r, t);
-      b.second_ts[s0 + r] = second;
-    }
-    for (int t = 0; t < nt; ++t) {
-      Eigen::Index r = 0;
-      const float v = C.col(t).maxCoeff(&r);
-      if (v > b.best_ss[t]) {
-        b.best_ss[t] = v;
-        b.best_s[t] = s0 + static_cast<int>(r);
-      }
-    }
+    std::vector<int> src(static_cast<std::size_t>(n));
+    std::iota(src.begin(), src.end(), s0);
+    const MatF C = S.middleCols(s0, n).transpose() * T;  // n x nt
+    merge_columns(block_maxima(C, src, tgt, cand, ratio, radius, b), tgt, b);
   }
+  return b;
+}
+
+// The data one pass of the matcher reads.
+struct Pass {
+  const FeatureMap& source;
+  const FeatureMap& target;
+  const SourceCells& sc;
+  const std::vector<int>& tcells;
+  const std::vector<std::uint8_t>& ok;
+  const MatF& S;
+  const MatF& T;
+};
+
+// The guided search's products tile by tile: the sources whose expected matches fall in one
+// tile of the target grid against only the target cells their discs can reach, a few hundred
+// instead of the whole region. The kept maxima are those of the full product: a pair outside
+// the box is outside every disc of the tile, and ties resolve to the lowest index as there
+// (row maxima scan the box's targets in index order, column maxima keep the lowest source).
+BestCosines best_cosines_guided(const Pass& p, const Candidates& cand, bool ratio, double radius) {
+  const FeatureMap& grid = p.target;
+  const int ns = static_cast<int>(p.S.cols()), nt = static_cast<int>(p.T.cols());
+  BestCosines b = no_matches(ns, nt, ratio);
+  std::vector<int> column(grid.cell_count(), -1);  // target cell -> its column of T
+  for (int t = 0; t < nt; ++t) column[static_cast<std::size_t>(p.tcells[t])] = t;
+  // Tiles of 8 x 8 cells by expected position; each tile's sources in index order.
+  constexpr int tile = 8;
+  std::map<std::pair<int, int>, std::vector<int>> tiles;
+  for (int s = 0; s < ns; ++s) {
+    const Vec2& e = cand.guide.expected[static_cast<std::size_t>(s)];
+    tiles[{static_cast<int>(std::floor(e.x() / (tile * grid.cell_x))),
+           static_cast<int>(std::floor(e.y() / (tile * grid.cell_y)))}]
+        .push_back(s);
+  }
+  std::vector<const std::vector<int>*> groups;
+  for (const auto& [key, members] : tiles) groups.push_back(&members);
+  std::vector<std::vector<int>> targets(groups.size());
+  std::vector<ColumnMaxima> cols(groups.size());
+  const double r = cand.guide.r;
+  const auto cell = [](double v, double size, int n) {
+    return std::clamp(static_cast<int>(std::floor(v / size)), 0, n - 1);
+  };
+  parallel_for(groups.size(), [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t g = lo; g < hi; ++g) {
+      const std::vector<int>& src = *groups[g];
+      double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+      for (const int s : src) {
+        const Vec2& e = cand.guide.expected[static_cast<std::size_t>(s)];
+        x0 = std::min(x0, e.x() - r);
+        x1 = std::max(x1, e.x() + r);
+        y0 = std::min(y0, e.y() - r);
+        y1 = std::max(y1, e.y() + r);
+      }
+      // The box's cells, one of margin (a centre on the rim is admitted), in index order.
+      std::vector<int>& tgt = targets[g];
+      for (int j = cell(y0 - grid.cell_y, grid.cell_y, grid.height);
+           j <= cell(y1 + grid.cell_y, grid.cell_y, grid.height); ++j)
+        for (int i = cell(x0 - grid.cell_x, grid.cell_x, grid.width);
+             i <= cell(x1 + grid.cell_x, grid.cell_x, grid.width); ++i)
+          if (const int t = column[static_cast<std::size_t>(j) * grid.width + i]; t >= 0)
+            tgt.push_back(t);
+      if (tgt.empty()) continue;
+      const auto n = static_cast<Eigen::Index>(src.size());
+      const auto m = static_cast<Eigen::Index>(tgt.size());
+      MatF Sg(p.S.rows(), n), Tg(p.T.rows(), m);
+      for (Eigen::Index k = 0; k < n; ++k) Sg.col(k) = p.S.col(src[static_cast<std::size_t>(k)]);
+      for (Eigen::Index c = 0; c < m; ++c) Tg.col(c) = p.T.col(tgt[static_cast<std::size_t>(c)]);
+      MatF C = Sg.transpose() * Tg;  // n x m
+      for (Eigen::Index k = 0; k < n; ++k)
+        for (Eigen::Index c = 0; c < m; ++c)
+          if (!cand.guide.admits(
+                  src[static_cast<std::size_t>(k)],
+                  cand.targets[static_cast<std::size_t>(tgt[static_cast<std::size_t>(c)])]))
+            C(k, c) = lowest;
+      cols[g] = block_maxima(C, src, tgt, cand, ratio, radius, b);  // rows: this tile's own
+    }
+  });
+  for (std::size_t g = 0; g < groups.size(); ++g) merge_columns(cols[g], targets[g], b);
   return b;
 }
 
@@ -147,20 +261,11 @@ struct CellMatches {
   std::vector<std::uint8_t> kept;
 };
 
-// The data one pass of the matcher reads.
-struct Pass {
-  const FeatureMap& source;
-  const FeatureMap& target;
-  const SourceCells& sc;
-  const std::vector<int>& tcells;
-  const std::vector<std::uint8_t>& ok;
-  const MatF& S;
-  const MatF& T;
-};
-
 // Each source cell's best admitted target, refined and checked both ways.
 CellMatches match_cells(const Pass& p, const Candidates& cand, const FeatureMatchOptions& o) {
-  const BestCosines b = best_cosines(p.S, p.T, cand, o.ratio > 0, o.ratio_radius);
+  const BestCosines b = cand.guide.r > 0
+                            ? best_cosines_guided(p, cand, o.ratio > 0, o.ratio_radius)
+                            : best_cosines(p.S, p.T, cand, o.ratio > 0, o.ratio_radius);
   const int ns = static_cast<int>(p.sc.cells.size());
   CellMatches m{std::vector<Vec2>(ns, Vec2::Zero()), b.best_ts, std::vector<std::uint8_t>(ns, 0)};
   parallel_for(static_cast<std::size_t>(ns), [&](std::size_t lo, std::size_t hi) {
