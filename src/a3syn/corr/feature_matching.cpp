@@ -192,6 +192,7 @@ BestCosines best_cosines_guided(const Pass& p, const Candidates& cand, bool rati
         .push_back(s);
   }
   std::vector<const std::vector<int>*> groups;
+  groups.reserve(tiles.size());
   for (const auto& [key, members] : tiles) groups.push_back(&members);
   std::vector<std::vector<int>> targets(groups.size());
   std::vector<ColumnMaxima> cols(groups.size());
