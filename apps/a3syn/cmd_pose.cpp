@@ -93,8 +93,8 @@ void run_pose(PoseArgs& a) {
   if (a.backends.correspondence != "ids" && a.options.preset != Preset::features)
     info(
         "a3syn: note: --preset features carries the guards that feature matches need (on the "
-        "cases benchmark with classical features: 4.05% joint error against 19.14% with "
-        "robust; docs/presets.md)");
+        "cases benchmark with classical features: 5.9% joint error against 14.4% with robust, "
+        "means of three seeds; docs/presets.md)");
   Inputs in = gather(a);
   check_outputs({{"-o", a.out, {}}}, {in.object, in.scene});
   if (a.cases.empty() && a.place.at.empty())
