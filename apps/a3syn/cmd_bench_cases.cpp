@@ -4,7 +4,7 @@
 //     [--preset paper|robust|features] [--ablation none|no-rp|no-mv|sv-only|no-sdf]
 //     [--outliers F] [--jitter PX] [--swap-limbs F] [--mirror-views F] [--features ids|classical]
 //     [--relight]
-//     [--jobs N] [--shard I/N]
+//     [--jobs N] [--shard I/N] [--seeds S,S,...]
 #include <atomic>
 #include <chrono>
 #include <exception>
@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "a3syn/bench/case_bench.h"
+#include "a3syn/bench/seed_runs.h"
 #include "a3syn/core/errors.h"
 #include "a3syn/core/file_io.h"
 #include "a3syn/core/format.h"
@@ -32,6 +33,7 @@ struct CasesArgs {
   std::string ablation = "none", features = "ids", shard;
   MatchingFlags matching;  //!< resolved against the preset into options.matching
   int jobs = 1;
+  std::vector<std::uint64_t> seeds;  //!< --seeds: one run per base seed, OUT/seed-S/
   bool no_sheet = false;
   CaseBenchOptions options;
   BackendConfig torch;  //!< --features torchscript: --feature-model and its input options
@@ -143,7 +145,8 @@ void print_summary(const nlohmann::json& bench, double wall) {
              s["contact_grounded"].get<double>(), s["contact_airborne"].get<double>(), wall));
 }
 
-void run_cases(CasesArgs& a) {
+// The options the flags name, checked before anything runs.
+void prepare_cases(CasesArgs& a) {
   if (a.root.empty())
     throw InvalidInput("bench cases needs --root (the folder case paths are relative to)");
   if (a.jobs < 1) throw InvalidInput("--jobs must be at least 1");
@@ -154,6 +157,11 @@ void run_cases(CasesArgs& a) {
   rematch_extractor(a);
   check_bench_options(a.options);
   a.options.contact_sheet = !a.no_sheet;
+}
+
+// One run of the selected cases into a.out; its bench.json. A failed case is rethrown after
+// the others' bench.json is written.
+nlohmann::json run_once(const CasesArgs& a) {
   const std::vector<std::string> ids = selected_ids(a);
   check_outputs({{"-o", a.out, {}}}, {a.cases});
   std::filesystem::create_directories(a.out);
@@ -182,6 +190,37 @@ void run_cases(CasesArgs& a) {
          " cases failed; bench.json holds the others");
     std::rethrow_exception(first);
   }
+  return bench;
+}
+
+void run_cases(CasesArgs& a) {
+  prepare_cases(a);
+  if (a.seeds.empty()) {
+    run_once(a);
+    return;
+  }
+  // Every seed's run in its own folder (each resumes as a single run does), then the summary.
+  selected_ids(a);  // a bad --ids or --shard fails before any run
+  check_outputs({{"-o", a.out, {}}}, {a.cases});
+  std::vector<nlohmann::json> benches;
+  for (const std::uint64_t seed : a.seeds) {
+    CasesArgs one = a;
+    one.options.pipeline.seed = seed;
+    one.out = a.out / ("seed-" + std::to_string(seed));
+    info("bench cases: seed " + std::to_string(seed));
+    benches.push_back(run_once(one));
+  }
+  const nlohmann::json doc = seeds_document(a.seeds, benches);
+  OutputBatch outputs;
+  write_json_file(a.out / "seeds.json", doc);
+  write_file_atomic(a.out / "seeds.md", seeds_markdown(doc));
+  outputs.commit();
+  const nlohmann::json& s = doc["summary"];
+  info(format("over %d seeds: joint error %.2f%% (lowest %.2f%%, highest %.2f%%)",
+              s["seeds"].get<int>(), s["joint_error_pct_mean"].get<double>(),
+              s["joint_error_pct_lowest"].get<double>(),
+              s["joint_error_pct_highest"].get<double>()));
+  if (!common_flags().quiet) std::printf("%s\n", (a.out / "seeds.md").string().c_str());
 }
 
 struct MergeArgs {
@@ -343,6 +382,12 @@ void register_bench_cases(CLI::App& bench) {
   cmd->add_flag("--no-contact-sheet", a->no_sheet, "skip OUT/<id>/contact_sheet.png");
   a->options.pipeline = pipeline_options();
   add_pipeline_options(*cmd, a->options.pipeline);
+  cmd->add_option("--seeds", a->seeds,
+                  "one run per base seed (instead of --seed), each into OUT/seed-S/, and "
+                  "OUT/seeds.json and seeds.md with the mean over them: one run of classical "
+                  "features moves by a point or two with the seed (docs/benchmark.md)")
+      ->delimiter(',')
+      ->excludes(cmd->get_option("--seed"));
   cmd->callback([a] { run_cases(*a); });
 
   register_bench_merge(bench);

@@ -66,6 +66,35 @@ TEST(CliCommands, BenchCasesFlagErrorsNameTheFlag) {
   EXPECT_FALSE(fs::exists(d / "out" / "bench.json"));
 }
 
+// --seeds: one run per seed in its own folder, and their summary; --seed with it is refused.
+TEST(CliCommands, BenchCasesAtSeveralSeeds) {
+  A3SYN_REQUIRE_SHARED("benchmark/cases.json");
+  const fs::path d = temp_dir("a3syn_cli_bench_seeds");
+  const std::string base = "bench cases '" +
+                           (a3syn::test::shared_dir() / "benchmark/cases.json").string() +
+                           "' --root '" + a3syn::test::shared_dir().string() +
+                           "' --ids kfox_chair_stand --image-size 128 --sdf-resolution 40 "
+                           "--rounds 1 --no-contact-sheet -q -o '" +
+                           (d / "out").string() + "'";
+  const auto both = run_cli(base + " --seed 1 --seeds 0,1");
+  EXPECT_EQ(both.exit_code, 2) << both.err;
+  EXPECT_FALSE(fs::exists(d / "out"));
+  const auto r = run_cli(base + " --seeds 0,3");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(a3syn::test::slurp(d / "out" / "seeds.json"));
+  ASSERT_EQ(doc["runs"].size(), 2u);
+  double sum = 0;
+  for (const char* seed : {"0", "3"}) {
+    const auto bench = nlohmann::json::parse(
+        a3syn::test::slurp(d / "out" / ("seed-" + std::string(seed)) / "bench.json"));
+    EXPECT_EQ(bench["summary"]["settings"]["pipeline"]["seed"], std::stoi(seed)) << seed;
+    sum += bench["summary"]["joint_error_pct"].get<double>();
+  }
+  EXPECT_DOUBLE_EQ(doc["summary"]["joint_error_pct_mean"].get<double>(), sum / 2);
+  EXPECT_TRUE(fs::exists(d / "out" / "seeds.md"));
+  fs::remove_all(d);
+}
+
 TEST(CliCommands, DemoWritesAnAssetThatInspectsAndChecks) {
   const fs::path d = temp_dir("a3syn_cli_demo");
   const auto r = run_cli("demo -q --image-size 96 --supersample 1 --sdf-resolution 40 -o '" +

@@ -10,6 +10,7 @@ add_library(a3syn_bench_harness
   match_audit.cpp
   contact_sheet.cpp
   case_bench.cpp
+  seed_runs.cpp
 )
 target_link_libraries(a3syn_bench_harness
   PUBLIC a3syn_optim a3syn_render a3syn_pipeline a3syn_asset a3syn_scene

@@ -1,0 +1,117 @@
+#include "a3syn/bench/seed_runs.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
+#include "a3syn/core/errors.h"
+
+namespace a3syn {
+namespace {
+
+using json = nlohmann::json;
+
+// The summary figures averaged over seeds (bench_summary's names).
+constexpr const char* kFigures[] = {"joint_error_pct",     "joint_error_pct_median",
+                                    "joint_error_pct_max", "vertex_error_pct",
+                                    "non_collision",       "contact_grounded"};
+
+std::string fixed(double v, int digits) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+}  // namespace
+
+json seeds_document(const std::vector<std::uint64_t>& seeds, const std::vector<json>& benches) {
+  if (seeds.empty() || seeds.size() != benches.size())
+    throw InvalidInput("bench seeds: " + std::to_string(seeds.size()) + " seeds for " +
+                       std::to_string(benches.size()) + " runs");
+  std::vector<std::uint64_t> sorted = seeds;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+    throw InvalidInput("bench seeds: a seed is given twice");
+  const auto ids_of = [](const json& bench) {
+    std::vector<std::string> ids;
+    for (const json& c : bench.at("cases")) ids.push_back(c.at("id").get<std::string>());
+    return ids;
+  };
+  const std::vector<std::string> ids = ids_of(benches[0]);
+  json runs = json::array();
+  std::map<std::string, std::vector<double>> per_case;
+  for (std::size_t k = 0; k < seeds.size(); ++k) {
+    if (ids_of(benches[k]) != ids)
+      throw InvalidInput("bench seeds: seed " + std::to_string(seeds[k]) +
+                         " ran other cases than seed " + std::to_string(seeds[0]));
+    runs.push_back({{"seed", seeds[k]},
+                    {"folder", "seed-" + std::to_string(seeds[k])},
+                    {"summary", benches[k].at("summary")}});
+    for (const json& c : benches[k].at("cases"))
+      per_case[c.at("id").get<std::string>()].push_back(c.at("joint_error_pct").get<double>());
+  }
+  const auto n = static_cast<double>(seeds.size());
+  json summary = {{"seeds", seeds.size()}, {"cases", ids.size()}};
+  for (const char* f : kFigures) {
+    double sum = 0, lo = 0, hi = 0;
+    for (std::size_t k = 0; k < benches.size(); ++k) {
+      const double v = benches[k].at("summary").at(f).get<double>();
+      sum += v;
+      lo = k == 0 ? v : std::min(lo, v);
+      hi = k == 0 ? v : std::max(hi, v);
+    }
+    summary[std::string(f) + "_mean"] = sum / n;
+    if (std::string(f) == "joint_error_pct") {
+      summary["joint_error_pct_lowest"] = lo;
+      summary["joint_error_pct_highest"] = hi;
+    }
+  }
+  json cases = json::array();
+  for (const std::string& id : ids) {
+    const std::vector<double>& v = per_case[id];
+    double sum = 0;
+    for (const double x : v) sum += x;
+    cases.push_back({{"id", id}, {"joint_error_pct", v}, {"joint_error_pct_mean", sum / n}});
+  }
+  return {
+      {"format", "a3syn-bench-seeds/1"}, {"runs", runs}, {"summary", summary}, {"cases", cases}};
+}
+
+std::string seeds_markdown(const json& doc) {
+  const json& s = doc.at("summary");
+  std::string md = "# a3syn bench cases, " + std::to_string(s.at("seeds").get<int>()) +
+                   " seeds\n\nMean joint error over the seeds " +
+                   fixed(s.at("joint_error_pct_mean").get<double>(), 2) + "% (lowest " +
+                   fixed(s.at("joint_error_pct_lowest").get<double>(), 2) + "%, highest " +
+                   fixed(s.at("joint_error_pct_highest").get<double>(), 2) + "%), " +
+                   std::to_string(s.at("cases").get<int>()) +
+                   " cases; each seed's own bench.md is in its folder.\n\n"
+                   "| seed | joint error | median | worst | vertex error | non-collision | "
+                   "contact grounded |\n| --- | --- | --- | --- | --- | --- | --- |\n";
+  const auto row = [](const std::string& label, const json& v, const std::string& suffix) {
+    return "| " + label + " | " + fixed(v.at("joint_error_pct" + suffix).get<double>(), 2) +
+           "% | " + fixed(v.at("joint_error_pct_median" + suffix).get<double>(), 2) + "% | " +
+           fixed(v.at("joint_error_pct_max" + suffix).get<double>(), 2) + "% | " +
+           fixed(v.at("vertex_error_pct" + suffix).get<double>(), 2) + "% | " +
+           fixed(v.at("non_collision" + suffix).get<double>(), 4) + " | " +
+           fixed(v.at("contact_grounded" + suffix).get<double>(), 2) + " |\n";
+  };
+  for (const json& r : doc.at("runs"))
+    md += row(std::to_string(r.at("seed").get<std::uint64_t>()), r.at("summary"), "");
+  md += row("**mean**", s, "_mean");
+  md += "\n| case |";
+  std::string rule = "| --- |";
+  for (const json& r : doc.at("runs")) {
+    md += " seed " + std::to_string(r.at("seed").get<std::uint64_t>()) + " |";
+    rule += " --- |";
+  }
+  md += " mean |\n" + rule + " --- |\n";
+  for (const json& c : doc.at("cases")) {
+    md += "| " + c.at("id").get<std::string>() + " |";
+    for (const json& v : c.at("joint_error_pct")) md += " " + fixed(v.get<double>(), 2) + " |";
+    md += " " + fixed(c.at("joint_error_pct_mean").get<double>(), 2) + " |\n";
+  }
+  return md;
+}
+
+}  // namespace a3syn
