@@ -181,7 +181,7 @@ nlohmann::json run_once(const CasesArgs& a) {
       cases.push_back(runs.scores[k]);
     }
   }
-  const nlohmann::json bench = bench_document(cases, bench_settings(a.options), wall);
+  nlohmann::json bench = bench_document(cases, bench_settings(a.options), wall);
   write_bench(a.out, bench);
   print_summary(bench, wall);
   if (!common_flags().quiet) std::printf("%s\n", (a.out / "bench.md").string().c_str());
