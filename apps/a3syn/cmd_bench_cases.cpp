@@ -2,9 +2,8 @@
 // (docs/benchmark.md); a3syn bench merge joins shards; a3syn bench table puts runs side by side.
 //   a3syn bench cases FILE.json --root DIR [-o OUT] [--ids ID,...]
 //     [--preset paper|robust|features] [--ablation none|no-rp|no-mv|sv-only|no-sdf]
-//     [--outliers F] [--jitter PX] [--swap-limbs F] [--mirror-views F] [--features ids|classical]
-//     [--relight]
-//     [--jobs N] [--shard I/N] [--seeds S,S,...]
+//     [--outliers F] [--jitter PX] [--swap-limbs F] [--mirror-views F]
+//     [--features ids|classical] [--relight] [--jobs N] [--shard I/N] [--seeds S,S,...]
 #include <atomic>
 #include <chrono>
 #include <exception>

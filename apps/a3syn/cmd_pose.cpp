@@ -92,9 +92,8 @@ void run_pose(PoseArgs& a) {
   a.backends.matching = matching_options(a.matching, a.options.preset);
   if (a.backends.correspondence != "ids" && a.options.preset != Preset::features)
     info(
-        "a3syn: note: --preset features carries the guards that feature matches need (on the "
-        "cases benchmark with classical features: 5.9% joint error against 14.4% with robust, "
-        "means of three seeds; docs/presets.md)");
+        "a3syn: note: --preset features carries the guards that feature matches need "
+        "(docs/presets.md has what they gain on the cases benchmark)");
   Inputs in = gather(a);
   check_outputs({{"-o", a.out, {}}}, {in.object, in.scene});
   if (a.cases.empty() && a.place.at.empty())

@@ -53,19 +53,17 @@ json seeds_document(const std::vector<std::uint64_t>& seeds, const std::vector<j
   const auto n = static_cast<double>(seeds.size());
   json summary = {{"seeds", seeds.size()}, {"cases", ids.size()}};
   for (const char* f : kFigures) {
-    double sum = 0, lo = 0, hi = 0;
-    for (std::size_t k = 0; k < benches.size(); ++k) {
-      const double v = benches[k].at("summary").at(f).get<double>();
-      sum += v;
-      lo = k == 0 ? v : std::min(lo, v);
-      hi = k == 0 ? v : std::max(hi, v);
-    }
+    double sum = 0;
+    for (const json& b : benches) sum += b.at("summary").at(f).get<double>();
     summary[std::string(f) + "_mean"] = sum / n;
-    if (std::string(f) == "joint_error_pct") {
-      summary["joint_error_pct_lowest"] = lo;
-      summary["joint_error_pct_highest"] = hi;
-    }
   }
+  std::vector<double> means;
+  means.reserve(benches.size());
+  for (const json& b : benches)
+    means.push_back(b.at("summary").at("joint_error_pct").get<double>());
+  const auto [lo, hi] = std::minmax_element(means.begin(), means.end());
+  summary["joint_error_pct_lowest"] = *lo;
+  summary["joint_error_pct_highest"] = *hi;
   json cases = json::array();
   for (const std::string& id : ids) {
     const std::vector<double>& v = per_case[id];
