@@ -137,6 +137,10 @@ void add_guard_options(CLI::App& cmd, PipelineOptions& o) {
                  "proposal again and filtering by epsilon at the pose reached; 1 = the paper")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd.add_option("--tau", o.correspondence.tau,
+                 "matches whose score (a feature match's cosine) is below this are dropped")
+      ->capture_default_str()
+      ->check(CLI::Range(-1.0, 1.0));
   BoneVerificationOptions& v = o.correspondence.verify;
   cmd.add_option("--verify-px", v.inlier_px,
                  "geometric verification: per bone, keep only the matches a 2D similarity from "

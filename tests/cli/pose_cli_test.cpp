@@ -190,7 +190,7 @@ TEST(PoseCli, OwnProposalImagesWaitWithStatus4AndResume) {
   const fs::path out = f.dir / "out", mine = f.dir / "mine";
   const std::string cmd = f.args("a dog walking") +
                           "-q --at 0,0,0 --rounds 0 --preset features --match-rematch-search-px 12 "
-                          "--proposals images '" +
+                          "--tau 0.4 --proposals images '" +
                           mine.string() + "' -o '" + out.string() + "'";
   const auto early = run_cli(cmd + " --resume");
   EXPECT_EQ(early.exit_code, 2) << early.err;
@@ -214,6 +214,11 @@ TEST(PoseCli, OwnProposalImagesWaitWithStatus4AndResume) {
   // The preset's matcher part, a --match-* flag overriding one field of it.
   EXPECT_EQ(result["options"]["preset"], "features");
   EXPECT_EQ(result["options"]["stage1"]["rematch"], 4);
+  EXPECT_EQ(result["options"]["correspondence"]["tau"], 0.4);
+  // What each filter took from the stage-1 match, the score filter included.
+  const nlohmann::json& proposal = result["stages"][0]["proposal"];
+  for (const char* k : {"matches", "dropped_score", "dropped_small", "dropped_outlier"})
+    EXPECT_TRUE(proposal.contains(k)) << k << " " << proposal;
   const nlohmann::json& m = result["backends"]["correspondence"]["matching"];
   EXPECT_EQ(m["rematch_search_px"], 12.0) << m;
   EXPECT_EQ(m["search_px"], 0.0) << m;

@@ -144,9 +144,15 @@ TEST(Presets, FeaturesIsRobustWithTheGuards) {
   std::set<std::string> changed;
   for (const nlohmann::json& op : nlohmann::json::diff(robust, features))
     changed.insert(op["path"].get<std::string>());
-  const std::set<std::string> want = {
-      "/preset",         "/trim/factor",    "/refuse_ratio",          "/stage1/rematch",
-      "/stage2/rematch", "/stage2/epsilon", "/stage2/epsilon_scaled", "/correspondence/verify"};
+  const std::set<std::string> want = {"/preset",
+                                      "/trim/factor",
+                                      "/refuse_ratio",
+                                      "/stage1/rematch",
+                                      "/stage2/rematch",
+                                      "/stage2/epsilon",
+                                      "/stage2/epsilon_scaled",
+                                      "/correspondence/verify",
+                                      "/correspondence/tau"};
   EXPECT_EQ(changed, want);
   EXPECT_EQ(features["preset"], "features");
   EXPECT_EQ(features["trim"]["factor"], 3.0);
@@ -155,6 +161,7 @@ TEST(Presets, FeaturesIsRobustWithTheGuards) {
   EXPECT_EQ(features["stage2"]["rematch"], 2);
   EXPECT_EQ(features["stage2"]["epsilon"], 3000.0);
   EXPECT_EQ(features["correspondence"]["verify"]["inlier_px"], 10.0);
+  EXPECT_EQ(features["correspondence"]["tau"], 0.25);
   EXPECT_EQ(feature_match_options(Preset::features).rematch_search_px, 24.0);
   EXPECT_EQ(feature_match_options(Preset::robust).rematch_search_px, 0.0);
   EXPECT_EQ(preset_from_name("features"), Preset::features);

@@ -21,8 +21,12 @@ std::string_view preset_name(Preset preset) {
 BoneCorrespondenceOptions correspondence_options(Preset preset) {
   if (preset == Preset::paper) return {};
   BoneCorrespondenceOptions o = robust_correspondence_options();
-  // A wrong match's bone rarely agrees with one 2D similarity (docs/presets.md, "features").
-  if (preset == Preset::features) o.verify.inlier_px = 10.0;
+  // A wrong match's bone rarely agrees with one 2D similarity, and a relit part matched right
+  // often scores below 0.5 (docs/presets.md, "features").
+  if (preset == Preset::features) {
+    o.verify.inlier_px = 10.0;
+    o.tau = 0.25;
+  }
   return o;
 }
 

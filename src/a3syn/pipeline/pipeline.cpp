@@ -277,6 +277,8 @@ struct Run {
     const BoneCorrespondence bc = bone_correspondence(model.vertex_bone(), model.bone_count(), m,
                                                       o.correspondence, {&ours.pixels, skeleton});
     info["bones"] = bc.clusters.size();
+    info["dropped_score"] = bc.dropped_score;
+    info["dropped_small"] = bc.dropped_small;
     info["dropped_outlier"] = bc.dropped_outlier;
     if (v.inlier_px > 0) info["dropped_geometry"] = bc.dropped_geometry;
     if (v.inlier_px > 0 && v.joint_px > 0) info["dropped_joints"] = bc.dropped_joints;
