@@ -202,12 +202,31 @@ void run_cases(CasesArgs& a) {
   selected_ids(a);  // a bad --ids or --shard fails before any run
   check_outputs({{"-o", a.out, {}}}, {a.cases});
   std::vector<nlohmann::json> benches;
+  // A seed whose run has a failed case still writes its bench.json, and the later seeds run:
+  // one failure does not cost the rest of a long run. The summary needs every case of every
+  // seed, so then there is none.
+  std::exception_ptr first;
+  std::string failed;
+  int failed_seeds = 0;
   for (const std::uint64_t seed : a.seeds) {
     CasesArgs one = a;
     one.options.pipeline.seed = seed;
     one.out = a.out / ("seed-" + std::to_string(seed));
     info("bench cases: seed " + std::to_string(seed));
-    benches.push_back(run_once(one));
+    try {
+      benches.push_back(run_once(one));
+    } catch (const std::exception&) {
+      if (!first) first = std::current_exception();
+      failed += (failed.empty() ? "" : ", ") + std::to_string(seed);
+      ++failed_seeds;
+    }
+  }
+  if (first) {
+    info(std::string(failed_seeds == 1 ? "a case failed at seed " : "cases failed at seeds ") +
+         failed +
+         "; no seeds.json (it needs every case at every seed); the seed-S folders "
+         "hold the runs");
+    std::rethrow_exception(first);
   }
   const nlohmann::json doc = seeds_document(a.seeds, benches);
   OutputBatch outputs;

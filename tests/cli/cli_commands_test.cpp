@@ -95,6 +95,44 @@ TEST(CliCommands, BenchCasesAtSeveralSeeds) {
   fs::remove_all(d);
 }
 
+// A case that fails at every seed: each seed's run still writes the other cases, the later
+// seeds still run, and there is no summary over the seeds.
+TEST(CliCommands, BenchCasesAtSeveralSeedsGoesOnPastAFailedCase) {
+  A3SYN_REQUIRE_SHARED("benchmark/cases.json");
+  const fs::path d = temp_dir("a3syn_cli_bench_seeds_failed");
+  nlohmann::json file =
+      nlohmann::json::parse(a3syn::test::slurp(a3syn::test::shared_dir() / "benchmark/cases.json"));
+  nlohmann::json cases = nlohmann::json::array();
+  for (const nlohmann::json& c : file["cases"])
+    if (c["id"] == "kfox_chair_stand") {
+      cases.push_back(c);
+      nlohmann::json missing = c;
+      missing["id"] = "kfox_missing";
+      missing["object"] = "assets/rigs/NoSuchFox.glb";
+      cases.push_back(missing);
+    }
+  ASSERT_EQ(cases.size(), 2u);
+  file["cases"] = cases;
+  {
+    std::ofstream out(d / "cases.json");
+    out << file.dump(1);
+  }
+  const auto r = run_cli("bench cases '" + (d / "cases.json").string() + "' --root '" +
+                         a3syn::test::shared_dir().string() +
+                         "' --image-size 128 --sdf-resolution 40 --rounds 1 --no-contact-sheet "
+                         "-q --seeds 0,3 -o '" +
+                         (d / "out").string() + "'");
+  EXPECT_NE(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("NoSuchFox.glb"), std::string::npos) << r.err;
+  for (const char* seed : {"seed-0", "seed-3"}) {
+    const auto bench = nlohmann::json::parse(a3syn::test::slurp(d / "out" / seed / "bench.json"));
+    ASSERT_EQ(bench["cases"].size(), 1u) << seed;
+    EXPECT_EQ(bench["cases"][0]["id"], "kfox_chair_stand") << seed;
+  }
+  EXPECT_FALSE(fs::exists(d / "out" / "seeds.json"));
+  fs::remove_all(d);
+}
+
 TEST(CliCommands, DemoWritesAnAssetThatInspectsAndChecks) {
   const fs::path d = temp_dir("a3syn_cli_demo");
   const auto r = run_cli("demo -q --image-size 96 --supersample 1 --sdf-resolution 40 -o '" +
