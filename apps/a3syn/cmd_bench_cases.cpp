@@ -206,8 +206,7 @@ void run_cases(CasesArgs& a) {
   // one failure does not cost the rest of a long run. The summary needs every case of every
   // seed, so then there is none.
   std::exception_ptr first;
-  std::string failed;
-  int failed_seeds = 0;
+  std::vector<std::string> failed;
   for (const std::uint64_t seed : a.seeds) {
     CasesArgs one = a;
     one.options.pipeline.seed = seed;
@@ -217,13 +216,14 @@ void run_cases(CasesArgs& a) {
       benches.push_back(run_once(one));
     } catch (const std::exception&) {
       if (!first) first = std::current_exception();
-      failed += (failed.empty() ? "" : ", ") + std::to_string(seed);
-      ++failed_seeds;
+      failed.push_back(std::to_string(seed));
     }
   }
   if (first) {
-    info(std::string(failed_seeds == 1 ? "a case failed at seed " : "cases failed at seeds ") +
-         failed +
+    std::string list = failed[0];
+    for (std::size_t k = 1; k < failed.size(); ++k) list += ", " + failed[k];
+    info(std::string(failed.size() == 1 ? "a case failed at seed " : "cases failed at seeds ") +
+         list +
          "; no seeds.json (it needs every case at every seed); the seed-S folders "
          "hold the runs");
     std::rethrow_exception(first);

@@ -1,10 +1,10 @@
 #include "a3syn/bench/seed_runs.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <map>
 
 #include "a3syn/core/errors.h"
+#include "a3syn/core/format.h"
 
 namespace a3syn {
 namespace {
@@ -15,12 +15,6 @@ using json = nlohmann::json;
 constexpr const char* kFigures[] = {"joint_error_pct",     "joint_error_pct_median",
                                     "joint_error_pct_max", "vertex_error_pct",
                                     "non_collision",       "contact_grounded"};
-
-std::string fixed(double v, int digits) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
 
 }  // namespace
 
@@ -79,20 +73,20 @@ std::string seeds_markdown(const json& doc) {
   const json& s = doc.at("summary");
   std::string md = "# a3syn bench cases, " + std::to_string(s.at("seeds").get<int>()) +
                    " seeds\n\nMean joint error over the seeds " +
-                   fixed(s.at("joint_error_pct_mean").get<double>(), 2) + "% (lowest " +
-                   fixed(s.at("joint_error_pct_lowest").get<double>(), 2) + "%, highest " +
-                   fixed(s.at("joint_error_pct_highest").get<double>(), 2) + "%), " +
+                   format("%.2f", s.at("joint_error_pct_mean").get<double>()) + "% (lowest " +
+                   format("%.2f", s.at("joint_error_pct_lowest").get<double>()) + "%, highest " +
+                   format("%.2f", s.at("joint_error_pct_highest").get<double>()) + "%), " +
                    std::to_string(s.at("cases").get<int>()) +
                    " cases; each seed's own bench.md is in its folder.\n\n"
                    "| seed | joint error | median | worst | vertex error | non-collision | "
                    "contact grounded |\n| --- | --- | --- | --- | --- | --- | --- |\n";
   const auto row = [](const std::string& label, const json& v, const std::string& suffix) {
-    return "| " + label + " | " + fixed(v.at("joint_error_pct" + suffix).get<double>(), 2) +
-           "% | " + fixed(v.at("joint_error_pct_median" + suffix).get<double>(), 2) + "% | " +
-           fixed(v.at("joint_error_pct_max" + suffix).get<double>(), 2) + "% | " +
-           fixed(v.at("vertex_error_pct" + suffix).get<double>(), 2) + "% | " +
-           fixed(v.at("non_collision" + suffix).get<double>(), 4) + " | " +
-           fixed(v.at("contact_grounded" + suffix).get<double>(), 2) + " |\n";
+    return "| " + label + " | " + format("%.2f", v.at("joint_error_pct" + suffix).get<double>()) +
+           "% | " + format("%.2f", v.at("joint_error_pct_median" + suffix).get<double>()) + "% | " +
+           format("%.2f", v.at("joint_error_pct_max" + suffix).get<double>()) + "% | " +
+           format("%.2f", v.at("vertex_error_pct" + suffix).get<double>()) + "% | " +
+           format("%.4f", v.at("non_collision" + suffix).get<double>()) + " | " +
+           format("%.2f", v.at("contact_grounded" + suffix).get<double>()) + " |\n";
   };
   for (const json& r : doc.at("runs"))
     md += row(std::to_string(r.at("seed").get<std::uint64_t>()), r.at("summary"), "");
@@ -106,8 +100,9 @@ std::string seeds_markdown(const json& doc) {
   md += " mean |\n" + rule + " --- |\n";
   for (const json& c : doc.at("cases")) {
     md += "| " + c.at("id").get<std::string>() + " |";
-    for (const json& v : c.at("joint_error_pct")) md += " " + fixed(v.get<double>(), 2) + " |";
-    md += " " + fixed(c.at("joint_error_pct_mean").get<double>(), 2) + " |\n";
+    for (const json& v : c.at("joint_error_pct"))
+      md += " " + format("%.2f", v.get<double>()) + " |";
+    md += " " + format("%.2f", c.at("joint_error_pct_mean").get<double>()) + " |\n";
   }
   return md;
 }
