@@ -88,6 +88,7 @@ class TimedSource : public ProposalSource {
     return spent_.time(sdf_, [&] { return inner_->propose(r); });
   }
   void accept(const nlohmann::json& info) override { inner_->accept(info); }
+  bool makes_more() const override { return inner_->makes_more(); }
 
  private:
   std::unique_ptr<ProposalSource> inner_;

@@ -132,6 +132,11 @@ void add_guard_options(CLI::App& cmd, PipelineOptions& o) {
                  "pose reached; 1 = one match (the paper)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd.add_option("--stage1-candidates", o.stage1.candidates,
+                 "stage 1: fit up to this many accepted proposals and keep the one whose fit "
+                 "ends with the lowest L_BC; 1 = the first accepted (the paper)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd.add_option("--stage2-rematch", o.stage2.rematch,
                  "stage 2: per round, steps in this many blocks, each matching the round's "
                  "proposal again and filtering by epsilon at the pose reached; 1 = the paper")

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <map>
 
 #include "a3syn/core/errors.h"
@@ -75,7 +76,82 @@ class DyingSource : public ProposalSource {
   int left_;
 };
 
+//! Stage 1's first proposal with its vertex pixels reversed among the visible vertices, so
+//! its exact matches put every bone on another bone's pixels; counts the stage-1 requests.
+//! more: what makes_more answers.
+class ScrambledFirst : public ProposalSource {
+ public:
+  ScrambledFirst(ProposalSource& inner, bool more) : inner_(inner), more_(more) {}
+  std::string name() const override { return inner_.name(); }
+  nlohmann::json settings() const override { return inner_.settings(); }
+  std::vector<Proposal> propose(const ProposalRequest& r) override {
+    std::vector<Proposal> out = inner_.propose(r);
+    if (r.stage != 1) return out;
+    ++stage1_requests;
+    if (r.proposal != 0) return out;
+    VertexPixels& v = out.at(0).vertices.at(0);
+    std::vector<Vec2> seen;
+    for (std::size_t i = 0; i < v.pixel.size(); ++i)
+      if (v.visible[i]) seen.push_back(v.pixel[i]);
+    std::reverse(seen.begin(), seen.end());
+    for (std::size_t i = 0, k = 0; i < v.pixel.size(); ++i)
+      if (v.visible[i]) v.pixel[i] = seen[k++];
+    return out;
+  }
+  void accept(const nlohmann::json& info) override { inner_.accept(info); }
+  bool makes_more() const override { return more_; }
+  int stage1_requests = 0;
+
+ private:
+  ProposalSource& inner_;
+  bool more_;
+};
+
 }  // namespace
+
+TEST(PipelineRun, Stage1CandidatesKeepTheFitThatExplainsItsTargetsBest) {
+  Fixture f;
+  f.options.stage2.rounds = 0;
+  const std::string prompt = "a dog walking";
+  ClipProposalSource clip(f.rig, f.scene, f.job.sdf, f.job.placement, prompt);
+  IdsCorrespondence ids;
+  // One candidate (the paper): the scrambled first proposal is the one fitted.
+  ScrambledFirst one(clip, true);
+  const PipelineResult paper =
+      run_pipeline(f.job, prompt, {&one, &ids, nullptr, nullptr, {}, {}}, f.options);
+  const nlohmann::json& p1 = paper.stages.at(0);
+  EXPECT_EQ(p1["proposal"]["seed"], 0);
+  EXPECT_FALSE(p1.contains("candidates"));
+  EXPECT_EQ(one.stage1_requests, 1);
+  // Three: each fitted from the rest pose; the scrambled one ends far higher and loses.
+  f.options.stage1.candidates = 3;
+  ScrambledFirst three(clip, true);
+  const PipelineResult r =
+      run_pipeline(f.job, prompt, {&three, &ids, nullptr, nullptr, {}, {}}, f.options);
+  const nlohmann::json& s1 = r.stages.at(0);
+  EXPECT_EQ(three.stage1_requests, 3);
+  ASSERT_EQ(s1["candidates"].size(), 3u);
+  const std::size_t kept = s1["candidate_kept"].get<std::size_t>();
+  EXPECT_NE(kept, 0u);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const nlohmann::json& c : s1["candidates"]) lowest = std::min(lowest, c["bc"].get<double>());
+  EXPECT_EQ(s1["candidates"][kept]["bc"].get<double>(), lowest);
+  EXPECT_GT(s1["candidates"][0]["bc"].get<double>(), 4 * lowest);
+  EXPECT_EQ(s1["terms"]["bc"].get<double>(), lowest);
+  EXPECT_EQ(s1["proposal"]["seed"], s1["candidates"][kept]["seed"]);
+  EXPECT_EQ(s1["proposals"].size(), 3u);
+  // The kept candidate's fit alone is in the run's log: it starts at step 0.
+  ASSERT_FALSE(r.log.empty());
+  EXPECT_EQ(r.log.front().step, 0);
+  EXPECT_EQ(r.log.size(), paper.log.size());
+  EXPECT_EQ(r.log.back().terms.bc, lowest);
+  // A source whose images a person makes is asked for one.
+  ScrambledFirst person(clip, false);
+  const PipelineResult by_hand =
+      run_pipeline(f.job, prompt, {&person, &ids, nullptr, nullptr, {}, {}}, f.options);
+  EXPECT_EQ(person.stage1_requests, 1);
+  EXPECT_FALSE(by_hand.stages.at(0).contains("candidates"));
+}
 
 TEST(PipelineRun, ClipProposalsReachContactWithoutCollision) {
   Fixture f;

@@ -52,6 +52,7 @@ class MirroringProposalSource : public ProposalSource {
   //! single view cannot be told from a turned object without a second one.
   std::vector<Proposal> propose(const ProposalRequest& request) override;
   void accept(const nlohmann::json& info) override { inner_.accept(info); }
+  bool makes_more() const override { return inner_.makes_more(); }
   int mirrored_views() const { return mirrored_; }
 
  private:

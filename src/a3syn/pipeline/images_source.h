@@ -28,6 +28,8 @@ class ImagesProposalSource : public ProposalSource {
   //! The same images for every seed of a request (a person made one per view). InvalidInput
   //! for an image that is not a PNG of the view's size; ProposalsPending while any is missing.
   std::vector<Proposal> propose(const ProposalRequest& request) override;
+  //! A person makes every image: stage 1 waits for one candidate, not several.
+  bool makes_more() const override { return false; }
 
  private:
   std::filesystem::path dir_;

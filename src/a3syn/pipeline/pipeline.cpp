@@ -140,6 +140,20 @@ struct Run {
     record["steps_done"] = r.steps_done;
     if (!r.message.empty()) record["fit_message"] = r.message;
   }
+  //! What take() changes, so that a fit can be tried and undone (stage-1 candidates).
+  struct FitState {
+    FitParameters params;
+    LossTerms terms;
+    std::vector<StepRecord> log;
+    int step_offset = 0;
+  };
+  FitState fit_state() const { return {params, result.terms, result.log, step_offset}; }
+  void restore(FitState s) {
+    params = std::move(s.params);
+    result.terms = s.terms;
+    result.log = std::move(s.log);
+    step_offset = s.step_offset;
+  }
   //! The pose as it is, recorded as the stage's result (a stage that kept no fit).
   void keep_pose(nlohmann::json& record) {
     FitResult same;
@@ -295,10 +309,20 @@ struct Run {
     return c;
   }
 
+  //! An accepted stage-1 proposal and its first bone clusters; tried: its proposals entry.
+  struct Stage1Candidate {
+    Proposal proposal;
+    std::vector<BoneCluster> clusters;
+    nlohmann::json tried;
+  };
   void stage1();
-  std::vector<BoneCluster> stage1_proposal(const ProposalView& view, const ViewRender& ours,
-                                           nlohmann::json& record, double& propose_s,
-                                           Proposal& accepted);
+  std::vector<Stage1Candidate> stage1_candidates(const ProposalView& view, const ViewRender& ours,
+                                                 nlohmann::json& record, double& propose_s);
+  //! Stage 1's blocks on one candidate from the current pose (record: the stage's; views:
+  //! the last views fitted). Returns L_BC at the pose reached, infinite when the first block
+  //! was refused (the candidate explained nothing).
+  double stage1_fit(const Stage1Candidate& candidate, const ProposalView& view, bool pull,
+                    nlohmann::json& record, std::vector<FitView>& views);
   //! CorrespondenceInput::rematch of a stage-2 round's first match: 1 from
   //! Stage2Config::guided_from_round on (its re-match blocks count on from there), else 0.
   int guided_offset(int round) const {
@@ -354,18 +378,22 @@ void Run::settle() {
           (keep ? "" : " (reverted: it would penetrate)"));
 }
 
-// Proposals for the stage-1 view until the verifier accepts one whose bones match; throws
-// SolverError after the attempt limit. Records every proposal tried.
-std::vector<BoneCluster> Run::stage1_proposal(const ProposalView& view, const ViewRender& ours,
-                                              nlohmann::json& record, double& propose_s,
-                                              Proposal& accepted) {
+// Proposals for the stage-1 view until the verifier has accepted Stage1Config::candidates
+// whose bones match (one from a source that makes no more on its own), or the attempts run
+// out; throws SolverError when none was. Records every proposal tried.
+std::vector<Run::Stage1Candidate> Run::stage1_candidates(const ProposalView& view,
+                                                         const ViewRender& ours,
+                                                         nlohmann::json& record,
+                                                         double& propose_s) {
   const Stage1Config& c = o.stage1;
+  const std::size_t want =
+      svc.source->makes_more() ? static_cast<std::size_t>(std::max(c.candidates, 1)) : 1;
   nlohmann::json tried = nlohmann::json::array();
-  std::vector<BoneCluster> kept;
-  for (int attempt = 0; attempt < c.max_attempts && kept.empty(); ++attempt) {
+  std::vector<Stage1Candidate> found;
+  for (int attempt = 0; attempt < c.max_attempts && found.size() < want; ++attempt) {
     // One seed per request: the verifier stops at the first good proposal, so the rest of
     // the N are never made (a server answers each seed the same either way).
-    for (int i = 0; i < c.proposals && kept.empty(); ++i) {
+    for (int i = 0; i < c.proposals && found.size() < want; ++i) {
       ProposalRequest req{1,
                           0,
                           attempt,
@@ -377,7 +405,7 @@ std::vector<BoneCluster> Run::stage1_proposal(const ProposalView& view, const Vi
       const auto tp = Clock::now();
       std::vector<Proposal> props = svc.source->propose(req);
       propose_s += since(tp);
-      const Proposal& p = props.at(0);
+      Proposal& p = props.at(0);
       const std::string file = "views/stage1_proposal_a" + std::to_string(attempt) + "_s" +
                                std::to_string(p.seed) + ".png";
       image(file, p.images.at(0));
@@ -392,28 +420,47 @@ std::vector<BoneCluster> Run::stage1_proposal(const ProposalView& view, const Vi
                  (v.reason.empty() ? "" : " (" + v.reason + ")") + "; " + p.note);
       if (v.valid) {
         const VertexPixels* exact = p.vertices.empty() ? nullptr : &p.vertices[0];
-        kept = clusters(view, ours, p.images[0], exact, t);
+        std::vector<BoneCluster> kept = clusters(view, ours, p.images[0], exact, t);
         if (kept.empty()) t["reason"] = v.reason + "; no bone correspondences, not used";
-        if (!kept.empty()) {
-          svc.source->accept(p.info);
-          accepted = p;
-          result.proposal = p.info;
-          record["proposal"] = t;
-          record["proposal_info"] = p.info;
-          image("views/stage1_overlay.png",
-                correspondence_overlay(view.render, p.images[0], kept, ours.pixels));
-        }
+        if (!kept.empty()) found.push_back({std::move(p), std::move(kept), t});
       }
       tried.push_back(t);
     }
   }
   record["proposals"] = tried;
-  if (kept.empty())
+  if (found.empty())
     throw SolverError("stage 1: no usable proposal in " + std::to_string(tried.size()) +
                       " proposals over " + std::to_string(c.max_attempts) +
                       " attempts (the verifier rejected them or nothing matched); raise "
                       "--max-attempts or change the prompt");
-  return kept;
+  return found;
+}
+
+double Run::stage1_fit(const Stage1Candidate& candidate, const ProposalView& view, bool pull,
+                       nlohmann::json& record, std::vector<FitView>& views) {
+  const Stage1Config& c = o.stage1;
+  const Camera& camera = view.camera;
+  const Proposal& p = candidate.proposal;
+  const VertexPixels* exact = p.vertices.empty() ? nullptr : &p.vertices[0];
+  const Vec3 depth = c.fixed_depth ? camera.viewing_direction() : Vec3::Zero();
+  views = {FitView{camera, candidate.clusters}};
+  // Stage1Config::rematch: each block after the first matches the proposal again from the
+  // pose the previous block reached (block 0 is the paper's single match).
+  fit_blocks(
+      c.rematch, c.steps, views, c.translate, pull, record,
+      [&](int b, nlohmann::json& rematched) -> std::vector<FitView> {
+        const ViewRender now = render_view(posed(params), job.scene, camera, o.supersample);
+        nlohmann::json info = {{"block", b}};
+        std::vector<BoneCluster> again =
+            clusters({camera, now.layers.rgb, view.mask}, now, p.images.at(0), exact, info, b);
+        info["bones"] = again.size();
+        rematched.push_back(info);
+        if (again.empty()) return {};
+        return {FitView{camera, std::move(again)}};
+      },
+      depth);
+  if (record.value("refused_block", -1) == 0) return std::numeric_limits<double>::infinity();
+  return result.terms.bc;
 }
 
 void Run::stage1() {
@@ -437,32 +484,63 @@ void Run::stage1() {
                              {"elevation_deg", rv.elevation_deg},
                              {"occlusion", choice.stats[choice.stage1].occlusion},
                              {"camera", to_json(rv.camera)}}}};
-  Proposal accepted;
-  std::vector<BoneCluster> kept = stage1_proposal(view, ours, record, propose_s, accepted);
+  const std::vector<Stage1Candidate> found = stage1_candidates(view, ours, record, propose_s);
   const bool pull = pull_contact(true, record);
-  const Vec3 depth = c.fixed_depth ? rv.camera.viewing_direction() : Vec3::Zero();
-  // Stage1Config::rematch: each block after the first matches the accepted proposal again from
-  // the pose the previous block reached (block 0 is the paper's single match).
-  std::vector<FitView> fit_views = {FitView{rv.camera, std::move(kept)}};
-  const FitResult r = fit_blocks(
-      c.rematch, c.steps, fit_views, c.translate, pull, record,
-      [&](int b, nlohmann::json& rematched) -> std::vector<FitView> {
-        const ViewRender now = render_view(posed(params), job.scene, rv.camera, o.supersample);
-        nlohmann::json info = {{"block", b}};
-        std::vector<BoneCluster> again =
-            clusters({rv.camera, now.layers.rgb, view.mask}, now, accepted.images.at(0),
-                     accepted.vertices.empty() ? nullptr : &accepted.vertices[0], info, b);
-        info["bones"] = again.size();
-        rematched.push_back(info);
-        if (again.empty()) return {};
-        return {FitView{rv.camera, std::move(again)}};
-      },
-      depth);
+  // Stage1Config::candidates: each candidate is fitted from the same start, and the one whose
+  // fit explains its own targets best (lowest L_BC) is kept; ties keep the earlier.
+  const FitState start = fit_state();
+  FitState best_state;
+  nlohmann::json best_record;
+  std::vector<FitView> fit_views;
+  std::size_t best = 0;
+  double best_bc = 0;
+  nlohmann::json summary = nlohmann::json::array();
+  for (std::size_t k = 0; k < found.size(); ++k) {
+    restore(start);
+    nlohmann::json rec = record;
+    std::vector<FitView> views;
+    const double bc = stage1_fit(found[k], view, pull, rec, views);
+    summary.push_back({{"seed", found[k].proposal.seed},
+                       {"image", found[k].tried["image"]},
+                       {"bones", views[0].clusters.size()},
+                       {"bc", std::isfinite(bc) ? nlohmann::json(bc) : nlohmann::json("refused")}});
+    if (k == 0 || bc < best_bc) {
+      best = k;
+      best_bc = bc;
+      best_state = fit_state();
+      best_record = std::move(rec);
+      fit_views = std::move(views);
+    }
+  }
+  restore(std::move(best_state));
+  record = std::move(best_record);
+  const Stage1Candidate& kept = found[best];
+  svc.source->accept(kept.proposal.info);
+  result.proposal = kept.proposal.info;
+  record["proposal"] = kept.tried;
+  record["proposal_info"] = kept.proposal.info;
+  image("views/stage1_overlay.png",
+        correspondence_overlay(view.render, kept.proposal.images[0], kept.clusters, ours.pixels));
+  if (found.size() > 1) {
+    record["candidates"] = summary;
+    record["candidate_kept"] = best;
+    const auto bc_text = [&](std::size_t k) {
+      const nlohmann::json& bc = summary[k]["bc"];
+      return bc.is_number() ? format("%.0f px^2", bc.get<double>()) : std::string("refused");
+    };
+    std::string others;
+    for (std::size_t k = 0; k < found.size(); ++k)
+      if (k != best) others += (others.empty() ? "" : ", ") + bc_text(k);
+    log(0, format("stage 1: %zu candidate proposals fitted; kept seed %llu (L_BC ", found.size(),
+                  static_cast<unsigned long long>(kept.proposal.seed)) +
+               bc_text(best) + "; the others " + others + ")");
+  }
   result.seconds["stage1"] = since(t0);
   result.seconds["stage1_proposals"] = propose_s;
   log(0, "stage 1: " + std::to_string(fit_views[0].clusters.size()) + " bones matched, " +
-             std::to_string(r.steps_done) + " steps" +
-             format(", L_BC %.1f px^2, L_SDF %.4f, %.2f s", r.terms.bc, r.terms.sdf, since(t0)));
+             std::to_string(record.value("steps_done", 0)) + " steps" +
+             format(", L_BC %.1f px^2, L_SDF %.4f, %.2f s", result.terms.bc, result.terms.sdf,
+                    since(t0)));
   finish("stage1", record);
 }
 
@@ -629,6 +707,7 @@ void check(const PipelineOptions& o) {
   need(o.stats_size >= 16, "the ring statistics size must be at least 16 pixels");
   need(o.supersample >= 1 && o.supersample <= 8, "supersample must be 1..8");
   need(o.stage1.proposals >= 1, "stage 1 needs at least one proposal per attempt");
+  need(o.stage1.candidates >= 1, "stage 1 needs at least one candidate proposal");
   need(o.stage1.max_attempts >= 1 && o.stage2.max_attempts >= 1, "attempt limits must be >= 1");
   need(o.stage1.steps >= 0 && o.stage2.steps >= 0, "step counts must not be negative");
   need(o.stage2.rounds >= 0, "stage-2 rounds must not be negative");
@@ -751,7 +830,8 @@ nlohmann::json base_options_json(const PipelineOptions& o) {
             {"occlusion_tolerance", a.view.occlusion_tolerance},
             {"translate", a.translate},
             {"fixed_depth", a.fixed_depth},
-            {"rematch", a.rematch}}},
+            {"rematch", a.rematch},
+            {"candidates", a.candidates}}},
           {"stage2",
            {{"rounds", b.rounds},
             {"views", b.views},

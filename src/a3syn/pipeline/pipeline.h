@@ -48,6 +48,13 @@ struct Stage1Config {
   //! Image features match far better across a small pose change than a large one
   //! (docs/features.md), so the targets improve as the pose approaches the proposal's.
   int rematch = 1;
+  //! Ours (1 = the paper: the first proposal the verifier accepts): up to this many accepted
+  //! proposals are fitted, each from the same start with its own re-match blocks, and the
+  //! one whose fit ends with the lowest L_BC is kept. Matches that put a part on the wrong
+  //! part of the object or on the scene leave targets no pose explains, so such a proposal's
+  //! fit ends high (docs/benchmark.md, "Several stage-1 candidates"). A source that makes no
+  //! images on its own (ProposalSource::makes_more) gives one.
+  int candidates = 1;
 };
 
 struct Stage2Config {

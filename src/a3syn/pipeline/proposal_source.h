@@ -79,6 +79,10 @@ class ProposalSource {
   //! The pipeline kept the proposal with this info (also called on resume); a source whose
   //! later stages depend on that choice remembers it.
   virtual void accept(const nlohmann::json& info) { (void)info; }
+  //! Whether another seed gives another image without anyone's work. False for a source
+  //! whose images a person makes (`images`): Stage1Config::candidates then asks for no more
+  //! than the first usable one.
+  virtual bool makes_more() const { return true; }
 };
 
 }  // namespace a3syn
