@@ -59,33 +59,42 @@ class RejectAll : public Verifier {
   }
 };
 
-//! Fails from the n-th stage-2 call on, like a server that dies mid-run.
-class DyingSource : public ProposalSource {
+//! Passes every call to inner; the proxies below change one.
+class ForwardingSource : public ProposalSource {
  public:
-  DyingSource(ProposalSource& inner, int stage2_calls) : inner_(inner), left_(stage2_calls) {}
+  explicit ForwardingSource(ProposalSource& inner) : inner_(inner) {}
   std::string name() const override { return inner_.name(); }
   nlohmann::json settings() const override { return inner_.settings(); }
-  std::vector<Proposal> propose(const ProposalRequest& r) override {
-    if (r.stage == 2 && left_-- <= 0) throw BackendError("http://loopback", 500, "server died");
-    return inner_.propose(r);
-  }
+  std::vector<Proposal> propose(const ProposalRequest& r) override { return inner_.propose(r); }
   void accept(const nlohmann::json& info) override { inner_.accept(info); }
+  bool makes_more() const override { return inner_.makes_more(); }
 
  private:
   ProposalSource& inner_;
+};
+
+//! Fails from the n-th stage-2 call on, like a server that dies mid-run.
+class DyingSource : public ForwardingSource {
+ public:
+  DyingSource(ProposalSource& inner, int stage2_calls)
+      : ForwardingSource(inner), left_(stage2_calls) {}
+  std::vector<Proposal> propose(const ProposalRequest& r) override {
+    if (r.stage == 2 && left_-- <= 0) throw BackendError("http://loopback", 500, "server died");
+    return ForwardingSource::propose(r);
+  }
+
+ private:
   int left_;
 };
 
 //! Stage 1's first proposal with its vertex pixels reversed among the visible vertices, so
 //! its exact matches put every bone on another bone's pixels; counts the stage-1 requests.
 //! more: what makes_more answers.
-class ScrambledFirst : public ProposalSource {
+class ScrambledFirst : public ForwardingSource {
  public:
-  ScrambledFirst(ProposalSource& inner, bool more) : inner_(inner), more_(more) {}
-  std::string name() const override { return inner_.name(); }
-  nlohmann::json settings() const override { return inner_.settings(); }
+  ScrambledFirst(ProposalSource& inner, bool more) : ForwardingSource(inner), more_(more) {}
   std::vector<Proposal> propose(const ProposalRequest& r) override {
-    std::vector<Proposal> out = inner_.propose(r);
+    std::vector<Proposal> out = ForwardingSource::propose(r);
     if (r.stage != 1) return out;
     ++stage1_requests;
     if (r.proposal != 0) return out;
@@ -98,12 +107,10 @@ class ScrambledFirst : public ProposalSource {
       if (v.visible[i]) v.pixel[i] = seen[k++];
     return out;
   }
-  void accept(const nlohmann::json& info) override { inner_.accept(info); }
   bool makes_more() const override { return more_; }
   int stage1_requests = 0;
 
  private:
-  ProposalSource& inner_;
   bool more_;
 };
 

@@ -386,8 +386,7 @@ std::vector<Run::Stage1Candidate> Run::stage1_candidates(const ProposalView& vie
                                                          nlohmann::json& record,
                                                          double& propose_s) {
   const Stage1Config& c = o.stage1;
-  const std::size_t want =
-      svc.source->makes_more() ? static_cast<std::size_t>(std::max(c.candidates, 1)) : 1;
+  const std::size_t want = svc.source->makes_more() ? static_cast<std::size_t>(c.candidates) : 1;
   nlohmann::json tried = nlohmann::json::array();
   std::vector<Stage1Candidate> found;
   for (int attempt = 0; attempt < c.max_attempts && found.size() < want; ++attempt) {

@@ -50,9 +50,9 @@ struct Stage1Config {
   int rematch = 1;
   //! Ours (1 = the paper: the first proposal the verifier accepts): up to this many accepted
   //! proposals are fitted, each from the same start with its own re-match blocks, and the
-  //! one whose fit ends with the lowest L_BC is kept. Matches that put a part on the wrong
-  //! part of the object or on the scene leave targets no pose explains, so such a proposal's
-  //! fit ends high (docs/benchmark.md, "Several stage-1 candidates"). A source that makes no
+  //! one whose fit ends with the lowest L_BC is kept. The idea: wrong matches leave targets
+  //! no pose explains. On the classical benchmark it did not lower the mean, so no preset
+  //! sets it (docs/benchmark.md, "Several stage-1 candidates"). A source that makes no
   //! images on its own (ProposalSource::makes_more) gives one.
   int candidates = 1;
 };
